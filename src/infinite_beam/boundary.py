@@ -1,0 +1,237 @@
+"""Boundary objects: the infinite beam as a time-stepped port.
+
+Stage 6 of the pipeline. A boundary holds the realised rational model of the
+infinite beam's point stiffness, an optional support spring at the port, and
+the time-stepping state. Two causalities:
+
+* ``"admittance"``: the load at the port (force F [N] or moment M [N m]) is the
+  input, the port displacement w [m] and velocity v [m/s] (rotation phi [rad]
+  and rate [rad/s]) are outputs. With a support spring k the port equation is
+  Eq. (81): k w + K(s) w = F.
+* ``"impedance"``: the port displacement and velocity are inputs, the load the
+  beam (plus spring) exerts is the output, F = k w + K(s) w.
+
+Timoshenko beam: K(s) = d s + P(s)/Q(s) (Eq. 61), realised either by the
+paper's continued-fraction splitting (``realization="splitting"``, the
+tridiagonal A z + B z' = r of Eq. 59/61) or by a balanced state space
+(``realization="state-space"``). Both give the same transfer function; the
+splitting is the paper's form, the state space is better conditioned for high
+orders. Time stepping is the exact discretisation of ``stepping``.
+
+Inputs over a step: ``step(u)`` holds u constant over the step (zero-order
+hold, right for the paper's rectangular pulse), ``step(u, u_end)`` ramps it
+linearly from u to u_end (first-order hold). The impedance port drives the
+internal variables with w interpolated linearly from the previous step's w.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .beam import Beam
+from .exceptions import InputError, ParameterError, check_real
+from .fitting import RationalFit, fit_paper
+from .realization import StateSpace, split_continued_fraction
+from .stepping import discretize
+
+__all__ = ["TimoshenkoBoundary", "CAUSALITIES"]
+
+CAUSALITIES = ("admittance", "impedance")
+REALIZATIONS = ("splitting", "state-space")
+
+
+def _check_input(name, value, unit):
+    return check_real(name, value, unit, error=InputError)
+
+
+class TimoshenkoBoundary:
+    """Time-stepped infinite Timoshenko beam at a port, K(s) = d s + P/Q.
+
+    Parameters
+    ----------
+    fit : RationalFit
+        Rational model of the stiffness with a dashpot asymptote (alpha = 1).
+    h : float
+        Time step [s], > 0.
+    causality : {"admittance", "impedance"}
+    spring : float
+        Support spring at the port [N/m] (force DOF) or [N m/rad] (moment
+        DOF), >= 0. Included in the port equation (Eq. 81).
+    realization : {"splitting", "state-space"}
+        How P/Q is realised: the paper's continued fraction (Eq. 59) or a
+        balanced state space.
+    """
+
+    def __init__(self, fit: RationalFit, *, h: float, causality: str = "admittance",
+                 spring: float = 0.0, realization: str = "splitting"):
+        if not isinstance(fit, RationalFit):
+            raise ParameterError(f"fit must be a RationalFit; received {type(fit).__name__}")
+        if fit.alpha != 1.0:
+            raise ParameterError(
+                "TimoshenkoBoundary needs a dashpot asymptote (alpha = 1); "
+                f"the fit has alpha = {fit.alpha}"
+            )
+        if causality not in CAUSALITIES:
+            raise ParameterError(f"causality must be one of {CAUSALITIES}; received {causality!r}")
+        if realization not in REALIZATIONS:
+            raise ParameterError(f"realization must be one of {REALIZATIONS}; received {realization!r}")
+        unit = "N/m" if fit.dof == "force" else "N m/rad"
+        self.spring = check_real("support spring k", spring, unit, low=0.0)
+        self.h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
+        self.fit = fit
+        self.causality = causality
+        self.realization = realization
+        self.dof = fit.dof
+        self.d = float(fit.c_inf)
+        if realization == "splitting":
+            self.splitting = split_continued_fraction(fit.P, fit.Q)
+            self.internal = StateSpace.from_splitting(self.splitting)
+        else:
+            self.splitting = None
+            self.internal = StateSpace.from_rational(fit.P, fit.Q)
+        ss = self.internal
+        n = ss.order
+        if causality == "admittance":
+            # z = [w, x]: d w' = F - k w - C x ;  x' = A x + B w
+            A = np.zeros((n + 1, n + 1))
+            A[0, 0] = -self.spring / self.d
+            A[0, 1:] = -ss.C[0] / self.d
+            A[1:, 0] = ss.B[:, 0]
+            A[1:, 1:] = ss.A
+            B = np.zeros((n + 1, 1))
+            B[0, 0] = 1.0 / self.d
+            self._A, self._B = A, B
+        else:
+            self._A, self._B = ss.A, ss.B
+        self._disc = discretize(self._A, self._B, self.h)
+        self._Phi = self._disc.Phi
+        self._G0 = self._disc.G0[:, 0]
+        self._G1 = self._disc.G1[:, 0]
+        self._C = ss.C[0]
+        self.reset()
+
+    # ------------------------------------------------------------------ build
+    @classmethod
+    def from_beam(cls, beam: Beam, *, dof: str = "force", order: int = 8, h: float,
+                  causality: str = "admittance", spring: float = 0.0,
+                  realization: str = "splitting", omega_end: float = 80000.0,
+                  omega_step: float = 100.0, p0_zero: bool | None = None):
+        """Fit the paper's way (``fit_paper``) and build the boundary.
+
+        ``p0_zero`` defaults to True for b = 0 (no static stiffness).
+        """
+        if p0_zero is None:
+            p0_zero = beam.b == 0
+        fit = fit_paper(beam, model="timoshenko", dof=dof, order=order, omega_end=omega_end,
+                        omega_step=omega_step, p0_zero=p0_zero)
+        return cls(fit, h=h, causality=causality, spring=spring, realization=realization)
+
+    # ------------------------------------------------------------------ state
+    @property
+    def n_states(self) -> int:
+        return self._A.shape[0]
+
+    def reset(self) -> None:
+        """Return to rest: zero state, t = 0."""
+        self._z = np.zeros(self.n_states)
+        self._u_prev = 0.0  # impedance: w at the last step end
+        self._out = (0.0, 0.0)
+        self.n_steps = 0
+
+    @property
+    def t(self) -> float:
+        """Time since the last reset [s]."""
+        return self.n_steps * self.h
+
+    def get_state(self) -> dict:
+        """A copy of the full state (restoring it continues bit-identically)."""
+        return {"z": self._z.copy(), "u_prev": self._u_prev, "out": self._out,
+                "n_steps": self.n_steps, "n_states": self.n_states}
+
+    def set_state(self, state: dict) -> None:
+        """Restore a state from ``get_state``; the boundary is unchanged on error."""
+        try:
+            z = np.array(state["z"], dtype=float)
+            n_states = int(state["n_states"])
+            u_prev = float(state["u_prev"])
+            out = tuple(float(v) for v in state["out"])
+            n_steps = int(state["n_steps"])
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputError(f"not a boundary state: {exc}") from None
+        if n_states != self.n_states or z.shape != (self.n_states,):
+            raise InputError(
+                f"state has {z.shape} internal variables; this boundary has {self.n_states}"
+            )
+        if not np.all(np.isfinite(z)):
+            raise InputError("state contains non-finite values")
+        self._z, self._u_prev, self._out, self.n_steps = z, u_prev, out, n_steps
+
+    # ---------------------------------------------------------------- stepping
+    def step(self, *args):
+        """Advance one step h.
+
+        Admittance: ``step(F)`` (F held over the step) or ``step(F, F_end)``
+        (F ramped linearly); F [N] or M [N m]. Returns (w, v) at the step end:
+        displacement [m] and velocity [m/s] (rotation [rad], rate [rad/s]);
+        v is the velocity just before the end, with the input value there.
+
+        Impedance: ``step(w_end, v_end)`` with the port displacement [m] and
+        velocity [m/s] at the step end; w is taken linear over the step from
+        the previous step's value. Returns the port load F [N] (or M [N m]).
+
+        Non-finite inputs raise InputError and leave the state unchanged.
+        """
+        if self.causality == "admittance":
+            if len(args) not in (1, 2):
+                raise InputError("admittance step takes (F) or (F, F_end)")
+            name, unit = ("force F", "N") if self.dof == "force" else ("moment M", "N m")
+            u0 = _check_input(name, args[0], unit)
+            u1 = u0 if len(args) == 1 else _check_input(name + " at step end", args[1], unit)
+            z = self._Phi @ self._z + self._G0 * u0 + self._G1 * (u1 - u0)
+            v = (u1 - self.spring * z[0] - self._C @ z[1:]) / self.d
+            self._z = z
+            self._out = (float(z[0]), float(v))
+            self.n_steps += 1
+            return self._out
+        if len(args) != 2:
+            raise InputError("impedance step takes (w_end, v_end)")
+        un = ("displacement w", "m", "velocity v", "m/s") if self.dof == "force" else \
+            ("rotation phi", "rad", "rotation rate phi_dot", "rad/s")
+        w1 = _check_input(un[0], args[0], un[1])
+        v1 = _check_input(un[2], args[1], un[3])
+        x = self._Phi @ self._z + self._G0 * self._u_prev + self._G1 * (w1 - self._u_prev)
+        F = self.spring * w1 + self.d * v1 + float(self._C @ x)
+        self._z = x
+        self._u_prev = w1
+        self._out = (F, 0.0)
+        self.n_steps += 1
+        return F
+
+    def run(self, loads, loads_end=None) -> np.ndarray:
+        """Admittance: step through ``loads`` (shape (n,), held per step, or
+        ramped to ``loads_end``) and return the port displacement after each
+        step, shape (n,) [m] (or [rad])."""
+        if self.causality != "admittance":
+            raise ParameterError("run() is for the admittance causality; use step() for impedance")
+        u = np.asarray(loads, dtype=float)
+        ue = u if loads_end is None else np.asarray(loads_end, dtype=float)
+        if u.shape != ue.shape or u.ndim != 1:
+            raise InputError("loads and loads_end must be 1-D arrays of equal length")
+        if not (np.all(np.isfinite(u)) and np.all(np.isfinite(ue))):
+            raise InputError("loads [N] must be finite")
+        Phi, G0, G1 = self._Phi, self._G0, self._G1
+        z = self._z.copy()
+        out = np.empty(u.size)
+        for i in range(u.size):
+            z = Phi @ z + G0 * u[i] + G1 * (ue[i] - u[i])
+            out[i] = z[0]
+        v = (ue[-1] - self.spring * z[0] - self._C @ z[1:]) / self.d if u.size else 0.0
+        self._z = z
+        if u.size:
+            self._out = (float(z[0]), float(v))
+        self.n_steps += u.size
+        return out
+
+    def transfer(self, s) -> np.ndarray:
+        """The realised stiffness spring + d s + C (sI - A)^{-1} B at complex s."""
+        s = np.asarray(s, dtype=complex)
+        return self.spring + self.d * s + self.internal.transfer(s)

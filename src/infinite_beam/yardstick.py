@@ -1,0 +1,189 @@
+"""The exact yardstick: transient response of beam + support spring by inverse FFT.
+
+Stage "validation reference". The port displacement of the infinite beam with
+a support spring k at the port, under a load F(t) with exact transform F^(s),
+is (THEORY.md, "The exact yardstick")
+
+    w(t) = L^{-1} [ F^(s) / (k + K(s)) ],
+
+with the exact stiffness K(s). It is evaluated by the exponential-window
+method: on the shifted line s = sigma + i omega_k, omega_k = 2 pi k / T,
+
+    w(t_n) = e^{sigma t_n} * IFFT[ W(s_k) ] / dt,
+
+which is exact up to the wrap-around term e^{-sigma T} w(t + T) (made
+negligible by sigma T = ``sigma_T``, default 30, and using only t <= T / 2) and
+the truncation of the frequency sum. The truncation error is removed by
+subtracting a reference term whose time response is known in closed form:
+R(s) = 1 / (d s + k) for a dashpot asymptote (Timoshenko) or
+R(s) = 1 / (c s^alpha) for a fractional one (Euler-Bernoulli); the remainder
+F^ (1/(k+K) - R) then decays like omega^-4 or faster.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .beam import Beam
+from .exceptions import ParameterError, check_real
+from .loads import Load, first_order_kernels, fractional_kernels
+from .stiffness import asymptotic_coefficient, asymptotic_exponent, check_dof, check_model, stiffness_laplace
+
+__all__ = ["Response", "exact_response", "inverse_response", "relative_l2_error"]
+
+
+@dataclass(frozen=True)
+class Response:
+    """A port response history.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Times [s], t_n = n dt.
+    w : ndarray, shape (n,)
+        Port displacement [m] (or rotation [rad] for the moment DOF).
+    info : dict
+        How it was computed (period, sigma, number of frequencies, ...).
+    """
+
+    t: np.ndarray
+    w: np.ndarray
+    info: dict = field(default_factory=dict)
+
+
+def relative_l2_error(w, w_ref) -> float:
+    """||w - w_ref||_2 / ||w_ref||_2 on a common time grid [-]."""
+    w = np.asarray(w, dtype=float)
+    w_ref = np.asarray(w_ref, dtype=float)
+    if w.shape != w_ref.shape:
+        raise ParameterError(f"histories differ in shape: {w.shape} vs {w_ref.shape}")
+    return float(np.linalg.norm(w - w_ref) / np.linalg.norm(w_ref))
+
+
+def _next_fast_even(n: int) -> int:
+    import scipy.fft
+
+    n = scipy.fft.next_fast_len(int(n), real=True)
+    return n + (n % 2)
+
+
+def inverse_response(
+    K: Callable[[np.ndarray], np.ndarray],
+    load: Load,
+    *,
+    t_end: float,
+    dt: float,
+    spring: float = 0.0,
+    c_inf: float,
+    alpha: float,
+    period_factor: float = 4.0,
+    sigma_T: float = 30.0,
+    oversample: int = 1,
+) -> Response:
+    """Response L^{-1}[F^ / (spring + K)] at t_n = n dt, 0 <= t_n <= t_end.
+
+    Parameters
+    ----------
+    K : callable
+        K(s) for complex s [1/s], Re s > 0, vectorised.
+    load : Load
+        Load history with exact transform.
+    t_end, dt : float
+        Output end time and spacing [s].
+    spring : float
+        Support spring k at the port [N/m] (or [N m/rad]), >= 0.
+    c_inf, alpha : float
+        High-frequency asymptote K ~ c_inf s^alpha of ``K`` (alpha = 1:
+        dashpot; otherwise fractional), used for the tail subtraction.
+    period_factor : float
+        FFT period T = period_factor * t_end (rounded up to a fast length), >= 2.
+    sigma_T : float
+        Damping of the window, sigma T [-]; the wrap-around is ~ e^{-sigma T}.
+    oversample : int
+        Evaluate on a grid ``oversample`` times finer than dt (check of the
+        truncation error).
+    """
+    t_end = check_real("end time t_end", t_end, "s", low=0.0, low_open=True)
+    dt = check_real("time step dt", dt, "s", low=0.0, low_open=True)
+    spring = check_real("support spring k", spring, "N/m", low=0.0)
+    period_factor = check_real("period_factor", period_factor, "-", low=2.0)
+    sigma_T = check_real("sigma_T", sigma_T, "-", low=1.0, high=40.0)
+    n_out = int(round(t_end / dt)) + 1
+    dt_f = dt / int(oversample)
+    n_fft = _next_fast_even(int(np.ceil(period_factor * (n_out - 1) * oversample)) + 2)
+    # the period must also be a multiple of a grid load's spacing
+    if load.grid is not None:
+        ratio = load.grid / dt_f
+        if abs(ratio - round(ratio)) > 1e-9 * ratio:
+            raise ParameterError(
+                f"the load's sample spacing {load.grid!r} s must be a multiple of the "
+                f"output step dt / oversample = {dt_f!r} s"
+            )
+        r = int(round(ratio))
+        n_fft = int(np.ceil(n_fft / (2 * r))) * 2 * r
+    T = n_fft * dt_f
+    sigma = sigma_T / T
+    k = np.arange(n_fft // 2 + 1)
+    s = sigma + 2j * np.pi * k / T
+    if alpha == 1.0:
+        R = 1.0 / (c_inf * s + spring)
+        step_k, ramp_k = first_order_kernels(c_inf, spring)
+    else:
+        # enough terms of 1/(k + c s^alpha) that the remainder decays like s^-4
+        n_terms = 1 if spring == 0 else int(np.ceil(3.0 / alpha))
+        step_k, ramp_k, R_of_s = fractional_kernels(c_inf, alpha, spring, n_terms)
+        R = R_of_s(s)
+    Fs = load.laplace(s, period=T)
+    W = Fs * (1.0 / (spring + K(s)) - R)
+    g = np.fft.irfft(W, n=n_fft) / dt_f
+    t_f = dt_f * np.arange(n_fft)
+    idx = oversample * np.arange(n_out)
+    t = t_f[idx]
+    w = np.exp(sigma * t) * g[idx]
+    w = w + load.response(t, step_k, ramp_k)
+    info = dict(period=T, sigma=sigma, n_fft=n_fft, oversample=oversample,
+                wraparound_bound=float(np.exp(-sigma_T)))
+    return Response(t=t, w=w, info=info)
+
+
+def exact_response(
+    beam: Beam,
+    load: Load,
+    *,
+    model: str = "timoshenko",
+    dof: str = "force",
+    spring: float = 0.0,
+    t_end: float,
+    dt: float,
+    **options,
+) -> Response:
+    """Exact transient port response of the infinite beam + support spring.
+
+    Parameters
+    ----------
+    beam : Beam
+    load : Load
+        Force [N] (dof="force") or moment [N m] (dof="moment") at the port.
+    model : {"timoshenko", "euler-bernoulli"}
+    dof : {"force", "moment"}
+    spring : float
+        Support spring at the port, k [N/m] or rotational [N m/rad], >= 0.
+    t_end, dt : float
+        End time and spacing of the output [s].
+    **options
+        ``period_factor``, ``sigma_T``, ``oversample`` of ``inverse_response``.
+
+    Returns
+    -------
+    Response
+        w [m] (or phi [rad]) at t_n = n dt.
+    """
+    model, dof = check_model(model), check_dof(dof)
+    c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
+    alpha = asymptotic_exponent(model, dof)
+    return inverse_response(
+        lambda s: stiffness_laplace(beam, s, model=model, dof=dof),
+        load, t_end=t_end, dt=dt, spring=spring, c_inf=c_inf, alpha=alpha, **options,
+    )
