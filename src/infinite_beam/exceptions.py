@@ -108,7 +108,7 @@ def check_finite_array(name: str, value, unit: str, *, error=InputError, low=Non
     if low is not None:
         bad |= arr < low
     if np.any(bad):
-        first = arr[bad].flat[0]
+        first = float(arr[bad].flat[0])
         rng = f"[{low:g}, inf)" if low is not None else "(-inf, inf)"
         raise error(
             f"{name} [{unit}] must be finite and in {rng}; received {first!r} "

@@ -71,16 +71,21 @@ def check_dof(dof) -> str:
     return _DOF_ALIASES[key]
 
 
-def _branch_sqrt(lam: np.ndarray, on_axis: np.ndarray) -> np.ndarray:
+def _branch_sqrt(lam: np.ndarray, on_axis: np.ndarray, direction=1.0) -> np.ndarray:
     """mu = sqrt(lambda) with the branch rule of Eq. (30).
 
-    Re mu > 0 (decaying mode); where lambda is real and negative on the
-    frequency axis, mu = +i sqrt(-lambda) (outgoing wave for e^{i omega t}).
-    Both rules are the limit sigma -> 0+ of Re mu > 0 on s = sigma + i omega.
+    Re mu > 0 (decaying mode). Where lambda is real and negative on the
+    frequency axis, mu = +-i sqrt(-lambda): the sign is that of
+    ``direction`` = Im(d lambda / d sigma), so that mu is the limit
+    sigma -> 0+ of the decaying root on s = sigma + i omega. For ordinary
+    outgoing waves this is +i (Im mu > 0); it differs only for a backward
+    wave, which the Timoshenko beam has in a band of relative width ~1e-12
+    just below omega~1.
     """
     mu = np.sqrt(lam)
     neg_real = on_axis & (lam.real < 0) & (np.abs(lam.imag) <= 1e-12 * np.abs(lam))
-    mu = np.where(neg_real, 1j * np.sqrt(np.abs(lam.real)), mu)
+    sign = np.where(np.asarray(direction) < 0, -1.0, 1.0)
+    mu = np.where(neg_real, 1j * sign * np.sqrt(np.abs(lam.real)), mu)
     return mu
 
 
@@ -137,8 +142,16 @@ def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "f
     big = (bq + sign * sq) / (2.0 * a)
     with np.errstate(divide="ignore", invalid="ignore"):
         small = np.where(big != 0, c / (a * np.where(big != 0, big, 1.0)), 0.0)
-    mu1 = _branch_sqrt(big, on_axis)
-    mu2 = _branch_sqrt(small, on_axis)
+    # d lambda / ds = -(df/ds) / (df/dlambda) for f = a lam^2 - bq lam + c
+    dbq = 2.0 * s * (kGA * beam.rhoI + EI * beam.rhoA)
+    dc = 2.0 * s * (beam.rhoA * (M_R + kGA) + beam.rhoI * M_Tb)
+
+    def direction(lam):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.nan_to_num(((dbq * lam - dc) / (2.0 * a * lam - bq)).imag)
+
+    mu1 = _branch_sqrt(big, on_axis, direction(big))
+    mu2 = _branch_sqrt(small, on_axis, direction(small))
     den = M_Tb + kGA * mu1 * mu2
     degenerate = den == 0
     den = np.where(degenerate, 1.0, den)

@@ -1,0 +1,211 @@
+"""Command line: ``infinite-beam {stiffness,fit,response,paper}``.
+
+Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
+defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+import numpy as np
+
+from .beam import Beam, uic60
+from .exceptions import InfiniteBeamError
+from .fitting import fit_paper
+from .realization import split_continued_fraction
+from .stiffness import MODELS, dynamic_stiffness
+
+__all__ = ["main", "build_parser"]
+
+_D = uic60()
+
+EPILOG_STIFFNESS = """examples:
+  infinite-beam stiffness --omega-max 80000 --omega-step 100 --out kf.csv
+  infinite-beam stiffness --model euler-bernoulli --dof moment --b 0 --omega-max 1e4 --omega-step 10
+"""
+EPILOG_FIT = """examples:
+  # Table 1 of the paper (b = 0, M = 5, P0 = 0)
+  infinite-beam fit --b 0 --order 5 --omega-end 80000 --omega-step 100 --p0-zero --json
+"""
+EPILOG_RESPONSE = """examples:
+  # Fig. 5 of the paper, M = 7, time stepped, and the exact yardstick
+  infinite-beam response --b 0 --order 7 --spring 5e8 --impulse 1 --duration 1e-6 \\
+      --dt 1e-7 --t-end 4.5e-3 --out m7.csv
+  infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
+      --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv
+"""
+
+
+def _beam_args(p):
+    g = p.add_argument_group("beam (defaults: 60E1 rail, Eq. 77)")
+    g.add_argument("--E", type=float, default=_D.E, help="Young's modulus [Pa] (default %(default)g)")
+    g.add_argument("--nu", type=float, default=_D.nu, help="Poisson's ratio [-] (default %(default)g)")
+    g.add_argument("--I", type=float, default=_D.I, help="second moment of area [m^4] (default %(default)g)")
+    g.add_argument("--A", type=float, default=_D.A, help="cross-section area [m^2] (default %(default)g)")
+    g.add_argument("--rhoA", type=float, default=_D.rhoA, help="mass per length [kg/m] (default %(default)g)")
+    g.add_argument("--kappa", type=float, default=_D.kappa, help="shear coefficient [-] (default %(default)g)")
+    g.add_argument("--b", type=float, default=_D.b, help="Winkler stiffness [N/m^2] (default %(default)g)")
+
+
+def _beam(a) -> Beam:
+    return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b)
+
+
+def _model_dof(p, models=MODELS):
+    p.add_argument("--model", choices=models, default="timoshenko")
+    p.add_argument("--dof", choices=("force", "moment"), default="force",
+                   help="force: K_F = F/w [N/m]; moment: K_M = M/phi [N m/rad]")
+
+
+def _fit_args(p):
+    p.add_argument("--order", type=int, default=8, help="rational degree M (default %(default)s)")
+    p.add_argument("--omega-end", type=float, default=80000.0,
+                   help="upper end of the fit grid [rad/s] (default %(default)g)")
+    p.add_argument("--omega-step", type=float, default=100.0,
+                   help="fit grid spacing [rad/s] (default %(default)g)")
+    p.add_argument("--p0-zero", action="store_true", help="fix P0 = 0 (K_fit(0) = 0; right for b = 0)")
+
+
+def _write_csv(path, header, cols):
+    data = np.column_stack(cols)
+    if path:
+        np.savetxt(path, data, delimiter=",", header=",".join(header), comments="", fmt="%.16e")
+    else:
+        np.savetxt(sys.stdout, data, delimiter=",", header=",".join(header), comments="", fmt="%.16e")
+
+
+def cmd_stiffness(a):
+    beam = _beam(a)
+    n = int(round(a.omega_max / a.omega_step)) if a.omega_step > 0 else -1
+    if not (a.omega_max > 0 and a.omega_step > 0 and n >= 1):
+        raise InfiniteBeamError(
+            f"--omega-max and --omega-step [rad/s] must be > 0 with omega-max >= omega-step; "
+            f"received {a.omega_max!r}, {a.omega_step!r}")
+    w = a.omega_step * np.arange(n + 1)
+    K = dynamic_stiffness(beam, w, model=a.model, dof=a.dof)
+    _write_csv(a.out, ["omega", "re", "im"], [w, K.real, K.imag])
+    return 0
+
+
+def cmd_fit(a):
+    beam = _beam(a)
+    fit = fit_paper(beam, model=a.model, dof=a.dof, order=a.order, omega_end=a.omega_end,
+                    omega_step=a.omega_step, p0_zero=a.p0_zero)
+    d = fit.as_dict()
+    try:
+        sp = split_continued_fraction(fit.P, fit.Q)
+        d["S0"], d["S1"] = sp.S0.tolist(), sp.S1.tolist()
+    except InfiniteBeamError as exc:
+        d["S0"] = d["S1"] = None
+        d["splitting_error"] = str(exc)
+    if a.json:
+        print(json.dumps(d, indent=2))
+    else:
+        print(f"M = {fit.order}, fit error = {fit.fit_error:.4g}, condition = {fit.condition_number:.3g}")
+        for key in ("P", "Q", "S0", "S1"):
+            print(f"{key:>3}: " + ("n/a" if d[key] is None else " ".join(f"{v:.6e}" for v in d[key])))
+        print("poles [1/s]: " + ", ".join(f"{p.real:.5g}{p.imag:+.5g}j" for p in fit.poles))
+    return 0
+
+
+def cmd_response(a):
+    from .boundary import TimoshenkoBoundary
+    from .loads import rectangular_pulse
+    from .yardstick import exact_response
+
+    beam = _beam(a)
+    unit = "N" if a.dof == "force" else "N m"
+    load = rectangular_pulse(a.impulse, a.duration, unit=unit)
+    col = "w" if a.dof == "force" else "phi"
+    if a.exact:
+        r = exact_response(beam, load, model=a.model, dof=a.dof, spring=a.spring, t_end=a.t_end, dt=a.dt)
+        _write_csv(a.out, ["t", col], [r.t, r.w])
+        return 0
+    if a.model != "timoshenko":
+        raise InfiniteBeamError(
+            "the time-stepped boundary is available for --model timoshenko; "
+            "use --exact for the Euler-Bernoulli yardstick")
+    bd = TimoshenkoBoundary.from_beam(beam, dof=a.dof, order=a.order, h=a.dt, spring=a.spring,
+                                      omega_end=a.omega_end, omega_step=a.omega_step,
+                                      p0_zero=True if a.p0_zero else None,
+                                      realization=a.realization)
+    n = int(round(a.t_end / a.dt))
+    t = a.dt * np.arange(n + 1)
+    F = load(t[:-1] + 0.5 * a.dt)  # held value per step: exact for a pulse on the grid
+    if abs(a.duration / a.dt - round(a.duration / a.dt)) > 1e-9:
+        print("warning: --duration is not a multiple of --dt; the pulse is sampled at step "
+              "midpoints", file=sys.stderr)
+    w = np.concatenate([[0.0], bd.run(F)])
+    _write_csv(a.out, ["t", col], [t, w])
+    return 0
+
+
+def cmd_paper(a):
+    from .paper import reproduce_paper
+
+    reproduce_paper(a.out, plots=not a.no_plots)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="infinite-beam",
+        description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
+                    "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    s = sub.add_parser("stiffness", help="exact dynamic stiffness K(omega) as CSV omega,re,im",
+                       epilog=EPILOG_STIFFNESS, formatter_class=argparse.RawDescriptionHelpFormatter)
+    _model_dof(s)
+    _beam_args(s)
+    s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
+    s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
+    s.add_argument("--out", help="CSV file (default: stdout)")
+    s.set_defaults(execute=cmd_stiffness)
+
+    f = sub.add_parser("fit", help="the paper's rational fit of K - K_inf and its splitting",
+                       epilog=EPILOG_FIT, formatter_class=argparse.RawDescriptionHelpFormatter)
+    _model_dof(f)
+    _beam_args(f)
+    _fit_args(f)
+    f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
+    f.set_defaults(execute=cmd_fit)
+
+    r = sub.add_parser("response", help="port response to a rectangular pulse, CSV t,w",
+                       epilog=EPILOG_RESPONSE, formatter_class=argparse.RawDescriptionHelpFormatter)
+    _model_dof(r)
+    _beam_args(r)
+    _fit_args(r)
+    r.add_argument("--spring", type=float, default=0.0,
+                   help="support spring at the port [N/m] (rotational [N m/rad] for --dof moment)")
+    r.add_argument("--impulse", type=float, default=1.0, help="pulse impulse [N s] or [N m s] (default 1)")
+    r.add_argument("--duration", type=float, default=1e-6, help="pulse length [s] (default 1e-6)")
+    r.add_argument("--dt", type=float, default=1e-7, help="time step [s] (default 1e-7)")
+    r.add_argument("--t-end", type=float, default=4.5e-3, help="end time [s] (default 4.5e-3)")
+    r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
+    r.add_argument("--realization", choices=("splitting", "state-space"), default="state-space",
+                   help="realisation of the rational part (default %(default)s)")
+    r.add_argument("--out", help="CSV file (default: stdout)")
+    r.set_defaults(execute=cmd_response)
+
+    q = sub.add_parser("paper", help="reproduce Table 1 and Figs. 3-5 of the paper, with errors")
+    q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
+    q.add_argument("--no-plots", action="store_true", help="CSV files only")
+    q.set_defaults(execute=cmd_paper)
+    return p
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.execute(args) or 0)
+    except InfiniteBeamError as exc:
+        print(f"infinite-beam {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

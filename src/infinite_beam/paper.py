@@ -1,0 +1,198 @@
+"""Reproduction of the paper's example (Sec. 4, Table 1, Figs. 3-5).
+
+``reproduce_paper(out_dir)`` writes CSV files (always) and PNG figures (with
+matplotlib, the ``plot`` extra), prints Table 1 next to the paper's values,
+and measures the time-stepped Timoshenko boundary (M = 5, 7, 8, the paper's
+procedure) against the exact yardstick.
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .beam import uic60
+from .boundary import TimoshenkoBoundary
+from .fitting import fit_paper
+from .loads import rectangular_pulse
+from .realization import split_continued_fraction
+from .stiffness import asymptotic_stiffness, dynamic_stiffness
+from .yardstick import exact_response, relative_l2_error
+
+__all__ = ["TABLE1_PAPER", "table1", "fig5_responses", "reproduce_paper"]
+
+#: Table 1 of the paper (M = 5, b = 0, P0 = 0); signs as printed where the
+#: text kept them, otherwise the signs this library's fit reproduces.
+TABLE1_PAPER = {
+    "P": [0.0, -2.4059e5, -7.0732, -1.515e-4, -2.4293e-9],
+    "Q": [1.0, 1.4276e-4, 6.00998e-9, 1.95476e-13, 2.91726e-18, 5.05336e-23],
+    "S0": [9.6198e-11, -1.3731e9, 4.2453e-10, 1.8656e8, 3.2199e-10],
+    "S1": [-2.0802e-14, -3.8614e4, 3.8183e-14, 1.6073e4, 7.9140e-14],
+}
+
+#: The time-domain example (Fig. 2, Eq. 82): spring [N/m], impulse [N s],
+#: pulse length [s], time step [s], end time [s].
+FIG5 = dict(spring=5.0e8, impulse=1.0, duration=1e-6, h=1e-7, t_end=4.5e-3)
+
+
+def table1():
+    """Fit and split as in Table 1; returns (fit, splitting)."""
+    fit = fit_paper(uic60(b=0.0), order=5, omega_end=80000.0, omega_step=100.0, p0_zero=True)
+    return fit, split_continued_fraction(fit.P, fit.Q)
+
+
+def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progress=None):
+    """Time-stepped Fig. 5 responses and the yardstick.
+
+    Returns
+    -------
+    t : ndarray, shape (n,)  [s]
+    exact : ndarray, shape (n,)  yardstick w(0, t) [m]
+    stepped : dict  M -> ndarray, shape (n,) [m]
+    """
+    beam = uic60(b=0.0)
+    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+    ref = exact_response(beam, load, spring=FIG5["spring"], t_end=t_end, dt=h)
+    n = ref.t.size - 1
+    F = load(h * np.arange(n) + 0.5 * h)  # held value over each step (exact for the pulse)
+    stepped = {}
+    for M in orders:
+        if progress:
+            progress(f"  time stepping M = {M} ({n} steps)")
+        bd = TimoshenkoBoundary.from_beam(beam, order=M, h=h, spring=FIG5["spring"],
+                                          realization="state-space")
+        stepped[M] = np.concatenate([[0.0], bd.run(F)])
+    return ref.t, ref.w, stepped
+
+
+def _savecsv(path, header, cols):
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="")
+
+
+def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
+    """Write Table 1, Figs. 3a/3b, 4 and 5 (CSV and PNG) to ``out_dir``.
+
+    Returns a dict with the fit, splitting, and the relative L2 errors of the
+    time-stepped responses against the yardstick (``errors[M]``).
+    """
+    progress = progress or (lambda *_: None)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    plt = None
+    if plots:
+        try:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:  # pragma: no cover - depends on the environment
+            progress("matplotlib not installed (pip install 'infinite-beam[plot]'): CSV only")
+            plt = None
+
+    # ---------------------------------------------------------------- Table 1
+    progress("[1/4] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
+    fit, sp = table1()
+    rows = []
+    lines = [f"{'i':>2} {'P_(i-1)':>12} {'paper':>12} {'Q_i':>12} {'paper':>12} "
+             f"{'S0^(i-1)':>12} {'paper':>12} {'S1^(i-1)':>12} {'paper':>12}"]
+    for i in range(1, 6):
+        r = [i, fit.P[i - 1], TABLE1_PAPER["P"][i - 1], fit.Q[i], TABLE1_PAPER["Q"][i],
+             sp.S0[i - 1], TABLE1_PAPER["S0"][i - 1], sp.S1[i - 1], TABLE1_PAPER["S1"][i - 1]]
+        rows.append(r)
+        lines.append(f"{i:>2} " + " ".join(f"{v:>12.5e}" for v in r[1:]))
+    for line in lines:
+        progress("  " + line)
+    progress(f"  fit error (relative RMS on the grid) = {fit.fit_error:.4f}; "
+             f"poles [1/s]: " + ", ".join(f"{p.real:.4g}{p.imag:+.4g}j" for p in fit.poles))
+    _savecsv(out / "table1.csv", ["i", "P_im1", "P_im1_paper", "Q_i", "Q_i_paper", "S0_im1",
+                                  "S0_im1_paper", "S1_im1", "S1_im1_paper"], np.array(rows).T)
+
+    # ------------------------------------------------------------------ Fig. 3
+    progress("[2/4] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
+    beam_b = uic60()
+    fig3 = {}
+    for tag, wmax in (("3a", 400.0), ("3b", 70000.0)):
+        w = np.linspace(0.0, wmax, 1401)
+        KT = dynamic_stiffness(beam_b, w, model="timoshenko")
+        KE = dynamic_stiffness(beam_b, w, model="euler-bernoulli")
+        fig3[tag] = (w, KT, KE)
+        _savecsv(out / f"fig{tag}.csv", ["omega", "timoshenko_re", "timoshenko_im", "eb_re", "eb_im"],
+                 [w, KT.real, KT.imag, KE.real, KE.imag])
+
+    # ------------------------------------------------------------------ Fig. 4
+    progress("[3/4] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
+    beam0 = uic60(b=0.0)
+    w4 = np.linspace(0.0, 80000.0, 1601)
+    H = dynamic_stiffness(beam0, w4) - asymptotic_stiffness(beam0, w4)
+    fits4 = {M: fit_paper(beam0, order=M, p0_zero=True) for M in (5, 7)}
+    R4 = {M: f.rational(1j * w4) for M, f in fits4.items()}
+    _savecsv(out / "fig4.csv", ["omega", "exact_re", "exact_im", "M5_re", "M5_im", "M7_re", "M7_im"],
+             [w4, H.real, H.imag, R4[5].real, R4[5].imag, R4[7].real, R4[7].imag])
+
+    # ------------------------------------------------------------------ Fig. 5
+    progress("[4/4] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
+    progress("  exact yardstick (inverse FFT of F/(k + K_F))")
+    t, exact, stepped = fig5_responses(progress=progress)
+    errors = {M: relative_l2_error(w, exact) for M, w in stepped.items()}
+    _savecsv(out / "fig5.csv", ["t", "exact"] + [f"M{M}" for M in stepped],
+             [t, exact] + list(stepped.values()))
+    progress("")
+    progress("  Fig. 5 system, paper's fit: error of w(0, t) against the exact yardstick, 0-4.5 ms")
+    progress(f"  {'M':>3} {'rel. L2 error':>14} {'max |w - w_exact| / max|w_exact|':>34} {'fit error':>10}")
+    peak = np.max(np.abs(exact))
+    for M, w in stepped.items():
+        f = fit_paper(beam0, order=M, p0_zero=True)
+        progress(f"  {M:>3} {errors[M]:>14.4f} {np.max(np.abs(w - exact)) / peak:>34.4f} "
+                 f"{f.fit_error:>10.4f}")
+    progress(f"  yardstick peak {peak:.4e} m at t = {t[np.argmax(np.abs(exact))] * 1e3:.4f} ms")
+
+    if plt is not None:
+        _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
+        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png)")
+    progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
+    return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
+            "stepped": stepped}
+
+
+def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
+    for tag, (w, KT, KE) in fig3.items():
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        ax.plot(w, KT.real, "b-", label="Timoshenko, real part")
+        ax.plot(w, KT.imag, "r-", label="Timoshenko, imaginary part")
+        ax.plot(w, KE.real, "b--", label="Euler-Bernoulli, real part")
+        ax.plot(w, KE.imag, "r--", label="Euler-Bernoulli, imaginary part")
+        ax.set_xlabel("frequency ω [rad/s]")
+        ax.set_ylabel("vertical dynamic stiffness K_F [N/m]")
+        ax.set_title(f"Fig. {tag}: exact K_F, 60E1 rail, b = 4.375e6 N/m²")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / f"fig{tag}.png", dpi=120)
+        plt.close(fig)
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, part, name in ((axs[0], np.real, "real"), (axs[1], np.imag, "imaginary")):
+        ax.plot(w4, part(H), "k-", lw=2, label="exact K_F − K_F,∞")
+        for M, R in R4.items():
+            ax.plot(w4, part(R), "--", label=f"rational, M = {M}")
+        ax.set_xlabel("frequency ω [rad/s]")
+        ax.set_ylabel(f"{name} part of K_F − K_F,∞ [N/m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Fig. 4: low-frequency part of K_F, Timoshenko, b = 0 (paper's Levy fit)")
+    fig.tight_layout()
+    fig.savefig(out / "fig4.png", dpi=120)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (inverse FFT yardstick)")
+    for M, w in stepped.items():
+        ax.plot(t * 1e3, w * 1e6, "--", lw=1.2, label=f"paper's fit M = {M}: rel. L2 error {errors[M]:.3f}")
+    ax.set_xlabel("time t [ms]")
+    ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
+    ax.set_title("Fig. 5: Timoshenko beam on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "fig5.png", dpi=120)
+    plt.close(fig)
