@@ -13,7 +13,7 @@ the time-stepping state. Two causalities:
 
 Timoshenko beam: K(s) = d s + P(s)/Q(s) (Eq. 61), realised either by the
 paper's continued-fraction splitting (``realization="splitting"``, the
-tridiagonal A z + B z' = r of Eq. 59/61) or by a balanced state space
+tridiagonal A z + B z' = r of Eq. 59/61) or by a real modal (pole/residue) state space
 (``realization="state-space"``). Both give the same transfer function; the
 splitting is the paper's form, the state space is better conditioned for high
 orders. Time stepping is the exact discretisation of ``stepping``.
@@ -58,7 +58,7 @@ class TimoshenkoBoundary:
         DOF), >= 0. Included in the port equation (Eq. 81).
     realization : {"splitting", "state-space"}
         How P/Q is realised: the paper's continued fraction (Eq. 59) or a
-        balanced state space.
+        real modal (pole/residue) state space.
     """
 
     def __init__(self, fit: RationalFit, *, h: float, causality: str = "admittance",

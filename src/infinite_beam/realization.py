@@ -23,17 +23,14 @@ S^(2), ... are compliances), v2, v4, ... are displacements.
 
 State space: the strictly proper part P/Q as x' = A x + B u, y = C x + D u
 (D = 0), either from the splitting (``StateSpace.from_splitting``) or directly
-from the coefficients (``StateSpace.from_rational``, a balanced realisation of
-scipy's controllable canonical form). Both realise the same transfer function.
+from the coefficients (``StateSpace.from_rational``, a real block-diagonal
+pole/residue form). Both realise the same transfer function.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
-import scipy.signal
-
 from .exceptions import FitError
 
 __all__ = ["Splitting", "split_continued_fraction", "tridiagonal_system", "StateSpace"]
@@ -207,14 +204,55 @@ class StateSpace:
 
     @classmethod
     def from_rational(cls, P, Q) -> "StateSpace":
-        """Direct realisation of P/Q (scipy.signal.tf2ss), balanced by similarity."""
+        """Real modal (pole/residue, block-diagonal) realisation of P/Q.
+
+        Each real pole p with residue r gives x' = p x + u, y = r x; each
+        complex pair a +- ib with residue r gives the block [[a, b], [-b, a]],
+        B = [1, 0], C = [2 Re r, 2 Im r].
+
+        Raises
+        ------
+        FitError
+            If Q has (numerically) repeated roots, where residues do not exist.
+        """
         P = np.asarray(P, dtype=float)
         Q = np.asarray(Q, dtype=float)
-        A, B, C, D = scipy.signal.tf2ss(P[::-1], Q[::-1])
-        # diagonal similarity scaling improves the conditioning of A
-        _, (sc, perm) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
-        Tinv = 1.0 / sc
-        A = (A * sc[None, :]) * Tinv[:, None]
-        B = B * Tinv[:, None]
-        C = C * sc[None, :]
-        return cls(A=A, B=B, C=C, D=np.atleast_2d(D))
+        poles = np.polynomial.polynomial.polyroots(Q)
+        # polish the roots with a few Newton steps on Q
+        dQ = np.polynomial.polynomial.polyder(Q)
+        for _ in range(3):
+            poles = poles - np.polynomial.polynomial.polyval(poles, Q) / np.polynomial.polynomial.polyval(poles, dQ)
+        sep = min((abs(p - q) for i, p in enumerate(poles) for q in poles[i + 1:]), default=np.inf)
+        if sep <= 1e-8 * np.max(np.abs(poles)):
+            raise FitError("the denominator has repeated roots: no pole/residue realisation")
+        res = np.polynomial.polynomial.polyval(poles, P) / np.polynomial.polynomial.polyval(poles, dQ)
+        n = len(poles)
+        A = np.zeros((n, n))
+        B = np.zeros((n, 1))
+        C = np.zeros((1, n))
+        tol = 1e-9 * np.max(np.abs(poles))
+        i = 0
+        used = np.zeros(n, dtype=bool)
+        order = np.argsort(-np.abs(poles.imag))
+        for j in order:
+            if used[j]:
+                continue
+            p, r = poles[j], res[j]
+            used[j] = True
+            if abs(p.imag) <= tol:
+                A[i, i] = p.real
+                B[i, 0] = 1.0
+                C[0, i] = r.real
+                i += 1
+                continue
+            # partner: the unused pole closest to conj(p)
+            cand = np.where(~used)[0]
+            m = cand[np.argmin(np.abs(poles[cand] - np.conj(p)))]
+            used[m] = True
+            if p.imag < 0:
+                p, r = np.conj(p), np.conj(r)
+            A[i:i + 2, i:i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
+            B[i, 0] = 1.0
+            C[0, i], C[0, i + 1] = 2 * r.real, 2 * r.imag
+            i += 2
+        return cls(A=A, B=B, C=C, D=np.zeros((1, 1)))
