@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.signal
-from scipy.special import gamma
+from scipy.special import erfcx, gamma, gammainc
 
 from .exceptions import ParameterError, check_finite_array, check_real
 
@@ -225,6 +225,65 @@ def fractional_kernels(c: float, alpha: float, k: float = 0.0, n_terms: int = 1)
 
     def laplace(s):
         return sum(a / s**bt for a, bt in zip(coef, betas))
+
+    return step, ramp, laplace
+
+
+def half_order_kernels(c: float, k: float):
+    """Step and ramp responses of R(s) = 1 / (k + c s^(1/2)), with laplace(s).
+
+    The step response is (1 - E_{1/2}(-lam sqrt(t))) / k with lam = k / c and
+    E_{1/2}(-x) = erfcx(x); near t = 0 (lam sqrt(t) < 0.05) the series of
+    ``fractional_kernels`` (14 terms) is used instead, which avoids cancellation.
+    """
+    if k == 0:
+        return fractional_kernels(c, 0.5)
+    lam = k / c
+    ser_step, ser_ramp, _ = fractional_kernels(c, 0.5, k, 14)
+
+    def step(tau):
+        tau = np.asarray(tau, dtype=float)
+        X = lam * np.sqrt(tau)
+        small = X < 0.05
+        out = (1.0 - erfcx(np.where(small, 1.0, X))) / k
+        return np.where(small, ser_step(np.where(small, tau, 0.0)), out)
+
+    def ramp(tau):
+        tau = np.asarray(tau, dtype=float)
+        X = lam * np.sqrt(tau)
+        small = X < 0.05
+        Xs = np.where(small, 1.0, X)
+        out = tau / k - (2.0 / (k * lam**2)) * ((erfcx(Xs) - 1.0) / 2.0 + Xs / np.sqrt(np.pi))
+        return np.where(small, ser_ramp(np.where(small, tau, 0.0)), out)
+
+    def laplace(s):
+        return 1.0 / (k + c * np.sqrt(s))
+
+    return step, ramp, laplace
+
+
+def shifted_fractional_kernels(c: float, alpha: float, a: float):
+    """Step and ramp responses of R(s) = [(s+a)^-alpha + alpha a (s+a)^-(alpha+1)] / c,
+    with laplace(s).
+
+    R equals 1 / (c s^alpha) up to O(s^-(alpha+2)) at high frequency but is
+    bounded at s = 0 (R(0) = (1 + alpha) / (c a^alpha)), so its time response
+    does not grow. The step response of (s+a)^-beta is a^-beta P(beta, a t)
+    (regularised lower incomplete gamma function).
+    """
+    terms = ((1.0 / c, alpha), (alpha * a / c, alpha + 1.0))
+
+    def step(tau):
+        tau = np.asarray(tau, dtype=float)
+        return sum(co * a**-bt * gammainc(bt, a * tau) for co, bt in terms)
+
+    def ramp(tau):
+        tau = np.asarray(tau, dtype=float)
+        return sum(co * a**-bt * (tau * gammainc(bt, a * tau) - bt / a * gammainc(bt + 1.0, a * tau))
+                   for co, bt in terms)
+
+    def laplace(s):
+        return sum(co * (s + a) ** -bt for co, bt in terms)
 
     return step, ramp, laplace
 

@@ -16,8 +16,11 @@ negligible by sigma T = ``sigma_T``, default 30, and using only t <= T / 2) and
 the truncation of the frequency sum. The truncation error is removed by
 subtracting a reference term whose time response is known in closed form:
 R(s) = 1 / (d s + k) for a dashpot asymptote (Timoshenko) or
-R(s) = 1 / (c s^alpha) for a fractional one (Euler-Bernoulli); the remainder
-F^ (1/(k+K) - R) then decays like omega^-4 or faster.
+R(s) = [(s+a)^(-3/2) + (3a/2)(s+a)^(-5/2)] / c with R(0) = 1/(k + K(0))
+(incomplete gamma functions) and R(s) = 1 / (k + c s^(1/2)) (erfcx) for the
+fractional ones (Euler-Bernoulli); the remainder F^ (1/(k+K) - R) then decays
+like omega^-4, and the grid is refined until its Nyquist frequency lies in the
+asymptotic regime of K (``omega_tail``).
 """
 from __future__ import annotations
 
@@ -28,7 +31,13 @@ import numpy as np
 
 from .beam import Beam
 from .exceptions import ParameterError, check_real
-from .loads import Load, first_order_kernels, fractional_kernels
+from .loads import (
+    Load,
+    first_order_kernels,
+    fractional_kernels,
+    half_order_kernels,
+    shifted_fractional_kernels,
+)
 from .stiffness import asymptotic_coefficient, asymptotic_exponent, check_dof, check_model, stiffness_laplace
 
 __all__ = ["Response", "exact_response", "inverse_response", "relative_l2_error"]
@@ -81,6 +90,7 @@ def inverse_response(
     period_factor: float = 4.0,
     sigma_T: float = 30.0,
     oversample: int = 1,
+    omega_tail: float = 0.0,
 ) -> Response:
     """Response L^{-1}[F^ / (spring + K)] at t_n = n dt, 0 <= t_n <= t_end.
 
@@ -102,8 +112,13 @@ def inverse_response(
     sigma_T : float
         Damping of the window, sigma T [-]; the wrap-around is ~ e^{-sigma T}.
     oversample : int
-        Evaluate on a grid ``oversample`` times finer than dt (check of the
-        truncation error).
+        Evaluate on a grid at least ``oversample`` times finer than dt (check
+        of the truncation error).
+    omega_tail : float
+        Frequency [rad/s] above which ``c_inf s^alpha`` describes K well; the
+        internal grid is refined (oversample raised) until its Nyquist
+        frequency pi / dt_internal exceeds it, so the truncated tail is in the
+        asymptotic regime where the remainder decays like omega^-4.
     """
     t_end = check_real("end time t_end", t_end, "s", low=0.0, low_open=True)
     dt = check_real("time step dt", dt, "s", low=0.0, low_open=True)
@@ -111,6 +126,8 @@ def inverse_response(
     period_factor = check_real("period_factor", period_factor, "-", low=2.0)
     sigma_T = check_real("sigma_T", sigma_T, "-", low=1.0, high=40.0)
     n_out = int(round(t_end / dt)) + 1
+    if omega_tail > 0:
+        oversample = max(int(oversample), int(np.ceil(dt * omega_tail / np.pi)))
     dt_f = dt / int(oversample)
     n_fft = _next_fast_even(int(np.ceil(period_factor * (n_out - 1) * oversample)) + 2)
     # the period must also be a multiple of a grid load's spacing
@@ -131,9 +148,19 @@ def inverse_response(
         R = 1.0 / (c_inf * s + spring)
         step_k, ramp_k = first_order_kernels(c_inf, spring)
     else:
-        # enough terms of 1/(k + c s^alpha) that the remainder decays like s^-4
-        n_terms = 1 if spring == 0 else int(np.ceil(3.0 / alpha))
-        step_k, ramp_k, R_of_s = fractional_kernels(c_inf, alpha, spring, n_terms)
+        if alpha == 0.5:
+            # 1/(k + c s^1/2) exactly (erfcx): the remainder decays like s^-4
+            step_k, ramp_k, R_of_s = half_order_kernels(c_inf, spring)
+        else:
+            static = spring + float(K(np.array([0.0 + 0.0j]))[0].real)
+            if static > 0:
+                # bounded kernel with R(0) = 1/(k + K(0)): the remainder decays
+                # in time and like s^-4 in frequency
+                a = ((1.0 + alpha) * static / c_inf) ** (1.0 / alpha)
+                step_k, ramp_k, R_of_s = shifted_fractional_kernels(c_inf, alpha, a)
+            else:
+                # no static stiffness: 1/(c s^alpha), exact for b = 0, k = 0
+                step_k, ramp_k, R_of_s = fractional_kernels(c_inf, alpha)
         R = R_of_s(s)
     Fs = load.laplace(s, period=T)
     W = Fs * (1.0 / (spring + K(s)) - R)
@@ -173,7 +200,9 @@ def exact_response(
     t_end, dt : float
         End time and spacing of the output [s].
     **options
-        ``period_factor``, ``sigma_T``, ``oversample`` of ``inverse_response``.
+        ``period_factor``, ``sigma_T``, ``oversample``, ``omega_tail`` of
+        ``inverse_response``. By default the internal grid is refined so that
+        its Nyquist frequency lies in the asymptotic regime of K.
 
     Returns
     -------
@@ -183,6 +212,13 @@ def exact_response(
     model, dof = check_model(model), check_dof(dof)
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
     alpha = asymptotic_exponent(model, dof)
+    if "omega_tail" not in options:
+        # where K ~ c_inf s^alpha holds to ~1e-4: well above omega~2 (Timoshenko),
+        # well above omega~1 and the spring's corner frequency (Euler-Bernoulli)
+        if model == "timoshenko":
+            options["omega_tail"] = 40.0 * beam.omega2
+        else:
+            options["omega_tail"] = 1000.0 * max(beam.omega1, (float(spring) / c_inf) ** (1.0 / alpha))
     return inverse_response(
         lambda s: stiffness_laplace(beam, s, model=model, dof=dof),
         load, t_end=t_end, dt=dt, spring=spring, c_inf=c_inf, alpha=alpha, **options,
