@@ -1,0 +1,83 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from infinite_beam.cli import main
+from infinite_beam.paper import TABLE1_PAPER
+
+
+def test_stiffness_csv(tmp_path, beam_b):
+    out = tmp_path / "k.csv"
+    assert main(["stiffness", "--omega-max", "1000", "--omega-step", "100", "--out", str(out)]) == 0
+    data = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert out.read_text().splitlines()[0] == "omega,re,im"
+    assert data.shape == (11, 3)
+    from infinite_beam import dynamic_stiffness
+
+    K = dynamic_stiffness(beam_b, data[:, 0])
+    np.testing.assert_allclose(data[:, 1], K.real, rtol=1e-14)
+
+
+def test_stiffness_to_stdout_moment_eb(capsys):
+    assert main(["stiffness", "--model", "euler-bernoulli", "--dof", "moment", "--b", "0",
+                 "--omega-max", "10", "--omega-step", "5"]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert lines[0] == "omega,re,im" and len(lines) == 4
+
+
+def test_fit_json_reproduces_table1(capsys):
+    # Table 1 of the paper
+    assert main(["fit", "--b", "0", "--order", "5", "--omega-end", "80000", "--omega-step", "100",
+                 "--p0-zero", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert {"P", "Q", "S0", "S1", "poles", "fit_error"} <= set(d)
+    np.testing.assert_allclose(d["Q"], TABLE1_PAPER["Q"], rtol=1e-3)
+    np.testing.assert_allclose(d["S1"], TABLE1_PAPER["S1"], rtol=1e-3)
+    assert len(d["poles"]) == 5
+
+
+def test_response_stepped_and_exact(tmp_path):
+    common = ["response", "--b", "0", "--order", "7", "--spring", "5e8", "--impulse", "1",
+              "--duration", "1e-6", "--dt", "1e-7", "--t-end", "1e-3"]
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    assert main(common + ["--out", str(a)]) == 0
+    assert main(common + ["--exact", "--out", str(b)]) == 0
+    wa = np.loadtxt(a, delimiter=",", skiprows=1)
+    wb = np.loadtxt(b, delimiter=",", skiprows=1)
+    assert a.read_text().splitlines()[0] == "t,w"
+    assert wa.shape == wb.shape == (10001, 2)
+    # the paper's M = 7 fit is ~10 % off the yardstick (see README)
+    err = np.linalg.norm(wa[:, 1] - wb[:, 1]) / np.linalg.norm(wb[:, 1])
+    assert 0.01 < err < 0.2
+
+
+def test_response_moment_header(tmp_path):
+    out = tmp_path / "m.csv"
+    assert main(["response", "--dof", "moment", "--b", "0", "--order", "5", "--spring", "1e6",
+                 "--t-end", "1e-4", "--out", str(out)]) == 0
+    assert out.read_text().splitlines()[0] == "t,phi"
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["fit", "--nu", "0.6"], r"Poisson's ratio nu \[-\] must be finite and in \(-1, 0.5\); received 0.6"),
+    (["fit", "--order", "0"], r"rational order M \[-\] must be an integer in \[1, 40\]; received 0"),
+    (["stiffness", "--omega-max", "-5", "--omega-step", "1"], r"--omega-max and --omega-step \[rad/s\]"),
+    (["response", "--spring", "-1", "--t-end", "1e-5"], r"support spring k \[N/m\].*received -1.0"),
+    (["response", "--model", "euler-bernoulli", "--t-end", "1e-5"], r"use --exact"),
+    (["response", "--dt", "0", "--t-end", "1e-5", "--exact"], r"time step dt \[s\]"),
+])
+def test_cli_errors(argv, match, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    import re
+
+    assert re.search(match, err), err
+
+
+def test_console_script_help():
+    out = subprocess.run([sys.executable, "-m", "infinite_beam.cli", "response", "--help"],
+                         capture_output=True, text=True, check=True).stdout
+    assert "--spring" in out and "examples:" in out

@@ -1,0 +1,51 @@
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from infinite_beam.cli import main as cli_main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(f"ib_example_{name}", ROOT / "examples" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_paper_command_writes_everything(tmp_path, capsys):
+    assert cli_main(["paper", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert (tmp_path / "table1.csv").stat().st_size > 0
+    for name in ("fig3a", "fig3b", "fig4", "fig5"):
+        assert (tmp_path / f"{name}.csv").stat().st_size > 0
+        assert (tmp_path / f"{name}.png").stat().st_size > 10_000
+    assert "rel. L2 error" in out and "[4/4]" in out
+    data = np.loadtxt(tmp_path / "fig5.csv", delimiter=",", skiprows=1)
+    exact, m5, m7, m8 = data[:, 1], data[:, 2], data[:, 3], data[:, 4]
+    err = {M: np.linalg.norm(w - exact) / np.linalg.norm(exact) for M, w in ((5, m5), (7, m7), (8, m8))}
+    # Finding reported in the README (measured 2026-12-14): the paper's Levy fit
+    # on a linear grid leaves 16 %, 11 %, 11 % error against the exact response,
+    # although M = 7 and M = 8 agree with each other to 0.3 %.
+    assert err[5] == pytest.approx(0.1645, abs=0.005)
+    assert err[7] == pytest.approx(0.1102, abs=0.005)
+    assert err[8] == pytest.approx(0.1126, abs=0.005)
+    assert np.linalg.norm(m8 - m7) / np.linalg.norm(m7) < 0.01
+
+
+def test_example_paper_figures(tmp_path):
+    mod = _load("paper_figures")
+    res = mod.main(show_plot=False, out_dir=str(tmp_path))
+    assert set(res["errors"]) == {5, 7, 8}
+
+
+def test_example_timoshenko_port():
+    mod = _load("timoshenko_port")
+    res = mod.main(show_plot=False, h=2e-6, t_end=5e-3)
+    # explicit coupling is first order in h: 1.1e-3 at h = 2e-6 (measured)
+    assert res["coupling_error"] < 2e-3
+    # the rest is the paper fit's error (4 % over 5 ms, 8 % over 10 ms)
+    assert 0.02 < res["error"] < 0.12
