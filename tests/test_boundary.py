@@ -21,13 +21,16 @@ def _pulse_forces(load, n):
     return load(H * np.arange(n) + 0.5 * H)
 
 
-@pytest.mark.parametrize("order", [5, 7, 8])
-@pytest.mark.parametrize("realization", ["splitting", "state-space"])
-def test_stepping_matches_yardstick_of_same_rational_stiffness(beam0, order, realization):
+@pytest.mark.parametrize("method, order, realization", [
+    ("paper", 5, "splitting"), ("paper", 7, "splitting"), ("paper", 8, "splitting"),
+    ("paper", 8, "state-space"), ("vf", 8, "state-space"), ("sk", 8, "state-space"),
+])
+def test_stepping_matches_yardstick_of_same_rational_stiffness(beam0, method, order, realization):
     # Isolates the integrator: the yardstick is computed with the fitted
     # (rational) stiffness itself, so only time-stepping error remains.
     # Issue bound 1e-6; measured about 8e-12 (exact discretisation).
-    bd = TimoshenkoBoundary.from_beam(beam0, order=order, h=H, spring=5e8, realization=realization)
+    bd = TimoshenkoBoundary.from_beam(beam0, order=order, h=H, spring=5e8, realization=realization,
+                                      method=method)
     load = rectangular_pulse(1.0, 1e-6)
     t_end = 3e-3
     ref = inverse_response(bd.fit.stiffness_laplace, load, t_end=t_end, dt=H, spring=5e8,
@@ -80,7 +83,7 @@ def test_admittance_impedance_inverse(beam_b):
 
 
 def test_state_get_set_is_bit_identical(beam0):
-    bd = TimoshenkoBoundary.from_beam(beam0, order=8, h=H, spring=5e8)
+    bd = TimoshenkoBoundary.from_beam(beam0, order=8, h=H, spring=5e8, method="paper")
     rng = np.random.default_rng(1)
     F = rng.normal(size=300) * 1e5
     bd.run(F[:100])

@@ -40,18 +40,23 @@ def test_fit_json_reproduces_table1(capsys):
 
 
 def test_response_stepped_and_exact(tmp_path):
-    common = ["response", "--b", "0", "--order", "7", "--spring", "5e8", "--impulse", "1",
+    common = ["response", "--b", "0", "--spring", "5e8", "--impulse", "1",
               "--duration", "1e-6", "--dt", "1e-7", "--t-end", "1e-3"]
-    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    a, b, c = tmp_path / "a.csv", tmp_path / "b.csv", tmp_path / "c.csv"
     assert main(common + ["--out", str(a)]) == 0
     assert main(common + ["--exact", "--out", str(b)]) == 0
-    wa = np.loadtxt(a, delimiter=",", skiprows=1)
-    wb = np.loadtxt(b, delimiter=",", skiprows=1)
+    assert main(common + ["--method", "paper", "--order", "7", "--out", str(c)]) == 0
+    wa, wb, wc = (np.loadtxt(f, delimiter=",", skiprows=1) for f in (a, b, c))
     assert a.read_text().splitlines()[0] == "t,w"
-    assert wa.shape == wb.shape == (10001, 2)
+    assert wa.shape == wb.shape == wc.shape == (10001, 2)
+
+    def err(w):
+        return np.linalg.norm(w[:, 1] - wb[:, 1]) / np.linalg.norm(wb[:, 1])
+
+    # default fit (vector fitting, order auto): measured 5.7e-4 over 1 ms
+    assert err(wa) < 1e-3
     # the paper's M = 7 fit is ~10 % off the yardstick (see README)
-    err = np.linalg.norm(wa[:, 1] - wb[:, 1]) / np.linalg.norm(wb[:, 1])
-    assert 0.01 < err < 0.2
+    assert 0.01 < err(wc) < 0.2
 
 
 def test_response_moment_header(tmp_path):
@@ -64,8 +69,11 @@ def test_response_moment_header(tmp_path):
 @pytest.mark.parametrize("argv, match", [
     (["fit", "--nu", "0.6"], r"Poisson's ratio nu \[-\] must be finite and in \(-1, 0.5\); received 0.6"),
     (["fit", "--order", "0"], r"rational order M \[-\] must be an integer in \[1, 40\]; received 0"),
+    (["fit", "--tol", "2"], r"fit tolerance tol \[-\].*received 2.0"),
+    (["fit", "--omega-step", "10", "--method", "vf"], r"belong to --method paper"),
     (["stiffness", "--omega-max", "-5", "--omega-step", "1"], r"--omega-max and --omega-step \[rad/s\]"),
     (["response", "--spring", "-1", "--t-end", "1e-5"], r"support spring k \[N/m\].*received -1.0"),
+    (["response", "--horizon", "0", "--t-end", "1e-5"], r"fit horizon \[s\].*received 0.0"),
     (["response", "--model", "euler-bernoulli", "--t-end", "1e-5"], r"use --exact"),
     (["response", "--dt", "0", "--t-end", "1e-5", "--exact"], r"time step dt \[s\]"),
 ])

@@ -29,7 +29,8 @@ import numpy as np
 
 from .beam import Beam
 from .exceptions import InputError, ParameterError, check_real
-from .fitting import RationalFit, fit_paper
+from .exceptions import FitError
+from .fitting import RationalFit, fit_stiffness
 from .realization import StateSpace, split_continued_fraction
 from .stepping import discretize
 
@@ -56,13 +57,16 @@ class TimoshenkoBoundary:
     spring : float
         Support spring at the port [N/m] (force DOF) or [N m/rad] (moment
         DOF), >= 0. Included in the port equation (Eq. 81).
-    realization : {"splitting", "state-space"}
-        How P/Q is realised: the paper's continued fraction (Eq. 59) or a
-        real modal (pole/residue) state space.
+    realization : {"state-space", "splitting"}
+        How P/Q is realised: a real modal (pole/residue) state space
+        (default), or the paper's continued fraction (Eq. 59). If the
+        continued fraction does not exist or is ill conditioned (it does not
+        reproduce P/Q to 1e-8), the state space is used and a RuntimeWarning
+        says so; ``self.realization`` tells which one is in use.
     """
 
     def __init__(self, fit: RationalFit, *, h: float, causality: str = "admittance",
-                 spring: float = 0.0, realization: str = "splitting"):
+                 spring: float = 0.0, realization: str = "state-space"):
         if not isinstance(fit, RationalFit):
             raise ParameterError(f"fit must be a RationalFit; received {type(fit).__name__}")
         if fit.alpha != 1.0:
@@ -82,12 +86,27 @@ class TimoshenkoBoundary:
         self.realization = realization
         self.dof = fit.dof
         self.d = float(fit.c_inf)
+        self.splitting = None
         if realization == "splitting":
-            self.splitting = split_continued_fraction(fit.P, fit.Q)
-            self.internal = StateSpace.from_splitting(self.splitting)
-        else:
-            self.splitting = None
-            self.internal = StateSpace.from_rational(fit.P, fit.Q)
+            try:
+                sp = split_continued_fraction(fit.P, fit.Q)
+                s_chk = 1j * np.geomspace(1.0, 1e6, 61) + 1.0
+                if not np.allclose(sp.rational(s_chk), fit.rational(s_chk), rtol=1e-8,
+                                   atol=1e-8 * np.max(np.abs(fit.rational(s_chk)))):
+                    raise FitError("the continued fraction does not reproduce P/Q to 1e-8")
+                self.splitting = sp
+                self.internal = StateSpace.from_splitting(sp)
+            except FitError as exc:
+                import warnings
+
+                warnings.warn(f"continued-fraction splitting not used ({exc}); "
+                              "using the state-space realisation", RuntimeWarning, stacklevel=2)
+                self.realization = realization = "state-space"
+        if realization == "state-space":
+            if fit.pole_residue is not None:
+                self.internal = StateSpace.from_pole_residue(*fit.pole_residue)
+            else:
+                self.internal = StateSpace.from_rational(fit.P, fit.Q)
         ss = self.internal
         n = ss.order
         if causality == "admittance":
@@ -111,18 +130,21 @@ class TimoshenkoBoundary:
 
     # ------------------------------------------------------------------ build
     @classmethod
-    def from_beam(cls, beam: Beam, *, dof: str = "force", order: int = 8, h: float,
-                  causality: str = "admittance", spring: float = 0.0,
-                  realization: str = "splitting", omega_end: float = 80000.0,
-                  omega_step: float = 100.0, p0_zero: bool | None = None):
-        """Fit the paper's way (``fit_paper``) and build the boundary.
+    def from_beam(cls, beam: Beam, *, dof: str = "force", h: float, causality: str = "admittance",
+                  spring: float = 0.0, realization: str = "state-space", method: str = "vf",
+                  order="auto", **fit_options):
+        """Fit (``fit_stiffness``: by default vector fitting, stable, passive,
+        statically exact, error-controlled order; ``method="paper"`` for the
+        paper's Levy fit) and build the boundary. The fit is weighted for the
+        given support ``spring``; ``fit_options`` go to ``fit_stiffness``."""
+        if method == "paper":
+            from .fitting import fit_paper
 
-        ``p0_zero`` defaults to True for b = 0 (no static stiffness).
-        """
-        if p0_zero is None:
-            p0_zero = beam.b == 0
-        fit = fit_paper(beam, model="timoshenko", dof=dof, order=order, omega_end=omega_end,
-                        omega_step=omega_step, p0_zero=p0_zero)
+            fit = fit_paper(beam, dof=dof, order=8 if order == "auto" else order,
+                            p0_zero=fit_options.pop("p0_zero", beam.b == 0), **fit_options)
+        else:
+            fit = fit_stiffness(beam, model="timoshenko", dof=dof, method=method, order=order,
+                                spring=spring, h=h, **fit_options)
         return cls(fit, h=h, causality=causality, spring=spring, realization=realization)
 
     # ------------------------------------------------------------------ state

@@ -13,7 +13,7 @@ import numpy as np
 
 from .beam import Beam, uic60
 from .exceptions import InfiniteBeamError
-from .fitting import fit_paper
+from .fitting import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
 from .realization import split_continued_fraction
 from .stiffness import MODELS, dynamic_stiffness
 
@@ -26,12 +26,16 @@ EPILOG_STIFFNESS = """examples:
   infinite-beam stiffness --model euler-bernoulli --dof moment --b 0 --omega-max 1e4 --omega-step 10
 """
 EPILOG_FIT = """examples:
-  # Table 1 of the paper (b = 0, M = 5, P0 = 0)
+  # Table 1 of the paper (b = 0, M = 5, P0 = 0): the paper's Levy fit
   infinite-beam fit --b 0 --order 5 --omega-end 80000 --omega-step 100 --p0-zero --json
+  # the default fit: vector fitting, stable, passive, K_fit(0) = K(0), order chosen for --tol
+  infinite-beam fit --b 0 --spring 5e8 --json
 """
 EPILOG_RESPONSE = """examples:
-  # Fig. 5 of the paper, M = 7, time stepped, and the exact yardstick
-  infinite-beam response --b 0 --order 7 --spring 5e8 --impulse 1 --duration 1e-6 \\
+  # Fig. 5 system, default fit (vector fitting, order auto), and the paper's fit M = 7
+  infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
+      --dt 1e-7 --t-end 4.5e-3 --out vf.csv
+  infinite-beam response --b 0 --method paper --order 7 --spring 5e8 --impulse 1 --duration 1e-6 \\
       --dt 1e-7 --t-end 4.5e-3 --out m7.csv
   infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
       --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv
@@ -59,13 +63,50 @@ def _model_dof(p, models=MODELS):
                    help="force: K_F = F/w [N/m]; moment: K_M = M/phi [N m/rad]")
 
 
+def _order(text):
+    if text == "auto":
+        return "auto"
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"order must be an integer or 'auto'; received {text!r}") from None
+
+
 def _fit_args(p):
-    p.add_argument("--order", type=int, default=8, help="rational degree M (default %(default)s)")
-    p.add_argument("--omega-end", type=float, default=80000.0,
-                   help="upper end of the fit grid [rad/s] (default %(default)g)")
-    p.add_argument("--omega-step", type=float, default=100.0,
-                   help="fit grid spacing [rad/s] (default %(default)g)")
-    p.add_argument("--p0-zero", action="store_true", help="fix P0 = 0 (K_fit(0) = 0; right for b = 0)")
+    g = p.add_argument_group("rational fit")
+    g.add_argument("--method", choices=FIT_METHODS, default=None,
+                   help="vf: vector fitting, stable, passive and statically exact (default); sk: "
+                        "Sanathanan-Koerner with the same guarantees; paper: the paper's Levy fit "
+                        "(default when --omega-end, --omega-step or --p0-zero is given)")
+    g.add_argument("--order", type=_order, default="auto",
+                   help="rational degree M, or 'auto' (smallest M meeting --tol; default)")
+    g.add_argument("--tol", type=float, default=5e-4, help="fit tolerance for --order auto [-] (default %(default)g)")
+    g.add_argument("--max-order", type=int, default=16, help="largest M for --order auto (default %(default)s)")
+    g.add_argument("--horizon", type=float, default=0.01,
+                   help="time over which the response matters [s] (weighting; default %(default)g)")
+    g.add_argument("--weight", choices=WEIGHTS, default="compliance", help="residual weight (default %(default)s)")
+    g.add_argument("--omega-end", type=float, default=None,
+                   help="paper method: upper end of the linear fit grid [rad/s] (default 80000)")
+    g.add_argument("--omega-step", type=float, default=None,
+                   help="paper method: fit grid spacing [rad/s] (default 100)")
+    g.add_argument("--p0-zero", action="store_true", default=None,
+                   help="paper method: fix P0 = 0 (K_fit(0) = 0; right for b = 0; default for b = 0)")
+
+
+def _make_fit(a, beam, *, spring=0.0, h=None):
+    method = a.method
+    paper_flags = a.omega_end is not None or a.omega_step is not None or a.p0_zero
+    if method is None:
+        method = "paper" if paper_flags else "vf"
+    if method == "paper":
+        return fit_paper(beam, model=a.model, dof=a.dof, order=8 if a.order == "auto" else a.order,
+                         omega_end=80000.0 if a.omega_end is None else a.omega_end,
+                         omega_step=100.0 if a.omega_step is None else a.omega_step,
+                         p0_zero=(beam.b == 0) if a.p0_zero is None else a.p0_zero)
+    if paper_flags:
+        raise InfiniteBeamError("--omega-end, --omega-step and --p0-zero belong to --method paper")
+    return fit_stiffness(beam, model=a.model, dof=a.dof, method=method, order=a.order, tol=a.tol,
+                         max_order=a.max_order, spring=spring, weight=a.weight, horizon=a.horizon, h=h)
 
 
 def _write_csv(path, header, cols):
@@ -91,8 +132,7 @@ def cmd_stiffness(a):
 
 def cmd_fit(a):
     beam = _beam(a)
-    fit = fit_paper(beam, model=a.model, dof=a.dof, order=a.order, omega_end=a.omega_end,
-                    omega_step=a.omega_step, p0_zero=a.p0_zero)
+    fit = _make_fit(a, beam, spring=a.spring)
     d = fit.as_dict()
     try:
         sp = split_continued_fraction(fit.P, fit.Q)
@@ -127,10 +167,8 @@ def cmd_response(a):
         raise InfiniteBeamError(
             "the time-stepped boundary is available for --model timoshenko; "
             "use --exact for the Euler-Bernoulli yardstick")
-    bd = TimoshenkoBoundary.from_beam(beam, dof=a.dof, order=a.order, h=a.dt, spring=a.spring,
-                                      omega_end=a.omega_end, omega_step=a.omega_step,
-                                      p0_zero=True if a.p0_zero else None,
-                                      realization=a.realization)
+    fit = _make_fit(a, beam, spring=a.spring, h=a.dt)
+    bd = TimoshenkoBoundary(fit, h=a.dt, spring=a.spring, realization=a.realization)
     n = int(round(a.t_end / a.dt))
     t = a.dt * np.arange(n + 1)
     F = load(t[:-1] + 0.5 * a.dt)  # held value per step: exact for a pulse on the grid
@@ -170,6 +208,8 @@ def build_parser() -> argparse.ArgumentParser:
     _model_dof(f)
     _beam_args(f)
     _fit_args(f)
+    f.add_argument("--spring", type=float, default=0.0,
+                   help="support spring the fit is weighted for [N/m] (or [N m/rad]; default 0)")
     f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
     f.set_defaults(execute=cmd_fit)
 
@@ -185,7 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--dt", type=float, default=1e-7, help="time step [s] (default 1e-7)")
     r.add_argument("--t-end", type=float, default=4.5e-3, help="end time [s] (default 4.5e-3)")
     r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
-    r.add_argument("--realization", choices=("splitting", "state-space"), default="state-space",
+    r.add_argument("--realization", choices=("state-space", "splitting"), default="state-space",
                    help="realisation of the rational part (default %(default)s)")
     r.add_argument("--out", help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_response)

@@ -22,16 +22,17 @@ import numpy as np
 import scipy.linalg
 
 from .beam import Beam
-from .exceptions import ParameterError, check_real
+from .exceptions import FitError, ParameterError, check_real
 from .stiffness import (
     asymptotic_coefficient,
     asymptotic_exponent,
     check_dof,
     check_model,
     dynamic_stiffness,
+    stiffness_laplace,
 )
 
-__all__ = ["RationalFit", "fit_paper", "check_order"]
+__all__ = ["RationalFit", "fit_paper", "fit_stiffness", "default_grid", "check_order", "FIT_METHODS", "WEIGHTS"]
 
 
 def check_order(order) -> int:
@@ -56,7 +57,8 @@ class RationalFit:
     ----------
     P : ndarray, shape (M,)
         Numerator coefficients, lowest power first (P0 .. P_{M-1}); P_k in
-        [N/m s^k] for the force DOF.
+        [N/m s^k] for the force DOF. (For pole/residue fits derived from the
+        poles and residues, which are then used for evaluation.)
     Q : ndarray, shape (M + 1,)
         Denominator coefficients, lowest power first, Q[0] = 1; Q_k in [s^k].
     c_inf, alpha : float
@@ -70,6 +72,13 @@ class RationalFit:
     condition_number : float
         2-norm condition number of the scaled least-squares matrix.
     method : str
+        "paper" (Levy), "vf" (relaxed vector fitting) or "sk"
+        (Sanathanan-Koerner).
+    pole_residue : (poles, residues) or None
+        All poles [1/s] and residues of P/Q, when the fit produced them.
+    report : dict
+        Diagnostics: grid, weighting, stability and passivity margins,
+        enforcement, condition numbers.
     """
 
     P: np.ndarray
@@ -82,6 +91,8 @@ class RationalFit:
     fit_error: float
     condition_number: float
     method: str = "paper"
+    pole_residue: tuple | None = field(default=None, repr=False)
+    report: dict = field(default_factory=dict, repr=False)
 
     @property
     def order(self) -> int:
@@ -90,8 +101,11 @@ class RationalFit:
 
     @property
     def poles(self) -> np.ndarray:
-        """Roots of Q(s) [1/s], sorted by imaginary part."""
-        r = np.polynomial.polynomial.polyroots(self.Q)
+        """Poles of P/Q (roots of Q) [1/s], sorted by imaginary part."""
+        if self.pole_residue is not None:
+            r = np.asarray(self.pole_residue[0])
+        else:
+            r = np.polynomial.polynomial.polyroots(self.Q)
         return r[np.lexsort((r.real, r.imag))]
 
     @property
@@ -102,6 +116,12 @@ class RationalFit:
     def rational(self, s) -> np.ndarray:
         """P(s)/Q(s) for complex s [1/s]."""
         s = np.asarray(s, dtype=complex)
+        if self.pole_residue is not None:
+            poles, res = self.pole_residue
+            out = np.zeros(s.shape, dtype=complex)
+            for p, r in zip(poles, res):
+                out = out + r / (s - p)
+            return out
         pv = np.polynomial.polynomial.polyval(s, self.P)
         qv = np.polynomial.polynomial.polyval(s, self.Q)
         return pv / qv
@@ -131,6 +151,7 @@ class RationalFit:
             "fit_error": self.fit_error,
             "condition_number": self.condition_number,
             "stable": self.is_stable,
+            **{k: v for k, v in self.report.items() if isinstance(v, (int, float, str, bool))},
         }
 
 
@@ -251,3 +272,397 @@ def levy(omega, H, order, *, p0_zero=False, weight=None):
     for i, k in enumerate(q_pows):
         Q[k] = x[npk + i] / w0**k
     return P, Q, cond
+
+
+# --------------------------------------------------------------------------
+# Fits beyond the paper: vector fitting / Sanathanan-Koerner with guarantees
+# --------------------------------------------------------------------------
+
+FIT_METHODS = ("vf", "sk", "paper")
+WEIGHTS = ("compliance", "relative", "uniform")
+
+
+def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = None,
+                 n_points: int = 400) -> np.ndarray:
+    """Fit grid chosen from the beam and the time step [rad/s].
+
+    Logarithmic from w_lo = min(1e-3 omega~2, 0.05 omega~1) to
+    w_hi = min(10 omega~2, pi / h), plus points clustered (log distance
+    1e-6 .. 0.5 relative) on both sides of the square-root points omega~1
+    (b > 0) and omega~2 (Timoshenko), where K changes fastest.
+    """
+    w2 = beam.omega2
+    w_lo = 1e-3 * w2
+    if beam.b > 0:
+        w_lo = min(w_lo, 0.05 * beam.omega1)
+    w_hi = 10.0 * w2
+    if h is not None:
+        w_hi = min(w_hi, np.pi / h)
+    pts = [np.logspace(np.log10(w_lo), np.log10(w_hi), int(n_points))]
+    offs = np.logspace(-6, np.log10(0.5), 40)
+    centres = ([beam.omega1] if beam.b > 0 else []) + ([w2] if check_model(model) == "timoshenko" else [])
+    for wc in centres:
+        pts += [wc * (1 - offs), wc * (1 + offs)]
+    w = np.unique(np.concatenate(pts))
+    return w[(w >= w_lo) & (w <= w_hi)]
+
+
+def _weights(kind, Z, Z0):
+    if kind == "uniform":
+        return np.ones_like(Z)
+    eps = 0.05 * Z0
+    if kind == "relative":
+        return 1.0 / (Z + eps)
+    if kind == "compliance":
+        return 1.0 / (Z + eps) ** 2
+    raise ParameterError(f"weight must be one of {WEIGHTS}; received {kind!r}")
+
+
+def fit_stiffness(
+    beam: Beam,
+    *,
+    model: str = "timoshenko",
+    dof: str = "force",
+    method: str = "vf",
+    order="auto",
+    tol: float = 5e-4,
+    max_order: int = 16,
+    spring: float = 0.0,
+    weight: str = "compliance",
+    horizon: float = 0.01,
+    h: float | None = None,
+    omega=None,
+    static: bool = True,
+    passive: bool = True,
+    stability_margin: float = 1e-3,
+    passivity_margin: float = 1e-6,
+    n_iter: int = 30,
+) -> RationalFit:
+    """Accurate, stable and passive rational fit K ~ K_inf + P/Q.
+
+    Parameters
+    ----------
+    beam : Beam
+    model : {"timoshenko", "euler-bernoulli"}
+    dof : {"force", "moment"}
+    method : {"vf", "sk", "paper"}
+        "vf": relaxed vector fitting (default); "sk": Sanathanan-Koerner;
+        "paper": the paper's Levy fit (``fit_paper``; other options ignored).
+    order : int or "auto"
+        Degree M, or "auto": the smallest M <= ``max_order`` whose fit error
+        (after the passivity enforcement) meets ``tol``.
+    tol : float
+        Target fit error for ``order="auto"`` [-], in (0, 1). The fit error
+        is the weighted relative RMS error of the port compliance on the grid;
+        the time-domain error of the paper's test cases comes out at about
+        0.8 times it.
+    max_order : int
+        Largest M tried by ``order="auto"``.
+    spring : float
+        Support spring at the port the fit should be accurate for [N/m] or
+        [N m/rad], >= 0 (enters the weighting only).
+    weight : {"compliance", "relative", "uniform"}
+        Residual weight: 1/|k+K|^2 (error of the port compliance, which is
+        what the time response feels; default), 1/|k+K| (relative stiffness
+        error) or 1 (as the paper). |k+K| is taken on the line
+        s = 1/horizon + i omega, and every point also carries the square root
+        of its grid interval, so the weighted sum approximates the frequency
+        integral of Parseval's theorem.
+    horizon : float
+        Time over which the response matters [s], > 0 (default 0.01 s). It
+        smooths the square-root zeros of K at omega~1 and omega~2 in the
+        weights; longer horizons weight the slow ring-down near them more.
+    h : float, optional
+        Time step [s]; the grid then ends at the Nyquist frequency pi/h if
+        that is below 10 omega~2.
+    omega : ndarray, optional
+        Fit grid [rad/s] (default ``default_grid``).
+    static : bool
+        Impose K_fit(0) = K(0) exactly (static consistency; default).
+    passive : bool
+        Enforce Im K_fit(i w) >= passivity_margin |K| for all w > 0 by the
+        smallest weighted change of the residues (a quadratic programme,
+        scipy SLSQP); checked exactly by polynomial roots (dashpot
+        asymptote) and on a dense grid.
+    stability_margin : float
+        Every pole satisfies Re p <= -stability_margin |p| [-], in [0, 0.5].
+    passivity_margin : float
+        Relative margin of the enforced passivity [-], >= 0.
+
+    Returns
+    -------
+    RationalFit
+        ``report`` holds the grid, weighting, iterations and condition
+        numbers, the stability margin min(-Re p/|p|), the passivity margin
+        min Im K_fit/|K_fit|, the violations found and the perturbation that
+        removed them (weighted, relative), and the static error.
+
+    Warns
+    -----
+    RuntimeWarning
+        If ``order="auto"`` cannot meet ``tol`` up to ``max_order`` (the best
+        fit is returned, with its achieved error), or if passivity cannot be
+        enforced.
+    """
+    import warnings
+
+    model, dof = check_model(model), check_dof(dof)
+    if method not in FIT_METHODS:
+        raise ParameterError(f"method must be one of {FIT_METHODS}; received {method!r}")
+    if method == "paper":
+        M = 8 if order == "auto" else order
+        return fit_paper(beam, model=model, dof=dof, order=M, p0_zero=beam.b == 0)
+    if weight not in WEIGHTS:
+        raise ParameterError(f"weight must be one of {WEIGHTS}; received {weight!r}")
+    unit = "N/m" if dof == "force" else "N m/rad"
+    spring = check_real("support spring k", spring, unit, low=0.0)
+    tol = check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True)
+    max_order = check_order(max_order)
+    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
+    if h is not None:
+        h = check_real("time step h", h, "s", low=0.0, low_open=True)
+    stability_margin = check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5)
+    passivity_margin = check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1)
+    if order != "auto":
+        order = check_order(order)
+    if omega is None:
+        omega = default_grid(beam, model=model, h=h)
+    omega = np.asarray(omega, dtype=float)
+    if omega.ndim != 1 or omega.size < 4 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
+        raise ParameterError("fit grid omega [rad/s] must be a 1-D array of >= 4 positive values")
+
+    c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
+    alpha = asymptotic_exponent(model, dof)
+    if model == "euler-bernoulli" and beam.b == 0:
+        # Eq. (45)/(76): the asymptote is exact, there is no rational part
+        empty = np.zeros(0, dtype=complex)
+        return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
+                           omega=omega, fit_error=0.0, condition_number=1.0, method=method,
+                           pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly"})
+    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
+
+    orders = range(2, max_order + 1) if order == "auto" else [order]
+    best = None
+    for M in orders:
+        cand = problem.fit(M, method, n_iter, stability_margin, static)
+        if cand is None:
+            continue
+        if order == "auto" and cand["err"] > tol and (best is None or cand["err"] >= best["err"]):
+            continue  # not good enough even before the passivity enforcement
+        if passive:
+            problem.enforce_passivity(cand, passivity_margin)
+        if best is None or cand["err"] < best["err"] or order != "auto":
+            best = cand
+        if order == "auto" and cand["err"] <= tol:
+            best = cand
+            break
+    if best is None:
+        raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
+    if order == "auto" and best["err"] > tol:
+        warnings.warn(
+            f"fit error {best['err']:.3g} does not meet tol = {tol:g} up to order {max_order} "
+            f"(best: M = {best['M']}); returning that fit. Raise max_order, or use a coarser tol",
+            RuntimeWarning, stacklevel=2)
+    if passive and best.get("violations_left"):
+        warnings.warn(f"passivity could not be enforced: {best['violations_left']} violating "
+                      "interval(s) remain", RuntimeWarning, stacklevel=2)
+    return problem.result(best, method, weight, spring, horizon, stability_margin)
+
+
+class _FitProblem:
+    """Data, weights and scaling of one fit; builds candidates of any order."""
+
+    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha):
+        self.beam, self.model, self.dof, self.omega = beam, model, dof, omega
+        self.c_inf, self.alpha = c_inf, alpha
+        K = dynamic_stiffness(beam, omega, model=model, dof=dof)
+        H = K - c_inf * (1j * omega) ** alpha
+        self.K0 = float(dynamic_stiffness(beam, [0.0], model=model, dof=dof)[0].real)
+        # weights from the port stiffness on s = sigma + i w (smooths the
+        # square-root zeros of K), times sqrt(grid interval) (Parseval)
+        Z = np.abs(spring + stiffness_laplace(beam, sigma + 1j * omega, model=model, dof=dof))
+        wts = _weights(weight, Z, 0.0) * np.sqrt(np.gradient(omega))
+        # scaled variables
+        self.ws = float(omega.max()) / 10 if alpha == 1.0 else float(np.sqrt(omega.min() * omega.max()))
+        self.Hs = float(np.max(np.abs(H)))
+        self.st = 1j * omega / self.ws
+        self.Ht = H / self.Hs
+        self.wt = wts / np.max(wts)
+        self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
+        self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
+
+    def error(self, poles, c):
+        from .vector_fitting import real_basis
+
+        return float(np.linalg.norm(self.wt * (real_basis(self.st, poles) @ c - self.Ht)) / self.ref_norm)
+
+    def fit(self, M, method, n_iter, stability_margin, static):
+        from .vector_fitting import (
+            fit_coefficients,
+            initial_poles,
+            n_coefficients,
+            rational_to_pole_residue,
+            real_basis,
+            relaxed_vector_fit,
+            sk_fit,
+        )
+
+        st, Ht, wt = self.st, self.Ht, self.wt
+        if method == "vf":
+            poles, info = relaxed_vector_fit(st, Ht, wt, initial_poles(M, st.imag.min(), st.imag.max()),
+                                             n_iter=n_iter)
+        else:
+            P_, Q_, info = sk_fit(st, Ht, wt, M, n_iter=n_iter)
+            pf, _ = rational_to_pole_residue(P_, Q_)
+            pf = np.where(pf.real > 0, -np.conj(pf), pf)
+            poles = np.array([complex(p.real, 0.0) if abs(p.imag) <= 1e-10 * abs(p) else p
+                              for p in pf if p.imag >= -1e-10 * abs(p)])
+        # stability margin: Re p <= -margin |p|
+        moved = poles.real > -stability_margin * np.abs(poles)
+        poles = np.where(moved, -stability_margin * np.abs(poles) + 1j * poles.imag, poles)
+        if n_coefficients(poles) != M:
+            return None  # a conjugate pair collapsed onto the real axis
+        rows, rhs = [], []
+        if static:
+            rows.append(real_basis(np.array([0.0 + 0j]), poles)[0].real)
+            rhs.append(self.K0 / self.Hs)
+        c, cond = fit_coefficients(st, Ht, wt, poles, eq_rows=rows or None, eq_rhs=rhs or None)
+        err = self.error(poles, c)
+        return dict(M=M, poles=poles, c=c, err=err, err_before=err, cond=cond, info=info,
+                    rows=rows, rhs=rhs, n_moved=int(np.sum(moved)), violations_found=0,
+                    points_enforced=0, perturbation=0.0, violations_left=0)
+
+    def imag(self, poles, c, w_scaled, relative=False):
+        """Im K_fit(i w) / Hs on a scaled grid (or Im K / |K| if relative)."""
+        from .vector_fitting import real_basis
+
+        s = 1j * np.asarray(w_scaled)
+        Hf = real_basis(s, poles) @ c
+        if self.alpha == 1.0:
+            Kf = self.dt_scaled * s + Hf
+        else:
+            Kf = self.c_inf * (s * self.ws) ** self.alpha / self.Hs + Hf
+        return Kf.imag / np.abs(Kf) if relative else Kf.imag
+
+    def violations(self, poles, c):
+        """Intervals (scaled w) where Im K_fit < 0: polynomial roots + dense grid."""
+        from .passivity import negative_intervals, passivity_polynomial
+        from .vector_fitting import expand, pole_residue_to_rational
+
+        w_lo, w_hi = float(self.st.imag.min()), float(self.st.imag.max())
+        ints = []
+        if self.alpha == 1.0:
+            Pt, Qt = pole_residue_to_rational(*expand(poles, c))
+            ints += negative_intervals(passivity_polynomial(Pt, Qt, self.dt_scaled), 1e4 * w_hi)
+        wg = np.logspace(np.log10(w_lo) - 3, np.log10(w_hi) + 3, 20000)
+        neg = np.where(self.imag(poles, c, wg) < 0)[0]
+        if neg.size:
+            for part in np.split(neg, np.where(np.diff(neg) > 1)[0] + 1):
+                ints.append((float(wg[max(part[0] - 1, 0)]), float(wg[min(part[-1] + 1, wg.size - 1)])))
+        return ints
+
+    def worst_in(self, poles, c, lo, hi):
+        lo = max(lo, 1e-9 * hi)
+        wg = np.logspace(np.log10(lo), np.log10(hi), 400)
+        return float(wg[np.argmin(self.imag(poles, c, wg))])
+
+    def targets(self, w_scaled):
+        """Lower bound of Im(Phi c) at scaled w: margin |K| - Im K_inf (scaled)."""
+        Kex = dynamic_stiffness(self.beam, w_scaled * self.ws, model=self.model, dof=self.dof)
+        Kinf = self.c_inf * (1j * w_scaled * self.ws) ** self.alpha
+        return (self._margin * np.abs(Kex) - Kinf.imag) / self.Hs
+
+    def enforce_passivity(self, cand, margin):
+        """Residue perturbation (QP) until no violation is left; updates cand."""
+        from .vector_fitting import real_basis
+
+        self._margin = margin
+        poles, c = cand["poles"], cand["c"]
+        ints = self.violations(poles, c)
+        cand["violations_found"] = len(ints)
+        if not ints:
+            return
+        c0 = c
+        cands = np.logspace(np.log10(self.st.imag.min()) - 3, np.log10(self.st.imag.max()) + 3, 600)
+        n_pts = 0
+        for _ in range(10):
+            extra = [self.worst_in(poles, c, lo, hi) for lo, hi in ints]
+            n_pts += len(extra)
+            cands = np.unique(np.concatenate([cands, extra]))
+            c = _passivity_qp(self.st, self.Ht, self.wt, poles, c, cand["rows"], cand["rhs"],
+                              real_basis(1j * cands, poles).imag, self.targets(cands))
+            ints = self.violations(poles, c)
+            if not ints:
+                break
+        H0 = real_basis(self.st, poles) @ c0
+        H1 = real_basis(self.st, poles) @ c
+        cand.update(c=c, err=self.error(poles, c), points_enforced=n_pts, violations_left=len(ints),
+                    perturbation=float(np.linalg.norm(self.wt * (H1 - H0)) / np.linalg.norm(self.wt * H0)))
+
+    def result(self, best, method, weight, spring, horizon, stability_margin):
+        from .vector_fitting import expand, pole_residue_to_rational
+
+        poles, c, ws, Hs = best["poles"], best["c"], self.ws, self.Hs
+        pf, rf = expand(poles, c)
+        poles_phys = pf * ws
+        res_phys = rf * ws * Hs
+        P, Q = pole_residue_to_rational(pf, rf)
+        M = len(Q) - 1
+        P = P * Hs / ws ** np.arange(M)
+        Q = Q / ws ** np.arange(M + 1)
+        wg = np.logspace(np.log10(self.omega.min()) - 3, np.log10(self.omega.max()) + 3, 4000) / ws
+        report = {
+            "weight": weight,
+            "spring": spring,
+            "horizon": horizon,
+            "omega_min": float(self.omega.min()),
+            "omega_max": float(self.omega.max()),
+            "n_points": int(self.omega.size),
+            "iterations": int(best["info"]["iterations"]),
+            "iteration_condition_number": float(best["info"]["condition_number"]),
+            "fit_error_before_passivity": best["err_before"],
+            "stability_margin": float(np.min(-poles_phys.real / np.abs(poles_phys))),
+            "stability_margin_required": stability_margin,
+            "poles_moved_for_stability": best["n_moved"],
+            "passivity_violations_found": best["violations_found"],
+            "passivity_points_enforced": best["points_enforced"],
+            "passivity_perturbation": best["perturbation"],
+            "passivity_margin": float(np.min(self.imag(poles, c, wg, relative=True))),
+            "static_error": float(abs(np.sum(-res_phys / poles_phys).real - self.K0) / max(abs(self.K0), 1.0)),
+        }
+        return RationalFit(P=P, Q=Q, c_inf=self.c_inf, alpha=self.alpha, model=self.model, dof=self.dof,
+                           omega=self.omega, fit_error=best["err"], condition_number=float(best["cond"]),
+                           method=method, pole_residue=(poles_phys, res_phys), report=report)
+
+
+def _passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):
+    """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g  (SLSQP)."""
+    import scipy.optimize
+
+    from .vector_fitting import real_basis
+
+    Phi = real_basis(st, poles) * wt[:, None]
+    b = Ht * wt
+    A = np.concatenate([Phi.real, Phi.imag])
+    bb = np.concatenate([b.real, b.imag])
+    scale = np.linalg.norm(A, axis=0)
+    scale[scale == 0] = 1.0
+    As = A / scale
+    nb = np.linalg.norm(bb)
+    Gs = G / scale
+    gn = np.linalg.norm(Gs, axis=1)
+    gn[gn == 0] = 1.0
+    cons = [{"type": "ineq", "fun": lambda x: (Gs @ x - g) / gn, "jac": lambda x: Gs / gn[:, None]}]
+    if eq_rows:
+        E = np.atleast_2d(eq_rows) / scale
+        e = np.asarray(eq_rhs, dtype=float)
+        en = np.linalg.norm(E, axis=1)
+        cons.append({"type": "eq", "fun": lambda x: (E @ x - e) / en, "jac": lambda x: E / en[:, None]})
+
+    def f(x):
+        r = As @ x - bb
+        return float(r @ r) / nb**2, 2.0 * (As.T @ r) / nb**2
+
+    res = scipy.optimize.minimize(f, c0 * scale, jac=True, constraints=cons, method="SLSQP",
+                                  options={"maxiter": 500, "ftol": 1e-14})
+    return res.x / scale

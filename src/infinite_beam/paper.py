@@ -60,8 +60,7 @@ def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progre
     for M in orders:
         if progress:
             progress(f"  time stepping M = {M} ({n} steps)")
-        bd = TimoshenkoBoundary.from_beam(beam, order=M, h=h, spring=FIG5["spring"],
-                                          realization="state-space")
+        bd = TimoshenkoBoundary(fit_paper(beam, order=M, p0_zero=True), h=h, spring=FIG5["spring"])
         stepped[M] = np.concatenate([[0.0], bd.run(F)])
     return ref.t, ref.w, stepped
 

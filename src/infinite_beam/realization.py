@@ -204,37 +204,40 @@ class StateSpace:
 
     @classmethod
     def from_rational(cls, P, Q) -> "StateSpace":
-        """Real modal (pole/residue, block-diagonal) realisation of P/Q.
-
-        Each real pole p with residue r gives x' = p x + u, y = r x; each
-        complex pair a +- ib with residue r gives the block [[a, b], [-b, a]],
-        B = [1, 0], C = [2 Re r, 2 Im r].
+        """Real modal realisation of P/Q via the roots of Q (Newton-polished).
 
         Raises
         ------
         FitError
             If Q has (numerically) repeated roots, where residues do not exist.
         """
-        P = np.asarray(P, dtype=float)
-        Q = np.asarray(Q, dtype=float)
-        poles = np.polynomial.polynomial.polyroots(Q)
-        # polish the roots with a few Newton steps on Q
-        dQ = np.polynomial.polynomial.polyder(Q)
-        for _ in range(3):
-            poles = poles - np.polynomial.polynomial.polyval(poles, Q) / np.polynomial.polynomial.polyval(poles, dQ)
+        from .vector_fitting import rational_to_pole_residue
+
+        poles, res = rational_to_pole_residue(np.asarray(P, dtype=float), np.asarray(Q, dtype=float))
+        return cls.from_pole_residue(poles, res)
+
+    @classmethod
+    def from_pole_residue(cls, poles, residues) -> "StateSpace":
+        """Real modal (block-diagonal) realisation of sum r / (s - p).
+
+        Each real pole p with residue r gives x' = p x + u, y = r x; each
+        complex pair a +- ib with residue r (of a + ib) gives the block
+        [[a, b], [-b, a]], B = [1, 0], C = [2 Re r, 2 Im r].
+        """
+        poles = np.asarray(poles, dtype=complex)
+        res = np.asarray(residues, dtype=complex)
+        scale = np.max(np.abs(poles)) if poles.size else 1.0
         sep = min((abs(p - q) for i, p in enumerate(poles) for q in poles[i + 1:]), default=np.inf)
-        if sep <= 1e-8 * np.max(np.abs(poles)):
+        if sep <= 1e-8 * scale:
             raise FitError("the denominator has repeated roots: no pole/residue realisation")
-        res = np.polynomial.polynomial.polyval(poles, P) / np.polynomial.polynomial.polyval(poles, dQ)
         n = len(poles)
         A = np.zeros((n, n))
         B = np.zeros((n, 1))
         C = np.zeros((1, n))
-        tol = 1e-9 * np.max(np.abs(poles))
-        i = 0
+        tol = 1e-9 * scale
         used = np.zeros(n, dtype=bool)
-        order = np.argsort(-np.abs(poles.imag))
-        for j in order:
+        i = 0
+        for j in np.argsort(-np.abs(poles.imag)):
             if used[j]:
                 continue
             p, r = poles[j], res[j]
@@ -245,10 +248,8 @@ class StateSpace:
                 C[0, i] = r.real
                 i += 1
                 continue
-            # partner: the unused pole closest to conj(p)
-            cand = np.where(~used)[0]
-            m = cand[np.argmin(np.abs(poles[cand] - np.conj(p)))]
-            used[m] = True
+            free = np.where(~used)[0]
+            used[free[np.argmin(np.abs(poles[free] - np.conj(p)))]] = True
             if p.imag < 0:
                 p, r = np.conj(p), np.conj(r)
             A[i:i + 2, i:i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
