@@ -23,7 +23,11 @@ def test_paper_command_writes_everything(tmp_path, capsys):
     for name in ("fig3a", "fig3b", "fig4", "fig5"):
         assert (tmp_path / f"{name}.csv").stat().st_size > 0
         assert (tmp_path / f"{name}.png").stat().st_size > 10_000
-    assert "rel. L2 error" in out and "[4/4]" in out
+    assert "rel. L2 error" in out and "[6/6]" in out
+    fits = np.genfromtxt(tmp_path / "fits.csv", delimiter=",", names=True, dtype=None, encoding=None)
+    vf8 = fits[(fits["method"] == "vf") & (fits["M"] == 8)][0]
+    assert vf8["time_error"] < 1e-3 and vf8["passive"] == 1  # measured 3.6e-4
+    assert (tmp_path / "targets.csv").stat().st_size > 0
     data = np.loadtxt(tmp_path / "fig5.csv", delimiter=",", skiprows=1)
     exact, m5, m7, m8 = data[:, 1], data[:, 2], data[:, 3], data[:, 4]
     err = {M: np.linalg.norm(w - exact) / np.linalg.norm(exact) for M, w in ((5, m5), (7, m7), (8, m8))}

@@ -32,7 +32,8 @@ from .stiffness import (
     stiffness_laplace,
 )
 
-__all__ = ["RationalFit", "fit_paper", "fit_stiffness", "default_grid", "check_order", "FIT_METHODS", "WEIGHTS"]
+__all__ = ["RationalFit", "fit_paper", "fit_stiffness", "default_grid", "compliance_error", "check_order",
+           "FIT_METHODS", "WEIGHTS"]
 
 
 def check_order(order) -> int:
@@ -134,6 +135,47 @@ class RationalFit:
     def stiffness(self, omega) -> np.ndarray:
         """The fitted stiffness on the frequency axis, omega [rad/s]."""
         return self.stiffness_laplace(1j * np.asarray(omega, dtype=float))
+
+    def check(self, *, n_grid: int = 20000) -> dict:
+        """Stability and passivity of the fitted stiffness, for any method.
+
+        Returns
+        -------
+        dict
+            ``stability_margin``: min(-Re p / |p|) over the poles (> 0:
+            stable); ``passivity_margin``: min Im K_fit / |K_fit| on a
+            logarithmic grid from 1e-3 to 1e3 times the fit grid's range (>= 0:
+            passive there); ``violations``: intervals (rad/s) where
+            Im K_fit < 0, from the roots of Im K_fit |Q|^2 (dashpot asymptote)
+            and the grid; ``static_stiffness``: K_fit(0) (a negative value is
+            a negative spring: K_fit(s)/s is then not positive real and a mass
+            coupled to the port diverges); ``passive``: stable, no violation
+            and K_fit(0) >= 0.
+        """
+        from .passivity import negative_intervals, passivity_polynomial
+
+        poles = self.poles
+        stab = float(np.min(-poles.real / np.abs(poles))) if poles.size else 1.0
+        lo, hi = float(self.omega.min()) * 1e-3, float(self.omega.max()) * 1e3
+        wg = np.logspace(np.log10(lo), np.log10(hi), n_grid)
+        Kg = self.stiffness(wg)
+        rel = Kg.imag / np.abs(Kg)
+        ints = []
+        if self.alpha == 1.0 and self.order > 0:
+            ws = float(np.max(np.abs(poles)))
+            Ps = self.P * ws ** np.arange(self.order)
+            Qs = self.Q * ws ** np.arange(self.order + 1)
+            N = passivity_polynomial(Ps, Qs, self.c_inf * ws)
+            ints = [(a * ws, b * ws) for a, b in negative_intervals(N, hi / ws)]
+        neg = np.where(rel < 0)[0]
+        if neg.size and not ints:
+            for part in np.split(neg, np.where(np.diff(neg) > 1)[0] + 1):
+                ints.append((float(wg[part[0]]), float(wg[part[-1]])))
+        K0 = float(self.stiffness_laplace(np.array([0.0 + 0.0j]))[0].real)
+        scale = float(np.max(np.abs(Kg)))
+        return {"stability_margin": stab, "passivity_margin": float(rel.min()),
+                "violations": ints, "static_stiffness": K0,
+                "passive": bool(stab > 0 and not ints and rel.min() >= 0 and K0 >= -1e-12 * scale)}
 
     def as_dict(self) -> dict:
         """JSON-friendly summary (coefficients lowest power first)."""
@@ -307,6 +349,18 @@ def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = Non
     return w[(w >= w_lo) & (w <= w_hi)]
 
 
+def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+                     omega=None) -> float:
+    """Weighted relative RMS error of the port compliance, the default
+    objective of ``fit_stiffness``, for any fit (to compare methods) [-]."""
+    if omega is None:
+        omega = default_grid(beam, model=fit.model)
+    K = dynamic_stiffness(beam, omega, model=fit.model, dof=fit.dof)
+    Z = np.abs(spring + stiffness_laplace(beam, 1.0 / horizon + 1j * omega, model=fit.model, dof=fit.dof))
+    w = _weights("compliance", Z, 0.0) * np.sqrt(np.gradient(omega))
+    return float(np.linalg.norm(w * (fit.stiffness(omega) - K)) / np.linalg.norm(w * np.abs(spring + K)))
+
+
 def _weights(kind, Z, Z0):
     if kind == "uniform":
         return np.ones_like(Z)
@@ -442,20 +496,29 @@ def fit_stiffness(
     problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
 
     orders = range(2, max_order + 1) if order == "auto" else [order]
-    best = None
+    best = None  # best candidate after the passivity enforcement
+    best_raw = None  # best candidate that missed tol before it
     for M in orders:
         cand = problem.fit(M, method, n_iter, stability_margin, static)
         if cand is None:
             continue
-        if order == "auto" and cand["err"] > tol and (best is None or cand["err"] >= best["err"]):
-            continue  # not good enough even before the passivity enforcement
+        if order == "auto" and cand["err"] > tol:
+            if best_raw is None or cand["err"] < best_raw["err"]:
+                best_raw = cand
+            continue
         if passive:
             problem.enforce_passivity(cand, passivity_margin)
-        if best is None or cand["err"] < best["err"] or order != "auto":
-            best = cand
-        if order == "auto" and cand["err"] <= tol:
+        if order != "auto" or cand["err"] <= tol:
             best = cand
             break
+        if best is None or cand["err"] < best["err"]:
+            best = cand
+    if (best is None or best["err"] > tol) and best_raw is not None and \
+            (best is None or best_raw["err"] < best["err"]):
+        if passive:
+            problem.enforce_passivity(best_raw, passivity_margin)
+        if best is None or best_raw["err"] < best["err"]:
+            best = best_raw
     if best is None:
         raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
     if order == "auto" and best["err"] > tol:

@@ -14,13 +14,14 @@ import numpy as np
 
 from .beam import uic60
 from .boundary import TimoshenkoBoundary
-from .fitting import fit_paper
+from .fitting import compliance_error, fit_paper, fit_stiffness
 from .loads import rectangular_pulse
 from .realization import split_continued_fraction
 from .stiffness import asymptotic_stiffness, dynamic_stiffness
 from .yardstick import exact_response, relative_l2_error
 
-__all__ = ["TABLE1_PAPER", "table1", "fig5_responses", "reproduce_paper"]
+__all__ = ["TABLE1_PAPER", "TARGETS", "table1", "fig5_responses", "fit_comparison", "target_errors",
+           "reproduce_paper"]
 
 #: Table 1 of the paper (M = 5, b = 0, P0 = 0); signs as printed where the
 #: text kept them, otherwise the signs this library's fit reproduces.
@@ -65,6 +66,79 @@ def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progre
     return ref.t, ref.w, stepped
 
 
+#: Time-domain target cases of the improved fits: name -> (b [N/m^2], spring,
+#: dof); pulse of Eq. (82) (a moment pulse for the moment DOF), h = 1e-7 s,
+#: 0-4.5 ms, Timoshenko beam.
+TARGETS = {
+    "Fig. 5: b = 0, k = 5e8 N/m": (0.0, 5e8, "force"),
+    "b = 4.375e6, k = 0": (4.375e6, 0.0, "force"),
+    "b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force"),
+    "moment, b = 0, k = 0": (0.0, 0.0, "moment"),
+    "moment, b = 4.375e6, k = 0": (4.375e6, 0.0, "moment"),
+}
+
+
+def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"]):
+    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
+    bd = TimoshenkoBoundary(fit, h=h, spring=spring)
+    n = ref.t.size - 1
+    w = np.concatenate([[0.0], bd.run(load(h * np.arange(n) + 0.5 * h))])
+    return relative_l2_error(w, ref.w)
+
+
+def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("vf", 6), ("vf", 8),
+                         ("vf", 12), ("sk", 4), ("sk", 6), ("sk", 8), ("sk", 12)),
+                   *, b: float = 0.0, spring: float = FIG5["spring"], progress=None) -> list:
+    """Method x M on the Fig. 5 system: compliance fit error, time-stepped
+    error against the yardstick, stability and passivity margins, K_fit(0).
+
+    Returns a list of dicts (one per row)."""
+    import time as _time
+    import warnings
+
+    beam = uic60(b=b)
+    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+    ref = exact_response(beam, load, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+    out = []
+    for method, M in rows:
+        if progress:
+            progress(f"  {method} M = {M}")
+        t0 = _time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            fit = (fit_paper(beam, order=M, p0_zero=b == 0) if method == "paper"
+                   else fit_stiffness(beam, method=method, order=M, spring=spring))
+        t_fit = _time.perf_counter() - t0
+        chk = fit.check()
+        out.append(dict(method=method, M=M, compliance_error=compliance_error(fit, beam, spring=spring),
+                        time_error=_stepped_error(beam, fit, spring, "force", ref),
+                        stability_margin=chk["stability_margin"], passivity_margin=chk["passivity_margin"],
+                        static_stiffness=chk["static_stiffness"], passive=chk["passive"], fit_time=t_fit))
+    return out
+
+
+def target_errors(*, progress=None) -> list:
+    """The default fit (vector fitting, order auto) on every TARGETS case:
+    chosen M and the time-stepped error against the yardstick."""
+    import warnings
+
+    out = []
+    for name, (b, spring, dof) in TARGETS.items():
+        if progress:
+            progress(f"  {name}")
+        beam = uic60(b=b)
+        load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
+        ref = exact_response(beam, load, dof=dof, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RuntimeWarning)
+            fit = fit_stiffness(beam, dof=dof, spring=spring)
+        out.append(dict(case=name, M=fit.order, fit_error=fit.fit_error,
+                        time_error=_stepped_error(beam, fit, spring, dof, ref),
+                        tol_met=not any("does not meet" in str(w.message) for w in caught),
+                        passive=fit.check()["passive"]))
+    return out
+
+
 def _savecsv(path, header, cols):
     np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="")
 
@@ -91,7 +165,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
             plt = None
 
     # ---------------------------------------------------------------- Table 1
-    progress("[1/4] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
+    progress("[1/6] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
     fit, sp = table1()
     rows = []
     lines = [f"{'i':>2} {'P_(i-1)':>12} {'paper':>12} {'Q_i':>12} {'paper':>12} "
@@ -109,7 +183,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                                   "S0_im1_paper", "S1_im1", "S1_im1_paper"], np.array(rows).T)
 
     # ------------------------------------------------------------------ Fig. 3
-    progress("[2/4] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
+    progress("[2/6] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
     beam_b = uic60()
     fig3 = {}
     for tag, wmax in (("3a", 400.0), ("3b", 70000.0)):
@@ -121,7 +195,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                  [w, KT.real, KT.imag, KE.real, KE.imag])
 
     # ------------------------------------------------------------------ Fig. 4
-    progress("[3/4] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
+    progress("[3/6] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
     beam0 = uic60(b=0.0)
     w4 = np.linspace(0.0, 80000.0, 1601)
     H = dynamic_stiffness(beam0, w4) - asymptotic_stiffness(beam0, w4)
@@ -131,7 +205,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
              [w4, H.real, H.imag, R4[5].real, R4[5].imag, R4[7].real, R4[7].imag])
 
     # ------------------------------------------------------------------ Fig. 5
-    progress("[4/4] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
+    progress("[4/6] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
     progress("  exact yardstick (inverse FFT of F/(k + K_F))")
     t, exact, stepped = fig5_responses(progress=progress)
     errors = {M: relative_l2_error(w, exact) for M, w in stepped.items()}
@@ -147,12 +221,39 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                  f"{f.fit_error:>10.4f}")
     progress(f"  yardstick peak {peak:.4e} m at t = {t[np.argmax(np.abs(exact))] * 1e3:.4f} ms")
 
+    # ------------------------------------------------- fits beyond the paper
+    progress("[5/6] fits beyond the paper, Fig. 5 system: method x M")
+    comp = fit_comparison(progress=progress)
+    progress(f"  {'method':>6} {'M':>3} {'compliance err':>14} {'time err':>10} {'stab. margin':>12} "
+             f"{'pass. margin':>12} {'K_fit(0) [N/m]':>15} {'passive':>7} {'fit [s]':>7}")
+    for r in comp:
+        progress(f"  {r['method']:>6} {r['M']:>3} {r['compliance_error']:>14.3e} {r['time_error']:>10.3e} "
+                 f"{r['stability_margin']:>12.3e} {r['passivity_margin']:>12.3e} "
+                 f"{r['static_stiffness']:>15.4g} {'yes' if r['passive'] else 'NO':>7} {r['fit_time']:>7.2f}")
+    keys = ["M", "compliance_error", "time_error", "stability_margin", "passivity_margin", "static_stiffness",
+            "fit_time"]
+    with open(out / "fits.csv", "w") as fh:
+        fh.write("method," + ",".join(keys) + ",passive\n")
+        for r in comp:
+            fh.write(r["method"] + "," + ",".join(f"{r[k]:.6g}" for k in keys) + f",{int(r['passive'])}\n")
+    progress("[6/6] default fit (vector fitting, order auto, tol 5e-4) on the target cases, 0-4.5 ms")
+    targ = target_errors(progress=progress)
+    progress(f"  {'case':<28} {'M':>3} {'fit err':>9} {'time err':>9} {'tol met':>7} {'passive':>7}")
+    for r in targ:
+        progress(f"  {r['case']:<28} {r['M']:>3} {r['fit_error']:>9.2e} {r['time_error']:>9.2e} "
+                 f"{'yes' if r['tol_met'] else 'no':>7} {'yes' if r['passive'] else 'NO':>7}")
+    with open(out / "targets.csv", "w") as fh:
+        fh.write("case,M,fit_error,time_error,tol_met,passive\n")
+        for r in targ:
+            fh.write(f"\"{r['case']}\",{r['M']},{r['fit_error']:.6g},{r['time_error']:.6g},"
+                     f"{int(r['tol_met'])},{int(r['passive'])}\n")
+
     if plt is not None:
         _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
         progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png)")
     progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
     return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
-            "stepped": stepped}
+            "stepped": stepped, "comparison": comp, "targets": targ}
 
 
 def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):

@@ -1,0 +1,187 @@
+"""Fits beyond the paper: accuracy against the yardstick, stability, passivity."""
+import warnings
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from infinite_beam import (
+    ParameterError,
+    TimoshenkoBoundary,
+    discretize,
+    dynamic_stiffness,
+    exact_response,
+    fit_paper,
+    rectangular_pulse,
+    relative_l2_error,
+)
+from infinite_beam.fitting import fit_stiffness
+from infinite_beam.paper import target_errors
+
+H = 1e-7
+T_END = 4.5e-3
+
+
+def stepped_error(beam, fit, spring, dof="force"):
+    load = rectangular_pulse(1.0, 1e-6, unit="N" if dof == "force" else "N m")
+    ref = exact_response(beam, load, dof=dof, spring=spring, t_end=T_END, dt=H)
+    bd = TimoshenkoBoundary(fit, h=H, spring=spring)
+    n = ref.t.size - 1
+    w = np.concatenate([[0.0], bd.run(load(H * np.arange(n) + 0.5 * H))])
+    return relative_l2_error(w, ref.w)
+
+
+def test_fig5_system_meets_1e3_with_M_at_most_8(beam0):
+    # issue target: rel. L2 error <= 1e-3 with M <= 8 (measured 3.6e-4, M = 8)
+    fit = fit_stiffness(beam0, spring=5e8)
+    assert fit.order <= 8
+    assert stepped_error(beam0, fit, 5e8) < 1e-3
+    chk = fit.check()
+    assert chk["passive"] and chk["stability_margin"] >= 1e-3
+
+
+def test_winkler_bed_with_spring_meets_1e3(beam_b):
+    # b = 4.375e6, k = 5e8: measured 2.8e-4 with the auto order (M = 10)
+    fit = fit_stiffness(beam_b, spring=5e8)
+    assert stepped_error(beam_b, fit, 5e8) < 1e-3
+    assert fit.check()["passive"]
+
+
+def test_winkler_bed_without_spring_measured_bound(beam_b):
+    # b = 4.375e6, k = 0: the target 1e-3 is NOT met; the passivity constraint
+    # below the cut-off (where the exact K is real) costs most of it. Measured
+    # 4.3e-3 at M = 14 (README); this bound guards that value.
+    with pytest.warns(RuntimeWarning, match="does not meet tol"):
+        fit = fit_stiffness(beam_b, spring=0.0)
+    assert stepped_error(beam_b, fit, 0.0) < 6e-3
+    assert fit.check()["passive"]
+
+
+def test_moment_dof_measured_bound(beam0):
+    # moment pulse, b = 0, k = 0: the target 1e-3 is NOT met (square-root
+    # behaviour of K_M at low frequency and its zero at omega~2); measured
+    # 1.3e-2 at M = 16 (README).
+    with pytest.warns(RuntimeWarning, match="does not meet tol"):
+        fit = fit_stiffness(beam0, dof="moment")
+    assert stepped_error(beam0, fit, 0.0, dof="moment") < 2e-2
+    assert fit.check()["passive"]
+
+
+@pytest.mark.parametrize("method", ["vf", "sk"])
+@pytest.mark.parametrize("b", [0.0, 4.375e6])
+def test_static_consistency_and_guarantees(method, b, beam_b):
+    beam = beam_b.with_(b=b)
+    fit = fit_stiffness(beam, method=method, order=8, spring=5e8)
+    K0 = dynamic_stiffness(beam, [0.0])[0].real
+    assert fit.stiffness(np.array([0.0]))[0].real == pytest.approx(K0, abs=1e-6 * max(K0, 1.0) + 1e-3)
+    assert np.all(fit.poles.real <= -1e-3 * np.abs(fit.poles) * (1 - 1e-9))
+    chk = fit.check()
+    assert chk["passive"], chk
+    assert fit.report["passivity_margin"] >= 0
+
+
+def test_paper_fit_with_bed_is_not_passive(beam_b):
+    # the paper's procedure for b > 0: negative static stiffness (README finding)
+    chk = fit_paper(beam_b, order=7).check()
+    assert chk["static_stiffness"] < 0 and not chk["passive"]
+
+
+def test_passivity_enforcement_reports_its_perturbation(beam_b):
+    fit = fit_stiffness(beam_b, order=8, spring=5e8)
+    rep = fit.report
+    assert rep["passivity_violations_found"] > 0  # the unconstrained fit was not passive
+    assert 0 < rep["passivity_perturbation"] < 1e-2
+    assert fit.check()["passive"]
+
+
+def test_passive_boundary_absorbs_energy(beam_b):
+    # property test: over many random (seeded) force histories, held per step,
+    # the work done on the boundary, sum F_n (w_{n+1} - w_n) (exact for a held
+    # force), is never negative
+    rng = np.random.default_rng(7)
+    for spring in (0.0, 5e8):
+        fit = fit_stiffness(beam_b, order=8, spring=spring)
+        bd = TimoshenkoBoundary(fit, h=1e-6, spring=spring)
+        for trial in range(20):
+            bd.reset()
+            n = 400
+            F = rng.normal(size=n) * 10.0 ** rng.uniform(2, 6)
+            F *= rng.uniform(size=n) < rng.uniform(0.05, 1.0)  # sparse, bursty histories
+            w = np.concatenate([[0.0], bd.run(F)])
+            work = np.cumsum(F * np.diff(w))
+            scale = np.max(np.abs(F)) * np.max(np.abs(w))
+            assert work.min() >= -1e-9 * scale, (spring, trial, work.min())
+
+
+def test_coupled_mass_and_spring_stay_stable(beam_b):
+    # any mass m > 0 and spring k >= 0 on the port: the coupled system
+    # m w'' + k w + K_fit w = 0 has all its eigenvalues in the left half-plane
+    rng = np.random.default_rng(11)
+    fit = fit_stiffness(beam_b, order=10)
+    bd = TimoshenkoBoundary(fit, h=1e-6, causality="impedance", realization="state-space")
+    ss = bd.internal
+    n = ss.order
+    worst = -np.inf
+    for _ in range(200):
+        m = 10.0 ** rng.uniform(-2, 4)
+        k = 0.0 if rng.uniform() < 0.2 else 10.0 ** rng.uniform(4, 10)
+        A = np.zeros((n + 2, n + 2))  # state [w, v, x]
+        A[0, 1] = 1.0
+        A[1, 0] = -k / m
+        A[1, 1] = -fit.c_inf / m
+        A[1, 2:] = -ss.C[0] / m
+        A[2:, 0] = ss.B[:, 0]
+        A[2:, 2:] = ss.A
+        worst = max(worst, np.max(np.linalg.eigvals(A).real))
+    assert worst < 0
+    # and one such system stepped 1e6 times stays bounded (exact discretisation)
+    m, k = 600.0, 0.0
+    A[1, 0], A[1, 1], A[1, 2:] = -k / m, -fit.c_inf / m, -ss.C[0] / m
+    d = discretize(A, np.zeros(n + 2), 1e-6)
+    z = np.zeros(n + 2)
+    z[1] = 1.0  # initial velocity 1 m/s
+    Phi = d.Phi
+    peak = 0.0
+    for _ in range(20):  # 2^20 > 1e6 steps, by repeated squaring of the step
+        Phi = Phi @ Phi
+    zN = Phi @ z
+    for _ in range(1000):
+        z = d.Phi @ z
+        peak = max(peak, abs(z[0]))
+    assert np.all(np.isfinite(zN)) and np.linalg.norm(zN) < 1.0
+    assert peak < 1.0
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(method="magic"), r"method must be one of"),
+    (dict(weight="heavy"), r"weight must be one of"),
+    (dict(tol=0.0), r"fit tolerance tol \[-\].*received 0.0"),
+    (dict(horizon=-1.0), r"fit horizon \[s\].*received -1.0"),
+    (dict(spring=-5.0), r"support spring k \[N/m\].*received -5.0"),
+    (dict(order=0), r"rational order M \[-\]"),
+    (dict(stability_margin=0.9), r"stability_margin \[-\].*received 0.9"),
+])
+def test_bad_fit_options(beam_b, kw, match):
+    with pytest.raises(ParameterError, match=match):
+        fit_stiffness(beam_b, **kw)
+
+
+def test_euler_bernoulli_rational_part(beam_b, beam0):
+    # EB with b > 0: the rational part of Eq. (72) fits K - c s^(3/2) with a
+    # passive total; for b = 0 there is no rational part (Eq. 76)
+    # (measured: M = 10, max relative error of k + K on 10..1e5 rad/s 1.7e-3)
+    fit = fit_stiffness(beam_b, model="euler-bernoulli", spring=5e8)
+    assert fit.order <= 12
+    w = np.logspace(1, 5, 400)
+    K = dynamic_stiffness(beam_b, w, model="euler-bernoulli")
+    assert np.max(np.abs(fit.stiffness(w) - K) / np.abs(5e8 + K)) < 3e-3
+    assert fit.check()["passive"]
+    empty = fit_stiffness(beam0, model="euler-bernoulli")
+    assert empty.order == 0
+    assert_allclose(empty.stiffness(w), dynamic_stiffness(beam0, w, model="euler-bernoulli"), rtol=1e-13)
+
+
+def test_target_table_rows():
+    rows = {r["case"]: r for r in target_errors()}
+    assert rows["Fig. 5: b = 0, k = 5e8 N/m"]["time_error"] < 1e-3
+    assert all(r["passive"] for r in rows.values())
