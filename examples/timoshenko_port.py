@@ -1,10 +1,10 @@
 """Use the Timoshenko boundary as a port in your own time loop.
 
-A mass m on a contact spring k_c rests on the infinite rail, which is held
-by one support spring k at the port (the paper's Fig. 2 system, b = 0; with the
-paper's fit a Winkler bed b > 0 gives a negative static stiffness K_fit(0) and
-the coupled wheel diverges). The rail is an admittance port (force in,
-displacement out). The wheel is hit by a short force pulse; the rail
+A mass m on a contact spring k_c rests on the infinite rail on its Winkler bed
+(Eq. 77 data). The rail is an admittance port (force in, displacement out)
+with the default fit (vector fitting, passive, K_fit(0) = K(0)); with the
+paper's fit the static stiffness K_fit(0) would be negative and the coupled
+wheel would drift away (``paper=True`` shows it). The wheel is hit by a short force pulse; the rail
 port is advanced step by step with the force in the contact spring. The same
 system is solved exactly (inverse FFT) for comparison: the coupled admittance
 is m s^2 w_m = F - k_c (w_m - w), and k_c (w_m - w) = K w at the rail.
@@ -18,6 +18,7 @@ import numpy as np
 from infinite_beam import (
     TimoshenkoBoundary,
     fit_paper,
+    fit_stiffness,
     inverse_response,
     rectangular_pulse,
     relative_l2_error,
@@ -26,11 +27,12 @@ from infinite_beam import (
 )
 
 
-def main(show_plot: bool = False, *, order: int = 8, h: float = 1e-6, t_end: float = 0.01) -> dict:
-    beam = uic60(b=0.0)  # 60E1 rail, Eq. (77), on one support spring
-    k = 5e8  # support spring at the port [N/m] (Fig. 2)
+def main(show_plot: bool = False, *, h: float = 1e-6, t_end: float = 0.01, paper: bool = False) -> dict:
+    beam = uic60()  # 60E1 rail on its Winkler bed, Eq. (77)
+    k = 0.0  # no discrete support at the port
     m, k_c = 600.0, 1.2e9  # wheel mass [kg], contact stiffness [N/m]
-    fit = fit_paper(beam, order=order, p0_zero=True)
+    fit = fit_paper(beam, order=8) if paper else fit_stiffness(beam, order=12)
+    order = fit.order
     rail = TimoshenkoBoundary(fit, h=h, causality="admittance", spring=k)
     load = rectangular_pulse(100.0, 1e-4)  # 100 N s over 0.1 ms on the wheel
     n = int(round(t_end / h))

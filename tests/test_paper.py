@@ -48,8 +48,11 @@ def test_example_paper_figures(tmp_path):
 
 def test_example_timoshenko_port():
     mod = _load("timoshenko_port")
-    res = mod.main(show_plot=False, h=2e-6, t_end=5e-3)
-    # explicit coupling is first order in h: 1.1e-3 at h = 2e-6 (measured)
-    assert res["coupling_error"] < 2e-3
-    # the rest is the paper fit's error (4 % over 5 ms, 8 % over 10 ms)
-    assert 0.02 < res["error"] < 0.12
+    res = mod.main(show_plot=False, h=2e-6)
+    # measured: coupling (explicit, first order in h) 1.2e-4 at h = 2e-6 s,
+    # total against the exact coupled response 2.0e-3 over 10 ms
+    assert res["coupling_error"] < 2e-4
+    assert res["error"] < 3e-3
+    # the paper's fit (negative static stiffness with b > 0): the wheel drifts off
+    bad = mod.main(show_plot=False, h=2e-6, paper=True)
+    assert bad["error"] > 0.5

@@ -250,10 +250,38 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
 
     if plt is not None:
         _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
-        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png)")
+        beam0 = uic60(b=0.0)
+        bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5["spring"]), h=FIG5["h"], spring=FIG5["spring"])
+        load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+        w_vf = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
+        _plot_improved(plt, out, t, exact, stepped[8], w_vf, bd.fit.order)
+        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png, fig5_improved.png)")
     progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
     return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
             "stepped": stepped, "comparison": comp, "targets": targ}
+
+
+def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
+    e_p = relative_l2_error(w_paper, exact)
+    e_v = relative_l2_error(w_vf, exact)
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
+    ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (yardstick)")
+    ax.plot(t * 1e3, w_paper * 1e6, "--", label=f"paper's fit, M = 8: rel. L2 error {e_p:.3f}")
+    ax.plot(t * 1e3, w_vf * 1e6, ":", lw=2, label=f"vector fitting (default), M = {M_vf}: {e_v:.1e}")
+    ax.set_ylabel("w(0, t) [10⁻⁶ m]")
+    ax.set_title("Fig. 5 system: paper's fit vs the default fit, against the exact response")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    ax2.semilogy(t * 1e3, np.abs(w_paper - exact) * 1e6, "--", label="|paper M = 8 − exact|")
+    ax2.semilogy(t * 1e3, np.abs(w_vf - exact) * 1e6 + 1e-12, ":", lw=2, label=f"|vector fitting M = {M_vf} − exact|")
+    ax2.set_xlabel("time t [ms]")
+    ax2.set_ylabel("error [10⁻⁶ m]")
+    ax2.set_ylim(1e-6, 1)
+    ax2.grid(True, alpha=0.3, which="both")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "fig5_improved.png", dpi=120)
+    plt.close(fig)
 
 
 def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
