@@ -8,7 +8,7 @@ discretisation) -> ``boundary`` (time-stepped ports); ``loads`` and
 Ruge & Birk (2007); ``cli`` is the command line.
 """
 from .beam import Beam, uic60
-from .boundary import TimoshenkoBoundary
+from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
 from .exceptions import (
     BeamParameterError,
     FitError,
@@ -34,6 +34,7 @@ __all__ = [
     "Beam",
     "uic60",
     "TimoshenkoBoundary",
+    "EulerBernoulliBoundary",
     "BeamParameterError",
     "FitError",
     "InfiniteBeamError",

@@ -34,7 +34,7 @@ from .fitting import RationalFit, fit_stiffness
 from .realization import StateSpace, split_continued_fraction
 from .stepping import discretize
 
-__all__ = ["TimoshenkoBoundary", "CAUSALITIES"]
+__all__ = ["TimoshenkoBoundary", "EulerBernoulliBoundary", "CAUSALITIES"]
 
 CAUSALITIES = ("admittance", "impedance")
 REALIZATIONS = ("splitting", "state-space")
@@ -257,3 +257,239 @@ class TimoshenkoBoundary:
         """The realised stiffness spring + d s + C (sI - A)^{-1} B at complex s."""
         s = np.asarray(s, dtype=complex)
         return self.spring + self.d * s + self.internal.transfer(s)
+
+
+class EulerBernoulliBoundary:
+    """Time-stepped infinite Euler-Bernoulli beam at a port (Eqs. 72-76).
+
+    K(s) = c s^nu + P(s)/Q(s): the fractional asymptote (nu = 3/2 for the
+    force DOF, 1/2 for the moment DOF, c from Eqs. 43, 44) as a
+    Riemann-Liouville derivative with zero initial history, plus, for b > 0,
+    the rational part of K - c s^nu (Eq. 72; default ``fit_stiffness`` with
+    ``model="euler-bernoulli"``: stable, passive, K_fit(0) = K(0)). For b = 0
+    the fractional term is exact (Eq. 76).
+
+    The port equation is collocated at the step end and solved for the
+    current value (implicit, stable for any h): admittance
+    (k + c D^nu + P/Q) w_n = F_n; impedance F_n = (k + c D^nu + P/Q) w_n.
+    The rational part is advanced exactly with w linear over each step.
+
+    Parameters
+    ----------
+    beam : Beam
+    h : float
+        Time step [s], > 0 (change it only at rest: ``set_step``).
+    dof : {"force", "moment"}
+    causality : {"admittance", "impedance"}
+    spring : float
+        Support spring at the port [N/m] or [N m/rad], >= 0.
+    scheme : {"bdf2", "gl"}
+        Convolution quadrature: BDF2 (second order, default) or
+        Gruenwald-Letnikov (first order).
+    history : {"full", "fast"}
+        Exact full history (reference) or sum-of-exponentials fast history
+        (fixed memory, streaming).
+    history_tol : float
+        Relative tolerance of the fast history's weights, in (0, 1e-2].
+    fit : RationalFit, optional
+        Rational part for b > 0 (default: ``fit_stiffness`` for this beam,
+        weighted for ``spring``); ``fit_options`` go to it.
+    correction : "default", None, "linear" or float
+        Starting correction of the fractional quadrature (see
+        ``FractionalDerivative``); default: "linear" for the impedance port
+        (smooth prescribed w), none for the admittance port.
+
+    Inputs over a step: the load is taken at the step end (``step(F)``: the
+    held value; ``step(F, F_end)``: F_end). Outputs: w [m] and v [m/s]
+    (rotation [rad], rate [rad/s]); v is the BDF2 (or backward, for GL)
+    difference of w.
+    """
+
+    def __init__(self, beam: Beam, *, h: float, dof: str = "force", causality: str = "admittance",
+                 spring: float = 0.0, scheme: str = "bdf2", history: str = "full",
+                 history_tol: float = 1e-8, fit: RationalFit | None = None, correction="default",
+                 **fit_options):
+        from .fractional import FractionalDerivative
+        from .stiffness import asymptotic_coefficient, asymptotic_exponent, check_dof
+
+        if not isinstance(beam, Beam):
+            raise ParameterError(f"beam must be a Beam; received {type(beam).__name__}")
+        dof = check_dof(dof)
+        if causality not in CAUSALITIES:
+            raise ParameterError(f"causality must be one of {CAUSALITIES}; received {causality!r}")
+        unit = "N/m" if dof == "force" else "N m/rad"
+        self.spring = check_real("support spring k", spring, unit, low=0.0)
+        self.h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
+        self.beam, self.dof, self.causality = beam, dof, causality
+        self.scheme, self.history, self.history_tol = scheme, history, history_tol
+        self.c = float(asymptotic_coefficient(beam, model="euler-bernoulli", dof=dof))
+        self.nu = asymptotic_exponent("euler-bernoulli", dof)
+        # starting correction (exact for w = t) for prescribed displacements
+        # (impedance), which are smooth with w(0) = 0. Under a load none: a
+        # correction for the t^nu start of a jump response (correction=nu)
+        # makes pulses worse (measured 5e-2 against 2.7e-4 on Fig. 6), as the
+        # errors of a pulse's two jumps cancel without it
+        if correction == "default":
+            correction = "linear" if causality == "impedance" else None
+        self._correction = correction
+        self._D = FractionalDerivative(self.nu, self.h, scheme=scheme, history=history, tol=history_tol,
+                                       correction=self._correction)
+        if beam.b > 0:
+            if fit is None:
+                fit = fit_stiffness(beam, model="euler-bernoulli", dof=dof, spring=self.spring, h=self.h,
+                                    **fit_options)
+            if fit.model != "euler-bernoulli" or fit.dof != dof:
+                raise ParameterError("fit must be an Euler-Bernoulli fit of the same dof")
+            self.fit = fit
+            self.internal = StateSpace.from_pole_residue(*fit.pole_residue) if fit.pole_residue is not None \
+                else StateSpace.from_rational(fit.P, fit.Q)
+        else:
+            self.fit = None
+            self.internal = None
+        self._discretize()
+        self.reset()
+
+    def _discretize(self):
+        if self.internal is None:
+            self._Phi = self._G0 = self._G1 = self._C = None
+            self._cg1 = 0.0
+            return
+        d = discretize(self.internal.A, self.internal.B, self.h)
+        self._Phi, self._G0, self._G1 = d.Phi, d.G0[:, 0], d.G1[:, 0]
+        self._C = self.internal.C[0]
+        self._cg1 = float(self._C @ self._G1)
+
+    # ------------------------------------------------------------------ state
+    @property
+    def n_states(self) -> int:
+        return 0 if self.internal is None else self.internal.order
+
+    @property
+    def t(self) -> float:
+        return self.n_steps * self.h
+
+    @property
+    def memory_bytes(self) -> int:
+        """Bytes held by the fractional history."""
+        return self._D.memory_bytes
+
+    def reset(self) -> None:
+        self._D.reset()
+        self._x = np.zeros(self.n_states)
+        self._wh = (0.0, 0.0)  # (w_{n-1}, w_n)
+        self._out = (0.0, 0.0)
+        self.n_steps = 0
+
+    def set_step(self, h: float) -> None:
+        """Change the time step; allowed only at rest (after ``reset``)."""
+        h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
+        if self.n_steps != 0:
+            raise InputError(
+                f"time step h [s] cannot change mid-run (from {self.h!r} to {h!r} after "
+                f"{self.n_steps} steps): call reset() first")
+        from .fractional import FractionalDerivative
+
+        D = FractionalDerivative(self.nu, h, scheme=self.scheme, history=self.history, tol=self.history_tol,
+                                 correction=self._correction)
+        self.h, self._D = h, D
+        self._discretize()
+
+    def get_state(self) -> dict:
+        return {"D": self._D.get_state(), "x": self._x.copy(), "wh": self._wh, "out": self._out,
+                "n_steps": self.n_steps, "n_states": self.n_states, "h": self.h}
+
+    def set_state(self, state: dict) -> None:
+        try:
+            x = np.array(state["x"], dtype=float)
+            wh = tuple(float(v) for v in state["wh"])
+            out = tuple(float(v) for v in state["out"])
+            n_steps, n_states, h = int(state["n_steps"]), int(state["n_states"]), float(state["h"])
+            Dst = state["D"]
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputError(f"not a boundary state: {exc}") from None
+        if n_states != self.n_states or x.shape != (self.n_states,) or h != self.h:
+            raise InputError("state belongs to a boundary with another size or time step")
+        saved = self._D.get_state()
+        try:
+            self._D.set_state(Dst)
+        except InputError:
+            self._D.set_state(saved)
+            raise
+        self._x, self._wh, self._out, self.n_steps = x, wh, out, n_steps
+
+    # ---------------------------------------------------------------- stepping
+    def _rational_pred(self):
+        """x_n and v1_n as affine functions of w_n: x = xp + G1 w, v1 = C xp + cg1 w."""
+        if self.internal is None:
+            return None, 0.0
+        w0 = self._wh[1]
+        xp = self._Phi @ self._x + self._G0 * w0 - self._G1 * w0
+        return xp, float(self._C @ xp)
+
+    def _velocity(self, w):
+        w1, w2 = self._wh[1], self._wh[0]
+        if self.scheme == "bdf2" and self.n_steps >= 1:
+            return (3.0 * w - 4.0 * w1 + w2) / (2.0 * self.h)
+        return (w - w1) / self.h
+
+    def _commit(self, w, xp):
+        self._D.push(w)
+        if xp is not None:
+            self._x = xp + self._G1 * w
+        v = self._velocity(w)
+        self._wh = (self._wh[1], w)
+        self.n_steps += 1
+        return v
+
+    def step(self, *args):
+        """Advance one step h; see TimoshenkoBoundary.step for the call forms.
+
+        Admittance returns (w, v); impedance (``step(w_end, v_end)``; v_end is
+        checked but not needed, the fractional term uses the w history)
+        returns the port load. Non-finite inputs raise InputError and leave
+        the state unchanged."""
+        if self.causality == "admittance":
+            if len(args) not in (1, 2):
+                raise InputError("admittance step takes (F) or (F, F_end)")
+            name, unit = ("force F", "N") if self.dof == "force" else ("moment M", "N m")
+            u = _check_input(name, args[0], unit)
+            if len(args) == 2:
+                u = _check_input(name + " at step end", args[1], unit)
+            xp, v1p = self._rational_pred()
+            a = self.spring + self.c * self._D.implicit_coefficient() + self._cg1
+            w = (u - self.c * self._D.history_term() - v1p) / a
+            v = self._commit(w, xp)
+            self._out = (float(w), float(v))
+            return self._out
+        if len(args) != 2:
+            raise InputError("impedance step takes (w_end, v_end)")
+        un = ("displacement w", "m", "velocity v", "m/s") if self.dof == "force" else \
+            ("rotation phi", "rad", "rotation rate phi_dot", "rad/s")
+        w = _check_input(un[0], args[0], un[1])
+        _check_input(un[2], args[1], un[3])
+        xp, v1p = self._rational_pred()
+        F = self.spring * w + self.c * self._D.value(w) + v1p + self._cg1 * w
+        self._commit(w, xp)
+        self._out = (float(F), 0.0)
+        return float(F)
+
+    def run(self, loads, loads_end=None) -> np.ndarray:
+        """Admittance: step through ``loads`` (held per step) and return w after
+        each step, shape (n,) [m] (or [rad])."""
+        if self.causality != "admittance":
+            raise ParameterError("run() is for the admittance causality; use step() for impedance")
+        u = np.asarray(loads, dtype=float) if loads_end is None else np.asarray(loads_end, dtype=float)
+        if u.ndim != 1 or not np.all(np.isfinite(u)):
+            raise InputError("loads [N] must be a finite 1-D array")
+        out = np.empty(u.size)
+        for i in range(u.size):
+            out[i] = self.step(u[i])[0]
+        return out
+
+    def transfer(self, s) -> np.ndarray:
+        """The modelled stiffness spring + c s^nu + P/Q at complex s."""
+        s = np.asarray(s, dtype=complex)
+        out = self.spring + self.c * s**self.nu
+        if self.internal is not None:
+            out = out + self.internal.transfer(s)
+        return out
