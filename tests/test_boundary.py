@@ -150,3 +150,15 @@ def test_set_state_rejects_wrong_shape(beam_b):
     other = TimoshenkoBoundary.from_beam(beam_b, order=7, h=H)
     with pytest.raises(InputError, match="internal variables"):
         bd.set_state(other.get_state())
+
+
+def test_timoshenko_step_change_only_at_rest(beam_b):
+    bd = TimoshenkoBoundary.from_beam(beam_b, order=6, h=H)
+    bd.step(1e3)
+    with pytest.raises(InputError, match=r"cannot change mid-run"):
+        bd.set_step(2 * H)
+    assert bd.h == H and bd.n_steps == 1
+    bd.reset()
+    bd.set_step(2 * H)
+    ref = TimoshenkoBoundary(bd.fit, h=2 * H)
+    assert bd.step(1e3) == ref.step(1e3)

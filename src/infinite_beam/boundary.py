@@ -41,7 +41,17 @@ REALIZATIONS = ("splitting", "state-space")
 
 
 def _check_input(name, value, unit):
-    return check_real(name, value, unit, error=InputError)
+    """Fast path for the per-step inputs; the full check (and message) on failure."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        v = None
+    if v is None or v != v or v in (_INF, -_INF) or isinstance(value, (bool, str)):
+        return check_real(name, value, unit, error=InputError)
+    return v
+
+
+_INF = float("inf")
 
 
 class TimoshenkoBoundary:
@@ -163,6 +173,17 @@ class TimoshenkoBoundary:
     def t(self) -> float:
         """Time since the last reset [s]."""
         return self.n_steps * self.h
+
+    def set_step(self, h: float) -> None:
+        """Change the time step (re-discretises); allowed only at rest (after ``reset``)."""
+        h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
+        if self.n_steps != 0:
+            raise InputError(
+                f"time step h [s] cannot change mid-run (from {self.h!r} to {h!r} after "
+                f"{self.n_steps} steps): call reset() first")
+        self._disc = discretize(self._A, self._B, h)
+        self.h = h
+        self._Phi, self._G0, self._G1 = self._disc.Phi, self._disc.G0[:, 0], self._disc.G1[:, 0]
 
     def get_state(self) -> dict:
         """A copy of the full state (restoring it continues bit-identically)."""

@@ -39,6 +39,9 @@ EPILOG_RESPONSE = """examples:
       --dt 1e-7 --t-end 4.5e-3 --out m7.csv
   infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
       --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv
+  # Fig. 6: the Euler-Bernoulli beam (fractional derivative, fast history)
+  infinite-beam response --model euler-bernoulli --b 0 --spring 5e8 --t-end 5e-3 \\
+      --history fast --history-tol 1e-8 --out eb.csv
 """
 
 
@@ -163,12 +166,15 @@ def cmd_response(a):
         r = exact_response(beam, load, model=a.model, dof=a.dof, spring=a.spring, t_end=a.t_end, dt=a.dt)
         _write_csv(a.out, ["t", col], [r.t, r.w])
         return 0
-    if a.model != "timoshenko":
-        raise InfiniteBeamError(
-            "the time-stepped boundary is available for --model timoshenko; "
-            "use --exact for the Euler-Bernoulli yardstick")
-    fit = _make_fit(a, beam, spring=a.spring, h=a.dt)
-    bd = TimoshenkoBoundary(fit, h=a.dt, spring=a.spring, realization=a.realization)
+    if a.model == "euler-bernoulli":
+        from .boundary import EulerBernoulliBoundary
+
+        fit = _make_fit(a, beam, spring=a.spring, h=a.dt) if beam.b > 0 else None
+        bd = EulerBernoulliBoundary(beam, h=a.dt, dof=a.dof, spring=a.spring, scheme=a.scheme,
+                                    history=a.history, history_tol=a.history_tol, fit=fit)
+    else:
+        fit = _make_fit(a, beam, spring=a.spring, h=a.dt)
+        bd = TimoshenkoBoundary(fit, h=a.dt, spring=a.spring, realization=a.realization)
     n = int(round(a.t_end / a.dt))
     t = a.dt * np.arange(n + 1)
     F = load(t[:-1] + 0.5 * a.dt)  # held value per step: exact for a pulse on the grid
@@ -225,6 +231,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--dt", type=float, default=1e-7, help="time step [s] (default 1e-7)")
     r.add_argument("--t-end", type=float, default=4.5e-3, help="end time [s] (default 4.5e-3)")
     r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
+    r.add_argument("--scheme", choices=("bdf2", "gl"), default="bdf2",
+                   help="Euler-Bernoulli: fractional quadrature, BDF2 (order 2) or Gruenwald-Letnikov (order 1)")
+    r.add_argument("--history", choices=("full", "fast"), default="fast",
+                   help="Euler-Bernoulli: exact full history or sum-of-exponentials fast history (default)")
+    r.add_argument("--history-tol", type=float, default=1e-8,
+                   help="Euler-Bernoulli: relative tolerance of the fast history, (0, 1e-2] (default %(default)g)")
     r.add_argument("--realization", choices=("state-space", "splitting"), default="state-space",
                    help="realisation of the rational part (default %(default)s)")
     r.add_argument("--out", help="CSV file (default: stdout)")

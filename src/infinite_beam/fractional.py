@@ -22,7 +22,8 @@ second truncated where 3^-k < 1e-19), never from dense matrices.
 
 History. ``history="full"`` keeps every past value and sums exactly (cost
 O(n) per step, memory O(n)). ``history="fast"`` keeps the last n0 = 32 values
-and a sum of exponentials for the rest (fixed memory, streaming): both weight
+and a sum of exponentials for the rest (fixed memory, streaming; one dot
+product and three vector updates per step): both weight
 sequences have the exact representation
 
     omega_j = -(sin(pi nu)/pi) int_0^Y g(y) e^{-j y} dy,
@@ -169,6 +170,11 @@ class FractionalDerivative:
         if history == "fast":
             self._amp, self._rate = soe_weights(self.nu, scheme, self.tol)
             self._rate_n0 = self._rate**N_LOCAL
+            L = self._amp.size
+            # one state vector z = [S (L), w_{n-31} .. w_n (N_LOCAL)] and one
+            # weight vector, so the history term is a single dot product
+            self._coef = np.concatenate([self._amp, [0.0], self._w_local[N_LOCAL - 1:0:-1]])
+            self._L = L
         else:
             self._weights = cq_weights(self.nu, 1024, scheme)
         self.reset()
@@ -177,8 +183,7 @@ class FractionalDerivative:
     def reset(self) -> None:
         self.n = 0  # number of values pushed after w_0 = 0
         if self.history == "fast":
-            self._ring = np.zeros(N_LOCAL)  # ring[k % N_LOCAL] = w_k (k >= 1)
-            self._S = np.zeros(self._amp.size)
+            self._z = np.zeros(self._L + N_LOCAL)
         else:
             self._w = np.zeros(1024)  # w[k] = w_k, w[0] = 0
         self._w1 = 0.0
@@ -190,7 +195,7 @@ class FractionalDerivative:
     def memory_bytes(self) -> int:
         """Bytes held by the history (arrays only, the correction's included)."""
         if self.history == "fast":
-            own = self._ring.nbytes + self._S.nbytes + self._amp.nbytes + self._rate.nbytes
+            own = self._z.nbytes + self._coef.nbytes + self._rate.nbytes + self._rate_n0.nbytes
         else:
             own = self._w.nbytes + self._weights.nbytes
         return own + (self._shadow.memory_bytes if self._shadow is not None else 0)
@@ -200,8 +205,7 @@ class FractionalDerivative:
               "nu": self.nu, "correction": self.correction,
               "shadow": self._shadow.get_state() if self._shadow is not None else None}
         if self.history == "fast":
-            st["ring"] = self._ring.copy()
-            st["S"] = self._S.copy()
+            st["z"] = self._z.copy()
         else:
             st["w"] = self._w[: self.n + 1].copy()
         return st
@@ -216,10 +220,10 @@ class FractionalDerivative:
             raise InputError("state belongs to another history mode, step, scheme or order")
         n = int(st["n"])
         if self.history == "fast":
-            ring, S = np.array(st["ring"], dtype=float), np.array(st["S"], dtype=float)
-            if ring.shape != self._ring.shape or S.shape != self._S.shape:
+            z = np.array(st["z"], dtype=float)
+            if z.shape != self._z.shape:
                 raise InputError("fast-history state has the wrong size")
-            self._ring, self._S = ring, S
+            self._z = z
         else:
             w = np.array(st["w"], dtype=float)
             if w.shape != (n + 1,):
@@ -264,14 +268,8 @@ class FractionalDerivative:
             self._ensure_weights(n + 1)
             hist = float(np.dot(self._weights[1:n], self._w[n - 1:0:-1])) if n > 1 else 0.0
         else:
-            m = min(n - 1, N_LOCAL - 1)
-            if m > 0:
-                idx = (n - np.arange(1, m + 1)) % N_LOCAL
-                hist = float(np.dot(self._w_local[1:m + 1], self._ring[idx]))
-            else:
-                hist = 0.0
-            if n > N_LOCAL:
-                hist += float(np.dot(self._amp, self._S))
+            # values before t_1 are zero, and so is S until step N_LOCAL
+            hist = float(self._coef @ self._z)
         out = self.scale * hist
         if self.correction is not None and n >= 2:
             out += self._correction_coefficient(n) * self._w1
@@ -285,10 +283,13 @@ class FractionalDerivative:
                 self._w = np.concatenate([self._w, np.zeros(self._w.size)])
             self._w[n] = w_n
         else:
-            self._ring[n % N_LOCAL] = w_n
-            if n + 1 > N_LOCAL:
-                # S(n+1) = r S(n) + r^n0 w_{n+1-n0}, ready for the next history term
-                self._S = self._rate * self._S + self._rate_n0 * self._ring[(n + 1 - N_LOCAL) % N_LOCAL]
+            z, L = self._z, self._L
+            z[L:-1] = z[L + 1:]
+            z[-1] = w_n
+            # S(n+1) = r S(n) + r^n0 w_{n+1-n0}, ready for the next history term
+            S = z[:L]
+            S *= self._rate
+            S += self._rate_n0 * z[L]
         if n == 1:
             self._w1 = w_n
         if self._shadow is not None:

@@ -13,15 +13,15 @@ from pathlib import Path
 import numpy as np
 
 from .beam import uic60
-from .boundary import TimoshenkoBoundary
+from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
 from .fitting import compliance_error, fit_paper, fit_stiffness
 from .loads import rectangular_pulse
 from .realization import split_continued_fraction
 from .stiffness import asymptotic_stiffness, dynamic_stiffness
 from .yardstick import exact_response, relative_l2_error
 
-__all__ = ["TABLE1_PAPER", "TARGETS", "table1", "fig5_responses", "fit_comparison", "target_errors",
-           "reproduce_paper"]
+__all__ = ["TABLE1_PAPER", "TARGETS", "table1", "fig5_responses", "fig6_responses", "fit_comparison",
+           "target_errors", "reproduce_paper"]
 
 #: Table 1 of the paper (M = 5, b = 0, P0 = 0); signs as printed where the
 #: text kept them, otherwise the signs this library's fit reproduces.
@@ -76,6 +76,38 @@ TARGETS = {
     "moment, b = 0, k = 0": (0.0, 0.0, "moment"),
     "moment, b = 4.375e6, k = 0": (4.375e6, 0.0, "moment"),
 }
+
+
+def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) -> dict:
+    """Fig. 6: Euler-Bernoulli (Eq. 83) against Timoshenko on the Fig. 2 system.
+
+    Returns a dict with ``t`` [s], the yardsticks ``exact_eb``, ``exact_t``
+    and the time-stepped ``eb_gl``, ``eb_bdf2`` (fast history) and
+    ``timoshenko`` (default fit) [m], and their relative L2 errors ``errors``.
+    """
+    beam = uic60(b=0.0)
+    k = FIG5["spring"]
+    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+    out = {}
+    ref_e = exact_response(beam, load, model="euler-bernoulli", spring=k, t_end=t_end, dt=h)
+    ref_t = exact_response(beam, load, model="timoshenko", spring=k, t_end=t_end, dt=h)
+    n = ref_e.t.size - 1
+    F = load(h * np.arange(n) + 0.5 * h)
+    for scheme in ("gl", "bdf2"):
+        if progress:
+            progress(f"  Euler-Bernoulli, {scheme}, fast history ({n} steps)")
+        bd = EulerBernoulliBoundary(beam, h=h, spring=k, scheme=scheme, history="fast")
+        out[f"eb_{scheme}"] = np.concatenate([[0.0], bd.run(F)])
+    if progress:
+        progress(f"  Timoshenko, default fit ({n} steps)")
+    bd = TimoshenkoBoundary(fit_stiffness(beam, spring=k), h=h, spring=k)
+    out["timoshenko"] = np.concatenate([[0.0], bd.run(F)])
+    out["errors"] = {"eb_gl": relative_l2_error(out["eb_gl"], ref_e.w),
+                     "eb_bdf2": relative_l2_error(out["eb_bdf2"], ref_e.w),
+                     "timoshenko": relative_l2_error(out["timoshenko"], ref_t.w),
+                     "eb_vs_timoshenko_exact": relative_l2_error(ref_e.w, ref_t.w)}
+    out.update(t=ref_e.t, exact_eb=ref_e.w, exact_t=ref_t.w, timoshenko_order=bd.fit.order)
+    return out
 
 
 def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"]):
@@ -165,7 +197,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
             plt = None
 
     # ---------------------------------------------------------------- Table 1
-    progress("[1/6] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
+    progress("[1/7] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
     fit, sp = table1()
     rows = []
     lines = [f"{'i':>2} {'P_(i-1)':>12} {'paper':>12} {'Q_i':>12} {'paper':>12} "
@@ -183,7 +215,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                                   "S0_im1_paper", "S1_im1", "S1_im1_paper"], np.array(rows).T)
 
     # ------------------------------------------------------------------ Fig. 3
-    progress("[2/6] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
+    progress("[2/7] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
     beam_b = uic60()
     fig3 = {}
     for tag, wmax in (("3a", 400.0), ("3b", 70000.0)):
@@ -195,7 +227,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                  [w, KT.real, KT.imag, KE.real, KE.imag])
 
     # ------------------------------------------------------------------ Fig. 4
-    progress("[3/6] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
+    progress("[3/7] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
     beam0 = uic60(b=0.0)
     w4 = np.linspace(0.0, 80000.0, 1601)
     H = dynamic_stiffness(beam0, w4) - asymptotic_stiffness(beam0, w4)
@@ -205,7 +237,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
              [w4, H.real, H.imag, R4[5].real, R4[5].imag, R4[7].real, R4[7].imag])
 
     # ------------------------------------------------------------------ Fig. 5
-    progress("[4/6] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
+    progress("[4/7] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
     progress("  exact yardstick (inverse FFT of F/(k + K_F))")
     t, exact, stepped = fig5_responses(progress=progress)
     errors = {M: relative_l2_error(w, exact) for M, w in stepped.items()}
@@ -221,8 +253,20 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
                  f"{f.fit_error:>10.4f}")
     progress(f"  yardstick peak {peak:.4e} m at t = {t[np.argmax(np.abs(exact))] * 1e3:.4f} ms")
 
+    # ------------------------------------------------------------------ Fig. 6
+    progress("[5/7] Fig. 6: Euler-Bernoulli (Eq. 83) vs Timoshenko, k = 5e8 N/m, 0-5 ms")
+    f6 = fig6_responses(progress=progress)
+    _savecsv(out / "fig6.csv", ["t", "exact_eb", "exact_timoshenko", "eb_gl", "eb_bdf2", "timoshenko"],
+             [f6["t"], f6["exact_eb"], f6["exact_t"], f6["eb_gl"], f6["eb_bdf2"], f6["timoshenko"]])
+    e6 = f6["errors"]
+    progress(f"  relative L2 error against the yardstick: Euler-Bernoulli GL {e6['eb_gl']:.2e}, "
+             f"BDF2 {e6['eb_bdf2']:.2e}; Timoshenko (M = {f6['timoshenko_order']}) {e6['timoshenko']:.2e}")
+    pk_e, pk_t = np.max(f6["exact_eb"]), np.max(f6["exact_t"])
+    progress(f"  exact peaks: Euler-Bernoulli {pk_e:.4e} m, Timoshenko {pk_t:.4e} m; the two beam models "
+             f"differ by {e6['eb_vs_timoshenko_exact']:.3f} (relative L2)")
+
     # ------------------------------------------------- fits beyond the paper
-    progress("[5/6] fits beyond the paper, Fig. 5 system: method x M")
+    progress("[6/7] fits beyond the paper, Fig. 5 system: method x M")
     comp = fit_comparison(progress=progress)
     progress(f"  {'method':>6} {'M':>3} {'compliance err':>14} {'time err':>10} {'stab. margin':>12} "
              f"{'pass. margin':>12} {'K_fit(0) [N/m]':>15} {'passive':>7} {'fit [s]':>7}")
@@ -236,7 +280,7 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         fh.write("method," + ",".join(keys) + ",passive\n")
         for r in comp:
             fh.write(r["method"] + "," + ",".join(f"{r[k]:.6g}" for k in keys) + f",{int(r['passive'])}\n")
-    progress("[6/6] default fit (vector fitting, order auto, tol 5e-4) on the target cases, 0-4.5 ms")
+    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4) on the target cases, 0-4.5 ms")
     targ = target_errors(progress=progress)
     progress(f"  {'case':<28} {'M':>3} {'fit err':>9} {'time err':>9} {'tol met':>7} {'passive':>7}")
     for r in targ:
@@ -255,10 +299,31 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
         w_vf = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
         _plot_improved(plt, out, t, exact, stepped[8], w_vf, bd.fit.order)
-        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png, fig5_improved.png)")
+        _plot_fig6(plt, out, f6)
+        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png, fig5_improved.png, "
+                 "fig6.png)")
     progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
     return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
-            "stepped": stepped, "comparison": comp, "targets": targ}
+            "stepped": stepped, "comparison": comp, "targets": targ, "fig6": f6}
+
+
+def _plot_fig6(plt, out, f6):
+    t = f6["t"] * 1e3
+    e = f6["errors"]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.plot(t, f6["exact_t"] * 1e6, "k-", lw=2.2, label="Timoshenko, exact")
+    ax.plot(t, f6["timoshenko"] * 1e6, "c:", lw=2,
+            label=f"Timoshenko, stepped (M = {f6['timoshenko_order']}): {e['timoshenko']:.1e}")
+    ax.plot(t, f6["exact_eb"] * 1e6, "r-", lw=2.2, alpha=0.6, label="Euler-Bernoulli, exact")
+    ax.plot(t, f6["eb_bdf2"] * 1e6, "b--", lw=1.2, label=f"Euler-Bernoulli, BDF2 fast history: {e['eb_bdf2']:.1e}")
+    ax.set_xlabel("time t [ms]")
+    ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
+    ax.set_title("Fig. 6: beam models on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "fig6.png", dpi=120)
+    plt.close(fig)
 
 
 def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
