@@ -59,6 +59,15 @@ def test_response_stepped_and_exact(tmp_path):
     assert 0.01 < err(wc) < 0.2
 
 
+def test_response_euler_bernoulli(tmp_path):
+    common = ["response", "--model", "euler-bernoulli", "--b", "0", "--spring", "5e8", "--t-end", "1e-3"]
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    assert main(common + ["--history", "fast", "--out", str(a)]) == 0
+    assert main(common + ["--exact", "--out", str(b)]) == 0
+    wa, wb = (np.loadtxt(f, delimiter=",", skiprows=1)[:, 1] for f in (a, b))
+    assert np.linalg.norm(wa - wb) / np.linalg.norm(wb) < 1e-3  # measured 2.7e-4 over 5 ms
+
+
 def test_response_moment_header(tmp_path):
     out = tmp_path / "m.csv"
     assert main(["response", "--dof", "moment", "--b", "0", "--order", "5", "--spring", "1e6",
@@ -74,7 +83,8 @@ def test_response_moment_header(tmp_path):
     (["stiffness", "--omega-max", "-5", "--omega-step", "1"], r"--omega-max and --omega-step \[rad/s\]"),
     (["response", "--spring", "-1", "--t-end", "1e-5"], r"support spring k \[N/m\].*received -1.0"),
     (["response", "--horizon", "0", "--t-end", "1e-5"], r"fit horizon \[s\].*received 0.0"),
-    (["response", "--model", "euler-bernoulli", "--t-end", "1e-5"], r"use --exact"),
+    (["response", "--model", "euler-bernoulli", "--b", "0", "--history-tol", "0.5", "--t-end", "1e-5"],
+     r"history tolerance history_tol \[-\] must be finite and in \(0, 0.01\]; received 0.5"),
     (["response", "--dt", "0", "--t-end", "1e-5", "--exact"], r"time step dt \[s\]"),
 ])
 def test_cli_errors(argv, match, capsys):

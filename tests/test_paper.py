@@ -23,7 +23,14 @@ def test_paper_command_writes_everything(tmp_path, capsys):
     for name in ("fig3a", "fig3b", "fig4", "fig5"):
         assert (tmp_path / f"{name}.csv").stat().st_size > 0
         assert (tmp_path / f"{name}.png").stat().st_size > 10_000
-    assert "rel. L2 error" in out and "[6/6]" in out
+    assert "rel. L2 error" in out and "[7/7]" in out
+    f6 = np.loadtxt(tmp_path / "fig6.csv", delimiter=",", skiprows=1)
+    assert (tmp_path / "fig6.png").stat().st_size > 10_000
+    # Fig. 6: EB (BDF2, fast history) and Timoshenko against their yardsticks
+    # (measured 2.75e-4 and 3.7e-4)
+    for stepped, exact in ((4, 1), (5, 2)):
+        assert np.linalg.norm(f6[:, stepped] - f6[:, exact]) / np.linalg.norm(f6[:, exact]) < 1e-3
+    assert f6[:, 1].max() > f6[:, 2].max()  # the EB beam has the larger extremes (paper)
     fits = np.genfromtxt(tmp_path / "fits.csv", delimiter=",", names=True, dtype=None, encoding=None)
     vf8 = fits[(fits["method"] == "vf") & (fits["M"] == 8)][0]
     assert vf8["time_error"] < 1e-3 and vf8["passive"] == 1  # measured 3.6e-4
