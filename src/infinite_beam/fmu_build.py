@@ -1,0 +1,64 @@
+"""Build the FMUs (pythonfmu) from the thin shells under ``fmu/``.
+
+The FMU bundles this package in its resources (plus ``requirements.txt``
+naming numpy and scipy), so the target needs only Python with numpy and
+scipy; infinite-beam itself need not be installed there.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from .exceptions import ParameterError
+
+__all__ = ["FMU_NAMES", "fmu_dir", "build_fmu"]
+
+#: causality -> (slave script, model identifier)
+FMU_NAMES = {
+    "admittance": ("infinite_beam_admittance.py", "InfiniteBeam"),
+    "impedance": ("infinite_beam_impedance.py", "InfiniteBeamImpedance"),
+}
+
+
+def fmu_dir() -> Path:
+    """The ``fmu/`` folder of the source tree (the slave scripts)."""
+    d = Path(__file__).resolve().parents[2] / "fmu"
+    if not (d / FMU_NAMES["admittance"][0]).is_file():
+        raise ParameterError(
+            f"the FMU slave scripts are not at {d}: build-fmu needs the infinite-beam source tree "
+            "(pip install -e . from a clone)")
+    return d
+
+
+def build_fmu(causality: str = "admittance", out=None) -> Path:
+    """Build ``InfiniteBeam.fmu`` (admittance) or ``InfiniteBeamImpedance.fmu``.
+
+    Parameters
+    ----------
+    causality : {"admittance", "impedance"}
+    out : path, optional
+        Target file (``.fmu``) or folder; default ``fmu/dist/<name>.fmu``.
+
+    Returns
+    -------
+    Path of the FMU.
+    """
+    import warnings
+
+    if causality not in FMU_NAMES:
+        raise ParameterError(f"causality must be one of {tuple(FMU_NAMES)}; received {causality!r}")
+    from pythonfmu import FmuBuilder
+
+    script, name = FMU_NAMES[causality]
+    src = fmu_dir()
+    out = Path(out) if out is not None else src / "dist" / f"{name}.fmu"
+    if out.suffix != ".fmu":
+        out = out / f"{name}.fmu"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    package = Path(__file__).resolve().parent
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        path = FmuBuilder.build_FMU(
+            src / script, dest=out, project_files=[package, src / "resources" / "requirements.txt"],
+            canGetAndSetFMUstate=True, canSerializeFMUstate=True,
+            canHandleVariableCommunicationStepSize=True)
+    return Path(path)

@@ -1,0 +1,138 @@
+"""Validation harness for the FMUs, driven by fmpy.
+
+Stage "validation harness". ``validate(path)`` runs fmpy's structural
+validation, then simulates the paper's systems through the FMU with fmpy and
+compares with the exact yardstick (reported) and with the library's own
+boundary object under the same inputs (must agree to 1e-12 relative: the
+FMU adds no error). Returns the problems found and a table of results.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .beam import uic60
+from .exceptions import ParameterError
+from .loads import rectangular_pulse
+from .yardstick import exact_response, relative_l2_error
+
+__all__ = ["FIG5_START", "FIG6_START", "simulate", "validate"]
+
+H = 1e-7
+#: start values that turn the default FMU into the paper's Fig. 5 / Fig. 6 systems
+FIG5_START = {"model": 1, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
+FIG6_START = {"model": 2, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6, "history": 1}
+AGREEMENT = 1e-12
+
+
+def _kind(path) -> str:
+    from fmpy import read_model_description
+
+    md = read_model_description(str(path))
+    names = {v.name for v in md.modelVariables if v.causality == "input"}
+    if {"F", "M"} <= names:
+        return "admittance"
+    if {"w", "v", "phi", "phi_dot"} <= names:
+        return "impedance"
+    raise ParameterError(f"{path} is not an infinite-beam FMU (inputs {sorted(names)})")
+
+
+def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=None, outputs=None):
+    """fmpy co-simulation with communication step dt; returns the result array."""
+    from fmpy import simulate_fmu
+
+    return simulate_fmu(str(path), start_values=start_values, stop_time=t_end, output_interval=dt,
+                        step_size=dt, input=inputs, output=outputs, validate=False)
+
+
+def _library_admittance(model, t_end):
+    from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
+    from .fitting import fit_stiffness
+
+    beam = uic60(b=0.0)
+    load = rectangular_pulse(1.0, 1e-6)
+    n = int(round(t_end / H))
+    F = load((np.arange(n) + 0.5) * H)
+    if model == 1:
+        bd = TimoshenkoBoundary(fit_stiffness(beam, order=8, spring=5e8), h=H, spring=5e8)
+    else:
+        bd = EulerBernoulliBoundary(beam, h=H, spring=5e8, history="fast")
+    return np.concatenate([[0.0], bd.run(F)])
+
+
+def validate(path, *, progress=print) -> tuple[list, list]:
+    """Validate an infinite-beam FMU.
+
+    Returns
+    -------
+    problems : list of str
+        Empty if everything passed.
+    rows : list of dict
+        One per simulated case: name, error vs yardstick, difference vs library.
+    """
+    from fmpy.validation import validate_fmu
+
+    progress = progress or (lambda *_: None)
+    path = Path(path)
+    problems = []
+    if not path.is_file():
+        return [f"no such FMU: {path}"], []
+    progress(f"fmpy structural validation of {path.name}")
+    problems += [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
+    kind = _kind(path)
+    beam = uic60(b=0.0)
+    load = rectangular_pulse(1.0, 1e-6)
+    rows = []
+    if kind == "admittance":
+        for name, sv, model, t_end in (("Fig. 5 (Timoshenko)", FIG5_START, 1, 4.5e-3),
+                                       ("Fig. 6 (Euler-Bernoulli)", FIG6_START, 2, 5e-3)):
+            progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
+            res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
+            w = np.asarray(res["w"])
+            ref = exact_response(beam, load, model="timoshenko" if model == 1 else "euler-bernoulli",
+                                 spring=5e8, t_end=t_end, dt=H)
+            lib = _library_admittance(model, t_end)
+            n = min(w.size, ref.w.size)
+            err = relative_l2_error(w[:n], ref.w[:n])
+            diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
+            rows.append(dict(case=name, error=err, library_difference=diff, t=np.asarray(res["time"])[:n],
+                             w=w[:n], w_exact=ref.w[:n], energy=float(res["energy"][-1])))
+            if diff > AGREEMENT:
+                problems.append(f"{name}: FMU differs from the library boundary by {diff:.3g} (> {AGREEMENT:g})")
+            if err > 1e-3:
+                problems.append(f"{name}: error against the yardstick {err:.3g} > 1e-3")
+    else:
+        from .boundary import TimoshenkoBoundary
+        from .fitting import fit_stiffness
+
+        from .loads import raised_cosine_pulse
+
+        t_end = 4.5e-3
+        progress("simulating the Fig. 5 system (b = 0, k = 5e8) through the impedance FMU, driven by the "
+                 "exact w(t) under a raised-cosine pulse (1 N s over 20 us)")
+        smooth = raised_cosine_pulse(1.0, 2e-5, H)
+        ref = exact_response(beam, smooth, spring=5e8, t_end=t_end, dt=H)
+        v = np.gradient(ref.w, ref.t)
+        sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
+                                          ("phi_dot", float)])
+        sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
+        res = simulate(path, {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig, outputs=["F", "energy"])
+        F = np.asarray(res["F"])
+        bd = TimoshenkoBoundary(fit_stiffness(beam, order=8, spring=5e8), h=H, spring=5e8,
+                                causality="impedance")
+        # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
+        # the step end (see fmu_port): the port force lags the load by one step
+        lib = np.array([0.0] + [bd.step(ref.w[i], v[i]) for i in range(0, ref.t.size - 1)])
+        n = min(F.size, lib.size)
+        diff = float(np.max(np.abs(F[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
+        F_exact = np.concatenate([[0.0], smooth(ref.t[:-1])])[:n]  # the applied load, one step later
+        err = relative_l2_error(F[:n], F_exact)
+        rows.append(dict(case="Fig. 5 system, impedance port (w from the yardstick)", error=err,
+                         library_difference=diff, t=np.asarray(res["time"])[:n], F=F[:n], F_exact=F_exact,
+                         energy=float(res["energy"][-1])))
+        if diff > AGREEMENT:
+            problems.append(f"impedance: FMU differs from the library boundary by {diff:.3g} (> {AGREEMENT:g})")
+        if err > 1e-2:
+            problems.append(f"impedance: port force {err:.3g} from the applied load (relative L2) > 1e-2")
+    return problems, rows
