@@ -186,6 +186,75 @@ def cmd_response(a):
     return 0
 
 
+def cmd_build_fmu(a):
+    from .fmu_build import build_fmu
+
+    path = build_fmu(a.causality, a.out)
+    print(path)
+    return 0
+
+
+def cmd_validate_fmu(a):
+    from .fmu_validation import validate
+
+    problems, rows = validate(a.path)
+    if rows:
+        print(f"{'case':<52} {'error vs yardstick':>19} {'max |FMU - library| / peak':>27}")
+        for r in rows:
+            print(f"{r['case']:<52} {r['error']:>19.3e} {r['library_difference']:>27.3e}")
+    for p in problems:
+        print(f"problem: {p}")
+    print(f"{len(problems)} problem(s)")
+    return len(problems)
+
+
+def cmd_demo(a):
+    from pathlib import Path
+
+    from .fmu_build import build_fmu
+    from .fmu_validation import validate
+
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    n_problems = 0
+    results = {}
+    for causality in ("admittance", "impedance"):
+        print(f"building the {causality} FMU")
+        path = build_fmu(causality)
+        print(f"  {path}")
+        problems, rows = validate(path)
+        results[causality] = rows
+        for r in rows:
+            print(f"  {r['case']}: error against the exact yardstick {r['error']:.3e}, "
+                  f"FMU vs library {r['library_difference']:.1e}")
+        for p in problems:
+            print(f"  problem: {p}")
+        n_problems += len(problems)
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover
+        print("matplotlib not installed (pip install 'infinite-beam[plot]'): no plot")
+    else:
+        fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
+        for ax, r in zip(axs, results["admittance"]):
+            ax.plot(r["t"] * 1e3, r["w_exact"] * 1e6, "k-", lw=2.2, label="exact (yardstick)")
+            ax.plot(r["t"] * 1e3, r["w"] * 1e6, "--", label=f"FMU through fmpy: {r['error']:.1e}")
+            ax.set_xlabel("time t [ms]")
+            ax.set_ylabel("w(0, t) [10⁻⁶ m]")
+            ax.set_title(f"InfiniteBeam.fmu, {r['case']}")
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(out / "demo_fmu.png", dpi=120)
+        plt.close(fig)
+        print(f"plot: {out / 'demo_fmu.png'}")
+    print(f"{n_problems} problem(s)")
+    return n_problems
+
+
 def cmd_paper(a):
     from .paper import reproduce_paper
 
@@ -242,7 +311,26 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_response)
 
-    q = sub.add_parser("paper", help="reproduce Table 1 and Figs. 3-5 of the paper, with errors")
+    bf = sub.add_parser("build-fmu", help="build the FMU (FMI 2.0 co-simulation, pythonfmu)",
+                        epilog="examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
+                               "impedance --out /tmp/InfiniteBeamImpedance.fmu",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    bf.add_argument("--causality", choices=("admittance", "impedance"), default="admittance")
+    bf.add_argument("--out", help="FMU file or folder (default fmu/dist/InfiniteBeam[Impedance].fmu)")
+    bf.set_defaults(execute=cmd_build_fmu)
+
+    vf = sub.add_parser("validate-fmu", help="fmpy validation + Figs. 5/6 through the FMU; exit status = "
+                                             "number of problems",
+                        epilog="example:\n  infinite-beam validate-fmu fmu/dist/InfiniteBeam.fmu",
+                        formatter_class=argparse.RawDescriptionHelpFormatter)
+    vf.add_argument("path", help="the FMU")
+    vf.set_defaults(execute=cmd_validate_fmu)
+
+    dm = sub.add_parser("demo", help="build both FMUs, validate them, plot FMU output against the yardstick")
+    dm.add_argument("--out", default="demo_out", help="folder for the plot (default %(default)s)")
+    dm.set_defaults(execute=cmd_demo)
+
+    q = sub.add_parser("paper", help="reproduce Table 1 and Figs. 3-6 of the paper, with errors")
     q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
     q.add_argument("--no-plots", action="store_true", help="CSV files only")
     q.set_defaults(execute=cmd_paper)

@@ -16,6 +16,7 @@ __all__ = ["FMU_NAMES", "fmu_dir", "build_fmu"]
 FMU_NAMES = {
     "admittance": ("infinite_beam_admittance.py", "InfiniteBeam"),
     "impedance": ("infinite_beam_impedance.py", "InfiniteBeamImpedance"),
+    "wheel": ("ib_wheel_contact.py", "WheelOnContactSpring"),  # coupling partner for tests/examples
 }
 
 
@@ -34,7 +35,8 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
 
     Parameters
     ----------
-    causality : {"admittance", "impedance"}
+    causality : {"admittance", "impedance", "wheel"}
+        "wheel" builds the coupling partner ``WheelOnContactSpring.fmu``.
     out : path, optional
         Target file (``.fmu``) or folder; default ``fmu/dist/<name>.fmu``.
 

@@ -93,8 +93,8 @@ _SCHEMES = {1: "bdf2", 2: "gl"}
 def _check_int(name, value, unit, allowed, desc):
     ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and int(value) in allowed
     if not ok:
-        rng = f"[{min(allowed)}, {max(allowed)}]" if len(allowed) > 3 else str(set(allowed))
-        raise ParameterError(f"{name} [{unit}] ({desc}) must be an integer in {rng}; received {value!r}")
+        rng = f"[{min(allowed)}, {max(allowed)}]" if len(allowed) > 3 else "{" + ", ".join(map(str, allowed)) + "}"
+        raise ParameterError(f"parameter {name} ({desc}) [{unit}] must be an integer in {rng}; received {value!r}")
     return int(value)
 
 
@@ -130,7 +130,7 @@ class PortModel:
             if typ == "Integer":
                 out[name] = _check_int(name, v, unit, rng, desc)
             else:
-                out[name] = check_real(name, v, unit, **rng)
+                out[name] = check_real(f"parameter {name} ({desc})", v, unit, **rng)
         return out
 
     def initialize(self) -> None:

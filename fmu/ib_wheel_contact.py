@@ -1,0 +1,52 @@
+"""FMI 2.0 co-simulation slave: a wheel on a contact spring (coupling partner
+of InfiniteBeam in the tests and examples). A thin shell over
+``infinite_beam.coupling.WheelContact``: input w_rail [m]; outputs F_contact
+[N] (force on the rail), x [m], x_dot [m/s]."""
+from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+from pythonfmu.enums import Fmi2Status
+
+from infinite_beam.coupling import WHEEL_PARAMETERS, WheelContact
+
+
+class WheelOnContactSpring(Fmi2Slave):
+    author = "infinite-beam"
+    description = "Wheel mass on a linear contact spring, excited by a force pulse and/or an irregularity"
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.params = {k: v[0] for k, v in WHEEL_PARAMETERS.items()}
+        self.w_rail = 0.0
+        self.wheel = None
+        for name, (_, unit, desc, _) in WHEEL_PARAMETERS.items():
+            self.register_variable(Real(
+                name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
+                description=f"{desc} [{unit}]", getter=(lambda n=name: self.params[n]),
+                setter=(lambda v, n=name: self.params.__setitem__(n, v))))
+        self.register_variable(Real("w_rail", causality=Fmi2Causality.input,
+                                    variability=Fmi2Variability.continuous,
+                                    description="rail displacement under the wheel [m]"))
+        for name, desc in (("F_contact", "contact force on the rail [N]"), ("x", "wheel displacement [m]"),
+                           ("x_dot", "wheel velocity [m/s]")):
+            self.register_variable(Real(name, causality=Fmi2Causality.output,
+                                        variability=Fmi2Variability.continuous, initial=Fmi2Initial.exact,
+                                        description=desc, getter=(lambda n=name: self._out(n))))
+
+    def _out(self, name):
+        if self.wheel is None:
+            return 0.0
+        return {"F_contact": self.wheel.F_contact, "x": self.wheel.z[0], "x_dot": self.wheel.z[1]}[name]
+
+    def exit_initialization_mode(self):
+        try:
+            self.wheel = WheelContact(**self.params)
+        except Exception as exc:
+            self.log(f"initialisation failed: {exc}", Fmi2Status.error)
+            raise
+
+    def do_step(self, current_time, step_size):
+        try:
+            self.wheel.step(step_size, self.w_rail)
+            return True
+        except Exception as exc:
+            self.log(f"doStep rejected: {exc}", Fmi2Status.error)
+            return False

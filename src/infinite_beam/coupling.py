@@ -1,0 +1,240 @@
+"""A wheel on a contact spring coupled to the rail port, three ways.
+
+Stage "examples of real coupling". The wheel: mass m [kg] on a linear
+contact spring k_c [N/m] (no loss of contact), excited by a prescribed force
+pulse on the wheel (F_impulse [N s] over F_duration [s]) and/or a harmonic
+irregularity z = z_amp sin(z_omega t) [m] between wheel and rail:
+
+    m x'' = F_ext(t) - F_c,    F_c = k_c (x - w_rail - z),
+
+and F_c loads the rail port (admittance: F = F_c in, w_rail out).
+
+* ``WheelContact``: the wheel alone, as the wheel FMU steps it (exact
+  discretisation, w_rail held over the communication step, F_ext averaged
+  over the step, z at the step midpoint).
+* ``monolithic``: wheel + rail boundary as one linear system, stepped exactly
+  (the library's reference for the co-simulation error).
+* ``exact_coupled``: the exact yardstick of the coupled system for the force
+  excitation, w_rail = F_ext^ / K_eff with K_eff = [(k + K)(m s^2 + k_c) +
+  k_c m s^2] / k_c and the exact K.
+* ``cosimulate_fmpy`` / ``cosimulate_libcosim``: the two FMUs coupled by a
+  master (a plain fmpy loop, Jacobi; libcosim's fixed-step algorithm).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .exceptions import InputError, check_real
+from .stepping import discretize
+
+__all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled", "cosimulate_fmpy",
+           "cosimulate_libcosim"]
+
+#: name -> (default, unit, description, check kwargs)
+WHEEL_PARAMETERS = {
+    "m": (600.0, "kg", "wheel mass", dict(low=0.0, low_open=True)),
+    "k_c": (1.2e9, "N/m", "contact spring stiffness", dict(low=0.0, low_open=True)),
+    "F_impulse": (100.0, "N s", "force pulse on the wheel: impulse", dict()),
+    "F_duration": (1e-4, "s", "force pulse on the wheel: duration", dict(low=0.0, low_open=True)),
+    "z_amp": (0.0, "m", "harmonic irregularity amplitude", dict()),
+    "z_omega": (1000.0, "rad/s", "harmonic irregularity angular frequency", dict(low=0.0)),
+}
+
+
+class WheelContact:
+    """The wheel on its contact spring, stepped with the rail displacement held."""
+
+    def __init__(self, **params):
+        p = {k: v[0] for k, v in WHEEL_PARAMETERS.items()}
+        unknown = set(params) - set(p)
+        if unknown:
+            raise InputError(f"unknown wheel parameter(s) {sorted(unknown)}")
+        p.update(params)
+        for name, (_, unit, desc, rng) in WHEEL_PARAMETERS.items():
+            p[name] = check_real(f"{name} ({desc})", p[name], unit, **rng)
+        self.p = p
+        self._A = np.array([[0.0, 1.0], [-p["k_c"] / p["m"], 0.0]])
+        self._B = np.array([0.0, 1.0 / p["m"]])
+        self._disc = {}
+        self.reset()
+
+    def reset(self):
+        self.z = np.zeros(2)  # [x, x']
+        self.t = 0.0
+        self.F_contact = 0.0
+
+    def force(self, t0, t1=None):
+        """F_ext [N]: the rectangular pulse at t0, or its mean over [t0, t1]
+        (so that a step longer than the pulse still carries its impulse)."""
+        p = self.p
+        F0, T = p["F_impulse"] / p["F_duration"], p["F_duration"]
+        if t1 is None:
+            return F0 if 0.0 <= t0 < T else 0.0
+        return F0 * max(0.0, min(t1, T) - max(t0, 0.0)) / (t1 - t0)
+
+    def irregularity(self, t):
+        """z(t) [m]."""
+        return self.p["z_amp"] * np.sin(self.p["z_omega"] * t)
+
+    def step(self, dt: float, w_rail: float) -> float:
+        """Advance by dt [s] with the rail displacement w_rail [m] held; returns F_c [N]."""
+        dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
+        w_rail = check_real("input w_rail", w_rail, "m", error=InputError)
+        d = self._disc.get(dt)
+        if d is None:
+            d = self._disc[dt] = discretize(self._A, self._B, dt)
+        tm = self.t + 0.5 * dt
+        u = self.force(self.t, self.t + dt) + self.p["k_c"] * (w_rail + self.irregularity(tm))
+        self.z = d.Phi @ self.z + d.G0[:, 0] * u
+        self.t += dt
+        self.F_contact = self.p["k_c"] * (self.z[0] - w_rail - self.irregularity(self.t))
+        return self.F_contact
+
+    def get_state(self):
+        return {"z": self.z.copy(), "t": self.t, "F_contact": self.F_contact}
+
+    def set_state(self, st):
+        self.z, self.t, self.F_contact = np.array(st["z"], dtype=float), float(st["t"]), float(st["F_contact"])
+
+
+def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> tuple:
+    """Wheel + Timoshenko rail boundary (rational fit ``fit``) as one linear
+    system, stepped exactly with step h [s]; the excitation is held at the
+    midpoint of each step. Returns (t, w_rail, F_contact)."""
+    from .realization import StateSpace
+
+    wc = WheelContact(**wheel)
+    p = wc.p
+    ss = StateSpace.from_pole_residue(*fit.pole_residue) if fit.pole_residue is not None else \
+        StateSpace.from_rational(fit.P, fit.Q)
+    n = ss.order
+    d, kc, m = fit.c_inf, p["k_c"], p["m"]
+    # state [x, x', w, xi]; inputs [F_ext, z]
+    A = np.zeros((n + 3, n + 3))
+    A[0, 1] = 1.0
+    A[1, 0], A[1, 2] = -kc / m, kc / m
+    A[2, 0], A[2, 2] = kc / d, -(kc + spring) / d
+    A[2, 3:] = -ss.C[0] / d
+    A[3:, 2] = ss.B[:, 0]
+    A[3:, 3:] = ss.A
+    B = np.zeros((n + 3, 2))
+    B[1, 0], B[1, 1] = 1.0 / m, kc / m
+    B[2, 1] = -kc / d
+    disc = discretize(A, B, h)
+    N = int(round(t_end / h))
+    z = np.zeros(n + 3)
+    w = np.zeros(N + 1)
+    Fc = np.zeros(N + 1)
+    for i in range(N):
+        tm = (i + 0.5) * h
+        u = np.array([wc.force(i * h, (i + 1) * h), wc.irregularity(tm)])
+        z = disc.Phi @ z + disc.G0 @ u
+        w[i + 1] = z[2]
+        Fc[i + 1] = kc * (z[0] - z[2] - wc.irregularity((i + 1) * h))
+    return h * np.arange(N + 1), w, Fc
+
+
+def exact_coupled(beam, *, spring: float = 0.0, t_end: float, dt: float, **wheel):
+    """Exact rail displacement under the wheel for the force excitation
+    (z_amp = 0), from the exact stiffness: w = F_ext^ / K_eff."""
+    from .loads import rectangular_pulse
+    from .stiffness import asymptotic_coefficient, stiffness_laplace
+    from .yardstick import inverse_response
+
+    wc = WheelContact(**wheel)
+    p = wc.p
+    if p["z_amp"] != 0:
+        raise InputError("exact_coupled covers the force excitation only (z_amp = 0)")
+    m, kc = p["m"], p["k_c"]
+
+    def K_eff(s):
+        K = spring + stiffness_laplace(beam, s)
+        return (K * (m * s**2 + kc) + kc * m * s**2) / kc
+
+    load = rectangular_pulse(p["F_impulse"], p["F_duration"])
+    return inverse_response(K_eff, load, t_end=t_end, dt=dt, c_inf=asymptotic_coefficient(beam) * m / kc,
+                            alpha=3.0)
+
+
+def _vrefs(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def cosimulate_fmpy(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params=None, wheel_params=None):
+    """Jacobi co-simulation of the rail FMU and the wheel FMU in a plain fmpy
+    master loop with communication step dt [s]. Returns (t, w_rail, F_c);
+    stops early (returns what it has) if a doStep fails or values blow up."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    slaves = []
+    for path, params, name in ((beam_fmu, beam_params or {}, "rail"), (wheel_fmu, wheel_params or {}, "wheel")):
+        md = read_model_description(str(path))
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        s.instantiate()
+        vr = _vrefs(md)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        for k, v in params.items():
+            (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
+        s.exitInitializationMode()
+        slaves.append((s, vr))
+    (rail, rv), (wheel, wv) = slaves
+    N = int(round(t_end / dt))
+    t = dt * np.arange(N + 1)
+    w = np.zeros(N + 1)
+    Fc = np.zeros(N + 1)
+    try:
+        for i in range(N):
+            rail.setReal([rv["F"]], [Fc[i]])
+            wheel.setReal([wv["w_rail"]], [w[i]])
+            rail.doStep(t[i], dt)
+            wheel.doStep(t[i], dt)
+            w[i + 1] = rail.getReal([rv["w"]])[0]
+            Fc[i + 1] = wheel.getReal([wv["F_contact"]])[0]
+            if not np.isfinite(w[i + 1]) or abs(w[i + 1]) > 1.0:
+                return t[: i + 2], w[: i + 2], Fc[: i + 2]
+    finally:
+        for s, _ in slaves:
+            s.terminate()
+            s.freeInstance()
+    return t, w, Fc
+
+
+def cosimulate_libcosim(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params=None,
+                        wheel_params=None):
+    """The same coupled system in libcosim (libcosimpy), fixed-step master with
+    step dt [s] (rounded to whole nanoseconds). Returns (t, w_rail, F_c)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    step_ns = int(round(dt * 1e9))
+    execution = CosimExecution.from_step_size(step_size=step_ns)
+    rail = execution.add_local_slave(CosimLocalSlave(fmu_path=str(beam_fmu), instance_name="rail"))
+    wheel = execution.add_local_slave(CosimLocalSlave(fmu_path=str(wheel_fmu), instance_name="wheel"))
+    ref = {}
+    for idx in (rail, wheel):
+        ref[idx] = {v.name.decode(): v.reference for v in execution.slave_variables(idx)}
+    for idx, params in ((rail, beam_params or {}), (wheel, wheel_params or {})):
+        for k, v in params.items():
+            if isinstance(v, int):
+                execution.integer_initial_value(idx, ref[idx][k], v)
+            else:
+                execution.real_initial_value(idx, ref[idx][k], float(v))
+    execution.connect_real_variables(rail, ref[rail]["w"], wheel, ref[wheel]["w_rail"])
+    execution.connect_real_variables(wheel, ref[wheel]["F_contact"], rail, ref[rail]["F"])
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    N = int(round(t_end / dt))
+    w = np.zeros(N + 1)
+    Fc = np.zeros(N + 1)
+    for i in range(N):
+        if not execution.step():
+            raise InputError(f"libcosim step {i} failed")
+        w[i + 1] = observer.last_real_values(rail, [ref[rail]["w"]])[0]
+        Fc[i + 1] = observer.last_real_values(wheel, [ref[wheel]["F_contact"]])[0]
+    return step_ns * 1e-9 * np.arange(N + 1), w, Fc

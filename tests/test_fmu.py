@@ -1,0 +1,262 @@
+"""The FMUs: build, fmpy validation, Figs. 5/6 through fmpy, state, errors, masters."""
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+pytest.importorskip("pythonfmu")
+
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi1 import FMICallException  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+
+from infinite_beam import relative_l2_error, uic60  # noqa: E402
+from infinite_beam.cli import main as cli_main  # noqa: E402
+from infinite_beam.coupling import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic  # noqa: E402
+from infinite_beam.fitting import fit_stiffness  # noqa: E402
+from infinite_beam.fmu_build import build_fmu  # noqa: E402
+from infinite_beam.fmu_validation import FIG5_START, validate  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmus")
+    return {c: build_fmu(c, d) for c in ("admittance", "impedance", "wheel")}
+
+
+class Slave:
+    """A small fmpy wrapper that collects the FMU's log messages."""
+
+    def __init__(self, path, name="inst", params=None, init=True):
+        self.md = read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.log = []
+
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, defaultCallbacks
+
+        def logger(component, instance, status, category, message):
+            self.log.append((status, message.decode()))
+
+        self._logger = fmi2CallbackLoggerTYPE(logger)  # keep a reference
+        cb = fmi2CallbackFunctions()
+        cb.logger = self._logger
+        cb.allocateMemory = defaultCallbacks.allocateMemory
+        cb.freeMemory = defaultCallbacks.freeMemory
+        self._cb = cb
+        self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
+                           modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.s.instantiate(loggingOn=True, callbacks=cb)
+        self.s.setupExperiment(startTime=0.0)
+        self.s.enterInitializationMode()
+        for k, v in (params or {}).items():
+            (self.s.setInteger if isinstance(v, int) else self.s.setReal)([self.vr[k]], [v])
+        if init:
+            self.s.exitInitializationMode()
+
+    def set(self, **kw):
+        self.s.setReal([self.vr[k] for k in kw], list(kw.values()))
+
+    def get(self, *names):
+        return self.s.getReal([self.vr[n] for n in names])
+
+
+def test_build_and_fmpy_validation(fmus):
+    from fmpy.validation import validate_fmu
+
+    for path in fmus.values():
+        assert validate_fmu(str(path)) == []
+    md = read_model_description(str(fmus["admittance"]))
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    assert md.defaultExperiment.stopTime == "0.0045" or float(md.defaultExperiment.stopTime) == 4.5e-3
+    units = {v.name: v.description for v in md.modelVariables}
+    assert "[N]" in units["F"] and "[m]" in units["w"] and "[J]" in units["energy"] and "[Pa]" in units["E"]
+
+
+def test_validate_harness_figs_5_and_6(fmus):
+    # Fig. 5 and Fig. 6 through fmpy: FMU == library (<= 1e-12; measured 0),
+    # and against the yardstick (measured 3.6e-4 and 2.7e-4)
+    problems, rows = validate(fmus["admittance"], progress=None)
+    assert problems == []
+    errs = {r["case"]: r for r in rows}
+    assert errs["Fig. 5 (Timoshenko)"]["library_difference"] <= 1e-12
+    assert errs["Fig. 5 (Timoshenko)"]["error"] < 1e-3
+    assert errs["Fig. 6 (Euler-Bernoulli)"]["library_difference"] <= 1e-12
+    assert errs["Fig. 6 (Euler-Bernoulli)"]["error"] < 1e-3
+    # energy: the pulse does F0 * w(h0) = 2.83 J of work on the Timoshenko beam
+    assert errs["Fig. 5 (Timoshenko)"]["energy"] == pytest.approx(1e6 * 2.828e-6, rel=1e-3)
+
+
+def test_validate_impedance(fmus):
+    problems, rows = validate(fmus["impedance"], progress=None)
+    assert problems == []
+    assert rows[0]["library_difference"] <= 1e-12 and rows[0]["error"] < 1e-2  # measured 1.5e-3
+
+
+def test_cli_validate_exit_status(fmus, capsys, tmp_path):
+    assert cli_main(["validate-fmu", str(fmus["admittance"])]) == 0
+    assert "0 problem(s)" in capsys.readouterr().out
+    assert cli_main(["validate-fmu", str(tmp_path / "missing.fmu")]) == 1
+
+
+def test_state_save_restore_bit_identical(fmus):
+    for model in (1, 2):
+        a = Slave(fmus["admittance"], params={**FIG5_START, "model": model})
+        for i in range(200):
+            a.s.doStep(i * 1e-7, 1e-7)
+        st = a.s.getFMUstate()
+        ser = a.s.serializeFMUstate(st)
+        first = []
+        for i in range(200, 400):
+            a.s.doStep(i * 1e-7, 1e-7)
+            first.append(a.get("w", "v", "energy"))
+        a.s.setFMUstate(st)
+        again = []
+        for i in range(200, 400):
+            a.s.doStep(i * 1e-7, 1e-7)
+            again.append(a.get("w", "v", "energy"))
+        assert first == again
+        # serialised state, restored into a second instance
+        b = Slave(fmus["admittance"], name="other", params={**FIG5_START, "model": model})
+        b.s.setFMUstate(b.s.deSerializeFMUstate(ser))
+        third = []
+        for i in range(200, 400):
+            b.s.doStep(i * 1e-7, 1e-7)
+            third.append(b.get("w", "v", "energy"))
+        assert first == third
+
+
+def test_instances_are_independent_and_reset(fmus):
+    a = Slave(fmus["admittance"], "a", params=FIG5_START)
+    b = Slave(fmus["admittance"], "b", params={"b": 0.0, "k": 5e8})
+    for i in range(50):
+        a.s.doStep(i * 1e-7, 1e-7)
+        b.s.doStep(i * 1e-7, 1e-7)
+    assert a.get("w")[0] > 0 and b.get("w")[0] == 0.0  # b has no pulse
+    w_before = a.get("w")[0]
+    a.s.reset()
+    a.s.setupExperiment(startTime=0.0)
+    a.s.enterInitializationMode()
+    for k, v in FIG5_START.items():
+        (a.s.setInteger if isinstance(v, int) else a.s.setReal)([a.vr[k]], [v])
+    a.s.exitInitializationMode()
+    assert a.get("w")[0] == 0.0
+    for i in range(50):
+        a.s.doStep(i * 1e-7, 1e-7)
+    assert a.get("w")[0] == w_before
+
+
+def test_variable_communication_step(fmus):
+    # steps of 1, 2 and 5 internal steps h = 1e-7 give the same trajectory
+    ref = Slave(fmus["admittance"], "ref", params={**FIG5_START, "h": 1e-7})
+    var = Slave(fmus["admittance"], "var", params={**FIG5_START, "h": 1e-7})
+    t = 0.0
+    for m in [1, 2, 5, 1, 3] * 10:
+        var.s.doStep(t, m * 1e-7)
+        t += m * 1e-7
+    for i in range(int(round(t / 1e-7))):
+        ref.s.doStep(i * 1e-7, 1e-7)
+    assert var.get("w")[0] == pytest.approx(ref.get("w")[0], rel=1e-12)
+
+
+def test_bad_parameter_fails_initialisation_with_message(fmus):
+    for params, text in (
+            ({"nu": 0.6}, "parameter nu (Poisson's ratio) [-] must be finite and in (-1, 0.5); received 0.6"),
+            ({"E": -1.0}, "parameter E (Young's modulus) [Pa] must be finite and in (0, inf); received -1.0"),
+            ({"order": -1}, "parameter order (rational degree M of the fit; 0 = auto (smallest M meeting "
+                            "fit_tol)) [-] must be an integer in [0, 40]; received -1"),
+            ({"history_tol": 0.5}, "parameter history_tol (relative tolerance of the fast history) [-]")):
+        s = Slave(fmus["admittance"], params=params, init=False)
+        with pytest.raises(FMICallException):
+            s.s.exitInitializationMode()
+        msgs = " ".join(m for _, m in s.log)
+        assert "initialisation failed" in msgs and text in msgs, msgs
+
+
+def test_non_finite_input_is_discarded_and_state_kept(fmus):
+    a = Slave(fmus["admittance"], "nan", params=FIG5_START)
+    ref = Slave(fmus["admittance"], "ref2", params=FIG5_START)
+    for i in range(20):
+        a.s.doStep(i * 1e-7, 1e-7)
+        ref.s.doStep(i * 1e-7, 1e-7)
+    a.set(F=float("nan"))
+    with pytest.raises(FMICallException) as exc:
+        a.s.doStep(20 * 1e-7, 1e-7)
+    assert exc.value.status == 2  # fmi2Discard
+    assert any("input F [N] must be finite" in m for _, m in a.log)
+    a.set(F=0.0)
+    for i in range(20, 40):
+        a.s.doStep(i * 1e-7, 1e-7)
+        ref.s.doStep(i * 1e-7, 1e-7)
+    assert a.get("w", "energy") == ref.get("w", "energy")
+
+
+@pytest.mark.parametrize("params, dt, text", [
+    ({}, 0.0, "communication step size dt [s] must be finite and in (0, inf); received 0.0"),
+    ({}, -1e-7, "communication step size dt [s]"),
+    ({"h": 1e-7}, 1.5e-7, "must be a positive multiple of the internal step h = 1e-07 s; received 1.5e-07"),
+])
+def test_bad_step_size(fmus, params, dt, text):
+    a = Slave(fmus["admittance"], "dt", params=params)
+    with pytest.raises(FMICallException):
+        a.s.doStep(0.0, dt)
+    assert any(text in m for _, m in a.log), a.log
+    a.s.doStep(0.0, 1e-7)  # and it continues
+
+
+def test_fmu_runs_without_infinite_beam_installed(fmus, tmp_path):
+    # a fresh venv with numpy, scipy and fmpy only: the FMU brings the library
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    r = subprocess.run([str(py), "-m", "pip", "install", "-q", "numpy", "scipy", "fmpy"],
+                       capture_output=True, text=True, timeout=900)
+    if r.returncode != 0:
+        pytest.skip(f"cannot install numpy/scipy/fmpy into a fresh venv here: {r.stderr[-300:]}")
+    script = textwrap.dedent(f"""
+        import importlib.util, sys
+        assert importlib.util.find_spec("infinite_beam") is None, "infinite_beam must not be installed"
+        from fmpy import simulate_fmu
+        r = simulate_fmu({str(fmus['admittance'])!r}, start_values={FIG5_START!r}, stop_time=2e-5,
+                         output_interval=1e-7, output=["w"])
+        print(repr(float(r["w"][-1])))
+    """)
+    out = subprocess.run([str(py), "-c", script], capture_output=True, text=True, timeout=300,
+                         env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    assert out.returncode == 0, out.stderr
+    # the same value as the library here (Fig. 5 response at 20 us); the venv's
+    # numpy/scipy versions may differ in the last digits
+    from infinite_beam import TimoshenkoBoundary, rectangular_pulse
+
+    beam0 = uic60(b=0.0)
+    bd = TimoshenkoBoundary(fit_stiffness(beam0, order=8, spring=5e8), h=1e-7, spring=5e8)
+    w_lib = bd.run(rectangular_pulse(1.0, 1e-6)((np.arange(200) + 0.5) * 1e-7))[-1]
+    assert float(out.stdout.strip().splitlines()[-1]) == pytest.approx(w_lib, rel=1e-8)
+
+
+def test_coupled_wheel_fmpy_and_libcosim(fmus):
+    # wheel (600 kg, k_c = 1.2e9 N/m, 100 N s over 0.1 ms) on the rail FMU
+    # (b = 4.375e6, k = 0, M = 8); Jacobi coupling with dt = 1e-6 s over 2 ms.
+    # Measured: both masters 3.0e-3 from the monolithic library solution over
+    # 10 ms (README); the two masters agree to rounding.
+    beam = uic60()
+    t_end, dt = 2e-3, 1e-6
+    fit = fit_stiffness(beam, order=8)
+    _, w_mono, _ = monolithic(fit, t_end=t_end, h=dt)
+    t1, w1, _ = cosimulate_fmpy(fmus["admittance"], fmus["wheel"], dt=dt, t_end=t_end, beam_params={"order": 8})
+    t2, w2, _ = cosimulate_libcosim(fmus["admittance"], fmus["wheel"], dt=dt, t_end=t_end,
+                                    beam_params={"order": 8})
+    assert relative_l2_error(w1, w_mono) < 5e-3
+    assert np.max(np.abs(w1 - w2)) <= 1e-12 * np.max(np.abs(w1))
+    ex = exact_coupled(beam, t_end=t_end, dt=dt)
+    assert relative_l2_error(w_mono, ex.w) < 1e-2  # the fit's error (M = 8, b > 0, k = 0)
+
+
+def test_coupling_becomes_unstable_at_large_step(fmus):
+    # measured: stable up to dt = 1e-4 s (error 0.39), unstable from 2e-4 s
+    _, w, _ = cosimulate_fmpy(fmus["admittance"], fmus["wheel"], dt=3e-4, t_end=0.02,
+                              beam_params={"order": 8})
+    assert np.max(np.abs(w)) > 1e-2 or not np.all(np.isfinite(w))
