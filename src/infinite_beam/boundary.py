@@ -41,17 +41,8 @@ REALIZATIONS = ("splitting", "state-space")
 
 
 def _check_input(name, value, unit):
-    """Fast path for the per-step inputs; the full check (and message) on failure."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        v = None
-    if v is None or v != v or v in (_INF, -_INF) or isinstance(value, (bool, str)):
-        return check_real(name, value, unit, error=InputError)
-    return v
-
-
-_INF = float("inf")
+    """A finite real input (check_real has the fast path for floats)."""
+    return check_real(name, value, unit, error=InputError)
 
 
 class TimoshenkoBoundary:
@@ -131,12 +122,26 @@ class TimoshenkoBoundary:
             self._A, self._B = A, B
         else:
             self._A, self._B = ss.A, ss.B
-        self._disc = discretize(self._A, self._B, self.h)
+        self._C = ss.C[0]
+        self._set_discretization(self.h)
+        self.reset()
+
+    def _set_discretization(self, h):
+        self._disc = discretize(self._A, self._B, h)
         self._Phi = self._disc.Phi
         self._G0 = self._disc.G0[:, 0]
         self._G1 = self._disc.G1[:, 0]
-        self._C = ss.C[0]
-        self.reset()
+        n = self._Phi.shape[0]
+        # held-input step in one product into a second buffer:
+        # [z_new; 0; c_v . z_new] = M @ [z; u], with c_v . z = k w + C x
+        # (admittance: v = (u - c_v . z) / d); row n stays free for the next u
+        M = np.zeros((n + 2, n + 1))
+        M[:n, :n] = self._Phi
+        M[:n, n] = self._G0
+        if self.causality == "admittance":
+            cv = np.concatenate([[self.spring], self._C])
+            M[n + 1, :] = cv @ M[:n, :]
+        self._M_zoh = M
 
     # ------------------------------------------------------------------ build
     @classmethod
@@ -162,9 +167,16 @@ class TimoshenkoBoundary:
     def n_states(self) -> int:
         return self._A.shape[0]
 
+    @property
+    def _z(self):
+        """The state vector (a view into the current buffer)."""
+        return self._bufs[self._cur][: self._A.shape[0]]
+
     def reset(self) -> None:
         """Return to rest: zero state, t = 0."""
-        self._z = np.zeros(self.n_states)
+        n = self.n_states
+        self._bufs = (np.zeros(n + 2), np.zeros(n + 2))  # [z; u; c_v . z], double-buffered
+        self._cur = 0
         self._u_prev = 0.0  # impedance: w at the last step end
         self._out = (0.0, 0.0)
         self.n_steps = 0
@@ -181,9 +193,8 @@ class TimoshenkoBoundary:
             raise InputError(
                 f"time step h [s] cannot change mid-run (from {self.h!r} to {h!r} after "
                 f"{self.n_steps} steps): call reset() first")
-        self._disc = discretize(self._A, self._B, h)
+        self._set_discretization(h)
         self.h = h
-        self._Phi, self._G0, self._G1 = self._disc.Phi, self._disc.G0[:, 0], self._disc.G1[:, 0]
 
     def get_state(self) -> dict:
         """A copy of the full state (restoring it continues bit-identically)."""
@@ -206,7 +217,8 @@ class TimoshenkoBoundary:
             )
         if not np.all(np.isfinite(z)):
             raise InputError("state contains non-finite values")
-        self._z, self._u_prev, self._out, self.n_steps = z, u_prev, out, n_steps
+        self._z[:] = z
+        self._u_prev, self._out, self.n_steps = u_prev, out, n_steps
 
     # ---------------------------------------------------------------- stepping
     def step(self, *args):
@@ -226,12 +238,24 @@ class TimoshenkoBoundary:
         if self.causality == "admittance":
             if len(args) not in (1, 2):
                 raise InputError("admittance step takes (F) or (F, F_end)")
+            u0 = args[0]
+            if type(u0) is not float or u0 - u0 != 0.0:  # not a finite float: full check
+                name, unit = ("force F", "N") if self.dof == "force" else ("moment M", "N m")
+                u0 = _check_input(name, u0, unit)
+            if len(args) == 1:  # held input: one matrix-vector product
+                a = self._bufs[self._cur]
+                b = self._bufs[1 - self._cur]
+                a[-2] = u0
+                np.matmul(self._M_zoh, a[:-1], out=b)
+                self._cur = 1 - self._cur
+                self._out = (float(b[0]), (u0 - float(b[-1])) / self.d)
+                self.n_steps += 1
+                return self._out
             name, unit = ("force F", "N") if self.dof == "force" else ("moment M", "N m")
-            u0 = _check_input(name, args[0], unit)
-            u1 = u0 if len(args) == 1 else _check_input(name + " at step end", args[1], unit)
+            u1 = _check_input(name + " at step end", args[1], unit)
             z = self._Phi @ self._z + self._G0 * u0 + self._G1 * (u1 - u0)
             v = (u1 - self.spring * z[0] - self._C @ z[1:]) / self.d
-            self._z = z
+            self._z[:] = z
             self._out = (float(z[0]), float(v))
             self.n_steps += 1
             return self._out
@@ -243,7 +267,7 @@ class TimoshenkoBoundary:
         v1 = _check_input(un[2], args[1], un[3])
         x = self._Phi @ self._z + self._G0 * self._u_prev + self._G1 * (w1 - self._u_prev)
         F = self.spring * w1 + self.d * v1 + float(self._C @ x)
-        self._z = x
+        self._z[:] = x
         self._u_prev = w1
         self._out = (F, 0.0)
         self.n_steps += 1
@@ -268,7 +292,7 @@ class TimoshenkoBoundary:
             z = Phi @ z + G0 * u[i] + G1 * (ue[i] - u[i])
             out[i] = z[0]
         v = (ue[-1] - self.spring * z[0] - self._C @ z[1:]) / self.d if u.size else 0.0
-        self._z = z
+        self._z[:] = z
         if u.size:
             self._out = (float(z[0]), float(v))
         self.n_steps += u.size

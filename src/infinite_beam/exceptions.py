@@ -82,6 +82,12 @@ def check_real(
     error
         Naming the quantity, its unit, the allowed range and the value received.
     """
+    if type(value) is float and value == value:  # fast path for the per-step calls
+        ok = (low is None or (value > low if low_open else value >= low)) and \
+             (high is None or (value < high if high_open else value <= high)) and \
+             value not in (math.inf, -math.inf)
+        if ok:
+            return value
     rng = _fmt_range(low, high, low_open or low is None, high_open or high is None)
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Real, np.integer, np.floating)):
         raise error(

@@ -112,6 +112,7 @@ class PortModel:
         self.causality = causality
         self.params = {name: spec[1] for name, spec in PARAMETERS.items()}
         ins, outs = VARIABLES[causality]
+        self._units = {name: spec[0] for name, spec in ins.items()}
         self.inputs = {name: 0.0 for name in ins}
         self.outputs = {name: 0.0 for name in outs}
         self.ready = False
@@ -181,19 +182,23 @@ class PortModel:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
         if not self.ready:
             raise InputError("the port is not initialised (parameters were rejected)")
-        dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
+        if not (type(dt) is float and 0.0 < dt < math.inf):
+            dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
         for name, value in self.inputs.items():
-            unit = VARIABLES[self.causality][0][name][0]
-            check_real(f"input {name}", value, unit, error=InputError)
+            if type(value) is not float or value - value != 0.0:  # NaN and inf give nan
+                check_real(f"input {name}", value, self._units[name], error=InputError)
         if self.bd is None:  # h = 0: the first communication step sets the internal step
             self.h = dt
             self.bd = self._make(dt)
-        m = dt / self.h
-        n_sub = int(round(m))
-        if n_sub < 1 or abs(m - n_sub) > 1e-9 * max(m, 1.0):
-            raise InputError(
-                f"communication step size dt [s] must be a positive multiple of the internal step "
-                f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g})")
+        if dt == self.h:
+            n_sub = 1
+        else:
+            m = dt / self.h
+            n_sub = int(round(m))
+            if n_sub < 1 or abs(m - n_sub) > 1e-9 * max(m, 1.0):
+                raise InputError(
+                    f"communication step size dt [s] must be a positive multiple of the internal step "
+                    f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g})")
         if abs(current_time - self.t) > 1e-9 * max(dt, abs(self.t)):
             raise InputError(
                 f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
@@ -206,27 +211,27 @@ class PortModel:
 
     def _step_admittance(self, n_sub):
         bf, bm = self.bd["force"], self.bd["moment"]
-        F_in, M_in = float(self.inputs["F"]), float(self.inputs["M"])
-        w, v = self.outputs["w"], self.outputs["v"]
-        phi, phid = self.outputs["phi"], self.outputs["phi_dot"]
+        F_in, M_in = self.inputs["F"], self.inputs["M"]
+        o = self.outputs
+        w, v, phi, phid = o["w"], o["v"], o["phi"], o["phi_dot"]
         E = self._energy
-        h, n0 = self.h, self.n_internal
         pulse = self.pulse
-        at_rest_m = M_in == 0.0 and bm.n_steps == 0
+        rot = not (M_in == 0.0 and bm.n_steps == 0)  # a rotational port at rest with zero moment stays at rest
         for j in range(n_sub):
             F = F_in
             if pulse is not None:
-                F += float(pulse(np.array([(n0 + j + 0.5) * h]))[0])
+                tm = (self.n_internal + j + 0.5) * self.h
+                if tm < pulse.step_times[-1]:
+                    F += pulse.steps[0]
             w1, v = bf.step(F)
             E += F * (w1 - w)
             w = w1
-            if not at_rest_m:  # a rotational port at rest with zero moment stays at rest
+            if rot:
                 phi1, phid = bm.step(M_in)
                 E += M_in * (phi1 - phi)
                 phi = phi1
         self.n_internal += n_sub
         self._energy = E
-        o = self.outputs
         o["w"], o["v"], o["phi"], o["phi_dot"] = w, v, phi, phid
 
     def _step_impedance(self, n_sub):
