@@ -260,3 +260,18 @@ def test_coupling_becomes_unstable_at_large_step(fmus):
     _, w, _ = cosimulate_fmpy(fmus["admittance"], fmus["wheel"], dt=3e-4, t_end=0.02,
                               beam_params={"order": 8})
     assert np.max(np.abs(w)) > 1e-2 or not np.all(np.isfinite(w))
+
+
+def test_example_wheel_cosimulation():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "wheel_cosimulation.py"
+    spec = importlib.util.spec_from_file_location("ib_example_wheel_cosimulation", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    res = mod.main(show_plot=False, t_end=2e-3, steps=(1e-6, 3e-4), libcosim_steps=(1e-6,))
+    rows = {(r["master"], r["dt"]): r for r in res["rows"]}
+    assert rows[("fmpy loop", 1e-6)]["stable"] and rows[("fmpy loop", 1e-6)]["error"] < 5e-3
+    assert rows[("libcosim", 1e-6)]["master_difference"] <= 1e-12
+    assert not rows[("fmpy loop", 3e-4)]["stable"]
