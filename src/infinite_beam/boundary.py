@@ -40,6 +40,16 @@ CAUSALITIES = ("admittance", "impedance")
 REALIZATIONS = ("splitting", "state-space")
 
 
+def _check_step_change(boundary, h):
+    """A valid new step h [s], allowed only while the boundary is at rest."""
+    h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
+    if boundary.n_steps != 0:
+        raise InputError(
+            f"time step h [s] cannot change mid-run (from {boundary.h!r} to {h!r} after "
+            f"{boundary.n_steps} steps): call reset() first")
+    return h
+
+
 def _check_input(name, value, unit):
     """A finite real input (check_real has the fast path for floats)."""
     return check_real(name, value, unit, error=InputError)
@@ -188,11 +198,7 @@ class TimoshenkoBoundary:
 
     def set_step(self, h: float) -> None:
         """Change the time step (re-discretises); allowed only at rest (after ``reset``)."""
-        h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
-        if self.n_steps != 0:
-            raise InputError(
-                f"time step h [s] cannot change mid-run (from {self.h!r} to {h!r} after "
-                f"{self.n_steps} steps): call reset() first")
+        h = _check_step_change(self, h)
         self._set_discretization(h)
         self.h = h
 
@@ -427,11 +433,7 @@ class EulerBernoulliBoundary:
 
     def set_step(self, h: float) -> None:
         """Change the time step; allowed only at rest (after ``reset``)."""
-        h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
-        if self.n_steps != 0:
-            raise InputError(
-                f"time step h [s] cannot change mid-run (from {self.h!r} to {h!r} after "
-                f"{self.n_steps} steps): call reset() first")
+        h = _check_step_change(self, h)
         from .fractional import FractionalDerivative
 
         D = FractionalDerivative(self.nu, h, scheme=self.scheme, history=self.history, tol=self.history_tol,

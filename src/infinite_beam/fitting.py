@@ -702,15 +702,9 @@ def _passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):
     """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g  (SLSQP)."""
     import scipy.optimize
 
-    from .vector_fitting import real_basis
+    from .vector_fitting import weighted_system
 
-    Phi = real_basis(st, poles) * wt[:, None]
-    b = Ht * wt
-    A = np.concatenate([Phi.real, Phi.imag])
-    bb = np.concatenate([b.real, b.imag])
-    scale = np.linalg.norm(A, axis=0)
-    scale[scale == 0] = 1.0
-    As = A / scale
+    As, bb, scale = weighted_system(st, Ht, wt, poles)
     nb = np.linalg.norm(bb)
     Gs = G / scale
     gn = np.linalg.norm(Gs, axis=1)

@@ -178,6 +178,25 @@ def relaxed_vector_fit(s, H, weight, poles, *, n_iter: int = 30, rtol: float = 1
     return poles, {"iterations": it, "condition_number": cond}
 
 
+def weighted_system(s, H, weight, poles):
+    """The real-stacked, column-scaled weighted least-squares system of the
+    coefficients for fixed poles: minimise ||As x - br||, c = x / scale.
+
+    Returns
+    -------
+    As : ndarray, shape (2 n, n_coef)
+    br : ndarray, shape (2 n,)
+    scale : ndarray, shape (n_coef,)
+    """
+    Phi = real_basis(s, poles) * weight[:, None]
+    b = H * weight
+    Ar = np.concatenate([Phi.real, Phi.imag])
+    br = np.concatenate([b.real, b.imag])
+    scale = np.linalg.norm(Ar, axis=0)
+    scale[scale == 0] = 1.0
+    return Ar / scale, br, scale
+
+
 def fit_coefficients(s, H, weight, poles, *, eq_rows=None, eq_rhs=None):
     """Weighted least-squares coefficients c for fixed poles, with optional
     linear equality constraints eq_rows @ c = eq_rhs (KKT system).
@@ -187,13 +206,7 @@ def fit_coefficients(s, H, weight, poles, *, eq_rows=None, eq_rhs=None):
     c : ndarray, shape (n_coef,)
     cond : float
     """
-    Phi = real_basis(s, poles) * weight[:, None]
-    b = H * weight
-    Ar = np.concatenate([Phi.real, Phi.imag])
-    br = np.concatenate([b.real, b.imag])
-    scale = np.linalg.norm(Ar, axis=0)
-    scale[scale == 0] = 1.0
-    As = Ar / scale
+    As, br, scale = weighted_system(s, H, weight, poles)
     if eq_rows is None or len(eq_rows) == 0:
         x, _, _, sv = scipy.linalg.lstsq(As, br, lapack_driver="gelsd")
         return x / scale, float(sv[0] / sv[-1])
