@@ -186,6 +186,7 @@ class TimoshenkoBoundary:
         """Return to rest: zero state, t = 0."""
         n = self.n_states
         self._bufs = (np.zeros(n + 2), np.zeros(n + 2))  # [z; u; c_v . z], double-buffered
+        self._ins = (self._bufs[0][:-1], self._bufs[1][:-1])  # [z; u] views, made once
         self._cur = 0
         self._u_prev = 0.0  # impedance: w at the last step end
         self._out = (0.0, 0.0)
@@ -249,11 +250,11 @@ class TimoshenkoBoundary:
                 name, unit = ("force F", "N") if self.dof == "force" else ("moment M", "N m")
                 u0 = _check_input(name, u0, unit)
             if len(args) == 1:  # held input: one matrix-vector product
-                a = self._bufs[self._cur]
-                b = self._bufs[1 - self._cur]
-                a[-2] = u0
-                np.matmul(self._M_zoh, a[:-1], out=b)
-                self._cur = 1 - self._cur
+                cur = self._cur
+                b = self._bufs[1 - cur]
+                self._bufs[cur][-2] = u0
+                self._M_zoh.dot(self._ins[cur], out=b)  # ndarray.dot: far less call overhead than matmul
+                self._cur = 1 - cur
                 self._out = (float(b[0]), (u0 - float(b[-1])) / self.d)
                 self.n_steps += 1
                 return self._out

@@ -199,7 +199,7 @@ class PortModel:
                 raise InputError(
                     f"communication step size dt [s] must be a positive multiple of the internal step "
                     f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g})")
-        if abs(current_time - self.t) > 1e-9 * max(dt, abs(self.t)):
+        if abs(current_time - self.t) > 1e-9 * (dt + abs(self.t)):
             raise InputError(
                 f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
         if self.causality == "admittance":
@@ -213,10 +213,16 @@ class PortModel:
         bf, bm = self.bd["force"], self.bd["moment"]
         F_in, M_in = self.inputs["F"], self.inputs["M"]
         o = self.outputs
-        w, v, phi, phid = o["w"], o["v"], o["phi"], o["phi_dot"]
-        E = self._energy
         pulse = self.pulse
         rot = not (M_in == 0.0 and bm.n_steps == 0)  # a rotational port at rest with zero moment stays at rest
+        if n_sub == 1 and pulse is None and not rot:  # the common case, kept lean
+            w1, o["v"] = bf.step(F_in)
+            self._energy += F_in * (w1 - o["w"])
+            o["w"] = w1
+            self.n_internal += 1
+            return
+        w, v, phi, phid = o["w"], o["v"], o["phi"], o["phi_dot"]
+        E = self._energy
         for j in range(n_sub):
             F = F_in
             if pulse is not None:

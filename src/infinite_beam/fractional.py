@@ -269,7 +269,7 @@ class FractionalDerivative:
             hist = float(np.dot(self._weights[1:n], self._w[n - 1:0:-1])) if n > 1 else 0.0
         else:
             # values before t_1 are zero, and so is S until step N_LOCAL
-            hist = float(self._coef @ self._z)
+            hist = float(self._coef.dot(self._z))
         out = self.scale * hist
         if self.correction is not None and n >= 2:
             out += self._correction_coefficient(n) * self._w1
