@@ -75,11 +75,9 @@ def main(show_plot: bool = False, out_dir: str | None = None, *, t_end: float = 
         ax.set_xlabel("communication step dt [s]")
         ax.set_ylabel("relative L2 error of w_rail")
         ax.set_title("Wheel on the rail FMU: co-simulation error (red: unstable)")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(out / "cosim_error.png", dpi=120)
-        plt.close(fig)
+        from infinite_beam.paper import finish
+
+        finish(fig, [ax], out / "cosim_error.png")
     return {"rows": rows}
 
 

@@ -1,5 +1,4 @@
 """Fits beyond the paper: accuracy against the yardstick, stability, passivity."""
-import warnings
 
 import numpy as np
 import pytest

@@ -245,11 +245,9 @@ def cmd_demo(a):
             ax.set_xlabel("time t [ms]")
             ax.set_ylabel("w(0, t) [10⁻⁶ m]")
             ax.set_title(f"InfiniteBeam.fmu, {r['case']}")
-            ax.grid(True, alpha=0.3)
-            ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(out / "demo_fmu.png", dpi=120)
-        plt.close(fig)
+        from .paper import finish
+
+        finish(fig, axs, out / "demo_fmu.png")
         print(f"plot: {out / 'demo_fmu.png'}")
     print(f"{n_problems} problem(s)")
     return n_problems
@@ -278,7 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_stiffness)
 
-    f = sub.add_parser("fit", help="the paper's rational fit of K - K_inf and its splitting",
+    f = sub.add_parser("fit", help="rational fit of K - K_inf (default vector fitting; --method paper for "
+                                   "the paper's) and its continued-fraction splitting",
                        epilog=EPILOG_FIT, formatter_class=argparse.RawDescriptionHelpFormatter)
     _model_dof(f)
     _beam_args(f)

@@ -307,6 +307,18 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
             "stepped": stepped, "comparison": comp, "targets": targ, "fig6": f6}
 
 
+def finish(fig, axes, path):
+    """Grid and legend on every axis, then save the figure (120 dpi) and close it."""
+    import matplotlib.pyplot as plt
+
+    for ax in axes:
+        ax.grid(True, alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def _plot_fig6(plt, out, f6):
     t = f6["t"] * 1e3
     e = f6["errors"]
@@ -319,11 +331,7 @@ def _plot_fig6(plt, out, f6):
     ax.set_xlabel("time t [ms]")
     ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
     ax.set_title("Fig. 6: beam models on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "fig6.png", dpi=120)
-    plt.close(fig)
+    finish(fig, [ax], out / "fig6.png")
 
 
 def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
@@ -335,18 +343,12 @@ def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
     ax.plot(t * 1e3, w_vf * 1e6, ":", lw=2, label=f"vector fitting (default), M = {M_vf}: {e_v:.1e}")
     ax.set_ylabel("w(0, t) [10⁻⁶ m]")
     ax.set_title("Fig. 5 system: paper's fit vs the default fit, against the exact response")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
     ax2.semilogy(t * 1e3, np.abs(w_paper - exact) * 1e6, "--", label="|paper M = 8 − exact|")
     ax2.semilogy(t * 1e3, np.abs(w_vf - exact) * 1e6 + 1e-12, ":", lw=2, label=f"|vector fitting M = {M_vf} − exact|")
     ax2.set_xlabel("time t [ms]")
     ax2.set_ylabel("error [10⁻⁶ m]")
     ax2.set_ylim(1e-6, 1)
-    ax2.grid(True, alpha=0.3, which="both")
-    ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "fig5_improved.png", dpi=120)
-    plt.close(fig)
+    finish(fig, [ax, ax2], out / "fig5_improved.png")
 
 
 def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
@@ -359,11 +361,7 @@ def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
         ax.set_xlabel("frequency ω [rad/s]")
         ax.set_ylabel("vertical dynamic stiffness K_F [N/m]")
         ax.set_title(f"Fig. {tag}: exact K_F, 60E1 rail, b = 4.375e6 N/m²")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(out / f"fig{tag}.png", dpi=120)
-        plt.close(fig)
+        finish(fig, [ax], out / f"fig{tag}.png")
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, part, name in ((axs[0], np.real, "real"), (axs[1], np.imag, "imaginary")):
         ax.plot(w4, part(H), "k-", lw=2, label="exact K_F − K_F,∞")
@@ -371,12 +369,8 @@ def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
             ax.plot(w4, part(R), "--", label=f"rational, M = {M}")
         ax.set_xlabel("frequency ω [rad/s]")
         ax.set_ylabel(f"{name} part of K_F − K_F,∞ [N/m]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
     fig.suptitle("Fig. 4: low-frequency part of K_F, Timoshenko, b = 0 (paper's Levy fit)")
-    fig.tight_layout()
-    fig.savefig(out / "fig4.png", dpi=120)
-    plt.close(fig)
+    finish(fig, axs, out / "fig4.png")
     fig, ax = plt.subplots(figsize=(8, 4.5))
     ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (inverse FFT yardstick)")
     for M, w in stepped.items():
@@ -384,8 +378,4 @@ def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
     ax.set_xlabel("time t [ms]")
     ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
     ax.set_title("Fig. 5: Timoshenko beam on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out / "fig5.png", dpi=120)
-    plt.close(fig)
+    finish(fig, [ax], out / "fig5.png")
