@@ -159,9 +159,11 @@ def test_fast_history_matches_full_over_1e5_steps(beam0):
     F[rng.integers(0, F.size, 50)] = rng.normal(size=50) * 1e5
     a = EulerBernoulliBoundary(beam0, h=H, spring=5e8, history="full")
     b = EulerBernoulliBoundary(beam0, h=H, spring=5e8, history="fast")
+    m0 = b.memory_bytes
     wa, wb = a.run(F), b.run(F)
     assert np.max(np.abs(wa - wb)) <= 1e-6 * np.max(np.abs(wa))
-    assert b.memory_bytes < 4000 and a.memory_bytes > 8 * 1e5
+    # fixed memory (70 kB, independent of the number of steps) vs 8 bytes per step and more
+    assert b.memory_bytes == m0 < 100_000 and a.memory_bytes > 8 * 1e5
 
 
 def test_impedance_matches_admittance(beam_b):

@@ -427,6 +427,7 @@ class EulerBernoulliBoundary:
 
     def reset(self) -> None:
         self._D.reset()
+        self._a_steady = None
         self._x = np.zeros(self.n_states)
         self._wh = (0.0, 0.0)  # (w_{n-1}, w_n)
         self._out = (0.0, 0.0)
@@ -440,6 +441,7 @@ class EulerBernoulliBoundary:
         D = FractionalDerivative(self.nu, h, scheme=self.scheme, history=self.history, tol=self.history_tol,
                                  correction=self._correction)
         self.h, self._D = h, D
+        self._a_steady = None
         self._discretize()
 
     def get_state(self) -> dict:
@@ -504,7 +506,10 @@ class EulerBernoulliBoundary:
             if len(args) == 2:
                 u = _check_input(name + " at step end", args[1], unit)
             xp, v1p = self._rational_pred()
-            a = self.spring + self.c * self._D.implicit_coefficient() + self._cg1
+            a = self._a_steady
+            if a is None or self.n_steps == 0:  # the coefficient only differs at the first step
+                a = self.spring + self.c * self._D.implicit_coefficient() + self._cg1
+                self._a_steady = a if self.n_steps > 0 else None
             w = (u - self.c * self._D.history_term() - v1p) / a
             v = self._commit(w, xp)
             self._out = (float(w), float(v))

@@ -23,7 +23,8 @@ second truncated where 3^-k < 1e-19), never from dense matrices.
 History. ``history="full"`` keeps every past value and sums exactly (cost
 O(n) per step, memory O(n)). ``history="fast"`` keeps the last n0 = 32 values
 and a sum of exponentials for the rest (fixed memory, streaming; one dot
-product and three vector updates per step): both weight
+product per step, and every 32 steps the oldest 32 values are folded into
+the exponentials by one matrix-vector product): both weight
 sequences have the exact representation
 
     omega_j = -(sin(pi nu)/pi) int_0^Y g(y) e^{-j y} dy,
@@ -49,6 +50,7 @@ __all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "FractionalDeriv
 SCHEMES = ("bdf2", "gl")
 HISTORIES = ("full", "fast")
 N_LOCAL = 32  # exact local window of the fast history
+N_BATCH = 32  # values folded into the exponentials together
 J_CAP = 1e12  # the fast history's sum of exponentials is valid up to this many steps
 
 
@@ -169,12 +171,22 @@ class FractionalDerivative:
             self._exact_coef = gamma(correction + 1.0) / gamma(correction + 1.0 - self.nu)
         if history == "fast":
             self._amp, self._rate = soe_weights(self.nu, scheme, self.tol)
-            self._rate_n0 = self._rate**N_LOCAL
-            L = self._amp.size
-            # one state vector z = [S (L), w_{n-31} .. w_n (N_LOCAL)] and one
-            # weight vector, so the history term is a single dot product
-            self._coef = np.concatenate([self._amp, [0.0], self._w_local[N_LOCAL - 1:0:-1]])
-            self._L = L
+            L, n0, B = self._amp.size, N_LOCAL, N_BATCH
+            W = n0 + B
+            om = cq_weights(self.nu, W, scheme)
+            # state z = [buf (W), S (L)]: buf holds the last n0 + delta values
+            # (oldest first), S the older ones folded into exponentials at the
+            # last batch time. History term after delta pushes: C[delta] . z
+            C = np.zeros((B, W + L))
+            for d in range(B):
+                i = np.arange(n0 + d)
+                C[d, i] = om[n0 + d - i]
+                C[d, W:] = self._amp * self._rate ** (d + 1)
+            self._C = C
+            # every B pushes: S <- r^B S + E buf[:B], E[l, i] = r_l^(n0 + B - 1 - i)
+            self._rB = self._rate**B
+            self._E = self._rate[:, None] ** (n0 + B - 1 - np.arange(B))[None, :]
+            self._W, self._L = W, L
         else:
             self._weights = cq_weights(self.nu, 1024, scheme)
         self.reset()
@@ -183,7 +195,8 @@ class FractionalDerivative:
     def reset(self) -> None:
         self.n = 0  # number of values pushed after w_0 = 0
         if self.history == "fast":
-            self._z = np.zeros(self._L + N_LOCAL)
+            self._z = np.zeros(self._W + self._L)
+            self._delta = 0
         else:
             self._w = np.zeros(1024)  # w[k] = w_k, w[0] = 0
         self._w1 = 0.0
@@ -195,7 +208,7 @@ class FractionalDerivative:
     def memory_bytes(self) -> int:
         """Bytes held by the history (arrays only, the correction's included)."""
         if self.history == "fast":
-            own = self._z.nbytes + self._coef.nbytes + self._rate.nbytes + self._rate_n0.nbytes
+            own = self._z.nbytes + self._C.nbytes + self._E.nbytes + self._rB.nbytes
         else:
             own = self._w.nbytes + self._weights.nbytes
         return own + (self._shadow.memory_bytes if self._shadow is not None else 0)
@@ -206,6 +219,7 @@ class FractionalDerivative:
               "shadow": self._shadow.get_state() if self._shadow is not None else None}
         if self.history == "fast":
             st["z"] = self._z.copy()
+            st["delta"] = self._delta
         else:
             st["w"] = self._w[: self.n + 1].copy()
         return st
@@ -221,9 +235,10 @@ class FractionalDerivative:
         n = int(st["n"])
         if self.history == "fast":
             z = np.array(st["z"], dtype=float)
-            if z.shape != self._z.shape:
+            if z.shape != self._z.shape or not 0 <= int(st["delta"]) < N_BATCH:
                 raise InputError("fast-history state has the wrong size")
             self._z = z
+            self._delta = int(st["delta"])
         else:
             w = np.array(st["w"], dtype=float)
             if w.shape != (n + 1,):
@@ -268,8 +283,8 @@ class FractionalDerivative:
             self._ensure_weights(n + 1)
             hist = float(np.dot(self._weights[1:n], self._w[n - 1:0:-1])) if n > 1 else 0.0
         else:
-            # values before t_1 are zero, and so is S until step N_LOCAL
-            hist = float(self._coef.dot(self._z))
+            # values before t_1 are zero, and so is S until the first batch
+            hist = float(self._C[self._delta].dot(self._z))
         out = self.scale * hist
         if self.correction is not None and n >= 2:
             out += self._correction_coefficient(n) * self._w1
@@ -283,13 +298,18 @@ class FractionalDerivative:
                 self._w = np.concatenate([self._w, np.zeros(self._w.size)])
             self._w[n] = w_n
         else:
-            z, L = self._z, self._L
-            z[L:-1] = z[L + 1:]
-            z[-1] = w_n
-            # S(n+1) = r S(n) + r^n0 w_{n+1-n0}, ready for the next history term
-            S = z[:L]
-            S *= self._rate
-            S += self._rate_n0 * z[L]
+            z, d = self._z, self._delta
+            z[N_LOCAL + d] = w_n
+            d += 1
+            if d == N_BATCH:  # fold the B oldest values into the exponentials
+                W = self._W
+                S = z[W:]
+                S *= self._rB
+                S += self._E.dot(z[:N_BATCH])
+                z[:N_LOCAL] = z[N_BATCH:N_BATCH + N_LOCAL]
+                z[N_LOCAL:W] = 0.0
+                d = 0
+            self._delta = d
         if n == 1:
             self._w1 = w_n
         if self._shadow is not None:

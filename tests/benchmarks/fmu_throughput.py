@@ -8,6 +8,10 @@ communication step = the internal step h = 1e-7 s, a pulse on F. Cases:
 Timoshenko (M = 8), Euler-Bernoulli (b = 0, fast history). Goals: <= 1.3x
 (Timoshenko) and <= 1.5x (Euler-Bernoulli fast) of the trivial FMU's time
 per step; instantiation + initialisation (fit included) < 1 s.
+
+The machine is shared: all instances are created first, then timed in
+interleaved blocks (REPEATS rounds, each FMU in turn), and the fastest block of
+each is compared, so that load changes hit all cases alike.
 """
 from __future__ import annotations
 
@@ -70,9 +74,12 @@ def steps_per_second(s, vr, n, start=0):
     return n / (time.perf_counter() - t0)
 
 
+REPEATS = 7
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    n = int(argv[0]) if argv else 20000
+    n = int(argv[0]) if argv else 5000
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         (d / "ib_bench_trivial.py").write_text(textwrap.dedent(TRIVIAL))
@@ -84,14 +91,20 @@ def main(argv=None):
                  ("InfiniteBeam, Timoshenko M = 8", beam, {"b": 0.0, "k": 5e8, "order": 8}),
                  ("InfiniteBeam, Euler-Bernoulli fast", beam, {"model": 2, "b": 0.0, "k": 5e8, "history": 1}),
                  ("InfiniteBeam, Timoshenko, b = 4.375e6, M = 8 (default)", beam, {})]
-        rows = []
-        for name, path, params in cases:
-            s, vr, t_init = instantiate(path, name.split(",")[0].replace(" ", "_"), params)
+        inst = []
+        for k, (name, path, params) in enumerate(cases):
+            s, vr, t_init = instantiate(path, f"case{k}", params)
             steps_per_second(s, vr, 500)  # warm-up
-            rate = steps_per_second(s, vr, n, start=500)
-            rows.append((name, rate, t_init))
-            s.terminate()
-            s.freeInstance()
+            inst.append([name, s, vr, t_init, 500, 0.0])
+        for _ in range(REPEATS):
+            for row in inst:
+                rate = steps_per_second(row[1], row[2], n, start=row[4])
+                row[4] += n
+                row[5] = max(row[5], rate)
+        rows = [(name, rate, t_init) for name, _, _, t_init, _, rate in inst]
+        for row in inst:
+            row[1].terminate()
+            row[1].freeInstance()
     base = rows[0][1]
     print(f"{'FMU':<55} {'steps/s':>9} {'us/step':>8} {'ratio':>6} {'instantiate+init [s]':>21}")
     for name, rate, t_init in rows:
