@@ -49,11 +49,14 @@ def test_winkler_bed_with_spring_meets_1e3(beam_b):
 def test_winkler_bed_without_spring_measured_bound(beam_b):
     # b = 4.375e6, k = 0: the target 1e-3 is NOT met; the passivity constraint
     # below the cut-off (where the exact K is real) costs most of it. Measured
-    # 4.3e-3 at M = 14 (README); this bound guards that value.
+    # 1.84e-3 (M = 15) with the lossy target, 4.3e-3 without (README).
     with pytest.warns(RuntimeWarning, match="does not meet tol"):
         fit = fit_stiffness(beam_b, spring=0.0)
-    assert stepped_error(beam_b, fit, 0.0) < 6e-3
+    assert stepped_error(beam_b, fit, 0.0) < 2.5e-3
     assert fit.check()["passive"]
+    with pytest.warns(RuntimeWarning, match="does not meet tol"):
+        plain = fit_stiffness(beam_b, spring=0.0, lossy_target=0.0)
+    assert stepped_error(beam_b, plain, 0.0) > 3e-3  # what the lossy target buys
 
 
 def test_moment_dof_measured_bound(beam0):
@@ -159,6 +162,7 @@ def test_coupled_mass_and_spring_stay_stable(beam_b):
     (dict(spring=-5.0), r"support spring k \[N/m\].*received -5.0"),
     (dict(order=0), r"rational order M \[-\]"),
     (dict(stability_margin=0.9), r"stability_margin \[-\].*received 0.9"),
+    (dict(lossy_target=-1e-3), r"lossy_target \[-\].*\[0, 0.1\]; received -0.001"),
 ])
 def test_bad_fit_options(beam_b, kw, match):
     with pytest.raises(ParameterError, match=match):

@@ -390,6 +390,7 @@ def fit_stiffness(
     passive: bool = True,
     stability_margin: float = 1e-3,
     passivity_margin: float = 1e-6,
+    lossy_target: float = 2e-3,
     n_iter: int = 30,
 ) -> RationalFit:
     """Accurate, stable and passive rational fit K ~ K_inf + P/Q.
@@ -442,6 +443,11 @@ def fit_stiffness(
         Every pole satisfies Re p <= -stability_margin |p| [-], in [0, 0.5].
     passivity_margin : float
         Relative margin of the enforced passivity [-], >= 0.
+    lossy_target : float
+        For b > 0, the fit aims at Im K + lossy_target |K| below the cut-off
+        omega~1, where the exact K is real [-], in [0, 0.1] (default 2e-3;
+        force DOF only): it keeps the poles compatible with passivity. Errors
+        are reported against the exact data.
 
     Returns
     -------
@@ -493,7 +499,10 @@ def fit_stiffness(
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
                            pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly"})
-    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
+    lossy = check_real("lossy_target", lossy_target, "-", low=0.0, high=0.1)
+    if dof == "moment":
+        lossy = 0.0  # measured: no gain for the moment DOF, and its enforcement is then less robust
+    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, lossy)
 
     orders = range(2, max_order + 1) if order == "auto" else [order]
     best = None  # best candidate after the passivity enforcement
@@ -535,7 +544,7 @@ def fit_stiffness(
 class _FitProblem:
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
-    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha):
+    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, lossy=0.0):
         self.beam, self.model, self.dof, self.omega = beam, model, dof, omega
         self.c_inf, self.alpha = c_inf, alpha
         K = dynamic_stiffness(beam, omega, model=model, dof=dof)
@@ -549,7 +558,16 @@ class _FitProblem:
         self.ws = float(omega.max()) / 10 if alpha == 1.0 else float(np.sqrt(omega.min() * omega.max()))
         self.Hs = float(np.max(np.abs(H)))
         self.st = 1j * omega / self.ws
-        self.Ht = H / self.Hs
+        self.Ht = H / self.Hs  # the data (errors are measured against these)
+        # the fitting target: below the cut-off the exact K is real (lossless);
+        # a passive fit must keep Im K_fit >= 0 there, and aiming at a slightly
+        # lossy target (Im += lossy |K|) places the poles so that the passivity
+        # enforcement costs little (measured: b = 4.375e6, k = 0, M = 14:
+        # 1.1e-3 in the time domain against 4.3e-3 without)
+        self.Ht_target = self.Ht
+        if beam.b > 0 and lossy > 0:
+            below = omega < beam.omega1
+            self.Ht_target = self.Ht + 1j * lossy * np.abs(K) / self.Hs * below
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
@@ -570,7 +588,7 @@ class _FitProblem:
             sk_fit,
         )
 
-        st, Ht, wt = self.st, self.Ht, self.wt
+        st, Ht, wt = self.st, self.Ht_target, self.wt
         if method == "vf":
             poles, info = relaxed_vector_fit(st, Ht, wt, initial_poles(M, st.imag.min(), st.imag.max()),
                                              n_iter=n_iter)
@@ -652,7 +670,7 @@ class _FitProblem:
             extra = [self.worst_in(poles, c, lo, hi) for lo, hi in ints]
             n_pts += len(extra)
             cands = np.unique(np.concatenate([cands, extra]))
-            c = _passivity_qp(self.st, self.Ht, self.wt, poles, c, cand["rows"], cand["rhs"],
+            c = _passivity_qp(self.st, self.Ht_target, self.wt, poles, c, cand["rows"], cand["rhs"],
                               real_basis(1j * cands, poles).imag, self.targets(cands))
             ints = self.violations(poles, c)
             if not ints:
