@@ -57,9 +57,9 @@ def test_example_timoshenko_port():
     mod = _load("timoshenko_port")
     res = mod.main(show_plot=False, h=2e-6)
     # measured: coupling (explicit, first order in h) 1.2e-4 at h = 2e-6 s,
-    # total against the exact coupled response 2.0e-3 over 10 ms
+    # total against the exact coupled response 4.6e-4 over 10 ms (M = 12)
     assert res["coupling_error"] < 2e-4
-    assert res["error"] < 3e-3
+    assert res["error"] < 1e-3
     # the paper's fit (negative static stiffness with b > 0): the wheel drifts off
     bad = mod.main(show_plot=False, h=2e-6, paper=True)
     assert bad["error"] > 0.5
