@@ -59,14 +59,6 @@ class Load:
             out += b * np.maximum(t - tm, 0.0)
         return out
 
-    @property
-    def impulse(self) -> float:
-        """Integral of F over [0, t_last] for a load that ends [N s]."""
-        tt = np.concatenate([self.step_times, self.ramp_times])
-        t1 = float(tt.max()) if tt.size else 0.0
-        return float(np.sum(self.steps * (t1 - self.step_times))
-                     + np.sum(self.ramps * (t1 - self.ramp_times) ** 2 / 2.0))
-
     def _grid_sum(self, times, amps, s, period):
         """sum_m amps_m exp(-s t_m) for s = sigma + 2 pi i k / period."""
         if times.size == 0:

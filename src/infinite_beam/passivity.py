@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["passivity_polynomial", "negative_intervals", "imag_on_grid"]
+__all__ = ["passivity_polynomial", "negative_intervals"]
 
 
 def passivity_polynomial(P, Q, c_inf: float) -> np.ndarray:
@@ -57,9 +57,3 @@ def negative_intervals(N, w_max: float) -> list:
         if np.polynomial.polynomial.polyval(mid, N) < 0:
             out.append((float(lo), float(hi)))
     return out
-
-
-def imag_on_grid(K_of_s, w) -> np.ndarray:
-    """Im K(i w) / |K(i w)| on a grid (the relative passivity margin)."""
-    K = K_of_s(1j * np.asarray(w, dtype=float))
-    return K.imag / np.abs(K)

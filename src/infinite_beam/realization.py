@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from .exceptions import FitError
 
-__all__ = ["Splitting", "split_continued_fraction", "tridiagonal_system", "StateSpace"]
+__all__ = ["Splitting", "split_continued_fraction", "StateSpace"]
 
 
 @dataclass(frozen=True)
@@ -150,11 +150,6 @@ def split_continued_fraction(P, Q, *, rtol: float = 1e-9) -> Splitting:
             raise FitError(f"continued-fraction splitting ends early at step {j}: zero remainder")
     S1 = S1 / w0
     return Splitting(S0=S0, S1=S1)
-
-
-def tridiagonal_system(splitting: Splitting, *, k: float = 0.0, d: float = 0.0):
-    """Alias of ``Splitting.matrices`` (Eq. 59/61/81)."""
-    return splitting.matrices(k=k, d=d)
 
 
 @dataclass(frozen=True)
