@@ -121,7 +121,7 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order):
 @pytest.mark.parametrize("spring, bound", [(5e8, 1e-3), (0.0, 4.5e-3)])
 def test_winkler_bed_against_yardstick(beam_b, spring, bound):
     # Eq. (72) with b = 4.375e6: rational part (default fit) + fractional term.
-    # Measured 3.0e-4 (k = 5e8, M = 10) and 3.4e-3 (k = 0, M = 15: the fit's
+    # Measured 4.5e-4 (k = 5e8, M = 8) and 3.4e-3 (k = 0, M = 15: the fit's
     # passivity limit below the cut-off, as for the Timoshenko beam).
     ref = exact_response(beam_b, PULSE, model="euler-bernoulli", spring=spring, t_end=4.5e-3, dt=H)
     with pytest.warns(RuntimeWarning) if spring == 0 else _nullcontext():

@@ -172,7 +172,7 @@ def test_bad_fit_options(beam_b, kw, match):
 def test_euler_bernoulli_rational_part(beam_b, beam0):
     # EB with b > 0: the rational part of Eq. (72) fits K - c s^(3/2) with a
     # passive total; for b = 0 there is no rational part (Eq. 76)
-    # (measured: M = 10, max relative error of k + K on 10..1e5 rad/s 1.7e-3)
+    # (measured: M = 8, max relative error of k + K on 10..1e5 rad/s 2.9e-3)
     fit = fit_stiffness(beam_b, model="euler-bernoulli", spring=5e8)
     assert fit.order <= 12
     w = np.logspace(1, 5, 400)

@@ -90,12 +90,6 @@ class WheelContact:
         self.F_contact = self.p["k_c"] * (self.z[0] - w_rail - self.irregularity(self.t))
         return self.F_contact
 
-    def get_state(self):
-        return {"z": self.z.copy(), "t": self.t, "F_contact": self.F_contact}
-
-    def set_state(self, st):
-        self.z, self.t, self.F_contact = np.array(st["z"], dtype=float), float(st["t"]), float(st["F_contact"])
-
 
 def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> tuple:
     """Wheel + Timoshenko rail boundary (rational fit ``fit``) as one linear
