@@ -118,22 +118,16 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order):
     assert np.all(np.abs(p - order) < 0.1), p
 
 
-@pytest.mark.parametrize("spring, bound", [(5e8, 1e-3), (0.0, 4.5e-3)])
-def test_winkler_bed_against_yardstick(beam_b, spring, bound):
-    # Eq. (72) with b = 4.375e6: rational part (default fit) + fractional term.
-    # Measured 4.5e-4 (k = 5e8, M = 8) and 3.4e-3 (k = 0, M = 15: the fit's
-    # passivity limit below the cut-off, as for the Timoshenko beam).
+@pytest.mark.parametrize("spring", [5e8, 0.0])
+def test_winkler_bed_against_yardstick(beam_b, spring):
+    # Eq. (72) with b = 4.375e6: rational part (the boundary's default fit) +
+    # fractional term; issue target 1e-3. Measured 4.4e-4 (k = 5e8, M = 7)
+    # and 2.2e-4 (k = 0, M = 17, three poles added by the passivity
+    # enforcement below the lowest pole).
     ref = exact_response(beam_b, PULSE, model="euler-bernoulli", spring=spring, t_end=4.5e-3, dt=H)
-    with pytest.warns(RuntimeWarning) if spring == 0 else _nullcontext():
-        bd = EulerBernoulliBoundary(beam_b, h=H, spring=spring, history="fast")
+    bd = EulerBernoulliBoundary(beam_b, h=H, spring=spring, history="fast")
     w = _run(bd, PULSE, ref.t.size - 1)
-    assert relative_l2_error(w, ref.w) < bound
-
-
-def _nullcontext():
-    import contextlib
-
-    return contextlib.nullcontext()
+    assert relative_l2_error(w, ref.w) < 1e-3
 
 
 @pytest.mark.parametrize("scheme, total, after", [("gl", 0.02, 4e-4), ("bdf2", 0.045, 8e-4)])

@@ -15,7 +15,7 @@ from infinite_beam import (
     relative_l2_error,
 )
 from infinite_beam.fitting import fit_stiffness
-from infinite_beam.paper import target_errors
+from infinite_beam.paper import TARGETS, target_errors
 
 H = 1e-7
 T_END = 4.5e-3
@@ -30,43 +30,32 @@ def stepped_error(beam, fit, spring, dof="force"):
     return relative_l2_error(w, ref.w)
 
 
-def test_fig5_system_meets_1e3_with_M_at_most_8(beam0):
-    # issue target: rel. L2 error <= 1e-3 with M <= 8 (measured 3.6e-4, M = 8)
-    fit = fit_stiffness(beam0, spring=5e8)
-    assert fit.order <= 8
-    assert stepped_error(beam0, fit, 5e8) < 1e-3
-    chk = fit.check()
-    assert chk["passive"] and chk["stability_margin"] >= 1e-3
+@pytest.mark.parametrize("case", list(TARGETS))
+def test_targets_against_yardstick(case):
+    # issue targets: rel. L2 error <= 1e-3 against the yardstick, 0-4.5 ms,
+    # with the default fit (passive, order auto). Measured (README table):
+    # Fig. 5 3.6e-4 (M = 8), b > 0 k = 0 3.0e-4 (M = 14), b > 0 k = 5e8 2.7e-4
+    # (M = 10), moment b = 0 3.6e-4 (M = 27), moment b > 0 5.0e-4 (M = 32),
+    # EB b > 0 k = 0 2.2e-4 (M = 17), EB b > 0 k = 5e8 4.4e-4 (M = 7).
+    (row,) = target_errors([case])
+    assert row["time_error"] < 1e-3
+    assert row["passive"] and row["tol_met"]
+    assert row["impulse_error"] <= 5e-4
+    # tol bounds the impulse error; the measured pulse errors are 0.6-1.2 times it
+    assert 0.3 * row["impulse_error"] < row["time_error"] < 2.0 * row["impulse_error"]
+    if case.startswith("Fig. 5"):
+        assert row["M"] <= 8
 
 
-def test_winkler_bed_with_spring_meets_1e3(beam_b):
-    # b = 4.375e6, k = 5e8: measured 2.8e-4 with the auto order (M = 10)
-    fit = fit_stiffness(beam_b, spring=5e8)
-    assert stepped_error(beam_b, fit, 5e8) < 1e-3
+def test_margin_vanishing_at_zero_frequency_is_what_makes_b_positive_cheap(beam_b):
+    # b = 4.375e6, k = 0, M = 14: the passivity margin scales like w near 0;
+    # measured fit error 5.8e-4 after enforcement (5.3e-4 before). With a
+    # constant margin the QP had to add a loss slope below the cut-off:
+    # 5.0e-3 (measured before the change).
+    fit = fit_stiffness(beam_b, order=14, spring=0.0)
+    assert fit.fit_error < 1.5 * fit.report["fit_error_before_passivity"]
     assert fit.check()["passive"]
-
-
-def test_winkler_bed_without_spring_measured_bound(beam_b):
-    # b = 4.375e6, k = 0: the target 1e-3 is NOT met; the passivity constraint
-    # below the cut-off (where the exact K is real) costs most of it. Measured
-    # 1.84e-3 (M = 15) with the lossy target, 4.3e-3 without (README).
-    with pytest.warns(RuntimeWarning, match="does not meet tol"):
-        fit = fit_stiffness(beam_b, spring=0.0)
-    assert stepped_error(beam_b, fit, 0.0) < 2.5e-3
-    assert fit.check()["passive"]
-    with pytest.warns(RuntimeWarning, match="does not meet tol"):
-        plain = fit_stiffness(beam_b, spring=0.0, lossy_target=0.0)
-    assert stepped_error(beam_b, plain, 0.0) > 3e-3  # what the lossy target buys
-
-
-def test_moment_dof_measured_bound(beam0):
-    # moment pulse, b = 0, k = 0: the target 1e-3 is NOT met (square-root
-    # behaviour of K_M at low frequency and its zero at omega~2); measured
-    # 1.3e-2 at M = 16 (README).
-    with pytest.warns(RuntimeWarning, match="does not meet tol"):
-        fit = fit_stiffness(beam0, dof="moment")
-    assert stepped_error(beam0, fit, 0.0, dof="moment") < 2e-2
-    assert fit.check()["passive"]
+    assert stepped_error(beam_b, fit, 0.0) < 5e-4
 
 
 @pytest.mark.parametrize("method", ["vf", "sk"])
@@ -76,7 +65,7 @@ def test_static_consistency_and_guarantees(method, b, beam_b):
     fit = fit_stiffness(beam, method=method, order=8, spring=5e8)
     K0 = dynamic_stiffness(beam, [0.0])[0].real
     assert fit.stiffness(np.array([0.0]))[0].real == pytest.approx(K0, abs=1e-6 * max(K0, 1.0) + 1e-3)
-    assert np.all(fit.poles.real <= -1e-3 * np.abs(fit.poles) * (1 - 1e-9))
+    assert np.all(fit.poles.real <= -1e-4 * np.abs(fit.poles) * (1 - 1e-9))  # default margin
     chk = fit.check()
     assert chk["passive"], chk
     assert fit.report["passivity_margin"] >= 0
@@ -162,7 +151,6 @@ def test_coupled_mass_and_spring_stay_stable(beam_b):
     (dict(spring=-5.0), r"support spring k \[N/m\].*received -5.0"),
     (dict(order=0), r"rational order M \[-\]"),
     (dict(stability_margin=0.9), r"stability_margin \[-\].*received 0.9"),
-    (dict(lossy_target=-1e-3), r"lossy_target \[-\].*\[0, 0.1\]; received -0.001"),
 ])
 def test_bad_fit_options(beam_b, kw, match):
     with pytest.raises(ParameterError, match=match):
@@ -182,9 +170,3 @@ def test_euler_bernoulli_rational_part(beam_b, beam0):
     empty = fit_stiffness(beam0, model="euler-bernoulli")
     assert empty.order == 0
     assert_allclose(empty.stiffness(w), dynamic_stiffness(beam0, w, model="euler-bernoulli"), rtol=1e-13)
-
-
-def test_target_table_rows():
-    rows = {r["case"]: r for r in target_errors()}
-    assert rows["Fig. 5: b = 0, k = 5e8 N/m"]["time_error"] < 1e-3
-    assert all(r["passive"] for r in rows.values())

@@ -152,7 +152,7 @@ class RationalFit:
             coupled to the port diverges); ``passive``: stable, no violation
             and K_fit(0) >= 0.
         """
-        from .passivity import negative_intervals, passivity_polynomial
+        from .passivity import passivity_polynomial, polynomial_roots, violation_intervals
 
         poles = self.poles
         stab = float(np.min(-poles.real / np.abs(poles))) if poles.size else 1.0
@@ -160,17 +160,13 @@ class RationalFit:
         wg = np.logspace(np.log10(lo), np.log10(hi), n_grid)
         Kg = self.stiffness(wg)
         rel = Kg.imag / np.abs(Kg)
-        ints = []
+        roots = []
         if self.alpha == 1.0 and self.order > 0:
             ws = float(np.max(np.abs(poles)))
             Ps = self.P * ws ** np.arange(self.order)
             Qs = self.Q * ws ** np.arange(self.order + 1)
-            N = passivity_polynomial(Ps, Qs, self.c_inf * ws)
-            ints = [(a * ws, b * ws) for a, b in negative_intervals(N, hi / ws)]
-        neg = np.where(rel < 0)[0]
-        if neg.size and not ints:
-            for part in np.split(neg, np.where(np.diff(neg) > 1)[0] + 1):
-                ints.append((float(wg[part[0]]), float(wg[part[-1]])))
+            roots = [x * ws for x in polynomial_roots(passivity_polynomial(Ps, Qs, self.c_inf * ws), hi / ws)]
+        ints = violation_intervals(lambda w: self.stiffness(w).imag, poles, lo, hi, roots=roots, n_grid=n_grid)
         K0 = float(self.stiffness_laplace(np.array([0.0 + 0.0j]))[0].real)
         scale = float(np.max(np.abs(Kg)))
         return {"stability_margin": stab, "passivity_margin": float(rel.min()),
@@ -325,22 +321,28 @@ WEIGHTS = ("compliance", "relative", "uniform")
 
 
 def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = None,
-                 n_points: int = 400) -> np.ndarray:
-    """Fit grid chosen from the beam and the time step [rad/s].
+                 horizon: float = 0.01, points_per_decade: int = 100) -> np.ndarray:
+    """Fit grid chosen from the beam, the time step and the horizon [rad/s].
 
-    Logarithmic from w_lo = min(1e-3 omega~2, 0.05 omega~1) to
-    w_hi = min(10 omega~2, pi / h), plus points clustered (log distance
-    1e-6 .. 0.5 relative) on both sides of the square-root points omega~1
-    (b > 0) and omega~2 (Timoshenko), where K changes fastest.
+    Logarithmic from w_lo to w_hi = min(10 omega~2, pi / h), plus points
+    clustered (log distance 1e-6 .. 0.5 relative) on both sides of the
+    square-root points omega~1 (b > 0) and omega~2 (Timoshenko), where K
+    changes fastest. w_lo = 0.05 omega~1 for b > 0 (K is regular at w = 0);
+    for b = 0, where K behaves like a fractional power of w down to w = 0,
+    w_lo = min(1e-3 omega~2, 0.01 / horizon), so that the slowest part of the
+    response within the horizon [s] is in the grid (measured: moment DOF,
+    b = 0, M = 24: time-domain error 6.7e-4 instead of 1.2e-3 with 46 rad/s).
     """
     w2 = beam.omega2
-    w_lo = 1e-3 * w2
     if beam.b > 0:
-        w_lo = min(w_lo, 0.05 * beam.omega1)
+        w_lo = min(1e-3 * w2, 0.05 * beam.omega1)
+    else:
+        w_lo = min(1e-3 * w2, 0.01 / horizon)
     w_hi = 10.0 * w2
     if h is not None:
         w_hi = min(w_hi, np.pi / h)
-    pts = [np.logspace(np.log10(w_lo), np.log10(w_hi), int(n_points))]
+    n = max(int(round(points_per_decade * np.log10(w_hi / w_lo))), 10)
+    pts = [np.logspace(np.log10(w_lo), np.log10(w_hi), n)]
     offs = np.logspace(-6, np.log10(0.5), 40)
     centres = ([beam.omega1] if beam.b > 0 else []) + ([w2] if check_model(model) == "timoshenko" else [])
     for wc in centres:
@@ -380,7 +382,7 @@ def fit_stiffness(
     method: str = "vf",
     order="auto",
     tol: float = 5e-4,
-    max_order: int = 16,
+    max_order: int = 32,
     spring: float = 0.0,
     weight: str = "compliance",
     horizon: float = 0.01,
@@ -388,9 +390,8 @@ def fit_stiffness(
     omega=None,
     static: bool = True,
     passive: bool = True,
-    stability_margin: float = 1e-3,
+    stability_margin: float = 1e-4,
     passivity_margin: float = 1e-6,
-    lossy_target: float = 2e-3,
     n_iter: int = 30,
 ) -> RationalFit:
     """Accurate, stable and passive rational fit K ~ K_inf + P/Q.
@@ -404,15 +405,20 @@ def fit_stiffness(
         "vf": relaxed vector fitting (default); "sk": Sanathanan-Koerner;
         "paper": the paper's Levy fit (``fit_paper``; other options ignored).
     order : int or "auto"
-        Degree M, or "auto": the smallest M <= ``max_order`` whose fit error
-        (after the passivity enforcement) meets ``tol``.
+        Degree M, or "auto": the smallest M <= ``max_order`` whose impulse
+        error (after the passivity enforcement) meets ``tol``. Orders 2 .. 8
+        are tried one by one, then every second order; when an even M > 8
+        meets ``tol``, M - 1 is tried as well.
     tol : float
-        Target fit error for ``order="auto"`` [-], in (0, 1). The fit error
-        is the weighted relative RMS error of the port compliance on the grid;
-        the time-domain error of the paper's test cases comes out at about
-        0.8 times it.
+        Target impulse error for ``order="auto"`` [-], in (0, 1): the
+        relative L2 error of the port's impulse response, weighted by
+        exp(-t / horizon), computed exactly from the frequency domain
+        (Parseval on s = 1/horizon + i w; ``impulse_error``). Measured on the
+        paper's test cases (pulse, 0-4.5 ms), the time-stepped error against
+        the yardstick comes out at 0.4 to 1.2 times it.
     max_order : int
-        Largest M tried by ``order="auto"``.
+        Largest M tried by ``order="auto"`` (default 32; the moment DOF needs
+        about 24 for 1e-3).
     spring : float
         Support spring at the port the fit should be accurate for [N/m] or
         [N m/rad], >= 0 (enters the weighting only).
@@ -435,19 +441,23 @@ def fit_stiffness(
     static : bool
         Impose K_fit(0) = K(0) exactly (static consistency; default).
     passive : bool
-        Enforce Im K_fit(i w) >= passivity_margin |K| for all w > 0 by the
-        smallest weighted change of the residues (a quadratic programme,
-        scipy SLSQP); checked exactly by polynomial roots (dashpot
-        asymptote) and on a dense grid.
+        Enforce Im K_fit(i w) >= passivity_margin |K| w / (w + w_min) for
+        all w > 0 (w_min: lowest grid frequency) by the smallest weighted
+        change of the residues (a quadratic programme, scipy SLSQP); checked
+        exactly by polynomial roots (dashpot asymptote) and on a dense grid.
+        The factor w / (w + w_min) lets the margin vanish like Im K of any
+        passive stiffness as w -> 0: a margin that does not would force a
+        loss slope Im K_fit'(0) that the exact stiffness below the cut-off
+        omega~1 does not have (measured: b = 4.375e6, k = 0, M = 14:
+        5.0e-3 fit error instead of 5.8e-4).
     stability_margin : float
-        Every pole satisfies Re p <= -stability_margin |p| [-], in [0, 0.5].
+        Every pole satisfies Re p <= -stability_margin |p| [-], in [0, 0.5]
+        (default 1e-4: the exact stiffness has square-root branch points on
+        the imaginary axis at omega~1 and omega~2, undamped cut-off
+        resonances, that the poles must approach; measured: moment DOF,
+        b = 0, M = 24: 6.7e-4 in the time domain with 1e-4, 1.2e-3 with 1e-3).
     passivity_margin : float
         Relative margin of the enforced passivity [-], >= 0.
-    lossy_target : float
-        For b > 0, the fit aims at Im K + lossy_target |K| below the cut-off
-        omega~1, where the exact K is real [-], in [0, 0.1] (default 2e-3;
-        force DOF only): it keeps the poles compatible with passivity. Errors
-        are reported against the exact data.
 
     Returns
     -------
@@ -486,7 +496,7 @@ def fit_stiffness(
     if order != "auto":
         order = check_order(order)
     if omega is None:
-        omega = default_grid(beam, model=model, h=h)
+        omega = default_grid(beam, model=model, h=h, horizon=horizon)
     omega = np.asarray(omega, dtype=float)
     if omega.ndim != 1 or omega.size < 4 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
         raise ParameterError("fit grid omega [rad/s] must be a 1-D array of >= 4 positive values")
@@ -499,40 +509,56 @@ def fit_stiffness(
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
                            pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly"})
-    lossy = check_real("lossy_target", lossy_target, "-", low=0.0, high=0.1)
-    if dof == "moment":
-        lossy = 0.0  # measured: no gain for the moment DOF, and its enforcement is then less robust
-    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, lossy)
+    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
 
-    orders = range(2, max_order + 1) if order == "auto" else [order]
-    best = None  # best candidate after the passivity enforcement
-    best_raw = None  # best candidate that missed tol before it
-    for M in orders:
+    def attempt(M):
         cand = problem.fit(M, method, n_iter, stability_margin, static)
         if cand is None:
-            continue
-        if order == "auto" and cand["err"] > tol:
-            if best_raw is None or cand["err"] < best_raw["err"]:
-                best_raw = cand
-            continue
-        if passive:
+            return None
+        if passive and (order != "auto" or problem.impulse_error(cand) <= tol):
             problem.enforce_passivity(cand, passivity_margin)
-        if order != "auto" or cand["err"] <= tol:
-            best = cand
-            break
-        if best is None or cand["err"] < best["err"]:
-            best = cand
-    if (best is None or best["err"] > tol) and best_raw is not None and \
-            (best is None or best_raw["err"] < best["err"]):
-        if passive:
-            problem.enforce_passivity(best_raw, passivity_margin)
-        if best is None or best_raw["err"] < best["err"]:
-            best = best_raw
+            cand["enforced"] = True
+        cand["impulse_error"] = problem.impulse_error(cand)
+        return cand
+
+    if order != "auto":
+        best = attempt(order)
+    else:
+        best = None  # best candidate after the passivity enforcement
+        best_raw = None  # best candidate that missed tol before it
+        orders = list(range(2, min(8, max_order) + 1)) + list(range(10, max_order + 1, 2))
+        if max_order not in orders:
+            orders.append(max_order)
+        for M in orders:
+            cand = attempt(M)
+            if cand is None:
+                continue
+            if cand["impulse_error"] <= tol and (cand["enforced"] or not passive):
+                if M > 8 and M - 1 not in orders:
+                    lower = attempt(M - 1)
+                    if lower is not None and lower["impulse_error"] <= tol and lower["M"] < cand["M"] and \
+                            (lower["enforced"] or not passive):
+                        cand = lower
+                best = cand
+                break
+            pool = "enforced" if cand["enforced"] or not passive else "raw"
+            if pool == "enforced":
+                if best is None or cand["impulse_error"] < best["impulse_error"]:
+                    best = cand
+            elif best_raw is None or cand["impulse_error"] < best_raw["impulse_error"]:
+                best_raw = cand
+        if (best is None or best["impulse_error"] > tol) and best_raw is not None:
+            if passive:
+                problem.enforce_passivity(best_raw, passivity_margin)
+                best_raw["enforced"] = True
+            best_raw["impulse_error"] = problem.impulse_error(best_raw)
+            if best is None or best_raw["impulse_error"] < best["impulse_error"]:
+                best = best_raw
     if best is None:
         raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
-    if order == "auto" and best["err"] > tol:
+    if order == "auto" and best["impulse_error"] > tol:
         warnings.warn(
-            f"fit error {best['err']:.3g} does not meet tol = {tol:g} up to order {max_order} "
+            f"impulse error {best['impulse_error']:.3g} does not meet tol = {tol:g} up to order {max_order} "
             f"(best: M = {best['M']}); returning that fit. Raise max_order, or use a coarser tol",
             RuntimeWarning, stacklevel=2)
     if passive and best.get("violations_left"):
@@ -544,7 +570,7 @@ def fit_stiffness(
 class _FitProblem:
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
-    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, lossy=0.0):
+    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha):
         self.beam, self.model, self.dof, self.omega = beam, model, dof, omega
         self.c_inf, self.alpha = c_inf, alpha
         K = dynamic_stiffness(beam, omega, model=model, dof=dof)
@@ -558,19 +584,27 @@ class _FitProblem:
         self.ws = float(omega.max()) / 10 if alpha == 1.0 else float(np.sqrt(omega.min() * omega.max()))
         self.Hs = float(np.max(np.abs(H)))
         self.st = 1j * omega / self.ws
-        self.Ht = H / self.Hs  # the data (errors are measured against these)
-        # the fitting target: below the cut-off the exact K is real (lossless);
-        # a passive fit must keep Im K_fit >= 0 there, and aiming at a slightly
-        # lossy target (Im += lossy |K|) places the poles so that the passivity
-        # enforcement costs little (measured: b = 4.375e6, k = 0, M = 14:
-        # 1.1e-3 in the time domain against 4.3e-3 without)
-        self.Ht_target = self.Ht
-        if beam.b > 0 and lossy > 0:
-            below = omega < beam.omega1
-            self.Ht_target = self.Ht + 1j * lossy * np.abs(K) / self.Hs * below
+        self.Ht = H / self.Hs
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
+        # impulse error: port compliance on s = sigma + i w, trapezoidal rule from w = 0
+        self.spring = spring
+        wl = np.concatenate([[0.0], omega])
+        self.s_line = sigma + 1j * wl
+        self.Y_line = 1.0 / (spring + stiffness_laplace(beam, self.s_line, model=model, dof=dof))
+        self.Kinf_line = c_inf * self.s_line ** alpha
+        dw = np.diff(wl)
+        self.q_line = np.sqrt(0.5 * (np.concatenate([dw, [0.0]]) + np.concatenate([[0.0], dw])))
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
+
+    def impulse_error(self, cand):
+        """Relative L2 error of the exp(-sigma t)-weighted impulse response of
+        the port compliance 1/(k + K_fit) (Parseval on s = sigma + i w)."""
+        from .vector_fitting import real_basis
+
+        Kf = self.Kinf_line + self.Hs * (real_basis(self.s_line / self.ws, cand["poles"]) @ cand["c"])
+        dY = 1.0 / (self.spring + Kf) - self.Y_line
+        return float(np.linalg.norm(self.q_line * dY) / np.linalg.norm(self.q_line * self.Y_line))
 
     def error(self, poles, c):
         from .vector_fitting import real_basis
@@ -579,16 +613,14 @@ class _FitProblem:
 
     def fit(self, M, method, n_iter, stability_margin, static):
         from .vector_fitting import (
-            fit_coefficients,
             initial_poles,
             n_coefficients,
             rational_to_pole_residue,
-            real_basis,
             relaxed_vector_fit,
             sk_fit,
         )
 
-        st, Ht, wt = self.st, self.Ht_target, self.wt
+        st, Ht, wt = self.st, self.Ht, self.wt
         if method == "vf":
             poles, info = relaxed_vector_fit(st, Ht, wt, initial_poles(M, st.imag.min(), st.imag.max()),
                                              n_iter=n_iter)
@@ -603,15 +635,24 @@ class _FitProblem:
         poles = np.where(moved, -stability_margin * np.abs(poles) + 1j * poles.imag, poles)
         if n_coefficients(poles) != M:
             return None  # a conjugate pair collapsed onto the real axis
+        cand = dict(M=M, info=info, static=static, n_moved=int(np.sum(moved)), violations_found=0,
+                    points_enforced=0, perturbation=0.0, violations_left=0, poles_added=0, enforced=False)
+        self.set_poles(cand, poles)
+        cand["err_before"] = cand["err"]
+        return cand
+
+    def set_poles(self, cand, poles):
+        """Least-squares coefficients of ``poles`` (with the static constraint
+        if the candidate has it); updates cand."""
+        from .vector_fitting import fit_coefficients, n_coefficients, real_basis
+
         rows, rhs = [], []
-        if static:
+        if cand["static"]:
             rows.append(real_basis(np.array([0.0 + 0j]), poles)[0].real)
             rhs.append(self.K0 / self.Hs)
-        c, cond = fit_coefficients(st, Ht, wt, poles, eq_rows=rows or None, eq_rhs=rhs or None)
-        err = self.error(poles, c)
-        return dict(M=M, poles=poles, c=c, err=err, err_before=err, cond=cond, info=info,
-                    rows=rows, rhs=rhs, n_moved=int(np.sum(moved)), violations_found=0,
-                    points_enforced=0, perturbation=0.0, violations_left=0)
+        c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows or None, eq_rhs=rhs or None)
+        cand.update(poles=poles, c=c, rows=rows, rhs=rhs, cond=cond, err=self.error(poles, c),
+                    M=n_coefficients(poles))
 
     def imag(self, poles, c, w_scaled, relative=False):
         """Im K_fit(i w) / Hs on a scaled grid (or Im K / |K| if relative)."""
@@ -627,20 +668,16 @@ class _FitProblem:
 
     def violations(self, poles, c):
         """Intervals (scaled w) where Im K_fit < 0: polynomial roots + dense grid."""
-        from .passivity import negative_intervals, passivity_polynomial
+        from .passivity import passivity_polynomial, polynomial_roots, violation_intervals
         from .vector_fitting import expand, pole_residue_to_rational
 
-        w_lo, w_hi = float(self.st.imag.min()), float(self.st.imag.max())
-        ints = []
+        w_lo, w_hi = 1e-3 * float(self.st.imag.min()), 1e3 * float(self.st.imag.max())
+        roots = []
         if self.alpha == 1.0:
-            Pt, Qt = pole_residue_to_rational(*expand(poles, c))
-            ints += negative_intervals(passivity_polynomial(Pt, Qt, self.dt_scaled), 1e4 * w_hi)
-        wg = np.logspace(np.log10(w_lo) - 3, np.log10(w_hi) + 3, 20000)
-        neg = np.where(self.imag(poles, c, wg) < 0)[0]
-        if neg.size:
-            for part in np.split(neg, np.where(np.diff(neg) > 1)[0] + 1):
-                ints.append((float(wg[max(part[0] - 1, 0)]), float(wg[min(part[-1] + 1, wg.size - 1)])))
-        return ints
+            ws = float(np.max(np.abs(poles)))  # the scaling of RationalFit.check
+            Pt, Qt = pole_residue_to_rational(*expand(poles / ws, c / ws))
+            roots = [x * ws for x in polynomial_roots(passivity_polynomial(Pt, Qt, self.dt_scaled * ws), w_hi / ws)]
+        return violation_intervals(lambda w: self.imag(poles, c, w), poles, w_lo, w_hi, roots=roots)
 
     def worst_in(self, poles, c, lo, hi):
         lo = max(lo, 1e-9 * hi)
@@ -648,29 +685,73 @@ class _FitProblem:
         return float(wg[np.argmin(self.imag(poles, c, wg))])
 
     def targets(self, w_scaled):
-        """Lower bound of Im(Phi c) at scaled w: margin |K| - Im K_inf (scaled)."""
+        """Lower bound of Im(Phi c) at scaled w: margin |K| w/(w + w_min)
+        - Im K_inf (scaled); the margin vanishes like Im K as w -> 0."""
         Kex = dynamic_stiffness(self.beam, w_scaled * self.ws, model=self.model, dof=self.dof)
         Kinf = self.c_inf * (1j * w_scaled * self.ws) ** self.alpha
-        return (self._margin * np.abs(Kex) - Kinf.imag) / self.Hs
+        w_min = float(self.omega.min()) / self.ws
+        return (self._margin * np.abs(Kex) * w_scaled / (w_scaled + w_min) - Kinf.imag) / self.Hs
 
     def enforce_passivity(self, cand, margin):
-        """Residue perturbation (QP) until no violation is left; updates cand."""
-        from .vector_fitting import real_basis
+        """Make the candidate passive; updates cand.
 
+        First the residues alone are perturbed (``_residue_qp``). If that
+        costs more than half the fit error again and violations lie below the
+        lowest pole, the enforcement is repeated with real poles added at hi,
+        hi/3, hi/9 of those intervals, and that result is kept if its fit
+        error is 1.5 times smaller. Below the lowest pole the remainder
+        K - K_inf of a fractional asymptote behaves like -c s^alpha, which no
+        pole of the fit resolves, and the residues alone could only lift it
+        by a global change; the added poles keep the change local, where the
+        port compliance matters least (measured: Euler-Bernoulli,
+        b = 4.375e6, k = 0, M = 12: fit error 1.1e-2 -> 8.7e-4 after
+        enforcement, time-domain error 6.1e-3 -> 3.6e-4). Damped pairs placed
+        on violations between poles were tried as well: they added up to 13
+        poles for no gain.
+        """
         self._margin = margin
-        poles, c = cand["poles"], cand["c"]
-        ints = self.violations(poles, c)
+        poles = cand["poles"]
+        ints = self.violations(poles, cand["c"])
         cand["violations_found"] = len(ints)
         if not ints:
             return
-        c0 = c
+        plain = dict(cand)
+        self._residue_qp(plain, ints)
+        if not plain["violations_left"] and plain["err"] <= 1.5 * cand["err"]:
+            cand.update(plain)
+            return
+        low = float(np.min(np.abs(poles)))
+        w_floor = 1e-3 * float(self.st.imag.min())
+        extra = sorted({hi / 3.0**j for lo, hi in ints if hi < 0.5 * low for j in range(3)
+                        if hi / 3.0**j > max(lo, w_floor)})
+        if not extra:
+            cand.update(plain)
+            return
+        aug = dict(cand)
+        self.set_poles(aug, np.concatenate([poles, -np.asarray(extra) + 0j]))
+        aug["poles_added"] = len(extra)
+        ints = self.violations(aug["poles"], aug["c"])
+        if ints:
+            self._residue_qp(aug, ints)
+        if aug["violations_left"] <= plain["violations_left"] and \
+                (plain["violations_left"] or aug["err"] < plain["err"] / 1.5):
+            cand.update(aug)
+        else:
+            cand.update(plain)
+
+    def _residue_qp(self, cand, ints):
+        """Residue perturbation (QP, poles fixed) until no violation is left."""
+        from .vector_fitting import real_basis
+
+        poles, c0 = cand["poles"], cand["c"]
+        c = c0
         cands = np.logspace(np.log10(self.st.imag.min()) - 3, np.log10(self.st.imag.max()) + 3, 600)
         n_pts = 0
         for _ in range(10):
             extra = [self.worst_in(poles, c, lo, hi) for lo, hi in ints]
             n_pts += len(extra)
             cands = np.unique(np.concatenate([cands, extra]))
-            c = _passivity_qp(self.st, self.Ht_target, self.wt, poles, c, cand["rows"], cand["rhs"],
+            c = _passivity_qp(self.st, self.Ht, self.wt, poles, c, cand["rows"], cand["rhs"],
                               real_basis(1j * cands, poles).imag, self.targets(cands))
             ints = self.violations(poles, c)
             if not ints:
@@ -702,11 +783,13 @@ class _FitProblem:
             "iterations": int(best["info"]["iterations"]),
             "iteration_condition_number": float(best["info"]["condition_number"]),
             "fit_error_before_passivity": best["err_before"],
+            "impulse_error": best["impulse_error"],
             "stability_margin": float(np.min(-poles_phys.real / np.abs(poles_phys))),
             "stability_margin_required": stability_margin,
             "poles_moved_for_stability": best["n_moved"],
             "passivity_violations_found": best["violations_found"],
             "passivity_points_enforced": best["points_enforced"],
+            "passivity_poles_added": best["poles_added"],
             "passivity_perturbation": best["perturbation"],
             "passivity_margin": float(np.min(self.imag(poles, c, wg, relative=True))),
             "static_error": float(abs(np.sum(-res_phys / poles_phys).real - self.K0) / max(abs(self.K0), 1.0)),

@@ -67,14 +67,16 @@ def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progre
 
 
 #: Time-domain target cases of the improved fits: name -> (b [N/m^2], spring,
-#: dof); pulse of Eq. (82) (a moment pulse for the moment DOF), h = 1e-7 s,
-#: 0-4.5 ms, Timoshenko beam.
+#: dof, model); pulse of Eq. (82) (a moment pulse for the moment DOF),
+#: h = 1e-7 s, 0-4.5 ms.
 TARGETS = {
-    "Fig. 5: b = 0, k = 5e8 N/m": (0.0, 5e8, "force"),
-    "b = 4.375e6, k = 0": (4.375e6, 0.0, "force"),
-    "b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force"),
-    "moment, b = 0, k = 0": (0.0, 0.0, "moment"),
-    "moment, b = 4.375e6, k = 0": (4.375e6, 0.0, "moment"),
+    "Fig. 5: b = 0, k = 5e8 N/m": (0.0, 5e8, "force", "timoshenko"),
+    "b = 4.375e6, k = 0": (4.375e6, 0.0, "force", "timoshenko"),
+    "b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force", "timoshenko"),
+    "moment, b = 0, k = 0": (0.0, 0.0, "moment", "timoshenko"),
+    "moment, b = 4.375e6, k = 0": (4.375e6, 0.0, "moment", "timoshenko"),
+    "EB, b = 4.375e6, k = 0": (4.375e6, 0.0, "force", "euler-bernoulli"),
+    "EB, b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force", "euler-bernoulli"),
 }
 
 
@@ -112,7 +114,10 @@ def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) 
 
 def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"]):
     load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
-    bd = TimoshenkoBoundary(fit, h=h, spring=spring)
+    if fit.model == "euler-bernoulli":
+        bd = EulerBernoulliBoundary(beam, h=h, dof=dof, spring=spring, history="fast", fit=fit)
+    else:
+        bd = TimoshenkoBoundary(fit, h=h, spring=spring)
     n = ref.t.size - 1
     w = np.concatenate([[0.0], bd.run(load(h * np.arange(n) + 0.5 * h))])
     return relative_l2_error(w, ref.w)
@@ -149,25 +154,30 @@ def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("
     return out
 
 
-def target_errors(*, progress=None) -> list:
-    """The default fit (vector fitting, order auto) on every TARGETS case:
-    chosen M and the time-stepped error against the yardstick."""
+def target_errors(cases=None, *, progress=None) -> list:
+    """The default fit (vector fitting, order auto) on the TARGETS cases
+    (all, or the names given): chosen M, fit error, impulse error (the
+    quantity ``tol`` bounds), time-stepped error against the yardstick,
+    passivity, fit time [s]."""
     import warnings
 
     out = []
-    for name, (b, spring, dof) in TARGETS.items():
+    for name in (TARGETS if cases is None else cases):
+        b, spring, dof, model = TARGETS[name]
         if progress:
             progress(f"  {name}")
         beam = uic60(b=b)
         load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
-        ref = exact_response(beam, load, dof=dof, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+        ref = exact_response(beam, load, model=model, dof=dof, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+        t0 = time.perf_counter()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
-            fit = fit_stiffness(beam, dof=dof, spring=spring)
+            fit = fit_stiffness(beam, model=model, dof=dof, spring=spring)
         out.append(dict(case=name, M=fit.order, fit_error=fit.fit_error,
+                        impulse_error=fit.report["impulse_error"],
                         time_error=_stepped_error(beam, fit, spring, dof, ref),
                         tol_met=not any("does not meet" in str(w.message) for w in caught),
-                        passive=fit.check()["passive"]))
+                        passive=fit.check()["passive"], fit_time=time.perf_counter() - t0))
     return out
 
 
@@ -280,17 +290,19 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         fh.write("method," + ",".join(keys) + ",passive\n")
         for r in comp:
             fh.write(r["method"] + "," + ",".join(f"{r[k]:.6g}" for k in keys) + f",{int(r['passive'])}\n")
-    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4) on the target cases, 0-4.5 ms")
+    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4 on the impulse error) on the target cases, 0-4.5 ms")
     targ = target_errors(progress=progress)
-    progress(f"  {'case':<28} {'M':>3} {'fit err':>9} {'time err':>9} {'tol met':>7} {'passive':>7}")
+    progress(f"  {'case':<30} {'M':>3} {'fit err':>9} {'impulse':>9} {'time err':>9} {'tol met':>7} "
+             f"{'passive':>7} {'fit [s]':>7}")
     for r in targ:
-        progress(f"  {r['case']:<28} {r['M']:>3} {r['fit_error']:>9.2e} {r['time_error']:>9.2e} "
-                 f"{'yes' if r['tol_met'] else 'no':>7} {'yes' if r['passive'] else 'NO':>7}")
+        progress(f"  {r['case']:<30} {r['M']:>3} {r['fit_error']:>9.2e} {r['impulse_error']:>9.2e} "
+                 f"{r['time_error']:>9.2e} {'yes' if r['tol_met'] else 'no':>7} "
+                 f"{'yes' if r['passive'] else 'NO':>7} {r['fit_time']:>7.2f}")
     with open(out / "targets.csv", "w") as fh:
-        fh.write("case,M,fit_error,time_error,tol_met,passive\n")
+        fh.write("case,M,fit_error,impulse_error,time_error,tol_met,passive,fit_time\n")
         for r in targ:
-            fh.write(f"\"{r['case']}\",{r['M']},{r['fit_error']:.6g},{r['time_error']:.6g},"
-                     f"{int(r['tol_met'])},{int(r['passive'])}\n")
+            fh.write(f"\"{r['case']}\",{r['M']},{r['fit_error']:.6g},{r['impulse_error']:.6g},"
+                     f"{r['time_error']:.6g},{int(r['tol_met'])},{int(r['passive'])},{r['fit_time']:.3f}\n")
 
     if plt is not None:
         _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
