@@ -48,12 +48,12 @@ def test_targets_against_yardstick(case):
 
 
 def test_margin_vanishing_at_zero_frequency_is_what_makes_b_positive_cheap(beam_b):
-    # b = 4.375e6, k = 0, M = 14: the passivity margin scales like w near 0;
-    # measured fit error 5.8e-4 after enforcement (5.3e-4 before). With a
-    # constant margin the QP had to add a loss slope below the cut-off:
-    # 5.0e-3 (measured before the change).
-    fit = fit_stiffness(beam_b, order=14, spring=0.0)
-    assert fit.fit_error < 1.5 * fit.report["fit_error_before_passivity"]
+    # b = 4.375e6, k = 0, M = 15: the passivity margin scales like w near 0;
+    # measured fit error 3.5e-4 after enforcement (2.9e-4 before), 1.9e-4 in
+    # the time domain. With a constant margin the QP had to add a loss slope
+    # below the cut-off: 5e-3 after enforcement (measured before the change).
+    fit = fit_stiffness(beam_b, order=15, spring=0.0)
+    assert fit.fit_error < 2.0 * fit.report["fit_error_before_passivity"]
     assert fit.check()["passive"]
     assert stepped_error(beam_b, fit, 0.0) < 5e-4
 

@@ -392,7 +392,7 @@ def fit_stiffness(
     passive: bool = True,
     stability_margin: float = 1e-4,
     passivity_margin: float = 1e-6,
-    n_iter: int = 30,
+    n_iter: int = 12,
 ) -> RationalFit:
     """Accurate, stable and passive rational fit K ~ K_inf + P/Q.
 
@@ -406,9 +406,11 @@ def fit_stiffness(
         "paper": the paper's Levy fit (``fit_paper``; other options ignored).
     order : int or "auto"
         Degree M, or "auto": the smallest M <= ``max_order`` whose impulse
-        error (after the passivity enforcement) meets ``tol``. Orders 2 .. 8
-        are tried one by one, then every second order; when an even M > 8
-        meets ``tol``, M - 1 is tried as well.
+        error (after the passivity enforcement) meets ``tol``, searched by
+        doubling (4, 8, 16, ...) and then bisection between the last order
+        that failed and the first that met ``tol`` (M - 1 always fails; the
+        error falls with M, though not strictly, so a smaller order may meet
+        ``tol`` by chance).
     tol : float
         Target impulse error for ``order="auto"`` [-], in (0, 1): the
         relative L2 error of the port's impulse response, weighted by
@@ -508,7 +510,7 @@ def fit_stiffness(
         empty = np.zeros(0, dtype=complex)
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
-                           pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly"})
+                           pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0})
     problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
 
     def attempt(M):
@@ -526,27 +528,43 @@ def fit_stiffness(
     else:
         best = None  # best candidate after the passivity enforcement
         best_raw = None  # best candidate that missed tol before it
-        orders = list(range(2, min(8, max_order) + 1)) + list(range(10, max_order + 1, 2))
-        if max_order not in orders:
-            orders.append(max_order)
-        for M in orders:
-            cand = attempt(M)
+
+        def meets(cand):
+            return cand is not None and cand["impulse_error"] <= tol and (cand["enforced"] or not passive)
+
+        def record(cand):
+            nonlocal best, best_raw
             if cand is None:
-                continue
-            if cand["impulse_error"] <= tol and (cand["enforced"] or not passive):
-                if M > 8 and M - 1 not in orders:
-                    lower = attempt(M - 1)
-                    if lower is not None and lower["impulse_error"] <= tol and lower["M"] < cand["M"] and \
-                            (lower["enforced"] or not passive):
-                        cand = lower
-                best = cand
-                break
-            pool = "enforced" if cand["enforced"] or not passive else "raw"
-            if pool == "enforced":
+                return
+            if cand["enforced"] or not passive:
                 if best is None or cand["impulse_error"] < best["impulse_error"]:
                     best = cand
             elif best_raw is None or cand["impulse_error"] < best_raw["impulse_error"]:
                 best_raw = cand
+
+        # doubling, then bisection between the last failing and the first
+        # meeting order (the error falls with M, though not strictly)
+        failed, found, M = 1, None, min(4, max_order)
+        while True:
+            cand = attempt(M)
+            record(cand)
+            if meets(cand):
+                found = (M, cand)
+                break
+            failed = M
+            if M >= max_order:
+                break
+            M = min(2 * M, max_order)
+        while found is not None and found[0] - failed > 1:
+            M = (failed + found[0]) // 2
+            cand = attempt(M)
+            record(cand)
+            if meets(cand):
+                found = (M, cand)
+            else:
+                failed = M
+        if found is not None:
+            best = found[1]
         if (best is None or best["impulse_error"] > tol) and best_raw is not None:
             if passive:
                 problem.enforce_passivity(best_raw, passivity_margin)
@@ -622,8 +640,16 @@ class _FitProblem:
 
         st, Ht, wt = self.st, self.Ht, self.wt
         if method == "vf":
+            def score(p):
+                p = np.where(p.real > -stability_margin * np.abs(p), -stability_margin * np.abs(p) + 1j * p.imag, p)
+                if n_coefficients(p) != M:
+                    return np.inf
+                trial = dict(static=static)
+                self.set_poles(trial, p)
+                return trial["err"]
+
             poles, info = relaxed_vector_fit(st, Ht, wt, initial_poles(M, st.imag.min(), st.imag.max()),
-                                             n_iter=n_iter)
+                                             n_iter=n_iter, score=score)
         else:
             P_, Q_, info = sk_fit(st, Ht, wt, M, n_iter=n_iter)
             pf, _ = rational_to_pole_residue(P_, Q_)
@@ -800,17 +826,66 @@ class _FitProblem:
 
 
 def _passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):
-    """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g  (SLSQP)."""
-    import scipy.optimize
+    """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g.
 
+    Solved exactly as a least-distance problem (Lawson & Hanson, "Solving
+    Least Squares Problems", ch. 23): the equality constraint is eliminated
+    by its null space, the objective is whitened by the SVD of the
+    least-squares matrix, and the dual is a non-negative least-squares
+    problem (``scipy.optimize.nnls``). If that is numerically infeasible,
+    SLSQP from ``c0`` is used instead.
+    """
     from .vector_fitting import weighted_system
 
     As, bb, scale = weighted_system(st, Ht, wt, poles)
-    nb = np.linalg.norm(bb)
     Gs = G / scale
     gn = np.linalg.norm(Gs, axis=1)
     gn[gn == 0] = 1.0
-    cons = [{"type": "ineq", "fun": lambda x: (Gs @ x - g) / gn, "jac": lambda x: Gs / gn[:, None]}]
+    Gs, gs = Gs / gn[:, None], np.asarray(g, dtype=float) / gn
+    n = As.shape[1]
+    x0, N = np.zeros(n), np.eye(n)
+    if eq_rows:
+        E = np.atleast_2d(eq_rows) / scale
+        e = np.asarray(eq_rhs, dtype=float)
+        x0 = np.linalg.lstsq(E, e, rcond=None)[0]
+        N = scipy.linalg.null_space(E)
+    x = _lsi(As @ N, bb - As @ x0, Gs @ N, gs - Gs @ x0)
+    if x is not None:
+        x = x0 + N @ x
+        if np.all(Gs @ x >= gs - 1e-9 * max(1.0, float(np.max(np.abs(gs))))):
+            return x / scale
+    return _passivity_slsqp(As, bb, Gs, gs, eq_rows, eq_rhs, scale, c0)
+
+
+def _lsi(A, b, G, h):
+    """min ||A y - b|| s.t. G y >= h via LDP/NNLS; None if it fails."""
+    import scipy.optimize
+
+    U, S, Vt = np.linalg.svd(A, full_matrices=False)
+    if S.size == 0 or S[-1] <= 1e-14 * S[0]:
+        return None
+    T = Vt.T / S  # y = T (z + U^T b)
+    ub = U.T @ b
+    Gh = G @ T
+    hh = h - Gh @ ub
+    if np.all(hh <= 0):
+        return T @ ub  # the unconstrained minimiser is feasible
+    Em = np.vstack([Gh.T, hh[None, :]])
+    f = np.zeros(Em.shape[0])
+    f[-1] = 1.0
+    u, _ = scipy.optimize.nnls(Em, f, maxiter=50 * Em.shape[1])
+    r = Em @ u - f
+    if abs(r[-1]) < 1e-12:
+        return None  # infeasible (numerically)
+    z = -r[:-1] / r[-1]
+    return T @ (z + ub)
+
+
+def _passivity_slsqp(As, bb, Gs, gs, eq_rows, eq_rhs, scale, c0):
+    import scipy.optimize
+
+    nb = np.linalg.norm(bb)
+    cons = [{"type": "ineq", "fun": lambda x: Gs @ x - gs, "jac": lambda x: Gs}]
     if eq_rows:
         E = np.atleast_2d(eq_rows) / scale
         e = np.asarray(eq_rhs, dtype=float)

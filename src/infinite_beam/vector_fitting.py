@@ -115,7 +115,7 @@ def _lstsq(Ac, b_c, extra_rows=None, extra_rhs=None):
     return x / scale, cond
 
 
-def relaxed_vector_fit(s, H, weight, poles, *, n_iter: int = 30, rtol: float = 1e-6):
+def relaxed_vector_fit(s, H, weight, poles, *, n_iter: int = 30, rtol: float = 1e-6, score=None):
     """Relocate ``poles`` by relaxed vector fitting.
 
     Parameters
@@ -128,17 +128,24 @@ def relaxed_vector_fit(s, H, weight, poles, *, n_iter: int = 30, rtol: float = 1
     poles : complex ndarray
         Starting poles (canonical form).
 
+    score : callable, optional
+        poles -> error of the fit with these poles; if given, the poles of
+        the best-scoring iterate are returned (the iteration need not
+        improve monotonically once it is near convergence).
+
     Returns
     -------
     poles : complex ndarray
     info : dict
-        ``iterations``, ``condition_number`` (last pole-identification step).
+        ``iterations``, ``condition_number`` (last pole-identification step),
+        ``best_iteration``.
     """
     s = np.asarray(s, dtype=complex)
     H = np.asarray(H, dtype=complex)
     w = np.asarray(weight, dtype=float)
     cond = np.nan
     it = 0
+    best = (np.inf, poles, 0)
     for it in range(1, n_iter + 1):
         Phi = real_basis(s, poles)
         N = Phi.shape[1]
@@ -173,9 +180,15 @@ def relaxed_vector_fit(s, H, weight, poles, *, n_iter: int = 30, rtol: float = 1
                      and np.max(np.abs(np.sort_complex(new) - np.sort_complex(poles))
                                 / np.abs(np.sort_complex(poles))) < rtol)
         poles = new
+        if score is not None:
+            err = score(poles)
+            if err < best[0]:
+                best = (err, poles, it)
         if converged:
             break
-    return poles, {"iterations": it, "condition_number": cond}
+    if score is not None and np.isfinite(best[0]):
+        return best[1], {"iterations": it, "condition_number": cond, "best_iteration": best[2]}
+    return poles, {"iterations": it, "condition_number": cond, "best_iteration": it}
 
 
 def weighted_system(s, H, weight, poles):
