@@ -6,11 +6,18 @@ scipy; infinite-beam itself need not be installed there.
 """
 from __future__ import annotations
 
+import tempfile
 from pathlib import Path
 
 from .exceptions import ParameterError
 
-__all__ = ["FMU_NAMES", "fmu_dir", "build_fmu"]
+__all__ = ["FMU_NAMES", "fmu_dir", "build_fmu", "BUNDLED_PARAMETER_SETS"]
+
+#: Parameter sets (changes to the FMU defaults) whose fits are computed at
+#: build time and shipped in the FMU (``resources/fit_cache``), so that they
+#: initialise in well under a second: the defaults (60E1 rail on its bed,
+#: Timoshenko), the Fig. 5 start values, and the Euler-Bernoulli model.
+BUNDLED_PARAMETER_SETS = ({}, {"b": 0.0, "k": 5e8}, {"model": 2})
 
 #: causality -> (slave script, model identifier)
 FMU_NAMES = {
@@ -57,10 +64,33 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
         out = out / f"{name}.fmu"
     out.parent.mkdir(parents=True, exist_ok=True)
     package = Path(__file__).resolve().parent
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        path = FmuBuilder.build_FMU(
-            src / script, dest=out, project_files=[package, src / "resources" / "requirements.txt"],
-            canGetAndSetFMUstate=True, canSerializeFMUstate=True,
-            canHandleVariableCommunicationStepSize=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        files = [package, src / "resources" / "requirements.txt"]
+        if causality != "wheel":
+            bundle = Path(tmp) / "fit_cache"
+            _bundle_fits(bundle)
+            files.append(bundle)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            path = FmuBuilder.build_FMU(
+                src / script, dest=out, project_files=files,
+                canGetAndSetFMUstate=True, canSerializeFMUstate=True,
+                canHandleVariableCommunicationStepSize=True)
     return Path(path)
+
+
+def _bundle_fits(directory: Path) -> None:
+    """Write the fits of ``BUNDLED_PARAMETER_SETS`` (both DOFs) into directory."""
+    from .fit_cache import export_fit
+    from .fmu_port import PortModel, beam_from, fit_options
+
+    for changes in BUNDLED_PARAMETER_SETS:
+        port = PortModel("admittance")
+        for name, value in changes.items():
+            port.set_parameter(name, value)
+        p = port.validated()
+        beam = beam_from(p)
+        for dof in ("force", "moment"):
+            if p["model"] == 2 and beam.b == 0:
+                continue  # Eq. (76): no rational part
+            export_fit(beam, directory, **fit_options(p, dof))

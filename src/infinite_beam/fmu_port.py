@@ -51,7 +51,7 @@ PARAMETERS = {
     "b": ("Real", _D.b, "N/m^2", "Winkler bed stiffness", dict(low=0.0)),
     "k": ("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
     "k_phi": ("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
-    "order": ("Integer", 8, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
+    "order": ("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
               tuple(range(0, 41))),
     "h": ("Real", 0.0, "s", "internal time step; 0 = the first communication step", dict(low=0.0)),
     "history": ("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
@@ -61,8 +61,8 @@ PARAMETERS = {
                (1, 2)),
     "fit_method": ("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
                    (1, 2, 3)),
-    "fit_tol": ("Real", 5e-4, "-", "fit tolerance for order = 0", dict(low=0.0, high=1.0, low_open=True,
-                                                                       high_open=True)),
+    "fit_tol": ("Real", 5e-4, "-", "fit tolerance for order = 0 (impulse-response error)",
+                dict(low=0.0, high=1.0, low_open=True, high_open=True)),
     "fit_horizon": ("Real", 0.01, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
     "pulse_impulse": ("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
     "pulse_duration": ("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
@@ -88,6 +88,19 @@ VARIABLES = {
 
 _METHODS = {1: "vf", 2: "sk", 3: "paper"}
 _SCHEMES = {1: "bdf2", 2: "gl"}
+
+
+def beam_from(p: dict) -> Beam:
+    """The beam of validated parameters ``p``."""
+    return Beam(E=p["E"], nu=p["nu"], I=p["I"], A=p["A"], rhoA=p["rhoA"], kappa=p["kappa"], b=p["b"])
+
+
+def fit_options(p: dict, dof: str) -> dict:
+    """The ``fit_stiffness`` options (beam aside) of one DOF for validated
+    parameters ``p`` (vector fitting or Sanathanan-Koerner)."""
+    return dict(model="timoshenko" if p["model"] == 1 else "euler-bernoulli", dof=dof,
+                method=_METHODS[p["fit_method"]], order="auto" if p["order"] == 0 else p["order"],
+                tol=p["fit_tol"], spring=p["k"] if dof == "force" else p["k_phi"], horizon=p["fit_horizon"])
 
 
 def _check_int(name, value, unit, allowed, desc):
@@ -137,11 +150,12 @@ class PortModel:
     def initialize(self) -> None:
         """Validate the parameters and build the boundaries (fits included)."""
         from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-        from .fitting import fit_paper, fit_stiffness
+        from .fit_cache import cached_fit
+        from .fitting import fit_paper
         from .loads import rectangular_pulse
 
         p = self.validated()
-        beam = Beam(E=p["E"], nu=p["nu"], I=p["I"], A=p["A"], rhoA=p["rhoA"], kappa=p["kappa"], b=p["b"])
+        beam = beam_from(p)
         self.beam = beam
         self.p = p
         self.h = p["h"] if p["h"] > 0 else None
@@ -156,8 +170,7 @@ class PortModel:
                 self._fits[dof] = fit_paper(beam, model=self.model, dof=dof,
                                             order=8 if order == "auto" else order, p0_zero=beam.b == 0)
             else:
-                self._fits[dof] = fit_stiffness(beam, model=self.model, dof=dof, method=method, order=order,
-                                                tol=p["fit_tol"], spring=spring, horizon=p["fit_horizon"])
+                self._fits[dof] = cached_fit(beam, **fit_options(p, dof))
         self._make = lambda h: {
             dof: (TimoshenkoBoundary(self._fits[dof], h=h, causality=self.causality, spring=spring)
                   if self.model == "timoshenko" else

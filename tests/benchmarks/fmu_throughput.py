@@ -5,9 +5,12 @@ trivial pythonfmu FMU, in one run; and instantiation + initialisation time.
 
 Each step is setReal(F) + doStep + getReal(w, v) with fmpy's FMU2Slave, the
 communication step = the internal step h = 1e-7 s, a pulse on F. Cases:
-Timoshenko (M = 8), Euler-Bernoulli (b = 0, fast history). Goals: <= 1.3x
-(Timoshenko) and <= 1.5x (Euler-Bernoulli fast) of the trivial FMU's time
-per step; instantiation + initialisation (fit included) < 1 s.
+Timoshenko (M = 8), Euler-Bernoulli (b = 0, fast history), the defaults
+(order auto: M = 15 force, M = 32 moment, fits shipped in the FMU) and a bed
+stiffness whose fits are not shipped (first initialisation fits them; the
+user cache is a temporary folder here). Goals: <= 1.3x (Timoshenko) and
+<= 1.5x (Euler-Bernoulli fast) of the trivial FMU's time per step;
+instantiation + initialisation (fit included) < 1 s.
 
 The machine is shared: all instances are created first, then timed in
 interleaved blocks (REPEATS rounds, each FMU in turn), and the fastest block of
@@ -15,6 +18,7 @@ each is compared, so that load changes hit all cases alike.
 """
 from __future__ import annotations
 
+import os
 import sys
 import tempfile
 import textwrap
@@ -82,6 +86,7 @@ def main(argv=None):
     n = int(argv[0]) if argv else 5000
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
+        os.environ["INFINITE_BEAM_CACHE"] = str(d / "cache")  # a cold user cache
         (d / "ib_bench_trivial.py").write_text(textwrap.dedent(TRIVIAL))
         from pythonfmu import FmuBuilder
 
@@ -90,7 +95,8 @@ def main(argv=None):
         cases = [("trivial pythonfmu FMU", trivial, {}),
                  ("InfiniteBeam, Timoshenko M = 8", beam, {"b": 0.0, "k": 5e8, "order": 8}),
                  ("InfiniteBeam, Euler-Bernoulli fast", beam, {"model": 2, "b": 0.0, "k": 5e8, "history": 1}),
-                 ("InfiniteBeam, Timoshenko, b = 4.375e6, M = 8 (default)", beam, {})]
+                 ("InfiniteBeam, defaults (b = 4.375e6, order auto)", beam, {}),
+                 ("InfiniteBeam, b = 2e7, order auto (fits not shipped)", beam, {"b": 2e7})]
         inst = []
         for k, (name, path, params) in enumerate(cases):
             s, vr, t_init = instantiate(path, f"case{k}", params)
