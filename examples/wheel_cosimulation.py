@@ -2,7 +2,7 @@
 where the coupling converges and where it becomes unstable.
 
 The wheel (600 kg on a 1.2e9 N/m contact spring, 100 N s force pulse over
-0.1 ms) sits on the rail (60E1 on its Winkler bed, Eq. 77; Timoshenko, M = 8).
+0.1 ms) sits on the rail (60E1 on its Winkler bed, Eq. 77; Timoshenko, the default fit, order auto: M = 15).
 Both FMUs are built with the library's builder; the masters are a plain fmpy
 loop (Jacobi: both FMUs step with the other's last output) and libcosim
 (libcosimpy). Every co-simulation is compared with the library's monolithic
@@ -31,23 +31,23 @@ def main(show_plot: bool = False, out_dir: str | None = None, *, t_end: float = 
          libcosim_steps=(1e-6, 1e-5)) -> dict:
     beam = uic60()
     h_ref = 1e-6
-    fit = fit_stiffness(beam, order=8)
+    fit = fit_stiffness(beam)  # the default fit, as in the FMU (order auto)
     t_m, w_m, _ = monolithic(fit, t_end=t_end, h=h_ref)
     ex = exact_coupled(beam, t_end=t_end, dt=h_ref)
-    print(f"monolithic (library, M = 8) vs exact coupled response: {relative_l2_error(w_m, ex.w):.3e}")
+    print(f"monolithic (library, M = {fit.order}) vs exact coupled response: {relative_l2_error(w_m, ex.w):.3e}")
     rows = []
     with tempfile.TemporaryDirectory() as d:
         rail = build_fmu("admittance", d)
         wheel = build_fmu("wheel", d)
         for dt in steps:
             m = int(round(dt / h_ref))
-            t, w, _ = cosimulate_fmpy(rail, wheel, dt=dt, t_end=t_end, beam_params={"order": 8})
+            t, w, _ = cosimulate_fmpy(rail, wheel, dt=dt, t_end=t_end)
             stable = w.size == w_m[::m].size and np.max(np.abs(w)) < 10 * np.max(np.abs(w_m))
             err = relative_l2_error(w, w_m[::m]) if w.size == w_m[::m].size else float("inf")
             rows.append(dict(master="fmpy loop", dt=dt, error=err, stable=stable,
                              error_exact=relative_l2_error(w, ex.w[::m]) if w.size == ex.w[::m].size else np.inf))
             if dt in libcosim_steps:
-                t2, w2, _ = cosimulate_libcosim(rail, wheel, dt=dt, t_end=t_end, beam_params={"order": 8})
+                t2, w2, _ = cosimulate_libcosim(rail, wheel, dt=dt, t_end=t_end)
                 rows.append(dict(master="libcosim", dt=dt, error=relative_l2_error(w2, w_m[::m]),
                                  stable=True, error_exact=relative_l2_error(w2, ex.w[::m]),
                                  master_difference=float(np.max(np.abs(w2 - w)) / np.max(np.abs(w)))))

@@ -34,9 +34,9 @@ def stepped_error(beam, fit, spring, dof="force"):
 def test_targets_against_yardstick(case):
     # issue targets: rel. L2 error <= 1e-3 against the yardstick, 0-4.5 ms,
     # with the default fit (passive, order auto). Measured (README table):
-    # Fig. 5 3.6e-4 (M = 8), b > 0 k = 0 3.0e-4 (M = 14), b > 0 k = 5e8 2.7e-4
-    # (M = 10), moment b = 0 3.6e-4 (M = 27), moment b > 0 5.0e-4 (M = 32),
-    # EB b > 0 k = 0 2.2e-4 (M = 17), EB b > 0 k = 5e8 4.4e-4 (M = 7).
+    # Fig. 5 3.1e-4 (M = 8), b > 0 k = 0 1.9e-4 (M = 15), b > 0 k = 5e8 3.0e-4
+    # (M = 10), moment b = 0 5.3e-4 (M = 25), moment b > 0 3.7e-4 (M = 32),
+    # EB b > 0 k = 0 2.3e-4 (M = 15), EB b > 0 k = 5e8 4.3e-4 (M = 7).
     (row,) = target_errors([case])
     assert row["time_error"] < 1e-3
     assert row["passive"] and row["tol_met"]
@@ -90,8 +90,10 @@ def test_passive_boundary_absorbs_energy(beam_b):
     # the work done on the boundary, sum F_n (w_{n+1} - w_n) (exact for a held
     # force), is never negative
     rng = np.random.default_rng(7)
-    for spring in (0.0, 5e8):
-        fit = fit_stiffness(beam_b, order=8, spring=spring)
+    fits = [(fit_stiffness(beam_b, order=8, spring=spring), spring) for spring in (0.0, 5e8)]
+    fits += [(fit_stiffness(beam_b, spring=0.0), 0.0),  # the defaults: M = 15
+             (fit_stiffness(beam_b, dof="moment"), 0.0)]  # M = 32
+    for fit, spring in fits:
         bd = TimoshenkoBoundary(fit, h=1e-6, spring=spring)
         for trial in range(20):
             bd.reset()
@@ -104,11 +106,14 @@ def test_passive_boundary_absorbs_energy(beam_b):
             assert work.min() >= -1e-9 * scale, (spring, trial, work.min())
 
 
-def test_coupled_mass_and_spring_stay_stable(beam_b):
-    # any mass m > 0 and spring k >= 0 on the port: the coupled system
+@pytest.mark.parametrize("fit_kw", [dict(order=10), dict(), dict(dof="moment")],
+                         ids=["M=10", "default force (M=15)", "default moment (M=32)"])
+def test_coupled_mass_and_spring_stay_stable(beam_b, fit_kw):
+    # any mass m > 0 and spring k >= 0 on the port (an inertia and a
+    # rotational spring for the moment DOF): the coupled system
     # m w'' + k w + K_fit w = 0 has all its eigenvalues in the left half-plane
     rng = np.random.default_rng(11)
-    fit = fit_stiffness(beam_b, order=10)
+    fit = fit_stiffness(beam_b, **fit_kw)
     bd = TimoshenkoBoundary(fit, h=1e-6, causality="impedance", realization="state-space")
     ss = bd.internal
     n = ss.order

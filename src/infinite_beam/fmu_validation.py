@@ -55,7 +55,7 @@ def _library_admittance(model, t_end):
     n = int(round(t_end / H))
     F = load((np.arange(n) + 0.5) * H)
     if model == 1:
-        bd = TimoshenkoBoundary(fit_stiffness(beam, order=8, spring=5e8), h=H, spring=5e8)
+        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8)
     else:
         bd = EulerBernoulliBoundary(beam, h=H, spring=5e8, history="fast")
     return np.concatenate([[0.0], bd.run(F)])
@@ -119,7 +119,7 @@ def validate(path, *, progress=print) -> tuple[list, list]:
         sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
         res = simulate(path, {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig, outputs=["F", "energy"])
         F = np.asarray(res["F"])
-        bd = TimoshenkoBoundary(fit_stiffness(beam, order=8, spring=5e8), h=H, spring=5e8,
+        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8,
                                 causality="impedance")
         # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
         # the step end (see fmu_port): the port force lags the load by one step
