@@ -14,7 +14,7 @@ from infinite_beam import (
     rectangular_pulse,
     relative_l2_error,
 )
-from infinite_beam.fitting import fit_stiffness
+from infinite_beam.fitting import fit_stiffness, impulse_error
 from infinite_beam.paper import TARGETS, target_errors
 
 H = 1e-7
@@ -175,3 +175,16 @@ def test_euler_bernoulli_rational_part(beam_b, beam0):
     empty = fit_stiffness(beam0, model="euler-bernoulli")
     assert empty.order == 0
     assert_allclose(empty.stiffness(w), dynamic_stiffness(beam0, w, model="euler-bernoulli"), rtol=1e-13)
+
+
+def test_impulse_error_predicts_the_time_domain_error_for_any_fit(beam0):
+    # the paper's fit M = 7 on the Fig. 5 system: measured impulse error
+    # 0.0999, time-stepped error against the yardstick 0.1102 (README)
+    fit = fit_paper(beam0, order=7, p0_zero=True)
+    e_imp = impulse_error(fit, beam0, spring=5e8)
+    e_time = stepped_error(beam0, fit, 5e8)
+    assert 0.8 < e_time / e_imp < 1.25
+    # and for the default fit it is the quantity the order search bounded
+    vf = fit_stiffness(beam0, spring=5e8)
+    assert impulse_error(vf, beam0, spring=5e8) == pytest.approx(vf.report["impulse_error"], rel=1e-9)
+    assert vf.report["impulse_error"] <= 5e-4

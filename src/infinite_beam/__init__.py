@@ -16,7 +16,7 @@ from .exceptions import (
     InputError,
     ParameterError,
 )
-from .fitting import RationalFit, compliance_error, default_grid, fit_paper, fit_stiffness
+from .fitting import RationalFit, compliance_error, default_grid, fit_paper, fit_stiffness, impulse_error
 from .loads import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
 from .realization import Splitting, StateSpace, split_continued_fraction
 from .stepping import ExactDiscretization, discretize
@@ -44,6 +44,7 @@ __all__ = [
     "fit_paper",
     "fit_stiffness",
     "compliance_error",
+    "impulse_error",
     "default_grid",
     "Load",
     "raised_cosine_pulse",

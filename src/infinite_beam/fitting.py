@@ -32,7 +32,8 @@ from .stiffness import (
     stiffness_laplace,
 )
 
-__all__ = ["RationalFit", "fit_paper", "fit_stiffness", "default_grid", "compliance_error", "check_order",
+__all__ = ["RationalFit", "fit_paper", "fit_stiffness", "default_grid", "compliance_error", "impulse_error",
+           "check_order",
            "FIT_METHODS", "WEIGHTS"]
 
 
@@ -363,6 +364,32 @@ def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horiz
     return float(np.linalg.norm(w * (fit.stiffness(omega) - K)) / np.linalg.norm(w * np.abs(spring + K)))
 
 
+def _line_quadrature(omega):
+    """sqrt of trapezoidal weights on [0] + omega [rad/s]."""
+    wl = np.concatenate([[0.0], np.asarray(omega, dtype=float)])
+    dw = np.diff(wl)
+    return wl, np.sqrt(0.5 * (np.concatenate([dw, [0.0]]) + np.concatenate([[0.0], dw])))
+
+
+def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+                  omega=None) -> float:
+    """Relative L2 error of the port's impulse response, weighted by
+    exp(-t / horizon), for any fit [-]: by Parseval,
+
+        || 1/(k + K_fit) - 1/(k + K) || / || 1/(k + K) ||  on s = 1/horizon + i w,
+
+    integrated by the trapezoidal rule on [0] + omega (default
+    ``default_grid``). ``fit_stiffness(order="auto")`` bounds this by ``tol``.
+    """
+    if omega is None:
+        omega = default_grid(beam, model=fit.model, horizon=horizon)
+    wl, q = _line_quadrature(omega)
+    s = 1.0 / horizon + 1j * wl
+    Y = 1.0 / (spring + stiffness_laplace(beam, s, model=fit.model, dof=fit.dof))
+    dY = 1.0 / (spring + fit.stiffness_laplace(s)) - Y
+    return float(np.linalg.norm(q * dY) / np.linalg.norm(q * Y))
+
+
 def _weights(kind, Z, Z0):
     if kind == "uniform":
         return np.ones_like(Z)
@@ -607,12 +634,10 @@ class _FitProblem:
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
         # impulse error: port compliance on s = sigma + i w, trapezoidal rule from w = 0
         self.spring = spring
-        wl = np.concatenate([[0.0], omega])
+        wl, self.q_line = _line_quadrature(omega)
         self.s_line = sigma + 1j * wl
         self.Y_line = 1.0 / (spring + stiffness_laplace(beam, self.s_line, model=model, dof=dof))
         self.Kinf_line = c_inf * self.s_line ** alpha
-        dw = np.diff(wl)
-        self.q_line = np.sqrt(0.5 * (np.concatenate([dw, [0.0]]) + np.concatenate([[0.0], dw])))
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
 
     def impulse_error(self, cand):

@@ -14,7 +14,7 @@ import numpy as np
 
 from .beam import uic60
 from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-from .fitting import compliance_error, fit_paper, fit_stiffness
+from .fitting import compliance_error, fit_paper, fit_stiffness, impulse_error
 from .loads import rectangular_pulse
 from .realization import split_continued_fraction
 from .stiffness import asymptotic_stiffness, dynamic_stiffness
@@ -148,6 +148,7 @@ def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("
         t_fit = _time.perf_counter() - t0
         chk = fit.check()
         out.append(dict(method=method, M=M, compliance_error=compliance_error(fit, beam, spring=spring),
+                        impulse_error=impulse_error(fit, beam, spring=spring),
                         time_error=_stepped_error(beam, fit, spring, "force", ref),
                         stability_margin=chk["stability_margin"], passivity_margin=chk["passivity_margin"],
                         static_stiffness=chk["static_stiffness"], passive=chk["passive"], fit_time=t_fit))
@@ -278,14 +279,15 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
     # ------------------------------------------------- fits beyond the paper
     progress("[6/7] fits beyond the paper, Fig. 5 system: method x M")
     comp = fit_comparison(progress=progress)
-    progress(f"  {'method':>6} {'M':>3} {'compliance err':>14} {'time err':>10} {'stab. margin':>12} "
+    progress(f"  {'method':>6} {'M':>3} {'compliance err':>14} {'impulse err':>11} {'time err':>10} {'stab. margin':>12} "
              f"{'pass. margin':>12} {'K_fit(0) [N/m]':>15} {'passive':>7} {'fit [s]':>7}")
     for r in comp:
-        progress(f"  {r['method']:>6} {r['M']:>3} {r['compliance_error']:>14.3e} {r['time_error']:>10.3e} "
+        progress(f"  {r['method']:>6} {r['M']:>3} {r['compliance_error']:>14.3e} {r['impulse_error']:>11.3e} "
+                 f"{r['time_error']:>10.3e} "
                  f"{r['stability_margin']:>12.3e} {r['passivity_margin']:>12.3e} "
                  f"{r['static_stiffness']:>15.4g} {'yes' if r['passive'] else 'NO':>7} {r['fit_time']:>7.2f}")
-    keys = ["M", "compliance_error", "time_error", "stability_margin", "passivity_margin", "static_stiffness",
-            "fit_time"]
+    keys = ["M", "compliance_error", "impulse_error", "time_error", "stability_margin", "passivity_margin",
+            "static_stiffness", "fit_time"]
     with open(out / "fits.csv", "w") as fh:
         fh.write("method," + ",".join(keys) + ",passive\n")
         for r in comp:
