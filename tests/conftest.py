@@ -19,3 +19,17 @@ def beam0():
 @pytest.fixture
 def rng():
     return np.random.default_rng(20070415)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _private_fit_cache(tmp_path_factory):
+    """FMUs store fits they compute in the user cache: keep the tests' own."""
+    import os
+
+    old = os.environ.get("INFINITE_BEAM_CACHE")
+    os.environ["INFINITE_BEAM_CACHE"] = str(tmp_path_factory.mktemp("fit_cache"))
+    yield
+    if old is None:
+        os.environ.pop("INFINITE_BEAM_CACHE", None)
+    else:
+        os.environ["INFINITE_BEAM_CACHE"] = old

@@ -220,7 +220,7 @@ def test_fmu_runs_without_infinite_beam_installed(fmus, tmp_path):
         import importlib.util, sys
         assert importlib.util.find_spec("infinite_beam") is None, "infinite_beam must not be installed"
         from fmpy import simulate_fmu
-        r = simulate_fmu({str(fmus['admittance'])!r}, start_values={FIG5_START!r}, stop_time=2e-5,
+        r = simulate_fmu({str(fmus['admittance'])!r}, start_values={dict(FIG5_START, order=8)!r}, stop_time=2e-5,
                          output_interval=1e-7, output=["w"])
         print(repr(float(r["w"][-1])))
     """)

@@ -16,6 +16,7 @@ scaled matrix is recorded.
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -401,7 +402,21 @@ def _weights(kind, Z, Z0):
     raise ParameterError(f"weight must be one of {WEIGHTS}; received {kind!r}")
 
 
-def fit_stiffness(
+def _one_blas_thread():
+    """Limit BLAS to one thread while fitting: the least-squares matrices are
+    small (~1300 x 65), and on a 2-core machine threaded BLAS made the fits
+    4-6 times slower (measured: moment DOF, order auto, 2.5-3.7 s against
+    0.63 s). Needs threadpoolctl (a dependency); without it, nothing changes."""
+    import contextlib
+
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # e.g. an FMU host with numpy and scipy only: same result, slower
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def _fit_stiffness(
     beam: Beam,
     *,
     model: str = "timoshenko",
@@ -605,11 +620,17 @@ def fit_stiffness(
         warnings.warn(
             f"impulse error {best['impulse_error']:.3g} does not meet tol = {tol:g} up to order {max_order} "
             f"(best: M = {best['M']}); returning that fit. Raise max_order, or use a coarser tol",
-            RuntimeWarning, stacklevel=2)
+            RuntimeWarning, stacklevel=3)
     if passive and best.get("violations_left"):
         warnings.warn(f"passivity could not be enforced: {best['violations_left']} violating "
-                      "interval(s) remain", RuntimeWarning, stacklevel=2)
+                      "interval(s) remain", RuntimeWarning, stacklevel=3)
     return problem.result(best, method, weight, spring, horizon, stability_margin)
+
+
+@functools.wraps(_fit_stiffness)
+def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
+    with _one_blas_thread():
+        return _fit_stiffness(beam, **kwargs)
 
 
 class _FitProblem:

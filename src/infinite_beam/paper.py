@@ -112,7 +112,7 @@ def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) 
     return out
 
 
-def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"]):
+def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"], *, series=False):
     load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
     if fit.model == "euler-bernoulli":
         bd = EulerBernoulliBoundary(beam, h=h, dof=dof, spring=spring, history="fast", fit=fit)
@@ -120,7 +120,7 @@ def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"]):
         bd = TimoshenkoBoundary(fit, h=h, spring=spring)
     n = ref.t.size - 1
     w = np.concatenate([[0.0], bd.run(load(h * np.arange(n) + 0.5 * h))])
-    return relative_l2_error(w, ref.w)
+    return (relative_l2_error(w, ref.w), w) if series else relative_l2_error(w, ref.w)
 
 
 def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("vf", 6), ("vf", 8),
@@ -159,7 +159,8 @@ def target_errors(cases=None, *, progress=None) -> list:
     """The default fit (vector fitting, order auto) on the TARGETS cases
     (all, or the names given): chosen M, fit error, impulse error (the
     quantity ``tol`` bounds), time-stepped error against the yardstick,
-    passivity, fit time [s]."""
+    passivity, fit time [s], and the series ``t`` [s], ``w`` (stepped) and
+    ``exact`` [m or rad]."""
     import warnings
 
     out = []
@@ -174,11 +175,12 @@ def target_errors(cases=None, *, progress=None) -> list:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
             fit = fit_stiffness(beam, model=model, dof=dof, spring=spring)
+        t_fit = time.perf_counter() - t0
+        err, w = _stepped_error(beam, fit, spring, dof, ref, series=True)
         out.append(dict(case=name, M=fit.order, fit_error=fit.fit_error,
-                        impulse_error=fit.report["impulse_error"],
-                        time_error=_stepped_error(beam, fit, spring, dof, ref),
+                        impulse_error=fit.report["impulse_error"], time_error=err,
                         tol_met=not any("does not meet" in str(w.message) for w in caught),
-                        passive=fit.check()["passive"], fit_time=time.perf_counter() - t0))
+                        passive=fit.check()["passive"], fit_time=t_fit, dof=dof, t=ref.t, w=w, exact=ref.w))
     return out
 
 
@@ -314,8 +316,9 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         w_vf = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
         _plot_improved(plt, out, t, exact, stepped[8], w_vf, bd.fit.order)
         _plot_fig6(plt, out, f6)
+        _plot_targets(plt, out, targ)
         progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png, fig5_improved.png, "
-                 "fig6.png)")
+                 "fig6.png, targets.png)")
     progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
     return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
             "stepped": stepped, "comparison": comp, "targets": targ, "fig6": f6}
@@ -331,6 +334,25 @@ def finish(fig, axes, path):
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def _plot_targets(plt, out, targ):
+    fig, axes = plt.subplots(4, 2, figsize=(11, 11), sharex=True)
+    axes = axes.ravel()
+    for ax, r in zip(axes, targ):
+        scale, unit = (1e6, "µm") if r["dof"] == "force" else (1e6, "µrad")
+        ax.plot(r["t"] * 1e3, r["exact"] * scale, "k-", lw=2, label="exact (yardstick)")
+        ax.plot(r["t"] * 1e3, r["w"] * scale, "--", color="tab:orange", lw=1.2,
+                label="time-stepped, default fit")
+        ax.set_title(f"{r['case']}: M = {r['M']}, error {r['time_error']:.1e}", fontsize=9)
+        ax.set_ylabel(("w" if r["dof"] == "force" else "φ") + f" [{unit}]")
+    for ax in axes[len(targ):]:
+        ax.axis("off")
+    for ax in axes[len(targ) - 2:len(targ)]:
+        ax.set_xlabel("time t [ms]")
+        ax.xaxis.set_tick_params(labelbottom=True)
+    fig.suptitle("Target cases: default fit (order auto, passive) against the exact response, h = 1e-7 s")
+    finish(fig, axes[:len(targ)], out / "targets.png")
 
 
 def _plot_fig6(plt, out, f6):
