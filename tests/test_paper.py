@@ -1,3 +1,4 @@
+import csv
 import importlib.util
 from pathlib import Path
 
@@ -33,8 +34,14 @@ def test_paper_command_writes_everything(tmp_path, capsys):
     assert f6[:, 1].max() > f6[:, 2].max()  # the EB beam has the larger extremes (paper)
     fits = np.genfromtxt(tmp_path / "fits.csv", delimiter=",", names=True, dtype=None, encoding=None)
     vf8 = fits[(fits["method"] == "vf") & (fits["M"] == 8)][0]
-    assert vf8["time_error"] < 1e-3 and vf8["passive"] == 1  # measured 3.6e-4
-    assert (tmp_path / "targets.csv").stat().st_size > 0
+    assert vf8["time_error"] < 1e-3 and vf8["passive"] == 1  # measured 3.1e-4
+    # the impulse error predicts the time-stepped error for every row (measured ratio 0.9-1.1)
+    assert np.all(np.abs(np.log(fits["time_error"] / fits["impulse_error"])) < np.log(1.5))
+    with open(tmp_path / "targets.csv", newline="") as fh:
+        targ = list(csv.DictReader(fh))  # case names are quoted (they hold commas)
+    assert len(targ) == 7
+    assert all(float(r["time_error"]) < 1e-3 and r["passive"] == "1" for r in targ), targ
+    assert (tmp_path / "targets.png").stat().st_size > 10_000
     data = np.loadtxt(tmp_path / "fig5.csv", delimiter=",", skiprows=1)
     exact, m5, m7, m8 = data[:, 1], data[:, 2], data[:, 3], data[:, 4]
     err = {M: np.linalg.norm(w - exact) / np.linalg.norm(exact) for M, w in ((5, m5), (7, m7), (8, m8))}
