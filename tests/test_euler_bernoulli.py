@@ -13,6 +13,7 @@ from infinite_beam import (
     rectangular_pulse,
     relative_l2_error,
 )
+from infinite_beam.fitting import fit_stiffness
 from infinite_beam.fractional import FractionalDerivative, cq_weights, soe_weights
 
 H = 1e-7
@@ -121,9 +122,9 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order):
 @pytest.mark.parametrize("spring", [5e8, 0.0])
 def test_winkler_bed_against_yardstick(beam_b, spring):
     # Eq. (72) with b = 4.375e6: rational part (the boundary's default fit) +
-    # fractional term; issue target 1e-3. Measured 4.4e-4 (k = 5e8, M = 7)
-    # and 2.2e-4 (k = 0, M = 17, three poles added by the passivity
-    # enforcement below the lowest pole).
+    # fractional term; issue target 1e-3. Measured 4.2e-4 (k = 5e8, M = 7)
+    # and 2.1e-4 (k = 0, M = 18, four poles added by the passivity
+    # enforcement below the lowest resonant pole).
     ref = exact_response(beam_b, PULSE, model="euler-bernoulli", spring=spring, t_end=4.5e-3, dt=H)
     bd = EulerBernoulliBoundary(beam_b, h=H, spring=spring, history="fast")
     w = _run(bd, PULSE, ref.t.size - 1)
@@ -236,3 +237,28 @@ def test_changing_step_mid_run_is_rejected(beam0):
     bd.reset()
     bd.set_step(2e-7)
     assert bd.h == 2e-7
+
+
+def test_moment_dof_with_bed_default_fit_builds_and_is_passive(beam_b):
+    # the rational part of K_M - c s^(1/2), b = 4.375e6: its poles cluster
+    # toward the branch point at omega~1 (closer than 1e-8 max|p| to each
+    # other: the modal realisation must not refuse them). The enforcement of
+    # passivity costs accuracy here and tol is not met (measured impulse error
+    # 7.0e-3 at M = 32; README): the fit says so.
+    with pytest.warns(RuntimeWarning, match="does not meet tol"):
+        fit = fit_stiffness(beam_b, model="euler-bernoulli", dof="moment")
+    assert fit.check()["passive"]
+    assert fit.report["impulse_error"] < 1e-2
+    bd = EulerBernoulliBoundary(beam_b, h=1e-7, dof="moment", fit=fit, history="fast")
+    phi = bd.run(np.full(200, 1.0))
+    assert np.all(np.isfinite(phi)) and np.all(np.diff(phi) > 0)  # a constant moment winds it up
+    # and the FMU's port model with model = 2 and the defaults initialises
+    from infinite_beam.fmu_port import PortModel
+
+    port = PortModel("admittance")
+    port.set_parameter("model", 2)
+    with pytest.warns(RuntimeWarning, match="does not meet tol"):
+        port.initialize()
+    port.inputs["M"] = 1.0
+    port.do_step(0.0, 1e-7)
+    assert port.outputs["phi"] > 0

@@ -275,3 +275,15 @@ def test_example_wheel_cosimulation():
     assert rows[("fmpy loop", 1e-6)]["stable"] and rows[("fmpy loop", 1e-6)]["error"] < 5e-3
     assert rows[("libcosim", 1e-6)]["master_difference"] <= 1e-12
     assert not rows[("fmpy loop", 3e-4)]["stable"]
+
+
+def test_fit_warnings_reach_the_master_log(fmus):
+    # Euler-Bernoulli moment DOF on the bed: its fit does not meet fit_tol
+    # (measured impulse error 7.0e-3 at M = 32), and the FMU logs that as a
+    # warning at initialisation (shipped fit: the warning comes from the cache)
+    a = Slave(fmus["admittance"], params={"model": 2})
+    assert any(status == 1 and "does not meet tol" in m for status, m in a.log), a.log
+    a.set(M=1.0)
+    a.s.doStep(0.0, 1e-7)
+    assert a.get("phi")[0] > 0
+

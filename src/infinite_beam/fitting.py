@@ -329,17 +329,20 @@ def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = Non
     Logarithmic from w_lo to w_hi = min(10 omega~2, pi / h), plus points
     clustered (log distance 1e-6 .. 0.5 relative) on both sides of the
     square-root points omega~1 (b > 0) and omega~2 (Timoshenko), where K
-    changes fastest. w_lo = 0.05 omega~1 for b > 0 (K is regular at w = 0);
-    for b = 0, where K behaves like a fractional power of w down to w = 0,
+    changes fastest. w_lo = min(1e-3 omega~2, 0.05 omega~1) for the
+    Timoshenko beam with b > 0 (K is regular at w = 0); otherwise, where the
+    fitted part behaves like a fractional power of w down to w = 0 (K itself
+    for b = 0; K - c s^nu of the Euler-Bernoulli beam for any b),
     w_lo = min(1e-3 omega~2, 0.01 / horizon), so that the slowest part of the
-    response within the horizon [s] is in the grid (measured: moment DOF,
-    b = 0, M = 24: time-domain error 6.7e-4 instead of 1.2e-3 with 46 rad/s).
+    response within the horizon [s] is in the grid (measured: Timoshenko
+    moment DOF, b = 0, M = 24: time-domain error 6.7e-4 instead of 1.2e-3
+    with 46 rad/s; Euler-Bernoulli moment DOF, b = 4.375e6, M = 32: impulse
+    error 7.0e-3 instead of 1.9e-2 with 13.5 rad/s).
     """
     w2 = beam.omega2
-    if beam.b > 0:
+    w_lo = min(1e-3 * w2, 0.01 / horizon)
+    if beam.b > 0 and check_model(model) == "timoshenko":
         w_lo = min(1e-3 * w2, 0.05 * beam.omega1)
-    else:
-        w_lo = min(1e-3 * w2, 0.01 / horizon)
     w_hi = 10.0 * w2
     if h is not None:
         w_hi = min(w_hi, np.pi / h)
@@ -792,7 +795,8 @@ class _FitProblem:
         if not plain["violations_left"] and plain["err"] <= 1.5 * cand["err"]:
             cand.update(plain)
             return
-        low = float(np.min(np.abs(poles)))
+        cplx = poles[poles.imag != 0]
+        low = float(np.min(np.abs(cplx if cplx.size else poles)))  # real poles may sit in the band
         w_floor = 1e-3 * float(self.st.imag.min())
         extra = sorted({hi / 3.0**j for lo, hi in ints if hi < 0.5 * low for j in range(3)
                         if hi / 3.0**j > max(lo, w_floor)})

@@ -345,11 +345,17 @@ class SlaveShell:
                 getter=(lambda n=name: port.outputs[n])))
 
     def exit_initialization_mode(self):
+        import warnings
+
         try:
-            self.port.initialize()
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always", RuntimeWarning)
+                self.port.initialize()
         except Exception as exc:  # every failure is reported, then initialisation fails
             self.slave.log(f"initialisation failed: {exc}", self._status.error)
             raise
+        for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
+            self.slave.log(f"warning: {w.message}", self._status.warning)
 
     def do_step(self, t, dt) -> bool:
         try:

@@ -209,6 +209,10 @@ class StateSpace:
         from .vector_fitting import rational_to_pole_residue
 
         poles, res = rational_to_pole_residue(np.asarray(P, dtype=float), np.asarray(Q, dtype=float))
+        scale = np.max(np.abs(poles)) if poles.size else 1.0
+        sep = min((abs(p - q) for i, p in enumerate(poles) for q in poles[i + 1:]), default=np.inf)
+        if sep <= 1e-8 * scale:
+            raise FitError("the denominator has repeated roots: no pole/residue realisation")
         return cls.from_pole_residue(poles, res)
 
     @classmethod
@@ -217,14 +221,14 @@ class StateSpace:
 
         Each real pole p with residue r gives x' = p x + u, y = r x; each
         complex pair a +- ib with residue r (of a + ib) gives the block
-        [[a, b], [-b, a]], B = [1, 0], C = [2 Re r, 2 Im r].
+        [[a, b], [-b, a]], B = [1, 0], C = [2 Re r, 2 Im r]. Poles that
+        (nearly) coincide are fine here: every term is its own block (poles
+        clustered toward a branch point at omega~1 lie within 1e-8 max|p| of
+        each other in the default Euler-Bernoulli moment fit).
         """
         poles = np.asarray(poles, dtype=complex)
         res = np.asarray(residues, dtype=complex)
         scale = np.max(np.abs(poles)) if poles.size else 1.0
-        sep = min((abs(p - q) for i, p in enumerate(poles) for q in poles[i + 1:]), default=np.inf)
-        if sep <= 1e-8 * scale:
-            raise FitError("the denominator has repeated roots: no pole/residue realisation")
         n = len(poles)
         A = np.zeros((n, n))
         B = np.zeros((n, 1))
