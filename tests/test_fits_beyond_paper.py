@@ -192,3 +192,22 @@ def test_impulse_error_predicts_the_time_domain_error_for_any_fit(beam0):
     vf = fit_stiffness(beam0, spring=5e8)
     assert impulse_error(vf, beam0, spring=5e8) == pytest.approx(vf.report["impulse_error"], rel=1e-9)
     assert vf.report["impulse_error"] <= 5e-4
+
+
+@pytest.mark.parametrize("kw", [dict(order=8), dict(order=16), dict(dof="moment", order=32)])
+def test_crossings_are_the_sign_changes_of_im_k(beam_b, kw):
+    # the eigenvalue test finds exactly the sign changes of Im K_fit(i w) of
+    # an unconstrained (not passive) fit: Im K vanishes there, and a fine grid
+    # between 1 rad/s and 1e6 rad/s changes sign exactly as often
+    from infinite_beam.passivity import crossing_frequencies
+
+    fit = fit_stiffness(beam_b, passive=False, **kw)
+    poles, res = fit.pole_residue
+    cr = np.array(crossing_frequencies(poles, res, fit.c_inf, 1e6))
+    cr = cr[cr > 1.0]
+    assert cr.size > 0  # these fits are not passive below the cut-off
+    K = fit.stiffness(cr)
+    assert np.max(np.abs(K.imag) / np.abs(K)) < 1e-6
+    w = np.unique(np.concatenate([np.logspace(0, 6, 200001), cr * (1 - 1e-7), cr * (1 + 1e-7)]))
+    im = fit.stiffness(w).imag
+    assert np.count_nonzero(np.diff(np.sign(im)) != 0) == cr.size

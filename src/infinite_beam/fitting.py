@@ -148,13 +148,14 @@ class RationalFit:
             stable); ``passivity_margin``: min Im K_fit / |K_fit| on a
             logarithmic grid from 1e-3 to 1e3 times the fit grid's range (>= 0:
             passive there); ``violations``: intervals (rad/s) where
-            Im K_fit < 0, from the roots of Im K_fit |Q|^2 (dashpot asymptote)
-            and the grid; ``static_stiffness``: K_fit(0) (a negative value is
+            Im K_fit < 0, from the imaginary-axis zeros of K_fit(s) - K_fit(-s)
+            (an eigenvalue test; dashpot asymptote) and the grids of
+            ``passivity.violation_intervals``; ``static_stiffness``: K_fit(0) (a negative value is
             a negative spring: K_fit(s)/s is then not positive real and a mass
             coupled to the port diverges); ``passive``: stable, no violation
             and K_fit(0) >= 0.
         """
-        from .passivity import passivity_polynomial, polynomial_roots, violation_intervals
+        from .passivity import crossing_frequencies, violation_intervals
 
         poles = self.poles
         stab = float(np.min(-poles.real / np.abs(poles))) if poles.size else 1.0
@@ -164,10 +165,9 @@ class RationalFit:
         rel = Kg.imag / np.abs(Kg)
         roots = []
         if self.alpha == 1.0 and self.order > 0:
-            ws = float(np.max(np.abs(poles)))
-            Ps = self.P * ws ** np.arange(self.order)
-            Qs = self.Q * ws ** np.arange(self.order + 1)
-            roots = [x * ws for x in polynomial_roots(passivity_polynomial(Ps, Qs, self.c_inf * ws), hi / ws)]
+            pf, rf = self.pole_residue if self.pole_residue is not None else \
+                _pole_residue_of(self.P, self.Q)
+            roots = crossing_frequencies(pf, rf, self.c_inf, hi)
         ints = violation_intervals(lambda w: self.stiffness(w).imag, poles, lo, hi, roots=roots, n_grid=n_grid)
         K0 = float(self.stiffness_laplace(np.array([0.0 + 0.0j]))[0].real)
         scale = float(np.max(np.abs(Kg)))
@@ -193,6 +193,12 @@ class RationalFit:
             "stable": self.is_stable,
             **{k: v for k, v in self.report.items() if isinstance(v, (int, float, str, bool))},
         }
+
+
+def _pole_residue_of(P, Q):
+    from .vector_fitting import rational_to_pole_residue
+
+    return rational_to_pole_residue(np.asarray(P, dtype=float), np.asarray(Q, dtype=float))
 
 
 def frequency_grid(omega_end: float, omega_step: float) -> np.ndarray:
@@ -742,16 +748,14 @@ class _FitProblem:
         return Kf.imag / np.abs(Kf) if relative else Kf.imag
 
     def violations(self, poles, c):
-        """Intervals (scaled w) where Im K_fit < 0: polynomial roots + dense grid."""
-        from .passivity import passivity_polynomial, polynomial_roots, violation_intervals
-        from .vector_fitting import expand, pole_residue_to_rational
+        """Intervals (scaled w) where Im K_fit < 0: eigenvalue crossings + grids."""
+        from .passivity import crossing_frequencies, violation_intervals
+        from .vector_fitting import expand
 
         w_lo, w_hi = 1e-3 * float(self.st.imag.min()), 1e3 * float(self.st.imag.max())
         roots = []
         if self.alpha == 1.0:
-            ws = float(np.max(np.abs(poles)))  # the scaling of RationalFit.check
-            Pt, Qt = pole_residue_to_rational(*expand(poles / ws, c / ws))
-            roots = [x * ws for x in polynomial_roots(passivity_polynomial(Pt, Qt, self.dt_scaled * ws), w_hi / ws)]
+            roots = crossing_frequencies(*expand(poles, c), self.dt_scaled, w_hi)
         return violation_intervals(lambda w: self.imag(poles, c, w), poles, w_lo, w_hi, roots=roots)
 
     def worst_in(self, poles, c, lo, hi):

@@ -5,19 +5,14 @@ K_fit(s) = c s^alpha + P(s)/Q(s) never delivers net energy through its port
 iff it is stable and Im K_fit(i w) >= 0 for every w > 0 (then K_fit(s)/s is
 positive real: coupled to any mass and spring k >= 0 it stays stable).
 
-For the dashpot asymptote (alpha = 1) the check is exact: with s = i w,
-
-    Im K_fit(i w) |Q(i w)|^2 = Pi Qr - Pr Qi + c w (Qr^2 + Qi^2) =: N(w),
-
-a real polynomial in w; its positive real roots bound the intervals where
-Im K_fit < 0. For the fractional asymptotes the polynomial trick does not
-apply, and a dense logarithmic grid with local refinement is used.
-
-The polynomial's roots are only candidate sign changes (they lose accuracy
-as the degree grows): ``violation_intervals`` decides every sign from the
+For the dashpot asymptote (alpha = 1) the sign changes of Im K_fit(i w) are
+found exactly, as the imaginary-axis zeros of K_fit(s) - K_fit(-s): the
+eigenvalues of a pencil of the size of the realisation
+(``crossing_frequencies``). For the fractional asymptotes there is no such
+test. In both cases ``violation_intervals`` decides every sign from the
 pole/residue form itself, on the union of a dense logarithmic grid, a grid
-around every resonant pole on the scale of its damping (where Im K_fit varies
-fastest), and the candidate roots with their neighbours. The fit (during
+around every resonant pole on the scale of its damping (where Im K_fit
+varies fastest), and the crossings with their neighbours. The fit (during
 enforcement) and ``RationalFit.check`` call the same function, so they agree.
 
 Enforcement (in ``fitting``) perturbs the residues (poles fixed): at the
@@ -29,24 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["passivity_polynomial", "polynomial_roots", "violation_intervals"]
-
-
-def passivity_polynomial(P, Q, c_inf: float) -> np.ndarray:
-    """Coefficients (lowest power first) of N(w) = Im K_fit(i w) |Q(i w)|^2
-    for K_fit = c_inf s + P/Q (all in the same, preferably scaled, variable)."""
-    P = np.asarray(P, dtype=float)
-    Q = np.asarray(Q, dtype=float)
-    k = np.arange(max(len(P), len(Q)) + 1)
-    ik = 1j ** k
-    Qr = Q * ik[: len(Q)].real
-    Qi = Q * ik[: len(Q)].imag
-    Pr = P * ik[: len(P)].real
-    Pi = P * ik[: len(P)].imag
-    pm = np.polynomial.polynomial
-    N = pm.polysub(pm.polymul(Pi, Qr), pm.polymul(Pr, Qi))
-    N = pm.polyadd(N, c_inf * pm.polymul([0.0, 1.0], pm.polyadd(pm.polymul(Qr, Qr), pm.polymul(Qi, Qi))))
-    return np.real_if_close(N).real
+__all__ = ["crossing_frequencies", "violation_intervals"]
 
 
 def violation_intervals(imag, poles, w_lo: float, w_hi: float, *, roots=(), n_grid: int = 20000) -> list:
@@ -87,9 +65,38 @@ def violation_intervals(imag, poles, w_lo: float, w_hi: float, *, roots=(), n_gr
     return out
 
 
-def polynomial_roots(N, w_max: float) -> list:
-    """Positive real roots below w_max of the polynomial N (candidates)."""
-    roots = np.polynomial.polynomial.polyroots(N)
-    tol = 1e-7
-    real = roots[(np.abs(roots.imag) <= tol * np.maximum(1.0, np.abs(roots))) & (roots.real > 0)].real
-    return sorted(float(x) for x in real if x < w_max)
+def crossing_frequencies(poles, residues, c_inf: float, w_max: float) -> list:
+    """Frequencies in (0, w_max) where Im K_fit(i w) changes sign, for
+    K_fit(s) = c_inf s + sum r / (s - p) (all poles and residues).
+
+    Phi(s) = K_fit(s) - K_fit(-s) = 2 c s + sum r/(s - p) + sum r/(s + p) is
+    2i Im K_fit on the imaginary axis; its zeros are the finite generalised
+    eigenvalues of the pencil ([[A, B], [C, 0]], [[I, 0], [0, -2c]]) with
+    A = diag(p, -p), B = 1, C = [r, r]: an eigenvalue test in the size of the
+    realisation (2M + 1). Frequencies are scaled by max|p| and K by
+    max|r/p| first (measured: the crossings then lie within 1e-9 relative of
+    the imaginary axis, also at M = 32, where the roots of the polynomial
+    Im K_fit |Q|^2 of degree 2M + 1 are meaningless). The purely imaginary
+    eigenvalues (|Re| <= 1e-6 |lambda|) are returned.
+    """
+    import scipy.linalg
+
+    p = np.asarray(poles, dtype=complex)
+    r = np.asarray(residues, dtype=complex)
+    if p.size == 0 or c_inf <= 0:
+        return []
+    ws = float(np.max(np.abs(p)))
+    hs = float(np.max(np.abs(r / p))) or 1.0
+    q = np.concatenate([p, -p]) / ws
+    n = q.size
+    M1 = np.zeros((n + 1, n + 1), dtype=complex)
+    M1[:n, :n] = np.diag(q)
+    M1[:n, n] = 1.0
+    M1[n, :n] = np.concatenate([r, r]) / (ws * hs)
+    M2 = np.zeros((n + 1, n + 1), dtype=complex)
+    M2[:n, :n] = np.eye(n)
+    M2[n, n] = -2.0 * c_inf * ws / hs
+    lam = scipy.linalg.eigvals(M1, M2) * ws
+    lam = lam[np.isfinite(lam)]
+    w = lam.imag[(np.abs(lam.real) <= 1e-6 * np.abs(lam)) & (lam.imag > 0)]
+    return sorted(float(x) for x in w if x < w_max)
