@@ -122,9 +122,8 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order):
 @pytest.mark.parametrize("spring", [5e8, 0.0])
 def test_winkler_bed_against_yardstick(beam_b, spring):
     # Eq. (72) with b = 4.375e6: rational part (the boundary's default fit) +
-    # fractional term; issue target 1e-3. Measured 4.2e-4 (k = 5e8, M = 7)
-    # and 2.1e-4 (k = 0, M = 18, four poles added by the passivity
-    # enforcement below the lowest resonant pole).
+    # tempered fractional term c (s + omega~1)^(3/2); issue target 1e-3.
+    # Measured 3.7e-4 (k = 5e8, M = 7) and 3.3e-4 (k = 0, M = 13).
     ref = exact_response(beam_b, PULSE, model="euler-bernoulli", spring=spring, t_end=4.5e-3, dt=H)
     bd = EulerBernoulliBoundary(beam_b, h=H, spring=spring, history="fast")
     w = _run(bd, PULSE, ref.t.size - 1)
@@ -239,26 +238,70 @@ def test_changing_step_mid_run_is_rejected(beam0):
     assert bd.h == 2e-7
 
 
-def test_moment_dof_with_bed_default_fit_builds_and_is_passive(beam_b):
-    # the rational part of K_M - c s^(1/2), b = 4.375e6: its poles cluster
-    # toward the branch point at omega~1 (closer than 1e-8 max|p| to each
-    # other: the modal realisation must not refuse them). The enforcement of
-    # passivity costs accuracy here and tol is not met (measured impulse error
-    # 7.0e-3 at M = 32; README): the fit says so.
-    with pytest.warns(RuntimeWarning, match="does not meet tol"):
-        fit = fit_stiffness(beam_b, model="euler-bernoulli", dof="moment")
-    assert fit.check()["passive"]
-    assert fit.report["impulse_error"] < 1e-2
-    bd = EulerBernoulliBoundary(beam_b, h=1e-7, dof="moment", fit=fit, history="fast")
-    phi = bd.run(np.full(200, 1.0))
-    assert np.all(np.isfinite(phi)) and np.all(np.diff(phi) > 0)  # a constant moment winds it up
+def test_moment_dof_with_bed_tempered_asymptote(beam_b):
+    # K_M with b = 4.375e6: the default fit takes the tempered asymptote
+    # c (s + omega~1)^(1/2), so that the fitted remainder is regular at s = 0.
+    # Measured: M = 14, impulse error 4.3e-4 (tol 5e-4); a moment pulse on
+    # k = 0 is 6.8e-4 from the yardstick after the first 20 us (3.4e-2
+    # overall: the t^(1/2) start, as for b = 0, test_moment_dof). With the
+    # plain asymptote (shift 0) M = 32 reached only 7.0e-3 (README).
+    fit = fit_stiffness(beam_b, model="euler-bernoulli", dof="moment")
+    assert fit.shift == pytest.approx(beam_b.omega1)
+    assert fit.check()["passive"] and fit.report["impulse_error"] <= 5e-4
+    plain = fit_stiffness(beam_b, model="euler-bernoulli", dof="moment", order=fit.order, shift=0.0)
+    assert plain.report["impulse_error"] > 10 * fit.report["impulse_error"]
+    load = rectangular_pulse(1.0, 1e-6, unit="N m")
+    ref = exact_response(beam_b, load, model="euler-bernoulli", dof="moment", t_end=4.5e-3, dt=H)
+    bd = EulerBernoulliBoundary(beam_b, h=H, dof="moment", fit=fit, history="fast")
+    phi = _run(bd, load, ref.t.size - 1)
+    late = ref.t > 2e-5
+    assert relative_l2_error(phi[late], ref.w[late]) < 1e-3
     # and the FMU's port model with model = 2 and the defaults initialises
     from infinite_beam.fmu_port import PortModel
 
     port = PortModel("admittance")
     port.set_parameter("model", 2)
-    with pytest.warns(RuntimeWarning, match="does not meet tol"):
-        port.initialize()
+    port.initialize()
     port.inputs["M"] = 1.0
     port.do_step(0.0, 1e-7)
     assert port.outputs["phi"] > 0
+
+
+@pytest.mark.parametrize("history", ["full", "fast"])
+@pytest.mark.parametrize("scheme, order", [("gl", 1.0), ("bdf2", 1.93)])
+def test_tempered_derivative_converges(scheme, order, history):
+    # (s + a)^(1/2) of w = t^2 e^{-at} is e^{-at} 2 t^(3/2) / Gamma(5/2)
+    # (modulation); measured orders 1.00 (GL) and 1.92-1.93 (BDF2), a = 300 1/s
+    a, T, nu = 300.0, 5e-3, 0.5
+    errs = []
+    for n in (250, 500, 1000):
+        h = T / n
+        D = FractionalDerivative(nu, h, scheme=scheme, history=history, shift=a)
+        t = h * np.arange(1, n + 1)
+        w = t**2 * np.exp(-a * t)
+        out = np.empty(n)
+        for k in range(n):
+            out[k] = D.value(w[k])
+            D.push(w[k])
+        exact = np.exp(-a * t) * 2 * t ** (2 - nu) / gamma(3 - nu)
+        errs.append(np.linalg.norm(out - exact) / np.linalg.norm(exact))
+    p = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(np.abs(p - order) < 0.1), p
+
+
+def test_tempered_correction_is_exact_for_modulated_ramp():
+    # with the linear starting correction the tempered quadrature is exact
+    # for w = t e^{-at}: (s + a)^nu w = e^{-at} t^(1 - nu) / Gamma(2 - nu)
+    a, h, nu = 300.0, 2e-5, 1.5
+    D = FractionalDerivative(nu, h, scheme="bdf2", history="fast", shift=a, correction="linear")
+    t = h * np.arange(1, 301)
+    w = t * np.exp(-a * t)
+    out = np.empty(t.size)
+    for k in range(t.size):
+        out[k] = D.value(w[k])
+        D.push(w[k])
+    exact = np.exp(-a * t) * t ** (1 - nu) / gamma(2 - nu)
+    assert np.max(np.abs(out - exact) / np.abs(exact)) < 1e-9
+    other = FractionalDerivative(nu, h, scheme="bdf2", history="fast", shift=0.0, correction="linear")
+    with pytest.raises(InputError, match="shift"):
+        other.set_state(D.get_state())

@@ -36,7 +36,7 @@ def test_targets_against_yardstick(case):
     # with the default fit (passive, order auto). Measured (README table):
     # Fig. 5 3.1e-4 (M = 8), b > 0 k = 0 1.9e-4 (M = 15), b > 0 k = 5e8 3.0e-4
     # (M = 10), moment b = 0 5.3e-4 (M = 25), moment b > 0 3.7e-4 (M = 32),
-    # EB b > 0 k = 0 2.1e-4 (M = 18), EB b > 0 k = 5e8 4.2e-4 (M = 7).
+    # EB b > 0 k = 0 3.3e-4 (M = 13), EB b > 0 k = 5e8 3.7e-4 (M = 7).
     (row,) = target_errors([case])
     assert row["time_error"] < 1e-3
     assert row["passive"] and row["tol_met"]
@@ -165,16 +165,16 @@ def test_bad_fit_options(beam_b, kw, match):
 def test_euler_bernoulli_rational_part(beam_b, beam0):
     # EB with b > 0: the rational part of Eq. (72) fits K - c s^(3/2) with a
     # passive total; for b = 0 there is no rational part (Eq. 76)
-    # (measured: M = 7, impulse error 3.5e-4 <= tol; max relative error of
-    # k + K on 10..1e5 rad/s 3.1e-3, at the cut-off omega~1 = 269 rad/s where
-    # K has its branch point; 2.9e-3 with M = 8 on the grid from 13.5 rad/s)
+    # (measured: M = 7, tempered asymptote, impulse error 2.4e-4 <= tol; max
+    # relative error of k + K on 10..1e5 rad/s 2.5e-3, at the cut-off
+    # omega~1 = 269 rad/s where K has its branch point, 1.4e-3 away from it)
     fit = fit_stiffness(beam_b, model="euler-bernoulli", spring=5e8)
     assert fit.order <= 12 and fit.report["impulse_error"] <= 5e-4
     w = np.logspace(1, 5, 400)
     K = dynamic_stiffness(beam_b, w, model="euler-bernoulli")
     rel = np.abs(fit.stiffness(w) - K) / np.abs(5e8 + K)
     assert np.max(rel) < 4e-3
-    assert np.max(rel[np.abs(w / beam_b.omega1 - 1) > 0.1]) < 3e-3  # away from it: measured 2.4e-3
+    assert np.max(rel[np.abs(w / beam_b.omega1 - 1) > 0.1]) < 2e-3
     assert fit.check()["passive"]
     empty = fit_stiffness(beam0, model="euler-bernoulli")
     assert empty.order == 0

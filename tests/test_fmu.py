@@ -278,12 +278,10 @@ def test_example_wheel_cosimulation():
 
 
 def test_fit_warnings_reach_the_master_log(fmus):
-    # Euler-Bernoulli moment DOF on the bed: its fit does not meet fit_tol
-    # (measured impulse error 7.0e-3 at M = 32), and the FMU logs that as a
-    # warning at initialisation (shipped fit: the warning comes from the cache)
-    a = Slave(fmus["admittance"], params={"model": 2})
+    # a fit_tol no fit can meet: the fit warns, and the FMU logs that as a
+    # warning at initialisation and runs with the best fit it found
+    a = Slave(fmus["admittance"], params={"b": 0.0, "k": 5e8, "fit_tol": 1e-9})
     assert any(status == 1 and "does not meet tol" in m for status, m in a.log), a.log
-    a.set(M=1.0)
+    a.set(F=1.0)
     a.s.doStep(0.0, 1e-7)
-    assert a.get("phi")[0] > 0
-
+    assert a.get("w")[0] > 0

@@ -85,6 +85,8 @@ class TimoshenkoBoundary:
                 "TimoshenkoBoundary needs a dashpot asymptote (alpha = 1); "
                 f"the fit has alpha = {fit.alpha}"
             )
+        if fit.shift != 0:
+            raise ParameterError(f"TimoshenkoBoundary needs an unshifted asymptote; the fit has shift {fit.shift!r}")
         if causality not in CAUSALITIES:
             raise ParameterError(f"causality must be one of {CAUSALITIES}; received {causality!r}")
         if realization not in REALIZATIONS:
@@ -384,8 +386,6 @@ class EulerBernoulliBoundary:
         if correction == "default":
             correction = "linear" if causality == "impedance" else None
         self._correction = correction
-        self._D = FractionalDerivative(self.nu, self.h, scheme=scheme, history=history, tol=history_tol,
-                                       correction=self._correction)
         if beam.b > 0:
             if fit is None:
                 fit = fit_stiffness(beam, model="euler-bernoulli", dof=dof, spring=self.spring, h=self.h,
@@ -398,6 +398,10 @@ class EulerBernoulliBoundary:
         else:
             self.fit = None
             self.internal = None
+        # the asymptote c (s + a)^nu: a = fit.shift (tempered quadrature) or 0
+        self.shift = float(fit.shift) if fit is not None else 0.0
+        self._D = FractionalDerivative(self.nu, self.h, scheme=scheme, history=history, tol=history_tol,
+                                       correction=self._correction, shift=self.shift)
         self._discretize()
         self.reset()
 
@@ -439,7 +443,7 @@ class EulerBernoulliBoundary:
         from .fractional import FractionalDerivative
 
         D = FractionalDerivative(self.nu, h, scheme=self.scheme, history=self.history, tol=self.history_tol,
-                                 correction=self._correction)
+                                 correction=self._correction, shift=self.shift)
         self.h, self._D = h, D
         self._a_steady = None
         self._discretize()
@@ -540,9 +544,9 @@ class EulerBernoulliBoundary:
         return out
 
     def transfer(self, s) -> np.ndarray:
-        """The modelled stiffness spring + c s^nu + P/Q at complex s."""
+        """The modelled stiffness spring + c (s + a)^nu + P/Q at complex s."""
         s = np.asarray(s, dtype=complex)
-        out = self.spring + self.c * s**self.nu
+        out = self.spring + self.c * (s + self.shift) ** self.nu
         if self.internal is not None:
             out = out + self.internal.transfer(s)
         return out

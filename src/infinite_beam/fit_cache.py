@@ -81,7 +81,8 @@ def _to_json(fit: RationalFit, messages) -> dict:
     cplx = (lambda a: [[float(z.real), float(z.imag)] for z in np.asarray(a, dtype=complex)])
     return {
         "P": [float(x) for x in fit.P], "Q": [float(x) for x in fit.Q],
-        "c_inf": float(fit.c_inf), "alpha": float(fit.alpha), "model": fit.model, "dof": fit.dof,
+        "c_inf": float(fit.c_inf), "alpha": float(fit.alpha), "shift": float(fit.shift),
+        "model": fit.model, "dof": fit.dof,
         "omega": [float(x) for x in fit.omega], "fit_error": float(fit.fit_error),
         "condition_number": float(fit.condition_number), "method": fit.method,
         "pole_residue": None if fit.pole_residue is None else [cplx(fit.pole_residue[0]),
@@ -97,7 +98,7 @@ def _from_json(d: dict) -> tuple[RationalFit, list]:
     fit = RationalFit(P=np.array(d["P"], dtype=float), Q=np.array(d["Q"], dtype=float), c_inf=d["c_inf"],
                       alpha=d["alpha"], model=d["model"], dof=d["dof"], omega=np.array(d["omega"], dtype=float),
                       fit_error=d["fit_error"], condition_number=d["condition_number"], method=d["method"],
-                      pole_residue=pr, report=dict(d["report"]))
+                      pole_residue=pr, report=dict(d["report"]), shift=d.get("shift", 0.0))
     return fit, list(d.get("warnings", []))
 
 

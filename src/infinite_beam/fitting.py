@@ -65,7 +65,7 @@ class RationalFit:
     Q : ndarray, shape (M + 1,)
         Denominator coefficients, lowest power first, Q[0] = 1; Q_k in [s^k].
     c_inf, alpha : float
-        High-frequency part K_inf(s) = c_inf s^alpha.
+        High-frequency part K_inf(s) = c_inf (s + shift)^alpha.
     model, dof : str
     omega : ndarray, shape (n,)
         Fit grid [rad/s].
@@ -82,6 +82,9 @@ class RationalFit:
     report : dict
         Diagnostics: grid, weighting, stability and passivity margins,
         enforcement, condition numbers.
+    shift : float
+        a [1/s] of the tempered asymptote c (s + a)^alpha (Euler-Bernoulli
+        with b > 0; 0 otherwise).
     """
 
     P: np.ndarray
@@ -96,6 +99,7 @@ class RationalFit:
     method: str = "paper"
     pole_residue: tuple | None = field(default=None, repr=False)
     report: dict = field(default_factory=dict, repr=False)
+    shift: float = 0.0
 
     @property
     def order(self) -> int:
@@ -132,7 +136,7 @@ class RationalFit:
     def stiffness_laplace(self, s) -> np.ndarray:
         """The fitted stiffness K_inf(s) + P(s)/Q(s) for complex s [1/s]."""
         s = np.asarray(s, dtype=complex)
-        return self.c_inf * s**self.alpha + self.rational(s)
+        return self.c_inf * (s + self.shift) ** self.alpha + self.rational(s)
 
     def stiffness(self, omega) -> np.ndarray:
         """The fitted stiffness on the frequency axis, omega [rad/s]."""
@@ -187,6 +191,7 @@ class RationalFit:
             "Q": self.Q.tolist(),
             "c_inf": self.c_inf,
             "alpha": self.alpha,
+            "shift": self.shift,
             "poles": [[float(p.real), float(p.imag)] for p in poles],
             "fit_error": self.fit_error,
             "condition_number": self.condition_number,
@@ -342,8 +347,8 @@ def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = Non
     w_lo = min(1e-3 omega~2, 0.01 / horizon), so that the slowest part of the
     response within the horizon [s] is in the grid (measured: Timoshenko
     moment DOF, b = 0, M = 24: time-domain error 6.7e-4 instead of 1.2e-3
-    with 46 rad/s; Euler-Bernoulli moment DOF, b = 4.375e6, M = 32: impulse
-    error 7.0e-3 instead of 1.9e-2 with 13.5 rad/s).
+    with 46 rad/s; Euler-Bernoulli moment DOF, b = 4.375e6, plain asymptote,
+    M = 32: impulse error 7.0e-3 instead of 1.9e-2 with 13.5 rad/s).
     """
     w2 = beam.omega2
     w_lo = min(1e-3 * w2, 0.01 / horizon)
@@ -444,6 +449,7 @@ def _fit_stiffness(
     stability_margin: float = 1e-4,
     passivity_margin: float = 1e-6,
     n_iter: int = 12,
+    shift=None,
 ) -> RationalFit:
     """Accurate, stable and passive rational fit K ~ K_inf + P/Q.
 
@@ -511,6 +517,16 @@ def _fit_stiffness(
         b = 0, M = 24: 6.7e-4 in the time domain with 1e-4, 1.2e-3 with 1e-3).
     passivity_margin : float
         Relative margin of the enforced passivity [-], >= 0.
+    n_iter : int
+        Pole relocations of vector fitting (the best is kept).
+    shift : float or None
+        Euler-Bernoulli only: the asymptote becomes the tempered c (s + a)^nu
+        with a = shift [1/s] >= 0 (stepped by ``FractionalDerivative(shift=a)``).
+        None (default): a = omega~1 for b > 0, so that the fitted remainder
+        K - c (s + a)^nu is regular at s = 0 -- with a = 0 it behaves like
+        -c s^nu there, which the poles can only follow down to the lowest
+        one (measured: moment DOF, b = 4.375e6: impulse error 7.0e-3 at
+        M = 32 with a = 0, see README); 0 for b = 0 (Eq. 76, exact).
 
     Returns
     -------
@@ -556,13 +572,19 @@ def _fit_stiffness(
 
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
     alpha = asymptotic_exponent(model, dof)
-    if model == "euler-bernoulli" and beam.b == 0:
+    if shift is None:
+        shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
+    shift = check_real("asymptote shift a", shift, "1/s", low=0.0)
+    if shift > 0 and model != "euler-bernoulli":
+        raise ParameterError(f"asymptote shift a [1/s] must be 0 for the Timoshenko beam (its asymptote is "
+                             f"a dashpot); received {shift!r}")
+    if model == "euler-bernoulli" and beam.b == 0 and shift == 0:
         # Eq. (45)/(76): the asymptote is exact, there is no rational part
         empty = np.zeros(0, dtype=complex)
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
                            pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0})
-    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha)
+    problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift)
 
     def attempt(M):
         cand = problem.fit(M, method, n_iter, stability_margin, static)
@@ -645,12 +667,13 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
 class _FitProblem:
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
-    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha):
+    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift=0.0):
         self.beam, self.model, self.dof, self.omega = beam, model, dof, omega
-        self.c_inf, self.alpha = c_inf, alpha
+        self.c_inf, self.alpha, self.shift = c_inf, alpha, shift
         K = dynamic_stiffness(beam, omega, model=model, dof=dof)
-        H = K - c_inf * (1j * omega) ** alpha
+        H = K - c_inf * (1j * omega + shift) ** alpha
         self.K0 = float(dynamic_stiffness(beam, [0.0], model=model, dof=dof)[0].real)
+        self.K0_rational = self.K0 - c_inf * shift**alpha  # what the rational part must give at s = 0
         # weights from the port stiffness on s = sigma + i w (smooths the
         # square-root zeros of K), times sqrt(grid interval) (Parseval)
         Z = np.abs(spring + stiffness_laplace(beam, sigma + 1j * omega, model=model, dof=dof))
@@ -667,7 +690,7 @@ class _FitProblem:
         wl, self.q_line = _line_quadrature(omega)
         self.s_line = sigma + 1j * wl
         self.Y_line = 1.0 / (spring + stiffness_laplace(beam, self.s_line, model=model, dof=dof))
-        self.Kinf_line = c_inf * self.s_line ** alpha
+        self.Kinf_line = c_inf * (self.s_line + shift) ** alpha
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
 
     def impulse_error(self, cand):
@@ -730,7 +753,7 @@ class _FitProblem:
         rows, rhs = [], []
         if cand["static"]:
             rows.append(real_basis(np.array([0.0 + 0j]), poles)[0].real)
-            rhs.append(self.K0 / self.Hs)
+            rhs.append(self.K0_rational / self.Hs)
         c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows or None, eq_rhs=rhs or None)
         cand.update(poles=poles, c=c, rows=rows, rhs=rhs, cond=cond, err=self.error(poles, c),
                     M=n_coefficients(poles))
@@ -744,7 +767,7 @@ class _FitProblem:
         if self.alpha == 1.0:
             Kf = self.dt_scaled * s + Hf
         else:
-            Kf = self.c_inf * (s * self.ws) ** self.alpha / self.Hs + Hf
+            Kf = self.c_inf * (s * self.ws + self.shift) ** self.alpha / self.Hs + Hf
         return Kf.imag / np.abs(Kf) if relative else Kf.imag
 
     def violations(self, poles, c):
@@ -767,7 +790,7 @@ class _FitProblem:
         """Lower bound of Im(Phi c) at scaled w: margin |K| w/(w + w_min)
         - Im K_inf (scaled); the margin vanishes like Im K as w -> 0."""
         Kex = dynamic_stiffness(self.beam, w_scaled * self.ws, model=self.model, dof=self.dof)
-        Kinf = self.c_inf * (1j * w_scaled * self.ws) ** self.alpha
+        Kinf = self.c_inf * (1j * w_scaled * self.ws + self.shift) ** self.alpha
         w_min = float(self.omega.min()) / self.ws
         return (self._margin * np.abs(Kex) * w_scaled / (w_scaled + w_min) - Kinf.imag) / self.Hs
 
@@ -782,9 +805,10 @@ class _FitProblem:
         K - K_inf of a fractional asymptote behaves like -c s^alpha, which no
         pole of the fit resolves, and the residues alone could only lift it
         by a global change; the added poles keep the change local, where the
-        port compliance matters least (measured: Euler-Bernoulli,
-        b = 4.375e6, k = 0, M = 12: fit error 1.1e-2 -> 8.7e-4 after
-        enforcement, time-domain error 6.1e-3 -> 3.6e-4). Damped pairs placed
+        port compliance matters least (measured: Euler-Bernoulli with the
+        plain asymptote, shift = 0, b = 4.375e6, k = 0, M = 12: fit error
+        1.1e-2 -> 8.7e-4 after enforcement, time-domain error 6.1e-3 ->
+        3.6e-4; the default tempered asymptote avoids the cause). Damped pairs placed
         on violations between poles were tried as well: they added up to 13
         poles for no gain.
         """
@@ -872,11 +896,12 @@ class _FitProblem:
             "passivity_poles_added": best["poles_added"],
             "passivity_perturbation": best["perturbation"],
             "passivity_margin": float(np.min(self.imag(poles, c, wg, relative=True))),
-            "static_error": float(abs(np.sum(-res_phys / poles_phys).real - self.K0) / max(abs(self.K0), 1.0)),
+            "static_error": float(abs(np.sum(-res_phys / poles_phys).real - self.K0_rational)
+                                  / max(abs(self.K0), 1.0)),
         }
         return RationalFit(P=P, Q=Q, c_inf=self.c_inf, alpha=self.alpha, model=self.model, dof=self.dof,
                            omega=self.omega, fit_error=best["err"], condition_number=float(best["cond"]),
-                           method=method, pole_residue=(poles_phys, res_phys), report=report)
+                           method=method, pole_residue=(poles_phys, res_phys), report=report, shift=self.shift)
 
 
 def _passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):

@@ -1,4 +1,5 @@
-"""Fractional derivatives of Riemann-Liouville type with lower terminal 0.
+"""Fractional derivatives of Riemann-Liouville type with lower terminal 0,
+plain (s^nu) or tempered ((s + a)^nu).
 
 Stage "time stepping (fractional history)" of the pipeline, for the
 Euler-Bernoulli asymptote K_inf = c s^nu (nu = 3/2 force, 1/2 moment),
@@ -144,10 +145,16 @@ class FractionalDerivative:
         the start of the response to a load that jumps at t = 0). Computed
         alongside by a second operator on the sequence t_j^gamma, so it works
         with either history. ``True`` means "linear"; ``None``/``False`` none.
+    shift : float
+        a >= 0 [1/s]: the tempered derivative (s + a)^nu instead of s^nu,
+        i.e. e^{-at} D^nu (e^{at} w). Its quadrature is the modulated one,
+        omega_j e^{-a j h} (the same order as the scheme; the sum of
+        exponentials keeps its form with rates r_l e^{-a h}); the starting
+        correction is then exact for w = t^gamma e^{-at}.
     """
 
     def __init__(self, nu: float, h: float, *, scheme: str = "bdf2", history: str = "full",
-                 tol: float = 1e-8, correction=None):
+                 tol: float = 1e-8, correction=None, shift: float = 0.0):
         self.nu = check_real("fractional order nu", nu, "-", low=0.0, high=2.0, low_open=True, high_open=True)
         self.h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
         self.scheme = _check_scheme(scheme)
@@ -162,8 +169,10 @@ class FractionalDerivative:
         if correction is not None:
             correction = check_real("correction exponent gamma", correction, "-", low=0.0, low_open=True)
         self.correction = correction
+        self.shift = check_real("tempering shift a", shift, "1/s", low=0.0)
+        self._rho = math.exp(-self.shift * self.h)
         self.scale = self.h ** (-self.nu)
-        self._w_local = cq_weights(self.nu, N_LOCAL, scheme)
+        self._w_local = self._cq(N_LOCAL)
         self._shadow = None
         if correction is not None:
             self._shadow = FractionalDerivative(self.nu, self.h, scheme=scheme, history=history, tol=tol,
@@ -171,9 +180,10 @@ class FractionalDerivative:
             self._exact_coef = gamma(correction + 1.0) / gamma(correction + 1.0 - self.nu)
         if history == "fast":
             self._amp, self._rate = soe_weights(self.nu, scheme, self.tol)
+            self._rate = self._rate * self._rho
             L, n0, B = self._amp.size, N_LOCAL, N_BATCH
             W = n0 + B
-            om = cq_weights(self.nu, W, scheme)
+            om = self._cq(W)
             # state z = [buf (W), S (L)]: buf holds the last n0 + delta values
             # (oldest first), S the older ones folded into exponentials at the
             # last batch time. History term after delta pushes: C[delta] . z
@@ -188,8 +198,13 @@ class FractionalDerivative:
             self._E = self._rate[:, None] ** (n0 + B - 1 - np.arange(B))[None, :]
             self._W, self._L = W, L
         else:
-            self._weights = cq_weights(self.nu, 1024, scheme)
+            self._weights = self._cq(1024)
         self.reset()
+
+    def _cq(self, n):
+        """The first n weights (h = 1), tempered by rho^j if shift > 0."""
+        w = cq_weights(self.nu, n, self.scheme)
+        return w * self._rho ** np.arange(n) if self.shift > 0 else w
 
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
@@ -215,7 +230,7 @@ class FractionalDerivative:
 
     def get_state(self) -> dict:
         st = {"n": self.n, "w1": self._w1, "history": self.history, "h": self.h, "scheme": self.scheme,
-              "nu": self.nu, "correction": self.correction,
+              "nu": self.nu, "correction": self.correction, "shift": self.shift,
               "shadow": self._shadow.get_state() if self._shadow is not None else None}
         if self.history == "fast":
             st["z"] = self._z.copy()
@@ -227,11 +242,12 @@ class FractionalDerivative:
     def set_state(self, st: dict) -> None:
         try:
             same = (st["history"] == self.history and st["h"] == self.h and st["scheme"] == self.scheme
-                    and st["nu"] == self.nu and st["correction"] == self.correction)
+                    and st["nu"] == self.nu and st["correction"] == self.correction
+                    and st.get("shift", 0.0) == self.shift)
         except (KeyError, TypeError):
             raise InputError("not a fractional-derivative state") from None
         if not same:
-            raise InputError("state belongs to another history mode, step, scheme or order")
+            raise InputError("state belongs to another history mode, step, scheme, order or shift")
         n = int(st["n"])
         if self.history == "fast":
             z = np.array(st["z"], dtype=float)
@@ -256,7 +272,7 @@ class FractionalDerivative:
     # -------------------------------------------------------------- weights
     def _ensure_weights(self, m):
         if self._weights.size < m:
-            self._weights = cq_weights(self.nu, max(m, 2 * self._weights.size), self.scheme)
+            self._weights = self._cq(max(m, 2 * self._weights.size))
 
     def _correction_coefficient(self, n):
         """c_n: D^nu t^gamma (t_n) = CQ(t^gamma)(t_n) + c_n t_1^gamma exactly."""
@@ -265,7 +281,9 @@ class FractionalDerivative:
             t_n = n * self.h
             exact = self._exact_coef * t_n ** (g - self.nu)
             cq = self._shadow.value(t_n**g)
-            self._c_cache = (n, (exact - cq) / self.h**g)
+            # tempered: exact for t^g e^{-at}, whose modulated quadrature is
+            # e^{-a t_n} CQ(t^g): the coefficient of w_1 gains rho^(n - 1)
+            self._c_cache = (n, (exact - cq) / self.h**g * self._rho ** (n - 1))
         return self._c_cache[1]
 
     # ---------------------------------------------------------------- stepping
