@@ -151,6 +151,8 @@ def cmd_fit(a):
         print(f"M = {fit.order}, fit error = {fit.fit_error:.4g}"
               + ("" if imp is None else f", impulse error = {imp:.3g}")
               + f", condition = {fit.condition_number:.3g}")
+        print(f"K_inf = {fit.c_inf:.6g} (s + {fit.shift:.6g})^{fit.alpha:g}" if fit.shift else
+              f"K_inf = {fit.c_inf:.6g} s^{fit.alpha:g}")
         for key in ("P", "Q", "S0", "S1"):
             print(f"{key:>3}: " + ("n/a" if d[key] is None else " ".join(f"{v:.6e}" for v in d[key])))
         print("poles [1/s]: " + ", ".join(f"{p.real:.5g}{p.imag:+.5g}j" for p in fit.poles))
