@@ -41,7 +41,7 @@ def test_targets_against_yardstick(case):
     assert row["time_error"] < 1e-3
     assert row["passive"] and row["tol_met"]
     assert row["impulse_error"] <= 5e-4
-    # tol bounds the impulse error; the measured pulse errors are 0.6-1.2 times it
+    # tol bounds the impulse error; the measured pulse errors are 0.95-1.5 times it
     assert 0.3 * row["impulse_error"] < row["time_error"] < 2.0 * row["impulse_error"]
     if case.startswith("Fig. 5"):
         assert row["M"] <= 8

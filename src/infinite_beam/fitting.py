@@ -474,7 +474,7 @@ def _fit_stiffness(
         exp(-t / horizon), computed exactly from the frequency domain
         (Parseval on s = 1/horizon + i w; ``impulse_error``). Measured on the
         paper's test cases (pulse, 0-4.5 ms), the time-stepped error against
-        the yardstick comes out at 0.4 to 1.2 times it.
+        the yardstick comes out at 0.95 to 1.5 times it.
     max_order : int
         Largest M tried by ``order="auto"`` (default 32; the moment DOF needs
         about 24 for 1e-3).
