@@ -35,7 +35,7 @@ def test_paper_command_writes_everything(tmp_path, capsys):
     fits = np.genfromtxt(tmp_path / "fits.csv", delimiter=",", names=True, dtype=None, encoding=None)
     vf8 = fits[(fits["method"] == "vf") & (fits["M"] == 8)][0]
     assert vf8["time_error"] < 1e-3 and vf8["passive"] == 1  # measured 3.1e-4
-    # the impulse error predicts the time-stepped error for every row (measured ratio 0.9-1.1)
+    # the impulse error predicts the time-stepped error for every row (measured ratio 0.99-1.12)
     assert np.all(np.abs(np.log(fits["time_error"] / fits["impulse_error"])) < np.log(1.5))
     with open(tmp_path / "targets.csv", newline="") as fh:
         targ = list(csv.DictReader(fh))  # case names are quoted (they hold commas)
