@@ -193,6 +193,22 @@ class PortModel:
     # ---------------------------------------------------------------- stepping
     def do_step(self, current_time: float, dt: float) -> None:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
+        if dt == self.h and self.causality == "admittance" and self.pulse is None:
+            # the common case, kept lean: one internal step, finite float inputs,
+            # the rotational port at rest with zero moment, on time
+            i = self.inputs
+            F, M = i["F"], i["M"]
+            bd = self.bd
+            if (type(F) is float and F - F == 0.0 and M == 0.0 and bd["moment"].n_steps == 0
+                    and abs(current_time - self.t) <= 1e-9 * (dt + abs(self.t))):
+                o = self.outputs
+                w1, o["v"] = bd["force"].step(F)
+                self._energy += F * (w1 - o["w"])
+                o["w"] = w1
+                o["energy"] = self._energy
+                self.n_internal += 1
+                self.t += dt
+                return
         if not self.ready:
             raise InputError("the port is not initialised (parameters were rejected)")
         if not (type(dt) is float and 0.0 < dt < math.inf):
