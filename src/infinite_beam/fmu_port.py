@@ -193,7 +193,7 @@ class PortModel:
     # ---------------------------------------------------------------- stepping
     def do_step(self, current_time: float, dt: float) -> None:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
-        if dt == self.h and self.causality == "admittance" and self.pulse is None:
+        if self.ready and dt == self.h and self.causality == "admittance" and self.pulse is None:
             # the common case, kept lean: one internal step, finite float inputs,
             # the rotational port at rest with zero moment, on time
             i = self.inputs
