@@ -4,7 +4,8 @@
 
 Prints one table (seconds per fit, best of 3 runs; goal < 0.5 s each). The
 fits include the stability and passivity guarantees; the Winkler bed case
-(b = 4.375e6) is the one that needs passivity enforcement.
+(b = 4.375e6) is the one that needs passivity enforcement. A second table
+times the default fit (order auto) on the README's target cases.
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import warnings
 
 from infinite_beam import fit_paper, uic60
 from infinite_beam.fitting import fit_stiffness
+from infinite_beam.paper import TARGETS
 
 GOAL = 0.5
 
@@ -43,6 +45,13 @@ def main():
         worst = max(worst, t_vf, t_sk)
         print(f"{b:>10.4g} {M:>3} {t_vf:>8.3f} {t_sk:>8.3f} {t_p:>9.4f}")
     print(f"slowest guaranteed fit: {worst:.3f} s -> {'meets' if worst < GOAL else 'MISSES'} the goal")
+    # the default (order auto) on the target cases of the README (no goal)
+    print(f"\n{'order auto, target case':<32} {'M':>3} {'impulse err':>11} {'fit [s]':>8}")
+    for name, (b, spring, dof, model) in TARGETS.items():
+        beam = uic60(b=b)
+        t = best_of(lambda: fit_stiffness(beam, model=model, dof=dof, spring=spring), n=2)
+        fit = fit_stiffness(beam, model=model, dof=dof, spring=spring)
+        print(f"{name:<32} {fit.order:>3} {fit.report['impulse_error']:>11.2e} {t:>8.3f}")
 
 
 if __name__ == "__main__":
