@@ -85,7 +85,7 @@ def _fit_args(p):
                    help="rational degree M, or 'auto' (smallest M meeting --tol; default)")
     g.add_argument("--tol", type=float, default=5e-4,
                    help="bound on the impulse-response error for --order auto [-] (default %(default)g)")
-    g.add_argument("--max-order", type=int, default=32, help="largest M for --order auto (default %(default)s)")
+    g.add_argument("--max-order", type=int, default=40, help="largest M for --order auto (default %(default)s)")
     g.add_argument("--horizon", type=float, default=0.01,
                    help="time over which the response matters [s] (weighting; default %(default)g)")
     g.add_argument("--weight", choices=WEIGHTS, default="compliance", help="residual weight (default %(default)s)")

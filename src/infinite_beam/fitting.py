@@ -438,7 +438,7 @@ def _fit_stiffness(
     method: str = "vf",
     order="auto",
     tol: float = 5e-4,
-    max_order: int = 32,
+    max_order: int = 40,
     spring: float = 0.0,
     weight: str = "compliance",
     horizon: float = 0.01,
@@ -476,8 +476,8 @@ def _fit_stiffness(
         paper's test cases (pulse, 0-4.5 ms), the time-stepped error against
         the yardstick comes out at 0.95 to 1.5 times it.
     max_order : int
-        Largest M tried by ``order="auto"`` (default 32; the moment DOF needs
-        about 24 for 1e-3).
+        Largest M tried by ``order="auto"`` (default 40, the largest allowed;
+        the Timoshenko moment DOF needs M = 25-32 for the default tol).
     spring : float
         Support spring at the port the fit should be accurate for [N/m] or
         [N m/rad], >= 0 (enters the weighting only).
