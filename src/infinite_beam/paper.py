@@ -7,6 +7,7 @@ procedure) against the exact yardstick.
 """
 from __future__ import annotations
 
+import csv
 import time
 from pathlib import Path
 
@@ -184,6 +185,24 @@ def target_errors(cases=None, *, progress=None) -> list:
     return out
 
 
+def _table(progress, path, rows, columns):
+    """Print rows as a table and write them to a CSV file (booleans: yes/NO
+    printed, 1/0 written; text quoted). columns: (key, header, format)."""
+    def shown(v, fmt):
+        return fmt.format(("yes" if v else "NO") if isinstance(v, bool) else v)
+
+    widths = ["{:" + f[2:].split(".")[0].rstrip("}") + "}" for _, _, f in columns]  # "{:>14.3e}" -> "{:>14}"
+    progress("  " + " ".join(wf.format(h) for (_, h, _), wf in zip(columns, widths)))
+    for r in rows:
+        progress("  " + " ".join(shown(r[k], f) for k, _, f in columns))
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow([k for k, _, _ in columns])
+        for r in rows:
+            w.writerow([int(r[k]) if isinstance(r[k], bool) else
+                        (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k, _, _ in columns])
+
+
 def _savecsv(path, header, cols):
     np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="")
 
@@ -281,32 +300,18 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
     # ------------------------------------------------- fits beyond the paper
     progress("[6/7] fits beyond the paper, Fig. 5 system: method x M")
     comp = fit_comparison(progress=progress)
-    progress(f"  {'method':>6} {'M':>3} {'compliance err':>14} {'impulse err':>11} {'time err':>10} {'stab. margin':>12} "
-             f"{'pass. margin':>12} {'K_fit(0) [N/m]':>15} {'passive':>7} {'fit [s]':>7}")
-    for r in comp:
-        progress(f"  {r['method']:>6} {r['M']:>3} {r['compliance_error']:>14.3e} {r['impulse_error']:>11.3e} "
-                 f"{r['time_error']:>10.3e} "
-                 f"{r['stability_margin']:>12.3e} {r['passivity_margin']:>12.3e} "
-                 f"{r['static_stiffness']:>15.4g} {'yes' if r['passive'] else 'NO':>7} {r['fit_time']:>7.2f}")
-    keys = ["M", "compliance_error", "impulse_error", "time_error", "stability_margin", "passivity_margin",
-            "static_stiffness", "fit_time"]
-    with open(out / "fits.csv", "w") as fh:
-        fh.write("method," + ",".join(keys) + ",passive\n")
-        for r in comp:
-            fh.write(r["method"] + "," + ",".join(f"{r[k]:.6g}" for k in keys) + f",{int(r['passive'])}\n")
+    _table(progress, out / "fits.csv", comp, [
+        ("method", "method", "{:>6}"), ("M", "M", "{:>3}"), ("compliance_error", "compliance err", "{:>14.3e}"),
+        ("impulse_error", "impulse err", "{:>11.3e}"), ("time_error", "time err", "{:>10.3e}"),
+        ("stability_margin", "stab. margin", "{:>12.3e}"), ("passivity_margin", "pass. margin", "{:>12.3e}"),
+        ("static_stiffness", "K_fit(0) [N/m]", "{:>15.4g}"), ("passive", "passive", "{:>7}"),
+        ("fit_time", "fit [s]", "{:>7.2f}")])
     progress("[7/7] default fit (vector fitting, order auto, tol 5e-4 on the impulse error) on the target cases, 0-4.5 ms")
     targ = target_errors(progress=progress)
-    progress(f"  {'case':<30} {'M':>3} {'fit err':>9} {'impulse':>9} {'time err':>9} {'tol met':>7} "
-             f"{'passive':>7} {'fit [s]':>7}")
-    for r in targ:
-        progress(f"  {r['case']:<30} {r['M']:>3} {r['fit_error']:>9.2e} {r['impulse_error']:>9.2e} "
-                 f"{r['time_error']:>9.2e} {'yes' if r['tol_met'] else 'no':>7} "
-                 f"{'yes' if r['passive'] else 'NO':>7} {r['fit_time']:>7.2f}")
-    with open(out / "targets.csv", "w") as fh:
-        fh.write("case,M,fit_error,impulse_error,time_error,tol_met,passive,fit_time\n")
-        for r in targ:
-            fh.write(f"\"{r['case']}\",{r['M']},{r['fit_error']:.6g},{r['impulse_error']:.6g},"
-                     f"{r['time_error']:.6g},{int(r['tol_met'])},{int(r['passive'])},{r['fit_time']:.3f}\n")
+    _table(progress, out / "targets.csv", targ, [
+        ("case", "case", "{:<30}"), ("M", "M", "{:>3}"), ("fit_error", "fit err", "{:>9.2e}"),
+        ("impulse_error", "impulse", "{:>9.2e}"), ("time_error", "time err", "{:>9.2e}"),
+        ("tol_met", "tol met", "{:>7}"), ("passive", "passive", "{:>7}"), ("fit_time", "fit [s]", "{:>7.2f}")])
 
     if plt is not None:
         _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
