@@ -285,3 +285,28 @@ def test_fit_warnings_reach_the_master_log(fmus):
     a.set(F=1.0)
     a.s.doStep(0.0, 1e-7)
     assert a.get("w")[0] > 0
+
+
+def test_port_short_path_equals_the_general_path():
+    # PortModel.do_step has a short path for the common step (python float
+    # inputs, one internal step, rotational port at rest); numpy floats take
+    # the general path. Both must give the same outputs, bit for bit.
+    from infinite_beam.fmu_port import PortModel
+
+    ports = []
+    for _ in range(2):
+        p = PortModel("admittance")
+        p.set_parameter("b", 0.0)
+        p.set_parameter("k", 5e8)
+        p.set_parameter("order", 8)
+        p.set_parameter("h", 1e-7)
+        p.initialize()
+        ports.append(p)
+    F = np.random.default_rng(3).normal(size=300) * 1e5
+    for i, f in enumerate(F):
+        ports[0].inputs["F"] = float(f)
+        ports[1].inputs["F"] = np.float64(f)
+        for p in ports:
+            p.do_step(i * 1e-7, 1e-7)
+        assert ports[0].outputs == ports[1].outputs
+    assert ports[0].outputs["energy"] > 0

@@ -194,8 +194,9 @@ class PortModel:
     def do_step(self, current_time: float, dt: float) -> None:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
         if self.ready and dt == self.h and self.causality == "admittance" and self.pulse is None:
-            # the common case, kept lean: one internal step, finite float inputs,
-            # the rotational port at rest with zero moment, on time
+            # the common case, kept lean (the general path below gives the same
+            # result): one internal step, finite float inputs, the rotational
+            # port at rest with zero moment, on time
             i = self.inputs
             F, M = i["F"], i["M"]
             bd = self.bd
@@ -244,12 +245,6 @@ class PortModel:
         o = self.outputs
         pulse = self.pulse
         rot = not (M_in == 0.0 and bm.n_steps == 0)  # a rotational port at rest with zero moment stays at rest
-        if n_sub == 1 and pulse is None and not rot:  # the common case, kept lean
-            w1, o["v"] = bf.step(F_in)
-            self._energy += F_in * (w1 - o["w"])
-            o["w"] = w1
-            self.n_internal += 1
-            return
         w, v, phi, phid = o["w"], o["v"], o["phi"], o["phi_dot"]
         E = self._energy
         for j in range(n_sub):
