@@ -70,3 +70,14 @@ def test_example_timoshenko_port():
     # the paper's fit (negative static stiffness with b > 0): the wheel drifts off
     bad = mod.main(show_plot=False, h=2e-6, paper=True)
     assert bad["error"] > 0.5
+
+
+def test_readme_library_example_runs(capsys):
+    # the README's first Python example, as written: it prints the fit and
+    # the error against the yardstick (README: 3.1e-4)
+    text = (ROOT / "README.md").read_text()
+    start = text.index("```python\n", text.index("## Using the library")) + len("```python\n")
+    code = text[start:text.index("```", start)]
+    exec(compile(code, "README.md", "exec"), {})
+    err = float(capsys.readouterr().out.split()[-1])
+    assert err < 1e-3
