@@ -401,8 +401,12 @@ def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon:
     wl, q = _line_quadrature(omega)
     s = 1.0 / horizon + 1j * wl
     Y = 1.0 / (spring + stiffness_laplace(beam, s, model=fit.model, dof=fit.dof))
-    dY = 1.0 / (spring + fit.stiffness_laplace(s)) - Y
-    return float(np.linalg.norm(q * dY) / np.linalg.norm(q * Y))
+    return _relative_compliance_error(q, Y, spring + fit.stiffness_laplace(s))
+
+
+def _relative_compliance_error(q, Y, Z_fit):
+    """||q (1/Z_fit - Y)|| / ||q Y||: the impulse error's quadrature."""
+    return float(np.linalg.norm(q * (1.0 / Z_fit - Y)) / np.linalg.norm(q * Y))
 
 
 def _weights(kind, Z, Z0):
@@ -502,8 +506,10 @@ def _fit_stiffness(
     passive : bool
         Enforce Im K_fit(i w) >= passivity_margin |K| w / (w + w_min) for
         all w > 0 (w_min: lowest grid frequency) by the smallest weighted
-        change of the residues (a quadratic programme, scipy SLSQP); checked
-        exactly by polynomial roots (dashpot asymptote) and on a dense grid.
+        change of the residues (a least-squares problem with inequality
+        constraints, solved exactly; see ``_passivity_qp``); checked by an
+        eigenvalue test of the sign changes (dashpot asymptote) and on dense
+        and pole-local grids (``passivity.violation_intervals``).
         The factor w / (w + w_min) lets the margin vanish like Im K of any
         passive stiffness as w -> 0: a margin that does not would force a
         loss slope Im K_fit'(0) that the exact stiffness below the cut-off
@@ -583,7 +589,8 @@ def _fit_stiffness(
         empty = np.zeros(0, dtype=complex)
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
-                           pole_residue=(empty, empty), report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0})
+                           pole_residue=(empty, empty),
+                           report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0})
     problem = _FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift)
 
     def attempt(M):
@@ -664,6 +671,11 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
         return _fit_stiffness(beam, **kwargs)
 
 
+def _clamp_stability(poles, margin):
+    """Move poles with Re p > -margin |p| onto Re p = -margin |p| (Im kept)."""
+    return np.where(poles.real > -margin * np.abs(poles), -margin * np.abs(poles) + 1j * poles.imag, poles)
+
+
 class _FitProblem:
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
@@ -699,8 +711,7 @@ class _FitProblem:
         from .vector_fitting import real_basis
 
         Kf = self.Kinf_line + self.Hs * (real_basis(self.s_line / self.ws, cand["poles"]) @ cand["c"])
-        dY = 1.0 / (self.spring + Kf) - self.Y_line
-        return float(np.linalg.norm(self.q_line * dY) / np.linalg.norm(self.q_line * self.Y_line))
+        return _relative_compliance_error(self.q_line, self.Y_line, self.spring + Kf)
 
     def error(self, poles, c):
         from .vector_fitting import real_basis
@@ -719,7 +730,7 @@ class _FitProblem:
         st, Ht, wt = self.st, self.Ht, self.wt
         if method == "vf":
             def score(p):
-                p = np.where(p.real > -stability_margin * np.abs(p), -stability_margin * np.abs(p) + 1j * p.imag, p)
+                p = _clamp_stability(p, stability_margin)
                 if n_coefficients(p) != M:
                     return np.inf
                 trial = dict(static=static)
@@ -736,7 +747,7 @@ class _FitProblem:
                               for p in pf if p.imag >= -1e-10 * abs(p)])
         # stability margin: Re p <= -margin |p|
         moved = poles.real > -stability_margin * np.abs(poles)
-        poles = np.where(moved, -stability_margin * np.abs(poles) + 1j * poles.imag, poles)
+        poles = _clamp_stability(poles, stability_margin)
         if n_coefficients(poles) != M:
             return None  # a conjugate pair collapsed onto the real axis
         cand = dict(M=M, info=info, static=static, n_moved=int(np.sum(moved)), violations_found=0,
@@ -808,9 +819,9 @@ class _FitProblem:
         port compliance matters least (measured: Euler-Bernoulli with the
         plain asymptote, shift = 0, b = 4.375e6, k = 0, M = 12: fit error
         1.1e-2 -> 8.7e-4 after enforcement, time-domain error 6.1e-3 ->
-        3.6e-4; the default tempered asymptote avoids the cause). Damped pairs placed
-        on violations between poles were tried as well: they added up to 13
-        poles for no gain.
+        3.6e-4; the default tempered asymptote avoids the cause). Damped
+        pairs placed on violations between poles were tried as well: they
+        added up to 13 poles for no gain.
         """
         self._margin = margin
         poles = cand["poles"]

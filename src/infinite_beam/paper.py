@@ -306,7 +306,8 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         ("stability_margin", "stab. margin", "{:>12.3e}"), ("passivity_margin", "pass. margin", "{:>12.3e}"),
         ("static_stiffness", "K_fit(0) [N/m]", "{:>15.4g}"), ("passive", "passive", "{:>7}"),
         ("fit_time", "fit [s]", "{:>7.2f}")])
-    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4 on the impulse error) on the target cases, 0-4.5 ms")
+    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4 on the impulse error) on the target "
+             "cases, 0-4.5 ms")
     targ = target_errors(progress=progress)
     _table(progress, out / "targets.csv", targ, [
         ("case", "case", "{:<30}"), ("M", "M", "{:>3}"), ("fit_error", "fit err", "{:>9.2e}"),

@@ -17,8 +17,9 @@ enforcement) and ``RationalFit.check`` call the same function, so they agree.
 
 Enforcement (in ``fitting``) perturbs the residues (poles fixed): at the
 worst frequency of each violating interval the constraint
-Im K_fit >= margin |K| is added to a quadratic programme of the residues,
-and the check is repeated until none is left.
+Im K_fit >= margin |K| w / (w + w_min) is added to a least-squares problem of
+the residues with inequality constraints (solved exactly), and the check is
+repeated until none is left.
 """
 from __future__ import annotations
 
@@ -39,7 +40,7 @@ def violation_intervals(imag, poles, w_lo: float, w_hi: float, *, roots=(), n_gr
     w_lo, w_hi : float
         Range checked (> 0).
     roots : sequence of float
-        Candidate sign changes (e.g. real roots of ``passivity_polynomial``).
+        Candidate sign changes (e.g. ``crossing_frequencies``).
 
     Returns
     -------

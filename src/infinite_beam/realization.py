@@ -223,8 +223,9 @@ class StateSpace:
         complex pair a +- ib with residue r (of a + ib) gives the block
         [[a, b], [-b, a]], B = [1, 0], C = [2 Re r, 2 Im r]. Poles that
         (nearly) coincide are fine here: every term is its own block (poles
-        clustered toward a branch point at omega~1 lie within 1e-8 max|p| of
-        each other in the default Euler-Bernoulli moment fit).
+        clustered toward a branch point at omega~1 came within 1e-8 max|p|
+        of each other in an Euler-Bernoulli moment fit with the plain
+        asymptote, M = 32).
         """
         poles = np.asarray(poles, dtype=complex)
         res = np.asarray(residues, dtype=complex)
