@@ -12,7 +12,7 @@ import sys
 import numpy as np
 
 from .beam import Beam, uic60
-from .exceptions import InfiniteBeamError
+from .exceptions import InfiniteBeamError, ParameterError
 from .fitting import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
 from .realization import split_continued_fraction
 from .stiffness import MODELS, dynamic_stiffness
@@ -192,10 +192,44 @@ def cmd_response(a):
     return 0
 
 
-def cmd_build_fmu(a):
-    from .fmu_build import build_fmu
+#: build-fmu flag -> FMU parameter (SI units; the native FMU bakes them in)
+_FMU_FLAGS = {"E": "E", "nu": "nu", "I": "I", "A": "A", "rhoA": "rhoA", "kappa": "kappa", "b": "b", "k": "k",
+              "k_phi": "k_phi", "h": "h", "pulse_impulse": "pulse_impulse", "pulse_duration": "pulse_duration",
+              "history_tol": "history_tol", "fit_tol": "fit_tol", "fit_horizon": "fit_horizon"}
 
-    path = build_fmu(a.causality, a.out)
+
+def _fmu_params(a) -> dict:
+    """The FMU parameters given on the command line (None = the FMU default)."""
+    params = {name: getattr(a, flag) for flag, name in _FMU_FLAGS.items() if getattr(a, flag) is not None}
+    if a.model is not None:
+        params["model"] = 1 if a.model == "timoshenko" else 2
+    if a.order is not None:
+        params["order"] = 0 if a.order == "auto" else a.order
+    if a.scheme is not None:
+        params["scheme"] = 1 if a.scheme == "bdf2" else 2
+    return params
+
+
+def cmd_build_fmu(a):
+    import warnings
+
+    params = _fmu_params(a)
+    if a.native:
+        from .native_fmu import build_native_fmu
+
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RuntimeWarning)
+            path = build_native_fmu(a.causality, a.out, params=params)
+        for w in caught:
+            print(f"warning: {w.message}", file=sys.stderr)
+    else:
+        if params:
+            raise ParameterError(
+                f"parameter flags ({', '.join('--' + k.replace('_', '-') for k in params)}) are for --native "
+                "builds; the pythonfmu FMU takes every parameter at initialisation (start values)")
+        from .fmu_build import build_fmu
+
+        path = build_fmu(a.causality, a.out)
     print(path)
     return 0
 
@@ -268,12 +302,12 @@ def cmd_paper(a):
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog="infinite-beam",
+        prog="infinite-beam", allow_abbrev=False,
         description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
 
-    s = sub.add_parser("stiffness", help="exact dynamic stiffness K(omega) as CSV omega,re,im",
+    s = sub.add_parser("stiffness", allow_abbrev=False, help="exact dynamic stiffness K(omega) as CSV omega,re,im",
                        epilog=EPILOG_STIFFNESS, formatter_class=argparse.RawDescriptionHelpFormatter)
     _model_dof(s)
     _beam_args(s)
@@ -282,7 +316,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_stiffness)
 
-    f = sub.add_parser("fit", help="rational fit of K - K_inf (default vector fitting; --method paper for "
+    f = sub.add_parser("fit", allow_abbrev=False, help="rational fit of K - K_inf (default vector fitting; --method paper for "
                                    "the paper's) and its continued-fraction splitting",
                        epilog=EPILOG_FIT, formatter_class=argparse.RawDescriptionHelpFormatter)
     _model_dof(f)
@@ -293,7 +327,7 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
     f.set_defaults(execute=cmd_fit)
 
-    r = sub.add_parser("response", help="port response to a rectangular pulse, CSV t,w",
+    r = sub.add_parser("response", allow_abbrev=False, help="port response to a rectangular pulse, CSV t,w",
                        epilog=EPILOG_RESPONSE, formatter_class=argparse.RawDescriptionHelpFormatter)
     _model_dof(r)
     _beam_args(r)
@@ -316,26 +350,48 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_response)
 
-    bf = sub.add_parser("build-fmu", help="build the FMU (FMI 2.0 co-simulation, pythonfmu)",
+    bf = sub.add_parser("build-fmu", allow_abbrev=False, help="build the FMU (FMI 2.0 co-simulation, pythonfmu)",
                         epilog="examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
-                               "impedance --out /tmp/InfiniteBeamImpedance.fmu",
+                               "impedance --out /tmp/InfiniteBeamImpedance.fmu\n"
+                               "  infinite-beam build-fmu --native --b 0 --k 5e8 --pulse-impulse 1 "
+                               "--pulse-duration 1e-6 --out Fig5.fmu",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     bf.add_argument("--causality", choices=("admittance", "impedance"), default="admittance")
-    bf.add_argument("--out", help="FMU file or folder (default fmu/dist/InfiniteBeam[Impedance].fmu)")
+    bf.add_argument("--native", action="store_true",
+                    help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")
+    bf.add_argument("--out", help="FMU file or folder (default fmu/dist/<model identifier>.fmu)")
+    g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
+                              "on its bed, Eq. 77)")
+    g.add_argument("--model", choices=MODELS, default=None)
+    for flag, unit, text in (("E", "Pa", "Young's modulus"), ("nu", "-", "Poisson's ratio"),
+                             ("I", "m^4", "second moment of area"), ("A", "m^2", "cross-section area"),
+                             ("rhoA", "kg/m", "mass per length"), ("kappa", "-", "shear coefficient"),
+                             ("b", "N/m^2", "Winkler stiffness"), ("k", "N/m", "vertical support spring"),
+                             ("k-phi", "N m/rad", "rotational support spring"),
+                             ("h", "s", "internal time step (not an abbreviation of --help); default 1e-7"),
+                             ("pulse-impulse", "N s", "built-in force pulse: impulse (0 = off)"),
+                             ("pulse-duration", "s", "built-in force pulse: duration"),
+                             ("history-tol", "-", "Euler-Bernoulli fast-history tolerance"),
+                             ("fit-tol", "-", "impulse-error tolerance of order auto"),
+                             ("fit-horizon", "s", "time horizon of the fit weighting")):
+        g.add_argument(f"--{flag}", type=float, default=None, help=f"{text} [{unit}]")
+    g.add_argument("--order", type=_order, default=None, help="rational degree M or auto (default auto)")
+    g.add_argument("--scheme", choices=("bdf2", "gl"), default=None,
+                   help="Euler-Bernoulli convolution quadrature (default bdf2)")
     bf.set_defaults(execute=cmd_build_fmu)
 
-    vf = sub.add_parser("validate-fmu", help="fmpy validation + Figs. 5/6 through the FMU; exit status = "
+    vf = sub.add_parser("validate-fmu", allow_abbrev=False, help="fmpy validation + Figs. 5/6 through the FMU; exit status = "
                                              "number of problems",
                         epilog="example:\n  infinite-beam validate-fmu fmu/dist/InfiniteBeam.fmu",
                         formatter_class=argparse.RawDescriptionHelpFormatter)
     vf.add_argument("path", help="the FMU")
     vf.set_defaults(execute=cmd_validate_fmu)
 
-    dm = sub.add_parser("demo", help="build both FMUs, validate them, plot FMU output against the yardstick")
+    dm = sub.add_parser("demo", allow_abbrev=False, help="build both FMUs, validate them, plot FMU output against the yardstick")
     dm.add_argument("--out", default="demo_out", help="folder for the plot (default %(default)s)")
     dm.set_defaults(execute=cmd_demo)
 
-    q = sub.add_parser("paper", help="reproduce Table 1 and Figs. 3-6 of the paper, with errors")
+    q = sub.add_parser("paper", allow_abbrev=False, help="reproduce Table 1 and Figs. 3-6 of the paper, with errors")
     q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
     q.add_argument("--no-plots", action="store_true", help="CSV files only")
     q.set_defaults(execute=cmd_paper)

@@ -27,8 +27,9 @@ admittance port, trapezoidal in the impedance port).
 """
 from __future__ import annotations
 
+import hashlib
+import json
 import math
-import pickle
 
 import numpy as np
 
@@ -38,6 +39,12 @@ from .exceptions import InputError, ParameterError, check_real
 __all__ = ["PortModel", "PARAMETERS", "VARIABLES", "SlaveShell"]
 
 _D = uic60()
+#: the DefaultExperiment step of both FMU kinds, and the default internal step h [s]
+DEFAULT_STEP = 1e-7
+#: a communication step dt is accepted as n * h when |dt / h - n| <= STEP_RTOL * dt / h
+STEP_RTOL = 1e-6
+#: the current communication point must be within this fraction of h of the port's own time
+TIME_TOL = 0.25
 
 #: name -> (type, default, unit, description, check kwargs for check_real or allowed ints)
 PARAMETERS = {
@@ -53,7 +60,8 @@ PARAMETERS = {
     "k_phi": ("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
     "order": ("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
               tuple(range(0, 41))),
-    "h": ("Real", 0.0, "s", "internal time step; 0 = the first communication step", dict(low=0.0)),
+    "h": ("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
+          dict(low=0.0, low_open=True)),
     "history": ("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
     "history_tol": ("Real", 1e-8, "-", "relative tolerance of the fast history",
                     dict(low=0.0, high=1e-2, low_open=True)),
@@ -100,7 +108,8 @@ def fit_options(p: dict, dof: str) -> dict:
     parameters ``p`` (vector fitting or Sanathanan-Koerner)."""
     return dict(model="timoshenko" if p["model"] == 1 else "euler-bernoulli", dof=dof,
                 method=_METHODS[p["fit_method"]], order="auto" if p["order"] == 0 else p["order"],
-                tol=p["fit_tol"], spring=p["k"] if dof == "force" else p["k_phi"], horizon=p["fit_horizon"])
+                tol=p["fit_tol"], spring=p["k"] if dof == "force" else p["k_phi"], horizon=p["fit_horizon"],
+                h=p["h"])
 
 
 def _check_int(name, value, unit, allowed, desc):
@@ -129,11 +138,28 @@ class PortModel:
         self.inputs = {name: 0.0 for name in ins}
         self.outputs = {name: 0.0 for name in outs}
         self.ready = False
+        self.bd = None
+        self.t0 = 0.0
+        self._reset_run()
+
+    def _reset_run(self):
+        self.n_internal = 0
+        self._prev_in = {name: 0.0 for name in self.inputs}
+        self._energy = 0.0
+        for name in self.outputs:
+            self.outputs[name] = 0.0
 
     # -------------------------------------------------------------- parameters
     def set_parameter(self, name, value):
+        """Set a parameter before initialisation; afterwards it is fixed
+        (setting another value raises ParameterError, nothing changes)."""
         if name not in PARAMETERS:
             raise ParameterError(f"unknown parameter {name!r}")
+        if self.ready and value != self.params[name]:
+            typ, _, unit, desc, _ = PARAMETERS[name]
+            raise ParameterError(
+                f"parameter {name} ({desc}) [{unit}] is fixed after initialisation (value "
+                f"{self.params[name]!r}); received {value!r}: call fmi2Reset and set it before initialising")
         self.params[name] = value
 
     def validated(self) -> dict:
@@ -147,50 +173,60 @@ class PortModel:
                 out[name] = check_real(f"parameter {name} ({desc})", v, unit, **rng)
         return out
 
-    def initialize(self) -> None:
-        """Validate the parameters and build the boundaries (fits included)."""
-        from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-        from .fit_cache import cached_fit
-        from .fitting import fit_paper
+    def initialize(self, start_time: float = 0.0) -> None:
+        """Validate the parameters and build the boundaries (fits included);
+        the run starts at ``start_time`` [s] (any finite value)."""
         from .loads import rectangular_pulse
 
+        start_time = check_real("start time", start_time, "s")
         p = self.validated()
-        beam = beam_from(p)
-        self.beam = beam
-        self.p = p
-        self.h = p["h"] if p["h"] > 0 else None
+        self.beam, self.p, self.h = beam_from(p), p, p["h"]
         self.model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
-        order = "auto" if p["order"] == 0 else p["order"]
-        method = _METHODS[p["fit_method"]]
-        self._fits = {}
-        for dof, spring in (("force", p["k"]), ("moment", p["k_phi"])):
-            if self.model == "euler-bernoulli" and beam.b == 0:
-                self._fits[dof] = None
-            elif method == "paper":
-                self._fits[dof] = fit_paper(beam, model=self.model, dof=dof,
-                                            order=8 if order == "auto" else order, p0_zero=beam.b == 0)
-            else:
-                self._fits[dof] = cached_fit(beam, **fit_options(p, dof))
-        self._make = lambda h: {
-            dof: (TimoshenkoBoundary(self._fits[dof], h=h, causality=self.causality, spring=spring)
-                  if self.model == "timoshenko" else
-                  EulerBernoulliBoundary(beam, h=h, dof=dof, causality=self.causality, spring=spring,
-                                         scheme=_SCHEMES[p["scheme"]],
-                                         history="fast" if p["history"] == 1 else "full",
-                                         history_tol=p["history_tol"], fit=self._fits[dof]))
-            for dof, spring in (("force", p["k"]), ("moment", p["k_phi"]))}
-        self.bd = self._make(self.h) if self.h is not None else None
+        self.bd = build_boundaries(p, self.causality)
         self.pulse = (rectangular_pulse(p["pulse_impulse"], p["pulse_duration"])
                       if p["pulse_impulse"] != 0 else None)
-        self.t = 0.0
-        self.n_internal = 0
-        self._prev_in = {name: 0.0 for name in self.inputs}
-        self._energy = 0.0
-        for name in self.outputs:
-            self.outputs[name] = 0.0
+        self.t0 = start_time
+        self._reset_run()
         self.ready = True
 
+    @property
+    def t(self) -> float:
+        """The port's time [s]: start time + internal steps * h."""
+        return self.t0 + self.n_internal * self.h if self.ready else self.t0
+
+    def pulse_force(self, j: int) -> float:
+        """The built-in pulse's mean force over internal step j (from the start
+        time) [N]: its exact integral over the step divided by h, so that the
+        full impulse is delivered for any h."""
+        T = self.p["pulse_duration"]
+        F0 = self.p["pulse_impulse"] / T
+        a = j * self.h
+        if a >= T * (1.0 - 1e-9):
+            return 0.0
+        if a + self.h <= T * (1.0 + 1e-9):
+            return F0
+        return F0 * (T - a) / self.h
+
     # ---------------------------------------------------------------- stepping
+    def substeps(self, current_time, dt) -> int:
+        """The number of internal steps in [current_time, current_time + dt];
+        raises InputError unless dt is a positive multiple of h (relative
+        tolerance STEP_RTOL) and current_time continues the port's time
+        (within TIME_TOL * h)."""
+        if not (type(dt) is float and 0.0 < dt < math.inf):
+            dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
+        current_time = check_real("current communication point", current_time, "s", error=InputError)
+        m = dt / self.h
+        n_sub = int(round(m))
+        if n_sub < 1 or abs(m - n_sub) > STEP_RTOL * m:
+            raise InputError(
+                f"communication step size dt [s] must be a positive multiple of the internal step "
+                f"h = {self.h!r} s (relative tolerance {STEP_RTOL:g}); received {dt!r} (ratio {m:.9g})")
+        if abs(current_time - self.t) > TIME_TOL * self.h:
+            raise InputError(
+                f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
+        return n_sub
+
     def do_step(self, current_time: float, dt: float) -> None:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
         if self.ready and dt == self.h and self.causality == "admittance" and self.pulse is None:
@@ -201,58 +237,37 @@ class PortModel:
             F, M = i["F"], i["M"]
             bd = self.bd
             if (type(F) is float and F - F == 0.0 and M == 0.0 and bd["moment"].n_steps == 0
-                    and abs(current_time - self.t) <= 1e-9 * (dt + abs(self.t))):
+                    and abs(current_time - self.t0 - self.n_internal * dt) <= TIME_TOL * dt):
                 o = self.outputs
                 w1, o["v"] = bd["force"].step(F)
                 self._energy += F * (w1 - o["w"])
                 o["w"] = w1
                 o["energy"] = self._energy
                 self.n_internal += 1
-                self.t += dt
                 return
         if not self.ready:
             raise InputError("the port is not initialised (parameters were rejected)")
-        if not (type(dt) is float and 0.0 < dt < math.inf):
-            dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
+        n_sub = self.substeps(current_time, dt)
         for name, value in self.inputs.items():
             if type(value) is not float or value - value != 0.0:  # NaN and inf give nan
                 check_real(f"input {name}", value, self._units[name], error=InputError)
-        if self.bd is None:  # h = 0: the first communication step sets the internal step
-            self.h = dt
-            self.bd = self._make(dt)
-        if dt == self.h:
-            n_sub = 1
-        else:
-            m = dt / self.h
-            n_sub = int(round(m))
-            if n_sub < 1 or abs(m - n_sub) > 1e-9 * max(m, 1.0):
-                raise InputError(
-                    f"communication step size dt [s] must be a positive multiple of the internal step "
-                    f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g})")
-        if abs(current_time - self.t) > 1e-9 * (dt + abs(self.t)):
-            raise InputError(
-                f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
         if self.causality == "admittance":
             self._step_admittance(n_sub)
         else:
             self._step_impedance(n_sub)
-        self.t += dt
         self.outputs["energy"] = self._energy
 
     def _step_admittance(self, n_sub):
         bf, bm = self.bd["force"], self.bd["moment"]
         F_in, M_in = self.inputs["F"], self.inputs["M"]
         o = self.outputs
-        pulse = self.pulse
         rot = not (M_in == 0.0 and bm.n_steps == 0)  # a rotational port at rest with zero moment stays at rest
         w, v, phi, phid = o["w"], o["v"], o["phi"], o["phi_dot"]
         E = self._energy
         for j in range(n_sub):
             F = F_in
-            if pulse is not None:
-                tm = (self.n_internal + j + 0.5) * self.h
-                if tm < pulse.step_times[-1]:
-                    F += pulse.steps[0]
+            if self.pulse is not None:
+                F += self.pulse_force(self.n_internal + j)
             w1, v = bf.step(F)
             E += F * (w1 - w)
             w = w1
@@ -288,43 +303,139 @@ class PortModel:
 
     # ------------------------------------------------------------------- state
     def get_state(self) -> dict:
-        st = {"t": self.t, "n_internal": self.n_internal, "energy": self._energy, "h": self.h,
-              "outputs": dict(self.outputs), "inputs": dict(self.inputs), "prev_in": dict(self._prev_in),
-              "params": dict(self.params), "ready": self.ready,
-              "bd": None if self.bd is None else {k: b.get_state() for k, b in self.bd.items()}}
-        return st
+        """The full state, as plain numbers and lists (any time after construction)."""
+        return {"t0": self.t0, "n_internal": self.n_internal, "energy": self._energy,
+                "outputs": dict(self.outputs), "inputs": dict(self.inputs), "prev_in": dict(self._prev_in),
+                "params": dict(self.params), "ready": self.ready,
+                "bd": None if self.bd is None else {k: _plain(b.get_state()) for k, b in self.bd.items()}}
 
     def set_state(self, st: dict) -> None:
-        if not self.ready:
-            raise InputError("the port is not initialised")
-        if st["params"] != self.params:
-            raise InputError("the state belongs to an instance with other parameters")
-        if st["bd"] is not None:
-            if self.bd is None or self.h != st["h"]:
-                self.h = st["h"]
-                self.bd = self._make(self.h)
-            for k, b in self.bd.items():
-                b.set_state(st["bd"][k])
-        else:
-            self.bd = None if self.p["h"] == 0 else self.bd
-        self.t, self.n_internal, self._energy = st["t"], st["n_internal"], st["energy"]
-        self.outputs.update(st["outputs"])
-        self.inputs.update(st["inputs"])
-        self._prev_in = dict(st["prev_in"])
+        """Restore a state of ``get_state``; raises InputError (nothing changed)
+        if it does not belong to an instance with these parameters."""
+        try:
+            same = st["params"] == self.params and bool(st["ready"]) == self.ready
+            scalars = (float(st["t0"]), int(st["n_internal"]), float(st["energy"]))
+            io = [{k: float(d[k]) for k in ref} for d, ref in
+                  ((st["outputs"], self.outputs), (st["inputs"], self.inputs), (st["prev_in"], self._prev_in))]
+        except (KeyError, TypeError, ValueError) as exc:
+            raise InputError(f"not a port state: {exc!r}") from None
+        if not same:
+            raise InputError("the state belongs to an instance with other parameters or another mode "
+                             "(initialised or not)")
+        if self.bd is not None:
+            saved = {k: b.get_state() for k, b in self.bd.items()}
+            try:
+                for k, b in self.bd.items():
+                    b.set_state(_restore(st["bd"][k], saved[k]))
+            except (InputError, KeyError, TypeError, ValueError) as exc:
+                for k, b in self.bd.items():
+                    b.set_state(saved[k])
+                raise InputError(f"not a boundary state: {exc}") from None
+        self.t0, self.n_internal, self._energy = scalars
+        self.outputs.update(io[0])
+        self.inputs.update(io[1])
+        self._prev_in = io[2]
 
     @staticmethod
     def to_bytes(state: dict) -> bytes:
-        return pickle.dumps(state, protocol=4)
+        """The documented, versioned state format: a header line
+        ``infinite-beam-port-state <version> <sha256 of the parameters>`` and
+        the state as JSON (numbers and lists only; floats round-trip exactly)."""
+        body = json.dumps(state, sort_keys=True, allow_nan=False)
+        return f"{STATE_MAGIC} {STATE_VERSION} {_params_hash(state.get('params', {}))}\n{body}".encode()
 
     @staticmethod
     def from_bytes(data: bytes) -> dict:
-        return pickle.loads(data)
+        """Parse ``to_bytes`` output; raises InputError for anything else (it
+        never executes or unpickles data)."""
+        try:
+            head, body = bytes(data).decode("utf-8").split("\n", 1)
+            magic, version, digest = head.split(" ")
+        except (UnicodeDecodeError, ValueError, TypeError):
+            raise InputError("not an infinite-beam port state (no header)") from None
+        if magic != STATE_MAGIC or version != str(STATE_VERSION):
+            raise InputError(f"not an infinite-beam port state of version {STATE_VERSION} "
+                             f"(header {head[:60]!r})")
+        try:
+            state = json.loads(body)
+        except ValueError as exc:
+            raise InputError(f"corrupt port state: {exc}") from None
+        if not isinstance(state, dict) or _params_hash(state.get("params", {})) != digest:
+            raise InputError("corrupt port state: the parameter hash does not match")
+        return state
+
+
+STATE_MAGIC = "infinite-beam-port-state"
+STATE_VERSION = 1
+
+
+def _params_hash(params) -> str:
+    return hashlib.sha256(json.dumps(params, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def _plain(x):
+    """A boundary state as JSON-able numbers and lists."""
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (np.ndarray, tuple, list)):
+        return [_plain(v) for v in x]
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (np.floating,)):
+        return float(x)
+    return x
+
+
+def _restore(plain, template):
+    """Arrays and tuples of ``template`` rebuilt from their plain lists."""
+    if isinstance(template, dict):
+        if not isinstance(plain, dict):
+            raise TypeError("state entry is not a mapping")
+        return {k: _restore(plain[k], v) for k, v in template.items()}
+    if isinstance(template, np.ndarray):
+        return np.array(plain, dtype=float)
+    if isinstance(template, tuple):
+        return tuple(plain)
+    return plain
+
+
+def build_boundaries(p: dict, causality: str) -> dict:
+    """The two port boundaries ("force", "moment") of validated parameters
+    ``p``: the one place where FMU parameters become library objects (the
+    pythonfmu FMU steps them, the native FMU exports their matrices)."""
+    from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
+    from .fit_cache import cached_fit
+    from .fitting import fit_paper
+
+    beam = beam_from(p)
+    model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
+    out = {}
+    for dof, spring in (("force", p["k"]), ("moment", p["k_phi"])):
+        if model == "euler-bernoulli" and beam.b == 0:
+            fit = None
+        elif _METHODS[p["fit_method"]] == "paper":
+            fit = fit_paper(beam, model=model, dof=dof, order=8 if p["order"] == 0 else p["order"],
+                            p0_zero=beam.b == 0)
+        else:
+            fit = cached_fit(beam, **fit_options(p, dof))
+        if model == "timoshenko":
+            out[dof] = TimoshenkoBoundary(fit, h=p["h"], causality=causality, spring=spring)
+        else:
+            out[dof] = EulerBernoulliBoundary(beam, h=p["h"], dof=dof, causality=causality, spring=spring,
+                                              scheme=_SCHEMES[p["scheme"]],
+                                              history="fast" if p["history"] == 1 else "full",
+                                              history_tol=p["history_tol"], fit=fit)
+    return out
 
 
 class SlaveShell:
     """Bind a ``PortModel`` to a pythonfmu ``Fmi2Slave``: declare the variables
-    (units in the descriptions, outputs exact/continuous) and catch every
-    exception, turning it into a logged FMI status."""
+    and turn every exception into a logged FMI status.
+
+    pythonfmu turns an exception raised at initialisation into fmi2Fatal (after
+    which hosts crash on free/re-instantiate), so initialisation never raises
+    here: a rejected parameter is logged as an error at initialisation and
+    every later doStep is refused with that message (fmi2Discard)."""
 
     def __init__(self, slave, causality: str):
         from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Variability, Integer, Real
@@ -333,6 +444,8 @@ class SlaveShell:
         self.slave = slave
         self.port = PortModel(causality)
         self._status = Fmi2Status
+        self._start_time = 0.0
+        self._init_error = None
         port = self.port
         for name, (typ, default, unit, desc, _) in PARAMETERS.items():
             if causality == "impedance" and name.startswith("pulse_"):
@@ -342,7 +455,7 @@ class SlaveShell:
                 name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
                 description=f"{desc} [{unit}]",
                 getter=(lambda n=name: port.params[n]),
-                setter=(lambda v, n=name: port.set_parameter(n, v))))
+                setter=(lambda v, n=name: self._set_parameter(n, v))))
         ins, outs = VARIABLES[causality]
         for name, (unit, desc) in ins.items():
             slave.register_variable(Real(
@@ -355,20 +468,35 @@ class SlaveShell:
                 initial=Fmi2Initial.exact, description=f"{desc} [{unit}]",
                 getter=(lambda n=name: port.outputs[n])))
 
+    def _set_parameter(self, name, value):
+        try:
+            self.port.set_parameter(name, value)
+        except ParameterError as exc:  # -> fmi2Error for this call; the value is unchanged
+            self.slave.log(str(exc), self._status.error)
+            raise
+
+    def setup_experiment(self, start_time):
+        self._start_time = float(start_time)
+
     def exit_initialization_mode(self):
         import warnings
 
+        self._init_error = None
         try:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always", RuntimeWarning)
-                self.port.initialize()
-        except Exception as exc:  # every failure is reported, then initialisation fails
-            self.slave.log(f"initialisation failed: {exc}", self._status.error)
-            raise
+                self.port.initialize(self._start_time)
+        except Exception as exc:  # reported, and every doStep is refused (never fmi2Fatal)
+            self._init_error = f"initialisation failed: {exc}"
+            self.slave.log(self._init_error, self._status.error)
+            return
         for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
             self.slave.log(f"warning: {w.message}", self._status.warning)
 
     def do_step(self, t, dt) -> bool:
+        if self._init_error is not None:
+            self.slave.log(f"doStep refused: {self._init_error}", self._status.error)
+            return False
         try:
             self.port.do_step(t, dt)
             return True
@@ -384,4 +512,11 @@ class SlaveShell:
             self.port.set_state(state)
         except Exception as exc:
             self.slave.log(f"setFMUstate failed: {exc}", self._status.error)
+            raise
+
+    def state_from_bytes(self, data):
+        try:
+            return PortModel.from_bytes(data)
+        except Exception as exc:
+            self.slave.log(f"deSerializeFMUstate failed: {exc}", self._status.error)
             raise

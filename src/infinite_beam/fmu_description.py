@@ -1,0 +1,147 @@
+"""The FMI 2.0 model description of the port FMUs: units, ranges, dependencies.
+
+One owner for what both FMU kinds declare: SI units with UnitDefinitions, the
+min/max of every parameter from its range in ``fmu_port.PARAMETERS``, and the
+output dependencies (admittance: no feedthrough; impedance: F on w and v, M
+on phi and phi_dot, energy on all inputs). ``model_description`` writes the
+native FMU's XML; ``annotate`` adds the same declarations to the XML that
+pythonfmu writes (pythonfmu 0.7 has no unit attributes and no dependencies).
+"""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+from .fmu_port import PARAMETERS, VARIABLES
+
+__all__ = ["UNITS", "model_description", "annotate", "dependencies"]
+
+#: unit -> SI base-unit exponents (kg, m, s, rad); "-" is dimensionless (no unit attribute)
+UNITS = {
+    "Pa": dict(kg=1, m=-1, s=-2), "N/m^2": dict(kg=1, m=-1, s=-2), "m^4": dict(m=4), "m^2": dict(m=2),
+    "kg/m": dict(kg=1, m=-1), "N/m": dict(kg=1, s=-2), "N m/rad": dict(kg=1, m=2, s=-2, rad=-1),
+    "s": dict(s=1), "N s": dict(kg=1, m=1, s=-1), "N": dict(kg=1, m=1, s=-2), "N m": dict(kg=1, m=2, s=-2),
+    "m": dict(m=1), "m/s": dict(m=1, s=-1), "rad": dict(rad=1), "rad/s": dict(rad=1, s=-1),
+    "J": dict(kg=1, m=2, s=-2),
+}
+
+
+def dependencies(causality: str) -> dict:
+    """output -> the inputs it depends on at the same communication point."""
+    ins, outs = VARIABLES[causality]
+    if causality == "admittance":
+        return {o: [] for o in outs}
+    return {"F": ["w", "v"], "M": ["phi", "phi_dot"], "energy": list(ins)}
+
+
+def _range(name) -> dict:
+    typ, _, _, _, rng = PARAMETERS[name]
+    if typ == "Integer":
+        return {"min": str(min(rng)), "max": str(max(rng))}
+    out = {}
+    if "low" in rng:
+        out["min"] = repr(float(rng["low"]))
+    if "high" in rng:
+        out["max"] = repr(float(rng["high"]))
+    return out
+
+
+def _unit_definitions(used) -> ET.Element:
+    ud = ET.Element("UnitDefinitions")
+    for u in sorted(used):
+        e = ET.SubElement(ud, "Unit", name=u)
+        ET.SubElement(e, "BaseUnit", {k: str(v) for k, v in UNITS[u].items()})
+    return ud
+
+
+def _typed(parent, typ, unit, **attrs):
+    a = {k: v for k, v in attrs.items() if v is not None}
+    if typ == "Real" and unit in UNITS:
+        a["unit"] = unit
+    return ET.SubElement(parent, typ, a)
+
+
+def model_description(causality, p, *, native, identifier, guid, parameters, vr_in, vr_out, step, stop) -> str:
+    """The native FMU's modelDescription.xml (parameters fixed at the values ``p``)."""
+    from . import __version__
+
+    ins, outs = VARIABLES[causality]
+    root = ET.Element("fmiModelDescription", fmiVersion="2.0", modelName=identifier, guid=guid,
+                      description=f"Infinite beam on a Winkler bed as an absorbing port ({causality}); "
+                                  "native C, parameters fixed at build",
+                      generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat",
+                      numberOfEventIndicators="0")
+    cs = ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
+                       canHandleVariableCommunicationStepSize="true", canInterpolateInputs="false",
+                       maxOutputDerivativeOrder="0", canRunAsynchronuously="false",
+                       canBeInstantiatedOnlyOncePerProcess="false", canNotUseMemoryManagementFunctions="false",
+                       canGetAndSetFMUstate="true", canSerializeFMUstate="true",
+                       providesDirectionalDerivative="true")
+    sf = ET.SubElement(cs, "SourceFiles")
+    ET.SubElement(sf, "File", name="infinite_beam.c")
+    used = {PARAMETERS[n][2] for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
+    root.append(_unit_definitions(used & set(UNITS)))
+    lc = ET.SubElement(root, "LogCategories")
+    for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
+        ET.SubElement(lc, "Category", name=cat)
+    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
+    mv = ET.SubElement(root, "ModelVariables")
+    index = {}
+    for vr, name in enumerate(parameters):
+        typ, _, unit, desc, _ = PARAMETERS[name]
+        sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr), causality="parameter",
+                           variability="fixed", description=f"{desc} [{unit}]")
+        start = str(int(p[name])) if typ == "Integer" else repr(float(p[name]))
+        _typed(sv, typ, unit, start=start, **_range(name))
+    for k, (name, (unit, desc)) in enumerate(ins.items()):
+        sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr_in + k), causality="input",
+                           variability="continuous", description=f"{desc} [{unit}]")
+        _typed(sv, "Real", unit, start="0.0")
+    for k, (name, (unit, desc)) in enumerate(outs.items()):
+        sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr_out + k), causality="output",
+                           variability="continuous", initial="exact", description=f"{desc} [{unit}]")
+        _typed(sv, "Real", unit, start="0.0")
+    for i, sv in enumerate(mv, start=1):
+        index[sv.get("name")] = i
+    ms = ET.SubElement(root, "ModelStructure")
+    ms.append(_outputs(causality, index))
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _outputs(causality, index) -> ET.Element:
+    out = ET.Element("Outputs")
+    for name, deps in dependencies(causality).items():
+        ET.SubElement(out, "Unknown", index=str(index[name]),
+                      dependencies=" ".join(str(index[d]) for d in deps))
+    return out
+
+
+def annotate(xml: str, causality: str) -> str:
+    """Add units, UnitDefinitions, parameter ranges and output dependencies
+    to a pythonfmu model description (pythonfmu 0.7 writes none of them)."""
+    root = ET.fromstring(xml)
+    mv = root.find("ModelVariables")
+    ins, outs = VARIABLES[causality]
+    units, index = {}, {}
+    for i, sv in enumerate(mv.findall("ScalarVariable"), start=1):
+        name = sv.get("name")
+        index[name] = i
+        child = sv[0]
+        if name in PARAMETERS:
+            unit = PARAMETERS[name][2]
+            for k, v in _range(name).items():
+                child.set(k, v)
+        else:
+            unit = {**ins, **outs}[name][0]
+        if child.tag == "Real" and unit in UNITS:
+            child.set("unit", unit)
+            units[unit] = True
+    pos = [i for i, e in enumerate(root) if e.tag in ("CoSimulation", "ModelExchange")][-1] + 1
+    root.insert(pos, _unit_definitions(units))
+    ms = root.find("ModelStructure")
+    old = ms.find("Outputs")
+    if old is not None:
+        ms.remove(old)
+    ms.insert(0, _outputs(causality, index))  # Outputs come first in ModelStructure
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
