@@ -5,7 +5,10 @@ of InfiniteBeam in the tests and examples). A thin shell over
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
+from infinite_beam import fmu_slave
 from infinite_beam.coupling import WHEEL_PARAMETERS, WheelContact
+
+fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
 
 
 class WheelOnContactSpring(Fmi2Slave):

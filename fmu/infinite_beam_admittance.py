@@ -6,6 +6,8 @@ the FMU's resources). Build with ``infinite-beam build-fmu``.
 """
 from infinite_beam import fmu_slave
 
+fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
+
 
 class InfiniteBeam(fmu_slave.PortSlave):
     causality = "admittance"

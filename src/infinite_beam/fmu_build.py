@@ -76,7 +76,27 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
                 src / script, dest=out, project_files=files,
                 canGetAndSetFMUstate=True, canSerializeFMUstate=True,
                 canHandleVariableCommunicationStepSize=True)
+    if causality != "wheel":
+        _annotate(Path(path), causality)
     return Path(path)
+
+
+def _annotate(path: Path, causality: str) -> None:
+    """Rewrite the FMU's model description with units, ranges and output
+    dependencies (``fmu_description.annotate``)."""
+    import shutil
+    import zipfile
+
+    from .fmu_description import annotate
+
+    tmp = path.with_suffix(".tmp")
+    with zipfile.ZipFile(path) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
+        for item in zin.infolist():
+            data = zin.read(item.filename)
+            if item.filename == "modelDescription.xml":
+                data = annotate(data.decode("utf-8"), causality).encode("utf-8")
+            zout.writestr(item, data)
+    shutil.move(tmp, path)
 
 
 def _bundle_fits(directory: Path) -> None:

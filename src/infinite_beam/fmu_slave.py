@@ -10,7 +10,22 @@ from pythonfmu import DefaultExperiment, Fmi2Slave
 
 from .fmu_port import DEFAULT_STEP, PortModel, SlaveShell
 
-__all__ = ["PortSlave"]
+__all__ = ["PortSlave", "pin_module_globals"]
+
+_PINNED = []
+
+
+def pin_module_globals(g: dict) -> None:
+    """Hold one reference to a slave script's globals per execution of it.
+
+    pythonfmu 0.7 (``findClass``, run at every ``fmi2Instantiate``) executes
+    the script once more and then releases a reference to the script
+    module's dict that it never took. Each execution calls this once, so the
+    two balance; without it the dict is freed after a few instances and the
+    next ``fmi2Instantiate`` in the process fails ("module has no attribute")
+    or crashes the host. Costs one list slot per instantiation.
+    """
+    _PINNED.append(g)
 
 _DESCRIPTION = {
     "admittance": "force and moment in, displacement and rotation out",

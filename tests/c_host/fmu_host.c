@@ -1,0 +1,300 @@
+/* A minimal FMI 2.0 co-simulation master in C, as hosts without Python use an FMU:
+ * dlopen the binary, look the functions up, run. Used by the tests and the
+ * benchmark; links nothing of Python.
+ *
+ *   fmu_host run     DIR ID GUID DT N START   -> CSV of all outputs after each step
+ *   fmu_host check   DIR ID GUID              -> one line per FMI behaviour, exit status = failures
+ *   fmu_host threads DIR ID GUID N            -> N instances on N threads == one after the other
+ *   fmu_host cycles  DIR ID GUID N            -> N instantiate/step/free cycles (for valgrind)
+ *   fmu_host bench   DIR ID GUID N            -> us per setReal + doStep + getReal (one internal step)
+ *
+ * DIR is the unzipped FMU; ID its model identifier; GUID from its model description. */
+#include <dlfcn.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "fmi2Functions.h"
+
+typedef struct {
+    fmi2InstantiateTYPE *instantiate;
+    fmi2FreeInstanceTYPE *freeInstance;
+    fmi2SetupExperimentTYPE *setupExperiment;
+    fmi2EnterInitializationModeTYPE *enterInit;
+    fmi2ExitInitializationModeTYPE *exitInit;
+    fmi2DoStepTYPE *doStep;
+    fmi2GetRealTYPE *getReal;
+    fmi2SetRealTYPE *setReal;
+    fmi2GetFMUstateTYPE *getState;
+    fmi2SetFMUstateTYPE *setState;
+    fmi2FreeFMUstateTYPE *freeState;
+    fmi2SerializedFMUstateSizeTYPE *serSize;
+    fmi2SerializeFMUstateTYPE *serialize;
+    fmi2DeSerializeFMUstateTYPE *deserialize;
+    fmi2ResetTYPE *reset;
+    fmi2TerminateTYPE *terminate;
+    fmi2GetDirectionalDerivativeTYPE *dirDer;
+} api;
+
+static api F;
+static char uri[4096];
+static const char *guid, *ident;
+static int n_logged;
+static char last_log[2048];
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status st, fmi2String cat,
+                   fmi2String msg, ...) {
+    va_list ap;
+    (void)env; (void)name; (void)cat;
+    va_start(ap, msg);
+    vsnprintf(last_log, sizeof last_log, msg, ap);
+    va_end(ap);
+    n_logged++;
+    if (getenv("FMU_HOST_VERBOSE")) fprintf(stderr, "[%d] %s\n", (int)st, last_log);
+}
+
+static fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+
+static void *sym(void *lib, const char *name) {
+    void *p = dlsym(lib, name);
+    if (!p) {
+        fprintf(stderr, "missing symbol %s\n", name);
+        exit(3);
+    }
+    return p;
+}
+
+static void load(const char *dir) {
+    char path[4096];
+    void *lib;
+    snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, ident);
+    lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        fprintf(stderr, "dlopen failed: %s\n", dlerror());
+        exit(3);
+    }
+    F.instantiate = sym(lib, "fmi2Instantiate");
+    F.freeInstance = sym(lib, "fmi2FreeInstance");
+    F.setupExperiment = sym(lib, "fmi2SetupExperiment");
+    F.enterInit = sym(lib, "fmi2EnterInitializationMode");
+    F.exitInit = sym(lib, "fmi2ExitInitializationMode");
+    F.doStep = sym(lib, "fmi2DoStep");
+    F.getReal = sym(lib, "fmi2GetReal");
+    F.setReal = sym(lib, "fmi2SetReal");
+    F.getState = sym(lib, "fmi2GetFMUstate");
+    F.setState = sym(lib, "fmi2SetFMUstate");
+    F.freeState = sym(lib, "fmi2FreeFMUstate");
+    F.serSize = sym(lib, "fmi2SerializedFMUstateSize");
+    F.serialize = sym(lib, "fmi2SerializeFMUstate");
+    F.deserialize = sym(lib, "fmi2DeSerializeFMUstate");
+    F.reset = sym(lib, "fmi2Reset");
+    F.terminate = sym(lib, "fmi2Terminate");
+    F.dirDer = sym(lib, "fmi2GetDirectionalDerivative");
+    snprintf(uri, sizeof uri, "file://%s/resources", dir);
+}
+
+static fmi2Component start(const char *name, double t0) {
+    fmi2Component c = F.instantiate(name, fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
+    if (!c) {
+        fprintf(stderr, "instantiate failed: %s\n", last_log);
+        exit(4);
+    }
+    if (F.setupExperiment(c, fmi2False, 0.0, t0, fmi2False, 0.0) != fmi2OK || F.enterInit(c) != fmi2OK ||
+        F.exitInit(c) != fmi2OK) {
+        fprintf(stderr, "initialisation failed: %s\n", last_log);
+        exit(4);
+    }
+    return c;
+}
+
+static const fmi2ValueReference OUT[5] = {200, 201, 202, 203, 204};
+static const fmi2ValueReference IN[4] = {100, 101, 102, 103};
+
+static int cmd_run(double dt, long n, double t0, int n_out) {
+    fmi2Component c = start("run", t0);
+    double y[5];
+    for (long i = 0; i < n; ++i) {
+        if (F.doStep(c, t0 + i * dt, dt, fmi2True) != fmi2OK) {
+            fprintf(stderr, "doStep failed at step %ld: %s\n", i, last_log);
+            return 5;
+        }
+        F.getReal(c, OUT, (size_t)n_out, y);
+        printf("%.17g", t0 + (i + 1) * dt);
+        for (int k = 0; k < n_out; ++k) printf(",%.17g", y[k]);
+        printf("\n");
+    }
+    F.terminate(c);
+    F.freeInstance(c);
+    return 0;
+}
+
+static int failures;
+static void expect(int ok, const char *what) {
+    printf("%s %s\n", ok ? "ok" : "FAIL", what);
+    if (!ok) failures++;
+}
+
+static int cmd_check(void) {
+    const double h = 1e-7;
+    double y0[5], y1[5], y2[5], nan_in = NAN, u = 1e3;
+    fmi2FMUstate s = NULL, s2 = NULL;
+    size_t size;
+    fmi2Byte *buf;
+    fmi2Component c, d;
+
+    /* illegal call: doStep before initialisation */
+    c = F.instantiate("chk", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
+    expect(c && F.doStep(c, 0.0, h, fmi2True) == fmi2Error, "doStep before initialisation is fmi2Error");
+    /* rollback before the first step: get state, step, set state, step */
+    F.setupExperiment(c, fmi2False, 0.0, 0.25, fmi2False, 0.0);
+    F.enterInit(c);
+    F.exitInit(c);
+    expect(F.getState(c, &s) == fmi2OK, "get state before the first step");
+    F.setReal(c, IN, 1, &u);
+    expect(F.doStep(c, 0.25, 2 * h, fmi2True) == fmi2OK, "step from start time 0.25 s");
+    F.getReal(c, OUT, 3, y0);
+    expect(F.setState(c, s) == fmi2OK, "set state back to the start");
+    F.setReal(c, IN, 1, &u); /* the state holds the inputs too */
+    expect(F.doStep(c, 0.25, 2 * h, fmi2True) == fmi2OK, "repeat the step");
+    F.getReal(c, OUT, 3, y1);
+    expect(memcmp(y0, y1, sizeof(double) * 3) == 0, "the repeated step is bit-identical");
+    /* a non-finite input: fmi2Discard, state unchanged, instance usable */
+    F.setReal(c, IN, 1, &u);
+    F.getState(c, &s2);
+    F.setReal(c, IN, 1, &nan_in);
+    expect(F.doStep(c, 0.25 + 2 * h, h, fmi2True) == fmi2Discard && strstr(last_log, "must be finite"),
+           "NaN input is fmi2Discard with a message");
+    F.setReal(c, IN, 1, &u);
+    expect(F.doStep(c, 0.25 + 2 * h, h, fmi2True) == fmi2OK, "the next valid step is accepted");
+    F.getReal(c, OUT, 3, y1);
+    F.setState(c, s2);
+    F.setReal(c, IN, 1, &u);
+    F.doStep(c, 0.25 + 2 * h, h, fmi2True);
+    F.getReal(c, OUT, 3, y2);
+    expect(memcmp(y1, y2, sizeof(double) * 3) == 0, "and continues as if the bad step never happened");
+    /* bad steps */
+    expect(F.doStep(c, 0.25 + 3 * h, 1.5 * h, fmi2True) == fmi2Discard, "dt = 1.5 h is fmi2Discard");
+    expect(F.doStep(c, 0.25 + 3 * h, 0.0, fmi2True) == fmi2Discard, "dt = 0 is fmi2Discard");
+    expect(F.doStep(c, 0.5, h, fmi2True) == fmi2Discard, "a communication point off the FMU's time is fmi2Discard");
+    expect(F.doStep(c, 0.25 + 3 * h, h * (1 + 1e-9), fmi2True) == fmi2OK, "dt = h (1 + 1e-9) is accepted");
+    /* serialise, restore into a second instance */
+    F.serSize(c, s2, &size);
+    buf = malloc(size);
+    expect(F.serialize(c, s2, buf, size) == fmi2OK, "serialise a state");
+    d = start("other", 0.25);
+    F.freeState(c, &s);
+    s = NULL;
+    expect(F.deserialize(d, buf, size, &s) == fmi2OK && F.setState(d, s) == fmi2OK, "deserialise into another instance");
+    F.setReal(d, IN, 1, &u);
+    F.doStep(d, 0.25 + 2 * h, h, fmi2True);
+    F.getReal(d, OUT, 3, y0);
+    expect(memcmp(y0, y2, sizeof(double) * 3) == 0, "the restored instance continues bit-identically");
+    /* corrupt blobs are refused with fmi2Error, never a crash */
+    F.freeState(d, &s);
+    s = NULL;
+    buf[0] ^= 0x5a;
+    expect(F.deserialize(d, buf, size, &s) == fmi2Error && s == NULL, "a blob with a wrong header is fmi2Error");
+    buf[0] ^= 0x5a;
+    expect(F.deserialize(d, buf, size - 1, &s) == fmi2Error, "a truncated blob is fmi2Error");
+    memset(buf + 24, 0xff, 64); /* NaNs in the state */
+    expect(F.deserialize(d, buf, size, &s) == fmi2Error, "a blob with non-finite numbers is fmi2Error");
+    free(buf);
+    /* parameters are fixed: a different value is fmi2Error with a message, the same one is OK */
+    {
+        fmi2ValueReference vr_E = 1;
+        double E;
+        F.getReal(d, &vr_E, 1, &E);
+        expect(F.setReal(d, &vr_E, 1, &E) == fmi2OK, "setting a parameter to its baked value is OK");
+        E *= 2;
+        expect(F.setReal(d, &vr_E, 1, &E) == fmi2Error && strstr(last_log, "is fixed at"),
+               "setting another value is fmi2Error with a message");
+    }
+    /* reset and run again */
+    expect(F.reset(d) == fmi2OK && F.setupExperiment(d, fmi2False, 0, 0.0, fmi2False, 0) == fmi2OK &&
+           F.enterInit(d) == fmi2OK && F.exitInit(d) == fmi2OK && F.doStep(d, 0.0, h, fmi2True) == fmi2OK,
+           "reset, initialise again, step");
+    F.freeState(c, &s2);
+    F.freeInstance(c);
+    F.freeInstance(d);
+    return failures;
+}
+
+typedef struct { long n; double y[5]; } job;
+
+static void *run_job(void *arg) {
+    job *j = (job *)arg;
+    fmi2Component c = start("thread", 0.0);
+    for (long i = 0; i < j->n; ++i) F.doStep(c, i * 1e-7, 1e-7, fmi2True);
+    F.getReal(c, OUT, 3, j->y);
+    F.freeInstance(c);
+    return NULL;
+}
+
+static int cmd_threads(int n) {
+    pthread_t th[16];
+    job jobs[16], ref = {20000, {0}};
+    if (n > 16) n = 16;
+    run_job(&ref);
+    for (int k = 0; k < n; ++k) {
+        jobs[k].n = 20000;
+        pthread_create(&th[k], NULL, run_job, &jobs[k]);
+    }
+    for (int k = 0; k < n; ++k) pthread_join(th[k], NULL);
+    for (int k = 0; k < n; ++k) expect(memcmp(jobs[k].y, ref.y, sizeof(double) * 3) == 0, "thread == sequential");
+    return failures;
+}
+
+static int cmd_cycles(long n) {
+    for (long k = 0; k < n; ++k) {
+        fmi2Component c = start("cycle", 0.0);
+        fmi2FMUstate s = NULL;
+        F.doStep(c, 0.0, 1e-7, fmi2True);
+        F.getState(c, &s);
+        F.freeState(c, &s);
+        F.freeInstance(c);
+    }
+    return 0;
+}
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int cmd_bench(long n, double dt) {
+    fmi2Component c = start("bench", 0.0);
+    double u = 0.0, y, t0;
+    long i;
+    t0 = now();
+    for (i = 0; i < n; ++i) {
+        F.setReal(c, IN, 1, &u);
+        F.doStep(c, i * dt, dt, fmi2True);
+        F.getReal(c, OUT, 1, &y);
+    }
+    printf("%.6f\n", (now() - t0) / n * 1e6);
+    F.freeInstance(c);
+    return 0;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 5) {
+        fprintf(stderr, "usage: fmu_host run|check|threads|cycles|bench DIR ID GUID [args]\n");
+        return 2;
+    }
+    ident = argv[3];
+    guid = argv[4];
+    load(argv[2]);
+    if (!strcmp(argv[1], "run") && argc >= 9)
+        return cmd_run(atof(argv[5]), atol(argv[6]), atof(argv[7]), argc > 8 ? atoi(argv[8]) : 5);
+    if (!strcmp(argv[1], "check")) return cmd_check();
+    if (!strcmp(argv[1], "threads")) return cmd_threads(argc > 5 ? atoi(argv[5]) : 4);
+    if (!strcmp(argv[1], "cycles")) return cmd_cycles(argc > 5 ? atol(argv[5]) : 100);
+    if (!strcmp(argv[1], "bench")) return cmd_bench(argc > 5 ? atol(argv[5]) : 100000, argc > 6 ? atof(argv[6]) : 1e-7);
+    fprintf(stderr, "unknown command %s\n", argv[1]);
+    return 2;
+}
