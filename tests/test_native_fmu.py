@@ -1,0 +1,288 @@
+"""The native FMU as outside masters use it: a C host without Python, fmpy with
+its defaults, libcosim, valgrind; and native == library.
+
+Reference values: the exact yardstick (``exact_response``) and the library's
+own boundary objects (``fmu_port.PortModel`` with the same parameters)."""
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+
+from fmpy import read_model_description  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+
+from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
+from infinite_beam.cli import main as cli_main  # noqa: E402
+from infinite_beam.fmu_port import VARIABLES, PortModel  # noqa: E402
+from infinite_beam.native_fmu import build_native_fmu, fmi2_headers_dir  # noqa: E402
+
+FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
+FIG6 = {**FIG5, "model": 2}
+HOST_SRC = Path(__file__).resolve().parent / "c_host" / "fmu_host.c"
+CC = shutil.which("cc") or shutil.which("gcc")
+pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
+
+
+@pytest.fixture(scope="module")
+def native(tmp_path_factory):
+    d = tmp_path_factory.mktemp("native")
+    out = {}
+    for name, caus, params in (("fig5", "admittance", FIG5), ("fig6", "admittance", FIG6),
+                               ("imp", "impedance", {"b": 0.0, "k": 5e8}),
+                               ("imp_eb", "impedance", {"model": 2}), ("default", "admittance", {})):
+        out[name] = build_native_fmu(caus, d / f"{name}.fmu", params=params)
+    return out
+
+
+@pytest.fixture(scope="module")
+def host(tmp_path_factory):
+    exe = tmp_path_factory.mktemp("host") / "fmu_host"
+    subprocess.run([CC, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-I", str(fmi2_headers_dir()),
+                    str(HOST_SRC), "-o", str(exe), "-ldl", "-lpthread", "-lm"], check=True)
+    return exe
+
+
+def unpack(path, tmp_path):
+    d = tmp_path / Path(path).stem
+    with zipfile.ZipFile(path) as z:
+        z.extractall(d)
+    md = read_model_description(str(d))
+    return d, md.coSimulation.modelIdentifier, md.guid
+
+
+def no_python_env():
+    """The environment of a host process without Python: no Python variables."""
+    return {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+
+
+def test_model_description_declares_units_dependencies_and_fixed_parameters(native):
+    from fmpy.validation import validate_fmu
+
+    for path in native.values():
+        assert validate_fmu(str(path)) == []
+    md = read_model_description(str(native["imp"]))
+    cs = md.coSimulation
+    assert not cs.needsExecutionTool and cs.providesDirectionalDerivative and cs.canSerializeFMUstate
+    v = {x.name: x for x in md.modelVariables}
+    assert v["F"].unit == "N" and v["w"].unit == "m" and v["E"].unit == "Pa" and v["k_phi"].unit == "N m/rad"
+    assert v["b"].variability == "fixed" and float(v["b"].start) == 0.0 and float(v["nu"].max) == 0.5
+    deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
+    assert deps == {"F": ["v", "w"], "M": ["phi", "phi_dot"], "energy": ["phi", "phi_dot", "v", "w"]}
+    md = read_model_description(str(native["fig5"]))
+    assert all(not u.dependencies for u in md.outputs)  # admittance: no feedthrough
+    assert float(md.defaultExperiment.stepSize) == 1e-7
+    assert {u.name for u in md.unitDefinitions} >= {"N", "m", "rad", "J", "Pa"}
+    assert md.buildConfigurations[0].sourceFileSets[0].sourceFiles == ["infinite_beam.c"]
+
+
+def test_c_host_without_python_runs_figs_5_and_6(native, host, tmp_path):
+    # Fig. 5 / Fig. 6 in a C process with no Python variables; against the
+    # yardstick (library: 3.1e-4 / 2.75e-4, README)
+    beam = uic60(b=0.0)
+    load = rectangular_pulse(1.0, 1e-6)
+    for key, model, t_end, bound in (("fig5", "timoshenko", 4.5e-3, 1e-3), ("fig6", "euler-bernoulli", 5e-3, 1e-3)):
+        d, ident, guid = unpack(native[key], tmp_path)
+        n = int(round(t_end / 1e-7))
+        r = subprocess.run([str(host), "run", str(d), ident, guid, "1e-7", str(n), "0", "1"], capture_output=True,
+                           text=True, env=no_python_env(), check=True)
+        w = np.concatenate([[0.0], np.loadtxt(r.stdout.splitlines(), delimiter=",")[:, 1]])
+        ref = exact_response(beam, load, model=model, spring=5e8, t_end=t_end, dt=1e-7)
+        assert relative_l2_error(w[:ref.w.size], ref.w) < bound
+
+
+def test_c_host_fmi_behaviour(native, host, tmp_path):
+    # rollback before the first step, start time 0.25 s, NaN -> Discard and go
+    # on, bad steps, serialised state into another instance, corrupt blobs,
+    # fixed parameters, reset (the list is in tests/c_host/fmu_host.c)
+    for key in ("fig5", "fig6", "imp", "imp_eb"):
+        d, ident, guid = unpack(native[key], tmp_path)
+        r = subprocess.run([str(host), "check", str(d), ident, guid], capture_output=True, text=True,
+                           env=no_python_env())
+        assert r.returncode == 0 and "FAIL" not in r.stdout and r.stdout.count("ok ") >= 20, r.stdout + r.stderr
+
+
+def test_c_host_threads(native, host, tmp_path):
+    # four instances on four threads give what one gives alone, bit for bit
+    d, ident, guid = unpack(native["fig6"], tmp_path)
+    r = subprocess.run([str(host), "threads", str(d), ident, guid, "4"], capture_output=True, text=True,
+                       env=no_python_env())
+    assert r.returncode == 0 and r.stdout.count("ok") == 4, r.stdout
+
+
+def test_valgrind_no_invalid_access_no_leak(native, host, tmp_path):
+    vg = shutil.which("valgrind")
+    if vg is None:
+        pytest.skip("valgrind is not installed (apt-get install valgrind)")
+    d, ident, guid = unpack(native["fig6"], tmp_path)
+    for args in (["run", str(d), ident, guid, "1e-7", "100000", "0", "1"], ["cycles", str(d), ident, guid, "200"]):
+        r = subprocess.run([vg, "--error-exitcode=9", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect",
+                            str(host), *args], capture_output=True, text=True, env=no_python_env())
+        assert r.returncode == 0, r.stderr[-2000:]
+        assert "ERROR SUMMARY: 0 errors" in r.stderr
+
+
+def _drive(path, caus, params, n=3000, t0=0.3):
+    """Native FMU (through fmpy) and PortModel under the same inputs and
+    communication steps of 1, 2 and 3 internal steps; max |difference| / peak."""
+    from fmpy import extract
+
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="x")
+    s.instantiate()
+    s.setupExperiment(startTime=t0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    port = PortModel(caus)
+    for k, v in params.items():
+        port.set_parameter(k, v)
+    port.initialize(t0)
+    ins, outs = VARIABLES[caus]
+    amp = 1e4 if caus == "admittance" else 1e-6
+    t, A, B = t0, [], []
+    for i in range(n):
+        m = (1, 1, 2, 3, 1)[i % 5]
+        u = {name: float(np.sin(0.01 * i + j) * amp) for j, name in enumerate(ins)}
+        s.setReal([vr[k] for k in ins], list(u.values()))
+        port.inputs.update(u)
+        s.doStep(t, m * port.h)
+        port.do_step(t, m * port.h)
+        t += m * port.h
+        A.append(s.getReal([vr[k] for k in outs]))
+        B.append([port.outputs[k] for k in outs])
+    s.terminate()
+    s.freeInstance()
+    A, B = np.array(A), np.array(B)
+    return np.max(np.abs(A - B) / np.max(np.abs(B), axis=0))
+
+
+def test_native_equals_library_timoshenko(native):
+    # the same operations as the library's boundaries; only the summation
+    # order of the dot products (BLAS vs C loops) differs: measured <= 3e-14
+    assert _drive(native["fig5"], "admittance", FIG5) <= 1e-12
+    assert _drive(native["default"], "admittance", {}) <= 1e-12
+    assert _drive(native["imp"], "impedance", {"b": 0.0, "k": 5e8}) <= 1e-12
+
+
+def test_native_equals_library_euler_bernoulli_bit_for_bit_in_the_same_order(native, monkeypatch):
+    # with the library's history sums in the C loops' (sequential) order the
+    # native FMU is the library bit for bit: it does the same arithmetic
+    import infinite_beam.fractional as fr
+
+    def seqdot(a, b):
+        s = 0.0
+        for x, y in zip(a.tolist(), b.tolist()):
+            s += x * y
+        return s
+
+    class Row:
+        def __init__(self, C, d):
+            self.C, self.d = C, d
+
+        def dot(self, z):
+            return seqdot(self.C[self.d], z)
+
+    class Fold:
+        def __init__(self, E):
+            self.E = E
+
+        def dot(self, z):
+            return np.array([seqdot(r, z) for r in self.E])
+
+    orig_init = fr.FractionalDerivative.__init__
+
+    def init(self, *a, **k):
+        orig_init(self, *a, **k)
+        if self.history == "fast":
+            C, E = self._C, self._E
+            self._C = type("Rows", (), {"__getitem__": lambda _, d: Row(C, d), "shape": C.shape})()
+            self._E = Fold(E)
+
+    monkeypatch.setattr(fr.FractionalDerivative, "__init__", init)
+    assert _drive(native["fig6"], "admittance", FIG6, n=1500) == 0.0
+    # impedance: the rational part's matrix product is still numpy's (measured 4e-18)
+    assert _drive(native["imp_eb"], "impedance", {"model": 2}, n=1500) <= 1e-15
+
+
+def test_native_equals_library_euler_bernoulli(native):
+    # with numpy's BLAS sums: the fractional history cancels to about
+    # (tau / h)^nu ~ 3e4 of its terms, so the summation order alone moves w by
+    # ~1e-11 of its peak (measured 1.8e-11; the same-order test above gives 0)
+    assert _drive(native["fig6"], "admittance", FIG6) <= 1e-10
+    assert _drive(native["imp_eb"], "impedance", {"model": 2}) <= 1e-10
+
+
+def test_fmpy_defaults_and_long_runs(native):
+    from fmpy import simulate_fmu
+
+    # fmpy's default settings: its output interval is the communication step
+    # (not a multiple-of-h problem: h = 1e-7 divides it), peak as the yardstick's
+    r = simulate_fmu(str(native["fig5"]))
+    assert np.max(r["w"]) == pytest.approx(4.133e-6, rel=2e-3)  # yardstick peak, README
+    r = simulate_fmu(str(native["default"]), stop_time=2.0, output_interval=1e-6, output=["w"])
+    assert r["time"][-1] == pytest.approx(2.0) and np.all(np.isfinite(r["w"]))
+
+
+def test_directional_derivative_is_the_step_stiffness(native):
+    # impedance: dF/dw of one internal step, checked against a finite difference of two real steps
+    from fmpy import extract
+
+    path = native["imp"]
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="dd")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    for i in range(50):
+        s.setReal([vr["w"], vr["v"]], [1e-6 * np.sin(0.1 * i), 1e-4 * np.cos(0.1 * i)])
+        s.doStep(i * 1e-7, 1e-7)
+    dF = s.getDirectionalDerivative([vr["F"]], [vr["w"]], [1.0])[0]
+    st = s.getFMUstate()
+    F = []
+    for dw in (0.0, 1e-9):
+        s.setFMUstate(st)
+        s.setReal([vr["w"], vr["v"]], [2e-6 + dw, 0.0])
+        s.doStep(50 * 1e-7, 1e-7)
+        F.append(s.getReal([vr["F"]])[0])
+    assert dF == pytest.approx((F[1] - F[0]) / 1e-9, rel=1e-6)
+
+
+def test_wheel_on_native_rail_in_libcosim_and_fmpy(tmp_path):
+    # the native rail (b = 4.375e6, k = 0, M = 8) under the wheel FMU, Jacobi
+    # coupling at dt = 1e-6 s over 2 ms, as test_fmu does with the pythonfmu
+    # rail: both masters agree to rounding and stay within the coupling error
+    # of the monolithic library solution (3.0e-3 over 10 ms, README)
+    pytest.importorskip("libcosimpy")
+    pytest.importorskip("pythonfmu")
+    from infinite_beam.coupling import cosimulate_fmpy, cosimulate_libcosim, monolithic
+    from infinite_beam.fitting import fit_stiffness
+    from infinite_beam.fmu_build import build_fmu
+
+    rail = build_native_fmu("admittance", tmp_path / "rail.fmu", params={"order": 8})
+    wheel = build_fmu("wheel", tmp_path)
+    t_end, dt = 2e-3, 1e-6
+    _, w_mono, _ = monolithic(fit_stiffness(uic60(), order=8), t_end=t_end, h=dt)
+    _, w1, _ = cosimulate_fmpy(rail, wheel, dt=dt, t_end=t_end)
+    _, w2, _ = cosimulate_libcosim(rail, wheel, dt=dt, t_end=t_end)
+    assert relative_l2_error(w1, w_mono) < 5e-3
+    assert np.max(np.abs(w1 - w2)) <= 1e-12 * np.max(np.abs(w1))
+
+
+def test_cli_build_native_and_h_flag(tmp_path, capsys):
+    out = tmp_path / "n.fmu"
+    assert cli_main(["build-fmu", "--native", "--h", "2e-7", "--b", "0", "--k", "5e8", "--out", str(out)]) == 0
+    md = read_model_description(str(out))
+    assert float({v.name: v for v in md.modelVariables}["h"].start) == 2e-7
+    assert cli_main(["build-fmu", "--native", "--nu", "0.6", "--out", str(out)]) == 2
+    assert "parameter nu (Poisson's ratio) [-] must be finite and in (-1, 0.5); received 0.6" in capsys.readouterr().err
