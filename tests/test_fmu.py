@@ -170,10 +170,19 @@ def test_bad_parameter_fails_initialisation_with_message(fmus):
                             "fit_tol)) [-] must be an integer in [0, 40]; received -1"),
             ({"history_tol": 0.5}, "parameter history_tol (relative tolerance of the fast history) [-]")):
         s = Slave(fmus["admittance"], params=params, init=False)
-        with pytest.raises(FMICallException):
-            s.s.exitInitializationMode()
+        # never fmi2Fatal (pythonfmu's Fatal made hosts crash on free/re-instantiate):
+        # initialisation logs the error, and every doStep is refused with it (fmi2Discard)
+        s.s.exitInitializationMode()
+        with pytest.raises(FMICallException) as exc:
+            s.s.doStep(0.0, 1e-7)
+        assert exc.value.status == 2
         msgs = " ".join(m for _, m in s.log)
         assert "initialisation failed" in msgs and text in msgs, msgs
+        s.s.freeInstance()
+    for i in range(20):  # free + re-instantiate after a rejected parameter, 20 times
+        s = Slave(fmus["admittance"], f"again{i}", params={"nu": 0.6})
+        s.s.freeInstance()
+    assert Slave(fmus["admittance"], "good", params=FIG5_START).get("w") == [0.0]
 
 
 def test_non_finite_input_is_discarded_and_state_kept(fmus):
@@ -310,3 +319,72 @@ def test_port_short_path_equals_the_general_path():
             p.do_step(i * 1e-7, 1e-7)
         assert ports[0].outputs == ports[1].outputs
     assert ports[0].outputs["energy"] > 0
+
+
+def test_start_time_and_rollback_before_the_first_step(fmus):
+    # any start time; get state, step, set state, step (an iterative master at t0)
+    a = Slave(fmus["admittance"], "t0", params=FIG5_START, init=False)
+    a.s.exitInitializationMode()
+    b = Slave(fmus["admittance"], "t1", params=FIG5_START, init=False)
+    b.s.reset()
+    b.s.setupExperiment(startTime=0.25)
+    b.s.enterInitializationMode()
+    for k, v in FIG5_START.items():
+        (b.s.setInteger if isinstance(v, int) else b.s.setReal)([b.vr[k]], [v])
+    b.s.exitInitializationMode()
+    st = b.s.getFMUstate()
+    b.s.doStep(0.25, 3e-7)
+    first = b.get("w", "energy")
+    b.s.setFMUstate(st)
+    b.s.doStep(0.25, 3e-7)
+    assert b.get("w", "energy") == first
+    a.s.doStep(0.0, 3e-7)
+    assert a.get("w", "energy") == first  # the run from 0.25 s is the run from 0 s, shifted
+
+
+def test_state_blob_is_not_executable(fmus, tmp_path):
+    import pickle
+
+    a = Slave(fmus["admittance"], "blob", params=FIG5_START)
+    a.s.doStep(0.0, 1e-7)
+    marker = tmp_path / "pwned"
+
+    class Evil:
+        def __reduce__(self):
+            return (os.system, (f"touch {marker}",))
+
+    for blob in (pickle.dumps(Evil()), b"infinite-beam-port-state 1 0000\n{}", b"\x00" * 64):
+        # pythonfmu 0.7 turns an exception in (de)serialisation or setFMUstate into
+        # fmi2Fatal or a crash: the blob is refused at setFMUstate with a logged
+        # error, and the state is unchanged (the native FMU returns fmi2Error)
+        w_before = a.get("w", "energy")
+        a.s.setFMUstate(a.s.deSerializeFMUstate(blob))
+        assert a.log[-1][0] == 3 and "the deserialised state was rejected" in a.log[-1][1], a.log[-1]
+        assert a.get("w", "energy") == w_before
+    assert not marker.exists()
+    st = a.s.serializeFMUstate(a.s.getFMUstate())
+    assert bytes(st).startswith(b"infinite-beam-port-state 1 ")
+    a.s.doStep(1e-7, 1e-7)  # still usable
+
+
+def test_parameter_after_initialisation_is_refused(fmus):
+    a = Slave(fmus["admittance"], "late", params=FIG5_START)
+    with pytest.raises(FMICallException):
+        a.s.setReal([a.vr["k"]], [1e9])
+    assert any("parameter k (support spring at the port (vertical)) [N/m] is fixed after initialisation" in m
+               for _, m in a.log), a.log
+    assert a.s.getReal([a.vr["k"]]) == [5e8]
+
+
+def test_fmpy_defaults_deliver_the_pulse_and_long_runs_do_not_fail(fmus):
+    from fmpy import simulate_fmu
+
+    # fmpy's default output interval (6.4e-6 s here) is not a multiple of the
+    # pulse duration: the pulse is integrated exactly over each internal step,
+    # so the peak is the yardstick's 4.133e-6 m (README) to within the sampling
+    r = simulate_fmu(str(fmus["admittance"]), start_values=FIG5_START)
+    assert np.max(r["w"]) == pytest.approx(4.133e-6, rel=5e-3)
+    # 2 s at dt = 1e-6 s (2e6 communication steps; h = 1e-6 s to keep it short)
+    r = simulate_fmu(str(fmus["admittance"]), start_values={"h": 1e-6, "order": 8}, stop_time=2.0,
+                     output_interval=1e-6, output=["w"])
+    assert r["time"][-1] == pytest.approx(2.0)

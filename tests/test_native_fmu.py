@@ -25,7 +25,7 @@ from infinite_beam.native_fmu import build_native_fmu, fmi2_headers_dir  # noqa:
 
 FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
 FIG6 = {**FIG5, "model": 2}
-HOST_SRC = Path(__file__).resolve().parent / "c_host" / "fmu_host.c"
+HOST_SRC = Path(__file__).resolve().parents[1] / "fmu" / "native" / "fmu_host.c"
 CC = shutil.which("cc") or shutil.which("gcc")
 pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
 
@@ -100,7 +100,7 @@ def test_c_host_without_python_runs_figs_5_and_6(native, host, tmp_path):
 def test_c_host_fmi_behaviour(native, host, tmp_path):
     # rollback before the first step, start time 0.25 s, NaN -> Discard and go
     # on, bad steps, serialised state into another instance, corrupt blobs,
-    # fixed parameters, reset (the list is in tests/c_host/fmu_host.c)
+    # fixed parameters, reset (the list is in fmu/native/fmu_host.c)
     for key in ("fig5", "fig6", "imp", "imp_eb"):
         d, ident, guid = unpack(native[key], tmp_path)
         r = subprocess.run([str(host), "check", str(d), ident, guid], capture_output=True, text=True,

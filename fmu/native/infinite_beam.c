@@ -622,8 +622,8 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean n
     n_sub = (int64_t)llround(m);
     if (n_sub < 1 || fabs(m - (double)n_sub) > IB_STEP_RTOL * m) {
         logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple "
-               "of the internal step h = %.17g s (relative tolerance %g); received %.17g (ratio %.9g)",
-               t, IB_H, IB_STEP_RTOL, dt, m);
+               "of the internal step h = %.17g s; received %.17g (ratio %.9g; relative tolerance %g)",
+               t, IB_H, dt, m, IB_STEP_RTOL);
         return fmi2Discard;
     }
     t_port = port_time(&c->st);

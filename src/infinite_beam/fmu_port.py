@@ -221,7 +221,7 @@ class PortModel:
         if n_sub < 1 or abs(m - n_sub) > STEP_RTOL * m:
             raise InputError(
                 f"communication step size dt [s] must be a positive multiple of the internal step "
-                f"h = {self.h!r} s (relative tolerance {STEP_RTOL:g}); received {dt!r} (ratio {m:.9g})")
+                f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g}; relative tolerance {STEP_RTOL:g})")
         if abs(current_time - self.t) > TIME_TOL * self.h:
             raise InputError(
                 f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
@@ -508,11 +508,14 @@ class SlaveShell:
         return self.port.get_state()
 
     def set_state(self, state):
+        """Restore a state; a rejected one is logged as an error and changes
+        nothing (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
         try:
+            if "rejected_state" in state:
+                raise InputError(f"the deserialised state was rejected: {state['rejected_state']}")
             self.port.set_state(state)
         except Exception as exc:
-            self.slave.log(f"setFMUstate failed: {exc}", self._status.error)
-            raise
+            self.slave.log(f"setFMUstate failed, state unchanged: {exc}", self._status.error)
 
     def state_from_bytes(self, data):
         try:

@@ -69,4 +69,9 @@ class PortSlave(Fmi2Slave):
 
     @staticmethod
     def _fmu_state_from_bytes(data):
-        return PortModel.from_bytes(data)
+        # an exception here crashes pythonfmu 0.7's wrapper: a bad blob becomes
+        # a marker that fmi2SetFMUstate refuses (fmi2Error with the message)
+        try:
+            return PortModel.from_bytes(data)
+        except Exception as exc:
+            return {"rejected_state": str(exc)}
