@@ -258,18 +258,38 @@ def cmd_demo(a):
     out.mkdir(parents=True, exist_ok=True)
     n_problems = 0
     results = {}
-    for causality in ("admittance", "impedance"):
-        print(f"building the {causality} FMU")
-        path = build_fmu(causality)
+    from .native_fmu import build_native_fmu, compile_c_host, run_in_c_host
+
+    fig5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
+    builds = [(f"pythonfmu {c}", c, lambda c=c: build_fmu(c)) for c in ("admittance", "impedance")]
+    builds += [(f"native {name}", name, lambda c=c, prm=prm, name=name: build_native_fmu(
+        c, out / f"{name}.fmu", params=prm)) for name, c, prm in (
+        ("InfiniteBeamNativeFig5", "admittance", fig5), ("InfiniteBeamNativeFig6", "admittance", {**fig5, "model": 2}),
+        ("InfiniteBeamImpedanceNative", "impedance", {"b": 0.0, "k": 5e8}))]
+    for label, key, build in builds:
+        print(f"building the {label} FMU")
+        path = build()
         print(f"  {path}")
         problems, rows = validate(path)
-        results[causality] = rows
+        results[key] = rows
         for r in rows:
             print(f"  {r['case']}: error against the exact yardstick {r['error']:.3e}, "
                   f"FMU vs library {r['library_difference']:.1e}")
         for p in problems:
             print(f"  problem: {p}")
         n_problems += len(problems)
+    print("running the native Fig. 5 FMU in a C host process without Python (fmu/native/fmu_host.c)")
+    host = compile_c_host(out / "fmu_host")
+    from .loads import rectangular_pulse
+    from .yardstick import exact_response, relative_l2_error
+
+    rows = run_in_c_host(host, out / "InfiniteBeamNativeFig5.fmu", dt=1e-7, n_steps=45000)
+    ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=4.5e-3, dt=1e-7)
+    err = relative_l2_error(np.concatenate([[0.0], rows[:, 1]])[:ref.w.size], ref.w)
+    print(f"  Fig. 5 in the C host: error against the exact yardstick {err:.3e}")
+    if err > 1e-3:
+        print("  problem: C host result above 1e-3")
+        n_problems += 1
     try:
         import matplotlib
 

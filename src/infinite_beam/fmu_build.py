@@ -28,13 +28,14 @@ FMU_NAMES = {
 
 
 def fmu_dir() -> Path:
-    """The ``fmu/`` folder of the source tree (the slave scripts)."""
-    d = Path(__file__).resolve().parents[2] / "fmu"
-    if not (d / FMU_NAMES["admittance"][0]).is_file():
-        raise ParameterError(
-            f"the FMU slave scripts are not at {d}: build-fmu needs the infinite-beam source tree "
-            "(pip install -e . from a clone)")
-    return d
+    """The FMU sources: ``fmu/`` of the source tree, or the copy an installed
+    wheel carries (``infinite_beam/_fmu``)."""
+    here = Path(__file__).resolve().parent
+    for d in (here.parents[1] / "fmu", here / "_fmu"):
+        if (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "infinite_beam.c").is_file():
+            return d
+    raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not in {here.parents[1] / 'fmu'} "
+                         f"or {here / '_fmu'}: reinstall infinite-beam")
 
 
 def build_fmu(causality: str = "admittance", out=None) -> Path:

@@ -24,6 +24,10 @@ H = 1e-7
 FIG5_START = {"model": 1, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
 FIG6_START = {"model": 2, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6, "history": 1}
 AGREEMENT = 1e-12
+#: native Euler-Bernoulli FMU vs library: the fractional history cancels to ~(tau/h)^nu of its terms, so
+#: the dot products' summation order (C loops vs BLAS) alone moves w by ~2e-11 of its peak; in the same
+#: order the two are bit-identical (tests/test_native_fmu.py)
+AGREEMENT_NATIVE_FRACTIONAL = 1e-10
 
 
 def _kind(path) -> str:
@@ -36,6 +40,22 @@ def _kind(path) -> str:
     if {"w", "v", "phi", "phi_dot"} <= names:
         return "impedance"
     raise ParameterError(f"{path} is not an infinite-beam FMU (inputs {sorted(names)})")
+
+
+def fixed_parameters(path) -> dict | None:
+    """The parameters baked into a native FMU (None for the pythonfmu FMU)."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(path))
+    if md.coSimulation.needsExecutionTool:
+        return None
+    return {v.name: (int(v.start) if v.type == "Integer" else float(v.start))
+            for v in md.modelVariables if v.causality == "parameter"}
+
+
+def _applies(fixed, start) -> bool:
+    """A case applies to a native FMU only if it was built with the case's values."""
+    return fixed is None or all(fixed.get(k) == v for k, v in start.items())
 
 
 def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=None, outputs=None):
@@ -81,12 +101,20 @@ def validate(path, *, progress=print) -> tuple[list, list]:
     progress(f"fmpy structural validation of {path.name}")
     problems += [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
     kind = _kind(path)
+    fixed = fixed_parameters(path)
     beam = uic60(b=0.0)
     load = rectangular_pulse(1.0, 1e-6)
     rows = []
     if kind == "admittance":
+        if fixed is not None and not (_applies(fixed, FIG5_START) or _applies(fixed, FIG6_START)):
+            problems.append("a native admittance FMU is validated when built with the Fig. 5 or Fig. 6 values "
+                            "(--b 0 --k 5e8 --pulse-impulse 1 --pulse-duration 1e-6 [--model euler-bernoulli])")
         for name, sv, model, t_end in (("Fig. 5 (Timoshenko)", FIG5_START, 1, 4.5e-3),
                                        ("Fig. 6 (Euler-Bernoulli)", FIG6_START, 2, 5e-3)):
+            if not _applies(fixed, sv):
+                continue
+            if fixed is not None:
+                sv = {}  # a native FMU has them built in
             progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
             res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
             w = np.asarray(res["w"])
@@ -98,8 +126,9 @@ def validate(path, *, progress=print) -> tuple[list, list]:
             diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
             rows.append(dict(case=name, error=err, library_difference=diff, t=np.asarray(res["time"])[:n],
                              w=w[:n], w_exact=ref.w[:n], energy=float(res["energy"][-1])))
-            if diff > AGREEMENT:
-                problems.append(f"{name}: FMU differs from the library boundary by {diff:.3g} (> {AGREEMENT:g})")
+            tol = AGREEMENT_NATIVE_FRACTIONAL if (fixed is not None and model == 2) else AGREEMENT
+            if diff > tol:
+                problems.append(f"{name}: FMU differs from the library boundary by {diff:.3g} (> {tol:g})")
             if err > 1e-3:
                 problems.append(f"{name}: error against the yardstick {err:.3g} > 1e-3")
     else:
@@ -117,7 +146,10 @@ def validate(path, *, progress=print) -> tuple[list, list]:
         sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
                                           ("phi_dot", float)])
         sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
-        res = simulate(path, {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig, outputs=["F", "energy"])
+        if not _applies(fixed, {"b": 0.0, "k": 5e8, "model": 1}):
+            return problems + ["impedance: a native FMU is validated when built with --b 0 --k 5e8"], rows
+        res = simulate(path, {} if fixed is not None else {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig,
+                       outputs=["F", "energy"])
         F = np.asarray(res["F"])
         bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8,
                                 causality="impedance")

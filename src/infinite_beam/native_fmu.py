@@ -228,3 +228,36 @@ def _target(out, ident) -> Path:
     out = Path(out)
     return out if out.suffix == ".fmu" else out / f"{ident}.fmu"
 
+
+
+def compile_c_host(exe: Path, *, cc: str = "cc") -> Path:
+    """Compile the minimal C master ``fmu/native/fmu_host.c`` (dlopen, no Python)."""
+    exe = Path(exe)
+    exe.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [cc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-I", str(fmi2_headers_dir()),
+           str(native_sources_dir() / "fmu_host.c"), "-o", str(exe), "-ldl", "-lpthread", "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise ParameterError(f"compiling the C host failed:\n{' '.join(cmd)}\n{r.stderr}")
+    return exe
+
+
+def run_in_c_host(host: Path, fmu: Path, *, dt: float, n_steps: int, start_time: float = 0.0,
+                  n_outputs: int = 1) -> np.ndarray:
+    """Run a native FMU in the C host, in a process without Python variables;
+    returns rows (t, outputs...) after each step."""
+    import os
+
+    from fmpy import read_model_description
+
+    with tempfile.TemporaryDirectory() as tmp:
+        with zipfile.ZipFile(fmu) as z:
+            z.extractall(tmp)
+        md = read_model_description(tmp)
+        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+        r = subprocess.run([str(host), "run", tmp, md.coSimulation.modelIdentifier, md.guid, repr(dt),
+                            str(n_steps), repr(start_time), str(n_outputs)], capture_output=True, text=True,
+                           env=env)
+    if r.returncode != 0:
+        raise ParameterError(f"the C host failed: {r.stderr[-500:]}")
+    return np.loadtxt(r.stdout.splitlines(), delimiter=",", ndmin=2)

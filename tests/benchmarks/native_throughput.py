@@ -1,0 +1,151 @@
+"""Benchmark: microseconds per step of the native FMU and of the pythonfmu FMU,
+side by side in one run, (a) in a C host process and (b) through fmpy, and of
+a hand-written C loop doing the same update.
+
+    python tests/benchmarks/native_throughput.py [N]
+
+Case: the paper's Fig. 5 system (Timoshenko, b = 0, k = 5e8, order 8, h =
+1e-7 s); a step is setReal(F) + doStep(one internal step) + getReal(w).
+The pythonfmu FMU in the C host needs what any C host needs for it: libpython
+preloaded (LD_PRELOAD), PYTHONHOME and a PYTHONPATH with numpy/scipy (and
+this package, for the fit cache); the script sets them as docs/fmu.md says.
+Goals: native in the C host <= 0.2 us per step and >= 100x faster than the
+pythonfmu FMU there; through fmpy >= 1.8x faster than the pythonfmu FMU.
+Each case is timed REPEATS times, interleaved, and the fastest run is kept.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import sysconfig
+import tempfile
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from infinite_beam.fmu_build import build_fmu
+from infinite_beam.native_fmu import build_native_fmu, compile_c_host
+
+FIG5 = {"b": 0.0, "k": 5e8, "order": 8}
+REPEATS = 3
+
+LOOP = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+int main(int argc, char **argv) {
+    int n = atoi(argv[1]); long N = atol(argv[2]);
+    double *M = malloc(sizeof(double) * (n + 2) * (n + 1)), z[64] = {0}, out[64], v = 0, t;
+    struct timespec a, b;
+    for (int i = 0; i < (n + 2) * (n + 1); ++i) M[i] = 0.9 / (n + 1) * ((i % 7) - 3) / 3.0;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    for (long k = 0; k < N; ++k) {
+        z[n] = (k % 10 == 0) ? 1.0 : 0.0;
+        for (int i = 0; i < n + 2; ++i) { double s = 0; if (i == n) continue;
+            for (int j = 0; j < n + 1; ++j) s += M[i * (n + 1) + j] * z[j]; out[i] = s; }
+        for (int i = 0; i < n; ++i) z[i] = out[i];
+        v += (z[n] - out[n + 1]) * 1e-3;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &b);
+    t = (b.tv_sec - a.tv_sec) + 1e-9 * (b.tv_nsec - a.tv_nsec);
+    printf("%.6f %g\n", t / N * 1e6, v);
+    return 0;
+}
+"""
+
+
+def fmpy_us(path, n, start=None):
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="b")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for k, v in (start or {}).items():
+        (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
+    s.exitInitializationMode()
+    F, w = [vr["F"]], [vr["w"]]
+    t0 = time.perf_counter()
+    for i in range(n):
+        s.setReal(F, [1e6 if i < 10 else 0.0])
+        s.doStep(i * 1e-7, 1e-7)
+        s.getReal(w)
+    dt = (time.perf_counter() - t0) / n * 1e6
+    s.terminate()
+    s.freeInstance()
+    return dt
+
+
+def host_us(host, path, n, env):
+    with tempfile.TemporaryDirectory() as tmp:
+        with zipfile.ZipFile(path) as z:
+            z.extractall(tmp)
+        md = read_model_description(tmp)
+        r = subprocess.run([str(host), "bench", tmp, md.coSimulation.modelIdentifier, md.guid, str(n)],
+                           capture_output=True, text=True, env=env)
+    if r.returncode != 0:
+        return float("nan")  # the host process died (reported in the table)
+    return float(r.stdout.split()[0])
+
+
+def python_host_env():
+    """What a C host needs to load a pythonfmu FMU (docs/fmu.md)."""
+    import numpy
+    import scipy
+
+    libdir = sysconfig.get_config_var("LIBDIR")
+    lib = Path(libdir) / sysconfig.get_config_var("LDLIBRARY")
+    paths = {str(Path(numpy.__file__).parents[1]), str(Path(scipy.__file__).parents[1]),
+             str(Path(__file__).resolve().parents[2] / "src")}
+    return {**os.environ, "LD_PRELOAD": str(lib), "PYTHONHOME": sys.base_prefix,
+            "PYTHONPATH": os.pathsep.join(sorted(paths))}
+
+
+def main(n=200000):
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        native = build_native_fmu("admittance", tmp / "native.fmu", params=FIG5)
+        pyfmu = build_fmu("admittance", tmp)
+        host = compile_c_host(tmp / "fmu_host")
+        loop_src = tmp / "loop.c"
+        loop_src.write_text(LOOP)
+        subprocess.run(["cc", "-O2", "-std=c99", "-D_POSIX_C_SOURCE=200809L", str(loop_src), "-o",
+                        str(tmp / "loop")], check=True)
+        md = read_model_description(str(native))
+        n_states = 1 + 8  # [w; x] of the M = 8 fit
+        clean = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
+        pyenv = python_host_env()
+        # the pythonfmu FMU in the C host runs with its defaults (start values are
+        # not set by the host): Timoshenko, b = 4.375e6, order auto (M = 15, shipped fit)
+        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy")}
+        n_py = max(n // 20, 2000)
+        for _ in range(REPEATS):
+            r = subprocess.run([str(tmp / "loop"), str(n_states), str(10 * n)], capture_output=True, text=True)
+            res["loop"].append(float(r.stdout.split()[0]))
+            res["nat_host"].append(host_us(host, native, 10 * n, clean))
+            res["py_host"].append(host_us(host, pyfmu, n_py, pyenv))
+            res["nat_fmpy"].append(fmpy_us(native, n))
+            res["py_fmpy"].append(fmpy_us(pyfmu, n_py, {**FIG5}))
+    best = {k: (min(v) if not np.all(np.isnan(v)) else float("nan")) for k, v in res.items()}
+    print(f"native FMU {md.coSimulation.modelIdentifier} (Fig. 5, M = 8) vs the pythonfmu FMU; "
+          f"fastest of {REPEATS} interleaved runs, us per set + doStep + get")
+    print(f"{'how':<44} {'native':>10} {'pythonfmu':>10} {'ratio':>8}  goal")
+    print(f"{'hand-written C loop (the same update)':<44} {best['loop']:>10.4f} {'':>10} {'':>8}")
+    print(f"{'C host process (fmu/native/fmu_host.c)':<44} {best['nat_host']:>10.4f} {best['py_host']:>10.2f} "
+          f"{best['py_host'] / best['nat_host']:>7.0f}x  native <= 0.2 us, >= 100x")
+    print(f"{'fmpy (FMU2Slave, ctypes)':<44} {best['nat_fmpy']:>10.2f} {best['py_fmpy']:>10.2f} "
+          f"{best['py_fmpy'] / best['nat_fmpy']:>7.2f}x  >= 1.8x")
+    if np.isnan(best["py_host"]):
+        print("the pythonfmu FMU crashed the C host (segfault in fmi2SetReal inside pythonfmu 0.7, with libpython "
+              "preloaded and PYTHONHOME/PYTHONPATH set): no time for it there")
+    return best
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 200000)
