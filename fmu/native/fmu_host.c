@@ -146,6 +146,19 @@ static int cmd_check(void) {
     fmi2Byte *buf;
     fmi2Component c, d;
 
+    /* resource URIs of every valid form (the native FMU needs no resources) */
+    {
+        const char *uris[] = {"file:/tmp/x/resources", "file://localhost/tmp/x/resources", "file:///tmp/x", NULL};
+        int ok = 1;
+        for (int k = 0; k < 3; ++k) {
+            fmi2Component u = F.instantiate("uri", fmi2CoSimulation, guid, uris[k], &cb, fmi2False, fmi2False);
+            ok = ok && u != NULL;
+            if (u) F.freeInstance(u);
+        }
+        expect(ok, "file:/, file://localhost/ and file:/// resource URIs instantiate");
+    }
+    expect(F.instantiate("g", fmi2CoSimulation, "{wrong}", uri, &cb, fmi2False, fmi2False) == NULL,
+           "a wrong GUID is refused");
     /* illegal call: doStep before initialisation */
     c = F.instantiate("chk", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
     expect(c && F.doStep(c, 0.0, h, fmi2True) == fmi2Error, "doStep before initialisation is fmi2Error");
