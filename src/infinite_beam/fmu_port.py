@@ -15,11 +15,13 @@ Inputs inside a communication step [t, t + dt]:
 * impedance (``InfiniteBeamImpedance``): w, v, phi, phi_dot set before the
   step are taken as the values at its end, reached linearly from the
   previous step's values (displacements are continuous).
-* The internal step h divides dt (h = 0: h = the first communication step);
-  dt may change from step to step as long as it is a multiple of h.
+* The internal step h (default 1e-7 s, the DefaultExperiment step) divides
+  dt within a relative STEP_RTOL; dt may change from step to step. Any
+  start time; the port's time is t0 + n h.
 * An optional built-in pulse (``pulse_impulse`` [N s] over
-  ``pulse_duration`` [s], added to F; midpoint value per internal step)
-  reproduces the paper's Eq. (82) load without an input file.
+  ``pulse_duration`` [s], added to F; its exact mean over each internal
+  step, so the full impulse arrives for any h) reproduces the paper's
+  Eq. (82) load without an input file.
 
 Outputs after doStep(t, dt) are the port quantities at t + dt, and
 ``energy`` = integral of F v + M phi_dot dt since the start [J] (exact for the
