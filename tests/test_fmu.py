@@ -381,9 +381,13 @@ def test_fmpy_defaults_deliver_the_pulse_and_long_runs_do_not_fail(fmus):
 
     # fmpy's default output interval (6.4e-6 s here) is not a multiple of the
     # pulse duration: the pulse is integrated exactly over each internal step,
-    # so the peak is the yardstick's 4.133e-6 m (README) to within the sampling
+    # so the response is the yardstick's (sampled at fmpy's times)
+    from infinite_beam import exact_response, rectangular_pulse
+
     r = simulate_fmu(str(fmus["admittance"]), start_values=FIG5_START)
-    assert np.max(r["w"]) == pytest.approx(4.133e-6, rel=5e-3)
+    ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=r["time"][-1] + 1e-7,
+                         dt=1e-7)
+    assert relative_l2_error(r["w"], np.interp(r["time"], ref.t, ref.w)) < 1e-3
     # 2 s at dt = 1e-6 s (2e6 communication steps; h = 1e-6 s to keep it short)
     r = simulate_fmu(str(fmus["admittance"]), start_values={"h": 1e-6, "order": 8}, stop_time=2.0,
                      output_interval=1e-6, output=["w"])

@@ -6,7 +6,6 @@ own boundary objects (``fmu_port.PortModel`` with the same parameters)."""
 import os
 import shutil
 import subprocess
-import sys
 import zipfile
 from pathlib import Path
 
@@ -16,16 +15,15 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 
 from fmpy import read_model_description  # noqa: E402
-from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
 from infinite_beam.fmu_port import VARIABLES, PortModel  # noqa: E402
-from infinite_beam.native_fmu import build_native_fmu, fmi2_headers_dir  # noqa: E402
+from infinite_beam.fmu_validation import open_slave  # noqa: E402
+from infinite_beam.native_fmu import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
 
 FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
 FIG6 = {**FIG5, "model": 2}
-HOST_SRC = Path(__file__).resolve().parents[1] / "fmu" / "native" / "fmu_host.c"
 CC = shutil.which("cc") or shutil.which("gcc")
 pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
 
@@ -43,10 +41,7 @@ def native(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def host(tmp_path_factory):
-    exe = tmp_path_factory.mktemp("host") / "fmu_host"
-    subprocess.run([CC, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-I", str(fmi2_headers_dir()),
-                    str(HOST_SRC), "-o", str(exe), "-ldl", "-lpthread", "-lm"], check=True)
-    return exe
+    return compile_c_host(tmp_path_factory.mktemp("host") / "fmu_host", cc=CC)
 
 
 def unpack(path, tmp_path):
@@ -88,11 +83,8 @@ def test_c_host_without_python_runs_figs_5_and_6(native, host, tmp_path):
     beam = uic60(b=0.0)
     load = rectangular_pulse(1.0, 1e-6)
     for key, model, t_end, bound in (("fig5", "timoshenko", 4.5e-3, 1e-3), ("fig6", "euler-bernoulli", 5e-3, 1e-3)):
-        d, ident, guid = unpack(native[key], tmp_path)
-        n = int(round(t_end / 1e-7))
-        r = subprocess.run([str(host), "run", str(d), ident, guid, "1e-7", str(n), "0", "1"], capture_output=True,
-                           text=True, env=no_python_env(), check=True)
-        w = np.concatenate([[0.0], np.loadtxt(r.stdout.splitlines(), delimiter=",")[:, 1]])
+        rows = run_in_c_host(host, native[key], dt=1e-7, n_steps=int(round(t_end / 1e-7)))  # no PYTHON* variables
+        w = np.concatenate([[0.0], rows[:, 1]])
         ref = exact_response(beam, load, model=model, spring=5e8, t_end=t_end, dt=1e-7)
         assert relative_l2_error(w[:ref.w.size], ref.w) < bound
 
@@ -131,16 +123,7 @@ def test_valgrind_no_invalid_access_no_leak(native, host, tmp_path):
 def _drive(path, caus, params, n=3000, t0=0.3):
     """Native FMU (through fmpy) and PortModel under the same inputs and
     communication steps of 1, 2 and 3 internal steps; max |difference| / peak."""
-    from fmpy import extract
-
-    md = read_model_description(str(path))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="x")
-    s.instantiate()
-    s.setupExperiment(startTime=t0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = open_slave(path, name="x", start_time=t0)
     port = PortModel(caus)
     for k, v in params.items():
         port.set_parameter(k, v)
@@ -220,30 +203,27 @@ def test_native_equals_library_euler_bernoulli(native):
     assert _drive(native["imp_eb"], "impedance", {"model": 2}) <= 1e-10
 
 
+def yardstick_at(t):
+    """The exact Fig. 5 response (yardstick, dt = 1e-7 s) at the times t [s]."""
+    ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=float(t[-1]) + 1e-7,
+                         dt=1e-7)
+    return np.interp(t, ref.t, ref.w)
+
+
 def test_fmpy_defaults_and_long_runs(native):
     from fmpy import simulate_fmu
 
     # fmpy's default settings: its output interval is the communication step
-    # (not a multiple-of-h problem: h = 1e-7 divides it), peak as the yardstick's
+    # (h = 1e-7 s divides it); against the yardstick sampled at the same times
     r = simulate_fmu(str(native["fig5"]))
-    assert np.max(r["w"]) == pytest.approx(4.133e-6, rel=2e-3)  # yardstick peak, README
+    assert relative_l2_error(r["w"], yardstick_at(r["time"])) < 1e-3
     r = simulate_fmu(str(native["default"]), stop_time=2.0, output_interval=1e-6, output=["w"])
     assert r["time"][-1] == pytest.approx(2.0) and np.all(np.isfinite(r["w"]))
 
 
 def test_directional_derivative_is_the_step_stiffness(native):
     # impedance: dF/dw of one internal step, checked against a finite difference of two real steps
-    from fmpy import extract
-
-    path = native["imp"]
-    md = read_model_description(str(path))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="dd")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
+    s, vr = open_slave(native["imp"], name="dd")
     for i in range(50):
         s.setReal([vr["w"], vr["v"]], [1e-6 * np.sin(0.1 * i), 1e-4 * np.cos(0.1 * i)])
         s.doStep(i * 1e-7, 1e-7)

@@ -42,7 +42,7 @@ def test_timoshenko_matches_wavenumber_integral(b, dof, s, beam_b):
 
 
 def test_timoshenko_matches_theory_r_form(beam_b):
-    # THEORY.md form: K_F = 2 kGA (mu1 r2 - mu2 r1)/(r2 - r1),
+    # docs/theory.md, r-form: K_F = 2 kGA (mu1 r2 - mu2 r1)/(r2 - r1),
     # K_M = 2 EI (mu1 r1 - mu2 r2)/(r1 - r2), r_j = -(kGA lam_j - M_Tb)/(kGA mu_j)
     beam = beam_b
     w = np.array([50.0, 150.0, 400.0, 3000.0, 30000.0, 60000.0, 2e5])
@@ -64,7 +64,7 @@ def test_timoshenko_matches_theory_r_form(beam_b):
 
 
 def test_static_stiffness_euler_bernoulli(beam_b):
-    # THEORY.md: K_F(0) = 2 sqrt(2) EI^(1/4) b^(3/4) for the Euler-Bernoulli beam
+    # docs/theory.md, static values: K_F(0) = 2 sqrt(2) EI^(1/4) b^(3/4) for the Euler-Bernoulli beam
     expected = 2 * np.sqrt(2) * beam_b.EI**0.25 * beam_b.b**0.75
     assert_allclose(dynamic_stiffness(beam_b, [0.0], model="euler-bernoulli"), expected, rtol=1e-14)
     # EB K_M(0) = 2 EI (mu1 + mu2) = 2 sqrt(2) EI (b/EI)^(1/4)
@@ -186,7 +186,7 @@ def test_bad_stiffness_input(beam_b, bad, match):
 @pytest.mark.parametrize("model", ["timoshenko", "euler-bernoulli"])
 @pytest.mark.parametrize("dof", ["force", "moment"])
 def test_axis_values_are_the_limit_from_the_right_half_plane(b, model, dof, beam_b):
-    # Branch rule (Eq. 30) = limit sigma -> 0+ of the decaying root (THEORY.md);
+    # Branch rule (Eq. 30) = limit sigma -> 0+ of the decaying root (docs/theory.md, branch rule);
     # grid avoids the square-root points omega~1, omega~2 themselves.
     beam = beam_b.with_(b=b)
     w = np.linspace(1.0, 1e5, 20001)

@@ -192,15 +192,14 @@ def cmd_response(a):
     return 0
 
 
-#: build-fmu flag -> FMU parameter (SI units; the native FMU bakes them in)
-_FMU_FLAGS = {"E": "E", "nu": "nu", "I": "I", "A": "A", "rhoA": "rhoA", "kappa": "kappa", "b": "b", "k": "k",
-              "k_phi": "k_phi", "h": "h", "pulse_impulse": "pulse_impulse", "pulse_duration": "pulse_duration",
-              "history_tol": "history_tol", "fit_tol": "fit_tol", "fit_horizon": "fit_horizon"}
+#: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
+_FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
+              "history_tol", "fit_tol", "fit_horizon")
 
 
 def _fmu_params(a) -> dict:
     """The FMU parameters given on the command line (None = the FMU default)."""
-    params = {name: getattr(a, flag) for flag, name in _FMU_FLAGS.items() if getattr(a, flag) is not None}
+    params = {name: getattr(a, name) for name in _FMU_FLAGS if getattr(a, name) is not None}
     if a.model is not None:
         params["model"] = 1 if a.model == "timoshenko" else 2
     if a.order is not None:

@@ -60,7 +60,7 @@ def _typed(parent, typ, unit, **attrs):
     return ET.SubElement(parent, typ, a)
 
 
-def model_description(causality, p, *, native, identifier, guid, parameters, vr_in, vr_out, step, stop) -> str:
+def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop) -> str:
     """The native FMU's modelDescription.xml (parameters fixed at the values ``p``)."""
     from . import __version__
 
@@ -122,7 +122,7 @@ def annotate(xml: str, causality: str) -> str:
     root = ET.fromstring(xml)
     mv = root.find("ModelVariables")
     ins, outs = VARIABLES[causality]
-    units, index = {}, {}
+    units, index = set(), {}
     for i, sv in enumerate(mv.findall("ScalarVariable"), start=1):
         name = sv.get("name")
         index[name] = i
@@ -135,7 +135,7 @@ def annotate(xml: str, causality: str) -> str:
             unit = {**ins, **outs}[name][0]
         if child.tag == "Real" and unit in UNITS:
             child.set("unit", unit)
-            units[unit] = True
+            units.add(unit)
     pos = [i for i, e in enumerate(root) if e.tag in ("CoSimulation", "ModelExchange")][-1] + 1
     root.insert(pos, _unit_definitions(units))
     ms = root.find("ModelStructure")

@@ -17,7 +17,7 @@ from .exceptions import ParameterError
 from .loads import rectangular_pulse
 from .yardstick import exact_response, relative_l2_error
 
-__all__ = ["FIG5_START", "FIG6_START", "simulate", "validate"]
+__all__ = ["FIG5_START", "FIG6_START", "open_slave", "simulate", "validate"]
 
 H = 1e-7
 #: start values that turn the default FMU into the paper's Fig. 5 / Fig. 6 systems
@@ -56,6 +56,25 @@ def fixed_parameters(path) -> dict | None:
 def _applies(fixed, start) -> bool:
     """A case applies to a native FMU only if it was built with the case's values."""
     return fixed is None or all(fixed.get(k) == v for k, v in start.items())
+
+
+def open_slave(path, *, name: str = "inst", start_time: float = 0.0, start_values=None):
+    """An initialised fmpy ``FMU2Slave`` of the FMU at ``path`` and its value
+    references by name, for masters written by hand (tests, benchmarks)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=start_time)
+    s.enterInitializationMode()
+    for k, v in (start_values or {}).items():
+        (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
+    s.exitInitializationMode()
+    return s, vr
 
 
 def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=None, outputs=None):

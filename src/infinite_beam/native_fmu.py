@@ -70,8 +70,6 @@ def _arr(name, values) -> str:
 
 def _frac_data(prefix, D) -> tuple[str, str, int]:
     """C arrays and the initializer of one fast-history operator."""
-    if D.history != "fast":
-        raise ParameterError("the native FMU implements the fast fractional history only (history = 1)")
     text = _arr(prefix + "_Cm", D._C) + _arr(prefix + "_E", D._E) + _arr(prefix + "_rB", D._rB)
     init = (f"{{{D._L}, {float(D.scale)!r}, {float(D._w_local[0])!r}, {prefix}_Cm, {prefix}_E, "
             f"{prefix}_rB}}")
@@ -175,8 +173,8 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
 
     Returns
     -------
-    Path of the FMU. Fit warnings (e.g. a tolerance not met) are re-raised as
-    ``RuntimeWarning``.
+    Path of the FMU. A fit that misses its tolerance warns (``RuntimeWarning``),
+    as the library's fits do.
     """
     import fmpy
 
@@ -205,7 +203,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
             shutil.copy(native_sources_dir() / f, src / f)
         (src / "ib_model.h").write_text(header)
         compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension))
-        xml = model_description(causality, p, native=True, identifier=ident, guid="{" + guid + "}",
+        xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality), vr_in=VR_IN, vr_out=VR_OUT,
                                 step=DEFAULT_STEP, stop=STOP_TIME)
         (root / "modelDescription.xml").write_text(xml)

@@ -2,7 +2,7 @@
 
 Stage "validation reference". The port displacement of the infinite beam with
 a support spring k at the port, under a load F(t) with exact transform F^(s),
-is (THEORY.md, "The exact yardstick")
+is (docs/theory.md, "The exact yardstick")
 
     w(t) = L^{-1} [ F^(s) / (k + K(s)) ],
 

@@ -25,10 +25,10 @@ import zipfile
 from pathlib import Path
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy import read_model_description
 
 from infinite_beam.fmu_build import build_fmu
+from infinite_beam.fmu_validation import open_slave
 from infinite_beam.native_fmu import build_native_fmu, compile_c_host
 
 FIG5 = {"b": 0.0, "k": 5e8, "order": 8}
@@ -60,16 +60,7 @@ int main(int argc, char **argv) {
 
 
 def fmpy_us(path, n, start=None):
-    md = read_model_description(str(path))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="b")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    for k, v in (start or {}).items():
-        (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
-    s.exitInitializationMode()
+    s, vr = open_slave(path, name="b", start_values=start)
     F, w = [vr["F"]], [vr["w"]]
     t0 = time.perf_counter()
     for i in range(n):
