@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import sys
 
-from infinite_beam.paper import reproduce_paper
+from infinite_beam.reproduction.paper import reproduce_paper
 
 
 def main(show_plot: bool = False, out_dir: str = "paper_out") -> dict:

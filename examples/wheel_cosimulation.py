@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 
 from infinite_beam import relative_l2_error, uic60
-from infinite_beam.coupling import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic
-from infinite_beam.fitting import fit_stiffness
-from infinite_beam.fmu_build import build_fmu
+from infinite_beam.wheel import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic
+from infinite_beam.rational import fit_stiffness
+from infinite_beam.fmu.build import build_fmu
 
 STEPS = (1e-6, 2e-6, 5e-6, 1e-5, 2e-5, 5e-5, 1e-4, 2e-4, 5e-4)
 
@@ -75,7 +75,7 @@ def main(show_plot: bool = False, out_dir: str | None = None, *, t_end: float = 
         ax.set_xlabel("communication step dt [s]")
         ax.set_ylabel("relative L2 error of w_rail")
         ax.set_title("Wheel on the rail FMU: co-simulation error (red: unstable)")
-        from infinite_beam.paper import finish
+        from infinite_beam.reproduction.paper import finish
 
         finish(fig, [ax], out / "cosim_error.png")
     return {"rows": rows}

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from infinite_beam.cli import main
-from infinite_beam.paper import TABLE1_PAPER
+from infinite_beam.reproduction.paper import TABLE1_PAPER
 
 
 def test_stiffness_csv(tmp_path, beam_b):

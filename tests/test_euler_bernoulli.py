@@ -13,7 +13,7 @@ from infinite_beam import (
     rectangular_pulse,
     relative_l2_error,
 )
-from infinite_beam.fitting import fit_stiffness
+from infinite_beam.rational import fit_stiffness
 from infinite_beam.fractional import FractionalDerivative, cq_weights, soe_weights
 
 H = 1e-7
@@ -257,7 +257,7 @@ def test_moment_dof_with_bed_tempered_asymptote(beam_b):
     late = ref.t > 2e-5
     assert relative_l2_error(phi[late], ref.w[late]) < 1e-3
     # and the FMU's port model with model = 2 and the defaults initialises
-    from infinite_beam.fmu_port import PortModel
+    from infinite_beam.fmu.port import PortModel
 
     port = PortModel("admittance")
     port.set_parameter("model", 2)

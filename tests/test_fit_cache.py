@@ -6,11 +6,11 @@ import warnings
 import numpy as np
 import pytest
 
-from infinite_beam import fit_cache
-from infinite_beam.fit_cache import cached_fit, export_fit, fit_key
-from infinite_beam.fitting import fit_stiffness
-from infinite_beam.fmu_build import BUNDLED_PARAMETER_SETS, _bundle_fits
-from infinite_beam.fmu_port import PortModel, beam_from, fit_options
+from infinite_beam.rational import cache as fit_cache
+from infinite_beam.rational.cache import cached_fit, export_fit, fit_key
+from infinite_beam.rational import fit_stiffness
+from infinite_beam.fmu.build import BUNDLED_PARAMETER_SETS, _bundle_fits
+from infinite_beam.fmu.port import PortModel, beam_from, fit_options
 
 
 @pytest.fixture(autouse=True)

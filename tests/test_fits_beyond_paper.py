@@ -14,8 +14,8 @@ from infinite_beam import (
     rectangular_pulse,
     relative_l2_error,
 )
-from infinite_beam.fitting import fit_stiffness, impulse_error
-from infinite_beam.paper import TARGETS, target_errors
+from infinite_beam.rational import fit_stiffness, impulse_error
+from infinite_beam.reproduction.paper import TARGETS, target_errors
 
 H = 1e-7
 T_END = 4.5e-3
@@ -199,7 +199,7 @@ def test_crossings_are_the_sign_changes_of_im_k(beam_b, kw):
     # the eigenvalue test finds exactly the sign changes of Im K_fit(i w) of
     # an unconstrained (not passive) fit: Im K vanishes there, and a fine grid
     # between 1 rad/s and 1e6 rad/s changes sign exactly as often
-    from infinite_beam.passivity import crossing_frequencies
+    from infinite_beam.rational.passivity import crossing_frequencies
 
     fit = fit_stiffness(beam_b, passive=False, **kw)
     poles, res = fit.pole_residue

@@ -3,8 +3,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from infinite_beam import ParameterError, asymptotic_stiffness, dynamic_stiffness, fit_paper
-from infinite_beam.fitting import levy
-from infinite_beam.paper import TABLE1_PAPER
+from infinite_beam.rational import levy
+from infinite_beam.reproduction.paper import TABLE1_PAPER
 
 
 def test_table1_coefficients(beam0):

@@ -16,10 +16,10 @@ from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 from infinite_beam import relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
-from infinite_beam.coupling import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic  # noqa: E402
-from infinite_beam.fitting import fit_stiffness  # noqa: E402
-from infinite_beam.fmu_build import build_fmu  # noqa: E402
-from infinite_beam.fmu_validation import FIG5_START, validate  # noqa: E402
+from infinite_beam.wheel import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic  # noqa: E402
+from infinite_beam.rational import fit_stiffness  # noqa: E402
+from infinite_beam.fmu.build import build_fmu  # noqa: E402
+from infinite_beam.fmu.validation import FIG5_START, validate  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -300,7 +300,7 @@ def test_port_short_path_equals_the_general_path():
     # PortModel.do_step has a short path for the common step (python float
     # inputs, one internal step, rotational port at rest); numpy floats take
     # the general path. Both must give the same outputs, bit for bit.
-    from infinite_beam.fmu_port import PortModel
+    from infinite_beam.fmu.port import PortModel
 
     ports = []
     for _ in range(2):

@@ -18,9 +18,9 @@ from fmpy import read_model_description  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
-from infinite_beam.fmu_port import VARIABLES, PortModel  # noqa: E402
-from infinite_beam.fmu_validation import open_slave  # noqa: E402
-from infinite_beam.native_fmu import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
+from infinite_beam.fmu.port import VARIABLES, PortModel  # noqa: E402
+from infinite_beam.fmu.validation import open_slave  # noqa: E402
+from infinite_beam.fmu.native import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
 
 FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
 FIG6 = {**FIG5, "model": 2}
@@ -245,9 +245,9 @@ def test_wheel_on_native_rail_in_libcosim_and_fmpy(tmp_path):
     # of the monolithic library solution (3.0e-3 over 10 ms, README)
     pytest.importorskip("libcosimpy")
     pytest.importorskip("pythonfmu")
-    from infinite_beam.coupling import cosimulate_fmpy, cosimulate_libcosim, monolithic
-    from infinite_beam.fitting import fit_stiffness
-    from infinite_beam.fmu_build import build_fmu
+    from infinite_beam.wheel import cosimulate_fmpy, cosimulate_libcosim, monolithic
+    from infinite_beam.rational import fit_stiffness
+    from infinite_beam.fmu.build import build_fmu
 
     rail = build_native_fmu("admittance", tmp_path / "rail.fmu", params={"order": 8})
     wheel = build_fmu("wheel", tmp_path)

@@ -3,7 +3,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from infinite_beam import FitError, StateSpace, fit_paper, split_continued_fraction
-from infinite_beam.paper import TABLE1_PAPER
+from infinite_beam.reproduction.paper import TABLE1_PAPER
 
 
 def test_table1_splitting(beam0):

@@ -122,14 +122,15 @@ static double history_term(const ib_dof_data *d, const ib_dof_state *s) {
     return out;
 }
 
-/* x_n = xp + G1 w_n with w linear over the step; returns C . xp */
+/* x_n = xp + G1 w_n with w linear over the step, xp = Phi x + (G0 - G1) w_{n-1}
+   (the G0 slot of an Euler-Bernoulli DOF holds G0 - G1, as the library's kernel); returns C . xp */
 static double rational_pred(const ib_dof_data *d, const ib_dof_state *s, double *xp) {
     const double w0 = s->wh1;
     double v = 0.0;
     for (int i = 0; i < d->n; ++i) {
         double a = 0.0;
         for (int j = 0; j < d->n; ++j) a += d->Phi[i * d->n + j] * s->z[j];
-        xp[i] = a + d->G0[i] * w0 - d->G1[i] * w0;
+        xp[i] = a + d->G0[i] * w0;
     }
     for (int i = 0; i < d->n; ++i) v += d->C[i] * xp[i];
     return v;

@@ -1,14 +1,18 @@
 """infinite-beam: infinite beams on a Winkler bed as absorbing time-domain boundaries.
 
-Pipeline (one module per stage): ``beam`` (data) -> ``stiffness`` (exact
-dynamic stiffness) -> ``fitting`` (rational fit) -> ``realization``
-(continued-fraction splitting, state space) -> ``stepping`` (exact
-discretisation) -> ``boundary`` (time-stepped ports); ``loads`` and
-``yardstick`` give the exact transient reference; ``paper`` reproduces
-Ruge & Birk (2007); ``cli`` is the command line.
+The pipeline, as the tree shows it: ``beam`` (data) -> ``stiffness`` (exact
+dynamic stiffness) -> ``rational/`` (the fitted rational model: fits,
+passivity, forms, cache) -> ``realization`` (the paper's continued-fraction
+splitting) -> ``stepping`` (exact discretisation) and ``fractional``
+(convolution quadrature) -> ``ports/`` (time-stepped boundaries) ->
+``fmu/`` (FMU port model, slaves, native export, validation).
+``reference/`` holds the loads and the exact yardstick, ``reproduction/``
+the paper's results, ``wheel`` a wheel on a contact spring (the coupling
+partner of the examples), ``checks`` the input checks and unit labels,
+``cli`` the command line. docs/ has the theory and the design.
 """
 from .beam import Beam, uic60
-from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
+from .ports import EulerBernoulliBoundary, TimoshenkoBoundary
 from .exceptions import (
     BeamParameterError,
     FitError,
@@ -16,9 +20,10 @@ from .exceptions import (
     InputError,
     ParameterError,
 )
-from .fitting import RationalFit, compliance_error, default_grid, fit_paper, fit_stiffness, impulse_error
-from .loads import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
-from .realization import Splitting, StateSpace, split_continued_fraction
+from .rational import PoleResidue, RationalFit, compliance_error, default_grid, fit_paper, fit_stiffness, impulse_error
+from .reference.loads import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
+from .rational.forms import StateSpace
+from .realization import Splitting, split_continued_fraction
 from .stepping import ExactDiscretization, discretize
 from .stiffness import (
     asymptotic_coefficient,
@@ -26,9 +31,55 @@ from .stiffness import (
     dynamic_stiffness,
     stiffness_laplace,
 )
-from .yardstick import Response, exact_response, inverse_response, relative_l2_error
+from .reference.yardstick import Response, exact_response, inverse_response, relative_l2_error
 
 __version__ = "0.1.0"
+
+# the module paths before the package layout (0.1.0 development); importing
+# one warns and gives the new module
+_MOVED = {
+    "fitting": "rational", "vector_fitting": "rational.vector_fitting", "passivity": "rational.passivity",
+    "fit_cache": "rational.cache", "boundary": "ports", "loads": "reference.loads",
+    "yardstick": "reference.yardstick", "fmu_port": "fmu.port", "fmu_slave": "fmu.slave",
+    "fmu_description": "fmu.description", "fmu_build": "fmu.build", "native_fmu": "fmu.native",
+    "fmu_validation": "fmu.validation", "paper": "reproduction.paper", "coupling": "wheel",
+}
+
+
+class _MovedFinder:
+    """Import hook for the old module paths in ``_MOVED``."""
+
+    @staticmethod
+    def find_spec(fullname, path=None, target=None):
+        import importlib.util
+
+        prefix = __name__ + "."
+        if not fullname.startswith(prefix) or fullname[len(prefix):] not in _MOVED:
+            return None
+        return importlib.util.spec_from_loader(fullname, _MovedFinder)
+
+    @staticmethod
+    def create_module(spec):
+        import importlib
+        import warnings
+
+        new = f"{__name__}.{_MOVED[spec.name.rsplit('.', 1)[1]]}"
+        warnings.warn(f"{spec.name} is deprecated: use {new}", DeprecationWarning, stacklevel=2)
+        return importlib.import_module(new)
+
+    @staticmethod
+    def exec_module(module):
+        pass
+
+
+def _install_moved_finder():
+    import sys
+
+    if not any(isinstance(f, type) and f.__name__ == "_MovedFinder" for f in sys.meta_path):
+        sys.meta_path.append(_MovedFinder)
+
+
+_install_moved_finder()
 
 __all__ = [
     "Beam",
@@ -41,6 +92,7 @@ __all__ = [
     "InputError",
     "ParameterError",
     "RationalFit",
+    "PoleResidue",
     "fit_paper",
     "fit_stiffness",
     "compliance_error",

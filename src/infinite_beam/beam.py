@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from .exceptions import BeamParameterError, check_real
+from .checks import check_real
+from .exceptions import BeamParameterError
 
 __all__ = ["Beam", "uic60"]
 

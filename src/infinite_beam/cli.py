@@ -13,9 +13,10 @@ import numpy as np
 
 from .beam import Beam, uic60
 from .exceptions import InfiniteBeamError, ParameterError
-from .fitting import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
+from .rational import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
 from .realization import split_continued_fraction
-from .stiffness import MODELS, dynamic_stiffness
+from .checks import MODELS
+from .stiffness import dynamic_stiffness
 
 __all__ = ["main", "build_parser"]
 
@@ -160,9 +161,9 @@ def cmd_fit(a):
 
 
 def cmd_response(a):
-    from .boundary import TimoshenkoBoundary
-    from .loads import rectangular_pulse
-    from .yardstick import exact_response
+    from .ports import TimoshenkoBoundary
+    from .reference.loads import rectangular_pulse
+    from .reference.yardstick import exact_response
 
     beam = _beam(a)
     unit = "N" if a.dof == "force" else "N m"
@@ -173,7 +174,7 @@ def cmd_response(a):
         _write_csv(a.out, ["t", col], [r.t, r.w])
         return 0
     if a.model == "euler-bernoulli":
-        from .boundary import EulerBernoulliBoundary
+        from .ports import EulerBernoulliBoundary
 
         fit = _make_fit(a, beam, spring=a.spring, h=a.dt) if beam.b > 0 else None
         bd = EulerBernoulliBoundary(beam, h=a.dt, dof=a.dof, spring=a.spring, scheme=a.scheme,
@@ -214,7 +215,7 @@ def cmd_build_fmu(a):
 
     params = _fmu_params(a)
     if a.native:
-        from .native_fmu import build_native_fmu
+        from .fmu.native import build_native_fmu
 
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
@@ -226,7 +227,7 @@ def cmd_build_fmu(a):
             raise ParameterError(
                 f"parameter flags ({', '.join('--' + k.replace('_', '-') for k in params)}) are for --native "
                 "builds; the pythonfmu FMU takes every parameter at initialisation (start values)")
-        from .fmu_build import build_fmu
+        from .fmu.build import build_fmu
 
         path = build_fmu(a.causality, a.out)
     print(path)
@@ -234,7 +235,7 @@ def cmd_build_fmu(a):
 
 
 def cmd_validate_fmu(a):
-    from .fmu_validation import validate
+    from .fmu.validation import validate
 
     problems, rows = validate(a.path)
     if rows:
@@ -250,14 +251,14 @@ def cmd_validate_fmu(a):
 def cmd_demo(a):
     from pathlib import Path
 
-    from .fmu_build import build_fmu
-    from .fmu_validation import validate
+    from .fmu.build import build_fmu
+    from .fmu.validation import validate
 
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     n_problems = 0
     results = {}
-    from .native_fmu import build_native_fmu, compile_c_host, run_in_c_host
+    from .fmu.native import build_native_fmu, compile_c_host, run_in_c_host
 
     fig5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
     builds = [(f"pythonfmu {c}", c, lambda c=c: build_fmu(c)) for c in ("admittance", "impedance")]
@@ -279,8 +280,8 @@ def cmd_demo(a):
         n_problems += len(problems)
     print("running the native Fig. 5 FMU in a C host process without Python (fmu/native/fmu_host.c)")
     host = compile_c_host(out / "fmu_host")
-    from .loads import rectangular_pulse
-    from .yardstick import exact_response, relative_l2_error
+    from .reference.loads import rectangular_pulse
+    from .reference.yardstick import exact_response, relative_l2_error
 
     rows = run_in_c_host(host, out / "InfiniteBeamNativeFig5.fmu", dt=1e-7, n_steps=45000)
     ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=4.5e-3, dt=1e-7)
@@ -304,7 +305,7 @@ def cmd_demo(a):
             ax.set_xlabel("time t [ms]")
             ax.set_ylabel("w(0, t) [10⁻⁶ m]")
             ax.set_title(f"InfiniteBeam.fmu, {r['case']}")
-        from .paper import finish
+        from .reproduction.paper import finish
 
         finish(fig, axs, out / "demo_fmu.png")
         print(f"plot: {out / 'demo_fmu.png'}")
@@ -313,7 +314,7 @@ def cmd_demo(a):
 
 
 def cmd_paper(a):
-    from .paper import reproduce_paper
+    from .reproduction.paper import reproduce_paper
 
     reproduce_paper(a.out, plots=not a.no_plots)
     return 0

@@ -44,7 +44,8 @@ import math
 import numpy as np
 from scipy.special import gamma
 
-from .exceptions import InputError, ParameterError, check_real
+from .checks import check_real
+from .exceptions import InputError, ParameterError
 
 __all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "FractionalDerivative"]
 

@@ -1,4 +1,4 @@
-"""Realisation of a rational fit: the paper's algebraic splitting and state space.
+"""Realisation of a rational fit by the paper's algebraic splitting (continued fraction).
 
 Stage 4 of the pipeline.
 
@@ -21,10 +21,9 @@ B = diag(d, S1^(0), ..., S1^(M-1)).
 The internal variables alternate in kind: v1, v3, ... are forces (S^(0),
 S^(2), ... are compliances), v2, v4, ... are displacements.
 
-State space: the strictly proper part P/Q as x' = A x + B u, y = C x + D u
-(D = 0), either from the splitting (``StateSpace.from_splitting``) or directly
-from the coefficients (``StateSpace.from_rational``, a real block-diagonal
-pole/residue form). Both realise the same transfer function.
+The splitting's state-space form is ``rational.StateSpace.from_splitting``;
+the same transfer function realised from the poles and residues is
+``RationalFit.state_space()``.
 """
 from __future__ import annotations
 
@@ -34,6 +33,9 @@ import numpy as np
 from .exceptions import FitError
 
 __all__ = ["Splitting", "split_continued_fraction", "StateSpace"]
+
+# the state space lives with the other forms of a rational function
+from .rational.forms import StateSpace  # noqa: E402
 
 
 @dataclass(frozen=True)
@@ -150,110 +152,3 @@ def split_continued_fraction(P, Q, *, rtol: float = 1e-9) -> Splitting:
             raise FitError(f"continued-fraction splitting ends early at step {j}: zero remainder")
     S1 = S1 / w0
     return Splitting(S0=S0, S1=S1)
-
-
-@dataclass(frozen=True)
-class StateSpace:
-    """Strictly proper LTI system x' = A x + B u, y = C x + D u.
-
-    Shapes: A (n, n), B (n, 1), C (1, n), D (1, 1). Here u is the port
-    displacement w [m] (or rotation) and y = v1 = (P/Q) u [N] (or [N m]).
-    """
-
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
-
-    @property
-    def order(self) -> int:
-        return self.A.shape[0]
-
-    @property
-    def poles(self) -> np.ndarray:
-        return np.linalg.eigvals(self.A)
-
-    def transfer(self, s) -> np.ndarray:
-        """C (sI - A)^{-1} B + D evaluated at complex s, shape like s."""
-        s = np.atleast_1d(np.asarray(s, dtype=complex))
-        n = self.order
-        eye = np.eye(n)
-        out = np.empty(s.shape, dtype=complex)
-        for i, si in enumerate(s.flat):
-            out.flat[i] = (self.C @ np.linalg.solve(si * eye - self.A, self.B))[0, 0] + self.D[0, 0]
-        return out
-
-    @classmethod
-    def from_splitting(cls, splitting: Splitting) -> "StateSpace":
-        """Rows 1..M of Eq. (59) solved for v': B_s v' = -A_s v + e1 w."""
-        A_full, B_full = splitting.matrices()
-        As = A_full[1:, 1:]
-        bs = np.diag(B_full)[1:]
-        if np.any(bs == 0):
-            raise FitError("a coefficient S1^(j) is zero: the splitting has no state-space form")
-        A = -As / bs[:, None]
-        B = (A_full[1:, :1]) * -1.0 / bs[:, None]
-        C = np.zeros((1, len(bs)))
-        C[0, 0] = 1.0
-        return cls(A=A, B=B, C=C, D=np.zeros((1, 1)))
-
-    @classmethod
-    def from_rational(cls, P, Q) -> "StateSpace":
-        """Real modal realisation of P/Q via the roots of Q (Newton-polished).
-
-        Raises
-        ------
-        FitError
-            If Q has (numerically) repeated roots, where residues do not exist.
-        """
-        from .vector_fitting import rational_to_pole_residue
-
-        poles, res = rational_to_pole_residue(np.asarray(P, dtype=float), np.asarray(Q, dtype=float))
-        scale = np.max(np.abs(poles)) if poles.size else 1.0
-        sep = min((abs(p - q) for i, p in enumerate(poles) for q in poles[i + 1:]), default=np.inf)
-        if sep <= 1e-8 * scale:
-            raise FitError("the denominator has repeated roots: no pole/residue realisation")
-        return cls.from_pole_residue(poles, res)
-
-    @classmethod
-    def from_pole_residue(cls, poles, residues) -> "StateSpace":
-        """Real modal (block-diagonal) realisation of sum r / (s - p).
-
-        Each real pole p with residue r gives x' = p x + u, y = r x; each
-        complex pair a +- ib with residue r (of a + ib) gives the block
-        [[a, b], [-b, a]], B = [1, 0], C = [2 Re r, 2 Im r]. Poles that
-        (nearly) coincide are fine here: every term is its own block (poles
-        clustered toward a branch point at omega~1 came within 1e-8 max|p|
-        of each other in an Euler-Bernoulli moment fit with the plain
-        asymptote, M = 32).
-        """
-        poles = np.asarray(poles, dtype=complex)
-        res = np.asarray(residues, dtype=complex)
-        scale = np.max(np.abs(poles)) if poles.size else 1.0
-        n = len(poles)
-        A = np.zeros((n, n))
-        B = np.zeros((n, 1))
-        C = np.zeros((1, n))
-        tol = 1e-9 * scale
-        used = np.zeros(n, dtype=bool)
-        i = 0
-        for j in np.argsort(-np.abs(poles.imag)):
-            if used[j]:
-                continue
-            p, r = poles[j], res[j]
-            used[j] = True
-            if abs(p.imag) <= tol:
-                A[i, i] = p.real
-                B[i, 0] = 1.0
-                C[0, i] = r.real
-                i += 1
-                continue
-            free = np.where(~used)[0]
-            used[free[np.argmin(np.abs(poles[free] - np.conj(p)))]] = True
-            if p.imag < 0:
-                p, r = np.conj(p), np.conj(r)
-            A[i:i + 2, i:i + 2] = [[p.real, p.imag], [-p.imag, p.real]]
-            B[i, 0] = 1.0
-            C[0, i], C[0, i + 1] = 2 * r.real, 2 * r.imag
-            i += 2
-        return cls(A=A, B=B, C=C, D=np.zeros((1, 1)))

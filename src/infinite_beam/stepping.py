@@ -19,7 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .exceptions import InputError, check_real
+from .checks import check_real
+from .exceptions import InputError
 
 __all__ = ["ExactDiscretization", "discretize"]
 

@@ -26,7 +26,8 @@ from __future__ import annotations
 import numpy as np
 
 from .beam import Beam
-from .exceptions import ParameterError, check_finite_array
+from .checks import DOFS, MODELS, check_dof, check_finite_array, check_model
+from .exceptions import ParameterError
 
 __all__ = [
     "MODELS",
@@ -39,36 +40,6 @@ __all__ = [
     "asymptotic_exponent",
     "asymptotic_stiffness",
 ]
-
-MODELS = ("timoshenko", "euler-bernoulli")
-DOFS = ("force", "moment")
-_MODEL_ALIASES = {
-    "timoshenko": "timoshenko",
-    "t": "timoshenko",
-    "euler-bernoulli": "euler-bernoulli",
-    "euler_bernoulli": "euler-bernoulli",
-    "eb": "euler-bernoulli",
-}
-_DOF_ALIASES = {"force": "force", "f": "force", "vertical": "force", "moment": "moment",
-                "m": "moment", "rotation": "moment"}
-
-
-def check_model(model) -> str:
-    """Return the canonical model name or raise ParameterError."""
-    key = str(model).strip().lower() if isinstance(model, str) else None
-    if key not in _MODEL_ALIASES:
-        raise ParameterError(f"model must be one of {MODELS}; received {model!r}")
-    return _MODEL_ALIASES[key]
-
-
-def check_dof(dof) -> str:
-    """Return the canonical degree-of-freedom name or raise ParameterError."""
-    key = str(dof).strip().lower() if isinstance(dof, str) else None
-    if key not in _DOF_ALIASES:
-        raise ParameterError(
-            f"dof must be one of {DOFS} (force: F/w, moment: M/phi); received {dof!r}"
-        )
-    return _DOF_ALIASES[key]
 
 
 def _branch_sqrt(lam: np.ndarray, on_axis: np.ndarray, direction=1.0) -> np.ndarray:

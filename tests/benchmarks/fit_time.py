@@ -13,8 +13,8 @@ import time
 import warnings
 
 from infinite_beam import fit_paper, uic60
-from infinite_beam.fitting import fit_stiffness
-from infinite_beam.paper import TARGETS
+from infinite_beam.rational import fit_stiffness
+from infinite_beam.reproduction.paper import TARGETS
 
 GOAL = 0.5
 

@@ -28,7 +28,7 @@ from pathlib import Path
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from infinite_beam.fmu_build import build_fmu
+from infinite_beam.fmu.build import build_fmu
 
 TRIVIAL = '''
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real

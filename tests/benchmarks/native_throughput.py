@@ -27,9 +27,9 @@ from pathlib import Path
 import numpy as np
 from fmpy import read_model_description
 
-from infinite_beam.fmu_build import build_fmu
-from infinite_beam.fmu_validation import open_slave
-from infinite_beam.native_fmu import build_native_fmu, compile_c_host
+from infinite_beam.fmu.build import build_fmu
+from infinite_beam.fmu.validation import open_slave
+from infinite_beam.fmu.native import build_native_fmu, compile_c_host
 
 FIG5 = {"b": 0.0, "k": 5e8, "order": 8}
 REPEATS = 3

@@ -9,7 +9,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from .exceptions import ParameterError
+from ..exceptions import ParameterError
 
 __all__ = ["FMU_NAMES", "fmu_dir", "build_fmu", "BUNDLED_PARAMETER_SETS"]
 
@@ -30,12 +30,13 @@ FMU_NAMES = {
 def fmu_dir() -> Path:
     """The FMU sources: ``fmu/`` of the source tree, or the copy an installed
     wheel carries (``infinite_beam/_fmu``)."""
-    here = Path(__file__).resolve().parent
-    for d in (here.parents[1] / "fmu", here / "_fmu"):
+    package = Path(__file__).resolve().parents[1]  # infinite_beam
+    tree, wheel = package.parents[1] / "fmu", package / "_fmu"
+    for d in (tree, wheel):
         if (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "infinite_beam.c").is_file():
             return d
-    raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not in {here.parents[1] / 'fmu'} "
-                         f"or {here / '_fmu'}: reinstall infinite-beam")
+    raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not in {tree} "
+                         f"or {wheel}: reinstall infinite-beam")
 
 
 def build_fmu(causality: str = "admittance", out=None) -> Path:
@@ -64,7 +65,7 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
     if out.suffix != ".fmu":
         out = out / f"{name}.fmu"
     out.parent.mkdir(parents=True, exist_ok=True)
-    package = Path(__file__).resolve().parent
+    package = Path(__file__).resolve().parents[1]  # the infinite_beam package, bundled whole
     with tempfile.TemporaryDirectory() as tmp:
         files = [package, src / "resources" / "requirements.txt"]
         if causality != "wheel":
@@ -88,7 +89,7 @@ def _annotate(path: Path, causality: str) -> None:
     import shutil
     import zipfile
 
-    from .fmu_description import annotate
+    from .description import annotate
 
     tmp = path.with_suffix(".tmp")
     with zipfile.ZipFile(path) as zin, zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zout:
@@ -102,8 +103,8 @@ def _annotate(path: Path, causality: str) -> None:
 
 def _bundle_fits(directory: Path) -> None:
     """Write the fits of ``BUNDLED_PARAMETER_SETS`` (both DOFs) into directory."""
-    from .fit_cache import export_fit
-    from .fmu_port import PortModel, beam_from, fit_options
+    from ..rational.cache import export_fit
+    from .port import PortModel, beam_from, fit_options
 
     for changes in BUNDLED_PARAMETER_SETS:
         port = PortModel("admittance")

@@ -22,9 +22,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .exceptions import ParameterError
-from .fmu_description import model_description
-from .fmu_port import DEFAULT_STEP, PARAMETERS, VARIABLES, PortModel, build_boundaries
+from ..ports import TimoshenkoBoundary
+
+from ..exceptions import ParameterError
+from .description import model_description
+from .port import DEFAULT_STEP, PARAMETERS, VARIABLES, PortModel, build_boundaries
 
 __all__ = ["NATIVE_NAMES", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
 
@@ -37,7 +39,7 @@ STOP_TIME = 4.5e-3
 
 def native_sources_dir() -> Path:
     """The fixed C sources (``ib_types.h``, ``infinite_beam.c``)."""
-    from .fmu_build import fmu_dir
+    from .build import fmu_dir
 
     return fmu_dir() / "native"
 
@@ -78,26 +80,22 @@ def _frac_data(prefix, D) -> tuple[str, str, int]:
 
 def _dof_data(name, bd, causality) -> tuple[str, str, int, int]:
     """C arrays and the ib_dof_data initializer of one boundary object."""
-    from .boundary import TimoshenkoBoundary
-
     zero = "{0, 0.0, 0.0, 0, 0, 0}"
     if isinstance(bd, TimoshenkoBoundary):
         if causality == "admittance":
-            text = _arr(name + "_Mzoh", bd._M_zoh)
+            text = _arr(name + "_Mzoh", bd.held_input_kernel)
             init = (f"{{IB_TIM_ADM, {bd.n_states}, {name}_Mzoh, 0, 0, 0, 0, {bd.d!r}, {bd.spring!r}, "
                     f"0.0, 0.0, 0.0, 0, {bd.h!r}, {zero}, 0, 0.0, 0.0, 0.0, 0.0, {zero}}}")
             return text, init, bd.n_states, 1
-        n = bd._Phi.shape[0]
-        text = (_arr(name + "_Phi", bd._Phi) + _arr(name + "_G0", bd._G0) + _arr(name + "_G1", bd._G1)
-                + _arr(name + "_C", bd._C))
+        n = bd.n_states
+        text = "".join(_arr(name + suffix, a) for suffix, a in zip(("_Phi", "_G0", "_G1", "_C"), bd.matrices))
         init = (f"{{IB_TIM_IMP, {n}, 0, {name}_Phi, {name}_G0, {name}_G1, {name}_C, {bd.d!r}, {bd.spring!r}, "
                 f"0.0, 0.0, 0.0, 0, {bd.h!r}, {zero}, 0, 0.0, 0.0, 0.0, 0.0, {zero}}}")
         return text, init, n, 1
     n = bd.n_states
     text = ""
-    if n:
-        text = (_arr(name + "_Phi", bd._Phi) + _arr(name + "_G0", bd._G0) + _arr(name + "_G1", bd._G1)
-                + _arr(name + "_C", bd._C))
+    if n:  # the G0 slot holds G0 - G1 (the kernel's column)
+        text = "".join(_arr(name + suffix, a) for suffix, a in zip(("_Phi", "_G0", "_G1", "_C"), bd.matrices))
     rat = f"{name}_Phi, {name}_G0, {name}_G1, {name}_C" if n else "0, 0, 0, 0"
     D = bd._D
     t, Dinit, nf = _frac_data(name + "_D", D)
@@ -217,7 +215,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
 
 def _target(out, ident) -> Path:
     if out is None:
-        from .fmu_build import fmu_dir
+        from .build import fmu_dir
 
         try:
             return fmu_dir() / "dist" / f"{ident}.fmu"

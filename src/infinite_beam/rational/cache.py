@@ -1,6 +1,6 @@
 """A cache of default fits, so that an FMU initialises in well under a second.
 
-Stage "FMU slave" of the pipeline (support). ``fit_stiffness`` with
+Used by the FMUs (``fmu.parameters``). ``fit_stiffness`` with
 ``order="auto"`` takes 0.3-3 s (the moment DOF needs M ~ 25-32). The result
 depends only on the beam, the fit options and the fitting code, so it is
 stored as JSON under a key that hashes all three:
@@ -28,20 +28,27 @@ from pathlib import Path
 
 import numpy as np
 
-from .beam import Beam
-from .fitting import RationalFit, fit_stiffness
+from ..beam import Beam
+from .model import RationalFit
+from .search import fit_stiffness
 
 __all__ = ["cached_fit", "export_fit", "user_cache_dir", "bundled_cache_dir", "fit_key"]
 
-_SOURCES = ("beam.py", "stiffness.py", "fitting.py", "vector_fitting.py", "passivity.py", "fit_cache.py")
 _MEMO: dict = {}
+
+
+def _sources() -> list:
+    """Every source a fit depends on: the beam, the stiffness, the checks and
+    the whole ``rational`` package (found, not listed, so a new module counts)."""
+    here = Path(__file__).resolve().parent
+    top = here.parent
+    return [top / "beam.py", top / "stiffness.py", top / "checks.py"] + sorted(here.glob("*.py"))
 
 
 def _code_hash() -> str:
     h = hashlib.sha256()
-    here = Path(__file__).resolve().parent
-    for name in _SOURCES:
-        h.update((here / name).read_bytes())
+    for path in _sources():
+        h.update(path.name.encode() + b"\0" + path.read_bytes())
     return h.hexdigest()
 
 
@@ -61,7 +68,7 @@ def user_cache_dir() -> Path:
 def bundled_cache_dir() -> Path:
     """``resources/fit_cache`` next to the bundled package inside an FMU (it
     does not exist in a source tree)."""
-    return Path(__file__).resolve().parents[1] / "fit_cache"
+    return Path(__file__).resolve().parents[2] / "fit_cache"  # resources/infinite_beam/rational/cache.py
 
 
 def _plain(v):

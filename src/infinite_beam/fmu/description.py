@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from .fmu_port import PARAMETERS, VARIABLES
+from .port import PARAMETERS, VARIABLES
 
 __all__ = ["UNITS", "model_description", "annotate", "dependencies"]
 
@@ -62,7 +62,7 @@ def _typed(parent, typ, unit, **attrs):
 
 def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop) -> str:
     """The native FMU's modelDescription.xml (parameters fixed at the values ``p``)."""
-    from . import __version__
+    from .. import __version__
 
     ins, outs = VARIABLES[causality]
     root = ET.Element("fmiModelDescription", fmiVersion="2.0", modelName=identifier, guid=guid,

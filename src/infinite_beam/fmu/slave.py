@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pythonfmu import DefaultExperiment, Fmi2Slave
 
-from .fmu_port import DEFAULT_STEP, PortModel, SlaveShell
+from .port import DEFAULT_STEP, PortModel, SlaveShell
 
 __all__ = ["PortSlave", "pin_module_globals"]
 

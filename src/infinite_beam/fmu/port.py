@@ -35,8 +35,9 @@ import math
 
 import numpy as np
 
-from .beam import Beam, uic60
-from .exceptions import InputError, ParameterError, check_real
+from ..beam import Beam, uic60
+from ..checks import check_real
+from ..exceptions import InputError, ParameterError
 
 __all__ = ["PortModel", "PARAMETERS", "VARIABLES", "SlaveShell"]
 
@@ -178,7 +179,7 @@ class PortModel:
     def initialize(self, start_time: float = 0.0) -> None:
         """Validate the parameters and build the boundaries (fits included);
         the run starts at ``start_time`` [s] (any finite value)."""
-        from .loads import rectangular_pulse
+        from ..reference.loads import rectangular_pulse
 
         start_time = check_real("start time", start_time, "s")
         p = self.validated()
@@ -405,9 +406,9 @@ def build_boundaries(p: dict, causality: str) -> dict:
     """The two port boundaries ("force", "moment") of validated parameters
     ``p``: the one place where FMU parameters become library objects (the
     pythonfmu FMU steps them, the native FMU exports their matrices)."""
-    from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-    from .fit_cache import cached_fit
-    from .fitting import fit_paper
+    from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+    from ..rational.cache import cached_fit
+    from ..rational import fit_paper
 
     beam = beam_from(p)
     model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"

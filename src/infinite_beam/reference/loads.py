@@ -19,7 +19,8 @@ import numpy as np
 import scipy.signal
 from scipy.special import erfcx, gamma, gammainc
 
-from .exceptions import ParameterError, check_finite_array, check_real
+from ..checks import check_finite_array, check_real
+from ..exceptions import ParameterError
 
 __all__ = ["Load", "rectangular_pulse", "sampled_load", "raised_cosine_pulse"]
 

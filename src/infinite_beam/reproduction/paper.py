@@ -13,13 +13,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .beam import uic60
-from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-from .fitting import compliance_error, fit_paper, fit_stiffness, impulse_error
-from .loads import rectangular_pulse
-from .realization import split_continued_fraction
-from .stiffness import asymptotic_stiffness, dynamic_stiffness
-from .yardstick import exact_response, relative_l2_error
+from ..beam import uic60
+from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..rational import compliance_error, fit_paper, fit_stiffness, impulse_error
+from ..reference.loads import rectangular_pulse
+from ..realization import split_continued_fraction
+from ..stiffness import asymptotic_stiffness, dynamic_stiffness
+from ..reference.yardstick import exact_response, relative_l2_error
 
 __all__ = ["TABLE1_PAPER", "TARGETS", "table1", "fig5_responses", "fig6_responses", "fit_comparison",
            "target_errors", "reproduce_paper"]

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .beam import uic60
-from .exceptions import ParameterError
-from .loads import rectangular_pulse
-from .yardstick import exact_response, relative_l2_error
+from ..beam import uic60
+from ..exceptions import ParameterError
+from ..reference.loads import rectangular_pulse
+from ..reference.yardstick import exact_response, relative_l2_error
 
 __all__ = ["FIG5_START", "FIG6_START", "open_slave", "simulate", "validate"]
 
@@ -86,8 +86,8 @@ def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=No
 
 
 def _library_admittance(model, t_end):
-    from .boundary import EulerBernoulliBoundary, TimoshenkoBoundary
-    from .fitting import fit_stiffness
+    from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+    from ..rational import fit_stiffness
 
     beam = uic60(b=0.0)
     load = rectangular_pulse(1.0, 1e-6)
@@ -151,10 +151,10 @@ def validate(path, *, progress=print) -> tuple[list, list]:
             if err > 1e-3:
                 problems.append(f"{name}: error against the yardstick {err:.3g} > 1e-3")
     else:
-        from .boundary import TimoshenkoBoundary
-        from .fitting import fit_stiffness
+        from ..ports import TimoshenkoBoundary
+        from ..rational import fit_stiffness
 
-        from .loads import raised_cosine_pulse
+        from ..reference.loads import raised_cosine_pulse
 
         t_end = 4.5e-3
         progress("simulating the Fig. 5 system (b = 0, k = 5e8) through the impedance FMU, driven by the "

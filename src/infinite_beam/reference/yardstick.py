@@ -29,8 +29,9 @@ from typing import Callable
 
 import numpy as np
 
-from .beam import Beam
-from .exceptions import ParameterError, check_real
+from ..beam import Beam
+from ..checks import check_real
+from ..exceptions import ParameterError
 from .loads import (
     Load,
     first_order_kernels,
@@ -38,7 +39,8 @@ from .loads import (
     half_order_kernels,
     shifted_fractional_kernels,
 )
-from .stiffness import asymptotic_coefficient, asymptotic_exponent, check_dof, check_model, stiffness_laplace
+from ..checks import check_dof, check_model
+from ..stiffness import asymptotic_coefficient, asymptotic_exponent, stiffness_laplace
 
 __all__ = ["Response", "exact_response", "inverse_response", "relative_l2_error"]
 

@@ -24,7 +24,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .exceptions import InputError, check_real
+from .checks import check_real
+from .exceptions import InputError
 from .stepping import discretize
 
 __all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled", "cosimulate_fmpy",
@@ -131,9 +132,9 @@ def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> 
 def exact_coupled(beam, *, spring: float = 0.0, t_end: float, dt: float, **wheel):
     """Exact rail displacement under the wheel for the force excitation
     (z_amp = 0), from the exact stiffness: w = F_ext^ / K_eff."""
-    from .loads import rectangular_pulse
+    from .reference.loads import rectangular_pulse
     from .stiffness import asymptotic_coefficient, stiffness_laplace
-    from .yardstick import inverse_response
+    from .reference.yardstick import inverse_response
 
     wc = WheelContact(**wheel)
     p = wc.p

@@ -1,0 +1,61 @@
+"""Frequency grids of the fits and their quadrature weights [rad/s]."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..beam import Beam
+from ..checks import check_model
+from ..exceptions import ParameterError
+
+__all__ = ["frequency_grid", "default_grid", "line_quadrature"]
+
+
+def frequency_grid(omega_end: float, omega_step: float) -> np.ndarray:
+    """The paper's grid w_j = j dw, j = 1 .. round(w_end / dw) [rad/s]."""
+    n = int(round(omega_end / omega_step))
+    if n < 1:
+        raise ParameterError(
+            f"omega_end / omega_step must be >= 1; received {omega_end!r} / {omega_step!r}"
+        )
+    return omega_step * np.arange(1, n + 1, dtype=float)
+
+
+def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = None,
+                 horizon: float = 0.01, points_per_decade: int = 100) -> np.ndarray:
+    """Fit grid chosen from the beam, the time step and the horizon [rad/s].
+
+    Logarithmic from w_lo to w_hi = min(10 omega~2, pi / h), plus points
+    clustered (log distance 1e-6 .. 0.5 relative) on both sides of the
+    square-root points omega~1 (b > 0) and omega~2 (Timoshenko), where K
+    changes fastest. w_lo = min(1e-3 omega~2, 0.05 omega~1) for the
+    Timoshenko beam with b > 0 (K is regular at w = 0); otherwise, where the
+    fitted part behaves like a fractional power of w down to w = 0 (K itself
+    for b = 0; K - c s^nu of the Euler-Bernoulli beam for any b),
+    w_lo = min(1e-3 omega~2, 0.01 / horizon), so that the slowest part of the
+    response within the horizon [s] is in the grid (measured: Timoshenko
+    moment DOF, b = 0, M = 24: time-domain error 6.7e-4 instead of 1.2e-3
+    with 46 rad/s; Euler-Bernoulli moment DOF, b = 4.375e6, plain asymptote,
+    M = 32: impulse error 7.0e-3 instead of 1.9e-2 with 13.5 rad/s).
+    """
+    w2 = beam.omega2
+    w_lo = min(1e-3 * w2, 0.01 / horizon)
+    if beam.b > 0 and check_model(model) == "timoshenko":
+        w_lo = min(1e-3 * w2, 0.05 * beam.omega1)
+    w_hi = 10.0 * w2
+    if h is not None:
+        w_hi = min(w_hi, np.pi / h)
+    n = max(int(round(points_per_decade * np.log10(w_hi / w_lo))), 10)
+    pts = [np.logspace(np.log10(w_lo), np.log10(w_hi), n)]
+    offs = np.logspace(-6, np.log10(0.5), 40)
+    centres = ([beam.omega1] if beam.b > 0 else []) + ([w2] if check_model(model) == "timoshenko" else [])
+    for wc in centres:
+        pts += [wc * (1 - offs), wc * (1 + offs)]
+    w = np.unique(np.concatenate(pts))
+    return w[(w >= w_lo) & (w <= w_hi)]
+
+
+def line_quadrature(omega):
+    """sqrt of trapezoidal weights on [0] + omega [rad/s]."""
+    wl = np.concatenate([[0.0], np.asarray(omega, dtype=float)])
+    dw = np.diff(wl)
+    return wl, np.sqrt(0.5 * (np.concatenate([dw, [0.0]]) + np.concatenate([[0.0], dw])))

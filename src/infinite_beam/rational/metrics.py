@@ -1,0 +1,62 @@
+"""Error measures of a fit: the impulse error (the order search's target), the
+compliance error (the default objective) and the residual weights."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..beam import Beam
+from ..exceptions import ParameterError
+from ..stiffness import dynamic_stiffness, stiffness_laplace
+from .grids import default_grid, line_quadrature
+from .model import RationalFit
+
+__all__ = ["WEIGHTS", "weights", "compliance_error", "impulse_error", "relative_compliance_error"]
+
+WEIGHTS = ("compliance", "relative", "uniform")
+
+
+def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+                     omega=None) -> float:
+    """Weighted relative RMS error of the port compliance, the default
+    objective of ``fit_stiffness``, for any fit (to compare methods) [-]."""
+    if omega is None:
+        omega = default_grid(beam, model=fit.model)
+    K = dynamic_stiffness(beam, omega, model=fit.model, dof=fit.dof)
+    Z = np.abs(spring + stiffness_laplace(beam, 1.0 / horizon + 1j * omega, model=fit.model, dof=fit.dof))
+    w = weights("compliance", Z, 0.0) * np.sqrt(np.gradient(omega))
+    return float(np.linalg.norm(w * (fit.stiffness(omega) - K)) / np.linalg.norm(w * np.abs(spring + K)))
+
+
+def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+                  omega=None) -> float:
+    """Relative L2 error of the port's impulse response, weighted by
+    exp(-t / horizon), for any fit [-]: by Parseval,
+
+        || 1/(k + K_fit) - 1/(k + K) || / || 1/(k + K) ||  on s = 1/horizon + i w,
+
+    integrated by the trapezoidal rule on [0] + omega (default
+    ``default_grid``). ``fit_stiffness(order="auto")`` bounds this by ``tol``.
+    """
+    if omega is None:
+        omega = default_grid(beam, model=fit.model, horizon=horizon)
+    wl, q = line_quadrature(omega)
+    s = 1.0 / horizon + 1j * wl
+    Y = 1.0 / (spring + stiffness_laplace(beam, s, model=fit.model, dof=fit.dof))
+    return relative_compliance_error(q, Y, spring + fit.stiffness_laplace(s))
+
+
+def relative_compliance_error(q, Y, Z_fit):
+    """||q (1/Z_fit - Y)|| / ||q Y||: the impulse error's quadrature."""
+    return float(np.linalg.norm(q * (1.0 / Z_fit - Y)) / np.linalg.norm(q * Y))
+
+
+def weights(kind, Z, Z0):
+    """Residual weights of ``kind`` for the port stiffness magnitudes Z."""
+    if kind == "uniform":
+        return np.ones_like(Z)
+    eps = 0.05 * Z0
+    if kind == "relative":
+        return 1.0 / (Z + eps)
+    if kind == "compliance":
+        return 1.0 / (Z + eps) ** 2
+    raise ParameterError(f"weight must be one of {WEIGHTS}; received {kind!r}")

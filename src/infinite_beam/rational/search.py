@@ -1,0 +1,230 @@
+"""``fit_stiffness``: accurate, stable and passive fits with the order chosen
+for a bound on the impulse-response error (docs/fits.md has the why and the
+measurements behind every default)."""
+from __future__ import annotations
+
+import contextlib
+import inspect
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..beam import Beam
+from ..checks import check_choice, check_dof, check_model, check_order, check_real, dof_quantities
+from ..exceptions import FitError, ParameterError
+from ..stiffness import asymptotic_coefficient, asymptotic_exponent
+from .grids import default_grid
+from .levy import fit_paper
+from .metrics import WEIGHTS
+from .model import RationalFit
+from .problem import Candidate, FitProblem
+
+__all__ = ["fit_stiffness", "FIT_METHODS"]
+
+FIT_METHODS = ("vf", "sk", "paper")
+
+
+@dataclass(frozen=True)
+class _Settings:
+    """The validated options of one ``fit_stiffness`` call."""
+
+    method: str
+    order: object  # int or "auto"
+    tol: float
+    max_order: int
+    passive: bool
+    static: bool
+    stability_margin: float
+    passivity_margin: float
+    n_iter: int
+
+
+def _one_blas_thread():
+    """Limit BLAS to one thread while fitting: the least-squares matrices are
+    small (~1300 x 65), and on a 2-core machine threaded BLAS made the fits
+    4-6 times slower (measured: moment DOF, order auto, 2.5-3.7 s against
+    0.63 s). Needs threadpoolctl (a dependency); without it, nothing changes."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # e.g. an FMU host with numpy and scipy only: same result, slower
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def _grid(beam, model, h, horizon, omega):
+    if omega is None:
+        return default_grid(beam, model=model, h=h, horizon=horizon)
+    omega = np.asarray(omega, dtype=float)
+    if omega.ndim != 1 or omega.size < 4 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
+        raise ParameterError("fit grid omega [rad/s] must be a 1-D array of >= 4 positive values")
+    return omega
+
+
+def _asymptote_shift(beam, model, shift):
+    """The tempered asymptote's a [1/s]: default omega~1 for Euler-Bernoulli with b > 0."""
+    if shift is None:
+        shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
+    shift = check_real("asymptote shift a", shift, "1/s", low=0.0)
+    if shift > 0 and model != "euler-bernoulli":
+        raise ParameterError(f"asymptote shift a [1/s] must be 0 for the Timoshenko beam (its asymptote is "
+                             f"a dashpot); received {shift!r}")
+    return shift
+
+
+def _search(problem: FitProblem, st: _Settings) -> Candidate | None:
+    """The candidate of the given order, or the order search: doubling
+    (4, 8, 16, ...), then bisection between the last order that failed and the
+    first that met tol (the error falls with M, though not strictly). A
+    candidate is made passive only once it meets tol before the enforcement
+    (which only raises the error); if none meets tol, the best one missing it
+    is enforced and compared with the best enforced one."""
+    def attempt(M):
+        cand = problem.fit(M, st.method, st.n_iter, st.stability_margin, st.static)
+        if cand is None:
+            return None
+        enforce = st.passive and (st.order != "auto" or problem.impulse_error(cand) <= st.tol)
+        return problem.finish(cand, enforce, st.passivity_margin)
+
+    if st.order != "auto":
+        return attempt(st.order)
+    done = {}  # enforced (or passivity not asked) candidates by order
+    raw = []  # candidates that missed tol before the enforcement
+
+    def meets(M):
+        cand = attempt(M)
+        if cand is not None:
+            (done.__setitem__(M, cand) if cand.enforced or not st.passive else raw.append(cand))
+        return M in done and done[M].impulse_error <= st.tol
+
+    failed, found, M = 1, None, min(4, st.max_order)
+    while True:
+        if meets(M):
+            found = M
+            break
+        failed = M
+        if M >= st.max_order:
+            break
+        M = min(2 * M, st.max_order)
+    while found is not None and found - failed > 1:
+        M = (failed + found) // 2
+        if meets(M):
+            found = M
+        else:
+            failed = M
+    best = done[found] if found is not None else min(done.values(), key=lambda c: c.impulse_error, default=None)
+    if (best is None or best.impulse_error > st.tol) and raw:
+        extra = problem.finish(min(raw, key=lambda c: c.impulse_error), st.passive, st.passivity_margin)
+        if best is None or extra.impulse_error < best.impulse_error:
+            best = extra
+    return best
+
+
+def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force", method: str = "vf",
+                   order="auto", tol: float = 5e-4, max_order: int = 40, spring: float = 0.0,
+                   weight: str = "compliance", horizon: float = 0.01, h: float | None = None, omega=None,
+                   static: bool = True, passive: bool = True, stability_margin: float = 1e-4,
+                   passivity_margin: float = 1e-6, n_iter: int = 12, shift=None) -> RationalFit:
+    model, dof = check_model(model), check_dof(dof)
+    check_choice("method", method, FIT_METHODS)
+    if method == "paper":
+        return fit_paper(beam, model=model, dof=dof, order=order)
+    check_choice("weight", weight, WEIGHTS)
+    spring = check_real("support spring k", spring, dof_quantities(dof).stiffness_unit, low=0.0)
+    st = _Settings(
+        method=method, order=order if order == "auto" else check_order(order),
+        tol=check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True),
+        max_order=check_order(max_order), passive=passive, static=static,
+        stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
+        passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
+        n_iter=n_iter)
+    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
+    if h is not None:
+        h = check_real("time step h", h, "s", low=0.0, low_open=True)
+    h_cut = h if omega is None and h is not None and np.pi / h < 10.0 * beam.omega2 else None
+    omega = _grid(beam, model, h, horizon, omega)
+    c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
+    alpha = asymptotic_exponent(model, dof)
+    shift = _asymptote_shift(beam, model, shift)
+    if model == "euler-bernoulli" and beam.b == 0 and shift == 0:
+        # the asymptote is exact (docs/theory.md), there is no rational part
+        empty = np.zeros(0, dtype=complex)
+        return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
+                           omega=omega, fit_error=0.0, condition_number=1.0, method=method,
+                           pole_residue=(empty, empty),
+                           report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0, "spring": spring})
+    problem = FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift)
+    best = _search(problem, st)
+    if best is None:
+        raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
+    if order == "auto" and best.impulse_error > st.tol:
+        warnings.warn(
+            f"impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to order {st.max_order} "
+            f"(best: M = {best.M}); returning that fit. Raise max_order, or use a coarser tol",
+            RuntimeWarning, stacklevel=3)
+    if passive and best.violations_left:
+        warnings.warn(f"passivity could not be enforced: {best.violations_left} violating "
+                      "interval(s) remain", RuntimeWarning, stacklevel=3)
+    return problem.result(best, method, weight, spring, horizon, st.stability_margin, h=h_cut)
+
+
+def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
+    """Accurate, stable and passive rational fit K ~ K_inf + P/Q (docs/fits.md).
+
+    Parameters (keyword only; SI units)
+    -----------------------------------
+    model : {"timoshenko", "euler-bernoulli"}; dof : {"force", "moment"}
+    method : {"vf", "sk", "paper"}
+        Relaxed vector fitting (default), Sanathanan-Koerner, or the paper's
+        Levy fit (``fit_paper``, its own defaults; other options ignored).
+    order : int in [1, 40] or "auto"
+        "auto" (default): the smallest M <= ``max_order`` (default 40) whose
+        impulse error after the passivity enforcement meets ``tol``, found by
+        doubling then bisection (so a smaller M may meet tol by chance).
+    tol : float in (0, 1)
+        Target impulse error [-] (default 5e-4): the relative L2 error of the
+        port's exp(-t/horizon)-weighted impulse response (``impulse_error``);
+        the stepped error against the yardstick came out at 0.95-1.5 times it.
+    spring : float >= 0
+        Support spring at the port [N/m] or [N m/rad] the fit is weighted for;
+        a boundary built from the fit uses this spring.
+    weight : {"compliance", "relative", "uniform"}
+        Residual weight 1/|k+K|^2 (default), 1/|k+K| or 1, on s = 1/horizon + i w.
+    horizon : float > 0
+        Time over which the response matters [s] (default 0.01).
+    h : float > 0, optional
+        Time step [s]; the grid ends at pi/h if that is below 10 omega~2. A
+        boundary built from the fit uses this step.
+    omega : ndarray, optional
+        Fit grid [rad/s] (default ``default_grid``).
+    static, passive : bool
+        Impose K_fit(0) = K(0); enforce Im K_fit(i w) >= passivity_margin |K|
+        w / (w + w_min) by the smallest residue change (both default True).
+    stability_margin : float in [0, 0.5]
+        Every pole has Re p <= -margin |p| (default 1e-4).
+    passivity_margin : float in [0, 0.1]
+        Relative margin of the enforced passivity (default 1e-6).
+    n_iter : int
+        Pole relocations of vector fitting (the best is kept; default 12).
+    shift : float >= 0 or None
+        Euler-Bernoulli only: the tempered asymptote c (s + shift)^nu
+        (None: omega~1 for b > 0, 0 for b = 0).
+
+    Returns
+    -------
+    RationalFit
+        ``report``: grid, weighting, iterations, condition numbers, stability
+        and passivity margins, enforcement, impulse and static errors
+        (``problem.FitReport``).
+
+    Warns
+    -----
+    RuntimeWarning
+        If ``order="auto"`` cannot meet ``tol`` up to ``max_order`` (the best
+        fit is returned), or if passivity cannot be enforced.
+    """
+    with _one_blas_thread():
+        return _fit_stiffness(beam, **kwargs)
+
+
+fit_stiffness.__signature__ = inspect.signature(_fit_stiffness)
