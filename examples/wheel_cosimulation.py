@@ -19,8 +19,11 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from masters import cosimulate_fmpy, cosimulate_libcosim  # noqa: E402
+
 from infinite_beam import relative_l2_error, uic60
-from infinite_beam.wheel import cosimulate_fmpy, cosimulate_libcosim, exact_coupled, monolithic
+from infinite_beam.wheel import exact_coupled, monolithic
 from infinite_beam.rational import fit_stiffness
 from infinite_beam.fmu.build import build_fmu
 
@@ -75,7 +78,7 @@ def main(show_plot: bool = False, out_dir: str | None = None, *, t_end: float = 
         ax.set_xlabel("communication step dt [s]")
         ax.set_ylabel("relative L2 error of w_rail")
         ax.set_title("Wheel on the rail FMU: co-simulation error (red: unstable)")
-        from infinite_beam.reproduction.paper import finish
+        from infinite_beam.reproduction.plots import finish
 
         finish(fig, [ax], out / "cosim_error.png")
     return {"rows": rows}

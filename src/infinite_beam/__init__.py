@@ -21,7 +21,7 @@ from .exceptions import (
     ParameterError,
 )
 from .rational import PoleResidue, RationalFit, compliance_error, default_grid, fit_paper, fit_stiffness, impulse_error
-from .reference.loads import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
+from .reference import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
 from .rational.forms import StateSpace
 from .realization import Splitting, split_continued_fraction
 from .stepping import ExactDiscretization, discretize
@@ -31,7 +31,7 @@ from .stiffness import (
     dynamic_stiffness,
     stiffness_laplace,
 )
-from .reference.yardstick import Response, exact_response, inverse_response, relative_l2_error
+from .reference import Response, exact_response, inverse_response, relative_l2_error
 
 __version__ = "0.1.0"
 

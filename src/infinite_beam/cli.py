@@ -1,4 +1,4 @@
-"""Command line: ``infinite-beam {stiffness,fit,response,paper}``.
+"""Command line: ``infinite-beam {stiffness,fit,response,build-fmu,validate-fmu,demo,paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -12,10 +12,12 @@ import sys
 import numpy as np
 
 from .beam import Beam, uic60
+from .checks import CAUSALITIES, MODELS
 from .exceptions import InfiniteBeamError, ParameterError
+from .fmu.parameters import PARAMETERS
+from .ports import REALIZATIONS
 from .rational import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
 from .realization import split_continued_fraction
-from .checks import MODELS
 from .stiffness import dynamic_stiffness
 
 __all__ = ["main", "build_parser"]
@@ -99,16 +101,12 @@ def _fit_args(p):
 
 
 def _make_fit(a, beam, *, spring=0.0, h=None):
-    method = a.method
-    paper_flags = a.omega_end is not None or a.omega_step is not None or a.p0_zero
-    if method is None:
-        method = "paper" if paper_flags else "vf"
-    if method == "paper":
-        return fit_paper(beam, model=a.model, dof=a.dof, order=8 if a.order == "auto" else a.order,
-                         omega_end=80000.0 if a.omega_end is None else a.omega_end,
-                         omega_step=100.0 if a.omega_step is None else a.omega_step,
-                         p0_zero=(beam.b == 0) if a.p0_zero is None else a.p0_zero)
-    if paper_flags:
+    paper_opts = {k: v for k, v in (("omega_end", a.omega_end), ("omega_step", a.omega_step),
+                                    ("p0_zero", a.p0_zero)) if v is not None}
+    method = a.method or ("paper" if paper_opts else "vf")
+    if method == "paper":  # the paper fit's defaults are its own (rational.levy)
+        return fit_paper(beam, model=a.model, dof=a.dof, order=a.order, **paper_opts)
+    if paper_opts:
         raise InfiniteBeamError("--omega-end, --omega-step and --p0-zero belong to --method paper")
     return fit_stiffness(beam, model=a.model, dof=a.dof, method=method, order=a.order, tol=a.tol,
                          max_order=a.max_order, spring=spring, weight=a.weight, horizon=a.horizon, h=h)
@@ -305,7 +303,7 @@ def cmd_demo(a):
             ax.set_xlabel("time t [ms]")
             ax.set_ylabel("w(0, t) [10⁻⁶ m]")
             ax.set_title(f"InfiniteBeam.fmu, {r['case']}")
-        from .reproduction.paper import finish
+        from .reproduction.plots import finish
 
         finish(fig, axs, out / "demo_fmu.png")
         print(f"plot: {out / 'demo_fmu.png'}")
@@ -320,15 +318,13 @@ def cmd_paper(a):
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
-        prog="infinite-beam", allow_abbrev=False,
-        description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
-                    "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
-    sub = p.add_subparsers(dest="command", required=True)
+def _sub(sub, name, help, epilog=None):
+    return sub.add_parser(name, allow_abbrev=False, help=help, epilog=epilog,
+                          formatter_class=argparse.RawDescriptionHelpFormatter)
 
-    s = sub.add_parser("stiffness", allow_abbrev=False, help="exact dynamic stiffness K(omega) as CSV omega,re,im",
-                       epilog=EPILOG_STIFFNESS, formatter_class=argparse.RawDescriptionHelpFormatter)
+
+def _add_stiffness(sub):
+    s = _sub(sub, "stiffness", "exact dynamic stiffness K(omega) as CSV omega,re,im", EPILOG_STIFFNESS)
     _model_dof(s)
     _beam_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
@@ -336,9 +332,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--out", help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_stiffness)
 
-    f = sub.add_parser("fit", allow_abbrev=False, help="rational fit of K - K_inf (default vector fitting; --method paper for "
-                                   "the paper's) and its continued-fraction splitting",
-                       epilog=EPILOG_FIT, formatter_class=argparse.RawDescriptionHelpFormatter)
+
+def _add_fit(sub):
+    f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
+                         "and its continued-fraction splitting", EPILOG_FIT)
     _model_dof(f)
     _beam_args(f)
     _fit_args(f)
@@ -347,8 +344,9 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
     f.set_defaults(execute=cmd_fit)
 
-    r = sub.add_parser("response", allow_abbrev=False, help="port response to a rectangular pulse, CSV t,w",
-                       epilog=EPILOG_RESPONSE, formatter_class=argparse.RawDescriptionHelpFormatter)
+
+def _add_response(sub):
+    r = _sub(sub, "response", "port response to a rectangular pulse, CSV t,w", EPILOG_RESPONSE)
     _model_dof(r)
     _beam_args(r)
     _fit_args(r)
@@ -365,56 +363,58 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Euler-Bernoulli: exact full history or sum-of-exponentials fast history (default)")
     r.add_argument("--history-tol", type=float, default=1e-8,
                    help="Euler-Bernoulli: relative tolerance of the fast history, (0, 1e-2] (default %(default)g)")
-    r.add_argument("--realization", choices=("state-space", "splitting"), default="state-space",
+    r.add_argument("--realization", choices=REALIZATIONS, default="state-space",
                    help="realisation of the rational part (default %(default)s)")
     r.add_argument("--out", help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_response)
 
-    bf = sub.add_parser("build-fmu", allow_abbrev=False, help="build the FMU (FMI 2.0 co-simulation, pythonfmu)",
-                        epilog="examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
-                               "impedance --out /tmp/InfiniteBeamImpedance.fmu\n"
-                               "  infinite-beam build-fmu --native --b 0 --k 5e8 --pulse-impulse 1 "
-                               "--pulse-duration 1e-6 --out Fig5.fmu",
-                        formatter_class=argparse.RawDescriptionHelpFormatter)
-    bf.add_argument("--causality", choices=("admittance", "impedance"), default="admittance")
+
+def _add_build_fmu(sub):
+    bf = _sub(sub, "build-fmu", "build the FMU (FMI 2.0 co-simulation, pythonfmu or --native C)",
+              "examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
+              "impedance --out /tmp/InfiniteBeamImpedance.fmu\n"
+              "  infinite-beam build-fmu --native --b 0 --k 5e8 --pulse-impulse 1 "
+              "--pulse-duration 1e-6 --out Fig5.fmu")
+    bf.add_argument("--causality", choices=CAUSALITIES, default="admittance")
     bf.add_argument("--native", action="store_true",
                     help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")
     bf.add_argument("--out", help="FMU file or folder (default fmu/dist/<model identifier>.fmu)")
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
-                              "on its bed, Eq. 77)")
+                              "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)
-    for flag, unit, text in (("E", "Pa", "Young's modulus"), ("nu", "-", "Poisson's ratio"),
-                             ("I", "m^4", "second moment of area"), ("A", "m^2", "cross-section area"),
-                             ("rhoA", "kg/m", "mass per length"), ("kappa", "-", "shear coefficient"),
-                             ("b", "N/m^2", "Winkler stiffness"), ("k", "N/m", "vertical support spring"),
-                             ("k-phi", "N m/rad", "rotational support spring"),
-                             ("h", "s", "internal time step (not an abbreviation of --help); default 1e-7"),
-                             ("pulse-impulse", "N s", "built-in force pulse: impulse (0 = off)"),
-                             ("pulse-duration", "s", "built-in force pulse: duration"),
-                             ("history-tol", "-", "Euler-Bernoulli fast-history tolerance"),
-                             ("fit-tol", "-", "impulse-error tolerance of order auto"),
-                             ("fit-horizon", "s", "time horizon of the fit weighting")):
-        g.add_argument(f"--{flag}", type=float, default=None, help=f"{text} [{unit}]")
+    for name in _FMU_FLAGS:  # units and meanings from the FMU's own parameter table
+        _, default, unit, desc, _ = PARAMETERS[name]
+        extra = " (not an abbreviation of --help)" if name == "h" else ""
+        g.add_argument("--" + name.replace("_", "-"), type=float, default=None,
+                       help=f"{desc}{extra} [{unit}] (default {default:g})")
     g.add_argument("--order", type=_order, default=None, help="rational degree M or auto (default auto)")
     g.add_argument("--scheme", choices=("bdf2", "gl"), default=None,
                    help="Euler-Bernoulli convolution quadrature (default bdf2)")
     bf.set_defaults(execute=cmd_build_fmu)
 
-    vf = sub.add_parser("validate-fmu", allow_abbrev=False, help="fmpy validation + Figs. 5/6 through the FMU; exit status = "
-                                             "number of problems",
-                        epilog="example:\n  infinite-beam validate-fmu fmu/dist/InfiniteBeam.fmu",
-                        formatter_class=argparse.RawDescriptionHelpFormatter)
+
+def _add_tools(sub):
+    vf = _sub(sub, "validate-fmu", "fmpy validation + Figs. 5/6 through the FMU; exit status = number of problems",
+              "example:\n  infinite-beam validate-fmu fmu/dist/InfiniteBeam.fmu")
     vf.add_argument("path", help="the FMU")
     vf.set_defaults(execute=cmd_validate_fmu)
-
-    dm = sub.add_parser("demo", allow_abbrev=False, help="build both FMUs, validate them, plot FMU output against the yardstick")
+    dm = _sub(sub, "demo", "build both FMUs, validate them, plot FMU output against the yardstick")
     dm.add_argument("--out", default="demo_out", help="folder for the plot (default %(default)s)")
     dm.set_defaults(execute=cmd_demo)
-
-    q = sub.add_parser("paper", allow_abbrev=False, help="reproduce Table 1 and Figs. 3-6 of the paper, with errors")
+    q = _sub(sub, "paper", "reproduce Table 1 and Figs. 3-6 of the paper, with errors")
     q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
     q.add_argument("--no-plots", action="store_true", help="CSV files only")
     q.set_defaults(execute=cmd_paper)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="infinite-beam", allow_abbrev=False,
+        description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
+                    "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
+    sub = p.add_subparsers(dest="command", required=True)
+    for add in (_add_stiffness, _add_fit, _add_response, _add_build_fmu, _add_tools):
+        add(sub)
     return p
 
 

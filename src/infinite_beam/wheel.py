@@ -1,6 +1,6 @@
 """A wheel on a contact spring coupled to the rail port, three ways.
 
-Stage "examples of real coupling". The wheel: mass m [kg] on a linear
+The coupling partner of the examples and tests. The wheel: mass m [kg] on a linear
 contact spring k_c [N/m] (no loss of contact), excited by a prescribed force
 pulse on the wheel (F_impulse [N s] over F_duration [s]) and/or a harmonic
 irregularity z = z_amp sin(z_omega t) [m] between wheel and rail:
@@ -17,8 +17,9 @@ and F_c loads the rail port (admittance: F = F_c in, w_rail out).
 * ``exact_coupled``: the exact yardstick of the coupled system for the force
   excitation, w_rail = F_ext^ / K_eff with K_eff = [(k + K)(m s^2 + k_c) +
   k_c m s^2] / k_c and the exact K.
-* ``cosimulate_fmpy`` / ``cosimulate_libcosim``: the two FMUs coupled by a
-  master (a plain fmpy loop, Jacobi; libcosim's fixed-step algorithm).
+
+The two FMUs coupled by a master (a plain fmpy loop; libcosim) are examples,
+``examples/masters.py``.
 """
 from __future__ import annotations
 
@@ -28,8 +29,7 @@ from .checks import check_real
 from .exceptions import InputError
 from .stepping import discretize
 
-__all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled", "cosimulate_fmpy",
-           "cosimulate_libcosim"]
+__all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled"]
 
 #: name -> (default, unit, description, check kwargs)
 WHEEL_PARAMETERS = {
@@ -149,87 +149,3 @@ def exact_coupled(beam, *, spring: float = 0.0, t_end: float, dt: float, **wheel
     load = rectangular_pulse(p["F_impulse"], p["F_duration"])
     return inverse_response(K_eff, load, t_end=t_end, dt=dt, c_inf=asymptotic_coefficient(beam) * m / kc,
                             alpha=3.0)
-
-
-def _vrefs(md):
-    return {v.name: v.valueReference for v in md.modelVariables}
-
-
-def cosimulate_fmpy(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params=None, wheel_params=None):
-    """Jacobi co-simulation of the rail FMU and the wheel FMU in a plain fmpy
-    master loop with communication step dt [s]. Returns (t, w_rail, F_c);
-    stops early (returns what it has) if a doStep fails or values blow up."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    slaves = []
-    for path, params, name in ((beam_fmu, beam_params or {}, "rail"), (wheel_fmu, wheel_params or {}, "wheel")):
-        md = read_model_description(str(path))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        s.instantiate()
-        vr = _vrefs(md)
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        for k, v in params.items():
-            (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
-        s.exitInitializationMode()
-        slaves.append((s, vr))
-    (rail, rv), (wheel, wv) = slaves
-    N = int(round(t_end / dt))
-    t = dt * np.arange(N + 1)
-    w = np.zeros(N + 1)
-    Fc = np.zeros(N + 1)
-    try:
-        for i in range(N):
-            rail.setReal([rv["F"]], [Fc[i]])
-            wheel.setReal([wv["w_rail"]], [w[i]])
-            rail.doStep(t[i], dt)
-            wheel.doStep(t[i], dt)
-            w[i + 1] = rail.getReal([rv["w"]])[0]
-            Fc[i + 1] = wheel.getReal([wv["F_contact"]])[0]
-            if not np.isfinite(w[i + 1]) or abs(w[i + 1]) > 1.0:
-                return t[: i + 2], w[: i + 2], Fc[: i + 2]
-    finally:
-        for s, _ in slaves:
-            s.terminate()
-            s.freeInstance()
-    return t, w, Fc
-
-
-def cosimulate_libcosim(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params=None,
-                        wheel_params=None):
-    """The same coupled system in libcosim (libcosimpy), fixed-step master with
-    step dt [s] (rounded to whole nanoseconds). Returns (t, w_rail, F_c)."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-    from libcosimpy.CosimSlave import CosimLocalSlave
-
-    log_output_level(CosimLogLevel.WARNING)
-    step_ns = int(round(dt * 1e9))
-    execution = CosimExecution.from_step_size(step_size=step_ns)
-    rail = execution.add_local_slave(CosimLocalSlave(fmu_path=str(beam_fmu), instance_name="rail"))
-    wheel = execution.add_local_slave(CosimLocalSlave(fmu_path=str(wheel_fmu), instance_name="wheel"))
-    ref = {}
-    for idx in (rail, wheel):
-        ref[idx] = {v.name.decode(): v.reference for v in execution.slave_variables(idx)}
-    for idx, params in ((rail, beam_params or {}), (wheel, wheel_params or {})):
-        for k, v in params.items():
-            if isinstance(v, int):
-                execution.integer_initial_value(idx, ref[idx][k], v)
-            else:
-                execution.real_initial_value(idx, ref[idx][k], float(v))
-    execution.connect_real_variables(rail, ref[rail]["w"], wheel, ref[wheel]["w_rail"])
-    execution.connect_real_variables(wheel, ref[wheel]["F_contact"], rail, ref[rail]["F"])
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer)
-    N = int(round(t_end / dt))
-    w = np.zeros(N + 1)
-    Fc = np.zeros(N + 1)
-    for i in range(N):
-        if not execution.step():
-            raise InputError(f"libcosim step {i} failed")
-        w[i + 1] = observer.last_real_values(rail, [ref[rail]["w"]])[0]
-        Fc[i + 1] = observer.last_real_values(wheel, [ref[wheel]["F_contact"]])[0]
-    return step_ns * 1e-9 * np.arange(N + 1), w, Fc

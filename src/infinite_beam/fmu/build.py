@@ -104,7 +104,8 @@ def _annotate(path: Path, causality: str) -> None:
 def _bundle_fits(directory: Path) -> None:
     """Write the fits of ``BUNDLED_PARAMETER_SETS`` (both DOFs) into directory."""
     from ..rational.cache import export_fit
-    from .port import PortModel, beam_from, fit_options
+    from .parameters import beam_from, fit_options
+    from .port import PortModel
 
     for changes in BUNDLED_PARAMETER_SETS:
         port = PortModel("admittance")

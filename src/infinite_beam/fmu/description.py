@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from .port import PARAMETERS, VARIABLES
+from .parameters import PARAMETERS, VARIABLES
 
 __all__ = ["UNITS", "model_description", "annotate", "dependencies"]
 

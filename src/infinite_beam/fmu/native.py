@@ -26,7 +26,8 @@ from ..ports import TimoshenkoBoundary
 
 from ..exceptions import ParameterError
 from .description import model_description
-from .port import DEFAULT_STEP, PARAMETERS, VARIABLES, PortModel, build_boundaries
+from .parameters import DEFAULT_STEP, PARAMETERS, VARIABLES, build_boundaries
+from .port import PortModel
 
 __all__ = ["NATIVE_NAMES", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
 

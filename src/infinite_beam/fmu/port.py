@@ -2,8 +2,8 @@
 
 Stage "FMU slave" of the pipeline. ``PortModel`` is everything an FMI 2.0
 co-simulation slave needs, with no dependency on pythonfmu: the FMU scripts
-under ``fmu/`` are thin shells that declare the variables (``VARIABLES``)
-and forward to it through ``SlaveShell``.
+under ``fmu/`` are thin shells that declare the variables
+(``parameters.VARIABLES``) and forward to it through ``slave.SlaveShell``.
 
 Both degrees of freedom are ports at once: vertical (F/w) and rotational
 (M/phi), each its own boundary object (Timoshenko or Euler-Bernoulli).
@@ -35,93 +35,22 @@ import math
 
 import numpy as np
 
-from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
+from ..reference.loads import rectangular_pulse
+from .parameters import (  # noqa: F401  (DEFAULT_STEP and fit_options: imported from here by users)
+    DEFAULT_STEP,
+    PARAMETERS,
+    STEP_RTOL,
+    TIME_TOL,
+    VARIABLES,
+    beam_from,
+    build_boundaries,
+    fit_options,
+    validated,
+)
 
-__all__ = ["PortModel", "PARAMETERS", "VARIABLES", "SlaveShell"]
-
-_D = uic60()
-#: the DefaultExperiment step of both FMU kinds, and the default internal step h [s]
-DEFAULT_STEP = 1e-7
-#: a communication step dt is accepted as n * h when |dt / h - n| <= STEP_RTOL * dt / h
-STEP_RTOL = 1e-6
-#: the current communication point must be within this fraction of h of the port's own time
-TIME_TOL = 0.25
-
-#: name -> (type, default, unit, description, check kwargs for check_real or allowed ints)
-PARAMETERS = {
-    "model": ("Integer", 1, "-", "beam model: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
-    "E": ("Real", _D.E, "Pa", "Young's modulus", dict(low=0.0, low_open=True)),
-    "nu": ("Real", _D.nu, "-", "Poisson's ratio", dict(low=-1.0, high=0.5, low_open=True, high_open=True)),
-    "I": ("Real", _D.I, "m^4", "second moment of area", dict(low=0.0, low_open=True)),
-    "A": ("Real", _D.A, "m^2", "cross-section area", dict(low=0.0, low_open=True)),
-    "rhoA": ("Real", _D.rhoA, "kg/m", "mass per unit length", dict(low=0.0, low_open=True)),
-    "kappa": ("Real", _D.kappa, "-", "shear coefficient", dict(low=0.0, low_open=True)),
-    "b": ("Real", _D.b, "N/m^2", "Winkler bed stiffness", dict(low=0.0)),
-    "k": ("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
-    "k_phi": ("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
-    "order": ("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
-              tuple(range(0, 41))),
-    "h": ("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
-          dict(low=0.0, low_open=True)),
-    "history": ("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
-    "history_tol": ("Real", 1e-8, "-", "relative tolerance of the fast history",
-                    dict(low=0.0, high=1e-2, low_open=True)),
-    "scheme": ("Integer", 1, "-", "Euler-Bernoulli quadrature: 1 BDF2 (order 2), 2 Gruenwald-Letnikov (order 1)",
-               (1, 2)),
-    "fit_method": ("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
-                   (1, 2, 3)),
-    "fit_tol": ("Real", 5e-4, "-", "fit tolerance for order = 0 (impulse-response error)",
-                dict(low=0.0, high=1.0, low_open=True, high_open=True)),
-    "fit_horizon": ("Real", 0.01, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
-    "pulse_impulse": ("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
-    "pulse_duration": ("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
-}
-
-_IN_ADM = {"F": ("N", "vertical force on the beam at the port"),
-           "M": ("N m", "moment on the beam at the port")}
-_OUT_ADM = {"w": ("m", "vertical displacement at the port"),
-            "v": ("m/s", "vertical velocity at the port"),
-            "phi": ("rad", "rotation at the port"),
-            "phi_dot": ("rad/s", "rotation rate at the port")}
-_IN_IMP = _OUT_ADM
-_OUT_IMP = {"F": ("N", "vertical force the beam (and support spring) exerts on the port, F = (k + K) w"),
-            "M": ("N m", "moment the beam (and rotational spring) exerts on the port")}
-_ENERGY = {"energy": ("J", "net work done on the beam through the port since the start, "
-                           "integral of F v + M phi_dot dt")}
-
-#: causality -> (inputs, outputs), each name -> (unit, description)
-VARIABLES = {
-    "admittance": (_IN_ADM, {**_OUT_ADM, **_ENERGY}),
-    "impedance": (_IN_IMP, {**_OUT_IMP, **_ENERGY}),
-}
-
-_METHODS = {1: "vf", 2: "sk", 3: "paper"}
-_SCHEMES = {1: "bdf2", 2: "gl"}
-
-
-def beam_from(p: dict) -> Beam:
-    """The beam of validated parameters ``p``."""
-    return Beam(E=p["E"], nu=p["nu"], I=p["I"], A=p["A"], rhoA=p["rhoA"], kappa=p["kappa"], b=p["b"])
-
-
-def fit_options(p: dict, dof: str) -> dict:
-    """The ``fit_stiffness`` options (beam aside) of one DOF for validated
-    parameters ``p`` (vector fitting or Sanathanan-Koerner)."""
-    return dict(model="timoshenko" if p["model"] == 1 else "euler-bernoulli", dof=dof,
-                method=_METHODS[p["fit_method"]], order="auto" if p["order"] == 0 else p["order"],
-                tol=p["fit_tol"], spring=p["k"] if dof == "force" else p["k_phi"], horizon=p["fit_horizon"],
-                h=p["h"])
-
-
-def _check_int(name, value, unit, allowed, desc):
-    ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and int(value) in allowed
-    if not ok:
-        rng = f"[{min(allowed)}, {max(allowed)}]" if len(allowed) > 3 else "{" + ", ".join(map(str, allowed)) + "}"
-        raise ParameterError(f"parameter {name} ({desc}) [{unit}] must be an integer in {rng}; received {value!r}")
-    return int(value)
-
+__all__ = ["PortModel", "STATE_MAGIC", "STATE_VERSION"]
 
 class PortModel:
     """Both DOFs of the infinite beam at one port, stepped as an FMU needs.
@@ -167,20 +96,11 @@ class PortModel:
 
     def validated(self) -> dict:
         """The parameters, checked; raises ParameterError naming the first bad one."""
-        out = {}
-        for name, (typ, _, unit, desc, rng) in PARAMETERS.items():
-            v = self.params[name]
-            if typ == "Integer":
-                out[name] = _check_int(name, v, unit, rng, desc)
-            else:
-                out[name] = check_real(f"parameter {name} ({desc})", v, unit, **rng)
-        return out
+        return validated(self.params)
 
     def initialize(self, start_time: float = 0.0) -> None:
         """Validate the parameters and build the boundaries (fits included);
         the run starts at ``start_time`` [s] (any finite value)."""
-        from ..reference.loads import rectangular_pulse
-
         start_time = check_real("start time", start_time, "s")
         p = self.validated()
         self.beam, self.p, self.h = beam_from(p), p, p["h"]
@@ -402,127 +322,3 @@ def _restore(plain, template):
     return plain
 
 
-def build_boundaries(p: dict, causality: str) -> dict:
-    """The two port boundaries ("force", "moment") of validated parameters
-    ``p``: the one place where FMU parameters become library objects (the
-    pythonfmu FMU steps them, the native FMU exports their matrices)."""
-    from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
-    from ..rational.cache import cached_fit
-    from ..rational import fit_paper
-
-    beam = beam_from(p)
-    model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
-    out = {}
-    for dof, spring in (("force", p["k"]), ("moment", p["k_phi"])):
-        if model == "euler-bernoulli" and beam.b == 0:
-            fit = None
-        elif _METHODS[p["fit_method"]] == "paper":
-            fit = fit_paper(beam, model=model, dof=dof, order=8 if p["order"] == 0 else p["order"],
-                            p0_zero=beam.b == 0)
-        else:
-            fit = cached_fit(beam, **fit_options(p, dof))
-        if model == "timoshenko":
-            out[dof] = TimoshenkoBoundary(fit, h=p["h"], causality=causality, spring=spring)
-        else:
-            out[dof] = EulerBernoulliBoundary(beam, h=p["h"], dof=dof, causality=causality, spring=spring,
-                                              scheme=_SCHEMES[p["scheme"]],
-                                              history="fast" if p["history"] == 1 else "full",
-                                              history_tol=p["history_tol"], fit=fit)
-    return out
-
-
-class SlaveShell:
-    """Bind a ``PortModel`` to a pythonfmu ``Fmi2Slave``: declare the variables
-    and turn every exception into a logged FMI status.
-
-    pythonfmu turns an exception raised at initialisation into fmi2Fatal (after
-    which hosts crash on free/re-instantiate), so initialisation never raises
-    here: a rejected parameter is logged as an error at initialisation and
-    every later doStep is refused with that message (fmi2Discard)."""
-
-    def __init__(self, slave, causality: str):
-        from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Variability, Integer, Real
-        from pythonfmu.enums import Fmi2Status
-
-        self.slave = slave
-        self.port = PortModel(causality)
-        self._status = Fmi2Status
-        self._start_time = 0.0
-        self._init_error = None
-        port = self.port
-        for name, (typ, default, unit, desc, _) in PARAMETERS.items():
-            if causality == "impedance" and name.startswith("pulse_"):
-                continue  # the built-in pulse is a force input
-            cls = Integer if typ == "Integer" else Real
-            slave.register_variable(cls(
-                name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
-                description=f"{desc} [{unit}]",
-                getter=(lambda n=name: port.params[n]),
-                setter=(lambda v, n=name: self._set_parameter(n, v))))
-        ins, outs = VARIABLES[causality]
-        for name, (unit, desc) in ins.items():
-            slave.register_variable(Real(
-                name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
-                description=f"{desc} [{unit}]", getter=(lambda n=name: port.inputs[n]),
-                setter=(lambda v, n=name: port.inputs.__setitem__(n, v))))
-        for name, (unit, desc) in outs.items():
-            slave.register_variable(Real(
-                name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
-                initial=Fmi2Initial.exact, description=f"{desc} [{unit}]",
-                getter=(lambda n=name: port.outputs[n])))
-
-    def _set_parameter(self, name, value):
-        try:
-            self.port.set_parameter(name, value)
-        except ParameterError as exc:  # -> fmi2Error for this call; the value is unchanged
-            self.slave.log(str(exc), self._status.error)
-            raise
-
-    def setup_experiment(self, start_time):
-        self._start_time = float(start_time)
-
-    def exit_initialization_mode(self):
-        import warnings
-
-        self._init_error = None
-        try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always", RuntimeWarning)
-                self.port.initialize(self._start_time)
-        except Exception as exc:  # reported, and every doStep is refused (never fmi2Fatal)
-            self._init_error = f"initialisation failed: {exc}"
-            self.slave.log(self._init_error, self._status.error)
-            return
-        for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
-            self.slave.log(f"warning: {w.message}", self._status.warning)
-
-    def do_step(self, t, dt) -> bool:
-        if self._init_error is not None:
-            self.slave.log(f"doStep refused: {self._init_error}", self._status.error)
-            return False
-        try:
-            self.port.do_step(t, dt)
-            return True
-        except Exception as exc:  # -> fmi2Discard with a message; the state is unchanged
-            self.slave.log(f"doStep(t = {t!r} s, dt = {dt!r} s) rejected: {exc}", self._status.error)
-            return False
-
-    def get_state(self):
-        return self.port.get_state()
-
-    def set_state(self, state):
-        """Restore a state; a rejected one is logged as an error and changes
-        nothing (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
-        try:
-            if "rejected_state" in state:
-                raise InputError(f"the deserialised state was rejected: {state['rejected_state']}")
-            self.port.set_state(state)
-        except Exception as exc:
-            self.slave.log(f"setFMUstate failed, state unchanged: {exc}", self._status.error)
-
-    def state_from_bytes(self, data):
-        try:
-            return PortModel.from_bytes(data)
-        except Exception as exc:
-            self.slave.log(f"deSerializeFMUstate failed: {exc}", self._status.error)
-            raise

@@ -1,16 +1,22 @@
 """The one pythonfmu slave class of the port FMUs.
 
 The slave scripts under ``fmu/`` only name the causality; everything else
-(variables, statuses, state) is here and in ``fmu_port``. Imported only when
-an FMU is built or run (it needs pythonfmu).
+(variables, statuses, state) is here (``SlaveShell`` binds a ``port.PortModel``
+to pythonfmu) and in ``port``. Imported only when an FMU is built or run (it
+needs pythonfmu).
 """
 from __future__ import annotations
 
-from pythonfmu import DefaultExperiment, Fmi2Slave
+import warnings
 
-from .port import DEFAULT_STEP, PortModel, SlaveShell
+from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu.enums import Fmi2Status
 
-__all__ = ["PortSlave", "pin_module_globals"]
+from ..exceptions import InputError, ParameterError
+from .parameters import DEFAULT_STEP, PARAMETERS, VARIABLES
+from .port import PortModel
+
+__all__ = ["PortSlave", "SlaveShell", "pin_module_globals"]
 
 _PINNED = []
 
@@ -26,6 +32,99 @@ def pin_module_globals(g: dict) -> None:
     or crashes the host. Costs one list slot per instantiation.
     """
     _PINNED.append(g)
+
+
+class SlaveShell:
+    """Bind a ``PortModel`` to a pythonfmu ``Fmi2Slave``: declare the variables
+    and turn every exception into a logged FMI status.
+
+    pythonfmu turns an exception raised at initialisation into fmi2Fatal (after
+    which hosts crash on free/re-instantiate), so initialisation never raises
+    here: a rejected parameter is logged as an error at initialisation and
+    every later doStep is refused with that message (fmi2Discard)."""
+
+    def __init__(self, slave, causality: str):
+        self.slave = slave
+        self.port = PortModel(causality)
+        self._status = Fmi2Status
+        self._start_time = 0.0
+        self._init_error = None
+        port = self.port
+        for name, (typ, default, unit, desc, _) in PARAMETERS.items():
+            if causality == "impedance" and name.startswith("pulse_"):
+                continue  # the built-in pulse is a force input
+            cls = Integer if typ == "Integer" else Real
+            slave.register_variable(cls(
+                name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
+                description=f"{desc} [{unit}]",
+                getter=(lambda n=name: port.params[n]),
+                setter=(lambda v, n=name: self._set_parameter(n, v))))
+        ins, outs = VARIABLES[causality]
+        for name, (unit, desc) in ins.items():
+            slave.register_variable(Real(
+                name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
+                description=f"{desc} [{unit}]", getter=(lambda n=name: port.inputs[n]),
+                setter=(lambda v, n=name: port.inputs.__setitem__(n, v))))
+        for name, (unit, desc) in outs.items():
+            slave.register_variable(Real(
+                name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                initial=Fmi2Initial.exact, description=f"{desc} [{unit}]",
+                getter=(lambda n=name: port.outputs[n])))
+
+    def _set_parameter(self, name, value):
+        try:
+            self.port.set_parameter(name, value)
+        except ParameterError as exc:  # -> fmi2Error for this call; the value is unchanged
+            self.slave.log(str(exc), self._status.error)
+            raise
+
+    def setup_experiment(self, start_time):
+        self._start_time = float(start_time)
+
+    def exit_initialization_mode(self):
+        self._init_error = None
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always", RuntimeWarning)
+                self.port.initialize(self._start_time)
+        except Exception as exc:  # reported, and every doStep is refused (never fmi2Fatal)
+            self._init_error = f"initialisation failed: {exc}"
+            self.slave.log(self._init_error, self._status.error)
+            return
+        for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
+            self.slave.log(f"warning: {w.message}", self._status.warning)
+
+    def do_step(self, t, dt) -> bool:
+        if self._init_error is not None:
+            self.slave.log(f"doStep refused: {self._init_error}", self._status.error)
+            return False
+        try:
+            self.port.do_step(t, dt)
+            return True
+        except Exception as exc:  # -> fmi2Discard with a message; the state is unchanged
+            self.slave.log(f"doStep(t = {t!r} s, dt = {dt!r} s) rejected: {exc}", self._status.error)
+            return False
+
+    def get_state(self):
+        return self.port.get_state()
+
+    def set_state(self, state):
+        """Restore a state; a rejected one is logged as an error and changes
+        nothing (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
+        try:
+            if "rejected_state" in state:
+                raise InputError(f"the deserialised state was rejected: {state['rejected_state']}")
+            self.port.set_state(state)
+        except Exception as exc:
+            self.slave.log(f"setFMUstate failed, state unchanged: {exc}", self._status.error)
+
+    def state_from_bytes(self, data):
+        try:
+            return PortModel.from_bytes(data)
+        except Exception as exc:
+            self.slave.log(f"deSerializeFMUstate failed: {exc}", self._status.error)
+            raise
+
 
 _DESCRIPTION = {
     "admittance": "force and moment in, displacement and rotation out",

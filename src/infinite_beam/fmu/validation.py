@@ -14,7 +14,9 @@ import numpy as np
 
 from ..beam import uic60
 from ..exceptions import ParameterError
-from ..reference.loads import rectangular_pulse
+from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..rational import fit_stiffness
+from ..reference.loads import raised_cosine_pulse, rectangular_pulse
 from ..reference.yardstick import exact_response, relative_l2_error
 
 __all__ = ["FIG5_START", "FIG6_START", "open_slave", "simulate", "validate"]
@@ -86,9 +88,6 @@ def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=No
 
 
 def _library_admittance(model, t_end):
-    from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
-    from ..rational import fit_stiffness
-
     beam = uic60(b=0.0)
     load = rectangular_pulse(1.0, 1e-6)
     n = int(round(t_end / H))
@@ -100,8 +99,75 @@ def _library_admittance(model, t_end):
     return np.concatenate([[0.0], bd.run(F)])
 
 
+def _validate_admittance(path, fixed, progress, problems, rows) -> None:
+    """Figs. 5 and 6 through an admittance FMU, against the yardstick and the library."""
+    beam = uic60(b=0.0)
+    load = rectangular_pulse(1.0, 1e-6)
+    if fixed is not None and not (_applies(fixed, FIG5_START) or _applies(fixed, FIG6_START)):
+        problems.append("a native admittance FMU is validated when built with the Fig. 5 or Fig. 6 values "
+                        "(--b 0 --k 5e8 --pulse-impulse 1 --pulse-duration 1e-6 [--model euler-bernoulli])")
+    for name, sv, model, t_end in (("Fig. 5 (Timoshenko)", FIG5_START, 1, 4.5e-3),
+                                   ("Fig. 6 (Euler-Bernoulli)", FIG6_START, 2, 5e-3)):
+        if not _applies(fixed, sv):
+            continue
+        if fixed is not None:
+            sv = {}  # a native FMU has them built in
+        progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
+        res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
+        w = np.asarray(res["w"])
+        ref = exact_response(beam, load, model="timoshenko" if model == 1 else "euler-bernoulli",
+                             spring=5e8, t_end=t_end, dt=H)
+        lib = _library_admittance(model, t_end)
+        n = min(w.size, ref.w.size)
+        err = relative_l2_error(w[:n], ref.w[:n])
+        diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
+        rows.append(dict(case=name, error=err, library_difference=diff, t=np.asarray(res["time"])[:n],
+                         w=w[:n], w_exact=ref.w[:n], energy=float(res["energy"][-1])))
+        tol = AGREEMENT_NATIVE_FRACTIONAL if (fixed is not None and model == 2) else AGREEMENT
+        if diff > tol:
+            problems.append(f"{name}: FMU differs from the library boundary by {diff:.3g} (> {tol:g})")
+        if err > 1e-3:
+            problems.append(f"{name}: error against the yardstick {err:.3g} > 1e-3")
+
+
+def _validate_impedance(path, fixed, progress, problems, rows) -> None:
+    """The Fig. 5 system through an impedance FMU driven by the exact w(t)."""
+    if not _applies(fixed, {"b": 0.0, "k": 5e8, "model": 1}):
+        problems.append("impedance: a native FMU is validated when built with --b 0 --k 5e8")
+        return
+    beam = uic60(b=0.0)
+    t_end = 4.5e-3
+    progress("simulating the Fig. 5 system (b = 0, k = 5e8) through the impedance FMU, driven by the "
+             "exact w(t) under a raised-cosine pulse (1 N s over 20 us)")
+    smooth = raised_cosine_pulse(1.0, 2e-5, H)
+    ref = exact_response(beam, smooth, spring=5e8, t_end=t_end, dt=H)
+    v = np.gradient(ref.w, ref.t)
+    sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
+                                      ("phi_dot", float)])
+    sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
+    res = simulate(path, {} if fixed is not None else {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig,
+                   outputs=["F", "energy"])
+    F = np.asarray(res["F"])
+    bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, causality="impedance")
+    # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
+    # the step end (see fmu.port): the port force lags the load by one step
+    lib = np.array([0.0] + [bd.step(ref.w[i], v[i]) for i in range(0, ref.t.size - 1)])
+    n = min(F.size, lib.size)
+    diff = float(np.max(np.abs(F[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
+    F_exact = np.concatenate([[0.0], smooth(ref.t[:-1])])[:n]  # the applied load, one step later
+    err = relative_l2_error(F[:n], F_exact)
+    rows.append(dict(case="Fig. 5 system, impedance port (w from the yardstick)", error=err,
+                     library_difference=diff, t=np.asarray(res["time"])[:n], F=F[:n], F_exact=F_exact,
+                     energy=float(res["energy"][-1])))
+    if diff > AGREEMENT:
+        problems.append(f"impedance: FMU differs from the library boundary by {diff:.3g} (> {AGREEMENT:g})")
+    if err > 1e-2:
+        problems.append(f"impedance: port force {err:.3g} from the applied load (relative L2) > 1e-2")
+
+
 def validate(path, *, progress=print) -> tuple[list, list]:
-    """Validate an infinite-beam FMU.
+    """Validate an infinite-beam FMU: fmpy's structural check, then the
+    simulated cases against the exact yardstick and the library.
 
     Returns
     -------
@@ -114,76 +180,11 @@ def validate(path, *, progress=print) -> tuple[list, list]:
 
     progress = progress or (lambda *_: None)
     path = Path(path)
-    problems = []
     if not path.is_file():
         return [f"no such FMU: {path}"], []
     progress(f"fmpy structural validation of {path.name}")
-    problems += [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
-    kind = _kind(path)
-    fixed = fixed_parameters(path)
-    beam = uic60(b=0.0)
-    load = rectangular_pulse(1.0, 1e-6)
+    problems = [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
     rows = []
-    if kind == "admittance":
-        if fixed is not None and not (_applies(fixed, FIG5_START) or _applies(fixed, FIG6_START)):
-            problems.append("a native admittance FMU is validated when built with the Fig. 5 or Fig. 6 values "
-                            "(--b 0 --k 5e8 --pulse-impulse 1 --pulse-duration 1e-6 [--model euler-bernoulli])")
-        for name, sv, model, t_end in (("Fig. 5 (Timoshenko)", FIG5_START, 1, 4.5e-3),
-                                       ("Fig. 6 (Euler-Bernoulli)", FIG6_START, 2, 5e-3)):
-            if not _applies(fixed, sv):
-                continue
-            if fixed is not None:
-                sv = {}  # a native FMU has them built in
-            progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
-            res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
-            w = np.asarray(res["w"])
-            ref = exact_response(beam, load, model="timoshenko" if model == 1 else "euler-bernoulli",
-                                 spring=5e8, t_end=t_end, dt=H)
-            lib = _library_admittance(model, t_end)
-            n = min(w.size, ref.w.size)
-            err = relative_l2_error(w[:n], ref.w[:n])
-            diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
-            rows.append(dict(case=name, error=err, library_difference=diff, t=np.asarray(res["time"])[:n],
-                             w=w[:n], w_exact=ref.w[:n], energy=float(res["energy"][-1])))
-            tol = AGREEMENT_NATIVE_FRACTIONAL if (fixed is not None and model == 2) else AGREEMENT
-            if diff > tol:
-                problems.append(f"{name}: FMU differs from the library boundary by {diff:.3g} (> {tol:g})")
-            if err > 1e-3:
-                problems.append(f"{name}: error against the yardstick {err:.3g} > 1e-3")
-    else:
-        from ..ports import TimoshenkoBoundary
-        from ..rational import fit_stiffness
-
-        from ..reference.loads import raised_cosine_pulse
-
-        t_end = 4.5e-3
-        progress("simulating the Fig. 5 system (b = 0, k = 5e8) through the impedance FMU, driven by the "
-                 "exact w(t) under a raised-cosine pulse (1 N s over 20 us)")
-        smooth = raised_cosine_pulse(1.0, 2e-5, H)
-        ref = exact_response(beam, smooth, spring=5e8, t_end=t_end, dt=H)
-        v = np.gradient(ref.w, ref.t)
-        sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
-                                          ("phi_dot", float)])
-        sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
-        if not _applies(fixed, {"b": 0.0, "k": 5e8, "model": 1}):
-            return problems + ["impedance: a native FMU is validated when built with --b 0 --k 5e8"], rows
-        res = simulate(path, {} if fixed is not None else {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig,
-                       outputs=["F", "energy"])
-        F = np.asarray(res["F"])
-        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8,
-                                causality="impedance")
-        # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
-        # the step end (see fmu_port): the port force lags the load by one step
-        lib = np.array([0.0] + [bd.step(ref.w[i], v[i]) for i in range(0, ref.t.size - 1)])
-        n = min(F.size, lib.size)
-        diff = float(np.max(np.abs(F[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
-        F_exact = np.concatenate([[0.0], smooth(ref.t[:-1])])[:n]  # the applied load, one step later
-        err = relative_l2_error(F[:n], F_exact)
-        rows.append(dict(case="Fig. 5 system, impedance port (w from the yardstick)", error=err,
-                         library_difference=diff, t=np.asarray(res["time"])[:n], F=F[:n], F_exact=F_exact,
-                         energy=float(res["energy"][-1])))
-        if diff > AGREEMENT:
-            problems.append(f"impedance: FMU differs from the library boundary by {diff:.3g} (> {AGREEMENT:g})")
-        if err > 1e-2:
-            problems.append(f"impedance: port force {err:.3g} from the applied load (relative L2) > 1e-2")
+    check = _validate_admittance if _kind(path) == "admittance" else _validate_impedance
+    check(path, fixed_parameters(path), progress, problems, rows)
     return problems, rows

@@ -80,6 +80,44 @@ def _next_fast_even(n: int) -> int:
     return n + (n % 2)
 
 
+def _fft_length(load, period_factor, n_out, oversample, dt_f) -> int:
+    """The FFT length: a fast even length for the period, and a multiple of a
+    grid load's sample spacing."""
+    n_fft = _next_fast_even(int(np.ceil(period_factor * (n_out - 1) * oversample)) + 2)
+    if load.grid is not None:
+        ratio = load.grid / dt_f
+        if abs(ratio - round(ratio)) > 1e-9 * ratio:
+            raise ParameterError(
+                f"the load's sample spacing {load.grid!r} s must be a multiple of the "
+                f"output step dt / oversample = {dt_f!r} s"
+            )
+        r = int(round(ratio))
+        n_fft = int(np.ceil(n_fft / (2 * r))) * 2 * r
+    return n_fft
+
+
+def _reference_kernels(K, c_inf, alpha, spring):
+    """The subtracted reference R(s) ~ 1/(k + K(s)) at high frequency, with its
+    exact step and ramp responses (docs/theory.md, "yardstick")."""
+    if alpha == 1.0:
+        step_k, ramp_k = first_order_kernels(c_inf, spring)
+        return (lambda s: 1.0 / (c_inf * s + spring)), step_k, ramp_k
+    if alpha == 0.5:
+        # 1/(k + c s^1/2) exactly (erfcx): the remainder decays like s^-4
+        step_k, ramp_k, R_of_s = half_order_kernels(c_inf, spring)
+        return R_of_s, step_k, ramp_k
+    static = spring + float(K(np.array([0.0 + 0.0j]))[0].real)
+    if static > 0:
+        # bounded kernel with R(0) = 1/(k + K(0)): the remainder decays
+        # in time and like s^-4 in frequency
+        a = ((1.0 + alpha) * static / c_inf) ** (1.0 / alpha)
+        step_k, ramp_k, R_of_s = shifted_fractional_kernels(c_inf, alpha, a)
+    else:
+        # no static stiffness: 1/(c s^alpha), exact for b = 0, k = 0
+        step_k, ramp_k, R_of_s = fractional_kernels(c_inf, alpha)
+    return R_of_s, step_k, ramp_k
+
+
 def inverse_response(
     K: Callable[[np.ndarray], np.ndarray],
     load: Load,
@@ -131,39 +169,13 @@ def inverse_response(
     if omega_tail > 0:
         oversample = max(int(oversample), int(np.ceil(dt * omega_tail / np.pi)))
     dt_f = dt / int(oversample)
-    n_fft = _next_fast_even(int(np.ceil(period_factor * (n_out - 1) * oversample)) + 2)
-    # the period must also be a multiple of a grid load's spacing
-    if load.grid is not None:
-        ratio = load.grid / dt_f
-        if abs(ratio - round(ratio)) > 1e-9 * ratio:
-            raise ParameterError(
-                f"the load's sample spacing {load.grid!r} s must be a multiple of the "
-                f"output step dt / oversample = {dt_f!r} s"
-            )
-        r = int(round(ratio))
-        n_fft = int(np.ceil(n_fft / (2 * r))) * 2 * r
+    n_fft = _fft_length(load, period_factor, n_out, oversample, dt_f)
     T = n_fft * dt_f
     sigma = sigma_T / T
     k = np.arange(n_fft // 2 + 1)
     s = sigma + 2j * np.pi * k / T
-    if alpha == 1.0:
-        R = 1.0 / (c_inf * s + spring)
-        step_k, ramp_k = first_order_kernels(c_inf, spring)
-    else:
-        if alpha == 0.5:
-            # 1/(k + c s^1/2) exactly (erfcx): the remainder decays like s^-4
-            step_k, ramp_k, R_of_s = half_order_kernels(c_inf, spring)
-        else:
-            static = spring + float(K(np.array([0.0 + 0.0j]))[0].real)
-            if static > 0:
-                # bounded kernel with R(0) = 1/(k + K(0)): the remainder decays
-                # in time and like s^-4 in frequency
-                a = ((1.0 + alpha) * static / c_inf) ** (1.0 / alpha)
-                step_k, ramp_k, R_of_s = shifted_fractional_kernels(c_inf, alpha, a)
-            else:
-                # no static stiffness: 1/(c s^alpha), exact for b = 0, k = 0
-                step_k, ramp_k, R_of_s = fractional_kernels(c_inf, alpha)
-        R = R_of_s(s)
+    R_of_s, step_k, ramp_k = _reference_kernels(K, c_inf, alpha, spring)
+    R = R_of_s(s)
     Fs = load.laplace(s, period=T)
     W = Fs * (1.0 / (spring + K(s)) - R)
     g = np.fft.irfft(W, n=n_fft) / dt_f

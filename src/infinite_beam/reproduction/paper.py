@@ -1,4 +1,4 @@
-"""Reproduction of the paper's example (Sec. 4, Table 1, Figs. 3-5).
+"""Reproduction of the paper's example (Sec. 4, Table 1, Figs. 3-6) and the fit tables.
 
 ``reproduce_paper(out_dir)`` writes CSV files (always) and PNG figures (with
 matplotlib, the ``plot`` extra), prints Table 1 next to the paper's values,
@@ -21,8 +21,8 @@ from ..realization import split_continued_fraction
 from ..stiffness import asymptotic_stiffness, dynamic_stiffness
 from ..reference.yardstick import exact_response, relative_l2_error
 
-__all__ = ["TABLE1_PAPER", "TARGETS", "table1", "fig5_responses", "fig6_responses", "fit_comparison",
-           "target_errors", "reproduce_paper"]
+__all__ = ["TABLE1_PAPER", "TARGETS", "FIG5", "table1", "fig5_responses", "fig6_responses", "fit_comparison",
+           "target_errors", "default_fit_fig5", "reproduce_paper"]
 
 #: Table 1 of the paper (M = 5, b = 0, P0 = 0); signs as printed where the
 #: text kept them, otherwise the signs this library's fit reproduces.
@@ -207,28 +207,20 @@ def _savecsv(path, header, cols):
     np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="")
 
 
-def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
-    """Write Table 1, Figs. 3a/3b, 4 and 5 (CSV and PNG) to ``out_dir``.
+def _matplotlib(progress):
+    """pyplot with the Agg backend, or None (with a message) without matplotlib."""
+    try:
+        import matplotlib
 
-    Returns a dict with the fit, splitting, and the relative L2 errors of the
-    time-stepped responses against the yardstick (``errors[M]``).
-    """
-    progress = progress or (lambda *_: None)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    t0 = time.perf_counter()
-    plt = None
-    if plots:
-        try:
-            import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover - depends on the environment
+        progress("matplotlib not installed (pip install 'infinite-beam[plot]'): CSV only")
+        return None
+    return plt
 
-            matplotlib.use("Agg")
-            import matplotlib.pyplot as plt
-        except ImportError:  # pragma: no cover - depends on the environment
-            progress("matplotlib not installed (pip install 'infinite-beam[plot]'): CSV only")
-            plt = None
 
-    # ---------------------------------------------------------------- Table 1
+def _write_table1(out, progress):
     progress("[1/7] Table 1: Levy fit, b = 0, M = 5, dw = 100 1/s, w_end = 80000 1/s, P0 = 0")
     fit, sp = table1()
     rows = []
@@ -245,8 +237,11 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
              f"poles [1/s]: " + ", ".join(f"{p.real:.4g}{p.imag:+.4g}j" for p in fit.poles))
     _savecsv(out / "table1.csv", ["i", "P_im1", "P_im1_paper", "Q_i", "Q_i_paper", "S0_im1",
                                   "S0_im1_paper", "S1_im1", "S1_im1_paper"], np.array(rows).T)
+    return fit, sp
 
-    # ------------------------------------------------------------------ Fig. 3
+
+def _write_stiffness_figures(out, progress):
+    """Fig. 3 (exact K_F, b > 0) and Fig. 4 (K_F - K_F,inf and the paper fits, b = 0)."""
     progress("[2/7] Fig. 3: exact vertical dynamic stiffness, b = 4.375e6 N/m^2")
     beam_b = uic60()
     fig3 = {}
@@ -257,18 +252,17 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         fig3[tag] = (w, KT, KE)
         _savecsv(out / f"fig{tag}.csv", ["omega", "timoshenko_re", "timoshenko_im", "eb_re", "eb_im"],
                  [w, KT.real, KT.imag, KE.real, KE.imag])
-
-    # ------------------------------------------------------------------ Fig. 4
     progress("[3/7] Fig. 4: K_F - K_F,inf, exact and rational M = 5, 7 (b = 0)")
     beam0 = uic60(b=0.0)
     w4 = np.linspace(0.0, 80000.0, 1601)
     H = dynamic_stiffness(beam0, w4) - asymptotic_stiffness(beam0, w4)
-    fits4 = {M: fit_paper(beam0, order=M, p0_zero=True) for M in (5, 7)}
-    R4 = {M: f.rational(1j * w4) for M, f in fits4.items()}
+    R4 = {M: fit_paper(beam0, order=M).rational(1j * w4) for M in (5, 7)}
     _savecsv(out / "fig4.csv", ["omega", "exact_re", "exact_im", "M5_re", "M5_im", "M7_re", "M7_im"],
              [w4, H.real, H.imag, R4[5].real, R4[5].imag, R4[7].real, R4[7].imag])
+    return {"fig3": fig3, "w4": w4, "H": H, "R4": R4}
 
-    # ------------------------------------------------------------------ Fig. 5
+
+def _write_fig5(out, progress):
     progress("[4/7] Fig. 5: beam + spring k = 5e8 N/m, unit impulse (Eq. 82), h = 1e-7 s")
     progress("  exact yardstick (inverse FFT of F/(k + K_F))")
     t, exact, stepped = fig5_responses(progress=progress)
@@ -280,12 +274,14 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
     progress(f"  {'M':>3} {'rel. L2 error':>14} {'max |w - w_exact| / max|w_exact|':>34} {'fit error':>10}")
     peak = np.max(np.abs(exact))
     for M, w in stepped.items():
-        f = fit_paper(beam0, order=M, p0_zero=True)
+        f = fit_paper(uic60(b=0.0), order=M)
         progress(f"  {M:>3} {errors[M]:>14.4f} {np.max(np.abs(w - exact)) / peak:>34.4f} "
                  f"{f.fit_error:>10.4f}")
     progress(f"  yardstick peak {peak:.4e} m at t = {t[np.argmax(np.abs(exact))] * 1e3:.4f} ms")
+    return t, exact, stepped, errors
 
-    # ------------------------------------------------------------------ Fig. 6
+
+def _write_fig6(out, progress):
     progress("[5/7] Fig. 6: Euler-Bernoulli (Eq. 83) vs Timoshenko, k = 5e8 N/m, 0-5 ms")
     f6 = fig6_responses(progress=progress)
     _savecsv(out / "fig6.csv", ["t", "exact_eb", "exact_timoshenko", "eb_gl", "eb_bdf2", "timoshenko"],
@@ -296,8 +292,10 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
     pk_e, pk_t = np.max(f6["exact_eb"]), np.max(f6["exact_t"])
     progress(f"  exact peaks: Euler-Bernoulli {pk_e:.4e} m, Timoshenko {pk_t:.4e} m; the two beam models "
              f"differ by {e6['eb_vs_timoshenko_exact']:.3f} (relative L2)")
+    return f6
 
-    # ------------------------------------------------- fits beyond the paper
+
+def _write_fit_tables(out, progress):
     progress("[6/7] fits beyond the paper, Fig. 5 system: method x M")
     comp = fit_comparison(progress=progress)
     _table(progress, out / "fits.csv", comp, [
@@ -313,111 +311,41 @@ def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
         ("case", "case", "{:<30}"), ("M", "M", "{:>3}"), ("fit_error", "fit err", "{:>9.2e}"),
         ("impulse_error", "impulse", "{:>9.2e}"), ("time_error", "time err", "{:>9.2e}"),
         ("tol_met", "tol met", "{:>7}"), ("passive", "passive", "{:>7}"), ("fit_time", "fit [s]", "{:>7.2f}")])
+    return comp, targ
 
+
+def default_fit_fig5(t):
+    """The Fig. 5 response with the default fit (vector fitting, order auto) at the times t [s]."""
+    beam0 = uic60(b=0.0)
+    bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5["spring"]), h=FIG5["h"])
+    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+    w = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
+    return w, bd.fit.order
+
+
+def reproduce_paper(out_dir, *, plots: bool = True, progress=print) -> dict:
+    """Write Table 1, Figs. 3a/3b, 4, 5 and 6 and the fit tables (CSV, and PNG
+    with matplotlib) to ``out_dir``.
+
+    Returns a dict with the fit, splitting, and the relative L2 errors of the
+    time-stepped responses against the yardstick (``errors[M]``).
+    """
+    progress = progress or (lambda *_: None)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    plt = _matplotlib(progress) if plots else None
+    fit, sp = _write_table1(out, progress)
+    stiff = _write_stiffness_figures(out, progress)
+    t, exact, stepped, errors = _write_fig5(out, progress)
+    f6 = _write_fig6(out, progress)
+    comp, targ = _write_fit_tables(out, progress)
     if plt is not None:
-        _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors)
-        beam0 = uic60(b=0.0)
-        bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5["spring"]), h=FIG5["h"], spring=FIG5["spring"])
-        load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
-        w_vf = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
-        _plot_improved(plt, out, t, exact, stepped[8], w_vf, bd.fit.order)
-        _plot_fig6(plt, out, f6)
-        _plot_targets(plt, out, targ)
-        progress(f"figures written to {out}/ (fig3a.png, fig3b.png, fig4.png, fig5.png, fig5_improved.png, "
-                 "fig6.png, targets.png)")
+        from .plots import plot_all
+
+        w_vf, M_vf = default_fit_fig5(t)
+        names = plot_all(plt, out, stiff, t, exact, stepped, errors, w_vf, M_vf, f6, targ)
+        progress(f"figures written to {out}/ ({', '.join(names)})")
     progress(f"done in {time.perf_counter() - t0:.1f} s; CSV files in {out}/")
     return {"fit": fit, "splitting": sp, "errors": errors, "t": t, "exact": exact,
             "stepped": stepped, "comparison": comp, "targets": targ, "fig6": f6}
-
-
-def finish(fig, axes, path):
-    """Grid and legend on every axis, then save the figure (120 dpi) and close it."""
-    import matplotlib.pyplot as plt
-
-    for ax in axes:
-        ax.grid(True, alpha=0.3, which="both")
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-
-
-def _plot_targets(plt, out, targ):
-    fig, axes = plt.subplots(4, 2, figsize=(11, 11), sharex=True)
-    axes = axes.ravel()
-    for ax, r in zip(axes, targ):
-        scale, unit = (1e6, "µm") if r["dof"] == "force" else (1e6, "µrad")
-        ax.plot(r["t"] * 1e3, r["exact"] * scale, "k-", lw=2, label="exact (yardstick)")
-        ax.plot(r["t"] * 1e3, r["w"] * scale, "--", color="tab:orange", lw=1.2,
-                label="time-stepped, default fit")
-        ax.set_title(f"{r['case']}: M = {r['M']}, error {r['time_error']:.1e}", fontsize=9)
-        ax.set_ylabel(("w" if r["dof"] == "force" else "φ") + f" [{unit}]")
-    for ax in axes[len(targ):]:
-        ax.axis("off")
-    for ax in axes[len(targ) - 2:len(targ)]:
-        ax.set_xlabel("time t [ms]")
-        ax.xaxis.set_tick_params(labelbottom=True)
-    fig.suptitle("Target cases: default fit (order auto, passive) against the exact response, h = 1e-7 s")
-    finish(fig, axes[:len(targ)], out / "targets.png")
-
-
-def _plot_fig6(plt, out, f6):
-    t = f6["t"] * 1e3
-    e = f6["errors"]
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.plot(t, f6["exact_t"] * 1e6, "k-", lw=2.2, label="Timoshenko, exact")
-    ax.plot(t, f6["timoshenko"] * 1e6, "c:", lw=2,
-            label=f"Timoshenko, stepped (M = {f6['timoshenko_order']}): {e['timoshenko']:.1e}")
-    ax.plot(t, f6["exact_eb"] * 1e6, "r-", lw=2.2, alpha=0.6, label="Euler-Bernoulli, exact")
-    ax.plot(t, f6["eb_bdf2"] * 1e6, "b--", lw=1.2, label=f"Euler-Bernoulli, BDF2 fast history: {e['eb_bdf2']:.1e}")
-    ax.set_xlabel("time t [ms]")
-    ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
-    ax.set_title("Fig. 6: beam models on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
-    finish(fig, [ax], out / "fig6.png")
-
-
-def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
-    e_p = relative_l2_error(w_paper, exact)
-    e_v = relative_l2_error(w_vf, exact)
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
-    ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (yardstick)")
-    ax.plot(t * 1e3, w_paper * 1e6, "--", label=f"paper's fit, M = 8: rel. L2 error {e_p:.3f}")
-    ax.plot(t * 1e3, w_vf * 1e6, ":", lw=2, label=f"vector fitting (default), M = {M_vf}: {e_v:.1e}")
-    ax.set_ylabel("w(0, t) [10⁻⁶ m]")
-    ax.set_title("Fig. 5 system: paper's fit vs the default fit, against the exact response")
-    ax2.semilogy(t * 1e3, np.abs(w_paper - exact) * 1e6, "--", label="|paper M = 8 − exact|")
-    ax2.semilogy(t * 1e3, np.abs(w_vf - exact) * 1e6 + 1e-12, ":", lw=2, label=f"|vector fitting M = {M_vf} − exact|")
-    ax2.set_xlabel("time t [ms]")
-    ax2.set_ylabel("error [10⁻⁶ m]")
-    ax2.set_ylim(1e-6, 1)
-    finish(fig, [ax, ax2], out / "fig5_improved.png")
-
-
-def _plots(plt, out, fig3, w4, H, R4, t, exact, stepped, errors):
-    for tag, (w, KT, KE) in fig3.items():
-        fig, ax = plt.subplots(figsize=(7, 4.2))
-        ax.plot(w, KT.real, "b-", label="Timoshenko, real part")
-        ax.plot(w, KT.imag, "r-", label="Timoshenko, imaginary part")
-        ax.plot(w, KE.real, "b--", label="Euler-Bernoulli, real part")
-        ax.plot(w, KE.imag, "r--", label="Euler-Bernoulli, imaginary part")
-        ax.set_xlabel("frequency ω [rad/s]")
-        ax.set_ylabel("vertical dynamic stiffness K_F [N/m]")
-        ax.set_title(f"Fig. {tag}: exact K_F, 60E1 rail, b = 4.375e6 N/m²")
-        finish(fig, [ax], out / f"fig{tag}.png")
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
-    for ax, part, name in ((axs[0], np.real, "real"), (axs[1], np.imag, "imaginary")):
-        ax.plot(w4, part(H), "k-", lw=2, label="exact K_F − K_F,∞")
-        for M, R in R4.items():
-            ax.plot(w4, part(R), "--", label=f"rational, M = {M}")
-        ax.set_xlabel("frequency ω [rad/s]")
-        ax.set_ylabel(f"{name} part of K_F − K_F,∞ [N/m]")
-    fig.suptitle("Fig. 4: low-frequency part of K_F, Timoshenko, b = 0 (paper's Levy fit)")
-    finish(fig, axs, out / "fig4.png")
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (inverse FFT yardstick)")
-    for M, w in stepped.items():
-        ax.plot(t * 1e3, w * 1e6, "--", lw=1.2, label=f"paper's fit M = {M}: rel. L2 error {errors[M]:.3f}")
-    ax.set_xlabel("time t [ms]")
-    ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
-    ax.set_title("Fig. 5: Timoshenko beam on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
-    finish(fig, [ax], out / "fig5.png")

@@ -1,0 +1,136 @@
+"""The FMU parameters and variables, and how parameters become boundaries.
+
+One table (``PARAMETERS``: type, default, SI unit, description, allowed range)
+serves both FMU kinds, the model descriptions, the CLI's ``build-fmu`` flags
+and the checks; ``build_boundaries`` is the one place where parameters become
+library objects (the pythonfmu FMU steps them, the native FMU exports them).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..beam import Beam, uic60
+from ..checks import check_real
+from ..exceptions import ParameterError
+from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..rational import fit_stiffness
+from ..rational.cache import cached_fit
+
+__all__ = ["PARAMETERS", "VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "TIME_TOL", "beam_from", "fit_options",
+           "validated", "build_boundaries"]
+
+_D = uic60()
+#: the DefaultExperiment step of both FMU kinds, and the default internal step h [s]
+DEFAULT_STEP = 1e-7
+#: a communication step dt is accepted as n * h when |dt / h - n| <= STEP_RTOL * dt / h
+STEP_RTOL = 1e-6
+#: the current communication point must be within this fraction of h of the port's own time
+TIME_TOL = 0.25
+
+#: name -> (type, default, unit, description, check kwargs for check_real or allowed ints)
+PARAMETERS = {
+    "model": ("Integer", 1, "-", "beam model: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
+    "E": ("Real", _D.E, "Pa", "Young's modulus", dict(low=0.0, low_open=True)),
+    "nu": ("Real", _D.nu, "-", "Poisson's ratio", dict(low=-1.0, high=0.5, low_open=True, high_open=True)),
+    "I": ("Real", _D.I, "m^4", "second moment of area", dict(low=0.0, low_open=True)),
+    "A": ("Real", _D.A, "m^2", "cross-section area", dict(low=0.0, low_open=True)),
+    "rhoA": ("Real", _D.rhoA, "kg/m", "mass per unit length", dict(low=0.0, low_open=True)),
+    "kappa": ("Real", _D.kappa, "-", "shear coefficient", dict(low=0.0, low_open=True)),
+    "b": ("Real", _D.b, "N/m^2", "Winkler bed stiffness", dict(low=0.0)),
+    "k": ("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
+    "k_phi": ("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
+    "order": ("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
+              tuple(range(0, 41))),
+    "h": ("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
+          dict(low=0.0, low_open=True)),
+    "history": ("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
+    "history_tol": ("Real", 1e-8, "-", "relative tolerance of the fast history",
+                    dict(low=0.0, high=1e-2, low_open=True)),
+    "scheme": ("Integer", 1, "-", "Euler-Bernoulli quadrature: 1 BDF2 (order 2), 2 Gruenwald-Letnikov (order 1)",
+               (1, 2)),
+    "fit_method": ("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
+                   (1, 2, 3)),
+    "fit_tol": ("Real", 5e-4, "-", "fit tolerance for order = 0 (impulse-response error)",
+                dict(low=0.0, high=1.0, low_open=True, high_open=True)),
+    "fit_horizon": ("Real", 0.01, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
+    "pulse_impulse": ("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
+    "pulse_duration": ("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
+}
+
+_IN_ADM = {"F": ("N", "vertical force on the beam at the port"),
+           "M": ("N m", "moment on the beam at the port")}
+_OUT_ADM = {"w": ("m", "vertical displacement at the port"),
+            "v": ("m/s", "vertical velocity at the port"),
+            "phi": ("rad", "rotation at the port"),
+            "phi_dot": ("rad/s", "rotation rate at the port")}
+_IN_IMP = _OUT_ADM
+_OUT_IMP = {"F": ("N", "vertical force the beam (and support spring) exerts on the port, F = (k + K) w"),
+            "M": ("N m", "moment the beam (and rotational spring) exerts on the port")}
+_ENERGY = {"energy": ("J", "net work done on the beam through the port since the start, "
+                           "integral of F v + M phi_dot dt")}
+
+#: causality -> (inputs, outputs), each name -> (unit, description)
+VARIABLES = {
+    "admittance": (_IN_ADM, {**_OUT_ADM, **_ENERGY}),
+    "impedance": (_IN_IMP, {**_OUT_IMP, **_ENERGY}),
+}
+
+_METHODS = {1: "vf", 2: "sk", 3: "paper"}
+_SCHEMES = {1: "bdf2", 2: "gl"}
+
+
+def beam_from(p: dict) -> Beam:
+    """The beam of validated parameters ``p``."""
+    return Beam(E=p["E"], nu=p["nu"], I=p["I"], A=p["A"], rhoA=p["rhoA"], kappa=p["kappa"], b=p["b"])
+
+
+def fit_options(p: dict, dof: str) -> dict:
+    """The ``fit_stiffness`` options (beam aside) of one DOF for validated
+    parameters ``p`` (vector fitting or Sanathanan-Koerner)."""
+    return dict(model="timoshenko" if p["model"] == 1 else "euler-bernoulli", dof=dof,
+                method=_METHODS[p["fit_method"]], order="auto" if p["order"] == 0 else p["order"],
+                tol=p["fit_tol"], spring=p["k"] if dof == "force" else p["k_phi"], horizon=p["fit_horizon"],
+                h=p["h"])
+
+
+def _check_int(name, value, unit, allowed, desc):
+    """An integer parameter in ``allowed``, else ParameterError naming it."""
+    ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and int(value) in allowed
+    if not ok:
+        rng = f"[{min(allowed)}, {max(allowed)}]" if len(allowed) > 3 else "{" + ", ".join(map(str, allowed)) + "}"
+        raise ParameterError(f"parameter {name} ({desc}) [{unit}] must be an integer in {rng}; received {value!r}")
+    return int(value)
+
+def validated(params: dict) -> dict:
+    """The parameters, checked; raises ParameterError naming the first bad one."""
+    out = {}
+    for name, (typ, _, unit, desc, rng) in PARAMETERS.items():
+        v = params[name]
+        if typ == "Integer":
+            out[name] = _check_int(name, v, unit, rng, desc)
+        else:
+            out[name] = check_real(f"parameter {name} ({desc})", v, unit, **rng)
+    return out
+
+
+def build_boundaries(p: dict, causality: str) -> dict:
+    """The two port boundaries ("force", "moment") of validated parameters
+    ``p``: the one place where FMU parameters become library objects (the
+    pythonfmu FMU steps them, the native FMU exports their matrices)."""
+    beam = beam_from(p)
+    model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
+    out = {}
+    for dof, spring in (("force", p["k"]), ("moment", p["k_phi"])):
+        if model == "euler-bernoulli" and beam.b == 0:
+            fit = None
+        else:  # the paper's fit is fast and never cached
+            opts = fit_options(p, dof)
+            fit = (fit_stiffness if opts["method"] == "paper" else cached_fit)(beam, **opts)
+        if model == "timoshenko":
+            out[dof] = TimoshenkoBoundary(fit, h=p["h"], causality=causality, spring=spring)
+        else:
+            out[dof] = EulerBernoulliBoundary(beam, h=p["h"], dof=dof, causality=causality, spring=spring,
+                                              scheme=_SCHEMES[p["scheme"]],
+                                              history="fast" if p["history"] == 1 else "full",
+                                              history_tol=p["history_tol"], fit=fit)
+    return out

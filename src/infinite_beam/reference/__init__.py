@@ -1,0 +1,8 @@
+"""The exact transient reference: ``loads`` (load histories with their Laplace
+transforms) and ``yardstick`` (the exact port response by inverse transform,
+docs/theory.md "yardstick")."""
+from .loads import Load, raised_cosine_pulse, rectangular_pulse, sampled_load
+from .yardstick import Response, exact_response, inverse_response, relative_l2_error
+
+__all__ = ["Load", "raised_cosine_pulse", "rectangular_pulse", "sampled_load", "Response", "exact_response",
+           "inverse_response", "relative_l2_error"]
