@@ -10,7 +10,8 @@ from infinite_beam.rational import cache as fit_cache
 from infinite_beam.rational.cache import cached_fit, export_fit, fit_key
 from infinite_beam.rational import fit_stiffness
 from infinite_beam.fmu.build import BUNDLED_PARAMETER_SETS, _bundle_fits
-from infinite_beam.fmu.port import PortModel, beam_from, fit_options
+from infinite_beam.fmu.parameters import beam_from, fit_options
+from infinite_beam.fmu.port import PortModel
 
 
 @pytest.fixture(autouse=True)

@@ -18,7 +18,8 @@ from fmpy import read_model_description  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
-from infinite_beam.fmu.port import VARIABLES, PortModel  # noqa: E402
+from infinite_beam.fmu.parameters import VARIABLES  # noqa: E402
+from infinite_beam.fmu.port import PortModel  # noqa: E402
 from infinite_beam.fmu.validation import open_slave  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
 

@@ -135,7 +135,7 @@ def cmd_stiffness(a):
 
 def cmd_fit(a):
     beam = _beam(a)
-    fit = _make_fit(a, beam, spring=a.spring)
+    fit = _make_fit(a, beam, spring=a.spring, h=a.h)
     d = fit.as_dict()
     try:
         sp = split_continued_fraction(fit.P, fit.Q)
@@ -341,6 +341,9 @@ def _add_fit(sub):
     _fit_args(f)
     f.add_argument("--spring", type=float, default=0.0,
                    help="support spring the fit is weighted for [N/m] (or [N m/rad]; default 0)")
+    f.add_argument("--h", type=float, default=None,
+                   help="time step the fit is made for [s] (its grid ends at pi/h; as a boundary with this step, "
+                        "or an FMU with parameter h, makes it)")
     f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
     f.set_defaults(execute=cmd_fit)
 

@@ -22,9 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..ports import TimoshenkoBoundary
-
 from ..exceptions import ParameterError
+from ..ports import TimoshenkoBoundary
 from .description import model_description
 from .parameters import DEFAULT_STEP, PARAMETERS, VARIABLES, build_boundaries
 from .port import PortModel

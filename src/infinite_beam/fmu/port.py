@@ -38,17 +38,7 @@ import numpy as np
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..reference.loads import rectangular_pulse
-from .parameters import (  # noqa: F401  (DEFAULT_STEP and fit_options: imported from here by users)
-    DEFAULT_STEP,
-    PARAMETERS,
-    STEP_RTOL,
-    TIME_TOL,
-    VARIABLES,
-    beam_from,
-    build_boundaries,
-    fit_options,
-    validated,
-)
+from .parameters import PARAMETERS, STEP_RTOL, TIME_TOL, VARIABLES, beam_from, build_boundaries, validated
 
 __all__ = ["PortModel", "STATE_MAGIC", "STATE_VERSION"]
 

@@ -43,8 +43,8 @@ def spring_of(fit, spring, dof) -> float:
     spring = check_real("support spring k", spring, unit, low=0.0)
     if fitted is not None and spring != fitted:
         raise ParameterError(
-            f"support spring k [{unit}] = {spring!r} differs from the k = {fitted!r} the fit was weighted "
-            f"for: fit with spring={spring!r}, or pass spring=None to use the fit's")
+            f"support spring k [{unit}] = {spring:g} differs from the k = {fitted:g} the fit was weighted "
+            f"for: fit with spring={spring:g}, or pass spring=None to use the fit's")
     return spring
 
 
@@ -55,8 +55,8 @@ def check_fit_step(fit, h) -> None:
     h_fit = None if fit is None else fit.report.get("h")
     if h_fit is not None and h != h_fit:
         raise ParameterError(
-            f"time step h [s] = {h!r} differs from the h = {h_fit!r} the fit's grid was cut for "
-            f"(pi/h below 10 omega~2): fit with h={h!r}")
+            f"time step h [s] = {h:g} differs from the h = {h_fit:g} the fit's grid was cut for "
+            f"(pi/h below 10 omega~2): fit with h={h:g}")
 
 
 def check_loads(loads, loads_end, unit):

@@ -4,10 +4,14 @@ real state space (scalar or p x p with common poles)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..exceptions import FitError
+
+if TYPE_CHECKING:
+    from ..realization import Splitting
 
 __all__ = ["StateSpace", "pole_residue_to_rational", "rational_to_pole_residue"]
 

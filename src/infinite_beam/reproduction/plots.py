@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..reference.yardstick import relative_l2_error
+
 __all__ = ["finish", "plot_all"]
 
 
