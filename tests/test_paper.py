@@ -76,7 +76,7 @@ def test_readme_library_example_runs(capsys):
     # the README's first Python example, as written: it prints the fit and
     # the error against the yardstick (README: 3.1e-4)
     text = (ROOT / "README.md").read_text()
-    start = text.index("```python\n", text.index("## Using the library")) + len("```python\n")
+    start = text.index("```python\n", text.index("## Quick start")) + len("```python\n")
     code = text[start:text.index("```", start)]
     exec(compile(code, "README.md", "exec"), {})
     err = float(capsys.readouterr().out.split()[-1])

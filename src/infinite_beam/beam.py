@@ -1,6 +1,6 @@
 """Beam data: the immutable description of an infinite beam on a Winkler bed.
 
-Stage 1 of the pipeline. Holds the material and section properties of the rail
+Holds the material and section properties of the rail
 and the Winkler bed, and derives the quantities used by the stiffness formulas
 (Sec. 2 of Ruge & Birk 2007).
 """

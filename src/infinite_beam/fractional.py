@@ -1,8 +1,7 @@
 """Fractional derivatives of Riemann-Liouville type with lower terminal 0,
 plain (s^nu) or tempered ((s + a)^nu).
 
-Stage "time stepping (fractional history)" of the pipeline, for the
-Euler-Bernoulli asymptote K_inf = c s^nu (nu = 3/2 force, 1/2 moment),
+The time stepping of the Euler-Bernoulli asymptote K_inf = c s^nu (nu = 3/2 force, 1/2 moment),
 Eqs. (66)-(76). On a uniform step h, with zero history before t = 0,
 
     D^nu w(t_n) ~ h^-nu sum_{j=0}^{n} omega_j w_{n-j}  (+ a starting correction),

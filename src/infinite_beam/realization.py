@@ -1,7 +1,5 @@
 """Realisation of a rational fit by the paper's algebraic splitting (continued fraction).
 
-Stage 4 of the pipeline.
-
 Algebraic splitting (Eqs. 52-58): with v1 = (P/Q) w,
 
     Q/P        = S0^(0) + s S1^(0) + R^(0)/P,

@@ -1,6 +1,6 @@
 """Time stepping: exact discretisation of linear first-order systems.
 
-Stage 5 of the pipeline. For x' = A x + B u with the input u piecewise linear
+For x' = A x + B u with the input u piecewise linear
 over a step of length h,
 
     u(t_n + tau) = u_n + (tau / h) (u_{n+1} - u_n),   0 <= tau <= h,

@@ -1,6 +1,6 @@
 """Exact dynamic stiffness of the infinite Timoshenko and Euler-Bernoulli beams.
 
-Stage 2 of the pipeline. Point stiffness K_F (force / displacement) and K_M
+Point stiffness K_F (force / displacement) and K_M
 (moment / rotation) of an infinite beam on a Winkler bed loaded at x = 0,
 time factor e^{st} with s = i omega (Sec. 2 of Ruge & Birk 2007).
 
@@ -50,8 +50,9 @@ def _branch_sqrt(lam: np.ndarray, on_axis: np.ndarray, direction=1.0) -> np.ndar
     ``direction`` = Im(d lambda / d sigma), so that mu is the limit
     sigma -> 0+ of the decaying root on s = sigma + i omega. For ordinary
     outgoing waves this is +i (Im mu > 0); it differs only for a backward
-    wave, which the Timoshenko beam has in a band of relative width ~1e-12
-    just below omega~1.
+    wave, which the Timoshenko beam has just below omega~1, where
+    0 < b - rhoA w^2 < (rhoI w^2)^2 / (4 EI): a band of relative width
+    (rhoI omega~1^2)^2 / (8 EI b) (1.35e-6 for the paper's rail).
     """
     mu = np.sqrt(lam)
     neg_real = on_axis & (lam.real < 0) & (np.abs(lam.imag) <= 1e-12 * np.abs(lam))

@@ -1,6 +1,6 @@
 """The infinite beam at an FMU port: parameters, sub-stepping, energy, state.
 
-Stage "FMU slave" of the pipeline. ``PortModel`` is everything an FMI 2.0
+``PortModel`` is everything an FMI 2.0
 co-simulation slave needs, with no dependency on pythonfmu: the FMU scripts
 under ``fmu/`` are thin shells that declare the variables
 (``parameters.VARIABLES``) and forward to it through ``slave.SlaveShell``.

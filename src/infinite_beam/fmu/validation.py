@@ -1,6 +1,6 @@
 """Validation harness for the FMUs, driven by fmpy.
 
-Stage "validation harness". ``validate(path)`` runs fmpy's structural
+``validate(path)`` runs fmpy's structural
 validation, then simulates the paper's systems through the FMU with fmpy and
 compares with the exact yardstick (reported) and with the library's own
 boundary object under the same inputs (must agree to 1e-12 relative: the

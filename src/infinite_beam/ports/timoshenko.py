@@ -82,6 +82,7 @@ class TimoshenkoBoundary:
         if fit.shift != 0:
             raise ParameterError(f"TimoshenkoBoundary needs an unshifted asymptote; the fit has shift {fit.shift!r}")
         self.causality = check_causality(causality)
+        self._admittance = self.causality == "admittance"
         self.realization = check_choice("realization", realization, REALIZATIONS)
         self.spring = spring_of(fit, spring, fit.dof)
         self.h = check_step(h)
@@ -265,13 +266,18 @@ class TimoshenkoBoundary:
 
         Non-finite inputs raise InputError and leave the state unchanged.
         """
-        if self.causality == "admittance":
-            if len(args) not in (1, 2):
+        if self._admittance:
+            n = len(args)
+            if n == 1:
+                u0 = u1 = args[0]
+                if type(u0) is not float or u0 - u0 != 0.0:  # not a finite float: full check
+                    u0 = u1 = self._load(u0)
+            elif n == 2:
+                u0, u1 = self._load(args[0]), self._load(args[1], end=True)
+            else:
                 raise InputError("admittance step takes (F) or (F, F_end)")
-            u0 = self._load(args[0])
-            u1 = u0 if len(args) == 1 else self._load(args[1], end=True)
             b = self._advance(u0, u1 - u0)
-            self._out = (float(b[0]), (u1 - float(b[-1])) / self.d)
+            self._out = (b.item(0), (u1 - b.item(-1)) / self.d)
             return self._out
         if len(args) != 2:
             raise InputError("impedance step takes (w_end, v_end)")
@@ -291,9 +297,8 @@ class TimoshenkoBoundary:
         if self.causality != "admittance":
             raise ParameterError("run() is for the admittance causality; use step() for impedance")
         u, ue = check_loads(loads, loads_end, self._q.load_unit)
-        out = np.empty(u.size)
-        for i in range(u.size):
-            out[i] = self._advance(u[i], ue[i] - u[i])[0]
+        advance = self._advance
+        out = np.array([advance(u0, du).item(0) for u0, du in zip(u.tolist(), (ue - u).tolist())])
         if u.size:
             b = self._bufs[self._cur]
             self._out = (float(b[0]), (float(ue[-1]) - float(b[-1])) / self.d)

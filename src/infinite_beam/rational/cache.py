@@ -6,7 +6,8 @@ depends only on the beam, the fit options and the fitting code, so it is
 stored as JSON under a key that hashes all three:
 
 * a read-only bundle inside the FMU (``resources/fit_cache``), written by
-  ``build_fmu`` for the FMU's default parameters and the Fig. 5 start values;
+  ``fmu.build`` for ``BUNDLED_PARAMETER_SETS`` (the defaults, the Fig. 5
+  start values b = 0, k = 5e8, and model = 2);
 * a per-user cache, ``$INFINITE_BEAM_CACHE`` or
   ``$XDG_CACHE_HOME/infinite-beam/fits`` (default ``~/.cache/...``), filled on
   first use of any other parameter set.

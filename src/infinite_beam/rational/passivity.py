@@ -1,6 +1,6 @@
 """Passivity and stability of a fitted boundary stiffness.
 
-Stage 3 of the pipeline (guarantees). A boundary with stiffness
+A boundary with stiffness
 K_fit(s) = c s^alpha + P(s)/Q(s) never delivers net energy through its port
 iff it is stable and Im K_fit(i w) >= 0 for every w > 0 (then K_fit(s)/s is
 positive real: coupled to any mass and spring k >= 0 it stays stable).

@@ -1,6 +1,6 @@
 """The exact yardstick: transient response of beam + support spring by inverse FFT.
 
-Stage "validation reference". The port displacement of the infinite beam with
+The port displacement of the infinite beam with
 a support spring k at the port, under a load F(t) with exact transform F^(s),
 is (docs/theory.md, "The exact yardstick")
 
