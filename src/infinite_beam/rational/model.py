@@ -10,6 +10,7 @@ the same code as the scalar one (p = 1).
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,7 +18,7 @@ import numpy as np
 from .forms import StateSpace, rational_to_pole_residue
 from .passivity import crossing_frequencies, violation_intervals
 
-__all__ = ["RationalFit", "PoleResidue"]
+__all__ = ["RationalFit", "PoleResidue", "FitReport"]
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,35 @@ class PoleResidue:
         """Frequencies in (0, w_max) where an eigenvalue of the Hermitian part
         of Im H(i w) changes sign (``passivity.crossing_frequencies``)."""
         return crossing_frequencies(self.poles, self.residues, self.D, w_max)
+
+
+@dataclass(frozen=True)
+class FitReport:
+    """Diagnostics of a fit (``RationalFit.report`` holds ``as_dict()``)."""
+
+    weight: str
+    spring: float
+    horizon: float
+    omega_min: float
+    omega_max: float
+    n_points: int
+    iterations: int
+    iteration_condition_number: float
+    fit_error_before_passivity: float
+    impulse_error: float
+    stability_margin: float
+    stability_margin_required: float
+    poles_moved_for_stability: int
+    passivity_violations_found: int
+    passivity_points_enforced: int
+    passivity_poles_added: int
+    passivity_perturbation: float
+    passivity_margin: float
+    static_error: float
+    h: float | None = None  # the time step the grid was cut for (pi/h below 10 omega~2), else None
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
 
 
 @dataclass(frozen=True)
@@ -196,6 +226,15 @@ class RationalFit:
         return {"stability_margin": stab, "passivity_margin": float(rel.min()),
                 "violations": ints, "static_stiffness": K0,
                 "passive": bool(stab > 0 and not ints and rel.min() >= 0 and K0 >= -1e-12 * scale)}
+
+    @property
+    def diagnostics(self) -> "FitReport | None":
+        """The typed report of a ``fit_stiffness`` fit (``report`` is its dict
+        view); None for fits without one (the paper's, the exact b = 0 case)."""
+        names = [f.name for f in dataclasses.fields(FitReport)]
+        if not all(n in self.report for n in names if n != "h"):
+            return None
+        return FitReport(**{n: self.report.get(n) for n in names})
 
     def state_space(self) -> StateSpace:
         """The real modal realisation of P/Q: from the poles and residues when

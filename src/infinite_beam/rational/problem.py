@@ -5,7 +5,8 @@ The fitted part is H = K - K_inf on the grid, in scaled variables
 (s~ = s / ws, H~ = H / Hs). A ``Candidate`` is one set of poles with its
 least-squares coefficients and what happened to it (stability clamp,
 passivity enforcement, errors); the order search (``search``) compares them,
-``FitProblem.result`` turns the chosen one into a ``RationalFit``.
+``FitProblem.result`` turns the chosen one into a ``RationalFit``
+(with its ``FitReport``).
 """
 from __future__ import annotations
 
@@ -19,12 +20,12 @@ from .basis import clamp_stability, expand, initial_poles, n_coefficients, real_
 from .grids import line_quadrature
 from .metrics import relative_compliance_error, weights
 from .forms import pole_residue_to_rational, rational_to_pole_residue
-from .model import RationalFit
+from .model import FitReport, RationalFit
 from .passivity import crossing_frequencies, enforce, violation_intervals
 from .sk import sk_fit
 from .vector_fitting import fit_coefficients, relaxed_vector_fit
 
-__all__ = ["Candidate", "FitProblem", "FitReport"]
+__all__ = ["Candidate", "FitProblem"]
 
 
 @dataclass
@@ -56,35 +57,6 @@ class Candidate:
     def adopt(self, other: "Candidate") -> None:
         """Take every field of ``other``."""
         self.__dict__.update(other.__dict__)
-
-
-@dataclass(frozen=True)
-class FitReport:
-    """Diagnostics of a fit (``RationalFit.report`` holds ``as_dict()``)."""
-
-    weight: str
-    spring: float
-    horizon: float
-    omega_min: float
-    omega_max: float
-    n_points: int
-    iterations: int
-    iteration_condition_number: float
-    fit_error_before_passivity: float
-    impulse_error: float
-    stability_margin: float
-    stability_margin_required: float
-    poles_moved_for_stability: int
-    passivity_violations_found: int
-    passivity_points_enforced: int
-    passivity_poles_added: int
-    passivity_perturbation: float
-    passivity_margin: float
-    static_error: float
-    h: float | None = None  # the time step the grid was cut for (pi/h below 10 omega~2), else None
-
-    def as_dict(self) -> dict:
-        return dataclasses.asdict(self)
 
 
 class FitProblem:

@@ -1,0 +1,50 @@
+"""The package layout (docs/design.md): old module paths still import with a
+DeprecationWarning, the README's names are exported, the typed fit report,
+and no function grows past about 80 lines."""
+import ast
+import importlib
+import sys
+import warnings
+from pathlib import Path
+
+import pytest
+
+import infinite_beam
+from infinite_beam import fit_paper, fit_stiffness, uic60
+
+SRC = Path(infinite_beam.__file__).resolve().parent
+
+
+@pytest.mark.parametrize("old,new", sorted(infinite_beam._MOVED.items()))
+def test_old_module_paths_warn_and_give_the_new_module(old, new):
+    sys.modules.pop(f"infinite_beam.{old}", None)  # imported before: import it afresh
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        mod = importlib.import_module(f"infinite_beam.{old}")
+    assert mod is importlib.import_module(f"infinite_beam.{new}")
+    assert any(issubclass(w.category, DeprecationWarning) and f"infinite_beam.{new}" in str(w.message)
+               for w in caught)
+
+
+def test_readme_names_are_exported():
+    for name in ("uic60", "Beam", "fit_stiffness", "fit_paper", "TimoshenkoBoundary", "EulerBernoulliBoundary",
+                 "rectangular_pulse", "exact_response", "relative_l2_error", "dynamic_stiffness", "PoleResidue"):
+        assert name in infinite_beam.__all__ and hasattr(infinite_beam, name)
+
+
+def test_typed_fit_report():
+    fit = fit_stiffness(uic60(b=0.0), spring=5e8, order=8)
+    d = fit.diagnostics
+    assert d.impulse_error == fit.report["impulse_error"] and d.spring == 5e8 and d.h is None
+    assert fit_paper(uic60(), order=5).diagnostics is None
+
+
+def test_no_function_longer_than_80_lines():
+    long = []
+    for f in SRC.rglob("*.py"):
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = node.end_lineno - node.lineno + 1
+                if n > 80:
+                    long.append(f"{f.relative_to(SRC)}:{node.lineno} {node.name} ({n} lines)")
+    assert not long, long
