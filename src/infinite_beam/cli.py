@@ -1,4 +1,4 @@
-"""Command line: ``infinite-beam {stiffness,fit,response,build-fmu,validate-fmu,demo,paper}``.
+"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,build-fmu,validate-fmu,demo,paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -121,15 +121,29 @@ def _write_csv(path, header, cols):
 
 
 def cmd_stiffness(a):
-    beam = _beam(a)
+    w = _omega_grid(a)
+    K = dynamic_stiffness(_beam(a), w, model=a.model, dof=a.dof)
+    _write_csv(a.out, ["omega", "re", "im"], [w, K.real, K.imag])
+    return 0
+
+
+def _omega_grid(a):
     n = int(round(a.omega_max / a.omega_step)) if a.omega_step > 0 else -1
     if not (a.omega_max > 0 and a.omega_step > 0 and n >= 1):
         raise InfiniteBeamError(
             f"--omega-max and --omega-step [rad/s] must be > 0 with omega-max >= omega-step; "
             f"received {a.omega_max!r}, {a.omega_step!r}")
-    w = a.omega_step * np.arange(n + 1)
-    K = dynamic_stiffness(beam, w, model=a.model, dof=a.dof)
-    _write_csv(a.out, ["omega", "re", "im"], [w, K.real, K.imag])
+    return a.omega_step * np.arange(n + 1)
+
+
+def cmd_end_stiffness(a):
+    from .end_stiffness import end_stiffness
+
+    w = _omega_grid(a)
+    S = end_stiffness(_beam(a), w, model=a.model, side=a.side)
+    _write_csv(a.out, ["omega", "s11_re", "s11_im", "s12_re", "s12_im", "s22_re", "s22_im"],
+               [w, S[:, 0, 0].real, S[:, 0, 0].imag, S[:, 0, 1].real, S[:, 0, 1].imag, S[:, 1, 1].real,
+                S[:, 1, 1].imag])
     return 0
 
 
@@ -333,6 +347,22 @@ def _add_stiffness(sub):
     s.set_defaults(execute=cmd_stiffness)
 
 
+def _add_end_stiffness(sub):
+    s = _sub(sub, "end-stiffness", "exact 2 x 2 end stiffness S(omega) of the semi-infinite beam as CSV",
+             "examples:\n  infinite-beam end-stiffness --omega-max 80000 --omega-step 100 --out S.csv\n"
+             "  infinite-beam end-stiffness --model euler-bernoulli --side left --omega-max 1e4 --omega-step 10\n\n"
+             "columns: omega [rad/s], s11 [N/m], s12 [N/rad] (= s21 [N]), s22 [N m/rad], real and imaginary\n"
+             "parts; [F, M] = S [w, phi] at the end, F and M acting on the beam")
+    s.add_argument("--model", choices=MODELS, default="timoshenko")
+    s.add_argument("--side", choices=("right", "left"), default="right",
+                   help="where the semi-infinite beam lies: x >= 0 (right, default) or x <= 0 (left)")
+    _beam_args(s)
+    s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
+    s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
+    s.add_argument("--out", help="CSV file (default: stdout)")
+    s.set_defaults(execute=cmd_end_stiffness)
+
+
 def _add_fit(sub):
     f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
                          "and its continued-fraction splitting", EPILOG_FIT)
@@ -416,7 +446,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
-    for add in (_add_stiffness, _add_fit, _add_response, _add_build_fmu, _add_tools):
+    for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_build_fmu, _add_tools):
         add(sub)
     return p
 

@@ -30,6 +30,7 @@ from .checks import DOFS, MODELS, check_dof, check_finite_array, check_model
 from .exceptions import ParameterError
 
 __all__ = [
+    "decaying_roots",
     "MODELS",
     "DOFS",
     "check_model",
@@ -72,6 +73,42 @@ def _as_s(s):
     return s
 
 
+def decaying_roots(beam: Beam, s, model: str, c: float = 0.0):
+    """M_Tb = b + c s + rhoA s^2 and the two roots mu1, mu2 of the decaying
+    modes e^{-mu x} at s (Re s >= 0), by the branch rule (docs/theory.md).
+
+    Euler-Bernoulli: the roots of mu^4 = -M_Tb / EI with Re mu > 0.
+    Timoshenko: mu_j = sqrt(lambda_j) of the quadratic in lambda (larger root
+    first, numerically stable), the sign on the axis from d lambda / d sigma.
+    ``c`` [N s/m^2] is the damping of a Kelvin bed (0: the Winkler bed)."""
+    on_axis = s.real == 0
+    M_Tb = beam.b + c * s + beam.rhoA * s * s  # = b - rhoA omega^2 on the axis (c = 0)
+    if model == "euler-bernoulli":
+        root = np.sqrt(-M_Tb / beam.EI)  # mu^2
+        return M_Tb, _branch_sqrt(root, on_axis), _branch_sqrt(-root, on_axis)
+    kGA, EI = beam.kGA, beam.EI
+    M_R = beam.rhoI * s * s  # = -rho I omega^2 on the axis
+    a = kGA * EI
+    bq = kGA * M_R + EI * M_Tb
+    cq = M_Tb * (M_R + kGA)
+    sq = np.sqrt(bq * bq - 4.0 * a * cq)
+    # numerically stable quadratic formula: the larger root first
+    sign = np.where((bq.real * sq.real + bq.imag * sq.imag) >= 0, 1.0, -1.0)
+    big = (bq + sign * sq) / (2.0 * a)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        small = np.where(big != 0, cq / (a * np.where(big != 0, big, 1.0)), 0.0)
+    # d lambda / ds = -(df/ds) / (df/dlambda) for f = a lam^2 - bq lam + cq
+    dM_Tb = c + 2.0 * beam.rhoA * s
+    dbq = 2.0 * s * kGA * beam.rhoI + EI * dM_Tb
+    dcq = dM_Tb * (M_R + kGA) + 2.0 * beam.rhoI * s * M_Tb
+
+    def direction(lam):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.nan_to_num(((dbq * lam - dcq) / (2.0 * a * lam - bq)).imag)
+
+    return M_Tb, _branch_sqrt(big, on_axis, direction(big)), _branch_sqrt(small, on_axis, direction(small))
+
+
 def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "force"):
     """Exact point stiffness K(s) of the infinite beam for complex s, Re s >= 0.
 
@@ -92,38 +129,12 @@ def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "f
     model = check_model(model)
     dof = check_dof(dof)
     s = _as_s(s)
-    on_axis = s.real == 0
-    M_Tb = beam.b + beam.rhoA * s * s  # = b - rhoA omega^2 on the axis
+    M_Tb, mu1, mu2 = decaying_roots(beam, s, model)
     if model == "euler-bernoulli":
-        q = -M_Tb / beam.EI  # mu^4
-        root = np.sqrt(q)
-        mu1 = _branch_sqrt(root, on_axis)
-        mu2 = _branch_sqrt(-root, on_axis)
         if dof == "force":
             return 2.0 * beam.EI * mu1 * mu2 * (mu1 + mu2)
         return 2.0 * beam.EI * (mu1 + mu2)
-
     kGA, EI = beam.kGA, beam.EI
-    M_R = beam.rhoI * s * s  # = -rho I omega^2 on the axis
-    a = kGA * EI
-    bq = kGA * M_R + EI * M_Tb
-    c = M_Tb * (M_R + kGA)
-    sq = np.sqrt(bq * bq - 4.0 * a * c)
-    # numerically stable quadratic formula: the larger root first
-    sign = np.where((bq.real * sq.real + bq.imag * sq.imag) >= 0, 1.0, -1.0)
-    big = (bq + sign * sq) / (2.0 * a)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        small = np.where(big != 0, c / (a * np.where(big != 0, big, 1.0)), 0.0)
-    # d lambda / ds = -(df/ds) / (df/dlambda) for f = a lam^2 - bq lam + c
-    dbq = 2.0 * s * (kGA * beam.rhoI + EI * beam.rhoA)
-    dc = 2.0 * s * (beam.rhoA * (M_R + kGA) + beam.rhoI * M_Tb)
-
-    def direction(lam):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return np.nan_to_num(((dbq * lam - dc) / (2.0 * a * lam - bq)).imag)
-
-    mu1 = _branch_sqrt(big, on_axis, direction(big))
-    mu2 = _branch_sqrt(small, on_axis, direction(small))
     den = M_Tb + kGA * mu1 * mu2
     degenerate = den == 0
     den = np.where(degenerate, 1.0, den)
