@@ -34,20 +34,22 @@ def n_coefficients(poles) -> int:
 
 
 def expand(poles, c):
-    """Complex poles and residues, all of them (pairs expanded)."""
+    """Complex poles and residues, all of them (pairs expanded). ``c`` of
+    shape (n_coef,) gives residues (n,), of shape (n_coef, m) residues (n, m)."""
+    c = np.asarray(c, dtype=float)
     P, R = [], []
     i = 0
     for a in poles:
         if a.imag == 0:
             P.append(complex(a.real))
-            R.append(complex(c[i]))
+            R.append(c[i] + 0j)
             i += 1
         else:
-            r = complex(c[i], c[i + 1])
+            r = c[i] + 1j * c[i + 1]
             P += [complex(a), complex(np.conj(a))]
             R += [r, np.conj(r)]
             i += 2
-    return np.array(P), np.array(R)
+    return np.array(P), np.array(R, dtype=complex).reshape((len(P),) + c.shape[1:])
 
 
 def canonical(z, tol=1e-10):

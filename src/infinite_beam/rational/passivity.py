@@ -30,7 +30,8 @@ import scipy.optimize
 from .basis import real_basis
 from .vector_fitting import weighted_system
 
-__all__ = ["crossing_frequencies", "violation_intervals", "hermitian_imag_min", "enforce", "residue_qp"]
+__all__ = ["crossing_frequencies", "violation_intervals", "hermitian_imag_min", "enforce", "residue_qp",
+           "constrained_lsq"]
 
 
 def violation_intervals(imag, poles, w_lo: float, w_hi: float, *, roots=(), n_grid: int = 20000) -> list:
@@ -194,23 +195,30 @@ def residue_qp(problem, cand, ints, margin) -> None:
 
 
 def passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):
-    """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g.
+    """min ||wt (Phi c - Ht)||^2  s.t.  eq_rows c = eq_rhs,  G c >= g, for the
+    coefficients c of one response with ``poles`` (``constrained_lsq``)."""
+    As, bb, scale = weighted_system(st, Ht, wt, poles)
+    return constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g)
+
+
+def constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g):
+    """min ||As x - bb||^2 with c = x / scale, s.t. eq_rows c = eq_rhs, G c >= g.
 
     Solved exactly as a least-distance problem (Lawson & Hanson, "Solving
     Least Squares Problems", ch. 23): the equality constraint is eliminated
     by its null space, the objective is whitened by the SVD of the
     least-squares matrix, and the dual is a non-negative least-squares
     problem (``scipy.optimize.nnls``). If that is numerically infeasible,
-    SLSQP from ``c0`` is used instead.
+    SLSQP from ``c0`` is used instead. Any stacked system works (a p x p
+    response: the coefficient vectors of its entries one after the other).
     """
-    As, bb, scale = weighted_system(st, Ht, wt, poles)
     Gs = G / scale
     gn = np.linalg.norm(Gs, axis=1)
     gn[gn == 0] = 1.0
     Gs, gs = Gs / gn[:, None], np.asarray(g, dtype=float) / gn
     n = As.shape[1]
     x0, N = np.zeros(n), np.eye(n)
-    if eq_rows:
+    if eq_rows is not None and len(eq_rows):
         E = np.atleast_2d(eq_rows) / scale
         e = np.asarray(eq_rhs, dtype=float)
         x0 = np.linalg.lstsq(E, e, rcond=None)[0]
@@ -248,7 +256,7 @@ def _lsi(A, b, G, h):
 def _slsqp(As, bb, Gs, gs, eq_rows, eq_rhs, scale, c0):
     nb = np.linalg.norm(bb)
     cons = [{"type": "ineq", "fun": lambda x: Gs @ x - gs, "jac": lambda x: Gs}]
-    if eq_rows:
+    if eq_rows is not None and len(eq_rows):
         E = np.atleast_2d(eq_rows) / scale
         e = np.asarray(eq_rhs, dtype=float)
         en = np.linalg.norm(E, axis=1)

@@ -133,9 +133,10 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
         oversample = max(1, int(np.ceil(dt * w_tail / np.pi)))
     n_out = int(round(t_end / dt)) + 1
     dt_f = dt / oversample
-    if force.grid is not None or moment.grid is not None:
-        raise ParameterError("end_response takes loads given by steps and ramps (no sampled grid loads)")
-    n_fft = _fft_length(force, period_factor, n_out, oversample, dt_f)
+    grids = {L.grid for L in (force, moment) if L.grid is not None}
+    if len(grids) > 1:
+        raise ParameterError(f"sampled force and moment loads must share one sample spacing; received {grids}")
+    n_fft = _fft_length(force if force.grid is not None else moment, period_factor, n_out, oversample, dt_f)
     T = n_fft * dt_f
     sigma = sigma_T / T
     s = sigma + 2j * np.pi * np.arange(n_fft // 2 + 1) / T

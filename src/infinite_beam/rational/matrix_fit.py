@@ -1,0 +1,400 @@
+"""Matrix rational fits of the semi-infinite beam's end stiffness S(s) (2 x 2,
+symmetric), with common poles (docs/end.md).
+
+S ~ S_inf(s) + sum_k R_k / (s - p_k):
+
+* Timoshenko: S_inf = s D + E, D the end dashpots and E the constant
+  high-frequency coupling (``end_asymptote``);
+* Euler-Bernoulli: S_inf = c o (s + a)^alpha entrywise, the fractional
+  asymptote with exponents [[3/2, 1], [1, 1/2]], tempered with a = omega~1
+  for b > 0 (b = 0: exact, no rational part).
+
+The three independent entries (11, 12, 22) are fitted by relaxed vector
+fitting with one set of poles; each carries the weight of its effect on the
+end compliance Y = (S + K_s)^-1 (|Y e_i| |Y e_j| on s = 1/horizon + i w).
+Guarantees, as for the point fits: S_fit(0) = S(0) exactly; poles with
+Re p <= -margin |p|; passivity -- Im S_fit(i w) positive semidefinite for all
+w > 0 -- checked by the p x p eigenvalue crossings (dashpot asymptote) and
+grids of its smallest eigenvalue, and enforced by the smallest weighted change
+of the residues (linearised at the eigenvector of each violation, repeated
+until none is left). The order is chosen by the search of ``search`` for a
+bound on the matrix impulse error: the relative Frobenius L2 error of the
+exp(-t/horizon)-weighted impulse response of Y.
+"""
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..beam import Beam
+from ..checks import check_model, check_order, check_real
+from ..end_stiffness import check_side, end_asymptote, end_stiffness_laplace
+from ..exceptions import FitError, ParameterError
+from .basis import clamp_stability, expand, initial_poles, n_coefficients, real_basis
+from .grids import default_grid, line_quadrature
+from .model import PoleResidue
+from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
+from .problem import Candidate
+from .search import _one_blas_thread, _search, _Settings
+from .vector_fitting import fit_coefficients, relaxed_vector_fit, weighted_system
+
+__all__ = ["EndFit", "fit_end_stiffness", "ENTRIES"]
+
+#: the independent entries of a symmetric 2 x 2 stiffness, in the coefficient order
+ENTRIES = ((0, 0), (0, 1), (1, 1))
+
+
+#: Im S_fit counts as indefinite below -PASSIVITY_RTOL |S_fit|: the exact Im S is singular wherever one
+#: end mode does not radiate, so rounding alone gives eigenvalues of -1e-17 |S| there
+PASSIVITY_RTOL = 1e-12
+
+
+def _imag_min_tol(S) -> np.ndarray:
+    """The smallest eigenvalue of Im S (symmetric S), plus PASSIVITY_RTOL |S|."""
+    return np.linalg.eigvalsh(S.imag)[:, 0] + PASSIVITY_RTOL * np.linalg.norm(S, axis=(1, 2), ord=2)
+
+
+def _sym(cols) -> np.ndarray:
+    """(..., 3) entries -> (..., 2, 2) symmetric matrices."""
+    cols = np.asarray(cols)
+    out = np.empty(cols.shape[:-1] + (2, 2), dtype=cols.dtype)
+    out[..., 0, 0], out[..., 1, 1] = cols[..., 0], cols[..., 2]
+    out[..., 0, 1] = out[..., 1, 0] = cols[..., 1]
+    return out
+
+
+@dataclass(frozen=True)
+class EndFit:
+    """A fitted end stiffness S_fit(s) = S_inf(s) + rational(s) (module docstring).
+
+    ``rational`` holds all poles [1/s] and the residue matrices (n, 2, 2);
+    ``D`` [N s/m, N s/rad; N s, N m s/rad] and ``E`` (Timoshenko) or ``c``,
+    ``alpha`` and ``shift`` [1/s] (Euler-Bernoulli) the asymptote; ``beam``
+    the beam it fits; ``springs``
+    and ``h`` what the fit was made for; ``report`` its diagnostics."""
+
+    beam: Beam
+    model: str
+    side: str
+    D: np.ndarray
+    E: np.ndarray
+    c: np.ndarray
+    alpha: np.ndarray
+    shift: float
+    rational: PoleResidue
+    omega: np.ndarray = field(repr=False)
+    springs: tuple = (0.0, 0.0)
+    h: float | None = None
+    report: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def order(self) -> int:
+        """M: the number of poles."""
+        return int(self.rational.poles.size)
+
+    def asymptote(self, s) -> np.ndarray:
+        s = np.asarray(s, dtype=complex)
+        if self.model == "timoshenko":
+            return s[..., None, None] * self.D + self.E
+        return self.c * (s[..., None, None] + self.shift) ** self.alpha
+
+    def stiffness_laplace(self, s) -> np.ndarray:
+        """S_fit at complex s [1/s]: shape s.shape + (2, 2)."""
+        s = np.asarray(s, dtype=complex)
+        return self.asymptote(s) + (self.rational(s) if self.order else 0.0)
+
+    def stiffness(self, omega) -> np.ndarray:
+        return self.stiffness_laplace(1j * np.asarray(omega, dtype=float))
+
+    def check(self, *, n_grid: int = 20000) -> dict:
+        """Stability margin min(-Re p/|p|), the smallest eigenvalue of
+        Im S_fit(i w) relative to |S_fit| on a grid 3 decades beyond the fit
+        range, the violation intervals (crossings + grids) and ``passive``."""
+        p = self.rational.poles
+        stab = float(np.min(-p.real / np.abs(p))) if p.size else 1.0
+        lo, hi = float(self.omega.min()) * 1e-3, float(self.omega.max()) * 1e3
+        wg = np.logspace(np.log10(lo), np.log10(hi), n_grid)
+        Sg = self.stiffness(wg)
+        rel = hermitian_imag_min(Sg) / np.linalg.norm(Sg, axis=(1, 2), ord=2)
+        roots = crossing_frequencies(p, self.rational.residues, self.D, hi) if self.model == "timoshenko" else []
+        ints = violation_intervals(lambda w: _imag_min_tol(self.stiffness(w)), p, lo, hi, roots=roots, n_grid=n_grid)
+        return {"stability_margin": stab, "passivity_margin": float(rel.min()), "violations": ints,
+                "passive": bool(stab > 0 and not ints and rel.min() >= -PASSIVITY_RTOL)}
+
+
+class _EndFitProblem:
+    """Data, weights and scaling of one end fit; the interface ``search._search`` uses."""
+
+    def __init__(self, beam, model, side, omega, springs, sigma, shift):
+        self.beam, self.model, self.side, self.omega, self.shift = beam, model, side, omega, shift
+        self.Ks = np.diag(springs)
+        asym = end_asymptote(beam, model=model, side=side)
+        if model == "timoshenko":
+            self.D, self.E = asym["D"], asym["E"]
+            self.c, self.alpha = np.zeros((2, 2)), np.ones((2, 2))
+        else:
+            self.D, self.E = np.zeros((2, 2)), np.zeros((2, 2))
+            self.c, self.alpha = asym["c"], asym["alpha"]
+        S = end_stiffness_laplace(beam, 1j * omega, model=model, side=side)
+        H = self._cols(S - self.s_inf(1j * omega))
+        self.H0 = self._cols(end_stiffness_laplace(beam, np.array([0j]), model=model, side=side)[0].real
+                             - self.s_inf(np.array([0j]))[0].real)
+        self.ws = float(omega.max()) / 10 if model == "timoshenko" else float(np.sqrt(omega.min() * omega.max()))
+        self.Hs = np.max(np.abs(H), axis=0)
+        self.st = 1j * omega / self.ws
+        self.Ht = H / self.Hs
+        # weights: the effect of each entry on the end compliance, sqrt(grid interval) (Parseval)
+        Y = np.linalg.inv(end_stiffness_laplace(beam, sigma + 1j * omega, model=model, side=side) + self.Ks)
+        col = np.linalg.norm(Y, axis=1)  # |Y e_i|
+        wts = np.stack([col[:, i] * col[:, j] for i, j in ENTRIES], axis=1) * self.Hs
+        wts[:, 1] *= np.sqrt(2.0)  # the off-diagonal entry appears twice
+        wts *= np.sqrt(np.gradient(omega))[:, None]
+        self.wt = wts / np.max(wts)
+        self.ref_norm = float(np.linalg.norm(self.wt * np.abs(H) / self.Hs))
+        wl, self.q_line = line_quadrature(omega)
+        self.s_line = sigma + 1j * wl
+        S_line = end_stiffness_laplace(beam, self.s_line, model=model, side=side)
+        self.Y_line = np.linalg.inv(S_line + self.Ks)
+        self.Sinf_line = self.s_inf(self.s_line)
+        self.S_norm = np.linalg.norm(S, axis=(1, 2), ord=2)
+
+    @staticmethod
+    def _cols(M):
+        return np.stack([M[..., i, j] for i, j in ENTRIES], axis=-1)
+
+    def s_inf(self, s):
+        s = np.asarray(s, dtype=complex)
+        if self.model == "timoshenko":
+            return s[..., None, None] * self.D + self.E
+        return self.c * (s[..., None, None] + self.shift) ** self.alpha
+
+    def _s_fit(self, poles, c, s):
+        """S_fit at s (physical) from scaled poles and coefficients."""
+        return self.s_inf(s) + _sym((real_basis(np.asarray(s) / self.ws, poles) @ c) * self.Hs)
+
+    # -------------------------------------------------------------- errors
+    def error(self, poles, c) -> float:
+        return float(np.linalg.norm(self.wt * (real_basis(self.st, poles) @ c - self.Ht)) / self.ref_norm)
+
+    def impulse_error(self, cand) -> float:
+        Y_fit = np.linalg.inv(self._s_fit(cand.poles, cand.c, self.s_line) + self.Ks)
+        q = self.q_line[:, None, None]
+        return float(np.linalg.norm(q * (Y_fit - self.Y_line)) / np.linalg.norm(q * self.Y_line))
+
+    # ----------------------------------------------------------- candidates
+    def set_poles(self, cand, poles):
+        rows = [real_basis(np.array([0j]), poles)[0].real] if cand.static else None
+        rhs = (self.H0 / self.Hs)[None, :] if cand.static else None
+        c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows, eq_rhs=rhs)
+        cand.poles, cand.c, cand.rows, cand.rhs, cand.cond = poles, c, rows or [], rhs, cond
+        cand.err, cand.M = self.error(poles, c), n_coefficients(poles)
+
+    def fit(self, M, method, n_iter, stability_margin, static):
+        if method != "vf":
+            raise ParameterError(f"the end fit uses vector fitting (method 'vf'); received {method!r}")
+
+        def score(p):
+            p = clamp_stability(p, stability_margin)
+            if n_coefficients(p) != M:
+                return np.inf
+            trial = Candidate(poles=p, static=static)
+            self.set_poles(trial, p)
+            return trial.err
+
+        poles, info = relaxed_vector_fit(self.st, self.Ht, self.wt,
+                                         initial_poles(M, self.st.imag.min(), self.st.imag.max()),
+                                         n_iter=n_iter, score=score)
+        moved = poles.real > -stability_margin * np.abs(poles)
+        poles = clamp_stability(poles, stability_margin)
+        if n_coefficients(poles) != M:
+            return None
+        cand = Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved)))
+        self.set_poles(cand, poles)
+        cand.err_before = cand.err
+        return cand
+
+    def finish(self, cand, passive, margin):
+        if passive:
+            self.enforce(cand, margin)
+            cand.enforced = True
+        cand.impulse_error = self.impulse_error(cand)
+        return cand
+
+    # ------------------------------------------------------------ passivity
+    def _imag(self, poles, c, w_scaled):
+        """Im S_fit(i w) (physical), w scaled: shape (n, 2, 2)."""
+        return self._s_fit(poles, c, 1j * np.asarray(w_scaled) * self.ws).imag
+
+    def _imag_min(self, poles, c, w_scaled):
+        """The smallest eigenvalue of Im S_fit(i w) (its Hermitian part), with
+        the rounding tolerance of PASSIVITY_RTOL."""
+        return _imag_min_tol(self._s_fit(poles, c, 1j * np.asarray(w_scaled) * self.ws))
+
+    def violations(self, poles, c) -> list:
+        w_lo, w_hi = 1e-3 * float(self.st.imag.min()), 1e3 * float(self.st.imag.max())
+        roots = []
+        if self.model == "timoshenko":
+            pf, rf = expand(poles, c)  # rf: (n, 3) scaled coefficients of the entries
+            R = _sym(rf * self.Hs * self.ws)
+            roots = [x / self.ws for x in crossing_frequencies(pf * self.ws, R, self.D, w_hi * self.ws)]
+        return violation_intervals(lambda w: self._imag_min(poles, c, w), poles, w_lo, w_hi, roots=roots)
+
+    def _target(self, w_scaled, margin):
+        """The passivity target for v^T Im S_fit v (|v| = 1) at scaled w.
+
+        The exact Im S is singular wherever only one end mode radiates
+        (Timoshenko below omega~2, Euler-Bernoulli at every frequency) and zero
+        below omega~1, so the fit is asked for a little more loss than the exact
+        end: margin |S| w/(w + w_min) in the fit range, falling like (w_max / w)^3
+        above it, where the rational part decays and the asymptote alone cannot
+        give it."""
+        S_ex = end_stiffness_laplace(self.beam, 1j * w_scaled * self.ws, model=self.model, side=self.side)
+        w_min, w_max = float(self.omega.min()) / self.ws, float(self.omega.max()) / self.ws
+        return (margin * np.linalg.norm(S_ex, axis=(1, 2), ord=2) * w_scaled / (w_scaled + w_min)
+                * np.minimum(1.0, (w_max / w_scaled) ** 3))
+
+    def _rows(self, poles, w_scaled, v, target):
+        """Constraint rows G c >= g for v^T Im S_fit(i w) v >= target (one per w)."""
+        Phi = real_basis(1j * w_scaled, poles).imag
+        wts = np.stack([v[:, 0] ** 2, 2 * v[:, 0] * v[:, 1], v[:, 1] ** 2], axis=1) * self.Hs
+        G = np.concatenate([wts[:, j:j + 1] * Phi for j in range(3)], axis=1)
+        Sinf_im = self.s_inf(1j * w_scaled * self.ws).imag
+        return G, target - np.einsum("ni,nij,nj->n", v, Sinf_im, v)
+
+    def _stacked_system(self, poles, static):
+        """The three entries' weighted least squares as one block system, and
+        the static-consistency rows."""
+        N = n_coefficients(poles)
+        blocks = [weighted_system(self.st, self.Ht[:, j], self.wt[:, j], poles) for j in range(3)]
+        As = np.zeros((sum(b[0].shape[0] for b in blocks), 3 * N))
+        r = 0
+        for j, (A_j, _, _) in enumerate(blocks):
+            As[r:r + A_j.shape[0], j * N:(j + 1) * N] = A_j
+            r += A_j.shape[0]
+        bb = np.concatenate([b[1] for b in blocks])
+        scale = np.concatenate([b[2] for b in blocks])
+        if not static:
+            return As, bb, scale, None, None
+        b0 = real_basis(np.array([0j]), poles)[0].real
+        return As, bb, scale, np.kron(np.eye(3), b0), self.H0 / self.Hs
+
+    def _base_points(self):
+        pts = np.logspace(np.log10(self.st.imag.min()) - 3, np.log10(self.st.imag.max()) + 3, 600)
+        if self.beam.b > 0:  # the cut-off, where Im S = 0 below and poles crowd the branch point
+            offs = np.logspace(-7, np.log10(0.95), 150)
+            w1 = self.beam.omega1 / self.ws
+            pts = np.unique(np.concatenate([pts, w1 * (1 - offs), w1 * (1 + offs)]))
+        return pts
+
+    def enforce(self, cand, margin) -> None:
+        """Residue perturbation (QP, poles fixed, all entries at once) until no
+        violation is left: a cutting-plane method. Rows v^T Im S_fit v >= target
+        start with v = e1, e2 on a base grid; each round adds, at every point
+        (base grid and the worst points of each violating interval) where the
+        smallest eigenvalue misses the target, the row of its eigenvector."""
+        poles, c0 = cand.poles, cand.c
+        ints = self.violations(poles, c0)
+        cand.violations_found = len(ints)
+        if not ints:
+            return
+        As, bb, scale, eq_rows, eq_rhs = self._stacked_system(poles, cand.static)
+        N = n_coefficients(poles)
+        base = self._base_points()
+        tb = self._target(base, margin)
+        G, g = zip(*(self._rows(poles, base, np.tile(e, (base.size, 1)), tb) for e in np.eye(2)))
+        G, g = list(G), list(g)
+        c, n_pts = c0, 0
+        for _ in range(30):
+            extra = []
+            for lo, hi in ints:  # the worst point of each interval and its neighbourhood
+                wg = np.logspace(np.log10(max(lo, 1e-9 * hi)), np.log10(hi), 400)
+                k = int(np.argmin(self._imag_min(poles, c, wg)))
+                extra += [float(x) for x in wg[max(k - 8, 0):k + 9:4]]
+            pts = np.concatenate([base, extra])
+            target = self._target(pts, margin)
+            lam, vecs = np.linalg.eigh(self._imag(poles, c, pts))
+            bad = lam[:, 0] < target * (1 - 1e-9)
+            if not bad.any() and not ints:
+                break
+            n_pts += int(bad.sum())
+            G_new, g_new = self._rows(poles, pts[bad], vecs[bad, :, 0], target[bad])
+            G.append(G_new)
+            g.append(g_new)
+            x = constrained_lsq(As, bb, scale, c.T.ravel(), eq_rows, eq_rhs, np.concatenate(G), np.concatenate(g))
+            c = x.reshape(3, N).T
+            ints = self.violations(poles, c)
+        H0, H1 = real_basis(self.st, poles) @ c0, real_basis(self.st, poles) @ c
+        cand.c, cand.err, cand.points_enforced, cand.violations_left = c, self.error(poles, c), n_pts, len(ints)
+        cand.perturbation = float(np.linalg.norm(self.wt * (H1 - H0)) / np.linalg.norm(self.wt * H0))
+
+    # --------------------------------------------------------------- result
+    def result(self, best, springs, h, horizon) -> EndFit:
+        pf, rf = expand(best.poles, best.c)
+        rational = PoleResidue.of(pf * self.ws, _sym(rf * self.Hs * self.ws))
+        report = {"impulse_error": best.impulse_error, "fit_error": best.err,
+                  "fit_error_before_passivity": best.err_before, "order": int(pf.size),
+                  "passivity_violations_found": best.violations_found,
+                  "passivity_violations_left": best.violations_left,
+                  "passivity_perturbation": best.perturbation, "horizon": horizon,
+                  "omega_min": float(self.omega.min()), "omega_max": float(self.omega.max())}
+        return EndFit(beam=self.beam, model=self.model, side=self.side, D=self.D, E=self.E, c=self.c, alpha=self.alpha,
+                      shift=self.shift, rational=rational, omega=self.omega, springs=tuple(springs), h=h,
+                      report=report)
+
+
+def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "right", order="auto",
+                      tol: float = 5e-4, max_order: int = 40, springs=(0.0, 0.0), horizon: float = 0.01,
+                      h: float | None = None, static: bool = True, passive: bool = True,
+                      stability_margin: float = 1e-4, passivity_margin: float = 1e-8,
+                      n_iter: int = 12) -> EndFit:
+    """Stable, passive, statically exact fit of the 2 x 2 end stiffness.
+
+    Options as ``fit_stiffness`` (SI units): ``order`` (int in [1, 40] or
+    "auto": the smallest M whose matrix impulse error meets ``tol``),
+    ``springs`` = (k [N/m], k_phi [N m/rad]) the end springs the fit is
+    weighted for, ``horizon`` [s], ``h`` [s] (the grid ends at pi/h below
+    10 omega~2), the guarantees and margins. The default passivity margin is
+    1e-8 (1e-6 for the point fits): the exact Im S is singular wherever one
+    end mode does not radiate, so the margin is extra loss in that direction,
+    where the end compliance is large (measured, Euler-Bernoulli b = 4.375e6:
+    M = 40 could not meet tol = 5e-4 with 1e-6; M = 20 meets it with 1e-8). Euler-Bernoulli with b = 0 has
+    no rational part (the asymptote is exact).
+
+    Warns (RuntimeWarning) if ``order="auto"`` cannot meet ``tol`` or
+    passivity cannot be enforced.
+    """
+    model, side = check_model(model), check_side(side)
+    springs = (check_real("end spring k", springs[0], "N/m", low=0.0),
+               check_real("end spring k_phi", springs[1], "N m/rad", low=0.0))
+    st = _Settings(method="vf", order=order if order == "auto" else check_order(order),
+                   tol=check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True),
+                   max_order=check_order(max_order), passive=passive, static=static,
+                   stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
+                   passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
+                   n_iter=n_iter)
+    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
+    if h is not None:
+        h = check_real("time step h", h, "s", low=0.0, low_open=True)
+    h_cut = h if h is not None and np.pi / h < 10.0 * beam.omega2 else None
+    omega = default_grid(beam, model=model, h=h, horizon=horizon)
+    shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
+    if model == "euler-bernoulli" and beam.b == 0:
+        asym = end_asymptote(beam, model=model, side=side)
+        empty = PoleResidue.of(np.zeros(0), np.zeros((0, 2, 2)))
+        return EndFit(beam=beam, model=model, side=side, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
+                      alpha=asym["alpha"], shift=0.0, rational=empty, omega=omega, springs=springs, h=h_cut,
+                      report={"impulse_error": 0.0, "note": "b = 0: S = S_inf exactly"})
+    with _one_blas_thread():
+        problem = _EndFitProblem(beam, model, side, omega, springs, sigma, shift)
+        best = _search(problem, st)
+    if best is None:
+        raise FitError("no end fit could be built: the poles collapsed at every order; give `order` explicitly")
+    if order == "auto" and best.impulse_error > st.tol:
+        warnings.warn(f"end fit: impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to "
+                      f"order {st.max_order} (best: M = {best.M})", RuntimeWarning, stacklevel=2)
+    if passive and best.violations_left:
+        warnings.warn(f"end fit: passivity could not be enforced ({best.violations_left} interval(s) left)",
+                      RuntimeWarning, stacklevel=2)
+    return problem.result(best, springs, h_cut, horizon)

@@ -1,0 +1,100 @@
+"""The semi-infinite beam end as a time-stepped 2 x 2 port (ports/end.py,
+rational/matrix_fit.py), measured against the exact end yardstick
+(reference/end_yardstick.py): relative L2 error of w and phi under end
+force and moment pulses, h = 1e-7 s, 0-4.5 ms."""
+import numpy as np
+import pytest
+
+from infinite_beam import (InputError, ParameterError, raised_cosine_pulse, rectangular_pulse, relative_l2_error,
+                           uic60)
+from infinite_beam.ports.end import EndBoundary
+from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.reference.end_yardstick import end_response
+
+H, T_END = 1e-7, 4.5e-3
+CASES = {  # (model, b, end springs) -> the default fit, made once
+    ("timoshenko", 0.0): (5e8, 1e6),
+    ("timoshenko", 4.375e6): (0.0, 0.0),
+    ("euler-bernoulli", 0.0): (5e8, 1e6),
+    ("euler-bernoulli", 4.375e6): (0.0, 0.0),
+}
+
+
+@pytest.fixture(scope="module")
+def fits():
+    return {key: fit_end_stiffness(uic60(b=key[1]), model=key[0], springs=sp, h=H) for key, sp in CASES.items()}
+
+
+def _errors(fit, load, which, held, start=0):
+    beam = fit.beam
+    ref = end_response(beam, force=load if which == "F" else None, moment=load if which == "M" else None,
+                       model=fit.model, springs=fit.springs, t_end=T_END, dt=H)
+    n = ref.t.size - 1
+    u = load(H * np.arange(n) + 0.5 * H) if held else load(H * np.arange(1, n + 1))
+    w, phi = EndBoundary(fit, h=H).run(u if which == "F" else 0 * u, u if which == "M" else 0 * u)
+    w, phi = np.concatenate([[0.0], w]), np.concatenate([[0.0], phi])
+    return relative_l2_error(w[start:], ref.w[start:]), relative_l2_error(phi[start:], ref.phi[start:])
+
+
+@pytest.mark.parametrize("b", [0.0, 4.375e6])
+@pytest.mark.parametrize("which", ["F", "M"])
+def test_timoshenko_end_against_the_yardstick(fits, b, which):
+    fit = fits[("timoshenko", b)]
+    assert fit.report["impulse_error"] <= 5e-4 and fit.check()["passive"]
+    load = rectangular_pulse(1.0, 1e-6, unit="N" if which == "F" else "N m")
+    ew, ephi = _errors(fit, load, which, held=True)
+    assert ew <= 1e-3 and ephi <= 1e-3  # measured 2.8e-4 .. 4.6e-4
+
+
+@pytest.mark.parametrize("b", [0.0, 4.375e6])
+@pytest.mark.parametrize("which", ["F", "M"])
+def test_euler_bernoulli_end_against_the_yardstick(fits, b, which):
+    fit = fits[("euler-bernoulli", b)]
+    assert fit.check()["passive"]
+    unit = "N" if which == "F" else "N m"
+    # a band-limited pulse (1 N s over 20 us, raised cosine): measured 3.9e-6 .. 5.0e-4
+    ew, ephi = _errors(fit, raised_cosine_pulse(1.0, 2e-5, H, unit=unit), which, held=False)
+    assert ew <= 1e-3 and ephi <= 1e-3
+    # the 1 us rectangular pulse: the t^(1/2) start of the fractional response is resolved
+    # poorly by 10 steps (as at the point port); after the first 20 us: measured 3.1e-4 .. 8.8e-4
+    ew, ephi = _errors(fit, rectangular_pulse(1.0, 1e-6, unit=unit), which, held=True, start=200)
+    assert ew <= 1e-3 and ephi <= 1e-3
+
+
+def test_super_element_is_the_impedance_port(fits):
+    fit = fits[("timoshenko", 4.375e6)]
+    se = EndBoundary(fit, h=H, causality="impedance")
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        q = rng.normal(size=2) * np.array([1e-6, 1e-5])
+        predicted = se.K_eff @ q + se.history_force()
+        F = se.commit(q)
+        assert np.allclose(F, predicted, rtol=1e-10, atol=1e-10 * np.max(np.abs(F)))
+
+
+def test_end_never_delivers_energy(fits):
+    # property test: random held end loads; the work F dw + M dphi (exact for held loads) is never negative
+    rng = np.random.default_rng(11)
+    for key in (("timoshenko", 0.0), ("timoshenko", 4.375e6)):
+        bd = EndBoundary(fits[key], h=1e-6)
+        for _ in range(10):
+            bd.reset()
+            F, M = rng.normal(size=300) * 1e3, rng.normal(size=300) * 1e2
+            w, phi = bd.run(F, M)
+            work = np.cumsum(F * np.diff(np.concatenate([[0.0], w])) + M * np.diff(np.concatenate([[0.0], phi])))
+            assert work.min() >= -1e-12 * np.abs(work).max()
+
+
+def test_end_errors_and_state(fits):
+    fit = fits[("timoshenko", 0.0)]
+    with pytest.raises(ParameterError, match="end springs"):
+        EndBoundary(fit, h=H, springs=(0.0, 0.0))
+    bd = EndBoundary(fit, h=H)
+    bd.step(1e3, 0.0)
+    st = bd.get_state()
+    with pytest.raises(InputError, match=r"moment M \[N m\]"):
+        bd.step(1e3, float("nan"))
+    assert np.array_equal(bd.get_state()["z"], st["z"])  # unchanged after the rejected call
+    a = bd.step(2e3, 10.0)
+    bd.set_state(st)
+    assert bd.step(2e3, 10.0) == a
