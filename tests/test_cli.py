@@ -99,3 +99,35 @@ def test_console_script_help():
     out = subprocess.run([sys.executable, "-m", "infinite_beam.cli", "response", "--help"],
                          capture_output=True, text=True, check=True).stdout
     assert "--spring" in out and "examples:" in out
+
+
+def test_end_stiffness_csv(tmp_path):
+    from infinite_beam import uic60
+    from infinite_beam.end_stiffness import end_stiffness
+
+    out = tmp_path / "s.csv"
+    assert main(["end-stiffness", "--side", "left", "--omega-max", "1000", "--omega-step", "250",
+                 "--out", str(out)]) == 0
+    assert out.read_text().splitlines()[0] == "omega,s11_re,s11_im,s12_re,s12_im,s22_re,s22_im"
+    data = np.loadtxt(out, delimiter=",", skiprows=1)
+    S = end_stiffness(uic60(), data[:, 0], side="left")
+    np.testing.assert_allclose(data[:, 3] + 1j * data[:, 4], S[:, 0, 1], rtol=1e-14)
+    np.testing.assert_allclose(data[:, 5] + 1j * data[:, 6], S[:, 1, 1], rtol=1e-14)
+
+
+def test_end_response_stepped_against_exact(tmp_path):
+    # the time-stepped end (order auto) against the yardstick, b = 0 with end springs, 1 ms
+    args = ["end-response", "--b", "0", "--k", "5e8", "--k-phi", "1e6", "--force-impulse", "1",
+            "--moment-impulse", "0.1", "--t-end", "1e-3"]
+    assert main(args + ["--out", str(tmp_path / "s.csv")]) == 0
+    assert main(args + ["--exact", "--out", str(tmp_path / "e.csv")]) == 0
+    assert (tmp_path / "s.csv").read_text().splitlines()[0] == "t,w,phi"
+    s = np.loadtxt(tmp_path / "s.csv", delimiter=",", skiprows=1)
+    e = np.loadtxt(tmp_path / "e.csv", delimiter=",", skiprows=1)
+    for j in (1, 2):  # measured (force alone) 1.7e-4 on w, 3.6e-4 on phi
+        assert np.linalg.norm(s[:, j] - e[:, j]) / np.linalg.norm(e[:, j]) <= 1e-3
+
+
+def test_end_response_needs_a_load(capsys):
+    assert main(["end-response", "--exact"]) == 2
+    assert "--force-impulse [N s] and --moment-impulse [N m s] are both 0" in capsys.readouterr().err

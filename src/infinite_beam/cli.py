@@ -1,4 +1,5 @@
-"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,build-fmu,validate-fmu,demo,paper}``.
+"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,build-fmu,validate-fmu,demo,
+paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -205,6 +206,32 @@ def cmd_response(a):
     return 0
 
 
+def cmd_end_response(a):
+    from .ports.end import EndBoundary
+    from .rational.matrix_fit import fit_end_stiffness
+    from .reference.end_yardstick import end_response
+    from .reference.loads import rectangular_pulse
+
+    beam = _beam(a)
+    if a.force_impulse == 0 and a.moment_impulse == 0:
+        raise InfiniteBeamError("--force-impulse [N s] and --moment-impulse [N m s] are both 0: nothing moves")
+    F = rectangular_pulse(a.force_impulse, a.duration) if a.force_impulse else None
+    M = rectangular_pulse(a.moment_impulse, a.duration, unit="N m") if a.moment_impulse else None
+    springs = (a.k, a.k_phi)
+    if a.exact:
+        r = end_response(beam, force=F, moment=M, model=a.model, side=a.side, springs=springs, t_end=a.t_end,
+                         dt=a.dt)
+        _write_csv(a.out, ["t", "w", "phi"], [r.t, r.w, r.phi])
+        return 0
+    fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
+    n = int(round(a.t_end / a.dt))
+    t = a.dt * np.arange(n + 1)
+    mid = t[:-1] + 0.5 * a.dt  # held value per step: exact for a pulse on the grid
+    w, phi = EndBoundary(fit, h=a.dt).run(F(mid) if F else np.zeros(n), M(mid) if M else np.zeros(n))
+    _write_csv(a.out, ["t", "w", "phi"], [t, np.concatenate([[0.0], w]), np.concatenate([[0.0], phi])])
+    return 0
+
+
 #: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
 _FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
               "history_tol", "fit_tol", "fit_horizon")
@@ -363,6 +390,30 @@ def _add_end_stiffness(sub):
     s.set_defaults(execute=cmd_end_stiffness)
 
 
+def _add_end_response(sub):
+    r = _sub(sub, "end-response", "end response [w, phi](t) of the semi-infinite beam to force and moment "
+                                   "pulses, CSV t,w,phi",
+             "examples:\n  infinite-beam end-response --b 0 --k 5e8 --k-phi 1e6 --force-impulse 1 --duration 1e-6 "
+             "--dt 1e-7 --t-end 4.5e-3 --out end.csv\n  infinite-beam end-response --force-impulse 1 --moment-impulse 0.1 "
+             "--duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv\n\n"
+             "time-stepped with the end fit (fit_end_stiffness, order auto) or, with --exact, the yardstick")
+    r.add_argument("--model", choices=MODELS, default="timoshenko")
+    r.add_argument("--side", choices=("right", "left"), default="right",
+                   help="where the semi-infinite beam lies: x >= 0 (right, default) or x <= 0 (left)")
+    _beam_args(r)
+    r.add_argument("--k", type=float, default=0.0, help="end spring on w [N/m] (default 0)")
+    r.add_argument("--k-phi", type=float, default=0.0, help="end spring on phi [N m/rad] (default 0)")
+    r.add_argument("--force-impulse", type=float, default=0.0, help="end force pulse: impulse [N s] (default 0)")
+    r.add_argument("--moment-impulse", type=float, default=0.0, help="end moment pulse: impulse [N m s] (default 0)")
+    r.add_argument("--duration", type=float, default=1e-6, help="pulse length [s] (default 1e-6)")
+    r.add_argument("--dt", type=float, default=1e-7, help="time step [s] (default 1e-7)")
+    r.add_argument("--t-end", type=float, default=4.5e-3, help="end time [s] (default 4.5e-3)")
+    r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
+    r.add_argument("--order", type=_order, default="auto", help="rational degree M or auto (default auto)")
+    r.add_argument("--out", help="CSV file (default: stdout)")
+    r.set_defaults(execute=cmd_end_response)
+
+
 def _add_fit(sub):
     f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
                          "and its continued-fraction splitting", EPILOG_FIT)
@@ -446,7 +497,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
-    for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_build_fmu, _add_tools):
+    for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_end_response, _add_build_fmu,
+                _add_tools):
         add(sub)
     return p
 
