@@ -98,3 +98,16 @@ def test_end_errors_and_state(fits):
     a = bd.step(2e3, 10.0)
     bd.set_state(st)
     assert bd.step(2e3, 10.0) == a
+
+
+def test_mirrored_fit_is_the_left_end(fits):
+    fit = fits[("timoshenko", 4.375e6)]
+    left = fit.mirrored()
+    assert left.side == "left"
+    from infinite_beam.end_stiffness import end_stiffness
+
+    w = np.geomspace(1.0, 4e5, 50)
+    exact_l, exact_r = end_stiffness(fit.beam, w, side="left"), end_stiffness(fit.beam, w)
+    err_l = np.max(np.abs(left.stiffness(w) - exact_l)) / np.max(np.abs(exact_l))
+    err_r = np.max(np.abs(fit.stiffness(w) - exact_r)) / np.max(np.abs(exact_r))
+    assert abs(err_l - err_r) <= 1e-12 * max(err_r, 1e-300) + 1e-15

@@ -109,7 +109,7 @@ class EndBoundary:
         self._K, self._m, self._c_out, self._Dinv = K, m, c_out, Dinv
         # super-element (impedance form, trapezoidal velocity): the x-system's G1
         G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
-        self.K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
+        self._K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
 
     # ------------------------------------------------------- Euler-Bernoulli
     def _build_euler_bernoulli(self):
@@ -279,12 +279,20 @@ class EndBoundary:
         return (out[:, 0], out[:, 1]) if out.size else (np.zeros(0), np.zeros(0))
 
     # ---------------------------------------------------------- super-element
+    @property
+    def K_eff(self) -> np.ndarray:
+        """The 2 x 2 stiffness of the next step [N/m, N/rad; N, N m/rad]:
+        [F, M]_n = K_eff q_n + f_hist. Constant for the Timoshenko end; for the
+        Euler-Bernoulli end it differs at the first step only (the fractional
+        quadrature's first weight)."""
+        return self._K_eff.copy() if self.model == "timoshenko" else self._eb_matrix()
+
     def history_force(self) -> np.ndarray:
         """f_hist [N, N m] of the next step: [F, M]_n = K_eff q_n + f_hist."""
         if self.causality != "impedance":
             raise ParameterError("the super-element is the impedance causality")
         if self.model != "timoshenko":
-            raise ParameterError("the super-element is available for the Timoshenko end")
+            return self._eb_history()[0]
         m = self._m
         out = self._K @ np.concatenate([self._z, self._q, -self._q])  # the step with q_n = 0
         D = self.fit.D

@@ -23,6 +23,7 @@ exp(-t/horizon)-weighted impulse response of Y.
 """
 from __future__ import annotations
 
+import dataclasses
 import warnings
 from dataclasses import dataclass, field
 
@@ -107,6 +108,14 @@ class EndFit:
 
     def stiffness(self, omega) -> np.ndarray:
         return self.stiffness_laplace(1j * np.asarray(omega, dtype=float))
+
+    def mirrored(self) -> "EndFit":
+        """The same fit for the other side: S_left = P S_right P, P = diag(1, -1)
+        (the coupling terms change sign; exact, so one fit serves both ends)."""
+        P = np.diag([1.0, -1.0])
+        rational = PoleResidue.of(self.rational.poles, P @ self.rational.residues @ P)
+        return dataclasses.replace(self, side="left" if self.side == "right" else "right", E=P @ self.E @ P,
+                                   c=P @ self.c @ P, rational=rational)
 
     def check(self, *, n_grid: int = 20000) -> dict:
         """Stability margin min(-Re p/|p|), the smallest eigenvalue of
@@ -305,7 +314,7 @@ class _EndFitProblem:
         tb = self._target(base, margin)
         G, g = zip(*(self._rows(poles, base, np.tile(e, (base.size, 1)), tb) for e in np.eye(2)))
         G, g = list(G), list(g)
-        c, n_pts = c0, 0
+        c, n_pts, qp_cache = c0, 0, {}
         for _ in range(30):
             extra = []
             for lo, hi in ints:  # the worst point of each interval and its neighbourhood
@@ -322,7 +331,8 @@ class _EndFitProblem:
             G_new, g_new = self._rows(poles, pts[bad], vecs[bad, :, 0], target[bad])
             G.append(G_new)
             g.append(g_new)
-            x = constrained_lsq(As, bb, scale, c.T.ravel(), eq_rows, eq_rhs, np.concatenate(G), np.concatenate(g))
+            x = constrained_lsq(As, bb, scale, c.T.ravel(), eq_rows, eq_rhs, np.concatenate(G), np.concatenate(g),
+                                cache=qp_cache)
             c = x.reshape(3, N).T
             ints = self.violations(poles, c)
         H0, H1 = real_basis(self.st, poles) @ c0, real_basis(self.st, poles) @ c

@@ -201,7 +201,7 @@ def passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):
     return constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g)
 
 
-def constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g):
+def constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g, *, cache=None):
     """min ||As x - bb||^2 with c = x / scale, s.t. eq_rows c = eq_rhs, G c >= g.
 
     Solved exactly as a least-distance problem (Lawson & Hanson, "Solving
@@ -211,19 +211,25 @@ def constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g):
     problem (``scipy.optimize.nnls``). If that is numerically infeasible,
     SLSQP from ``c0`` is used instead. Any stacked system works (a p x p
     response: the coefficient vectors of its entries one after the other).
+    ``cache``: a dict kept between calls with the same As, bb and equality
+    constraints (only G, g change): the null space and the SVD are reused.
     """
     Gs = G / scale
     gn = np.linalg.norm(Gs, axis=1)
     gn[gn == 0] = 1.0
     Gs, gs = Gs / gn[:, None], np.asarray(g, dtype=float) / gn
-    n = As.shape[1]
-    x0, N = np.zeros(n), np.eye(n)
-    if eq_rows is not None and len(eq_rows):
-        E = np.atleast_2d(eq_rows) / scale
-        e = np.asarray(eq_rhs, dtype=float)
-        x0 = np.linalg.lstsq(E, e, rcond=None)[0]
-        N = scipy.linalg.null_space(E)
-    x = _lsi(As @ N, bb - As @ x0, Gs @ N, gs - Gs @ x0)
+    cache = {} if cache is None else cache
+    if "N" not in cache:
+        n = As.shape[1]
+        x0, N = np.zeros(n), np.eye(n)
+        if eq_rows is not None and len(eq_rows):
+            E = np.atleast_2d(eq_rows) / scale
+            e = np.asarray(eq_rhs, dtype=float)
+            x0 = np.linalg.lstsq(E, e, rcond=None)[0]
+            N = scipy.linalg.null_space(E)
+        cache.update(x0=x0, N=N, svd=np.linalg.svd(As @ N, full_matrices=False), b=bb - As @ x0)
+    x0, N = cache["x0"], cache["N"]
+    x = _lsi(cache["svd"], cache["b"], Gs @ N, gs - Gs @ x0)
     if x is not None:
         x = x0 + N @ x
         if np.all(Gs @ x >= gs - 1e-9 * max(1.0, float(np.max(np.abs(gs))))):
@@ -231,9 +237,9 @@ def constrained_lsq(As, bb, scale, c0, eq_rows, eq_rhs, G, g):
     return _slsqp(As, bb, Gs, gs, eq_rows, eq_rhs, scale, c0)
 
 
-def _lsi(A, b, G, h):
-    """min ||A y - b|| s.t. G y >= h via LDP/NNLS; None if it fails."""
-    U, S, Vt = np.linalg.svd(A, full_matrices=False)
+def _lsi(svd, b, G, h):
+    """min ||A y - b|| s.t. G y >= h via LDP/NNLS, A = U S Vt given as ``svd``; None if it fails."""
+    U, S, Vt = svd
     if S.size == 0 or S[-1] <= 1e-14 * S[0]:
         return None
     T = Vt.T / S  # y = T (z + U^T b)

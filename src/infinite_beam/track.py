@@ -1,0 +1,210 @@
+"""A finite track section: Timoshenko (or Euler-Bernoulli) beam elements on a Winkler bed, stepped
+by Newmark's average acceleration, truncated by absorbing ends (docs/end.md).
+
+The section occupies 0 <= x <= L with nodes every ``element_size``; DOFs per
+node [w, phi] (phi ~ w', the rotation of the end stiffness). Elements: the
+shear-locking-free Timoshenko element with interdependent cubic
+interpolation (stiffness with Phi = 12 EI / (kGA l^2); consistent
+translational and rotary mass of Friedman & Kosmatka 1993; the Winkler bed
+with the translational pattern), exact for the static beam. Point springs
+and masses at nodes; a point force at a node.
+
+Ends (``ends``): "absorbing" (the semi-infinite beam beyond, as the
+super-element of ``ports.end``: K_eff added to the end node, the history
+force to its load; left end "left", right end "right"), "free", "clamped"
+(w = phi = 0) or "dashpot" (the classical viscous end, the end asymptote's
+dashpots diag(sqrt(kGA rhoA), sqrt(EI rhoI))).
+
+Newmark average acceleration (trapezoidal rule): unconditionally stable,
+second order, no numerical damping; its velocity update
+v_n = 2 (u_n - u_{n-1})/h - v_{n-1} is the one the super-element assumes.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse
+import scipy.sparse.linalg
+
+from .beam import Beam
+from .checks import check_choice, check_model, check_real
+from .end_stiffness import end_asymptote
+from .exceptions import ParameterError
+
+__all__ = ["ENDS", "element_matrices", "TrackSection"]
+
+ENDS = ("absorbing", "free", "clamped", "dashpot")
+
+
+def element_matrices(beam: Beam, l: float, model: str = "timoshenko") -> tuple:
+    """(K, M, K_bed) of one element of length l [m], DOFs [w1, phi1, w2, phi2]:
+    Timoshenko, or Euler-Bernoulli (the same with no shear deformation, Phi = 0,
+    and no rotary inertia)."""
+    EI, kGA, rhoA, rhoI = beam.EI, beam.kGA, beam.rhoA, beam.rhoI
+    P = 12.0 * EI / (kGA * l * l) if model == "timoshenko" else 0.0
+    if model != "timoshenko":
+        rhoI = 0.0
+    K = EI / ((1.0 + P) * l**3) * np.array([
+        [12.0, 6 * l, -12.0, 6 * l],
+        [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
+        [-12.0, -6 * l, 12.0, -6 * l],
+        [6 * l, (2 - P) * l * l, -6 * l, (4 + P) * l * l]])
+    a = 13 / 35 + 7 * P / 10 + P * P / 3
+    b = (11 / 210 + 11 * P / 120 + P * P / 24) * l
+    c = 9 / 70 + 3 * P / 10 + P * P / 6
+    d = (13 / 420 + 3 * P / 40 + P * P / 24) * l
+    e = (1 / 105 + P / 60 + P * P / 120) * l * l
+    f = (1 / 140 + P / 60 + P * P / 120) * l * l
+    Mt = np.array([[a, b, c, -d], [b, e, d, -f], [c, d, a, -b], [-d, -f, -b, e]]) * l / (1 + P) ** 2
+    g = (1 / 10 - P / 2) * l
+    p = (2 / 15 + P / 6 + P * P / 3) * l * l
+    q = (-1 / 30 - P / 6 + P * P / 6) * l * l
+    Mr = np.array([[6 / 5, g, -6 / 5, g], [g, p, -g, q], [-6 / 5, -g, 6 / 5, -g], [g, q, -g, p]]) / ((1 + P) ** 2 * l)
+    return K, rhoA * Mt + rhoI * Mr, beam.b * Mt
+
+
+class TrackSection:
+    """A finite section 0 <= x <= L stepped with step h (module docstring).
+
+    Parameters
+    ----------
+    beam : Beam
+    length, element_size : float
+        L [m] and the element length [m] (L / element_size rounded to whole elements).
+    h : float
+        Time step [s].
+    ends : {"absorbing", "free", "clamped", "dashpot"}
+    springs : dict, optional
+        x [m] -> vertical point spring [N/m] at the nearest node.
+    model : {"timoshenko", "euler-bernoulli"}
+        The elements and the absorbing ends.
+    end_fit : EndFit, optional
+        A right-side ``fit_end_stiffness`` of this beam and model to use for
+        both absorbing ends (the left one mirrored); default: fitted here.
+    end_options : dict
+        Options of ``fit_end_stiffness`` for absorbing ends (order, tol, ...).
+    """
+
+    def __init__(self, beam: Beam, *, length: float, element_size: float, h: float, ends: str = "absorbing",
+                 springs=None, model: str = "timoshenko", end_fit=None, end_options=None):
+        self.beam = beam
+        self.model = check_model(model)
+        self.length = check_real("section length L", length, "m", low=0.0, low_open=True)
+        dx = check_real("element size", element_size, "m", low=0.0, low_open=True)
+        self.h = check_real("time step h", h, "s", low=0.0, low_open=True)
+        self.ends = check_choice("ends", ends, ENDS)
+        n_el = max(int(round(self.length / dx)), 2)
+        self.x = np.linspace(0.0, self.length, n_el + 1)
+        self.n_dof = 2 * (n_el + 1)
+        Ke, Me, Kb = element_matrices(beam, self.length / n_el, self.model)
+        rows = (2 * np.arange(n_el)[:, None, None] + np.arange(4)[None, :, None]) * np.ones((1, 1, 4), dtype=int)
+        cols = np.swapaxes(rows, 1, 2)
+
+        def assemble(block, extra=()):
+            data = [np.tile(block, (n_el, 1, 1)).ravel()]
+            r, c = [rows.ravel()], [cols.ravel()]
+            for i, j, val in extra:
+                data.append([val]), r.append([i]), c.append([j])
+            return scipy.sparse.csc_matrix((np.concatenate(data), (np.concatenate(r), np.concatenate(c))),
+                                           shape=(self.n_dof, self.n_dof))
+
+        point = [(2 * self.node(xs), 2 * self.node(xs), check_real("point spring", k, "N/m", low=0.0))
+                 for xs, k in (springs or {}).items()]
+        K = assemble(Ke + Kb, point)
+        M = assemble(Me)
+        self._left, self._right = slice(0, 2), slice(self.n_dof - 2, self.n_dof)
+        ends_extra = []
+        self._bounds = []
+        if self.ends == "dashpot":  # (Euler-Bernoulli: the Timoshenko beam's dashpots, as a classical end)
+            D = end_asymptote(beam, model="timoshenko")["D"]
+            ends_extra = [(o + i, o + j, D[i, j]) for o in (0, self.n_dof - 2) for i in range(2) for j in range(2)]
+        C = scipy.sparse.csc_matrix((self.n_dof, self.n_dof)) if not ends_extra else \
+            scipy.sparse.csc_matrix(([v for *_, v in ends_extra], ([i for i, *_ in ends_extra],
+                                     [j for _, j, _ in ends_extra])), shape=(self.n_dof, self.n_dof))
+        if self.ends == "absorbing":
+            self._bounds = self._absorbing_ends(end_fit, end_options or {})
+        self.K, self.M, self.C = K, M, C
+        self._A0 = (K + 2.0 / self.h * C + 4.0 / self.h**2 * M).tolil()
+        self._free = np.arange(self.n_dof)
+        if self.ends == "clamped":
+            self._free = np.arange(2, self.n_dof - 2)
+        self._K_eff = None
+        self.reset()
+
+    def _factorize(self):
+        """LU of the step matrix with the ends' current K_eff (refactored only when it changes)."""
+        K_eff = [bd.K_eff for _, bd in self._bounds]
+        if self._K_eff is not None and all(np.array_equal(a, b) for a, b in zip(K_eff, self._K_eff)):
+            return
+        A = self._A0.copy()
+        for (sl, _), Ke in zip(self._bounds, K_eff):
+            A[sl, sl] = A[sl, sl].toarray() + Ke
+        self._lu = scipy.sparse.linalg.splu(A.tocsc()[self._free][:, self._free])
+        self._K_eff = K_eff
+
+    def _absorbing_ends(self, fit, options):
+        from .ports.end import EndBoundary
+        from .rational.matrix_fit import fit_end_stiffness
+
+        if fit is not None:
+            if fit.side != "right" or fit.model != self.model:
+                raise ParameterError(f"end_fit must be a right-side {self.model} EndFit; received {fit.side}, "
+                                     f"{fit.model}")
+            right = fit
+        else:
+            right = fit_end_stiffness(self.beam, model=self.model, side="right", h=self.h, **options)
+        self.end_fit = right
+        return [(sl, EndBoundary(fit, h=self.h, causality="impedance"))
+                for sl, fit in ((self._left, right.mirrored()), (self._right, right))]
+
+    def node(self, x: float) -> int:
+        """The node nearest to x [m]."""
+        x = check_real("position x", x, "m", low=0.0, high=self.length)
+        return int(np.argmin(np.abs(self.x - x)))
+
+    def reset(self) -> None:
+        self.u = np.zeros(self.n_dof)
+        self.v = np.zeros(self.n_dof)
+        self.a = np.zeros(self.n_dof)
+        self.n_steps = 0
+        for _, bd in self._bounds:
+            bd.reset()
+        self._factorize()
+
+    def step(self, f) -> np.ndarray:
+        """Advance one step with the nodal load vector f [N, N m] at the step end;
+        returns the displacements u (a view; [w0, phi0, w1, phi1, ...])."""
+        h = self.h
+        rhs = np.asarray(f, dtype=float) + self.M @ (4.0 / h**2 * self.u + 4.0 / h * self.v + self.a) \
+            + self.C @ (2.0 / h * self.u + self.v)
+        for sl, bd in self._bounds:
+            rhs[sl] -= bd.history_force()
+        self._factorize()
+        u = np.zeros(self.n_dof)
+        u[self._free] = self._lu.solve(rhs[self._free])
+        for sl, bd in self._bounds:
+            bd.commit(u[sl])
+        v = 2.0 / h * (u - self.u) - self.v
+        self.a = 4.0 / h**2 * (u - self.u) - 4.0 / h * self.v - self.a
+        self.u, self.v = u, v
+        self.n_steps += 1
+        return self.u
+
+    def point_response(self, load, *, x: float, t_end: float) -> tuple:
+        """w(t) at the node nearest x [m] under the point force ``load`` (a Load, [N])
+        there, 0 <= t <= t_end [s]: returns (t, w)."""
+        i = 2 * self.node(x)
+        n = int(round(t_end / self.h))
+        t = self.h * np.arange(n + 1)
+        F = load(t)
+        w = np.zeros(n + 1)
+        f = np.zeros(self.n_dof)
+        self.reset()
+        for k in range(1, n + 1):
+            f[i] = F[k]
+            w[k] = self.step(f)[i]
+        return t, w
+
+    def energy(self) -> float:
+        """Kinetic + strain (beam, bed, springs) energy of the section [J] (the ends' excluded)."""
+        return 0.5 * float(self.v @ (self.M @ self.v) + self.u @ (self.K @ self.u))
+
