@@ -131,3 +131,15 @@ def test_end_response_stepped_against_exact(tmp_path):
 def test_end_response_needs_a_load(capsys):
     assert main(["end-response", "--exact"]) == 2
     assert "--force-impulse [N s] and --moment-impulse [N m s] are both 0" in capsys.readouterr().err
+
+
+def test_track_response_csv(tmp_path, beam_b):
+    from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error
+
+    out = tmp_path / "t.csv"
+    assert main(["track-response", "--length", "2", "--element-size", "0.02", "--spring", "5e8", "--impulse", "1",
+                 "--duration", "2e-4", "--dt", "2e-6", "--t-end", "2e-3", "--out", str(out)]) == 0
+    assert out.read_text().splitlines()[0] == "t,w"
+    d = np.loadtxt(out, delimiter=",", skiprows=1)
+    ref = exact_response(beam_b, raised_cosine_pulse(1.0, 2e-4, 2e-6), spring=5e8, t_end=2e-3, dt=2e-6)
+    assert relative_l2_error(d[:, 1], ref.w) <= 2e-3  # absorbing ends by default

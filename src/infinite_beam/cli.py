@@ -1,5 +1,5 @@
-"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,build-fmu,validate-fmu,demo,
-paper}``.
+"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,track-response,build-fmu,
+validate-fmu,demo,paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -232,6 +232,19 @@ def cmd_end_response(a):
     return 0
 
 
+def cmd_track_response(a):
+    from .reference.loads import raised_cosine_pulse, rectangular_pulse
+    from .track import TrackSection
+
+    load = (raised_cosine_pulse(a.impulse, a.duration, a.dt) if a.pulse == "hann"
+            else rectangular_pulse(a.impulse, a.duration))
+    sec = TrackSection(_beam(a), length=a.length, element_size=a.element_size, h=a.dt, ends=a.ends,
+                       model=a.model, springs={a.length / 2: a.spring})
+    t, w = sec.point_response(load, x=a.length / 2, t_end=a.t_end)
+    _write_csv(a.out, ["t", "w"], [t, w])
+    return 0
+
+
 #: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
 _FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
               "history_tol", "fit_tol", "fit_horizon")
@@ -414,6 +427,30 @@ def _add_end_response(sub):
     r.set_defaults(execute=cmd_end_response)
 
 
+def _add_track_response(sub):
+    r = _sub(sub, "track-response", "centre response of a finite track section (beam elements on the bed) to a "
+                                     "point force on a spring, with absorbing (or other) ends, CSV t,w",
+             "examples:\n  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 "
+             "--duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv\n"
+             "  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 "
+             "--pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv")
+    r.add_argument("--model", choices=MODELS, default="timoshenko")
+    _beam_args(r)
+    r.add_argument("--length", type=float, required=True, help="section length L [m]")
+    r.add_argument("--element-size", type=float, required=True, help="element length [m]")
+    r.add_argument("--spring", type=float, default=0.0, help="support spring at the centre [N/m] (default 0)")
+    r.add_argument("--impulse", type=float, default=1.0, help="pulse impulse [N s] (default 1)")
+    r.add_argument("--duration", type=float, default=2e-4, help="pulse length [s] (default 2e-4)")
+    r.add_argument("--pulse", choices=("hann", "rect"), default="hann",
+                   help="hann: F = (J/T)(1 - cos 2 pi t/T) on [0, T] (band-limited; default); rect: constant J/T")
+    r.add_argument("--dt", type=float, default=1e-6, help="time step [s] (default 1e-6)")
+    r.add_argument("--t-end", type=float, default=1e-2, help="end time [s] (default 1e-2)")
+    r.add_argument("--ends", choices=("absorbing", "free", "clamped", "dashpot"), default="absorbing",
+                   help="end conditions (default absorbing: the semi-infinite beam beyond, as a super-element)")
+    r.add_argument("--out", help="CSV file (default: stdout)")
+    r.set_defaults(execute=cmd_track_response)
+
+
 def _add_fit(sub):
     f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
                          "and its continued-fraction splitting", EPILOG_FIT)
@@ -497,8 +534,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
-    for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_end_response, _add_build_fmu,
-                _add_tools):
+    for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_end_response, _add_track_response,
+                _add_build_fmu, _add_tools):
         add(sub)
     return p
 
