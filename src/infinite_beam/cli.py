@@ -266,6 +266,8 @@ def cmd_build_fmu(a):
     import warnings
 
     params = _fmu_params(a)
+    if a.end and a.native:
+        raise ParameterError("--end builds the pythonfmu end FMU; a native end FMU is not available yet")
     if a.native:
         from .fmu.native import build_native_fmu
 
@@ -281,7 +283,8 @@ def cmd_build_fmu(a):
                 "builds; the pythonfmu FMU takes every parameter at initialisation (start values)")
         from .fmu.build import build_fmu
 
-        path = build_fmu(a.causality, a.out)
+        kind = ("end" if a.causality == "admittance" else "end-impedance") if a.end else a.causality
+        path = build_fmu(kind, a.out)
     print(path)
     return 0
 
@@ -495,10 +498,13 @@ def _add_build_fmu(sub):
               "examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
               "impedance --out /tmp/InfiniteBeamImpedance.fmu\n"
               "  infinite-beam build-fmu --native --b 0 --k 5e8 --pulse-impulse 1 "
-              "--pulse-duration 1e-6 --out Fig5.fmu")
+              "--pulse-duration 1e-6 --out Fig5.fmu\n  infinite-beam build-fmu --end --causality impedance")
     bf.add_argument("--causality", choices=CAUSALITIES, default="admittance")
     bf.add_argument("--native", action="store_true",
                     help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")
+    bf.add_argument("--end", action="store_true",
+                    help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
+                         "docs/end.md) instead of the point port")
     bf.add_argument("--out", help="FMU file or folder (default fmu/dist/<model identifier>.fmu)")
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")

@@ -18,12 +18,16 @@ __all__ = ["FMU_NAMES", "fmu_dir", "build_fmu", "BUNDLED_PARAMETER_SETS"]
 #: initialise in well under a second: the defaults (60E1 rail on its bed,
 #: Timoshenko), the Fig. 5 start values, and the Euler-Bernoulli model.
 BUNDLED_PARAMETER_SETS = ({}, {"b": 0.0, "k": 5e8}, {"model": 2})
+#: the same for the end FMUs: the defaults (right end, no end springs), both sides
+BUNDLED_END_PARAMETER_SETS = ({}, {"side": 2})
 
 #: causality -> (slave script, model identifier)
 FMU_NAMES = {
     "admittance": ("infinite_beam_admittance.py", "InfiniteBeam"),
     "impedance": ("infinite_beam_impedance.py", "InfiniteBeamImpedance"),
     "wheel": ("ib_wheel_contact.py", "WheelOnContactSpring"),  # coupling partner for tests/examples
+    "end": ("infinite_beam_end.py", "InfiniteBeamEnd"),  # the semi-infinite beam end (docs/end.md)
+    "end-impedance": ("infinite_beam_end_impedance.py", "InfiniteBeamEndImpedance"),
 }
 
 
@@ -44,8 +48,9 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
 
     Parameters
     ----------
-    causality : {"admittance", "impedance", "wheel"}
-        "wheel" builds the coupling partner ``WheelOnContactSpring.fmu``.
+    causality : {"admittance", "impedance", "wheel", "end", "end-impedance"}
+        "wheel" builds the coupling partner ``WheelOnContactSpring.fmu``;
+        "end" and "end-impedance" the semi-infinite beam end.
     out : path, optional
         Target file (``.fmu``) or folder; default ``fmu/dist/<name>.fmu``.
 
@@ -70,7 +75,7 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
         files = [package, src / "resources" / "requirements.txt"]
         if causality != "wheel":
             bundle = Path(tmp) / "fit_cache"
-            _bundle_fits(bundle)
+            _bundle_fits(bundle, end=causality.startswith("end"))
             files.append(bundle)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)
@@ -79,11 +84,12 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
                 canGetAndSetFMUstate=True, canSerializeFMUstate=True,
                 canHandleVariableCommunicationStepSize=True)
     if causality != "wheel":
-        _annotate(Path(path), causality)
+        kind = "end" if causality.startswith("end") else "point"
+        _annotate(Path(path), "impedance" if causality.endswith("impedance") else "admittance", kind)
     return Path(path)
 
 
-def _annotate(path: Path, causality: str) -> None:
+def _annotate(path: Path, causality: str, kind: str = "point") -> None:
     """Rewrite the FMU's model description with units, ranges and output
     dependencies (``fmu_description.annotate``)."""
     import shutil
@@ -96,16 +102,27 @@ def _annotate(path: Path, causality: str) -> None:
         for item in zin.infolist():
             data = zin.read(item.filename)
             if item.filename == "modelDescription.xml":
-                data = annotate(data.decode("utf-8"), causality).encode("utf-8")
+                data = annotate(data.decode("utf-8"), causality, kind).encode("utf-8")
             zout.writestr(item, data)
     shutil.move(tmp, path)
 
 
-def _bundle_fits(directory: Path) -> None:
-    """Write the fits of ``BUNDLED_PARAMETER_SETS`` (both DOFs) into directory."""
+def _bundle_fits(directory: Path, end: bool = False) -> None:
+    """Write the fits of ``BUNDLED_PARAMETER_SETS`` (both DOFs) into directory,
+    or (``end``) those of ``BUNDLED_END_PARAMETER_SETS``."""
     from ..rational.cache import export_fit
-    from .parameters import beam_from, fit_options
+    from .end_port import EndPortModel
+    from .parameters import beam_from, end_fit_options, fit_options
     from .port import PortModel
+
+    if end:
+        for changes in BUNDLED_END_PARAMETER_SETS:
+            port = EndPortModel("admittance")
+            for name, value in changes.items():
+                port.set_parameter(name, value)
+            p = port.validated()
+            export_fit(beam_from(p), directory, kind="end", **end_fit_options(p))
+        return
 
     for changes in BUNDLED_PARAMETER_SETS:
         port = PortModel("admittance")

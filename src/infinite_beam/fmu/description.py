@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from .parameters import PARAMETERS, VARIABLES
+from .parameters import END_PARAMETERS, END_VARIABLES, PARAMETERS, VARIABLES
 
 __all__ = ["UNITS", "model_description", "annotate", "dependencies"]
 
@@ -21,20 +21,29 @@ UNITS = {
     "kg/m": dict(kg=1, m=-1), "N/m": dict(kg=1, s=-2), "N m/rad": dict(kg=1, m=2, s=-2, rad=-1),
     "s": dict(s=1), "N s": dict(kg=1, m=1, s=-1), "N": dict(kg=1, m=1, s=-2), "N m": dict(kg=1, m=2, s=-2),
     "m": dict(m=1), "m/s": dict(m=1, s=-1), "rad": dict(rad=1), "rad/s": dict(rad=1, s=-1),
-    "J": dict(kg=1, m=2, s=-2),
+    "J": dict(kg=1, m=2, s=-2), "N/rad": dict(kg=1, m=1, s=-2, rad=-1), "N m s": dict(kg=1, m=2, s=-1),
 }
 
+#: port kind -> (parameter table, variable table): the point port and the 2 x 2 end
+TABLES = {"point": (PARAMETERS, VARIABLES), "end": (END_PARAMETERS, END_VARIABLES)}
 
-def dependencies(causality: str) -> dict:
-    """output -> the inputs it depends on at the same communication point."""
-    ins, outs = VARIABLES[causality]
+
+def dependencies(causality: str, kind: str = "point") -> dict:
+    """output -> the inputs it depends on at the same communication point.
+    End impedance: F and M through the end dashpots and the constant coupling;
+    the super-element outputs depend on the state only."""
+    ins, outs = TABLES[kind][1][causality]
     if causality == "admittance":
         return {o: [] for o in outs}
+    if kind == "end":
+        deps = {o: [] for o in outs}
+        deps.update(F=["w", "v", "phi"], M=["w", "phi", "phi_dot"], energy=list(ins))
+        return deps
     return {"F": ["w", "v"], "M": ["phi", "phi_dot"], "energy": list(ins)}
 
 
-def _range(name) -> dict:
-    typ, _, _, _, rng = PARAMETERS[name]
+def _range(name, table=PARAMETERS) -> dict:
+    typ, _, _, _, rng = table[name]
     if typ == "Integer":
         return {"min": str(min(rng)), "max": str(max(rng))}
     out = {}
@@ -108,28 +117,29 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _outputs(causality, index) -> ET.Element:
+def _outputs(causality, index, kind="point") -> ET.Element:
     out = ET.Element("Outputs")
-    for name, deps in dependencies(causality).items():
+    for name, deps in dependencies(causality, kind).items():
         ET.SubElement(out, "Unknown", index=str(index[name]),
                       dependencies=" ".join(str(index[d]) for d in deps))
     return out
 
 
-def annotate(xml: str, causality: str) -> str:
+def annotate(xml: str, causality: str, kind: str = "point") -> str:
     """Add units, UnitDefinitions, parameter ranges and output dependencies
     to a pythonfmu model description (pythonfmu 0.7 writes none of them)."""
     root = ET.fromstring(xml)
     mv = root.find("ModelVariables")
-    ins, outs = VARIABLES[causality]
+    table, variables = TABLES[kind]
+    ins, outs = variables[causality]
     units, index = set(), {}
     for i, sv in enumerate(mv.findall("ScalarVariable"), start=1):
         name = sv.get("name")
         index[name] = i
         child = sv[0]
-        if name in PARAMETERS:
-            unit = PARAMETERS[name][2]
-            for k, v in _range(name).items():
+        if name in table:
+            unit = table[name][2]
+            for k, v in _range(name, table).items():
                 child.set(k, v)
         else:
             unit = {**ins, **outs}[name][0]
@@ -142,6 +152,6 @@ def annotate(xml: str, causality: str) -> str:
     old = ms.find("Outputs")
     if old is not None:
         ms.remove(old)
-    ms.insert(0, _outputs(causality, index))  # Outputs come first in ModelStructure
+    ms.insert(0, _outputs(causality, index, kind))  # Outputs come first in ModelStructure
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

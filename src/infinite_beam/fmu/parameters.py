@@ -16,8 +16,8 @@ from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
 from ..rational import fit_stiffness
 from ..rational.cache import cached_fit
 
-__all__ = ["PARAMETERS", "VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "TIME_TOL", "beam_from", "fit_options",
-           "validated", "build_boundaries"]
+__all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "TIME_TOL",
+           "beam_from", "fit_options", "validated", "build_boundaries", "build_end_boundary"]
 
 _D = uic60()
 #: the DefaultExperiment step of both FMU kinds, and the default internal step h [s]
@@ -75,6 +75,38 @@ VARIABLES = {
     "impedance": (_IN_IMP, {**_OUT_IMP, **_ENERGY}),
 }
 
+#: the end FMU (the semi-infinite beam end, docs/end.md): the beam and fit parameters of the point
+#: FMU where they mean the same, the side, end springs and the built-in end pulses
+END_PARAMETERS = {
+    **{n: PARAMETERS[n] for n in ("model", "E", "nu", "I", "A", "rhoA", "kappa", "b")},
+    "side": ("Integer", 1, "-", "where the semi-infinite beam lies: 1 right (x >= 0), 2 left (x <= 0)", (1, 2)),
+    "k": ("Real", 0.0, "N/m", "end spring on w", dict(low=0.0)),
+    "k_phi": ("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
+    **{n: PARAMETERS[n] for n in ("order", "h", "history", "fit_tol", "fit_horizon")},
+    "pulse_impulse": ("Real", 0.0, "N s", "built-in end force pulse added to F: impulse (0 = off)", dict()),
+    "pulse_moment_impulse": ("Real", 0.0, "N m s", "built-in end moment pulse added to M: impulse (0 = off)",
+                             dict()),
+    "pulse_duration": PARAMETERS["pulse_duration"],
+}
+
+_IN_END = {"F": ("N", "force on the end of the semi-infinite beam"),
+           "M": ("N m", "moment on the end of the semi-infinite beam")}
+_OUT_END = {"w": ("m", "displacement of the end"), "v": ("m/s", "velocity of the end"),
+            "phi": ("rad", "rotation of the end"), "phi_dot": ("rad/s", "rotation rate of the end")}
+_SUPER = {"K11": ("N/m", "super-element: dF/dw of the next step"),
+          "K12": ("N/rad", "super-element: dF/dphi of the next step"),
+          "K21": ("N", "super-element: dM/dw of the next step"),
+          "K22": ("N m/rad", "super-element: dM/dphi of the next step"),
+          "F_hist": ("N", "super-element: history force of the next step, F = K11 w + K12 phi + F_hist"),
+          "M_hist": ("N m", "super-element: history moment of the next step, M = K21 w + K22 phi + M_hist")}
+_OUT_END_IMP = {"F": ("N", "force the end exerts, [F, M] = (S + K_s) [w, phi]"),
+                "M": ("N m", "moment the end exerts")}
+_ENERGY_END = {"energy": ("J", "net work done on the end since the start, integral of F v + M phi_dot dt")}
+END_VARIABLES = {
+    "admittance": (_IN_END, {**_OUT_END, **_ENERGY_END}),
+    "impedance": (_OUT_END, {**_OUT_END_IMP, **_ENERGY_END, **_SUPER}),
+}
+
 _METHODS = {1: "vf", 2: "sk", 3: "paper"}
 _SCHEMES = {1: "bdf2", 2: "gl"}
 
@@ -101,10 +133,10 @@ def _check_int(name, value, unit, allowed, desc):
         raise ParameterError(f"parameter {name} ({desc}) [{unit}] must be an integer in {rng}; received {value!r}")
     return int(value)
 
-def validated(params: dict) -> dict:
-    """The parameters, checked; raises ParameterError naming the first bad one."""
+def validated(params: dict, table: dict = PARAMETERS) -> dict:
+    """The parameters of ``table``, checked; raises ParameterError naming the first bad one."""
     out = {}
-    for name, (typ, _, unit, desc, rng) in PARAMETERS.items():
+    for name, (typ, _, unit, desc, rng) in table.items():
         v = params[name]
         if typ == "Integer":
             out[name] = _check_int(name, v, unit, rng, desc)
@@ -134,3 +166,19 @@ def build_boundaries(p: dict, causality: str) -> dict:
                                               history="fast" if p["history"] == 1 else "full",
                                               history_tol=p["history_tol"], fit=fit)
     return out
+
+
+def end_fit_options(p: dict) -> dict:
+    """The ``fit_end_stiffness`` options (beam aside) of validated end parameters ``p``."""
+    return dict(model="timoshenko" if p["model"] == 1 else "euler-bernoulli",
+                side="right" if p["side"] == 1 else "left", order="auto" if p["order"] == 0 else p["order"],
+                tol=p["fit_tol"], springs=(p["k"], p["k_phi"]), horizon=p["fit_horizon"], h=p["h"])
+
+
+def build_end_boundary(p: dict, causality: str) -> dict:
+    """The end boundary ("end") of validated end parameters ``p``: the fit for
+    the end springs and h (``fit_end_stiffness``), then ``EndBoundary``."""
+    from ..ports.end import EndBoundary
+
+    fit = cached_fit(beam_from(p), kind="end", **end_fit_options(p))
+    return {"end": EndBoundary(fit, h=p["h"], causality=causality, history="fast" if p["history"] == 1 else "full")}

@@ -50,12 +50,16 @@ class PortModel:
     causality : {"admittance", "impedance"}
     """
 
+    #: the parameter and variable tables of this kind of port (``parameters``)
+    PARAMETERS, VARIABLES = PARAMETERS, VARIABLES
+
     def __init__(self, causality: str = "admittance"):
-        if causality not in VARIABLES:
-            raise ParameterError(f"causality must be one of {tuple(VARIABLES)}; received {causality!r}")
+        if causality not in self.VARIABLES:
+            raise ParameterError(f"causality must be one of {tuple(self.VARIABLES)}; received {causality!r}")
         self.causality = causality
-        self.params = {name: spec[1] for name, spec in PARAMETERS.items()}
-        ins, outs = VARIABLES[causality]
+        self._point_admittance = causality == "admittance" and type(self) is PortModel
+        self.params = {name: spec[1] for name, spec in self.PARAMETERS.items()}
+        ins, outs = self.VARIABLES[causality]
         self._units = {name: spec[0] for name, spec in ins.items()}
         self.inputs = {name: 0.0 for name in ins}
         self.outputs = {name: 0.0 for name in outs}
@@ -75,10 +79,10 @@ class PortModel:
     def set_parameter(self, name, value):
         """Set a parameter before initialisation; afterwards it is fixed
         (setting another value raises ParameterError, nothing changes)."""
-        if name not in PARAMETERS:
+        if name not in self.PARAMETERS:
             raise ParameterError(f"unknown parameter {name!r}")
         if self.ready and value != self.params[name]:
-            typ, _, unit, desc, _ = PARAMETERS[name]
+            typ, _, unit, desc, _ = self.PARAMETERS[name]
             raise ParameterError(
                 f"parameter {name} ({desc}) [{unit}] is fixed after initialisation (value "
                 f"{self.params[name]!r}); received {value!r}: call fmi2Reset and set it before initialising")
@@ -86,7 +90,7 @@ class PortModel:
 
     def validated(self) -> dict:
         """The parameters, checked; raises ParameterError naming the first bad one."""
-        return validated(self.params)
+        return validated(self.params, self.PARAMETERS)
 
     def initialize(self, start_time: float = 0.0) -> None:
         """Validate the parameters and build the boundaries (fits included);
@@ -95,24 +99,29 @@ class PortModel:
         p = self.validated()
         self.beam, self.p, self.h = beam_from(p), p, p["h"]
         self.model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
-        self.bd = build_boundaries(p, self.causality)
+        self.bd = self._build(p)
         self.pulse = (rectangular_pulse(p["pulse_impulse"], p["pulse_duration"])
                       if p["pulse_impulse"] != 0 else None)
         self.t0 = start_time
         self._reset_run()
         self.ready = True
 
+    def _build(self, p: dict) -> dict:
+        """The boundary objects of validated parameters p (by name)."""
+        return build_boundaries(p, self.causality)
+
     @property
     def t(self) -> float:
         """The port's time [s]: start time + internal steps * h."""
         return self.t0 + self.n_internal * self.h if self.ready else self.t0
 
-    def pulse_force(self, j: int) -> float:
+    def pulse_force(self, j: int, impulse: float | None = None) -> float:
         """The built-in pulse's mean force over internal step j (from the start
         time) [N]: its exact integral over the step divided by h, so that the
-        full impulse is delivered for any h."""
+        full impulse is delivered for any h. ``impulse`` [N s] (default the
+        parameter pulse_impulse) over pulse_duration."""
         T = self.p["pulse_duration"]
-        F0 = self.p["pulse_impulse"] / T
+        F0 = (self.p["pulse_impulse"] if impulse is None else impulse) / T
         a = j * self.h
         if a >= T * (1.0 - 1e-9):
             return 0.0
@@ -142,7 +151,7 @@ class PortModel:
 
     def do_step(self, current_time: float, dt: float) -> None:
         """Advance from current_time by dt; raises InputError (state unchanged)."""
-        if self.ready and dt == self.h and self.causality == "admittance" and self.pulse is None:
+        if self.ready and dt == self.h and self._point_admittance and self.pulse is None:
             # the common case, kept lean (the general path below gives the same
             # result): one internal step, finite float inputs, the rotational
             # port at rest with zero moment, on time

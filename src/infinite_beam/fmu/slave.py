@@ -13,10 +13,11 @@ from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, 
 from pythonfmu.enums import Fmi2Status
 
 from ..exceptions import InputError, ParameterError
-from .parameters import DEFAULT_STEP, PARAMETERS, VARIABLES
+from .end_port import EndPortModel
+from .parameters import DEFAULT_STEP
 from .port import PortModel
 
-__all__ = ["PortSlave", "SlaveShell", "pin_module_globals"]
+__all__ = ["PortSlave", "EndSlave", "SlaveShell", "pin_module_globals"]
 
 _PINNED = []
 
@@ -43,14 +44,14 @@ class SlaveShell:
     here: a rejected parameter is logged as an error at initialisation and
     every later doStep is refused with that message (fmi2Discard)."""
 
-    def __init__(self, slave, causality: str):
+    def __init__(self, slave, causality: str, port_class=PortModel):
         self.slave = slave
-        self.port = PortModel(causality)
+        self.port = port_class(causality)
         self._status = Fmi2Status
         self._start_time = 0.0
         self._init_error = None
         port = self.port
-        for name, (typ, default, unit, desc, _) in PARAMETERS.items():
+        for name, (typ, default, unit, desc, _) in port.PARAMETERS.items():
             if causality == "impedance" and name.startswith("pulse_"):
                 continue  # the built-in pulse is a force input
             cls = Integer if typ == "Integer" else Real
@@ -59,7 +60,7 @@ class SlaveShell:
                 description=f"{desc} [{unit}]",
                 getter=(lambda n=name: port.params[n]),
                 setter=(lambda v, n=name: self._set_parameter(n, v))))
-        ins, outs = VARIABLES[causality]
+        ins, outs = port.VARIABLES[causality]
         for name, (unit, desc) in ins.items():
             slave.register_variable(Real(
                 name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
@@ -136,16 +137,18 @@ class PortSlave(Fmi2Slave):
     """FMI 2.0 co-simulation slave of the infinite beam at a port."""
 
     causality = "admittance"
+    port_class = PortModel
+    what = "port"
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.author = "infinite-beam"
-        self.description = ("Infinite Timoshenko / Euler-Bernoulli beam on a Winkler bed as an absorbing "
-                            f"port ({self.causality}: {_DESCRIPTION[self.causality]})")
+        self.description = (f"Infinite Timoshenko / Euler-Bernoulli beam on a Winkler bed as an absorbing "
+                            f"{self.what} ({self.causality}: {_DESCRIPTION[self.causality]})")
         # Fig. 5 of Ruge & Birk (2007) with the start values b = 0, k = 5e8,
         # pulse_impulse = 1, pulse_duration = 1e-6 (docs/fmu.md)
         self.default_experiment = DefaultExperiment(start_time=0.0, stop_time=4.5e-3, step_size=DEFAULT_STEP)
-        self.shell = SlaveShell(self, self.causality)
+        self.shell = SlaveShell(self, self.causality, self.port_class)
 
     def setup_experiment(self, start_time, stop_time, tolerance):
         self.shell.setup_experiment(start_time)
@@ -164,7 +167,7 @@ class PortSlave(Fmi2Slave):
 
     @staticmethod
     def _fmu_state_to_bytes(state):
-        return PortModel.to_bytes(state)
+        return PortModel.to_bytes(state)  # the format is the same for both port kinds
 
     @staticmethod
     def _fmu_state_from_bytes(data):
@@ -174,3 +177,11 @@ class PortSlave(Fmi2Slave):
             return PortModel.from_bytes(data)
         except Exception as exc:
             return {"rejected_state": str(exc)}
+
+
+class EndSlave(PortSlave):
+    """FMI 2.0 co-simulation slave of the semi-infinite beam end (the 2 x 2 end;
+    impedance: with the super-element outputs)."""
+
+    port_class = EndPortModel
+    what = "end of a semi-infinite beam"

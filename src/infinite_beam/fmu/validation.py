@@ -37,6 +37,8 @@ def _kind(path) -> str:
 
     md = read_model_description(str(path))
     names = {v.name for v in md.modelVariables if v.causality == "input"}
+    if md.coSimulation.modelIdentifier.startswith("InfiniteBeamEnd"):
+        return "end-admittance" if {"F", "M"} <= names else "end-impedance"
     if {"F", "M"} <= names:
         return "admittance"
     if {"w", "v", "phi", "phi_dot"} <= names:
@@ -185,6 +187,62 @@ def validate(path, *, progress=print) -> tuple[list, list]:
     progress(f"fmpy structural validation of {path.name}")
     problems = [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
     rows = []
-    check = _validate_admittance if _kind(path) == "admittance" else _validate_impedance
+    check = {"admittance": _validate_admittance, "impedance": _validate_impedance,
+             "end-admittance": _validate_end, "end-impedance": _validate_end}[_kind(path)]
     check(path, fixed_parameters(path), progress, problems, rows)
     return problems, rows
+
+
+def _validate_end(path, fixed, progress, problems, rows) -> None:
+    """The end FMU with its default parameters (60E1 rail on its bed, right end): the admittance
+    end under the built-in force and moment pulses against the end yardstick and the library; the
+    impedance end driven by the exact end motion under Hann pulses, against the applied loads."""
+    from ..ports.end import EndBoundary
+    from ..rational.cache import cached_fit
+    from ..reference.end_yardstick import end_response
+    from .end_port import EndPortModel
+    from .parameters import END_PARAMETERS, end_fit_options, validated as check_params
+
+    t_end, beam = 4.5e-3, uic60()
+    p = check_params({n: spec[1] for n, spec in END_PARAMETERS.items()}, END_PARAMETERS)
+    fit = cached_fit(beam, kind="end", **end_fit_options(p))
+    if _kind(path) == "end-admittance":
+        progress(f"simulating end force and moment pulses (1 N s, 0.1 N m s over 1 us) through the FMU "
+                 f"({int(round(t_end / H))} steps)")
+        res = simulate(path, {"pulse_impulse": 1.0, "pulse_moment_impulse": 0.1}, t_end=t_end,
+                       outputs=["w", "phi", "energy"])
+        ref = end_response(beam, force=rectangular_pulse(1.0, 1e-6), moment=rectangular_pulse(0.1, 1e-6, unit="N m"),
+                           t_end=t_end, dt=H)
+        n = int(round(t_end / H))
+        F = rectangular_pulse(1.0, 1e-6)((np.arange(n) + 0.5) * H)
+        w_lib, phi_lib = EndBoundary(fit, h=H).run(F, 0.1 * F)
+        for key, lib in (("w", w_lib), ("phi", phi_lib)):
+            x = np.asarray(res[key])[: n + 1]
+            lib = np.concatenate([[0.0], lib])
+            err = relative_l2_error(x, getattr(ref, key)[: x.size])
+            diff = float(np.max(np.abs(x - lib[: x.size])) / np.max(np.abs(lib)))
+            rows.append(dict(case=f"end pulses, {key}", error=err, library_difference=diff))
+            if err > 1e-3:
+                problems.append(f"end {key}: error against the end yardstick {err:.3g} > 1e-3")
+            if diff > AGREEMENT:
+                problems.append(f"end {key}: FMU differs from the library end by {diff:.3g} (> {AGREEMENT:g})")
+        return
+    progress("driving the impedance end with the exact end motion under Hann pulses (1 N s, 0.1 N m s over 20 us)")
+    Fh, Mh = raised_cosine_pulse(1.0, 2e-5, H), raised_cosine_pulse(0.1, 2e-5, H, unit="N m")
+    ref = end_response(beam, force=Fh, moment=Mh, t_end=t_end, dt=H)
+    sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
+                                      ("phi_dot", float)])
+    sig["time"], sig["w"], sig["phi"] = ref.t, ref.w, ref.phi
+    sig["v"], sig["phi_dot"] = np.gradient(ref.w, ref.t), np.gradient(ref.phi, ref.t)
+    res = simulate(path, {}, t_end=t_end, inputs=sig, outputs=["F", "M", "K11", "F_hist"])
+    se = EndPortModel("impedance")
+    se.initialize()
+    for key, load in (("F", Fh), ("M", Mh)):
+        x = np.asarray(res[key])
+        applied = np.concatenate([[0.0], load(ref.t[:-1])])[: x.size]  # one step of lag (see fmu.port)
+        err = relative_l2_error(x, applied)
+        rows.append(dict(case=f"end impedance, {key}", error=err))
+        if err > 1e-2:
+            problems.append(f"end impedance: {key} {err:.3g} from the applied load (relative L2) > 1e-2")
+    if abs(float(res["K11"][-1]) - se.outputs["K11"]) > 1e-12 * abs(se.outputs["K11"]):
+        problems.append("end impedance: the super-element output K11 differs from the library's K_eff")

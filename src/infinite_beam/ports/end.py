@@ -113,7 +113,7 @@ class EndBoundary:
 
     # ------------------------------------------------------- Euler-Bernoulli
     def _build_euler_bernoulli(self):
-        fit, h, a = self.fit, self.h, self.fit.shift
+        h, a = self.h, self.fit.shift
         corr = "linear" if self.causality == "impedance" else None
 
         def frac(nu):

@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from ..beam import Beam
-from .model import RationalFit
+from .matrix_fit import EndFit, fit_end_stiffness
+from .model import PoleResidue, RationalFit
 from .search import fit_stiffness
 
 __all__ = ["cached_fit", "export_fit", "user_cache_dir", "bundled_cache_dir", "fit_key"]
@@ -110,6 +111,37 @@ def _from_json(d: dict) -> tuple[RationalFit, list]:
     return fit, list(d.get("warnings", []))
 
 
+def _end_to_json(fit: EndFit, messages) -> dict:
+    cplx = (lambda a: [[float(z.real), float(z.imag)] for z in np.asarray(a, dtype=complex).ravel()])
+    mat = (lambda a: [float(x) for x in np.asarray(a, dtype=float).ravel()])
+    return {"model": fit.model, "side": fit.side, "D": mat(fit.D), "E": mat(fit.E), "c": mat(fit.c),
+            "alpha": mat(fit.alpha), "shift": float(fit.shift), "poles": cplx(fit.rational.poles),
+            "residues": cplx(fit.rational.residues), "omega": mat(fit.omega),
+            "springs": [float(x) for x in fit.springs], "h": fit.h,
+            "report": {k: _plain(v) for k, v in fit.report.items()}, "warnings": list(messages)}
+
+
+def _end_from_json(d: dict, beam: Beam) -> tuple[EndFit, list]:
+    cplx = (lambda a: np.array([complex(re, im) for re, im in a], dtype=complex))
+    mat = (lambda a: np.array(a, dtype=float).reshape(2, 2))
+    poles = cplx(d["poles"])
+    rational = PoleResidue.of(poles, cplx(d["residues"]).reshape(poles.size, 2, 2))
+    fit = EndFit(beam=beam, model=d["model"], side=d["side"], D=mat(d["D"]), E=mat(d["E"]), c=mat(d["c"]),
+                 alpha=mat(d["alpha"]), shift=d["shift"], rational=rational,
+                 omega=np.array(d["omega"], dtype=float), springs=tuple(d["springs"]), h=d["h"],
+                 report=dict(d["report"]))
+    return fit, list(d.get("warnings", []))
+
+
+#: kind -> (fit function, to JSON, from JSON): the point fits and the 2 x 2 end fits
+_KINDS = {"point": (fit_stiffness, _to_json, lambda d, beam: _from_json(d)),
+          "end": (fit_end_stiffness, _end_to_json, _end_from_json)}
+
+
+def _key(beam, kind, kwargs):
+    return fit_key(beam, kwargs if kind == "point" else {**kwargs, "kind": kind})
+
+
 def _store(directory: Path, key: str, record: dict) -> None:
     try:
         directory.mkdir(parents=True, exist_ok=True)
@@ -121,8 +153,9 @@ def _store(directory: Path, key: str, record: dict) -> None:
         pass  # a read-only or full cache only costs time
 
 
-def cached_fit(beam: Beam, *, dirs=None, write_dir=None, **kwargs) -> RationalFit:
-    """``fit_stiffness(beam, **kwargs)``, from the cache if it is there.
+def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **kwargs):
+    """``fit_stiffness(beam, **kwargs)`` (``kind="end"``: ``fit_end_stiffness``),
+    from the cache if it is there.
 
     Parameters
     ----------
@@ -136,11 +169,12 @@ def cached_fit(beam: Beam, *, dirs=None, write_dir=None, **kwargs) -> RationalFi
 
     Returns
     -------
-    RationalFit
-        Identical to ``fit_stiffness(beam, **kwargs)``; its warnings are raised
-        again when it comes from the cache.
+    RationalFit or EndFit
+        Identical to a fresh fit; its warnings are raised again when it comes
+        from the cache.
     """
-    key = fit_key(beam, kwargs)
+    fit_fn, to_json, from_json = _KINDS[kind]
+    key = _key(beam, kind, kwargs)
     record = _MEMO.get(key)
     if record is None:
         for d in (dirs if dirs is not None else (bundled_cache_dir(), user_cache_dir())):
@@ -152,30 +186,30 @@ def cached_fit(beam: Beam, *, dirs=None, write_dir=None, **kwargs) -> RationalFi
                 except (OSError, ValueError):
                     continue
     if record is not None:
-        fit, messages = _from_json(record)
+        fit, messages = from_json(record, beam)
         for m in messages:
             warnings.warn(m, RuntimeWarning, stacklevel=2)
         _MEMO[key] = record
         return fit
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
-        fit = fit_stiffness(beam, **kwargs)
+        fit = fit_fn(beam, **kwargs)
     messages = [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)]
     for w in caught:  # raise them for this caller as well
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    record = _to_json(fit, messages)
+    record = to_json(fit, messages)
     _MEMO[key] = record
     _store(Path(write_dir) if write_dir is not None else user_cache_dir(), key, record)
     return fit
 
 
-def export_fit(beam: Beam, directory, **kwargs) -> Path:
-    """Compute (or find) ``fit_stiffness(beam, **kwargs)`` and write it into
-    ``directory`` (e.g. an FMU bundle); returns the file."""
+def export_fit(beam: Beam, directory, *, kind: str = "point", **kwargs) -> Path:
+    """Compute (or find) the fit and write it into ``directory`` (e.g. an FMU
+    bundle); returns the file."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # they are stored with the fit
-        cached_fit(beam, **kwargs)
-    key = fit_key(beam, kwargs)
+        cached_fit(beam, kind=kind, **kwargs)
+    key = _key(beam, kind, kwargs)
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{key}.json"

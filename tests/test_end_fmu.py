@@ -1,0 +1,74 @@
+"""The end FMUs (pythonfmu; fmu/end_port.py): the semi-infinite beam end as a
+2 x 2 port, validated with fmpy against the exact end yardstick, and driven
+the way masters drive it (rollback, bad parameters, the super-element)."""
+import warnings
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pythonfmu")
+pytest.importorskip("fmpy")
+
+from fmpy import read_model_description  # noqa: E402
+from fmpy.fmi1 import FMICallException  # noqa: E402
+
+from infinite_beam.fmu.build import build_fmu  # noqa: E402
+from infinite_beam.fmu.end_port import EndPortModel  # noqa: E402
+from infinite_beam.fmu.validation import validate  # noqa: E402
+from test_fmu import Slave  # noqa: E402  (the logging fmpy wrapper)
+
+
+@pytest.fixture(scope="module")
+def end_fmus(tmp_path_factory):
+    d = tmp_path_factory.mktemp("end_fmus")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return {c: build_fmu(c, d) for c in ("end", "end-impedance")}
+
+
+def test_end_fmus_validate_against_the_end_yardstick(end_fmus):
+    # fmpy structural validation, then (admittance) the built-in pulses against the end yardstick
+    # (measured 4.1e-4 on w, 4.8e-4 on phi; the library end bit for bit) and (impedance) the exact
+    # end motion under Hann pulses against the applied loads (measured 4.2e-4, 4.4e-4)
+    for path in end_fmus.values():
+        problems, rows = validate(path, progress=None)
+        assert problems == [] and rows
+
+
+def test_end_model_description(end_fmus):
+    md = read_model_description(str(end_fmus["end-impedance"]))
+    units = {v.name: v.unit for v in md.modelVariables}
+    assert units["K12"] == "N/rad" and units["K22"] == "N m/rad" and units["F_hist"] == "N"
+    deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
+    assert deps["F"] == ["phi", "v", "w"] and deps["K11"] == [] and deps["M_hist"] == []
+
+
+def test_end_rollback_and_super_element(end_fmus):
+    s = Slave(end_fmus["end-impedance"], "se")
+    ref = EndPortModel("impedance")
+    ref.initialize()
+    assert s.get("K11", "K12", "K22") == [ref.outputs["K11"], ref.outputs["K12"], ref.outputs["K22"]]
+    s.set(w=1e-6, v=1e-2, phi=1e-5, phi_dot=0.1)
+    s.s.doStep(0.0, 1e-7)
+    state = s.s.getFMUstate()
+    s.set(w=2e-6, v=1e-2, phi=2e-5, phi_dot=0.1)
+    s.s.doStep(1e-7, 1e-7)
+    first = s.get("F", "M", "F_hist", "M_hist")
+    s.s.setFMUstate(state)  # restores the inputs of that moment too: a master sets them again
+    s.set(w=2e-6, v=1e-2, phi=2e-5, phi_dot=0.1)
+    s.s.doStep(1e-7, 1e-7)
+    assert s.get("F", "M", "F_hist", "M_hist") == first
+    s.s.freeInstance()
+
+
+def test_end_bad_parameter_is_refused_with_its_range(end_fmus):
+    s = Slave(end_fmus["end"], "bad", params={"side": 3}, init=False)
+    s.s.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.s.doStep(0.0, 1e-7)
+    msgs = " ".join(m for _, m in s.log)
+    assert "parameter side" in msgs and "must be an integer in {1, 2}; received 3" in msgs, msgs
+    s.s.freeInstance()
+    ok = Slave(end_fmus["end"], "good", params={"pulse_impulse": 1.0})
+    ok.s.doStep(0.0, 1e-6)
+    assert np.isfinite(ok.get("w")[0]) and ok.get("w")[0] > 0
