@@ -47,7 +47,10 @@ _MOVED = {
 
 
 class _MovedFinder:
-    """Import hook for the old module paths in ``_MOVED``."""
+    """Import hook for the old module paths in ``_MOVED``: the old name is an
+    alias of the new module (the same object; its own ``__spec__`` kept)."""
+
+    _specs: dict = {}
 
     @staticmethod
     def find_spec(fullname, path=None, target=None):
@@ -65,11 +68,14 @@ class _MovedFinder:
 
         new = f"{__name__}.{_MOVED[spec.name.rsplit('.', 1)[1]]}"
         warnings.warn(f"{spec.name} is deprecated: use {new}", DeprecationWarning, stacklevel=2)
-        return importlib.import_module(new)
+        module = importlib.import_module(new)
+        _MovedFinder._specs[new] = module.__spec__
+        return module
 
     @staticmethod
     def exec_module(module):
-        pass
+        # the import system has just set the alias's spec on the module: give it back its own
+        module.__spec__ = _MovedFinder._specs[module.__name__]
 
 
 def _install_moved_finder():
