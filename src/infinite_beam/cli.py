@@ -35,6 +35,23 @@ EPILOG_FIT = """examples:
   # the default fit: vector fitting, stable, passive, K_fit(0) = K(0), order chosen for --tol
   infinite-beam fit --b 0 --spring 5e8 --json
 """
+EPILOG_END_STIFFNESS = """examples:
+  infinite-beam end-stiffness --omega-max 80000 --omega-step 100 --out S.csv
+  infinite-beam end-stiffness --model euler-bernoulli --side left --omega-max 1e4 --omega-step 10
+
+columns: omega [rad/s], s11 [N/m], s12 [N/rad] (= s21 [N]), s22 [N m/rad], real and imaginary
+parts; [F, M] = S [w, phi] at the end, F and M acting on the beam"""
+
+EPILOG_END_RESPONSE = """examples:
+  infinite-beam end-response --b 0 --k 5e8 --k-phi 1e6 --force-impulse 1 --duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --out end.csv
+  infinite-beam end-response --force-impulse 1 --moment-impulse 0.1 --duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv
+
+time-stepped with the end fit (fit_end_stiffness, order auto) or, with --exact, the yardstick"""
+
+EPILOG_TRACK = """examples:
+  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv
+  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv"""
+
 EPILOG_RESPONSE = """examples:
   # Fig. 5 system, default fit (vector fitting, order auto), and the paper's fit M = 7
   infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
@@ -390,16 +407,23 @@ def _add_stiffness(sub):
     s.set_defaults(execute=cmd_stiffness)
 
 
+def _floats(p, rows):
+    """Float options from (flag, default, help) rows; the default is shown."""
+    for flag, default, text in rows:
+        p.add_argument(flag, type=float, default=default, help=f"{text} (default {default:g})")
+
+
+def _end_args(p):
+    p.add_argument("--model", choices=MODELS, default="timoshenko")
+    p.add_argument("--side", choices=("right", "left"), default="right",
+                   help="where the semi-infinite beam lies: x >= 0 (right, default) or x <= 0 (left)")
+    _beam_args(p)
+
+
 def _add_end_stiffness(sub):
     s = _sub(sub, "end-stiffness", "exact 2 x 2 end stiffness S(omega) of the semi-infinite beam as CSV",
-             "examples:\n  infinite-beam end-stiffness --omega-max 80000 --omega-step 100 --out S.csv\n"
-             "  infinite-beam end-stiffness --model euler-bernoulli --side left --omega-max 1e4 --omega-step 10\n\n"
-             "columns: omega [rad/s], s11 [N/m], s12 [N/rad] (= s21 [N]), s22 [N m/rad], real and imaginary\n"
-             "parts; [F, M] = S [w, phi] at the end, F and M acting on the beam")
-    s.add_argument("--model", choices=MODELS, default="timoshenko")
-    s.add_argument("--side", choices=("right", "left"), default="right",
-                   help="where the semi-infinite beam lies: x >= 0 (right, default) or x <= 0 (left)")
-    _beam_args(s)
+             EPILOG_END_STIFFNESS)
+    _end_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
     s.add_argument("--out", help="CSV file (default: stdout)")
@@ -409,21 +433,13 @@ def _add_end_stiffness(sub):
 def _add_end_response(sub):
     r = _sub(sub, "end-response", "end response [w, phi](t) of the semi-infinite beam to force and moment "
                                    "pulses, CSV t,w,phi",
-             "examples:\n  infinite-beam end-response --b 0 --k 5e8 --k-phi 1e6 --force-impulse 1 --duration 1e-6 "
-             "--dt 1e-7 --t-end 4.5e-3 --out end.csv\n  infinite-beam end-response --force-impulse 1 --moment-impulse 0.1 "
-             "--duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv\n\n"
-             "time-stepped with the end fit (fit_end_stiffness, order auto) or, with --exact, the yardstick")
-    r.add_argument("--model", choices=MODELS, default="timoshenko")
-    r.add_argument("--side", choices=("right", "left"), default="right",
-                   help="where the semi-infinite beam lies: x >= 0 (right, default) or x <= 0 (left)")
-    _beam_args(r)
-    r.add_argument("--k", type=float, default=0.0, help="end spring on w [N/m] (default 0)")
-    r.add_argument("--k-phi", type=float, default=0.0, help="end spring on phi [N m/rad] (default 0)")
-    r.add_argument("--force-impulse", type=float, default=0.0, help="end force pulse: impulse [N s] (default 0)")
-    r.add_argument("--moment-impulse", type=float, default=0.0, help="end moment pulse: impulse [N m s] (default 0)")
-    r.add_argument("--duration", type=float, default=1e-6, help="pulse length [s] (default 1e-6)")
-    r.add_argument("--dt", type=float, default=1e-7, help="time step [s] (default 1e-7)")
-    r.add_argument("--t-end", type=float, default=4.5e-3, help="end time [s] (default 4.5e-3)")
+             EPILOG_END_RESPONSE)
+    _end_args(r)
+    _floats(r, (("--k", 0.0, "end spring on w [N/m]"), ("--k-phi", 0.0, "end spring on phi [N m/rad]"),
+                ("--force-impulse", 0.0, "end force pulse: impulse [N s]"),
+                ("--moment-impulse", 0.0, "end moment pulse: impulse [N m s]"),
+                ("--duration", 1e-6, "pulse length [s]"), ("--dt", 1e-7, "time step [s]"),
+                ("--t-end", 4.5e-3, "end time [s]")))
     r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
     r.add_argument("--order", type=_order, default="auto", help="rational degree M or auto (default auto)")
     r.add_argument("--out", help="CSV file (default: stdout)")
@@ -433,21 +449,16 @@ def _add_end_response(sub):
 def _add_track_response(sub):
     r = _sub(sub, "track-response", "centre response of a finite track section (beam elements on the bed) to a "
                                      "point force on a spring, with absorbing (or other) ends, CSV t,w",
-             "examples:\n  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 "
-             "--duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv\n"
-             "  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 "
-             "--pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv")
+             EPILOG_TRACK)
     r.add_argument("--model", choices=MODELS, default="timoshenko")
     _beam_args(r)
     r.add_argument("--length", type=float, required=True, help="section length L [m]")
     r.add_argument("--element-size", type=float, required=True, help="element length [m]")
-    r.add_argument("--spring", type=float, default=0.0, help="support spring at the centre [N/m] (default 0)")
-    r.add_argument("--impulse", type=float, default=1.0, help="pulse impulse [N s] (default 1)")
-    r.add_argument("--duration", type=float, default=2e-4, help="pulse length [s] (default 2e-4)")
+    _floats(r, (("--spring", 0.0, "support spring at the centre [N/m]"), ("--impulse", 1.0, "pulse impulse [N s]"),
+                ("--duration", 2e-4, "pulse length [s]")))
     r.add_argument("--pulse", choices=("hann", "rect"), default="hann",
                    help="hann: F = (J/T)(1 - cos 2 pi t/T) on [0, T] (band-limited; default); rect: constant J/T")
-    r.add_argument("--dt", type=float, default=1e-6, help="time step [s] (default 1e-6)")
-    r.add_argument("--t-end", type=float, default=1e-2, help="end time [s] (default 1e-2)")
+    _floats(r, (("--dt", 1e-6, "time step [s]"), ("--t-end", 1e-2, "end time [s]")))
     r.add_argument("--ends", choices=("absorbing", "free", "clamped", "dashpot"), default="absorbing",
                    help="end conditions (default absorbing: the semi-infinite beam beyond, as a super-element)")
     r.add_argument("--out", help="CSV file (default: stdout)")

@@ -30,16 +30,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..beam import Beam
-from ..checks import check_model, check_order, check_real
+from ..checks import check_model, check_real
 from ..end_stiffness import check_side, end_asymptote, end_stiffness_laplace
 from ..exceptions import FitError, ParameterError
-from .basis import clamp_stability, expand, initial_poles, n_coefficients, real_basis
+from .basis import expand, n_coefficients, real_basis
 from .grids import default_grid, line_quadrature
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
-from .problem import Candidate
-from .search import _one_blas_thread, _search, _Settings
-from .vector_fitting import fit_coefficients, relaxed_vector_fit, weighted_system
+from .problem import CandidateSteps
+from .search import _line_and_step, _one_blas_thread, _search, _Settings
+from .vector_fitting import fit_coefficients, weighted_system
 
 __all__ = ["EndFit", "fit_end_stiffness", "ENTRIES"]
 
@@ -133,7 +133,7 @@ class EndFit:
                 "passive": bool(stab > 0 and not ints and rel.min() >= -PASSIVITY_RTOL)}
 
 
-class _EndFitProblem:
+class _EndFitProblem(CandidateSteps):
     """Data, weights and scaling of one end fit; the interface ``search._search`` uses."""
 
     def __init__(self, beam, model, side, omega, springs, sigma, shift):
@@ -204,32 +204,8 @@ class _EndFitProblem:
         if method != "vf":
             raise ParameterError(f"the end fit uses vector fitting (method 'vf'); received {method!r}")
 
-        def score(p):
-            p = clamp_stability(p, stability_margin)
-            if n_coefficients(p) != M:
-                return np.inf
-            trial = Candidate(poles=p, static=static)
-            self.set_poles(trial, p)
-            return trial.err
-
-        poles, info = relaxed_vector_fit(self.st, self.Ht, self.wt,
-                                         initial_poles(M, self.st.imag.min(), self.st.imag.max()),
-                                         n_iter=n_iter, score=score)
-        moved = poles.real > -stability_margin * np.abs(poles)
-        poles = clamp_stability(poles, stability_margin)
-        if n_coefficients(poles) != M:
-            return None
-        cand = Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved)))
-        self.set_poles(cand, poles)
-        cand.err_before = cand.err
-        return cand
-
-    def finish(self, cand, passive, margin):
-        if passive:
-            self.enforce(cand, margin)
-            cand.enforced = True
-        cand.impulse_error = self.impulse_error(cand)
-        return cand
+        poles, info = self.relocate(M, n_iter, stability_margin, static)
+        return self.candidate(poles, info, M, stability_margin, static)
 
     # ------------------------------------------------------------ passivity
     def _imag(self, poles, c, w_scaled):
@@ -378,16 +354,9 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
     model, side = check_model(model), check_side(side)
     springs = (check_real("end spring k", springs[0], "N/m", low=0.0),
                check_real("end spring k_phi", springs[1], "N m/rad", low=0.0))
-    st = _Settings(method="vf", order=order if order == "auto" else check_order(order),
-                   tol=check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True),
-                   max_order=check_order(max_order), passive=passive, static=static,
-                   stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
-                   passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
-                   n_iter=n_iter)
-    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
-    if h is not None:
-        h = check_real("time step h", h, "s", low=0.0, low_open=True)
-    h_cut = h if h is not None and np.pi / h < 10.0 * beam.omega2 else None
+    st = _Settings.checked(method="vf", order=order, tol=tol, max_order=max_order, passive=passive, static=static,
+                           stability_margin=stability_margin, passivity_margin=passivity_margin, n_iter=n_iter)
+    sigma, h, h_cut = _line_and_step(beam, horizon, h, None)
     omega = default_grid(beam, model=model, h=h, horizon=horizon)
     shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
     if model == "euler-bernoulli" and beam.b == 0:

@@ -25,7 +25,7 @@ from .passivity import crossing_frequencies, enforce, violation_intervals
 from .sk import sk_fit
 from .vector_fitting import fit_coefficients, relaxed_vector_fit
 
-__all__ = ["Candidate", "FitProblem"]
+__all__ = ["Candidate", "CandidateSteps", "FitProblem"]
 
 
 @dataclass
@@ -59,7 +59,49 @@ class Candidate:
         self.__dict__.update(other.__dict__)
 
 
-class FitProblem:
+class CandidateSteps:
+    """What every fit problem does with a candidate (the scalar point fit and
+    the 2 x 2 end fit): clamp new poles to the stability margin and fit the
+    coefficients, then enforce passivity and record the impulse error. A
+    subclass provides ``set_poles``, ``enforce`` and ``impulse_error``."""
+
+    def relocate(self, M, n_iter, stability_margin, static):
+        """Poles of order M by relaxed vector fitting from log-spaced starting
+        poles, keeping the iterate whose clamped poles fit best."""
+        def score(p):
+            p = clamp_stability(p, stability_margin)
+            if n_coefficients(p) != M:
+                return np.inf
+            trial = Candidate(poles=p, static=static)
+            self.set_poles(trial, p)
+            return trial.err
+
+        st = self.st
+        return relaxed_vector_fit(st, self.Ht, self.wt, initial_poles(M, st.imag.min(), st.imag.max()),
+                                  n_iter=n_iter, score=score)
+
+    def candidate(self, poles, info, M, stability_margin, static) -> Candidate | None:
+        """The candidate of ``poles`` clamped to Re p <= -margin |p|; None if a
+        conjugate pair collapsed onto the real axis (the order changed)."""
+        moved = poles.real > -stability_margin * np.abs(poles)
+        poles = clamp_stability(poles, stability_margin)
+        if n_coefficients(poles) != M:
+            return None
+        cand = Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved)))
+        self.set_poles(cand, poles)
+        cand.err_before = cand.err
+        return cand
+
+    def finish(self, cand: Candidate, passive: bool, margin: float) -> Candidate:
+        """Enforce passivity (if asked) and record the impulse error."""
+        if passive:
+            self.enforce(cand, margin)
+            cand.enforced = True
+        cand.impulse_error = self.impulse_error(cand)
+        return cand
+
+
+class FitProblem(CandidateSteps):
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
     def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift=0.0):
@@ -102,19 +144,9 @@ class FitProblem:
     # ---------------------------------------------------------- candidates
     def _initial_fit(self, M, method, n_iter, stability_margin, static):
         """Poles of order M from vector fitting or Sanathanan-Koerner."""
-        st, Ht, wt = self.st, self.Ht, self.wt
         if method == "vf":
-            def score(p):
-                p = clamp_stability(p, stability_margin)
-                if n_coefficients(p) != M:
-                    return np.inf
-                trial = Candidate(poles=p, static=static)
-                self.set_poles(trial, p)
-                return trial.err
-
-            return relaxed_vector_fit(st, Ht, wt, initial_poles(M, st.imag.min(), st.imag.max()),
-                                      n_iter=n_iter, score=score)
-        P_, Q_, info = sk_fit(st, Ht, wt, M, n_iter=n_iter)
+            return self.relocate(M, n_iter, stability_margin, static)
+        P_, Q_, info = sk_fit(self.st, self.Ht, self.wt, M, n_iter=n_iter)
         pf, _ = rational_to_pole_residue(P_, Q_)
         pf = np.where(pf.real > 0, -np.conj(pf), pf)
         poles = np.array([complex(p.real, 0.0) if abs(p.imag) <= 1e-10 * abs(p) else p
@@ -125,14 +157,7 @@ class FitProblem:
         """A candidate of order M, poles clamped to the stability margin
         Re p <= -margin |p|; None if a conjugate pair collapsed onto the real axis."""
         poles, info = self._initial_fit(M, method, n_iter, stability_margin, static)
-        moved = poles.real > -stability_margin * np.abs(poles)
-        poles = clamp_stability(poles, stability_margin)
-        if n_coefficients(poles) != M:
-            return None
-        cand = Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved)))
-        self.set_poles(cand, poles)
-        cand.err_before = cand.err
-        return cand
+        return self.candidate(poles, info, M, stability_margin, static)
 
     def set_poles(self, cand: Candidate, poles) -> None:
         """Least-squares coefficients of ``poles`` (with the static constraint
@@ -145,13 +170,9 @@ class FitProblem:
         cand.poles, cand.c, cand.rows, cand.rhs, cand.cond = poles, c, rows, rhs, cond
         cand.err, cand.M = self.error(poles, c), n_coefficients(poles)
 
-    def finish(self, cand: Candidate, passive: bool, margin: float) -> Candidate:
-        """Enforce passivity (if asked) and record the impulse error."""
-        if passive:
-            enforce(self, cand, margin)
-            cand.enforced = True
-        cand.impulse_error = self.impulse_error(cand)
-        return cand
+    def enforce(self, cand: Candidate, margin: float) -> None:
+        """Make the candidate passive (``passivity.enforce``)."""
+        enforce(self, cand, margin)
 
     # ----------------------------------------------------------- passivity
     def imag(self, poles, c, w_scaled, relative=False):

@@ -39,6 +39,28 @@ class _Settings:
     passivity_margin: float
     n_iter: int
 
+    @classmethod
+    def checked(cls, *, method, order, tol, max_order, passive, static, stability_margin, passivity_margin,
+                n_iter) -> "_Settings":
+        """The settings, each checked (ParameterError naming it)."""
+        return cls(
+            method=method, order=order if order == "auto" else check_order(order),
+            tol=check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True),
+            max_order=check_order(max_order), passive=passive, static=static,
+            stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
+            passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
+            n_iter=n_iter)
+
+
+def _line_and_step(beam, horizon, h, omega):
+    """sigma = 1/horizon [1/s], the checked step h [s] and the h the grid is cut
+    for (pi/h below 10 omega~2 with the default grid; else None)."""
+    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
+    if h is not None:
+        h = check_real("time step h", h, "s", low=0.0, low_open=True)
+    h_cut = h if omega is None and h is not None and np.pi / h < 10.0 * beam.omega2 else None
+    return sigma, h, h_cut
+
 
 def _one_blas_thread():
     """Limit BLAS to one thread while fitting: the least-squares matrices are
@@ -131,17 +153,9 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
         return fit_paper(beam, model=model, dof=dof, order=order)
     check_choice("weight", weight, WEIGHTS)
     spring = check_real("support spring k", spring, dof_quantities(dof).stiffness_unit, low=0.0)
-    st = _Settings(
-        method=method, order=order if order == "auto" else check_order(order),
-        tol=check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True),
-        max_order=check_order(max_order), passive=passive, static=static,
-        stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
-        passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
-        n_iter=n_iter)
-    sigma = 1.0 / check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
-    if h is not None:
-        h = check_real("time step h", h, "s", low=0.0, low_open=True)
-    h_cut = h if omega is None and h is not None and np.pi / h < 10.0 * beam.omega2 else None
+    st = _Settings.checked(method=method, order=order, tol=tol, max_order=max_order, passive=passive, static=static,
+                           stability_margin=stability_margin, passivity_margin=passivity_margin, n_iter=n_iter)
+    sigma, h, h_cut = _line_and_step(beam, horizon, h, omega)
     omega = _grid(beam, model, h, horizon, omega)
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
     alpha = asymptotic_exponent(model, dof)
