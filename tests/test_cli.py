@@ -143,3 +143,18 @@ def test_track_response_csv(tmp_path, beam_b):
     d = np.loadtxt(out, delimiter=",", skiprows=1)
     ref = exact_response(beam_b, raised_cosine_pulse(1.0, 2e-4, 2e-6), spring=5e8, t_end=2e-3, dt=2e-6)
     assert relative_l2_error(d[:, 1], ref.w) <= 2e-3  # absorbing ends by default
+
+
+def test_moving_load_csv(tmp_path):
+    from infinite_beam import uic60
+    from infinite_beam.moving_load import steady_deflection
+
+    out = tmp_path / "m.csv"
+    assert main(["moving-load", "--model", "euler-bernoulli", "--b", "4e7", "--c", "2e5", "--speed", "200",
+                 "--load", "1e5", "--length", "44", "--element-size", "0.05", "--dt", "5e-5", "--t-end", "0.18",
+                 "--ramp", "0.12", "--out", str(out)]) == 0
+    assert out.read_text().splitlines()[0] == "t,x,w"
+    d = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert d[0, 1] == pytest.approx(-200 * 0.18 / 2) and d[-1, 1] == pytest.approx(200 * 0.18 / 2)
+    ws = steady_deflection(uic60(b=4e7, c=2e5), load=1e5, speed=200.0, model="euler-bernoulli")
+    assert abs(d[-1, 2] - ws) <= 2e-3 * ws  # measured 7e-6 for this case (0.3 v_cr)

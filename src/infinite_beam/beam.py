@@ -35,6 +35,9 @@ class Beam:
         Shear coefficient [-], > 0.
     b : float
         Winkler bed stiffness per unit length [N/m^2], >= 0.
+    c : float
+        Bed damping per unit length [N s/m^2], >= 0: a Kelvin bed b + c s
+        (default 0, the Winkler bed of the paper).
 
     Raises
     ------
@@ -50,6 +53,7 @@ class Beam:
     rhoA: float
     kappa: float = 5.0 / 6.0
     b: float = 0.0
+    c: float = 0.0
 
     def __post_init__(self):
         checks = {
@@ -60,6 +64,7 @@ class Beam:
             "rhoA": ("mass per unit length rhoA", "kg/m", dict(low=0.0, low_open=True)),
             "kappa": ("shear coefficient kappa", "-", dict(low=0.0, low_open=True)),
             "b": ("Winkler stiffness b", "N/m^2", dict(low=0.0)),
+            "c": ("bed damping c", "N s/m^2", dict(low=0.0)),
         }
         for field, (label, unit, rng) in checks.items():
             v = check_real(label, getattr(self, field), unit, error=BeamParameterError, **rng)
@@ -116,7 +121,7 @@ class Beam:
         return replace(self, **changes)
 
 
-def uic60(*, b: float = 4.375e6) -> Beam:
+def uic60(*, b: float = 4.375e6, c: float = 0.0) -> Beam:
     """The 60E1 (UIC60) rail of the paper's example, Eq. (77).
 
     Parameters
@@ -124,5 +129,7 @@ def uic60(*, b: float = 4.375e6) -> Beam:
     b : float, optional
         Winkler stiffness [N/m^2]. Default 4.375e6 (Eq. 77); the time-domain
         example of Fig. 2 uses b = 0.
+    c : float, optional
+        Bed damping [N s/m^2] (default 0).
     """
-    return Beam(E=2.1e11, nu=0.3, I=3.055e-5, A=7.686e-3, rhoA=60.34, kappa=5.0 / 6.0, b=b)
+    return Beam(E=2.1e11, nu=0.3, I=3.055e-5, A=7.686e-3, rhoA=60.34, kappa=5.0 / 6.0, b=b, c=c)

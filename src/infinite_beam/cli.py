@@ -1,5 +1,5 @@
-"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,track-response,build-fmu,
-validate-fmu,demo,paper}``.
+"""Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,track-response,moving-load,
+build-fmu,validate-fmu,demo,paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -52,6 +52,16 @@ EPILOG_TRACK = """examples:
   infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv
   infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv"""
 
+EPILOG_MOVING = """examples:
+  infinite-beam moving-load --b 4e7 --speed 500 --load 1e5 --length 100 --element-size 0.05 --dt 5e-5 \\
+      --t-end 0.18 --ramp 0.12 --out moving.csv
+  infinite-beam moving-load --model euler-bernoulli --b 4e7 --c 2e5 --speed 200 --load 1e5 --length 50 \\
+      --element-size 0.05 --dt 5e-5 --t-end 0.18 --ramp 0.12 --out damped.csv
+
+w is the rail displacement under the load [m]; compare with the steady state of the infinite beam
+(infinite_beam.moving_load.steady_deflection) once the ramp's transient has gone
+"""
+
 EPILOG_RESPONSE = """examples:
   # Fig. 5 system, default fit (vector fitting, order auto), and the paper's fit M = 7
   infinite-beam response --b 0 --spring 5e8 --impulse 1 --duration 1e-6 \\
@@ -78,7 +88,7 @@ def _beam_args(p):
 
 
 def _beam(a) -> Beam:
-    return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b)
+    return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b, c=getattr(a, "c", 0.0))
 
 
 def _model_dof(p, models=MODELS):
@@ -259,6 +269,18 @@ def cmd_track_response(a):
                        model=a.model, springs={a.length / 2: a.spring})
     t, w = sec.point_response(load, x=a.length / 2, t_end=a.t_end)
     _write_csv(a.out, ["t", "w"], [t, w])
+    return 0
+
+
+def cmd_moving_load(a):
+    from .moving_load import moving_load_response
+    from .track import TrackSection
+
+    x0 = -a.speed * a.t_end / 2 if a.x0 is None else a.x0  # the section is -L/2 <= x <= L/2
+    sec = TrackSection(_beam(a), length=a.length, element_size=a.element_size, h=a.dt, model=a.model)
+    t, x, w = moving_load_response(sec, load=a.load, speed=a.speed, x0=x0 + a.length / 2, ramp=a.ramp,
+                                   t_end=a.t_end)
+    _write_csv(a.out, ["t", "x", "w"], [t, x - a.length / 2, w])
     return 0
 
 
@@ -465,6 +487,23 @@ def _add_track_response(sub):
     r.set_defaults(execute=cmd_track_response)
 
 
+def _add_moving_load(sub):
+    r = _sub(sub, "moving-load", "a constant load moving over a section with absorbing ends: w under the load, "
+                                  "CSV t,x,w", EPILOG_MOVING)
+    r.add_argument("--model", choices=MODELS, default="timoshenko")
+    _beam_args(r)
+    _floats(r, (("--c", 0.0, "bed damping [N s/m^2] (a Kelvin bed b + c s)"),))
+    for flag, text in (("--speed", "load speed [m/s]"), ("--load", "load P [N]"), ("--length", "section length L [m]"),
+                       ("--element-size", "element length [m]"), ("--dt", "time step [s]"),
+                       ("--t-end", "end time [s]")):
+        r.add_argument(flag, type=float, required=True, help=text)
+    _floats(r, (("--ramp", 0.0, "raised-cosine ramp of the load from t = 0 [s]"),))
+    r.add_argument("--x0", type=float, default=None,
+                   help="start position [m] on the section -L/2 <= x <= L/2 (default -speed t_end / 2)")
+    r.add_argument("--out", help="CSV file (default: stdout)")
+    r.set_defaults(execute=cmd_moving_load)
+
+
 def _add_fit(sub):
     f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
                          "and its continued-fraction splitting", EPILOG_FIT)
@@ -552,7 +591,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
     for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_end_response, _add_track_response,
-                _add_build_fmu, _add_tools):
+                _add_moving_load, _add_build_fmu, _add_tools):
         add(sub)
     return p
 

@@ -35,7 +35,7 @@ def check_side(side) -> str:
 
 
 def end_stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", side: str = "right",
-                          c: float = 0.0) -> np.ndarray:
+                          c: float | None = None) -> np.ndarray:
     """Exact end stiffness S(s) for complex s, Re s >= 0: shape s.shape + (2, 2).
 
     Parameters
@@ -47,8 +47,8 @@ def end_stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", side: str
     side : {"right", "left"}
         Where the semi-infinite beam lies: x >= 0 ("right": it continues a
         finite model to the right of its end) or x <= 0 ("left").
-    c : float
-        Bed damping [N s/m^2], >= 0 (Kelvin bed b + c s; default 0).
+    c : float or None
+        Bed damping [N s/m^2], >= 0 (Kelvin bed b + c s; default: ``beam.c``).
 
     Returns
     -------
@@ -57,7 +57,7 @@ def end_stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", side: str
     """
     model = check_model(model)
     side = check_side(side)
-    c = check_real("bed damping c", c, "N s/m^2", low=0.0)
+    c = beam.c if c is None else check_real("bed damping c", c, "N s/m^2", low=0.0)
     s = _as_s(s)
     M_Tb, mu1, mu2 = decaying_roots(beam, s, model, c)
     S = np.empty(s.shape + (2, 2), dtype=complex)
@@ -81,7 +81,7 @@ def end_stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", side: str
 
 
 def end_stiffness(beam: Beam, omega, *, model: str = "timoshenko", side: str = "right",
-                  c: float = 0.0) -> np.ndarray:
+                  c: float | None = None) -> np.ndarray:
     """Exact end stiffness on the frequency axis (s = i omega), omega [rad/s] >= 0:
     shape omega.shape + (2, 2)."""
     omega = check_finite_array("angular frequency omega", omega, "rad/s", error=ParameterError, low=0.0)

@@ -73,14 +73,15 @@ def _as_s(s):
     return s
 
 
-def decaying_roots(beam: Beam, s, model: str, c: float = 0.0):
+def decaying_roots(beam: Beam, s, model: str, c: float | None = None):
     """M_Tb = b + c s + rhoA s^2 and the two roots mu1, mu2 of the decaying
     modes e^{-mu x} at s (Re s >= 0), by the branch rule (docs/theory.md).
 
     Euler-Bernoulli: the roots of mu^4 = -M_Tb / EI with Re mu > 0.
     Timoshenko: mu_j = sqrt(lambda_j) of the quadratic in lambda (larger root
     first, numerically stable), the sign on the axis from d lambda / d sigma.
-    ``c`` [N s/m^2] is the damping of a Kelvin bed (0: the Winkler bed)."""
+    ``c`` [N s/m^2] is the damping of a Kelvin bed (default: the beam's ``c``)."""
+    c = beam.c if c is None else c
     on_axis = s.real == 0
     M_Tb = beam.b + c * s + beam.rhoA * s * s  # = b - rhoA omega^2 on the axis (c = 0)
     if model == "euler-bernoulli":

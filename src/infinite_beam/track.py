@@ -6,7 +6,8 @@ node [w, phi] (phi ~ w', the rotation of the end stiffness). Elements: the
 shear-locking-free Timoshenko element with interdependent cubic
 interpolation (stiffness with Phi = 12 EI / (kGA l^2); consistent
 translational and rotary mass of Friedman & Kosmatka 1993; the Winkler bed
-with the translational pattern), exact for the static beam. Point springs
+b and its damping c (a Kelvin bed) with the translational pattern), exact for
+the static beam. Point springs
 and masses at nodes; a point force at a node.
 
 Ends (``ends``): "absorbing" (the semi-infinite beam beyond, as the
@@ -111,13 +112,14 @@ class TrackSection:
                  for xs, k in (springs or {}).items()]
         K = assemble(Ke + Kb, point)
         M = assemble(Me)
+        C_bed = assemble(element_matrices(beam.with_(b=1.0), self.length / n_el, self.model)[2] * beam.c)
         self._left, self._right = slice(0, 2), slice(self.n_dof - 2, self.n_dof)
         ends_extra = []
         self._bounds = []
         if self.ends == "dashpot":  # (Euler-Bernoulli: the Timoshenko beam's dashpots, as a classical end)
             D = end_asymptote(beam, model="timoshenko")["D"]
             ends_extra = [(o + i, o + j, D[i, j]) for o in (0, self.n_dof - 2) for i in range(2) for j in range(2)]
-        C = scipy.sparse.csc_matrix((self.n_dof, self.n_dof)) if not ends_extra else \
+        C = C_bed if not ends_extra else C_bed + \
             scipy.sparse.csc_matrix(([v for *_, v in ends_extra], ([i for i, *_ in ends_extra],
                                      [j for _, j, _ in ends_extra])), shape=(self.n_dof, self.n_dof))
         if self.ends == "absorbing":

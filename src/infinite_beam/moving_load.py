@@ -1,0 +1,119 @@
+"""A constant load moving along the rail: the closed-form steady state on the
+infinite beam, and the same load on a finite section with absorbing ends
+(docs/moving-load.md).
+
+Steady state: in the moving frame xi = x - v t a constant load P gives
+w(xi) = (1/2 pi) int e^{i k xi} P / D(k) dk, with, for the Kelvin bed b + c s,
+
+* Euler-Bernoulli (Fryba): D = EI k^4 - rhoA v^2 k^2 - i c v k + b;
+* Timoshenko: D = kGA k^2 e / (e + kGA) + b - i c v k - rhoA v^2 k^2,
+  e = (EI - rhoI v^2) k^2.
+
+Under the load (xi = 0) this is (P/pi) int_0^inf Re(1/D(k)) dk, integrated
+here by adaptive quadrature (independent of the finite elements). The
+critical speed of the Euler-Bernoulli beam is v_cr = (4 b EI / rhoA^2)^(1/4).
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.integrate
+
+from .beam import Beam
+from .checks import check_model, check_real
+from .exceptions import ParameterError
+
+__all__ = ["critical_speed", "steady_deflection", "moving_load_response", "shape_functions"]
+
+
+def critical_speed(beam: Beam) -> float:
+    """v_cr = (4 b EI / rhoA^2)^(1/4) [m/s] of the Euler-Bernoulli beam on its bed (b > 0)."""
+    if beam.b <= 0:
+        raise ParameterError("the critical speed needs a bed: Winkler stiffness b [N/m^2] must be > 0")
+    return (4.0 * beam.b * beam.EI / beam.rhoA**2) ** 0.25
+
+
+def _D(beam, model, v, k):
+    if model == "euler-bernoulli":
+        return beam.EI * k**4 - beam.rhoA * v * v * k * k - 1j * beam.c * v * k + beam.b
+    e = (beam.EI - beam.rhoI * v * v) * k * k
+    return beam.kGA * k * k * e / (e + beam.kGA) + beam.b - 1j * beam.c * v * k - beam.rhoA * v * v * k * k
+
+
+def steady_deflection(beam: Beam, *, load: float, speed: float, model: str = "timoshenko") -> float:
+    """w under a constant load P [N] moving at v [m/s] on the infinite beam, steady state [m]."""
+    model = check_model(model)
+    P = check_real("load P", load, "N")
+    v = check_real("speed v", speed, "m/s", low=0.0)
+    if beam.b <= 0:
+        raise ParameterError("a steady state under a moving load needs a bed: b [N/m^2] must be > 0")
+    beta = (beam.b / (4.0 * beam.EI)) ** 0.25  # the static wavenumber scale
+    f = (lambda k: (1.0 / _D(beam, model, v, k)).real)
+    edges = beta * np.array([0.0, 0.5, 1.0, 2.0, 4.0, 10.0, 100.0])
+    total = sum(scipy.integrate.quad(f, a, b, limit=400, epsabs=0.0, epsrel=1e-12)[0]
+                for a, b in zip(edges[:-1], edges[1:]))
+    total += scipy.integrate.quad(f, edges[-1], np.inf, limit=400, epsabs=0.0, epsrel=1e-12)[0]
+    return P * total / np.pi
+
+
+def shape_functions(xi, l, P=0.0):
+    """The element's displacement shape functions [N_w1, N_phi1, N_w2, N_phi2]
+    at local xi in [0, l]: the interdependent cubic interpolation of the
+    Timoshenko element with P = 12 EI / (kGA l^2) (Friedman & Kosmatka), the
+    cubic Hermite functions for P = 0 (Euler-Bernoulli)."""
+    r = xi / l
+    d = 1.0 + P
+    return np.array([(2 * r**3 - 3 * r * r - P * r + 1 + P) / d,
+                     l * (r**3 - (2 + P / 2) * r * r + (1 + P / 2) * r) / d,
+                     (-2 * r**3 + 3 * r * r + P * r) / d,
+                     l * (r**3 - (1 - P / 2) * r * r - (P / 2) * r) / d])
+
+
+def moving_load_response(section, *, load: float, speed: float, x0: float, ramp: float = 0.0,
+                         t_end: float) -> tuple:
+    """A constant load P [N] moving at v [m/s] from x0 [m] (section coordinates,
+    0 <= x <= L) over ``section`` (a ``TrackSection``), switched on by a
+    raised-cosine ramp over ``ramp`` [s]; consistent nodal loads from the
+    element's shape functions (``shape_functions``), which also interpolate w
+    under the load, plus the element's local deflection under the load (exact
+    statically; without it, Timoshenko elements of 5 cm miss 1.7e-3 of w). Returns (t, x, w): w [m] the rail displacement under the
+    load at t [s] and x [m]."""
+    P = check_real("load P", load, "N")
+    v = check_real("speed v", speed, "m/s")
+    ramp = check_real("ramp time", ramp, "s", low=0.0)
+    n = int(round(check_real("end time", t_end, "s", low=0.0, low_open=True) / section.h))
+    t = section.h * np.arange(n + 1)
+    x = x0 + v * t
+    if x.min() < 0 or x.max() > section.length:
+        raise ParameterError(f"the load leaves the section: x(t) in [{x.min():g}, {x.max():g}] m, the section "
+                             f"is [0, {section.length:g}] m; shorten t_end [s] or lengthen the section")
+    amp = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0) * P
+    l = section.length / (section.x.size - 1)
+    beam = section.beam
+    Phi = 12.0 * beam.EI / (beam.kGA * l * l) if section.model == "timoshenko" else 0.0
+    w = np.zeros(n + 1)
+    section.reset()
+    f = np.zeros(section.n_dof)
+    for k in range(1, n + 1):
+        e = min(int(x[k] // l), section.x.size - 2)
+        xi = x[k] - e * l
+        N = shape_functions(xi, l, Phi)
+        f[:] = 0.0
+        f[2 * e:2 * e + 4] = amp[k] * N
+        u = section.step(f)
+        w[k] = float(N @ u[2 * e:2 * e + 4]) + amp[k] * _local_deflection(beam, section.model, xi, l)
+    return t, x, w
+
+
+def _local_deflection(beam, model, xi, l) -> float:
+    """The deflection under a unit load at xi inside an element with its ends
+    held (the part the element's shape functions cannot show: for the
+    Timoshenko element it is mostly shear, P l / (4 kGA) at mid-element, 1.7e-3
+    of the rail's deflection with 5 cm elements, measured): the two exact
+    sub-elements of length xi and l - xi, condensed to the load point."""
+    from .track import element_matrices
+
+    if xi <= 1e-12 * l or xi >= l * (1 - 1e-12):
+        return 0.0
+    Ka = element_matrices(beam, xi, model)[0]
+    Kb = element_matrices(beam, l - xi, model)[0]
+    return float(np.linalg.solve(Ka[2:, 2:] + Kb[:2, :2], [1.0, 0.0])[0])
