@@ -72,3 +72,24 @@ def test_end_bad_parameter_is_refused_with_its_range(end_fmus):
     ok = Slave(end_fmus["end"], "good", params={"pulse_impulse": 1.0})
     ok.s.doStep(0.0, 1e-6)
     assert np.isfinite(ok.get("w")[0]) and ok.get("w")[0] > 0
+
+
+def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
+    # examples/track_with_end_fmus.py: the FE section in a plain fmpy master, its ends two end FMUs
+    # coupled through the super-element outputs; against the library's section with absorbing ends
+    # (the FMU fits its left end itself instead of mirroring the right: measured 1.3e-8) and the
+    # exact infinite beam over 2 ms
+    from track_with_end_fmus import H, K_CENTRE, L, run_with_end_fmus
+
+    from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
+    from infinite_beam.rational.matrix_fit import fit_end_stiffness
+    from infinite_beam.track import TrackSection
+
+    load = raised_cosine_pulse(1.0, 2e-4, H)
+    t, w = run_with_end_fmus(end_fmus["end-impedance"], load, 2e-3)
+    lib = TrackSection(uic60(), length=L, element_size=0.01, h=H, springs={L / 2: K_CENTRE},
+                       end_fit=fit_end_stiffness(uic60(), h=H, order=30))
+    _, w_lib = lib.point_response(load, x=L / 2, t_end=2e-3)
+    assert np.max(np.abs(w - w_lib)) <= 1e-6 * np.max(np.abs(w_lib))
+    ref = exact_response(uic60(), load, spring=K_CENTRE, t_end=2e-3, dt=H)
+    assert relative_l2_error(w, ref.w) <= 2e-3

@@ -49,7 +49,7 @@ def main():
             for c in (0.0, 2e5):
                 t, w, ws, e, n, dt = case(model, frac, c)
                 ef, ec = case(model, frac, c, "free")[3], case(model, frac, c, "clamped")[3]
-                print(f"{model:<16} {frac:>6.1f} {c:>12.0e} {ws:>13.4e} {e:>10.1e} {ef:>8.2f} {ec:>8.2f} {n:>5} "
+                print(f"{model:<16} {frac:>6.1f} {c:>12.0e} {ws:>13.4e} {e:>10.1e} {ef:>8.1e} {ec:>8.1e} {n:>5} "
                       f"{dt:>8.1f}")
                 if model == "timoshenko" and c == 0.0:
                     curves.append((frac, t, w, ws))
