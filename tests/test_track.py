@@ -80,3 +80,12 @@ def test_random_sections_with_absorbing_ends_stay_stable(end_fits):
         E = np.array(E)
         peak = int(np.argmax(E))
         assert np.all(E[peak:] <= E[peak] * (1 + 1e-9)) and E[-1] < 0.2 * E[peak]
+
+
+def test_point_mass_adds_its_inertia():
+    # a rigid-body check: the section's total mass is rhoA L plus the point masses
+    beam = uic60()
+    sec = TrackSection(beam, length=1.0, element_size=0.1, h=1e-5, ends="free", masses={0.5: 100.0})
+    ones = np.zeros(sec.n_dof)
+    ones[::2] = 1.0  # unit translation: w = 1, phi = 0
+    assert ones @ (sec.M @ ones) == pytest.approx(beam.rhoA * 1.0 + 100.0, rel=1e-12)

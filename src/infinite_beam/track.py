@@ -74,8 +74,8 @@ class TrackSection:
     h : float
         Time step [s].
     ends : {"absorbing", "free", "clamped", "dashpot"}
-    springs : dict, optional
-        x [m] -> vertical point spring [N/m] at the nearest node.
+    springs, masses : dict, optional
+        x [m] -> vertical point spring [N/m] / point mass [kg] at the nearest node.
     model : {"timoshenko", "euler-bernoulli"}
         The elements and the absorbing ends.
     end_fit : EndFit, optional
@@ -86,7 +86,7 @@ class TrackSection:
     """
 
     def __init__(self, beam: Beam, *, length: float, element_size: float, h: float, ends: str = "absorbing",
-                 springs=None, model: str = "timoshenko", end_fit=None, end_options=None):
+                 springs=None, masses=None, model: str = "timoshenko", end_fit=None, end_options=None):
         self.beam = beam
         self.model = check_model(model)
         self.length = check_real("section length L", length, "m", low=0.0, low_open=True)
@@ -111,7 +111,9 @@ class TrackSection:
         point = [(2 * self.node(xs), 2 * self.node(xs), check_real("point spring", k, "N/m", low=0.0))
                  for xs, k in (springs or {}).items()]
         K = assemble(Ke + Kb, point)
-        M = assemble(Me)
+        lumped = [(2 * self.node(xs), 2 * self.node(xs), check_real("point mass", m, "kg", low=0.0))
+                  for xs, m in (masses or {}).items()]
+        M = assemble(Me, lumped)
         C_bed = assemble(element_matrices(beam.with_(b=1.0), self.length / n_el, self.model)[2] * beam.c)
         self._left, self._right = slice(0, 2), slice(self.n_dof - 2, self.n_dof)
         ends_extra = []
