@@ -1,5 +1,5 @@
 """Command line: ``infinite-beam {stiffness,end-stiffness,fit,response,end-response,track-response,moving-load,
-build-fmu,validate-fmu,demo,paper}``.
+sweep,build-fmu,validate-fmu,demo,paper}``.
 
 Flags equal the library's keyword arguments; SI units (omega in rad/s); beam
 defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
@@ -60,6 +60,11 @@ EPILOG_MOVING = """examples:
 
 w is the rail displacement under the load [m]; compare with the steady state of the infinite beam
 (infinite_beam.moving_load.steady_deflection) once the ramp's transient has gone
+"""
+
+EPILOG_SWEEP = """examples:
+  infinite-beam sweep --config examples/moving_load_study.toml --workers 2 --out study_out
+  infinite-beam sweep --config study.toml --scheduler tcp://10.0.0.5:8786 --out study_out
 """
 
 EPILOG_RESPONSE = """examples:
@@ -284,6 +289,17 @@ def cmd_moving_load(a):
     return 0
 
 
+def cmd_sweep(a):
+    from .sweep import load_study, run_sweep, study_cases, write_results
+
+    study = load_study(a.config)
+    print(f"{len(study_cases(study))} cases on "
+          + (f"the scheduler {a.scheduler}" if a.scheduler else f"a local cluster of {a.workers or 1} worker(s)"))
+    rows = run_sweep(study, scheduler=a.scheduler, workers=a.workers)
+    print(write_results(rows, a.out, plot=not a.no_plots))
+    return 0
+
+
 #: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
 _FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
               "history_tol", "fit_tol", "fit_horizon")
@@ -504,6 +520,16 @@ def _add_moving_load(sub):
     r.set_defaults(execute=cmd_moving_load)
 
 
+def _add_sweep(sub):
+    r = _sub(sub, "sweep", "run a study of many cases (TOML) on Dask: results.csv and summary.png", EPILOG_SWEEP)
+    r.add_argument("--config", required=True, help="the study (TOML; docs/sweep.md)")
+    r.add_argument("--scheduler", default=None, help="address of a running dask scheduler (default: a local cluster)")
+    r.add_argument("--workers", type=int, default=None, help="worker processes of the local cluster (default 1)")
+    r.add_argument("--out", required=True, help="output folder")
+    r.add_argument("--no-plots", action="store_true", help="CSV only")
+    r.set_defaults(execute=cmd_sweep)
+
+
 def _add_fit(sub):
     f = _sub(sub, "fit", "rational fit of K - K_inf (default vector fitting; --method paper for the paper's) "
                          "and its continued-fraction splitting", EPILOG_FIT)
@@ -591,7 +617,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
     sub = p.add_subparsers(dest="command", required=True)
     for add in (_add_stiffness, _add_end_stiffness, _add_fit, _add_response, _add_end_response, _add_track_response,
-                _add_moving_load, _add_build_fmu, _add_tools):
+                _add_moving_load, _add_sweep, _add_build_fmu, _add_tools):
         add(sub)
     return p
 

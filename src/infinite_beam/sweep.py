@@ -1,0 +1,178 @@
+"""Studies of many cases on Dask (docs/sweep.md): ``infinite-beam sweep``.
+
+A study is a TOML file: what to compute (``[study] kind``; today the moving
+load of ``moving_load``), the beam (``[beam]``: overrides of the 60E1 rail),
+the run settings (``[run]``) and the cases, either a full grid
+(``[grid]``: parameter -> list of values) or a random sample (``[sample]``:
+``n``, ``seed`` and parameter -> [low, high]). Every case runs in a Dask
+worker process (``dask.distributed``: a LocalCluster by default, or an
+existing scheduler). The end fit of each distinct beam is a task of its own,
+made once and passed to the cases that need it. The results are one row per case, in case order,
+written as CSV with a summary plot; they do not depend on the number of
+workers or the order in which cases finish.
+"""
+from __future__ import annotations
+
+import csv
+import itertools
+import time
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from .beam import uic60
+from .checks import check_choice, check_real
+from .exceptions import ParameterError
+
+__all__ = ["load_study", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
+
+KINDS = ("moving-load",)
+#: the parameters a case may vary, with their units
+CASE_PARAMETERS = {"speed": "m/s", "b": "N/m^2", "c": "N s/m^2", "load": "N"}
+#: the result columns of a moving-load case (after its parameters)
+COLUMNS = ("w_steady", "w_fe", "error", "w_max")
+_RUN_DEFAULTS = dict(model="timoshenko", load=1e5, element_size=0.05, dt=5e-5, ramp=0.12, settle=0.06,
+                     margin=8.0)
+_FITS: dict = {}  # per worker process: (beam, model, h) -> the right end fit
+
+
+def load_study(path) -> dict:
+    """The study of a TOML file, checked; raises ParameterError naming what is wrong."""
+    try:
+        study = tomllib.loads(Path(path).read_text())
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise ParameterError(f"cannot read the study {path}: {exc}") from None
+    check_choice("study kind", study.get("study", {}).get("kind"), KINDS)
+    if ("grid" in study) == ("sample" in study):
+        raise ParameterError("a study has either a [grid] or a [sample] table (not both, not neither)")
+    for name in {**study.get("grid", {}), **{k: v for k, v in study.get("sample", {}).items()
+                                             if k not in ("n", "seed")}}:
+        if name not in CASE_PARAMETERS:
+            raise ParameterError(f"unknown case parameter {name!r}; one of {tuple(CASE_PARAMETERS)}")
+    return study
+
+
+def study_cases(study: dict) -> list:
+    """The cases (dicts of the varied parameters), in a fixed order."""
+    if "grid" in study:
+        names = sorted(study["grid"])
+        values = [list(study["grid"][n]) for n in names]
+        return [dict(zip(names, combo)) for combo in itertools.product(*values)]
+    sample = dict(study["sample"])
+    n = int(sample.pop("n"))
+    rng = np.random.default_rng(int(sample.pop("seed", 0)))
+    names = sorted(sample)
+    draws = {name: rng.uniform(*sample[name], size=n) for name in names}
+    return [{name: float(draws[name][i]) for name in names} for i in range(n)]
+
+
+def fit_key(study: dict, case: dict) -> tuple:
+    """(beam, model, h) of a case: what its end fit depends on."""
+    run = {**_RUN_DEFAULTS, **study.get("run", {})}
+    beam_args = {**study.get("beam", {}), **{k: v for k, v in case.items() if k in ("b", "c")}}
+    beam = uic60(b=beam_args.pop("b", 4.375e6), c=beam_args.pop("c", 0.0))
+    if beam_args:
+        beam = beam.with_(**beam_args)
+    return beam, run["model"], run["dt"]
+
+
+def end_fit(key: tuple):
+    """The right end fit of ``fit_key`` (kept per process)."""
+    from .rational.matrix_fit import fit_end_stiffness
+
+    if key not in _FITS:
+        beam, model, h = key
+        _FITS[key] = fit_end_stiffness(beam, model=model, h=h)
+    return _FITS[key]
+
+
+def run_case(study: dict, case: dict, fit=None) -> dict:
+    """One moving-load case: the load on a section with absorbing ends against
+    the steady state (the row: the case's parameters and ``COLUMNS``); ``fit``
+    the end fit of its ``fit_key`` (default: made or found in this process)."""
+    from .moving_load import moving_load_response, steady_deflection
+    from .track import TrackSection
+
+    run = {**_RUN_DEFAULTS, **study.get("run", {})}
+    key = fit_key(study, case)
+    beam = key[0]
+    v = check_real("speed", case.get("speed", run.get("speed", 0.0)), "m/s", low=0.0)
+    P = case.get("load", run["load"])
+    T = run["ramp"] + run["settle"]
+    h, model = run["dt"], run["model"]
+    sec = TrackSection(beam, length=v * T + 2 * run["margin"], element_size=run["element_size"], h=h,
+                       model=model, end_fit=fit if fit is not None else end_fit(key))
+    t, _, w = moving_load_response(sec, load=P, speed=v, x0=run["margin"], ramp=run["ramp"], t_end=T)
+    ws = steady_deflection(beam, load=P, speed=v, model=model)
+    after = t >= run["ramp"] + run["settle"] / 2
+    return {**case, "w_steady": ws, "w_fe": float(np.mean(w[after])),
+            "error": float(np.max(np.abs(w[after] - ws)) / abs(ws)), "w_max": float(np.max(np.abs(w)))}
+
+
+def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None = None, progress=print) -> list:
+    """Every case of ``study`` on dask.distributed (a LocalCluster of ``workers``
+    processes, one thread each, unless ``scheduler`` is the address of one);
+    returns the rows in case order."""
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise ParameterError("sweeps need dask.distributed: pip install 'infinite-beam[dask]'") from None
+    progress = progress or (lambda *_: None)
+    cases = study_cases(study)
+    cluster = None
+    if scheduler is None:
+        n = workers or 1
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+    t0 = time.perf_counter()
+    try:
+        keys = [fit_key(study, case) for case in cases]
+        fits = {k: client.submit(end_fit, k, pure=False) for k in dict.fromkeys(keys)}  # each beam once
+        futures = {client.submit(run_case, study, case, fits[k], pure=False): i
+                   for i, (case, k) in enumerate(zip(cases, keys))}
+        rows = [None] * len(cases)
+        for done, fut in enumerate(as_completed(futures), start=1):
+            rows[futures[fut]] = fut.result()
+            progress(f"  {done}/{len(cases)} cases done ({time.perf_counter() - t0:.1f} s)")
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return rows
+
+
+def write_results(rows: list, out_dir, *, plot: bool = True) -> Path:
+    """results.csv (and summary.png: error and deflection against speed) in out_dir."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    names = list(rows[0]) if rows else []
+    with open(out / "results.csv", "w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(names)
+        for row in rows:
+            writer.writerow([repr(float(row[n])) for n in names])
+    if plot and rows and "speed" in names:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from .reproduction.plots import finish
+
+        fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
+        groups = sorted({tuple((k, r[k]) for k in names if k in CASE_PARAMETERS and k != "speed") for r in rows})
+        for g in groups:
+            sel = sorted((r for r in rows if all(r[k] == v for k, v in g)), key=lambda r: r["speed"])
+            label = ", ".join(f"{k} = {v:g}" for k, v in g) or "all"
+            axs[0].plot([r["speed"] for r in sel], [r["w_steady"] * 1e3 for r in sel], "o-", label=label)
+            axs[1].semilogy([r["speed"] for r in sel], [r["error"] for r in sel], "o-", label=label)
+        axs[0].set_ylabel("steady deflection under the load [mm]")
+        axs[1].set_ylabel("FE section vs steady state [-]")
+        for ax in axs:
+            ax.set_xlabel("speed v [m/s]")
+        fig.suptitle("Moving-load study")
+        finish(fig, axs, out / "summary.png")
+    return out / "results.csv"

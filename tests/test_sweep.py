@@ -1,0 +1,58 @@
+"""Studies on Dask (sweep.py): the same table with 1 and 2 workers, bit for
+bit and in case order; each row is the moving-load check of its case."""
+import csv
+
+import pytest
+
+pytest.importorskip("distributed")
+
+from infinite_beam import ParameterError  # noqa: E402
+from infinite_beam.cli import main  # noqa: E402
+from infinite_beam.sweep import load_study, run_sweep, study_cases  # noqa: E402
+
+STUDY = """
+[study]
+kind = "moving-load"
+[beam]
+b = 4e7
+[run]
+model = "euler-bernoulli"
+element_size = 0.1
+dt = 1e-4
+ramp = 0.06
+settle = 0.03
+margin = 4.0
+[grid]
+speed = [100.0, 300.0]
+c = [1e5, 2e5]
+"""
+
+
+def test_sweep_is_the_same_with_one_and_two_workers(tmp_path):
+    path = tmp_path / "study.toml"
+    path.write_text(STUDY)
+    study = load_study(path)
+    assert study_cases(study) == [{"c": 1e5, "speed": 100.0}, {"c": 1e5, "speed": 300.0},
+                                  {"c": 2e5, "speed": 100.0}, {"c": 2e5, "speed": 300.0}]
+    one = run_sweep(study, workers=1, progress=None)
+    two = run_sweep(study, workers=2, progress=None)
+    assert one == two  # every float bit for bit, rows in case order
+    assert [(r["c"], r["speed"]) for r in one] == [(c["c"], c["speed"]) for c in study_cases(study)]
+    for r in one:  # a coarse study (10 cm, 1e-4 s, short ramp): still the steady state to 1e-2
+        assert r["error"] < 1e-2 and r["w_steady"] > 0
+    out = tmp_path / "out"
+    assert main(["sweep", "--config", str(path), "--workers", "2", "--out", str(out)]) == 0
+    with open(out / "results.csv") as fh:
+        table = list(csv.DictReader(fh))
+    assert [float(t["error"]) for t in table] == [r["error"] for r in one]
+    assert (out / "summary.png").stat().st_size > 0
+
+
+def test_study_errors(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[study]\nkind = "moving-load"\n[grid]\nspeeds = [1.0]\n')
+    with pytest.raises(ParameterError, match="unknown case parameter 'speeds'"):
+        load_study(bad)
+    bad.write_text('[study]\nkind = "vehicle"\n[grid]\nspeed = [1.0]\n')
+    with pytest.raises(ParameterError, match="study kind must be one of"):
+        load_study(bad)
