@@ -4,7 +4,6 @@ path): the infinite beam is two halves, so the end with its rotation held,
 half the force and half the support spring moves as the loaded point
 (symmetric load); with its displacement held, half the moment and half the
 rotational spring it turns as the point under the moment (antisymmetric)."""
-import numpy as np
 import pytest
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60
