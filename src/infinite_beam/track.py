@@ -174,9 +174,9 @@ class TrackSection:
             bd.reset()
         self._factorize()
 
-    def step(self, f) -> np.ndarray:
-        """Advance one step with the nodal load vector f [N, N m] at the step end;
-        returns the displacements u (a view; [w0, phi0, w1, phi1, ...])."""
+    def trial(self, f) -> np.ndarray:
+        """The displacements the next step would give under the nodal loads f
+        [N, N m] at its end, without taking the step (affine in f)."""
         h = self.h
         rhs = np.asarray(f, dtype=float) + self.M @ (4.0 / h**2 * self.u + 4.0 / h * self.v + self.a) \
             + self.C @ (2.0 / h * self.u + self.v)
@@ -185,6 +185,13 @@ class TrackSection:
         self._factorize()
         u = np.zeros(self.n_dof)
         u[self._free] = self._lu.solve(rhs[self._free])
+        return u
+
+    def step(self, f) -> np.ndarray:
+        """Advance one step with the nodal load vector f [N, N m] at the step end;
+        returns the displacements u (a view; [w0, phi0, w1, phi1, ...])."""
+        h = self.h
+        u = self.trial(f)
         for sl, bd in self._bounds:
             bd.commit(u[sl])
         v = 2.0 / h * (u - self.u) - self.v

@@ -1,0 +1,47 @@
+"""A wheel rolling over a section with absorbing ends, Hertz contact (wheel_rail.py).
+References: on a smooth rail the steady state is the moving load W (the
+closed form of moving_load.py) with the Hertz compression (W/k_H)^(2/3)."""
+import numpy as np
+import pytest
+
+from infinite_beam import uic60
+from infinite_beam.moving_load import steady_deflection
+from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.track import TrackSection
+from infinite_beam.wheel_rail import Wheel, dipped_joint, rolling_wheel_response
+
+H, RAMP, SETTLE, V = 5e-5, 0.12, 0.06, 50.0
+
+
+@pytest.fixture(scope="module")
+def section():
+    beam = uic60(b=4e7, c=1e5)
+    return TrackSection(beam, length=V * (RAMP + SETTLE) + 16.0, element_size=0.05, h=H,
+                        end_fit=fit_end_stiffness(beam, h=H))
+
+
+def test_smooth_rail_is_the_moving_load_with_hertz_compression(section):
+    wheel = Wheel()
+    res = rolling_wheel_response(section, wheel, speed=V, x0=8.0, t_end=RAMP + SETTLE, ramp=RAMP)
+    after = res["t"] >= RAMP + SETTLE / 2
+    ws = steady_deflection(section.beam, load=wheel.W, speed=V)
+    # measured: F within 1.5e-3 of W, w 1.7e-4 from the steady state, compression 9.7e-4 from Hertz's
+    assert np.max(np.abs(res["F"][after] / wheel.W - 1.0)) <= 3e-3
+    assert np.max(np.abs(res["w"][after] - ws)) <= 2e-3 * ws
+    comp = res["z"][after] - res["w"][after]
+    assert np.max(np.abs(comp / wheel.static_compression - 1.0)) <= 3e-3
+
+
+def test_dipped_joint_and_loss_of_contact(section):
+    wheel = Wheel()
+    x_joint = 8.0 + V * (RAMP + 0.02)
+    mild = rolling_wheel_response(section, wheel, speed=V, x0=8.0, t_end=RAMP + SETTLE, ramp=RAMP,
+                                  irregularity=dipped_joint(x_joint, 1e-3, 0.5))
+    # 1 mm over 0.5 m at 50 m/s: the wheel unloads entering the dip and hits its far side
+    # (measured 0.52 W and 1.77 W)
+    assert mild["F"].max() > 1.3 * wheel.W and mild["F"][mild["t"] > RAMP].min() < 0.8 * wheel.W
+    deep = rolling_wheel_response(section, wheel, speed=V, x0=8.0, t_end=RAMP + SETTLE, ramp=RAMP,
+                                  irregularity=dipped_joint(x_joint, 1e-2, 0.3))
+    lost = deep["F"][deep["t"] > RAMP] == 0.0
+    assert lost.any() and np.all(np.isfinite(deep["F"])) and deep["F"].min() >= 0.0
+    assert deep["F"][-1] > 0  # back in contact
