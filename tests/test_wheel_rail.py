@@ -8,7 +8,7 @@ from infinite_beam import uic60
 from infinite_beam.moving_load import steady_deflection
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
 from infinite_beam.track import TrackSection
-from infinite_beam.wheel_rail import Wheel, dipped_joint, rolling_wheel_response
+from infinite_beam.wheel_rail import Wheel, dipped_joint, rolling_wheel_response, wheel_flat
 
 H, RAMP, SETTLE, V = 5e-5, 0.12, 0.06, 50.0
 
@@ -45,3 +45,36 @@ def test_dipped_joint_and_loss_of_contact(section):
     lost = deep["F"][deep["t"] > RAMP] == 0.0
     assert lost.any() and np.all(np.isfinite(deep["F"])) and deep["F"].min() >= 0.0
     assert deep["F"][-1] > 0  # back in contact
+
+
+def test_wheel_flat_repeats_every_circumference():
+    r = wheel_flat(1.0, 0.05, 2e-3, radius=0.46)
+    circ = 2 * np.pi * 0.46
+    x = np.array([0.5, 1.0, 1.025, 1.05, 1.025 + circ, 1.025 + 2 * circ, 1.2])
+    assert np.allclose(r(x), [0.0, 0.0, 2e-3, 0.0, 2e-3, 2e-3, 0.0], atol=1e-15)
+
+
+def test_random_roughness_has_its_psd_and_is_seeded():
+    from infinite_beam.wheel_rail import fra_psd, random_roughness
+    from scipy.integrate import quad
+
+    S = fra_psd()
+    a, b = random_roughness(S, seed=7), random_roughness(S, seed=7)
+    x = np.linspace(0.0, 500.0, 20001)
+    assert np.array_equal(a(x), b(x))
+    band = quad(S, 2 * np.pi / 30.0, 2 * np.pi / 0.1, limit=200)[0]
+    assert a.variance == pytest.approx(band, rel=1e-3)  # the discrete sum of the PSD over the band
+    # the sampled profile's variance over 500 m: within the scatter of a random profile (measured -13 %)
+    assert np.var(a(x)) == pytest.approx(band, rel=0.3)
+    assert not np.array_equal(a(x), random_roughness(S, seed=8)(x))
+
+
+def test_wheel_flat_impact(section):
+    wheel = Wheel()
+    flat = wheel_flat(8.0 + V * (RAMP + 0.01), 0.05, 0.5e-3)
+    res = rolling_wheel_response(section, wheel, speed=V, x0=8.0, t_end=RAMP + SETTLE, ramp=RAMP,
+                                 irregularity=flat)
+    after = res["t"] > RAMP
+    # a 50 mm, 0.5 mm flat at 50 m/s: the wheel loses contact and lands at 4.2 W (measured)
+    assert res["F"][after].max() > 2.0 * wheel.W and res["F"][after].min() == 0.0
+    assert np.all(np.isfinite(res["F"]))

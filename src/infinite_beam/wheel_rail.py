@@ -26,7 +26,7 @@ from .checks import check_real
 from .exceptions import ParameterError
 from .moving_load import _local_deflection, shape_functions
 
-__all__ = ["Wheel", "dipped_joint", "rolling_wheel_response"]
+__all__ = ["Wheel", "dipped_joint", "wheel_flat", "fra_psd", "random_roughness", "rolling_wheel_response"]
 
 
 @dataclass(frozen=True)
@@ -58,6 +58,62 @@ def dipped_joint(x_joint: float, depth: float, length: float):
         inside = (x >= x_joint) & (x <= x_joint + length)
         return np.where(inside, 0.5 * depth * (1.0 - np.cos(2.0 * np.pi * (x - x_joint) / length)), 0.0)
 
+    return r
+
+
+def wheel_flat(x_first: float, length: float, depth: float, radius: float = 0.46):
+    """r(x) of a rounded wheel flat [m]: a haversine dip of ``depth`` [m] over
+    ``length`` [m] of the running circle, first met at x_first [m] and again every
+    wheel circumference 2 pi ``radius`` [m] (default 0.46 m)."""
+    length = check_real("flat length", length, "m", low=0.0, low_open=True)
+    depth = check_real("flat depth", depth, "m")
+    circ = 2.0 * np.pi * check_real("wheel radius", radius, "m", low=0.0, low_open=True)
+    if length >= circ:
+        raise ParameterError(f"flat length [m] must be shorter than the wheel circumference {circ:g} m; "
+                             f"received {length!r}")
+
+    def r(x):
+        s = np.mod(np.asarray(x, dtype=float) - x_first, circ)
+        on = (np.asarray(x) >= x_first) & (s <= length)
+        return np.where(on, 0.5 * depth * (1.0 - np.cos(2.0 * np.pi * s / length)), 0.0)
+
+    return r
+
+
+def fra_psd(A_v: float = 0.0339e-4, Omega_c: float = 0.8245, k: float = 0.25):
+    """The one-sided vertical track-irregularity PSD of the FRA track classes,
+    S(Omega) = k A_v Omega_c^2 / (Omega^2 (Omega^2 + Omega_c^2)) [m^2/(rad/m)],
+    Omega [rad/m]. Defaults: the values commonly quoted for FRA class 6,
+    A_v = 0.0339 cm^2 rad/m and Omega_c = 0.8245 rad/m, k = 0.25 (check them
+    against your source; any A_v, Omega_c may be given)."""
+    A_v = check_real("A_v", A_v, "m^2 rad/m", low=0.0, low_open=True)
+    Omega_c = check_real("Omega_c", Omega_c, "rad/m", low=0.0, low_open=True)
+
+    def S(Omega):
+        Om = np.asarray(Omega, dtype=float)
+        return k * A_v * Omega_c**2 / (Om**2 * (Om**2 + Omega_c**2))
+
+    return S
+
+
+def random_roughness(psd, *, seed: int, wavelengths=(0.1, 30.0), n: int = 2000):
+    """r(x) [m] of a random profile with the one-sided PSD ``psd`` [m^2/(rad/m)]
+    between the given wavelengths [m]: a sum of n cosines on a logarithmic
+    wavenumber grid, amplitudes sqrt(2 S dOmega), phases uniform from ``seed``
+    (the same seed gives the same profile)."""
+    lo, hi = (check_real("wavelength", w, "m", low=0.0, low_open=True) for w in wavelengths)
+    if not lo < hi:
+        raise ParameterError(f"wavelengths [m] must be (shortest, longest); received {wavelengths!r}")
+    edges = np.geomspace(2.0 * np.pi / hi, 2.0 * np.pi / lo, int(n) + 1)
+    Om = np.sqrt(edges[:-1] * edges[1:])
+    amp = np.sqrt(2.0 * psd(Om) * np.diff(edges))
+    phase = np.random.default_rng(int(seed)).uniform(0.0, 2.0 * np.pi, Om.size)
+
+    def r(x):
+        x = np.asarray(x, dtype=float)
+        return np.cos(np.multiply.outer(x, Om) + phase) @ amp
+
+    r.variance = float(np.sum(amp**2) / 2.0)  # of the profile: the PSD's integral over the band
     return r
 
 
