@@ -90,10 +90,11 @@ def _beam_args(p):
     g.add_argument("--rhoA", type=float, default=_D.rhoA, help="mass per length [kg/m] (default %(default)g)")
     g.add_argument("--kappa", type=float, default=_D.kappa, help="shear coefficient [-] (default %(default)g)")
     g.add_argument("--b", type=float, default=_D.b, help="Winkler stiffness [N/m^2] (default %(default)g)")
+    g.add_argument("--c", type=float, default=_D.c, help="bed damping [N s/m^2] (a Kelvin bed b + c s; default 0)")
 
 
 def _beam(a) -> Beam:
-    return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b, c=getattr(a, "c", 0.0))
+    return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b, c=a.c)
 
 
 def _model_dof(p, models=MODELS):
@@ -508,7 +509,6 @@ def _add_moving_load(sub):
                                   "CSV t,x,w", EPILOG_MOVING)
     r.add_argument("--model", choices=MODELS, default="timoshenko")
     _beam_args(r)
-    _floats(r, (("--c", 0.0, "bed damping [N s/m^2] (a Kelvin bed b + c s)"),))
     for flag, text in (("--speed", "load speed [m/s]"), ("--load", "load P [N]"), ("--length", "section length L [m]"),
                        ("--element-size", "element length [m]"), ("--dt", "time step [s]"),
                        ("--t-end", "end time [s]")):

@@ -21,8 +21,9 @@ import scipy.integrate
 from .beam import Beam
 from .checks import check_model, check_real
 from .exceptions import ParameterError
+from .track import element_matrices
 
-__all__ = ["critical_speed", "steady_deflection", "moving_load_response", "shape_functions"]
+__all__ = ["critical_speed", "steady_deflection", "moving_load_response", "shape_functions", "local_deflection"]
 
 
 def critical_speed(beam: Beam) -> float:
@@ -100,18 +101,16 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
         f[:] = 0.0
         f[2 * e:2 * e + 4] = amp[k] * N
         u = section.step(f)
-        w[k] = float(N @ u[2 * e:2 * e + 4]) + amp[k] * _local_deflection(beam, section.model, xi, l)
+        w[k] = float(N @ u[2 * e:2 * e + 4]) + amp[k] * local_deflection(beam, section.model, xi, l)
     return t, x, w
 
 
-def _local_deflection(beam, model, xi, l) -> float:
+def local_deflection(beam, model, xi, l) -> float:
     """The deflection under a unit load at xi inside an element with its ends
     held (the part the element's shape functions cannot show: for the
     Timoshenko element it is mostly shear, P l / (4 kGA) at mid-element, 1.7e-3
     of the rail's deflection with 5 cm elements, measured): the two exact
     sub-elements of length xi and l - xi, condensed to the load point."""
-    from .track import element_matrices
-
     if xi <= 1e-12 * l or xi >= l * (1 - 1e-12):
         return 0.0
     Ka = element_matrices(beam, xi, model)[0]

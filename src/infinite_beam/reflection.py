@@ -62,9 +62,14 @@ def reflection_coefficient(beam: Beam, omega, end: str, *, fit=None) -> np.ndarr
         if end == "clamped":
             cond = pick
         else:
-            Z = {"free": np.zeros((2, 2)), "dashpot": s * D,
-                 "exact": end_stiffness_laplace(beam, np.array([s]), side="right")[0],
-                 "absorbing": fit.stiffness_laplace(np.array([s]))[0] if fit is not None else None}[end]
+            if end == "free":
+                Z = np.zeros((2, 2))
+            elif end == "dashpot":
+                Z = s * D
+            elif end == "exact":
+                Z = end_stiffness_laplace(beam, np.array([s]), side="right")[0]
+            else:
+                Z = fit.stiffness_laplace(np.array([s]))[0]
             cond = act - Z @ pick
         b = np.linalg.solve(cond @ V[:, out_], -cond @ V[:, prop_in])
         out.flat[k] = abs(b[list(out_).index(prop_out)])

@@ -24,6 +24,9 @@ import numpy as np
 from .beam import uic60
 from .checks import check_choice, check_real
 from .exceptions import ParameterError
+from .moving_load import moving_load_response, steady_deflection
+from .rational.matrix_fit import fit_end_stiffness
+from .track import TrackSection
 
 __all__ = ["load_study", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
 
@@ -79,8 +82,6 @@ def fit_key(study: dict, case: dict) -> tuple:
 
 def end_fit(key: tuple):
     """The right end fit of ``fit_key`` (kept per process)."""
-    from .rational.matrix_fit import fit_end_stiffness
-
     if key not in _FITS:
         beam, model, h = key
         _FITS[key] = fit_end_stiffness(beam, model=model, h=h)
@@ -91,9 +92,6 @@ def run_case(study: dict, case: dict, fit=None) -> dict:
     """One moving-load case: the load on a section with absorbing ends against
     the steady state (the row: the case's parameters and ``COLUMNS``); ``fit``
     the end fit of its ``fit_key`` (default: made or found in this process)."""
-    from .moving_load import moving_load_response, steady_deflection
-    from .track import TrackSection
-
     run = {**_RUN_DEFAULTS, **study.get("run", {})}
     key = fit_key(study, case)
     beam = key[0]

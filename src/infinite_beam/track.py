@@ -30,6 +30,8 @@ from .beam import Beam
 from .checks import check_choice, check_model, check_real
 from .end_stiffness import end_asymptote
 from .exceptions import ParameterError
+from .ports.end import EndBoundary
+from .rational.matrix_fit import fit_end_stiffness
 
 __all__ = ["ENDS", "element_matrices", "TrackSection"]
 
@@ -146,9 +148,6 @@ class TrackSection:
         self._K_eff = K_eff
 
     def _absorbing_ends(self, fit, options):
-        from .ports.end import EndBoundary
-        from .rational.matrix_fit import fit_end_stiffness
-
         if fit is not None:
             if fit.side != "right" or fit.model != self.model:
                 raise ParameterError(f"end_fit must be a right-side {self.model} EndFit; received {fit.side}, "
@@ -174,6 +173,14 @@ class TrackSection:
             bd.reset()
         self._factorize()
 
+    def solve_load(self, f) -> np.ndarray:
+        """The part of the next step's displacements due to the nodal loads f alone
+        (the step is affine in f: ``trial(f) = trial(0) + solve_load(f)``)."""
+        self._factorize()
+        u = np.zeros(self.n_dof)
+        u[self._free] = self._lu.solve(np.asarray(f, dtype=float)[self._free])
+        return u
+
     def trial(self, f) -> np.ndarray:
         """The displacements the next step would give under the nodal loads f
         [N, N m] at its end, without taking the step (affine in f)."""
@@ -182,16 +189,17 @@ class TrackSection:
             + self.C @ (2.0 / h * self.u + self.v)
         for sl, bd in self._bounds:
             rhs[sl] -= bd.history_force()
-        self._factorize()
-        u = np.zeros(self.n_dof)
-        u[self._free] = self._lu.solve(rhs[self._free])
-        return u
+        return self.solve_load(rhs)
 
     def step(self, f) -> np.ndarray:
         """Advance one step with the nodal load vector f [N, N m] at the step end;
         returns the displacements u (a view; [w0, phi0, w1, phi1, ...])."""
+        return self.commit(self.trial(f))
+
+    def commit(self, u) -> np.ndarray:
+        """Take the step to the displacements u of ``trial`` (the ends and the
+        Newmark velocities and accelerations follow); returns them."""
         h = self.h
-        u = self.trial(f)
         for sl, bd in self._bounds:
             bd.commit(u[sl])
         v = 2.0 / h * (u - self.u) - self.v

@@ -11,7 +11,8 @@ wheel may lose contact).
 
 Each step (Newmark's average acceleration for the rail and the wheel) is
 solved exactly: with the rail's response u = u0 + g F to the contact force
-(two solves with the factorised rail matrix), the wheel's z = (b - F)/a, and
+(two solves with the factorised rail matrix, ``TrackSection.trial`` and
+``solve_load``), the wheel's z = (b - F)/a, and
 delta decreasing in F, the contact force is the unique root of
 F = k_H max(delta(F), 0)^(3/2) on [0, F0], found by bracketing.
 """
@@ -24,7 +25,7 @@ import scipy.optimize
 
 from .checks import check_real
 from .exceptions import ParameterError
-from .moving_load import _local_deflection, shape_functions
+from .moving_load import local_deflection, shape_functions
 
 __all__ = ["Wheel", "dipped_joint", "wheel_flat", "fra_psd", "random_roughness", "rolling_wheel_response"]
 
@@ -149,8 +150,8 @@ def rolling_wheel_response(section, wheel: Wheel, *, speed: float, x0: float, t_
         u0 = section.trial(np.zeros(section.n_dof))  # the rail's step without the contact force
         unit = np.zeros(section.n_dof)
         unit[dofs] = N
-        g = section.trial(unit) - u0  # its response to a unit contact force
-        loc = _local_deflection(beam, section.model, xi, l)
+        g = section.solve_load(unit)  # its response to a unit contact force
+        loc = local_deflection(beam, section.model, xi, l)
         b_w = W[k] + wheel.m * (4.0 / h**2 * zw + 4.0 / h * vw + aw)
         w0 = float(N @ u0[dofs])
         cw = float(N @ g[dofs]) + loc  # rail deflection under the contact per unit force
@@ -161,8 +162,7 @@ def rolling_wheel_response(section, wheel: Wheel, *, speed: float, x0: float, t_
             F = scipy.optimize.brentq(
                 lambda f: f - wheel.k_H * max(delta0 - f * (1.0 / a_w + cw), 0.0) ** 1.5, 0.0, F0,
                 xtol=1e-14 * max(F0, 1.0), rtol=1e-14)
-        f = unit * F
-        section.step(f)
+        section.commit(u0 + g * F)
         z1 = (b_w - F) / a_w
         v1 = 2.0 / h * (z1 - zw) - vw
         aw = 4.0 / h**2 * (z1 - zw) - 4.0 / h * vw - aw

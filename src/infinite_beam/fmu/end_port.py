@@ -28,9 +28,7 @@ class EndPortModel(PortModel):
 
     def initialize(self, start_time: float = 0.0) -> None:
         super().initialize(start_time)
-        p = self.p
-        if p["pulse_impulse"] == 0 and p["pulse_moment_impulse"] != 0:
-            self.pulse = True  # the moment pulse alone switches the pulse path on
+        self._pulsed = self.p["pulse_impulse"] != 0 or self.p["pulse_moment_impulse"] != 0
         self._super_outputs()
 
     def _super_outputs(self):
@@ -47,7 +45,7 @@ class EndPortModel(PortModel):
         E = self._energy
         for j in range(n_sub):
             F, M = i["F"], i["M"]
-            if self.pulse is not None:
+            if self._pulsed:
                 F += self.pulse_force(self.n_internal + j)
                 M += self.pulse_force(self.n_internal + j, self.p["pulse_moment_impulse"])
             w, v, phi, phid = bd.step(F, M)

@@ -13,6 +13,7 @@ from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
 from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..ports.end import EndBoundary
 from ..rational import fit_stiffness
 from ..rational.cache import cached_fit
 
@@ -178,7 +179,5 @@ def end_fit_options(p: dict) -> dict:
 def build_end_boundary(p: dict, causality: str) -> dict:
     """The end boundary ("end") of validated end parameters ``p``: the fit for
     the end springs and h (``fit_end_stiffness``), then ``EndBoundary``."""
-    from ..ports.end import EndBoundary
-
     fit = cached_fit(beam_from(p), kind="end", **end_fit_options(p))
     return {"end": EndBoundary(fit, h=p["h"], causality=causality, history="fast" if p["history"] == 1 else "full")}

@@ -15,6 +15,12 @@ import numpy as np
 from ..beam import uic60
 from ..exceptions import ParameterError
 from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..ports.end import EndBoundary
+from ..rational.cache import cached_fit
+from ..reference.end_yardstick import end_response
+from .end_port import EndPortModel
+from .parameters import END_PARAMETERS, end_fit_options
+from .parameters import validated as check_params
 from ..rational import fit_stiffness
 from ..reference.loads import raised_cosine_pulse, rectangular_pulse
 from ..reference.yardstick import exact_response, relative_l2_error
@@ -197,12 +203,6 @@ def _validate_end(path, fixed, progress, problems, rows) -> None:
     """The end FMU with its default parameters (60E1 rail on its bed, right end): the admittance
     end under the built-in force and moment pulses against the end yardstick and the library; the
     impedance end driven by the exact end motion under Hann pulses, against the applied loads."""
-    from ..ports.end import EndBoundary
-    from ..rational.cache import cached_fit
-    from ..reference.end_yardstick import end_response
-    from .end_port import EndPortModel
-    from .parameters import END_PARAMETERS, end_fit_options, validated as check_params
-
     t_end, beam = 4.5e-3, uic60()
     p = check_params({n: spec[1] for n, spec in END_PARAMETERS.items()}, END_PARAMETERS)
     fit = cached_fit(beam, kind="end", **end_fit_options(p))

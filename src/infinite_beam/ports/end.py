@@ -31,6 +31,7 @@ import numpy as np
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..fractional import FractionalDerivative
+from ..rational.matrix_fit import fit_end_stiffness
 from ..stepping import discretize
 from .common import check_causality, check_step
 
@@ -313,7 +314,5 @@ class EndBoundary:
 def end_boundary(beam, *, model: str = "timoshenko", side: str = "right", h: float, causality: str = "admittance",
                  springs=(0.0, 0.0), **fit_options) -> EndBoundary:
     """Fit (``fit_end_stiffness`` for these springs and h) and build the end boundary."""
-    from ..rational.matrix_fit import fit_end_stiffness
-
     fit = fit_end_stiffness(beam, model=model, side=side, springs=springs, h=h, **fit_options)
     return EndBoundary(fit, h=h, causality=causality)

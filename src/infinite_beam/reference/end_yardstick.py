@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.special import gammainc
+from scipy.special import gamma, gammainc
 
 from ..beam import Beam
 from ..checks import check_model, check_real
@@ -46,8 +46,6 @@ class EndResponse:
 
 def _power_kernels(beta: float, a: float):
     """Step and ramp responses of (s + a)^-beta (a = 0: t^beta / Gamma(beta + 1))."""
-    from scipy.special import gamma
-
     if a == 0:
         return ((lambda tau: np.asarray(tau, dtype=float) ** beta / gamma(beta + 1.0)),
                 (lambda tau: np.asarray(tau, dtype=float) ** (beta + 1.0) / gamma(beta + 2.0)))
