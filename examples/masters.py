@@ -1,7 +1,7 @@
 """Two masters that couple the rail FMU and the wheel FMU (``infinite-beam
-build-fmu``; ``--causality wheel`` for the wheel) as an integration engineer
+build-fmu``; ``--component wheel`` for the wheel) as an integration engineer
 would: a plain fmpy loop (Jacobi) and libcosim's fixed-step algorithm
-(libcosimpy, the ``test`` extra). ``wheel_cosimulation.py`` runs both against
+(libcosimpy, the ``cosim`` extra). ``wheel_cosimulation.py`` runs both against
 the monolithic and exact solutions; the tests import them from here.
 """
 from __future__ import annotations

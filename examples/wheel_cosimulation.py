@@ -78,11 +78,22 @@ def main(show_plot: bool = False, out_dir: str | None = None, *, t_end: float = 
         ax.set_xlabel("communication step dt [s]")
         ax.set_ylabel("relative L2 error of w_rail")
         ax.set_title("Wheel on the rail FMU: co-simulation error (red: unstable)")
-        from infinite_beam.reproduction.plots import finish
+        from infinite_beam.plotting import finish
 
         finish(fig, [ax], out / "cosim_error.png")
     return {"rows": rows}
 
 
 if __name__ == "__main__":
+    from infinite_beam import InfiniteBeamError
+    from infinite_beam.cli_checks import require_extra
+
+    try:  # a missing extra is said as such, not as a traceback
+        require_extra(("pythonfmu", "fmpy"), "fmu", "this example")
+        require_extra("libcosimpy", "cosim", "its libcosim master")
+        if len(sys.argv) > 1:
+            require_extra("matplotlib", "plot", "its figure")
+    except InfiniteBeamError as exc:
+        print(f"wheel_cosimulation.py: error: {exc}", file=sys.stderr)
+        sys.exit(2)
     main(out_dir=sys.argv[1] if len(sys.argv) > 1 else None)

@@ -48,11 +48,11 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
 
     def do_step(self, current_time, step_size):
         if self.wheel is None:
-            self.log("doStep refused: the initialisation failed", Fmi2Status.error)
+            self.log("doStep refused: the initialisation failed", Fmi2Status.discard)
             return False
         try:
             self.wheel.step(step_size, self.w_rail)
             return True
         except Exception as exc:
-            self.log(f"doStep rejected: {exc}", Fmi2Status.error)
+            self.log(f"doStep rejected: {exc}", Fmi2Status.discard)
             return False

@@ -85,7 +85,7 @@ def test_response_moment_header(tmp_path):
     (["response", "--horizon", "0", "--t-end", "1e-5"], r"fit horizon \[s\].*received 0.0"),
     (["response", "--model", "euler-bernoulli", "--b", "0", "--history-tol", "0.5", "--t-end", "1e-5"],
      r"history tolerance history_tol \[-\] must be finite and in \(0, 0.01\]; received 0.5"),
-    (["response", "--dt", "0", "--t-end", "1e-5", "--exact"], r"time step dt \[s\]"),
+    (["response", "--dt", "0", "--t-end", "1e-5", "--exact"], r"time step --dt \[s\]"),
 ])
 def test_cli_errors(argv, match, capsys):
     assert main(argv) == 2

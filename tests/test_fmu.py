@@ -66,7 +66,7 @@ def test_validate_impedance(fmus):
 def test_cli_validate_exit_status(fmus, capsys, tmp_path):
     assert cli_main(["validate-fmu", str(fmus["admittance"])]) == 0
     assert "0 problem(s)" in capsys.readouterr().out
-    assert cli_main(["validate-fmu", str(tmp_path / "missing.fmu")]) == 1
+    assert cli_main(["validate-fmu", str(tmp_path / "missing.fmu")]) == 2  # unusable input
 
 
 def test_state_save_restore_bit_identical(fmus):

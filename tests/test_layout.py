@@ -1,10 +1,8 @@
-"""The package layout (docs/design.md): old module paths still import with a
-DeprecationWarning, the README's names are exported, the typed fit report,
-and no function grows past about 80 lines."""
+"""The package layout (docs/design.md): the README's names are exported (and
+load on first use), the typed fit report, and no function grows past about 80 lines."""
 import ast
-import importlib
+import subprocess
 import sys
-import warnings
 from pathlib import Path
 
 import pytest
@@ -15,15 +13,11 @@ from infinite_beam import fit_paper, fit_stiffness, uic60
 SRC = Path(infinite_beam.__file__).resolve().parent
 
 
-@pytest.mark.parametrize("old,new", sorted(infinite_beam._MOVED.items()))
-def test_old_module_paths_warn_and_give_the_new_module(old, new):
-    sys.modules.pop(f"infinite_beam.{old}", None)  # imported before: import it afresh
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        mod = importlib.import_module(f"infinite_beam.{old}")
-    assert mod is importlib.import_module(f"infinite_beam.{new}")
-    assert any(issubclass(w.category, DeprecationWarning) and f"infinite_beam.{new}" in str(w.message)
-               for w in caught)
+def test_the_package_and_the_command_line_import_without_scipy_signal():
+    # the command line answers bad input within a second: importing it must not load the heavy parts
+    code = "import sys, infinite_beam.cli; print('scipy.signal' in sys.modules, 'scipy.stats' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["False", "False"]
 
 
 def test_readme_names_are_exported():

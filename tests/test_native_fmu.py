@@ -68,7 +68,8 @@ def test_model_description_declares_units_dependencies_and_fixed_parameters(nati
     assert not cs.needsExecutionTool and cs.providesDirectionalDerivative and cs.canSerializeFMUstate
     v = {x.name: x for x in md.modelVariables}
     assert v["F"].unit == "N" and v["w"].unit == "m" and v["E"].unit == "Pa" and v["k_phi"].unit == "N m/rad"
-    assert v["b"].variability == "fixed" and float(v["b"].start) == 0.0 and float(v["nu"].max) == 0.5
+    # FMI bounds are inclusive: nu < 0.5 is declared as the largest double below 0.5
+    assert v["b"].variability == "fixed" and float(v["b"].start) == 0.0 and float(v["nu"].max) == np.nextafter(0.5, 0)
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
     assert deps == {"F": ["v", "w"], "M": ["phi", "phi_dot"], "energy": ["phi", "phi_dot", "v", "w"]}
     md = read_model_description(str(native["fig5"]))

@@ -20,7 +20,8 @@
 #include "fmi2Functions.h"
 #include "ib_model.h"
 
-#define IB_STEP_RTOL 1e-6   /* dt = n h within this relative tolerance */
+#define IB_STEP_RTOL 1e-6   /* dt = n h within this relative tolerance ... */
+#define IB_STEP_ULPS 8      /* ... plus this many ulp of |t| + dt (fmu.parameters.internal_steps) */
 #define IB_TIME_TOL 0.25    /* the communication point may differ from the FMU's time by this * h */
 #define IB_STATE_VERSION 1u
 
@@ -621,10 +622,11 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean n
     }
     m = dt / IB_H;
     n_sub = (int64_t)llround(m);
-    if (n_sub < 1 || fabs(m - (double)n_sub) > IB_STEP_RTOL * m) {
+    if (n_sub < 1 || fabs(dt - (double)n_sub * IB_H) >
+                     IB_STEP_RTOL * dt + IB_STEP_ULPS * (nextafter(fabs(t) + dt, INFINITY) - (fabs(t) + dt))) {
         logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple "
-               "of the internal step h = %.17g s; received %.17g (ratio %.9g; relative tolerance %g)",
-               t, IB_H, dt, m, IB_STEP_RTOL);
+               "of the internal step h = %.17g s; received %.17g (ratio %.9g; tolerance %g relative + %d ulp of t + dt)",
+               t, IB_H, dt, m, IB_STEP_RTOL, IB_STEP_ULPS);
         return fmi2Discard;
     }
     t_port = port_time(&c->st);

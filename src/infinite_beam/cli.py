@@ -8,11 +8,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+import re
+import shutil
 import sys
+from pathlib import Path
 
 import numpy as np
 
 from .beam import Beam, uic60
+from . import cli_checks as chk
 from .checks import CAUSALITIES, MODELS
 from .exceptions import InfiniteBeamError, ParameterError
 from .fmu.parameters import PARAMETERS
@@ -177,13 +182,19 @@ def cmd_stiffness(a):
     return 0
 
 
-def _omega_grid(a):
-    n = int(round(a.omega_max / a.omega_step)) if a.omega_step > 0 else -1
-    if not (a.omega_max > 0 and a.omega_step > 0 and n >= 1):
+def _omega_count(a) -> float:
+    """The number of frequency steps of --omega-max / --omega-step (checked, not allocated)."""
+    ok = a.omega_step > 0 and a.omega_max >= a.omega_step and math.isfinite(a.omega_max) \
+        and math.isfinite(a.omega_step)
+    if not ok:
         raise InfiniteBeamError(
-            f"--omega-max and --omega-step [rad/s] must be > 0 with omega-max >= omega-step; "
+            f"--omega-max and --omega-step [rad/s] must be finite and > 0 with omega-max >= omega-step; "
             f"received {a.omega_max!r}, {a.omega_step!r}")
-    return a.omega_step * np.arange(n + 1)
+    return a.omega_max / a.omega_step
+
+
+def _omega_grid(a):
+    return a.omega_step * np.arange(int(round(_omega_count(a))) + 1)
 
 
 def cmd_end_stiffness(a):
@@ -262,8 +273,6 @@ def cmd_end_response(a):
     from .reference.loads import rectangular_pulse
 
     beam = _beam(a)
-    if a.force_impulse == 0 and a.moment_impulse == 0:
-        raise InfiniteBeamError("--force-impulse [N s] and --moment-impulse [N m s] are both 0: nothing moves")
     F = rectangular_pulse(a.force_impulse, a.duration) if a.force_impulse else None
     M = rectangular_pulse(a.moment_impulse, a.duration, unit="N m") if a.moment_impulse else None
     springs = (a.k, a.k_phi)
@@ -318,9 +327,9 @@ def _override(text):
 
 
 def cmd_vehicle_track(a):
-    from .vehicle_track_case import load_config, run_case, with_overrides, write_case
+    from .vehicle_track_case import run_case, write_case
 
-    cfg = with_overrides(load_config(a.config), dict(a.set or ()))
+    cfg = a.case  # checked by check_vehicle_track
     case, res = run_case(cfg, progress=not a.quiet)
     summary = write_case(cfg, case, res, a.out, plot=not a.no_plots)
     keys = ("P0", "F_max", "F_min", "F_rms", "P1", "P2", "P2_jenkins", "contact_lost")
@@ -331,9 +340,8 @@ def cmd_vehicle_track(a):
 
 def cmd_cosim(a):
     from .cosim.system import cosimulate
-    from .vehicle_track_case import load_config, with_overrides
 
-    cfg = with_overrides(load_config(a.config), dict(a.set or ()))
+    cfg = a.case  # checked by check_cosim
     res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling)
     print(f"contact force of wheel 1 against the monolithic solver ({a.coupling} coupling, "
           f"step {cfg['run']['dt']:g} s), largest |difference| / max |F|:")
@@ -344,9 +352,9 @@ def cmd_cosim(a):
 
 
 def cmd_sweep(a):
-    from .sweep import load_study, run_sweep, study_cases, write_results
+    from .sweep import run_sweep, study_cases, write_results
 
-    study = load_study(a.config)
+    study = a.study  # checked by check_sweep
     print(f"{len(study_cases(study))} cases on "
           + (f"the scheduler {a.scheduler}" if a.scheduler else f"a local cluster of {a.workers or 1} worker(s)"))
     rows = run_sweep(study, scheduler=a.scheduler, workers=a.workers)
@@ -375,8 +383,6 @@ def cmd_build_fmu(a):
     import warnings
 
     params = _fmu_params(a)
-    if a.end and a.native:
-        raise ParameterError("--end builds the pythonfmu end FMU; a native end FMU is not available yet")
     if a.native:
         from .fmu.native import build_native_fmu
 
@@ -393,7 +399,7 @@ def cmd_build_fmu(a):
         from .fmu.build import build_fmu
 
         kind = ("end" if a.causality == "admittance" else "end-impedance") if a.end else a.causality
-        path = build_fmu(kind, a.out)
+        path = build_fmu(a.component or kind, a.out)
     print(path)
     return 0
 
@@ -401,11 +407,12 @@ def cmd_build_fmu(a):
 def cmd_validate_fmu(a):
     from .fmu.validation import validate
 
-    problems, rows = validate(a.path)
+    problems, rows = validate(a.path)  # InputError (status 2) for a file that is not a readable FMU
     if rows:
         print(f"{'case':<52} {'error vs yardstick':>19} {'max |FMU - library| / peak':>27}")
         for r in rows:
-            print(f"{r['case']:<52} {r['error']:>19.3e} {r['library_difference']:>27.3e}")
+            lib = r.get("library_difference")
+            print(f"{r['case']:<52} {r['error']:>19.3e} " + (f"{lib:>27.3e}" if lib is not None else f"{'n/a':>27}"))
     for p in problems:
         print(f"problem: {p}")
     print(f"{len(problems)} problem(s)")
@@ -413,66 +420,12 @@ def cmd_validate_fmu(a):
 
 
 def cmd_demo(a):
-    from pathlib import Path
+    from .fmu.demo import run_demo
 
-    from .fmu.build import build_fmu
-    from .fmu.validation import validate
-
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    n_problems = 0
-    results = {}
-    from .fmu.native import build_native_fmu, compile_c_host, run_in_c_host
-
-    fig5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
-    builds = [(f"pythonfmu {c}", c, lambda c=c: build_fmu(c)) for c in ("admittance", "impedance")]
-    builds += [(f"native {name}", name, lambda c=c, prm=prm, name=name: build_native_fmu(
-        c, out / f"{name}.fmu", params=prm)) for name, c, prm in (
-        ("InfiniteBeamNativeFig5", "admittance", fig5), ("InfiniteBeamNativeFig6", "admittance", {**fig5, "model": 2}),
-        ("InfiniteBeamImpedanceNative", "impedance", {"b": 0.0, "k": 5e8}))]
-    for label, key, build in builds:
-        print(f"building the {label} FMU")
-        path = build()
+    n_problems, written = run_demo(a.out)  # a.out: checked (and created) by check_demo
+    print(f"written to {a.out}:")
+    for path in written:
         print(f"  {path}")
-        problems, rows = validate(path)
-        results[key] = rows
-        for r in rows:
-            print(f"  {r['case']}: error against the exact yardstick {r['error']:.3e}, "
-                  f"FMU vs library {r['library_difference']:.1e}")
-        for p in problems:
-            print(f"  problem: {p}")
-        n_problems += len(problems)
-    print("running the native Fig. 5 FMU in a C host process without Python (fmu/native/fmu_host.c)")
-    host = compile_c_host(out / "fmu_host")
-    from .reference.loads import rectangular_pulse
-    from .reference.yardstick import exact_response, relative_l2_error
-
-    rows = run_in_c_host(host, out / "InfiniteBeamNativeFig5.fmu", dt=1e-7, n_steps=45000)
-    ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=4.5e-3, dt=1e-7)
-    err = relative_l2_error(np.concatenate([[0.0], rows[:, 1]])[:ref.w.size], ref.w)
-    print(f"  Fig. 5 in the C host: error against the exact yardstick {err:.3e}")
-    if err > 1e-3:
-        print("  problem: C host result above 1e-3")
-        n_problems += 1
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:  # pragma: no cover
-        print("matplotlib not installed (pip install 'infinite-beam[plot]'): no plot")
-    else:
-        fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
-        for ax, r in zip(axs, results["admittance"]):
-            ax.plot(r["t"] * 1e3, r["w_exact"] * 1e6, "k-", lw=2.2, label="exact (yardstick)")
-            ax.plot(r["t"] * 1e3, r["w"] * 1e6, "--", label=f"FMU through fmpy: {r['error']:.1e}")
-            ax.set_xlabel("time t [ms]")
-            ax.set_ylabel("w(0, t) [10⁻⁶ m]")
-            ax.set_title(f"InfiniteBeam.fmu, {r['case']}")
-        from .reproduction.plots import finish
-
-        finish(fig, axs, out / "demo_fmu.png")
-        print(f"plot: {out / 'demo_fmu.png'}")
     print(f"{n_problems} problem(s)")
     return n_problems
 
@@ -484,9 +437,202 @@ def cmd_paper(a):
     return 0
 
 
+# ---- what each command checks before it works (the primitives: cli_checks) -------------------------------
+
+def _mem(a, n_bytes, what, hint):
+    chk.check_memory(chk.BYTES["fixed"] + n_bytes, a.max_memory, what=what, hint=hint)
+
+
+def check_stiffness(a):
+    _beam(a)
+    n = _omega_count(a) + 1
+    _mem(a, n * chk.BYTES["frequency"], f"{n:.3g} frequencies", "use a larger --omega-step or a smaller --omega-max")
+    chk.check_output_file(a.out, force=a.force)
+
+
+def _check_fit_flags(a):
+    from .rational.search import check_fit_options
+
+    check_fit_options(tol=a.tol, max_order=a.max_order, horizon=a.horizon, order=a.order)
+
+
+def check_fit(a):
+    _beam(a)
+    _check_fit_flags(a)
+    if a.h is not None:
+        chk.check_flag("--h", a.h, "s", low=0.0, low_open=True)
+
+
+def _check_pulse(a, impulses):
+    for flag in impulses:
+        chk.check_flag(flag, getattr(a, flag.lstrip("-").replace("-", "_")), "N s" if "moment" not in flag else "N m s")
+    chk.check_flag("--duration", a.duration, "s", low=0.0, low_open=True)
+
+
+def _check_series(a, n, *, exact, what="the run"):
+    per_step = (chk.BYTES["exact_step"] * max(1.0, a.dt / chk.BYTES["exact_dt_ref"]) if exact
+                else chk.BYTES["step"])
+    _mem(a, n * per_step, f"{what} ({n:.3g} time steps)", "use a larger --dt or a smaller --t-end")
+
+
+def check_response(a):
+    from .fractional import check_history_tol
+
+    _beam(a)
+    _check_fit_flags(a)
+    check_history_tol(a.history_tol)
+    n = chk.check_time_grid(a.dt, a.t_end)
+    _check_pulse(a, ("--impulse",))
+    _check_series(a, n, exact=a.exact)
+    chk.check_output_file(a.out, force=a.force)
+
+
+def check_end_response(a):
+    _beam(a)
+    n = chk.check_time_grid(a.dt, a.t_end)
+    _check_pulse(a, ("--force-impulse", "--moment-impulse"))
+    if a.force_impulse == 0 and a.moment_impulse == 0:
+        raise InfiniteBeamError("--force-impulse [N s] and --moment-impulse [N m s] are both 0: nothing moves")
+    _check_series(a, n, exact=a.exact)
+    chk.check_output_file(a.out, force=a.force)
+
+
+def _check_section(a, n_steps, *, even=False):
+    """--length, --element-size: at least two elements (an even number where the centre must be a node);
+    a rounded element size is reported on stderr."""
+    L = chk.check_flag("--length", a.length, "m", low=0.0, low_open=True)
+    dx = chk.check_flag("element size --element-size (at most half of --length)", a.element_size, "m", low=0.0,
+                        low_open=True, high=L / 2)
+    n_el = L / dx
+    _mem(a, min(n_el, 1e18) * 2 * chk.BYTES["dof"] + n_steps * chk.BYTES["step"],
+         f"a section of {n_el:.3g} elements over {n_steps:.3g} steps",
+         "use a larger --element-size, a shorter --length or fewer steps")
+    n_el = max(int(round(n_el)), 2)
+    if even and n_el % 2:
+        raise InfiniteBeamError(f"--length / --element-size [-] must give an even number of elements (the load "
+                                f"acts at the centre node); received {L:g} m / {dx:g} m = {L / dx:.4g}")
+    if abs(L / n_el - dx) > 1e-6 * dx:
+        print(f"note: --element-size rounded to {L / n_el:.6g} m ({n_el} elements over {L:g} m)", file=sys.stderr)
+
+
+def check_track_response(a):
+    _beam(a)
+    n = chk.check_time_grid(a.dt, a.t_end)
+    _check_pulse(a, ("--impulse",))
+    chk.check_flag("--spring", a.spring, "N/m", low=0.0)
+    _check_section(a, n, even=True)
+    chk.check_output_file(a.out, force=a.force)
+
+
+def check_moving_load(a):
+    _beam(a)
+    n = chk.check_time_grid(a.dt, a.t_end)
+    chk.check_flag("--load", a.load, "N")
+    v = chk.check_flag("--speed", a.speed, "m/s", low=0.0)
+    chk.check_flag("--ramp", a.ramp, "s", low=0.0)
+    _check_section(a, n)
+    half = a.length / 2
+    x0 = -v * a.t_end / 2 if a.x0 is None else chk.check_flag("--x0", a.x0, "m", low=-half, high=half)
+    x1 = x0 + v * a.t_end
+    if x1 > half * (1 + 1e-12):
+        raise InfiniteBeamError(f"the load leaves the section: it runs from x0 = {x0:g} m to x0 + speed t_end = "
+                                f"{x1:g} m, and the section is -L/2 <= x <= L/2 = [{-half:g}, {half:g}] m; "
+                                "shorten --t-end, lower --speed or lengthen --length")
+    chk.check_output_file(a.out, force=a.force)
+
+
+def _case(a):
+    from .vehicle_track_case import case_geometry, load_config, with_overrides
+
+    cfg = with_overrides(load_config(a.config), dict(a.set or ()))
+    g = case_geometry(cfg)
+    _mem(a, 2 * g["n_elements"] * chk.BYTES["dof"] + g["n_steps"] * chk.BYTES["step"] * 4,
+         f"the case ({g['n_elements']} elements, {g['n_steps']} steps)",
+         "use a larger [run] dt or [section] element_size")
+    return cfg
+
+
+def _check_plots(a):
+    if not a.no_plots:
+        chk.require_extra("matplotlib", "plot", "the figures (or pass --no-plots)")
+
+
+def check_vehicle_track(a):
+    a.case = _case(a)
+    _check_plots(a)
+    chk.check_output_folder(a.out, force=a.force)
+
+
+def check_cosim(a):
+    from .cosim.system import check_masters
+
+    a.masters = ",".join(check_masters(m.strip() for m in a.masters.split(",")))
+    a.case = _case(a)
+    chk.check_output_folder(a.out, force=a.force)
+
+
+def check_sweep(a):
+    from .sweep import check_cases, load_study
+
+    chk.require_extra("distributed", "dask", "a study")
+    _check_plots(a)
+    chk.check_workers(a.workers)
+    a.study = load_study(a.config)
+    n = check_cases(a.study)
+    _mem(a, 0, f"{n} cases", "")  # the cases run one per worker; their sizes are checked in check_cases
+    chk.check_scheduler(a.scheduler)
+    chk.check_output_folder(a.out, force=a.force)
+
+
+def check_build_fmu(a):
+    if a.end and a.native:
+        raise InfiniteBeamError("--end builds the pythonfmu end FMU; a native end FMU is not available yet")
+    if a.component is not None and (a.native or a.end):
+        raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without --native or --end")
+    if a.native:
+        from .fmu.port import PortModel
+
+        port = PortModel(a.causality)  # the parameter values first: the FMU's own checks
+        for name, value in _fmu_params(a).items():
+            port.set_parameter(name, value)
+        port.validated()
+        if shutil.which("cc") is None:
+            raise InfiniteBeamError("--native needs a C compiler on the PATH (cc); install gcc or clang")
+    else:
+        chk.require_extra("pythonfmu", "fmu", "building the pythonfmu FMU")
+    if a.out is not None and not Path(a.out).is_dir():
+        chk.check_output_file(a.out, force=a.force)
+
+
+def check_validate_fmu(a):
+    chk.require_extra("fmpy", "fmu", "validating an FMU")
+
+
+def check_demo(a):
+    chk.require_extra(("pythonfmu", "fmpy"), "fmu", "the demo")
+    if shutil.which("cc") is None:
+        raise InfiniteBeamError("the demo builds native FMUs and a C host: it needs a C compiler (cc)")
+    a.out = chk.check_output_folder(a.out if a.out is not None else chk.fresh_folder("demo_out"), force=a.force)
+
+
+def check_paper(a):
+    _check_plots(a)
+    chk.check_output_folder(a.out, force=a.force)
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument error is one line on stderr (the flag, what it takes, what it got) and status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _sub(sub, name, help, epilog=None):
-    return sub.add_parser(name, allow_abbrev=False, help=help, epilog=epilog,
-                          formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser(name, allow_abbrev=False, help=help, epilog=epilog,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--max-memory", type=float, default=chk.DEFAULT_MAX_MEMORY_GIB, metavar="GIB",
+                   help="refuse a run estimated to need more memory than this [GiB] (default %(default)g)")
+    return p
 
 
 def _add_stiffness(sub):
@@ -496,7 +642,8 @@ def _add_stiffness(sub):
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
     s.add_argument("--out", help="CSV file (default: stdout)")
-    s.set_defaults(execute=cmd_stiffness)
+    s.add_argument("--force", action="store_true", help="overwrite existing output")
+    s.set_defaults(execute=cmd_stiffness, check=check_stiffness)
 
 
 def _floats(p, rows):
@@ -519,7 +666,8 @@ def _add_end_stiffness(sub):
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
     s.add_argument("--out", help="CSV file (default: stdout)")
-    s.set_defaults(execute=cmd_end_stiffness)
+    s.add_argument("--force", action="store_true", help="overwrite existing output")
+    s.set_defaults(execute=cmd_end_stiffness, check=check_stiffness)
 
 
 def _add_end_response(sub):
@@ -535,7 +683,8 @@ def _add_end_response(sub):
     r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
     r.add_argument("--order", type=_order, default="auto", help="rational degree M or auto (default auto)")
     r.add_argument("--out", help="CSV file (default: stdout)")
-    r.set_defaults(execute=cmd_end_response)
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    r.set_defaults(execute=cmd_end_response, check=check_end_response)
 
 
 def _add_track_response(sub):
@@ -554,7 +703,8 @@ def _add_track_response(sub):
     r.add_argument("--ends", choices=("absorbing", "free", "clamped", "dashpot"), default="absorbing",
                    help="end conditions (default absorbing: the semi-infinite beam beyond, as a super-element)")
     r.add_argument("--out", help="CSV file (default: stdout)")
-    r.set_defaults(execute=cmd_track_response)
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    r.set_defaults(execute=cmd_track_response, check=check_track_response)
 
 
 def _add_moving_load(sub):
@@ -570,7 +720,8 @@ def _add_moving_load(sub):
     r.add_argument("--x0", type=float, default=None,
                    help="start position [m] on the section -L/2 <= x <= L/2 (default -speed t_end / 2)")
     r.add_argument("--out", help="CSV file (default: stdout)")
-    r.set_defaults(execute=cmd_moving_load)
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    r.set_defaults(execute=cmd_moving_load, check=check_moving_load)
 
 
 def _case_args(r):
@@ -585,9 +736,10 @@ def _add_vehicle_track(sub):
                                     "irregularity: CSV, summary and figures", EPILOG_VEHICLE)
     _case_args(r)
     r.add_argument("--out", required=True, help="output folder")
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
     r.add_argument("--no-plots", action="store_true", help="CSV and JSON only")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
-    r.set_defaults(execute=cmd_vehicle_track)
+    r.set_defaults(execute=cmd_vehicle_track, check=check_vehicle_track)
 
 
 def _add_cosim(sub):
@@ -600,7 +752,8 @@ def _add_cosim(sub):
                                                               "explicit-ends"),
                    help="implicit: lag-compensated predictors (default); explicit: plain port variables")
     r.add_argument("--out", required=True, help="output folder (FMUs, vehicle_track.ssp, osp/, cosim.csv, cosim.png)")
-    r.set_defaults(execute=cmd_cosim)
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    r.set_defaults(execute=cmd_cosim, check=check_cosim)
 
 
 def _add_sweep(sub):
@@ -609,8 +762,9 @@ def _add_sweep(sub):
     r.add_argument("--scheduler", default=None, help="address of a running dask scheduler (default: a local cluster)")
     r.add_argument("--workers", type=int, default=None, help="worker processes of the local cluster (default 1)")
     r.add_argument("--out", required=True, help="output folder")
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
     r.add_argument("--no-plots", action="store_true", help="CSV only")
-    r.set_defaults(execute=cmd_sweep)
+    r.set_defaults(execute=cmd_sweep, check=check_sweep)
 
 
 def _add_fit(sub):
@@ -625,7 +779,7 @@ def _add_fit(sub):
                    help="time step the fit is made for [s] (its grid ends at pi/h; as a boundary with this step, "
                         "or an FMU with parameter h, makes it)")
     f.add_argument("--json", action="store_true", help="print JSON (keys P, Q, S0, S1, poles, fit_error)")
-    f.set_defaults(execute=cmd_fit)
+    f.set_defaults(execute=cmd_fit, check=check_fit)
 
 
 def _add_response(sub):
@@ -649,7 +803,8 @@ def _add_response(sub):
     r.add_argument("--realization", choices=REALIZATIONS, default="state-space",
                    help="realisation of the rational part (default %(default)s)")
     r.add_argument("--out", help="CSV file (default: stdout)")
-    r.set_defaults(execute=cmd_response)
+    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    r.set_defaults(execute=cmd_response, check=check_response)
 
 
 def _add_build_fmu(sub):
@@ -661,10 +816,15 @@ def _add_build_fmu(sub):
     bf.add_argument("--causality", choices=CAUSALITIES, default="admittance")
     bf.add_argument("--native", action="store_true",
                     help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")
+    bf.add_argument("--component", choices=("wheel", "vehicle", "track"), default=None,
+                    help="a pythonfmu co-simulation component instead of the rail: the wheel on a contact spring "
+                         "(docs/fmu.md), the vehicle or the track of the vehicle-track co-simulation "
+                         "(docs/cosimulation.md)")
     bf.add_argument("--end", action="store_true",
                     help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
                          "docs/end.md) instead of the point port")
-    bf.add_argument("--out", help="FMU file or folder (default fmu/dist/<model identifier>.fmu)")
+    bf.add_argument("--out", help="FMU file or existing folder (default fmu/dist/<model identifier>.fmu)")
+    bf.add_argument("--force", action="store_true", help="overwrite existing output")
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)
@@ -676,25 +836,28 @@ def _add_build_fmu(sub):
     g.add_argument("--order", type=_order, default=None, help="rational degree M or auto (default auto)")
     g.add_argument("--scheme", choices=("bdf2", "gl"), default=None,
                    help="Euler-Bernoulli convolution quadrature (default bdf2)")
-    bf.set_defaults(execute=cmd_build_fmu)
+    bf.set_defaults(execute=cmd_build_fmu, check=check_build_fmu)
 
 
 def _add_tools(sub):
-    vf = _sub(sub, "validate-fmu", "fmpy validation + Figs. 5/6 through the FMU; exit status = number of problems",
+    vf = _sub(sub, "validate-fmu", "fmpy validation + Figs. 5/6 through the FMU; exit status = number of problems "
+                                    "(2 also for a file that is not a readable FMU)",
               "example:\n  infinite-beam validate-fmu fmu/dist/InfiniteBeam.fmu")
     vf.add_argument("path", help="the FMU")
-    vf.set_defaults(execute=cmd_validate_fmu)
+    vf.set_defaults(execute=cmd_validate_fmu, check=check_validate_fmu)
     dm = _sub(sub, "demo", "build both FMUs, validate them, plot FMU output against the yardstick")
-    dm.add_argument("--out", default="demo_out", help="folder for the plot (default %(default)s)")
-    dm.set_defaults(execute=cmd_demo)
+    dm.add_argument("--out", default=None, help="folder for the FMUs, the C host and the plot (default: demo_out, or demo_out-2, -3, ... if that holds files)")
+    dm.add_argument("--force", action="store_true", help="overwrite existing output")
+    dm.set_defaults(execute=cmd_demo, check=check_demo)
     q = _sub(sub, "paper", "reproduce Table 1 and Figs. 3-6 of the paper, with errors")
     q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
+    q.add_argument("--force", action="store_true", help="overwrite existing output")
     q.add_argument("--no-plots", action="store_true", help="CSV files only")
-    q.set_defaults(execute=cmd_paper)
+    q.set_defaults(execute=cmd_paper, check=check_paper)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="infinite-beam", allow_abbrev=False,
         description="Infinite Timoshenko / Euler-Bernoulli beams on a Winkler bed as absorbing "
                     "time-domain boundaries (Ruge & Birk 2007). SI units, omega in rad/s.")
@@ -705,10 +868,27 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+#: a negative number as a flag's value (argparse alone takes "-5e8" for an option)
+_NEGATIVE = re.compile(r"^-((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|inf|infinity|nan)$", re.IGNORECASE)
+
+
+def _join_negative_values(argv):
+    """["--spring", "-5e8"] -> ["--spring=-5e8"], so that a negative value reaches its check."""
+    out = []
+    for tok in argv:
+        if out and _NEGATIVE.match(tok) and out[-1].startswith("--") and "=" not in out[-1]:
+            out[-1] = f"{out[-1]}={tok}"
+        else:
+            out.append(tok)
+    return out
+
+
 def main(argv=None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:
+        if getattr(args, "check", None) is not None:
+            args.check(args)  # every input, before any work
         return int(args.execute(args) or 0)
     except InfiniteBeamError as exc:
         print(f"infinite-beam {args.command}: error: {exc}", file=sys.stderr)

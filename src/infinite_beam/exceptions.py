@@ -33,16 +33,3 @@ class InputError(InfiniteBeamError, ValueError):
 class FitError(InfiniteBeamError, ArithmeticError):
     """A rational fit or its realisation cannot be built."""
 
-
-
-def __getattr__(name):
-    # the checks moved to ``checks`` (0.1.0 development); the old import still works, with a warning
-    if name in ("check_real", "check_finite_array"):
-        import warnings
-
-        from . import checks
-
-        warnings.warn(f"infinite_beam.exceptions.{name} is deprecated: use infinite_beam.checks.{name}",
-                      DeprecationWarning, stacklevel=2)
-        return getattr(checks, name)
-    raise AttributeError(name)

@@ -46,7 +46,7 @@ from scipy.special import gamma
 from .checks import check_real
 from .exceptions import InputError, ParameterError
 
-__all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "FractionalDerivative"]
+__all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "check_history_tol", "FractionalDerivative"]
 
 SCHEMES = ("bdf2", "gl")
 HISTORIES = ("full", "fast")
@@ -121,6 +121,11 @@ def soe_weights(nu: float, scheme: str = "bdf2", tol: float = 1e-8, n0: int = N_
     return amp[keep], rate[keep]
 
 
+def check_history_tol(tol) -> float:
+    """The relative tolerance of the fast history, in (0, 1e-2] (ParameterError naming it)."""
+    return check_real("history tolerance history_tol", tol, "-", low=0.0, high=1e-2, low_open=True)
+
+
 class FractionalDerivative:
     """Streaming D^nu of a sampled signal w_0 = 0, w_1, w_2, ... (step h).
 
@@ -161,7 +166,7 @@ class FractionalDerivative:
         if history not in HISTORIES:
             raise ParameterError(f"history must be one of {HISTORIES}; received {history!r}")
         self.history = history
-        self.tol = check_real("history tolerance history_tol", tol, "-", low=0.0, high=1e-2, low_open=True)
+        self.tol = check_history_tol(tol)
         if correction is True or correction == "linear":
             correction = 1.0
         if correction is False:

@@ -32,7 +32,10 @@ from .checks import check_real
 from .reflection import periodic_end_stiffness
 from .stiffness import dynamic_stiffness
 
-__all__ = ["track_receptance", "equivalent_track", "jenkins_p2", "impact_forces"]
+__all__ = ["track_receptance", "equivalent_track", "jenkins_p2", "low_passed", "impact_forces", "P2_CUTOFF"]
+
+#: the low-pass cutoff of the P2 force [Hz] (module docstring)
+P2_CUTOFF = 100.0
 
 
 def track_receptance(rail, omega, supports=None, model: str = "timoshenko") -> np.ndarray:
@@ -67,14 +70,20 @@ def jenkins_p2(P0: float, angle: float, speed: float, M_u: float, K_t: float, C_
         * np.sqrt(K_t * M_u)
 
 
+def low_passed(t, F, cutoff: float = P2_CUTOFF) -> np.ndarray:
+    """F(t) low-pass filtered at ``cutoff`` [Hz] (4th-order Butterworth, zero phase): the signal P2 is
+    the maximum of."""
+    t, F = np.asarray(t, dtype=float), np.asarray(F, dtype=float)
+    sos = scipy.signal.butter(4, cutoff, fs=1.0 / (t[1] - t[0]), output="sos")
+    return scipy.signal.sosfiltfilt(sos, F)
+
+
 def impact_forces(t, F, t_joint: float, *, p1_window: float = 1e-3, p2_window: float = 15e-3,
-                  cutoff: float = 100.0) -> dict:
+                  cutoff: float = P2_CUTOFF) -> dict:
     """{"P1", "P2"} [N] of the contact force F(t) for the wheel reaching the joint at t_joint [s]
     (module docstring), and their times after the joint "t_P1", "t_P2" [s]."""
     t, F = np.asarray(t, dtype=float), np.asarray(F, dtype=float)
-    dt = t[1] - t[0]
-    sos = scipy.signal.butter(4, cutoff, fs=1.0 / dt, output="sos")
-    low = scipy.signal.sosfiltfilt(sos, F)
+    low = low_passed(t, F, cutoff)
     one = (t >= t_joint) & (t <= t_joint + p1_window)
     two = (t >= t_joint) & (t <= t_joint + p2_window)
     if not one.any() or not two.any():

@@ -35,7 +35,7 @@ from .rational.matrix_fit import fit_end_stiffness
 from .track import TrackSection
 from . import vehicle_track_case as vtc
 
-__all__ = ["load_study", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
+__all__ = ["load_study", "check_cases", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
 
 KINDS = ("moving-load", "vehicle-track")
 #: the parameters a case may vary, with their units
@@ -72,6 +72,53 @@ def load_study(path) -> dict:
         if name not in CASE_PARAMETERS:
             raise ParameterError(f"unknown case parameter {name!r}; one of {tuple(CASE_PARAMETERS)}")
     return study
+
+
+def _check_values(study: dict) -> None:
+    """The [grid] lists and the [sample] n, seed and ranges are of the right form."""
+    text_ok = ("kind", "model")
+    for name, values in study.get("grid", {}).items():
+        if not isinstance(values, list) or not values:
+            raise ParameterError(f"[grid] {name} must be a non-empty list of values; received {values!r}")
+        for v in values:
+            number = isinstance(v, (int, float)) and not isinstance(v, bool)
+            if not (number or (isinstance(v, str) and name.rsplit(".", 1)[-1] in text_ok)):
+                raise ParameterError(f"[grid] {name}: every value must be a number; received {v!r}")
+    if "sample" in study:
+        sample = study["sample"]
+        n, seed = sample.get("n"), sample.get("seed", 0)
+        for key, val in (("n", n), ("seed", seed)):
+            if isinstance(val, bool) or not isinstance(val, int) or val < (1 if key == "n" else 0):
+                raise ParameterError(f"[sample] {key} [-] must be an integer >= {1 if key == 'n' else 0}; "
+                                     f"received {val!r}")
+        for name, rng in sample.items():
+            if name in ("n", "seed"):
+                continue
+            ok = isinstance(rng, list) and len(rng) == 2 and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) for x in rng)
+            if not ok or rng[0] > rng[1]:
+                raise ParameterError(f"[sample] {name} must be [low, high] with finite low <= high; received {rng!r}")
+
+
+def check_cases(study: dict) -> int:
+    """Check every case of a loaded study without running it (values, units, sizes);
+    returns the number of cases."""
+    _check_values(study)
+    cases = study_cases(study)
+    for case in cases:
+        if _kind(study) == "vehicle-track":
+            vtc.case_geometry(vtc.with_overrides(study["_base"], case))
+            continue
+        run = {**_RUN_DEFAULTS, **study.get("run", {})}
+        for name, value in case.items():
+            check_real(name, value, CASE_PARAMETERS[name], low=None if name == "load" else 0.0)
+        for key in ("element_size", "dt", "load"):
+            check_real(f"[run] {key}", run[key], {"load": "N"}.get(key, "m" if key == "element_size" else "s"),
+                       low=None if key == "load" else 0.0, low_open=key != "load")
+        for key in ("ramp", "settle", "margin"):
+            check_real(f"[run] {key}", run[key], "m" if key == "margin" else "s", low=0.0)
+        fit_key(study, case)  # the beam's own checks
+    return len(cases)
 
 
 def study_cases(study: dict) -> list:
@@ -183,41 +230,44 @@ def write_results(rows: list, out_dir, *, plot: bool = True) -> Path:
         writer.writerow(names)
         for row in rows:
             writer.writerow([repr(float(row[n])) for n in names])
-    if plot and rows and any(k.endswith("P1") for k in names):
-        _plot_vehicle_track(rows, names, out / "summary.png")
-    elif plot and rows and "speed" in names:
-        import matplotlib
+    if plot and rows and (any(k.endswith("P1") for k in names) or "speed" in names):
+        from .plotting import finish
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from .reproduction.plots import finish
-
-        fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
-        groups = sorted({tuple((k, r[k]) for k in names if k in CASE_PARAMETERS and k != "speed") for r in rows})
-        for g in groups:
-            sel = sorted((r for r in rows if all(r[k] == v for k, v in g)), key=lambda r: r["speed"])
-            label = ", ".join(f"{k} = {v:g}" for k, v in g) or "all"
-            axs[0].plot([r["speed"] for r in sel], [r["w_steady"] * 1e3 for r in sel], "o-", label=label)
-            axs[1].semilogy([r["speed"] for r in sel], [r["error"] for r in sel], "o-", label=label)
-        axs[0].set_ylabel("steady deflection under the load [mm]")
-        axs[1].set_ylabel("FE section vs steady state [-]")
-        for ax in axs:
-            ax.set_xlabel("speed v [m/s]")
-        fig.suptitle("Moving-load study")
-        finish(fig, axs, out / "summary.png")
+        build = vehicle_track_figure if any(k.endswith("P1") for k in names) else moving_load_figure
+        finish(*build(rows, names), out / "summary.png")
     return out / "results.csv"
 
 
-def _plot_vehicle_track(rows, names, path):
-    """P1, P2 (and Jenkins' P2) or the peak force against the first varied parameter (speed if varied)."""
+def _plt():
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .reproduction.plots import finish
+    return plt
 
+
+def moving_load_figure(rows, names):
+    """Steady deflection and the section's error against speed, one line per other parameter set."""
+    plt = _plt()
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2))
+    groups = sorted({tuple((k, r[k]) for k in names if k in CASE_PARAMETERS and k != "speed") for r in rows})
+    for g in groups:
+        sel = sorted((r for r in rows if all(r[k] == v for k, v in g)), key=lambda r: r["speed"])
+        label = ", ".join(f"{k} = {v:g} {CASE_PARAMETERS[k]}" for k, v in g) or "all"
+        axs[0].plot([r["speed"] for r in sel], [r["w_steady"] * 1e3 for r in sel], "o-", label=label)
+        axs[1].semilogy([r["speed"] for r in sel], [r["error"] for r in sel], "o-", label=label)
+    axs[0].set_ylabel("steady deflection under the load [mm]")
+    axs[1].set_ylabel("FE section vs steady state, max |w - w_steady| / w_steady [-]")
+    for ax in axs:
+        ax.set_xlabel("speed v [m/s]")
+    fig.suptitle("Moving-load study")
+    return fig, list(axs)
+
+
+def vehicle_track_figure(rows, names):
+    """P1, P2 (and Jenkins' P2) or the peak force against the first varied parameter (speed if varied)."""
+    plt = _plt()
     params = [n for n in names if "." in n]
     xname = "vehicle.speed" if "vehicle.speed" in params else params[0]
     rest = [n for n in params if n != xname]
@@ -227,14 +277,15 @@ def _plot_vehicle_track(rows, names, path):
     groups = sorted({tuple((k, r[k]) for k in rest) for r in rows})
     for g in groups:
         sel = sorted((r for r in rows if all(r[k] == v for k, v in g)), key=lambda r: r[xname])
-        label = ", ".join(f"{k} = {v:g}" for k, v in g) or "all"
+        label = ", ".join(f"{k} = {v:g} {vtc.UNITS.get(k, '')}".rstrip() for k, v in g) or "all"
         for ax, key in zip(axs, panels):
             line, = ax.plot([r[xname] for r in sel], [r[key] / 1e3 for r in sel], "o-", label=label)
             if key == "P2":
                 ax.plot([r[xname] for r in sel], [r["P2_jenkins"] / 1e3 for r in sel], "--", color=line.get_color(),
                         label=f"Jenkins, {label}")
     for ax, key in zip(axs, panels):
-        ax.set_xlabel(xname)
-        ax.set_ylabel(f"{key} [kN]")
+        ax.set_xlabel(f"{xname} [{vtc.UNITS.get(xname, '-')}]")
+        ax.set_ylabel(f"{'peak force F_max' if key == 'F_max' else 'RMS of F - P0' if key == 'F_rms' else key} "
+                      "of the leading wheel [kN]")
     fig.suptitle("Vehicle-track study (leading wheel)")
-    finish(fig, axs, path)
+    return fig, list(axs)

@@ -40,8 +40,8 @@ from .vehicle import Bogie, Wheel
 from .vehicle_track import simulate
 from .wheel_rail import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
 
-__all__ = ["DEFAULTS", "load_config", "with_overrides", "build_case", "run_case", "case_metrics", "write_case",
-           "end_fit_key", "METRICS"]
+__all__ = ["DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics", "write_case",
+           "end_fit_key", "METRICS", "UNITS", "case_geometry"]
 
 DEFAULTS = {
     "rail": {"model": "timoshenko"},
@@ -59,6 +59,20 @@ _KEYS = {
                      "shortest", "longest", "at"},
     "section": {"element_size", "margin"},
     "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots"},
+}
+#: the unit of every numeric TABLE.KEY of a case (SI)
+UNITS = {
+    "rail.E": "Pa", "rail.nu": "-", "rail.I": "m^4", "rail.A": "m^2", "rail.rhoA": "kg/m", "rail.kappa": "-",
+    "support.spacing": "m", "support.k_p": "N/m", "support.c_p": "N s/m", "support.m_s": "kg", "support.k_b": "N/m",
+    "support.c_b": "N s/m", "support.b": "N/m^2", "support.c": "N s/m^2",
+    "vehicle.speed": "m/s", "vehicle.m_w": "kg", "vehicle.M_b": "kg", "vehicle.J_b": "kg m^2",
+    "vehicle.half_wheelbase": "m", "vehicle.k_1": "N/m", "vehicle.c_1": "N s/m", "vehicle.W_c": "N",
+    "vehicle.k_H": "N/m^1.5", "vehicle.m": "kg", "vehicle.W": "N",
+    "irregularity.angle": "rad", "irregularity.ramp_length": "m", "irregularity.depth": "m",
+    "irregularity.length": "m", "irregularity.radius": "m", "irregularity.seed": "-", "irregularity.A_v": "m^2 rad/m",
+    "irregularity.Omega_c": "rad/m", "irregularity.shortest": "m", "irregularity.longest": "m",
+    "irregularity.at": "m", "section.element_size": "m", "section.margin": "m", "run.dt": "s", "run.ramp": "s",
+    "run.settle": "s", "run.after": "s", "run.t_end": "s", "run.snapshots": "-",
 }
 IRREGULARITIES = ("none", "dipped-joint", "cosine-dip", "wheel-flat", "roughness")
 #: the result columns of a case
@@ -135,18 +149,30 @@ def end_fit_key(cfg: dict) -> tuple:
     return rail, check_model(cfg["rail"]["model"]), check_real("dt", cfg["run"]["dt"], "s", low=0.0, low_open=True)
 
 
-def build_case(cfg: dict, end_fit=None) -> dict:
-    """Section, vehicle and the arguments of ``simulate`` for a checked configuration."""
-    rail, supports = _rail_support(cfg)
+def case_geometry(cfg: dict) -> dict:
+    """Where and how long a checked configuration runs, without building anything: the
+    vehicle, start x0 [m], irregularity position [m], t_end [s], section length [m], the
+    number of steps and of rail elements. Every value of [vehicle] speed, [section] and
+    [run] is checked here (finite, in range, at least one step and two elements)."""
+    _, supports = _rail_support(cfg)  # the rail's and the support's own checks
     vehicle = _vehicle(cfg)
     run, irr = cfg["run"], cfg["irregularity"]
-    v = check_real("speed", cfg["vehicle"]["speed"], "m/s", low=0.0, low_open=True)
+    v = check_real("[vehicle] speed", cfg["vehicle"]["speed"], "m/s", low=0.0, low_open=True)
+    h = check_real("[run] dt", run["dt"], "s", low=0.0, low_open=True)
+    for key in ("ramp", "settle", "after"):
+        check_real(f"[run] {key}", run[key], "s", low=0.0)
+    n_snap = run["snapshots"]
+    if isinstance(n_snap, bool) or not isinstance(n_snap, (int, float)) or not float(n_snap).is_integer() \
+            or not 0 <= n_snap <= 1000:
+        raise ParameterError(f"[run] snapshots [-] must be an integer in [0, 1000]; received {n_snap!r}")
+    n_snap = int(n_snap)
+    dx = check_real("[section] element_size", cfg["section"]["element_size"], "m", low=0.0, low_open=True)
     offsets = np.asarray(vehicle.system().offsets)
-    margin = check_real("margin", cfg["section"]["margin"], "m", low=0.0)
+    margin = check_real("[section] margin", cfg["section"]["margin"], "m", low=0.0)
     x0 = margin - offsets.min()  # the trailing wheel starts at the margin
     lead0 = x0 + offsets.max()
     kind = irr["kind"]
-    x_irr, t_end = None, check_real("t_end", run["t_end"], "s", low=0.0, low_open=True)
+    x_irr, t_end = None, check_real("[run] t_end", run["t_end"], "s", low=0.0, low_open=True)
     if kind in ("dipped-joint", "cosine-dip", "wheel-flat"):
         x_irr = irr.get("at")
         if x_irr is None:
@@ -155,19 +181,33 @@ def build_case(cfg: dict, end_fit=None) -> dict:
                 a = supports.spacing
                 x_irr = supports.offset + a * (np.ceil((x_irr - supports.offset - a / 2) / a) + 0.5)
         else:
-            x_irr = lead0 + check_real("irregularity at", x_irr, "m", low=0.0)
+            x_irr = lead0 + check_real("[irregularity] at", x_irr, "m", low=0.0)
         span = offsets.max() - offsets.min()
         reach = irr.get("ramp_length", irr.get("length", 0.0)) if kind != "wheel-flat" else 0.0
         t_end = (x_irr + reach - lead0 + span) / v + run["after"]
+    if t_end < h:
+        raise ParameterError(f"[run] dt [s] must be at most the run's length, t_end = {t_end:g} s; received {h!r}")
     length = x0 + offsets.max() + v * t_end + margin + 1e-9
-    h = check_real("dt", run["dt"], "s", low=0.0, low_open=True)
-    section = TrackSection(rail, length=length, element_size=cfg["section"]["element_size"], h=h,
+    if dx > length / 2:
+        raise ParameterError(f"[section] element_size [m] must be at most half the section ({length:g} m) "
+                             f"= {length / 2:g}; received {dx!r}")
+    return {"vehicle": vehicle, "speed": v, "h": h, "x0": x0, "lead0": lead0, "offsets": offsets, "x_irr": x_irr,
+            "t_end": t_end, "length": length, "n_steps": int(round(t_end / h)),
+            "n_elements": max(int(round(length / dx)), 2), "n_snapshots": n_snap}
+
+
+def build_case(cfg: dict, end_fit=None) -> dict:
+    """Section, vehicle and the arguments of ``simulate`` for a checked configuration."""
+    g = case_geometry(cfg)
+    rail, supports = _rail_support(cfg)
+    vehicle, t_end, x_irr = g["vehicle"], g["t_end"], g["x_irr"]
+    section = TrackSection(rail, length=g["length"], element_size=cfg["section"]["element_size"], h=g["h"],
                            model=cfg["rail"]["model"], supports=supports, end_fit=end_fit)
-    r = _irregularity(irr, x_irr, vehicle, offsets)
-    n_snap = int(run["snapshots"])
-    return {"section": section, "vehicle": vehicle, "rail": rail, "supports": supports, "speed": v, "x0": x0,
-            "t_end": t_end, "ramp": run["ramp"], "irregularity": r, "x_irregularity": x_irr,
-            "t_irregularity": None if x_irr is None else (x_irr - lead0) / v,
+    r = _irregularity(cfg["irregularity"], x_irr, vehicle, g["offsets"])
+    n_snap = g["n_snapshots"]
+    return {"section": section, "vehicle": vehicle, "rail": rail, "supports": supports, "speed": g["speed"],
+            "x0": g["x0"], "t_end": t_end, "ramp": cfg["run"]["ramp"], "irregularity": r, "x_irregularity": x_irr,
+            "t_irregularity": None if x_irr is None else (x_irr - g["lead0"]) / g["speed"],
             "snapshots": tuple(np.linspace(0.0, t_end, n_snap + 1)[1:]) if n_snap > 0 else ()}
 
 
@@ -206,7 +246,8 @@ def case_metrics(cfg: dict, case: dict, res) -> dict:
     after = res.t >= run["ramp"] + run["settle"]
     F = res.F[lead][after]
     row = {"F_max": float(F.max()), "F_min": float(F.min()), "F_rms": float(np.sqrt(np.mean((F - P0) ** 2))),
-           "P0": P0, "P1": np.nan, "P2": np.nan, "P2_jenkins": np.nan, "contact_lost": float(np.mean(F == 0.0))}
+           "P0": P0, "P1": np.nan, "P2": np.nan, "P2_jenkins": np.nan, "contact_lost": float(np.mean(F == 0.0)),
+           "lead_wheel": lead}
     if cfg["irregularity"]["kind"] == "dipped-joint":
         imp = impact_forces(res.t, res.F[lead], case["t_irregularity"])
         eq = equivalent_track(case["rail"], case["supports"], model=cfg["rail"]["model"])

@@ -61,7 +61,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from infinite_beam.reproduction.plots import finish
+        from infinite_beam.plotting import finish
 
         fig, ax = plt.subplots(figsize=(8, 4.5))
         for frac, t, w, ws in curves:

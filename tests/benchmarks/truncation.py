@@ -83,7 +83,7 @@ def _figures(folder, ref, runs, wr, R):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from infinite_beam.reproduction.plots import finish
+    from infinite_beam.plotting import finish
 
     out = Path(folder)
     fig, ax = plt.subplots(figsize=(8, 4.5))

@@ -34,7 +34,7 @@ import numpy as np
 from ..beam import uic60
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
-from ..fmu.parameters import STEP_RTOL, TIME_TOL, validated
+from ..fmu.parameters import TIME_TOL, internal_steps, validated
 from ..supports import DiscreteSupports
 from ..track import TrackSection
 from ..vehicle import Bogie, Wheel
@@ -165,14 +165,42 @@ class _Component:
         if not self.ready:
             raise InputError("the component is not initialised (parameters were rejected)")
         dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
-        if abs(dt / self.h - 1.0) > STEP_RTOL:
+        if internal_steps(t, dt, self.h) != 1:
             raise InputError(f"communication step size dt [s] must equal the internal step h = {self.h!r} s "
-                             f"(the coupling exchanges once per step); received {dt!r}")
+                             f"(the coupling exchanges once per step); received {dt!r} (the FMU declares "
+                             f"canHandleVariableCommunicationStepSize = false)")
         if abs(t - (self.t0 + self.n * self.h)) > TIME_TOL * self.h:
             raise InputError(f"current communication point [s] must continue from "
                              f"{self.t0 + self.n * self.h!r}; received {t!r}")
         for name, value in self.inputs.items():
             check_real(f"input {name}", value, self.INPUTS[name][0], error=InputError)
+
+    # ------------------------------------------------------------------ state
+    def get_state(self) -> dict:
+        """The state as plain data: parameters, inputs, outputs and (after initialisation) the model's
+        own (``_state``). Any time after instantiation."""
+        base = {"params": dict(self.params), "ready": self.ready, "inputs": dict(self.inputs),
+                "outputs": dict(self.outputs)}
+        return {**base, **self._state()} if self.ready else base
+
+    def set_state(self, st: dict) -> None:
+        """Restore ``get_state``; everything is checked before anything changes (InputError)."""
+        if not isinstance(st, dict):
+            raise InputError("not a state of this component")
+        for key, table in (("inputs", self.INPUTS), ("outputs", self.OUTPUTS)):
+            values = st.get(key)
+            if not isinstance(values, dict) or set(values) != set(table):
+                raise InputError(f"the state's {key} are not those of this component")
+            for name, value in values.items():
+                check_real(f"state {key[:-1]} {name}", value, table[name][0], error=InputError)
+        ready = st.get("ready", True)
+        if ready is not self.ready:
+            raise InputError("the state was taken " + ("after" if ready else "before") + " initialisation and this "
+                             "instance is " + ("not yet" if ready else "already") + " initialised")
+        if ready:
+            self._restore(st)
+        self.inputs.update({k: float(v) for k, v in st["inputs"].items()})
+        self.outputs.update({k: float(v) for k, v in st["outputs"].items()})
 
     def ramp(self, t) -> float:
         T = self.p.get("ramp", 0.0)
@@ -250,17 +278,19 @@ class VehicleModel(_Component):
         self.n += 1
         self._outputs()
 
-    def get_state(self) -> dict:
-        return {"params": dict(self.params), "n": self.n, "lagging": self.lagging, "qv": [x.tolist() for x in self.integ.qv],
-                "outputs": dict(self.outputs), "inputs": dict(self.inputs)}
+    def _state(self) -> dict:
+        return {"n": self.n, "lagging": self.lagging, "qv": [x.tolist() for x in self.integ.qv]}
 
-    def set_state(self, st: dict) -> None:
-        qv = [np.array(x, dtype=float) for x in st["qv"]]
-        if len(qv) != 3 or any(x.shape != self.integ.qv[0].shape or not np.all(np.isfinite(x)) for x in qv):
+    def _restore(self, st: dict) -> None:
+        try:
+            qv = [np.array(x, dtype=float) for x in st["qv"]]
+            n, lagging = st["n"], st["lagging"]
+        except (KeyError, TypeError, ValueError):
+            raise InputError("not a state of this vehicle") from None
+        if len(qv) != 3 or any(x.shape != self.integ.qv[0].shape or not np.all(np.isfinite(x)) for x in qv) \
+                or not isinstance(n, int) or isinstance(n, bool) or n < 0 or not isinstance(lagging, bool):
             raise InputError("not a state of this vehicle")
-        self.n, self.lagging, self.integ.qv = int(st["n"]), bool(st["lagging"]), qv
-        self.outputs.update(st["outputs"])
-        self.inputs.update(st["inputs"])
+        self.n, self.lagging, self.integ.qv = n, lagging, qv
 
 
 class TrackModel(_Component):
@@ -347,20 +377,23 @@ class TrackModel(_Component):
         for k in o:
             o[k] = float(o[k])
 
-    def get_state(self) -> dict:
+    def _state(self) -> dict:
         sec = self.section
-        return {"params": dict(self.params), "n": self.n, "F": self.F.tolist(), "u": sec.u.tolist(),
-                "v": sec.v.tolist(), "a": sec.a.tolist(), "n_steps": sec.n_steps, "outputs": dict(self.outputs),
-                "inputs": dict(self.inputs)}
+        return {"n": self.n, "F": self.F.tolist(), "u": sec.u.tolist(), "v": sec.v.tolist(), "a": sec.a.tolist(),
+                "n_steps": sec.n_steps}
 
-    def set_state(self, st: dict) -> None:
+    def _restore(self, st: dict) -> None:
         sec = self.section
-        arrays = [np.array(st[k], dtype=float) for k in ("u", "v", "a")]
-        F = np.array(st["F"], dtype=float)
-        if any(a.shape != (sec.n_dof,) or not np.all(np.isfinite(a)) for a in arrays) or F.shape != self.F.shape:
+        try:
+            arrays = [np.array(st[k], dtype=float) for k in ("u", "v", "a")]
+            F = np.array(st["F"], dtype=float)
+            n, n_steps = st["n"], st["n_steps"]
+        except (KeyError, TypeError, ValueError):
+            raise InputError("not a state of this track section") from None
+        ints = all(isinstance(k, int) and not isinstance(k, bool) and k >= 0 for k in (n, n_steps))
+        if any(a.shape != (sec.n_dof,) or not np.all(np.isfinite(a)) for a in arrays) or F.shape != self.F.shape \
+                or not np.all(np.isfinite(F)) or not ints:
             raise InputError("not a state of this track section")
         sec.u, sec.v, sec.a = arrays
-        sec.n_steps, self.n, self.F = int(st["n_steps"]), int(st["n"]), F
+        sec.n_steps, self.n, self.F = n_steps, n, F
         self.K_ends = None  # the next step puts the ends' stiffness (an input) into the step matrix again
-        self.outputs.update(st["outputs"])
-        self.inputs.update(st["inputs"])

@@ -59,13 +59,13 @@ class ComponentSlave(SafeAccess, Fmi2Slave):
 
     def do_step(self, current_time, step_size):
         if self._error is not None:
-            self.log(f"doStep refused: {self._error}", Fmi2Status.error)
+            self.log(f"doStep refused: {self._error}", Fmi2Status.discard)
             return False
         try:
             self.m.do_step(current_time, step_size)
             return True
         except Exception as exc:  # -> fmi2Discard; the model raises before it changes its state
-            self.log(f"doStep(t = {current_time!r} s, dt = {step_size!r} s) rejected: {exc}", Fmi2Status.error)
+            self.log(f"doStep(t = {current_time!r} s, dt = {step_size!r} s) rejected: {exc}", Fmi2Status.discard)
             return False
 
     def _get_fmu_state(self):

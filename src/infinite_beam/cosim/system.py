@@ -294,6 +294,22 @@ def structure_texts(params: dict) -> dict:
     return {"SystemStructure.ssd": _ssd(params, names), "OspSystemStructure.xml": _osp(params, names)}
 
 
+def check_masters(masters) -> list:
+    """The masters, each one of ``MASTERS`` with its optional packages installed (a
+    missing one is an error naming the extra that installs it, never a result)."""
+    from ..cli_checks import require_extra
+
+    masters = list(masters)
+    for m in masters:
+        if m not in MASTERS:
+            raise ParameterError(f"master must be one of {MASTERS}; received {m!r}")
+    if {"fmpy", "libcosim"} & set(masters):
+        require_extra(("pythonfmu", "fmpy"), "fmu", "building and running the FMUs")
+    if "libcosim" in masters:
+        require_extra("libcosimpy", "cosim", "the libcosim master")
+    return masters
+
+
 def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: str = "implicit",
                progress=print) -> dict:
     """Build the FMUs, write the SSP and OSP structures of the case ``cfg``, run
@@ -304,9 +320,7 @@ def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: st
 
     if coupling not in COUPLINGS:
         raise ParameterError(f"coupling must be one of {tuple(COUPLINGS)}; received {coupling!r}")
-    for m in masters:
-        if m not in MASTERS:
-            raise ParameterError(f"master must be one of {MASTERS}; received {m!r}")
+    check_masters(masters)
     progress = progress or (lambda *_: None)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -349,7 +363,7 @@ def _write(result, masters, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..reproduction.plots import finish
+    from ..plotting import finish
 
     fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
     axs[0].plot(result["t"], result["monolithic"] / 1e3, "k", lw=1.5, label="monolithic")

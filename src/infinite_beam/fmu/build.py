@@ -86,8 +86,11 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
             path = FmuBuilder.build_FMU(
                 src / script, dest=out, project_files=files,
                 canGetAndSetFMUstate=True, canSerializeFMUstate=True,
-                canHandleVariableCommunicationStepSize=True)
-    if causality not in _COMPONENTS:
+                # the vehicle and the track exchange once per internal step (cosim.models): they refuse dt != h
+                canHandleVariableCommunicationStepSize=causality not in ("vehicle", "track"))
+    if causality in ("vehicle", "track"):
+        _annotate(Path(path), "component", causality)
+    elif causality not in _COMPONENTS:
         kind = "end" if causality.startswith("end") else "point"
         _annotate(Path(path), "impedance" if causality.endswith("impedance") else "admittance", kind)
     return Path(path)

@@ -9,11 +9,12 @@ pythonfmu writes (pythonfmu 0.7 has no unit attributes and no dependencies).
 """
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 
 from .parameters import END_PARAMETERS, END_VARIABLES, PARAMETERS, VARIABLES
 
-__all__ = ["UNITS", "model_description", "annotate", "dependencies"]
+__all__ = ["UNITS", "COMPONENTS", "model_description", "annotate", "dependencies"]
 
 #: unit -> SI base-unit exponents (kg, m, s, rad); "-" is dimensionless (no unit attribute)
 UNITS = {
@@ -22,18 +23,39 @@ UNITS = {
     "s": dict(s=1), "N s": dict(kg=1, m=1, s=-1), "N": dict(kg=1, m=1, s=-2), "N m": dict(kg=1, m=2, s=-2),
     "m": dict(m=1), "m/s": dict(m=1, s=-1), "rad": dict(rad=1), "rad/s": dict(rad=1, s=-1),
     "J": dict(kg=1, m=2, s=-2), "N/rad": dict(kg=1, m=1, s=-2, rad=-1), "N m s": dict(kg=1, m=2, s=-1),
+    "N s/m^2": dict(kg=1, m=-1, s=-1), "N s/m": dict(kg=1, s=-1), "kg": dict(kg=1), "kg m^2": dict(kg=1, m=2),
+    "m/N": dict(kg=-1, s=2),
 }
+# (the Hertz constant k_H [N/m^1.5] has a non-integer exponent, which FMI's BaseUnit cannot state: it keeps its
+# unit in the description only)
 
 #: port kind -> (parameter table, variable table): the point port and the 2 x 2 end
 TABLES = {"point": (PARAMETERS, VARIABLES), "end": (END_PARAMETERS, END_VARIABLES)}
 
 
+#: the co-simulation components (``cosim.models``): their outputs are computed in doStep from the state
+COMPONENTS = ("vehicle", "track")
+
+
+def _tables(kind: str):
+    """(parameter table, causality -> (inputs, outputs)) of a port kind or a component."""
+    if kind in COMPONENTS:
+        from ..cosim.models import TrackModel, VehicleModel
+
+        m = VehicleModel if kind == "vehicle" else TrackModel
+        return m.PARAMETERS, {"component": (m.INPUTS, m.OUTPUTS)}
+    return TABLES[kind]
+
+
 def dependencies(causality: str, kind: str = "point") -> dict:
     """output -> the inputs it depends on at the same communication point.
     End impedance: F and M through the end dashpots and the constant coupling;
-    the super-element outputs depend on the state only."""
-    ins, outs = TABLES[kind][1][causality]
-    if causality == "admittance":
+    the super-element outputs depend on the state only. The co-simulation
+    components: every output on the state only (doStep computes them; the inputs
+    set at a communication point act in the next step), so a master sees no
+    algebraic loop between the vehicle and the track."""
+    ins, outs = _tables(kind)[1][causality]
+    if kind in COMPONENTS or causality == "admittance":
         return {o: [] for o in outs}
     if kind == "end":
         deps = {o: [] for o in outs}
@@ -43,14 +65,18 @@ def dependencies(causality: str, kind: str = "point") -> dict:
 
 
 def _range(name, table=PARAMETERS) -> dict:
+    """min/max of a parameter. FMI bounds are inclusive: an open bound (E > 0, nu < 0.5) is
+    declared as the nearest double inside it, so that every declared value is accepted."""
     typ, _, _, _, rng = table[name]
     if typ == "Integer":
         return {"min": str(min(rng)), "max": str(max(rng))}
     out = {}
     if "low" in rng:
-        out["min"] = repr(float(rng["low"]))
+        low = float(rng["low"])
+        out["min"] = repr(math.nextafter(low, math.inf) if rng.get("low_open") else low)
     if "high" in rng:
-        out["max"] = repr(float(rng["high"]))
+        high = float(rng["high"])
+        out["max"] = repr(math.nextafter(high, -math.inf) if rng.get("high_open") else high)
     return out
 
 
@@ -127,10 +153,11 @@ def _outputs(causality, index, kind="point") -> ET.Element:
 
 def annotate(xml: str, causality: str, kind: str = "point") -> str:
     """Add units, UnitDefinitions, parameter ranges and output dependencies
-    to a pythonfmu model description (pythonfmu 0.7 writes none of them)."""
+    to a pythonfmu model description (pythonfmu 0.7 writes none of them);
+    ``kind`` "point", "end", or a component ("vehicle", "track": causality "component")."""
     root = ET.fromstring(xml)
     mv = root.find("ModelVariables")
-    table, variables = TABLES[kind]
+    table, variables = _tables(kind)
     ins, outs = variables[causality]
     units, index = set(), {}
     for i, sv in enumerate(mv.findall("ScalarVariable"), start=1):

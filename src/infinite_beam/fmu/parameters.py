@@ -7,6 +7,8 @@ library objects (the pythonfmu FMU steps them, the native FMU exports them).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..beam import Beam, uic60
@@ -17,16 +19,27 @@ from ..ports.end import EndBoundary
 from ..rational import fit_stiffness
 from ..rational.cache import cached_fit
 
-__all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "TIME_TOL",
+__all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
+           "TIME_TOL", "internal_steps",
            "beam_from", "fit_options", "validated", "build_boundaries", "build_end_boundary"]
 
 _D = uic60()
 #: the DefaultExperiment step of both FMU kinds, and the default internal step h [s]
 DEFAULT_STEP = 1e-7
-#: a communication step dt is accepted as n * h when |dt / h - n| <= STEP_RTOL * dt / h
+#: a communication step dt is accepted as n * h when |dt - n h| <= STEP_RTOL * dt + STEP_ULPS ulp(|t| + dt):
+#: the relative part for a step the master computed as a ratio, the ulps for one it computed as the
+#: difference of two times near t (fmpy: t_{k+1} - t_k, which at t = 3600 s is off by ~1e-12 s)
 STEP_RTOL = 1e-6
+STEP_ULPS = 8
 #: the current communication point must be within this fraction of h of the port's own time
 TIME_TOL = 0.25
+
+
+def internal_steps(t: float, dt: float, h: float) -> int | None:
+    """The n with dt = n h within the tolerance of STEP_RTOL and STEP_ULPS at the time t, or None."""
+    n = int(round(dt / h))
+    slack = STEP_RTOL * dt + STEP_ULPS * math.ulp(abs(t) + dt)
+    return n if n >= 1 and abs(dt - n * h) <= slack else None
 
 #: name -> (type, default, unit, description, check kwargs for check_real or allowed ints)
 PARAMETERS = {

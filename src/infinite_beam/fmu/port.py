@@ -38,7 +38,8 @@ import numpy as np
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..reference.loads import rectangular_pulse
-from .parameters import PARAMETERS, STEP_RTOL, TIME_TOL, VARIABLES, beam_from, build_boundaries, validated
+from .parameters import (PARAMETERS, STEP_RTOL, STEP_ULPS, TIME_TOL, VARIABLES, beam_from, build_boundaries,
+                         internal_steps, validated)
 
 __all__ = ["PortModel", "STATE_MAGIC", "STATE_VERSION"]
 
@@ -133,17 +134,17 @@ class PortModel:
     def substeps(self, current_time, dt) -> int:
         """The number of internal steps in [current_time, current_time + dt];
         raises InputError unless dt is a positive multiple of h (relative
-        tolerance STEP_RTOL) and current_time continues the port's time
+        tolerance of ``parameters.internal_steps``) and current_time continues the port's time
         (within TIME_TOL * h)."""
         if not (type(dt) is float and 0.0 < dt < math.inf):
             dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
         current_time = check_real("current communication point", current_time, "s", error=InputError)
-        m = dt / self.h
-        n_sub = int(round(m))
-        if n_sub < 1 or abs(m - n_sub) > STEP_RTOL * m:
+        n_sub = internal_steps(current_time, dt, self.h)
+        if n_sub is None:
             raise InputError(
                 f"communication step size dt [s] must be a positive multiple of the internal step "
-                f"h = {self.h!r} s; received {dt!r} (ratio {m:.9g}; relative tolerance {STEP_RTOL:g})")
+                f"h = {self.h!r} s; received {dt!r} (ratio {dt / self.h:.9g}; tolerance {STEP_RTOL:g} relative "
+                f"+ {STEP_ULPS} ulp of t + dt)")
         if abs(current_time - self.t) > TIME_TOL * self.h:
             raise InputError(
                 f"current communication point [s] must continue from {self.t!r}; received {current_time!r}")
@@ -241,6 +242,10 @@ class PortModel:
                   ((st["outputs"], self.outputs), (st["inputs"], self.inputs), (st["prev_in"], self._prev_in))]
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(f"not a port state: {exc!r}") from None
+        values = [scalars[0], scalars[2], *(v for d in io for v in d.values())]
+        if not all(math.isfinite(v) for v in values) or scalars[1] < 0:
+            raise InputError("not a port state: a time, energy, input or output is not finite (or a step count "
+                             "is negative)")
         if not same:
             raise InputError("the state belongs to an instance with other parameters or another mode "
                              "(initialised or not)")
@@ -279,12 +284,16 @@ class PortModel:
             raise InputError(f"not an infinite-beam port state of version {STATE_VERSION} "
                              f"(header {head[:60]!r})")
         try:
-            state = json.loads(body)
+            state = json.loads(body, parse_constant=_no_constant)  # NaN, Infinity: refused
         except ValueError as exc:
             raise InputError(f"corrupt port state: {exc}") from None
         if not isinstance(state, dict) or _params_hash(state.get("params", {})) != digest:
             raise InputError("corrupt port state: the parameter hash does not match")
         return state
+
+
+def _no_constant(name):
+    raise ValueError(f"{name} is not a number of a state")
 
 
 STATE_MAGIC = "infinite-beam-port-state"
@@ -315,7 +324,10 @@ def _restore(plain, template):
             raise TypeError("state entry is not a mapping")
         return {k: _restore(plain[k], v) for k, v in template.items()}
     if isinstance(template, np.ndarray):
-        return np.array(plain, dtype=float)
+        arr = np.array(plain, dtype=float)  # (its shape: the boundary's set_state checks it)
+        if not np.all(np.isfinite(arr)):
+            raise ValueError("a state array holds a value that is not finite")
+        return arr
     if isinstance(template, tuple):
         return tuple(plain)
     return plain

@@ -166,13 +166,13 @@ class SlaveShell:
 
     def do_step(self, t, dt) -> bool:
         if self._init_error is not None:
-            self.slave.log(f"doStep refused: {self._init_error}", self._status.error)
+            self.slave.log(f"doStep refused: {self._init_error}", self._status.discard)
             return False
         try:
             self.port.do_step(t, dt)
             return True
         except Exception as exc:  # -> fmi2Discard with a message; the state is unchanged
-            self.slave.log(f"doStep(t = {t!r} s, dt = {dt!r} s) rejected: {exc}", self._status.error)
+            self.slave.log(f"doStep(t = {t!r} s, dt = {dt!r} s) rejected: {exc}", self._status.discard)
             return False
 
     def get_state(self):

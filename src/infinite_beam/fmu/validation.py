@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..beam import uic60
-from ..exceptions import ParameterError
+from ..exceptions import InputError
 from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
 from ..ports.end import EndBoundary
 from ..rational.cache import cached_fit
@@ -25,7 +25,7 @@ from ..rational import fit_stiffness
 from ..reference.loads import raised_cosine_pulse, rectangular_pulse
 from ..reference.yardstick import exact_response, relative_l2_error
 
-__all__ = ["FIG5_START", "FIG6_START", "open_slave", "simulate", "validate"]
+__all__ = ["FIG5_START", "FIG6_START", "check_fmu_file", "open_slave", "simulate", "validate"]
 
 H = 1e-7
 #: start values that turn the default FMU into the paper's Fig. 5 / Fig. 6 systems
@@ -36,18 +36,53 @@ FIG6_START = {"model": 2, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_durat
 AGREEMENT = 1e-12
 
 
-def _kind(path) -> str:
+def _kind(path) -> str | None:
+    """Which infinite-beam port FMU this is (None: another FMU, or a co-simulation component)."""
     from fmpy import read_model_description
 
     md = read_model_description(str(path))
+    if md.coSimulation is None:
+        return None
     names = {v.name for v in md.modelVariables if v.causality == "input"}
-    if md.coSimulation.modelIdentifier.startswith("InfiniteBeamEnd"):
+    ident = md.coSimulation.modelIdentifier
+    if ident.startswith("InfiniteBeamEnd"):
         return "end-admittance" if {"F", "M"} <= names else "end-impedance"
+    if not ident.startswith("InfiniteBeam") or ident in ("InfiniteBeamVehicle", "InfiniteBeamTrack"):
+        return None
     if {"F", "M"} <= names:
         return "admittance"
     if {"w", "v", "phi", "phi_dot"} <= names:
         return "impedance"
-    raise ParameterError(f"{path} is not an infinite-beam FMU (inputs {sorted(names)})")
+    return None
+
+
+def check_fmu_file(path) -> Path:
+    """``path`` as an FMU that can be read: a file, a zip archive whose members are intact, with
+    a readable modelDescription.xml; otherwise ``InputError`` saying which of these it is not."""
+    import zipfile
+
+    from fmpy import read_model_description
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"no such FMU: {path}")
+    if not zipfile.is_zipfile(path):
+        raise InputError(f"{path} is not an FMU: not a zip archive")
+    try:
+        with zipfile.ZipFile(path) as z:
+            bad = z.testzip()
+            names = z.namelist()
+    except (zipfile.BadZipFile, OSError, EOFError, ValueError, NotImplementedError) as exc:
+        raise InputError(f"{path} is not a readable FMU: {exc}") from None
+    if bad is not None:
+        raise InputError(f"{path} is corrupt: the member {bad} fails its CRC check")
+    if "modelDescription.xml" not in names:
+        raise InputError(f"{path} is not an FMU: the archive has no modelDescription.xml")
+    try:
+        read_model_description(str(path))
+    except Exception as exc:  # fmpy raises several kinds for a malformed description
+        raise InputError(f"{path}: unreadable modelDescription.xml ({type(exc).__name__}: {exc})"[:300]) from None
+    return path
 
 
 def fixed_parameters(path) -> dict | None:
@@ -171,8 +206,10 @@ def _validate_impedance(path, fixed, progress, problems, rows) -> None:
 
 
 def validate(path, *, progress=print) -> tuple[list, list]:
-    """Validate an infinite-beam FMU: fmpy's structural check, then the
-    simulated cases against the exact yardstick and the library.
+    """Validate an FMU: fmpy's structural check, then (for the infinite-beam port
+    and end FMUs) the simulated cases against the exact yardstick and the library.
+    Raises ``InputError`` for a file that is not a readable FMU (``check_fmu_file``);
+    another tool's FMU gets the structural check only.
 
     Returns
     -------
@@ -184,15 +221,21 @@ def validate(path, *, progress=print) -> tuple[list, list]:
     from fmpy.validation import validate_fmu
 
     progress = progress or (lambda *_: None)
-    path = Path(path)
-    if not path.is_file():
-        return [f"no such FMU: {path}"], []
+    path = check_fmu_file(path)
     progress(f"fmpy structural validation of {path.name}")
     problems = [f"fmpy validation: {p}" for p in validate_fmu(str(path))]
     rows = []
+    kind = _kind(path)
+    if kind is None:
+        progress(f"note: {path.name} is not an infinite-beam port or end FMU; the checks against the exact "
+                 "yardstick are skipped")
+        return problems, rows
     check = {"admittance": _validate_admittance, "impedance": _validate_impedance,
-             "end-admittance": _validate_end, "end-impedance": _validate_end}[_kind(path)]
-    check(path, fixed_parameters(path), progress, problems, rows)
+             "end-admittance": _validate_end, "end-impedance": _validate_end}[kind]
+    try:
+        check(path, fixed_parameters(path), progress, problems, rows)
+    except Exception as exc:  # an FMU that cannot be simulated is a problem found, not a crash
+        problems.append(f"simulating {path.name} failed: {type(exc).__name__}: {exc}"[:300])
     return problems, rows
 
 

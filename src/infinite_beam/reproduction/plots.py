@@ -3,9 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..plotting import finish
 from ..reference.yardstick import relative_l2_error
 
-__all__ = ["finish", "plot_all"]
+__all__ = ["plot_all"]
 
 
 def plot_all(plt, out, stiff, t, exact, stepped, errors, w_vf, M_vf, f6, targ) -> list:
@@ -15,18 +16,6 @@ def plot_all(plt, out, stiff, t, exact, stepped, errors, w_vf, M_vf, f6, targ) -
     _plot_fig6(plt, out, f6)
     _plot_targets(plt, out, targ)
     return ["fig3a.png", "fig3b.png", "fig4.png", "fig5.png", "fig5_improved.png", "fig6.png", "targets.png"]
-
-
-def finish(fig, axes, path):
-    """Grid and legend on every axis, then save the figure (120 dpi) and close it."""
-    import matplotlib.pyplot as plt
-
-    for ax in axes:
-        ax.grid(True, alpha=0.3, which="both")
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
 
 
 def _plot_targets(plt, out, targ):
@@ -54,9 +43,10 @@ def _plot_fig6(plt, out, f6):
     fig, ax = plt.subplots(figsize=(8, 4.5))
     ax.plot(t, f6["exact_t"] * 1e6, "k-", lw=2.2, label="Timoshenko, exact")
     ax.plot(t, f6["timoshenko"] * 1e6, "c:", lw=2,
-            label=f"Timoshenko, stepped (M = {f6['timoshenko_order']}): {e['timoshenko']:.1e}")
+            label=f"Timoshenko, stepped (M = {f6['timoshenko_order']}): relative L2 error {e['timoshenko']:.1e}")
     ax.plot(t, f6["exact_eb"] * 1e6, "r-", lw=2.2, alpha=0.6, label="Euler-Bernoulli, exact")
-    ax.plot(t, f6["eb_bdf2"] * 1e6, "b--", lw=1.2, label=f"Euler-Bernoulli, BDF2 fast history: {e['eb_bdf2']:.1e}")
+    ax.plot(t, f6["eb_bdf2"] * 1e6, "b--", lw=1.2,
+            label=f"Euler-Bernoulli, BDF2 fast history: relative L2 error {e['eb_bdf2']:.1e}")
     ax.set_xlabel("time t [ms]")
     ax.set_ylabel("vertical displacement w(0, t) [10⁻⁶ m]")
     ax.set_title("Fig. 6: beam models on a spring k = 5e8 N/m, unit impulse, h = 1e-7 s")
@@ -69,7 +59,7 @@ def _plot_improved(plt, out, t, exact, w_paper, w_vf, M_vf):
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     ax.plot(t * 1e3, exact * 1e6, "k-", lw=2.2, label="exact (yardstick)")
     ax.plot(t * 1e3, w_paper * 1e6, "--", label=f"paper's fit, M = 8: rel. L2 error {e_p:.3f}")
-    ax.plot(t * 1e3, w_vf * 1e6, ":", lw=2, label=f"vector fitting (default), M = {M_vf}: {e_v:.1e}")
+    ax.plot(t * 1e3, w_vf * 1e6, ":", lw=2, label=f"vector fitting (default), M = {M_vf}: rel. L2 error {e_v:.1e}")
     ax.set_ylabel("w(0, t) [10⁻⁶ m]")
     ax.set_title("Fig. 5 system: paper's fit vs the default fit, against the exact response")
     ax2.semilogy(t * 1e3, np.abs(w_paper - exact) * 1e6, "--", label="|paper M = 8 − exact|")

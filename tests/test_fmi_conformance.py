@@ -1,0 +1,200 @@
+"""FMI to the letter (docs/native-fmu.md, "Behaviour"): declarations that match behaviour and
+calls that never crash a host. References: the FMI 2.0 standard (inclusive min/max, state
+functions allowed after instantiation, dependencies of co-simulation outputs), the FMUs'
+own t0 = 0 runs (start times), and the parameter checks the FMUs apply."""
+import math
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from infinite_beam.cosim.models import TrackModel, VehicleModel
+from infinite_beam.exceptions import InputError
+from infinite_beam.fmu.description import _range
+from infinite_beam.fmu.parameters import (END_PARAMETERS, PARAMETERS, STEP_RTOL, STEP_ULPS, internal_steps,
+                                          validated)
+from infinite_beam.fmu.port import PortModel
+
+pytest.importorskip("pythonfmu")
+TABLES = {"point": PARAMETERS, "end": END_PARAMETERS, "vehicle": VehicleModel.PARAMETERS,
+          "track": TrackModel.PARAMETERS}
+
+
+@pytest.mark.parametrize("kind", sorted(TABLES))
+def test_declared_ranges_are_exactly_the_accepted_ones(kind):
+    # FMI min/max are inclusive: the declared bounds are accepted, the next double outside refused
+    table = TABLES[kind]
+    defaults = {n: spec[1] for n, spec in table.items()}
+    for name, (typ, _, _, _, rng) in table.items():
+        if typ != "Real":
+            continue
+        for key, outward in (("min", -math.inf), ("max", math.inf)):
+            bound = _range(name, table).get(key)
+            if bound is None:
+                continue
+            v = float(bound)
+            validated({**defaults, name: v}, table)  # accepted
+            with pytest.raises(ValueError):
+                validated({**defaults, name: math.nextafter(v, outward)}, table)
+
+
+def _fmpy_times(t0, dt, n):
+    """Communication points and steps as fmpy's simulate_fmu computes them (t_k = t0 + k dt, step t_{k+1} - t_k)."""
+    t = t0 + dt * np.arange(n + 1)
+    return t[:-1], np.diff(t)
+
+
+@pytest.mark.parametrize("t0", [1.0000001, 3.7, 3600.0])
+def test_any_start_time_steps_like_t0_zero(t0):
+    # the step check is relative to the time value: every fmpy step is taken, and the port equals
+    # its own t0 = 0 run bit for bit (the dynamics do not depend on t0)
+    runs = []
+    for start in (0.0, t0):
+        port = PortModel("admittance")
+        port.initialize(start)
+        ts, dts = _fmpy_times(start, 2e-7, 400)
+        out = []
+        for i, (t, dt) in enumerate(zip(ts, dts)):
+            port.inputs["F"] = float(np.sin(0.05 * i)) * 1e3
+            port.do_step(float(t), float(dt))
+            out.append(port.outputs["w"])
+        runs.append(out)
+    assert runs[0] == runs[1]
+
+
+def test_step_tolerance_after_1e7_steps_and_at_3600_s():
+    h = 1e-7
+    for t0 in (0.0, 3600.0):
+        ts, dts = _fmpy_times(t0, h, 10)
+        ts2, dts2 = _fmpy_times(t0 + 1e7 * h, 3 * h, 10)
+        assert all(internal_steps(t, dt, h) == 1 for t, dt in zip(ts, dts))
+        assert all(internal_steps(t, dt, h) == 3 for t, dt in zip(ts2, dts2))
+    assert internal_steps(0.0, 1.5 * h, h) is None and internal_steps(3600.0, 0.5 * h, h) is None
+
+
+def test_native_step_tolerance_constants_are_the_library_ones():
+    from infinite_beam.fmu.build import fmu_dir
+
+    import re
+
+    src = (fmu_dir() / "native" / "infinite_beam.c").read_text()
+    defined = {k: float(v) for k, v in re.findall(r"#define (IB_STEP_\w+) (\S+)", src)}
+    assert defined == {"IB_STEP_RTOL": STEP_RTOL, "IB_STEP_ULPS": STEP_ULPS}
+
+
+def test_port_state_with_nan_is_refused_and_changes_nothing():
+    port = PortModel("admittance")
+    port.initialize(0.0)
+    port.inputs["F"] = 10.0
+    port.do_step(0.0, port.h)
+    good = port.get_state()
+    blob = PortModel.to_bytes(good).decode()
+    for crafted in (blob.replace(f'"energy": {good["energy"]!r}', '"energy": NaN'),
+                    blob.replace(f'"w": {good["outputs"]["w"]!r}', '"w": Infinity')):
+        assert crafted != blob
+        with pytest.raises(InputError):
+            PortModel.from_bytes(crafted.encode())
+    for key, sub, value in (("energy", None, float("nan")), ("outputs", "w", float("inf")),
+                            ("inputs", "F", "abc")):
+        st = PortModel.from_bytes(blob.encode())
+        if sub is None:
+            st[key] = value
+        else:
+            st[key][sub] = value
+        with pytest.raises(InputError):
+            port.set_state(st)
+        assert port.get_state() == good
+
+
+def test_component_states_before_initialisation_and_crafted_ones():
+    for cls in (VehicleModel, TrackModel):
+        m = cls()
+        st = m.get_state()  # before initialisation: was an AttributeError (fmi2Fatal, then a host crash)
+        assert st["ready"] is False
+        m.set_state(st)
+        bad = {**st, "inputs": {**st["inputs"], next(iter(st["inputs"])): "abc"}}
+        with pytest.raises(InputError):
+            m.set_state(bad)
+        bad = {**st, "outputs": {**st["outputs"], next(iter(st["outputs"])): float("nan")}}
+        with pytest.raises(InputError):
+            m.set_state(bad)
+        assert m.get_state() == st
+
+
+@pytest.fixture(scope="module")
+def components(tmp_path_factory):
+    from infinite_beam.fmu.build import build_fmu
+
+    d = tmp_path_factory.mktemp("components")
+    return {k: build_fmu(k, d) for k in ("vehicle", "track", "end")}
+
+
+def test_component_descriptions_declare_units_steps_and_no_feedthrough(components):
+    from fmpy import read_model_description
+
+    for kind in ("vehicle", "track"):
+        md = read_model_description(str(components[kind]))
+        assert md.coSimulation.canHandleVariableCommunicationStepSize is False
+        table = {**TABLES[kind]}
+        for v in md.modelVariables:
+            if v.type != "Real":
+                continue
+            unit = table[v.name][2] if v.name in table else None
+            if unit in ("-", "N/m^1.5"):
+                continue  # dimensionless; k_H's exponent is not an integer (the description says it)
+            assert v.unit is not None, (kind, v.name)
+        assert md.outputs and all(u.dependencies == [] for u in md.outputs), kind
+    md = read_model_description(str(components["end"]))
+    assert {v.name: v for v in md.modelVariables}["c"].unit == "N s/m^2"
+
+
+def test_state_calls_before_initialisation_do_not_crash_a_host(components, tmp_path):
+    # in a fresh process, as a host would: get/serialise/deserialise/set/free state before
+    # initialisation, then initialise and step (was fmi2Fatal, then a segfault at the next call)
+    script = textwrap.dedent(f"""
+        import os
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Slave
+        for path in {[str(components['vehicle']), str(components['track'])]!r}:
+            md = read_model_description(path)
+            s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+                          instanceName="x")
+            s.instantiate()
+            st = s.getFMUstate()
+            blob = s.serializeFMUstate(st)
+            s.setFMUstate(s.deSerializeFMUstate(blob))
+            s.freeFMUstate(st)
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+            s.terminate()
+            s.freeInstance()
+        print("OK", flush=True)
+        os._exit(0)  # pythonfmu 0.7's library destructor may abort at exit (docs/native-fmu.md)
+    """)
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0 and "OK" in r.stdout, (r.returncode, r.stdout[-500:], r.stderr[-2000:])
+
+
+def test_native_fmu_at_any_start_time_equals_its_t0_zero_run(tmp_path):
+    # fmpy's communication points at t0 = 3600 s: 1e-7 s steps off by up to ~1e-12 s (was: 652 of
+    # 1000 Discarded); every step is taken and the outputs equal the t0 = 0 run bit for bit
+    from infinite_beam.fmu.native import build_native_fmu
+    from infinite_beam.fmu.validation import open_slave
+
+    path = build_native_fmu("admittance", tmp_path / "n.fmu", params={"b": 0.0, "k": 5e8})
+    runs = []
+    for t0 in (0.0, 3600.0):
+        s, vr = open_slave(path, name=f"t{t0:g}", start_time=t0)
+        ts, dts = _fmpy_times(t0, 1e-7, 1000)
+        out = []
+        for i, (t, dt) in enumerate(zip(ts, dts)):
+            s.setReal([vr["F"]], [float(np.sin(0.05 * i)) * 1e3])
+            s.doStep(float(t), float(dt))  # fmpy raises on anything but fmi2OK
+            out.append(s.getReal([vr["w"]])[0])
+        s.terminate()
+        s.freeInstance()
+        runs.append(out)
+    assert runs[0] == runs[1]
