@@ -6,7 +6,7 @@ from fmpy.fmi2 import FMU2Slave
 class Slave:
     """A small fmpy wrapper that collects the FMU's log messages."""
 
-    def __init__(self, path, name="inst", params=None, init=True):
+    def __init__(self, path, name="inst", params=None, init=True, start_time=0.0):
         self.md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.log = []
@@ -21,11 +21,16 @@ class Slave:
         cb.logger = self._logger
         cb.allocateMemory = defaultCallbacks.allocateMemory
         cb.freeMemory = defaultCallbacks.freeMemory
+        from ctypes import byref
+
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(byref(cb))  # fmpy's native proxy formats "%s"-style messages with their arguments
         self._cb = cb
         self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
                            modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.s.instantiate(loggingOn=True, callbacks=cb)
-        self.s.setupExperiment(startTime=0.0)
+        self.s.setupExperiment(startTime=start_time)
         self.s.enterInitializationMode()
         for k, v in (params or {}).items():
             (self.s.setInteger if isinstance(v, int) else self.s.setReal)([self.vr[k]], [v])
@@ -37,3 +42,21 @@ class Slave:
 
     def get(self, *names):
         return self.s.getReal([self.vr[n] for n in names])
+
+
+def fmutool_check(path) -> str:
+    """The FMU Manipulation Toolbox's conformity and semantic checks of an FMU (``fmutool -check``;
+    it exits 0 whatever it finds, so its report is read): "" if it found nothing, else its report."""
+    import shutil
+    import subprocess
+
+    exe = shutil.which("fmutool")
+    if exe is None:
+        import pytest
+
+        pytest.skip("fmutool (pip install fmu-manipulation-toolbox, in the test extra) is not installed")
+    r = subprocess.run([exe, "-input", str(path), "-check"], capture_output=True, text=True, timeout=120)
+    out = r.stdout + r.stderr
+    ok = ("seems to be compliant with FMI-2.0" in out and "No semantic error" in out
+          and not any(tag in out for tag in ("CRITICAL", "ERROR ", "WARNING")))
+    return "" if ok and r.returncode == 0 else out

@@ -40,7 +40,8 @@ def test_end_model_description(end_fmus):
     units = {v.name: v.unit for v in md.modelVariables}
     assert units["K12"] == "N/rad" and units["K22"] == "N m/rad" and units["F_hist"] == "N"
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
-    assert deps["F"] == ["phi", "v", "w"] and deps["K11"] == [] and deps["M_hist"] == []
+    # no output changes between setReal and doStep: none feeds through (was F <- w, v, phi, unobservable)
+    assert deps and all(d == [] for d in deps.values()) and units["c"] == "N s/m^2"
 
 
 def test_end_rollback_and_super_element(end_fmus):
@@ -93,3 +94,10 @@ def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
     assert np.max(np.abs(w - w_lib)) <= 1e-6 * np.max(np.abs(w_lib))
     ref = exact_response(uic60(), load, spring=K_CENTRE, t_end=2e-3, dt=H)
     assert relative_l2_error(w, ref.w) <= 2e-3
+
+
+def test_fmutool_finds_nothing(end_fmus):
+    from fmu_helpers import fmutool_check
+
+    for path in end_fmus.values():
+        assert fmutool_check(path) == "", path

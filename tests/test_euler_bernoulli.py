@@ -145,10 +145,29 @@ def test_moment_dof(beam0, scheme, total, after):
     assert relative_l2_error(w[late], ref.w[late]) < after
 
 
-def test_fast_history_matches_full_over_1e5_steps(beam0):
-    # issue bound: max difference <= 1e-6 of the peak over 1e5 steps
+@pytest.mark.parametrize("nu", [0.5, 1.5])
+def test_fast_history_weights_are_the_convolution_weights_over_1e5_steps(nu):
+    # the fast history's response to one unit value is the CQ weight of every lag (fractional.cq_weights,
+    # the full history's): measured relative 1.2e-10 (nu = 0.5), 1.5e-9 (nu = 1.5) beyond the exact local
+    # window for history_tol = 1e-8; so any input is reproduced to ~tol over 1e5 steps (the run below)
+    from infinite_beam.fractional import N_LOCAL, FractionalDerivative, cq_weights
+
+    f = FractionalDerivative(nu, H, history="fast", tol=1e-8)
+    n = 100_000
+    hist = np.empty(n)
+    f.push(1.0)
+    for k in range(n):
+        hist[k] = f.history_term()
+        f.push(0.0)
+    ref = (cq_weights(nu, n + 2) * f.scale)[1:n + 1]
+    assert np.all(hist[:N_LOCAL] == ref[:N_LOCAL])  # the local window is exact
+    assert np.max(np.abs(hist[N_LOCAL:] - ref[N_LOCAL:]) / np.abs(ref[N_LOCAL:])) <= 1e-8
+
+
+def test_fast_history_matches_full_over_a_run(beam0):
+    # issue bound: max difference <= 1e-6 of the peak (the weights above hold it for any length)
     rng = np.random.default_rng(3)
-    F = np.zeros(100000)
+    F = np.zeros(10000)
     F[:10] = 1e6
     F[rng.integers(0, F.size, 50)] = rng.normal(size=50) * 1e5
     a = EulerBernoulliBoundary(beam0, h=H, spring=5e8, history="full")
@@ -157,7 +176,7 @@ def test_fast_history_matches_full_over_1e5_steps(beam0):
     wa, wb = a.run(F), b.run(F)
     assert np.max(np.abs(wa - wb)) <= 1e-6 * np.max(np.abs(wa))
     # fixed memory (70 kB, independent of the number of steps) vs 8 bytes per step and more
-    assert b.memory_bytes == m0 < 100_000 and a.memory_bytes > 8 * 1e5
+    assert b.memory_bytes == m0 < 100_000 and a.memory_bytes > 8 * 1e4
 
 
 def test_impedance_matches_admittance(beam_b):

@@ -198,3 +198,126 @@ def test_native_fmu_at_any_start_time_equals_its_t0_zero_run(tmp_path):
         s.freeInstance()
         runs.append(out)
     assert runs[0] == runs[1]
+
+
+@pytest.mark.parametrize("caus", ["impedance", "admittance"])
+@pytest.mark.parametrize("m", [1, 2, 10])
+def test_native_directional_derivatives_are_those_of_the_step_taken(caus, m, tmp_path_factory):
+    # d(outputs after doStep)/d(inputs), checked by finite differences of real steps of m internal
+    # steps (was: the one-step Jacobian for any step, off by 2x at 2h for Timoshenko)
+    from infinite_beam.fmu.native import build_native_fmu
+    from infinite_beam.fmu.validation import open_slave
+    from infinite_beam.fmu.parameters import VARIABLES
+
+    path = build_native_fmu(caus, tmp_path_factory.mktemp("dd") / "n.fmu", params={"b": 0.0, "k": 5e8})
+    s, vr = open_slave(path, name="dd")
+    ins, outs = VARIABLES[caus]
+    h = 1e-7
+    amp = {"impedance": 1e-6, "admittance": 1e3}[caus]
+    t = 0.0
+    for i in range(30):
+        s.setReal([vr[k] for k in ins], [amp * np.sin(0.1 * i + j) for j in range(len(ins))])
+        s.doStep(t, m * h)
+        t += m * h
+    st = s.getFMUstate()
+    base = [amp * np.sin(3.0 + j) for j in range(len(ins))]
+    for j, name in enumerate(ins):
+        d = amp * 1e-3
+        got = []
+        for sign in (1.0, -1.0):
+            s.setFMUstate(st)
+            u = list(base)
+            u[j] += sign * d
+            s.setReal([vr[k] for k in ins], u)
+            s.doStep(t, m * h)
+            got.append(np.array(s.getReal([vr[k] for k in outs])))
+        fd = (got[0] - got[1]) / (2 * d)
+        s.setFMUstate(st)
+        s.setReal([vr[k] for k in ins], base)
+        dd = np.array(s.getDirectionalDerivative([vr[k] for k in outs], [vr[name]], [1.0]))
+        scale = np.maximum(np.abs(fd), 1e-300)
+        assert np.all(np.abs(dd - fd) <= 1e-6 * scale + 1e-12 * np.max(np.abs(fd))), (name, dd, fd)
+    s.terminate()
+    s.freeInstance()
+
+
+def test_native_euler_bernoulli_is_the_library_bit_for_bit_over_150000_steps(tmp_path):
+    # the default rail (b > 0: fractional history and rational part), force and moment: the
+    # library sums the rational predictor left to right, as the C loops (with BLAS gemv/dot the two
+    # parted at step 138 663, 2e-11 after 3e5 steps, measured)
+    from infinite_beam.fmu.native import build_native_fmu
+    from infinite_beam.fmu.validation import open_slave
+
+    path = build_native_fmu("admittance", tmp_path / "eb.fmu", params={"model": 2})
+    s, vr = open_slave(path, name="eb")
+    port = PortModel("admittance")
+    port.set_parameter("model", 2)
+    port.initialize(0.0)
+    h, n = port.h, 150_000
+    A, B = np.empty((n, 2)), np.empty((n, 2))
+    for i in range(n):
+        F = float(np.sin(1e-4 * i)) * 1e3
+        s.setReal([vr["F"], vr["M"]], [F, 0.1 * F])
+        port.inputs.update(F=F, M=0.1 * F)
+        s.doStep(i * h, h)
+        port.do_step(i * h, h)
+        A[i] = s.getReal([vr["w"], vr["phi"]])
+        B[i] = port.outputs["w"], port.outputs["phi"]
+    s.terminate()
+    s.freeInstance()
+    assert np.array_equal(A, B)
+
+
+def test_fmutool_finds_nothing_in_the_components(components):
+    from fmu_helpers import fmutool_check
+
+    for path in components.values():
+        assert fmutool_check(path) == "", path
+
+
+def test_native_fmu_refuses_huge_states_and_inputs_and_recovers(tmp_path):
+    # a crafted state of finite but huge numbers (was: accepted, then inf with fmi2OK) is fmi2Error at
+    # deserialisation; an input so large that the step overflows is fmi2Error, and a restored state
+    # steps on exactly as before
+    import struct
+
+    from fmpy.fmi1 import FMICallException
+
+    from fmu_helpers import Slave
+    from infinite_beam.fmu.native import build_native_fmu
+
+    path = build_native_fmu("impedance", tmp_path / "n.fmu", params={"b": 0.0, "k": 5e8})
+    s = Slave(path, name="huge")
+    h = 1e-7
+    for i in range(20):
+        s.set(w=1e-6 * np.sin(0.1 * i), v=1e-4 * np.cos(0.1 * i))
+        s.s.doStep(i * h, h)
+    st = s.s.getFMUstate()
+    blob = bytes(s.s.serializeFMUstate(st))
+    # the record after its 24-byte header starts with the force DOF's rational state z[0] (ib_state)
+    z0 = struct.unpack_from("d", blob, 24)[0]
+    assert z0 != 0.0 and np.isfinite(z0)
+    crafted = blob[:24] + struct.pack("d", 1e300) + blob[32:]
+    with pytest.raises(FMICallException) as exc:
+        s.s.deSerializeFMUstate(crafted)
+    assert exc.value.status == 3 and any("too large" in m for _, m in s.log)
+    ref = []
+    for i in range(20, 25):
+        s.set(w=1e-6, v=0.0)
+        s.s.doStep(i * h, h)
+        ref.append(s.get("F", "energy"))
+    s.s.setFMUstate(st)
+    s.set(w=1e300, v=1e300)
+    with pytest.raises(FMICallException) as exc:
+        s.s.doStep(20 * h, h)
+    assert exc.value.status == 3 and any("no longer finite" in m for _, m in s.log)
+    s.s.setFMUstate(st)  # ends the error
+    again = []
+    for i in range(20, 25):
+        s.set(w=1e-6, v=0.0)
+        s.s.doStep(i * h, h)
+        again.append(s.get("F", "energy"))
+    assert again == ref
+    s.s.freeFMUstate(st)
+    s.s.terminate()
+    s.s.freeInstance()

@@ -396,3 +396,10 @@ def test_pythonfmu_fmu_in_a_c_host(fmus, tmp_path):
                        timeout=300)
     assert "a call failed" not in r.stderr, r.stderr
     assert float(r.stdout.split()[0]) > 0  # us per step, printed after the 2000 steps
+
+
+def test_fmutool_finds_nothing(fmus):
+    from fmu_helpers import fmutool_check
+
+    for path in fmus.values():
+        assert fmutool_check(path) == "", path

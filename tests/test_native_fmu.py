@@ -70,8 +70,9 @@ def test_model_description_declares_units_dependencies_and_fixed_parameters(nati
     assert v["F"].unit == "N" and v["w"].unit == "m" and v["E"].unit == "Pa" and v["k_phi"].unit == "N m/rad"
     # FMI bounds are inclusive: nu < 0.5 is declared as the largest double below 0.5
     assert v["b"].variability == "fixed" and float(v["b"].start) == 0.0 and float(v["nu"].max) == np.nextafter(0.5, 0)
-    deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
-    assert deps == {"F": ["v", "w"], "M": ["phi", "phi_dot"], "energy": ["phi", "phi_dot", "v", "w"]}
+    # every output is computed by doStep: none changes between setReal and the next doStep (FMI: no
+    # feedthrough at a communication point; was declared F <- w, v, which a master could not observe)
+    assert md.outputs and all(not u.dependencies for u in md.outputs)
     md = read_model_description(str(native["fig5"]))
     assert all(not u.dependencies for u in md.outputs)  # admittance: no feedthrough
     assert float(md.defaultExperiment.stepSize) == 1e-7
@@ -230,3 +231,10 @@ def test_cli_build_native_and_h_flag(tmp_path, capsys):
     assert float({v.name: v for v in md.modelVariables}["h"].start) == 2e-7
     assert cli_main(["build-fmu", "--native", "--nu", "0.6", "--out", str(out)]) == 2
     assert "parameter nu (Poisson's ratio) [-] must be finite and in (-1, 0.5); received 0.6" in capsys.readouterr().err
+
+
+def test_fmutool_finds_nothing(native):
+    from fmu_helpers import fmutool_check
+
+    for path in native.values():
+        assert fmutool_check(path) == "", path

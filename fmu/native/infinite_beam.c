@@ -57,7 +57,8 @@ enum { MODE_INSTANTIATED, MODE_INIT, MODE_STEP, MODE_TERMINATED, MODE_ERROR };
 
 typedef struct {
     ib_state st;
-    int mode, logging_on;
+    int64_t last_n_sub; /* internal steps of the last communication step (1 before the first) */
+    int mode, mode_before_error, logging_on;
     double start_time;
     fmi2CallbackFunctions cb;
     char name[200];
@@ -207,21 +208,6 @@ static double step_impedance(const ib_dof_data *d, ib_dof_state *s, double w1, d
     }
 }
 
-/* d(port load)/d(displacement) and d/d(velocity) of the next internal step */
-static void step_stiffness(const ib_dof_data *d, const ib_dof_state *s, double *kw, double *kv) {
-    if (d->kind == IB_TIM_IMP) {
-        double cg1 = 0.0;
-        for (int i = 0; i < d->n; ++i) cg1 += d->C[i] * d->G1[i];
-        *kw = d->spring + cg1;
-        *kv = d->d;
-    } else if (d->kind == IB_EB) {
-        *kw = d->spring + d->c * implicit_coefficient(d, s) + d->cg1;
-        *kv = 0.0;
-    } else {
-        *kw = *kv = 0.0;
-    }
-}
-
 /* ------------------------------------------------------------ port level */
 static double pulse_force(int64_t j) {
     const double T = IB_PULSE_DURATION, F0 = IB_PULSE_IMPULSE / IB_PULSE_DURATION;
@@ -350,6 +336,7 @@ fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, f
     }
     memcpy(c, &tmp, sizeof tmp);
     reset_state(&c->st, 0.0);
+    c->last_n_sub = 1;
     c->mode = MODE_INSTANTIATED;
     return c;
 }
@@ -405,6 +392,7 @@ fmi2Status fmi2Reset(fmi2Component comp) {
     if (!allowed(c, "fmi2Reset", M_ANY)) return fmi2Error;
     reset_state(&c->st, 0.0);
     c->start_time = 0.0;
+    c->last_n_sub = 1;
     c->mode = MODE_INSTANTIATED;
     return fmi2OK;
 }
@@ -515,6 +503,21 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 }
 
 /* ----------------------------------------------------------------- state */
+static void port_step(ib_state *st, int64_t n_sub);
+
+static int outputs_finite(const ib_state *st) {
+    for (int o = 0; o < IB_N_OUT; ++o)
+        if (!isfinite(st->out[o])) return 0;
+    return 1;
+}
+
+/* a state from which one internal step stays finite (a crafted state of huge finite numbers does not) */
+static int steps_finitely(const ib_state *st) {
+    ib_state trial = *st;
+    port_step(&trial, 1);
+    return outputs_finite(&trial);
+}
+
 fmi2Status fmi2GetFMUstate(fmi2Component comp, fmi2FMUstate *state) {
     ib_instance *c = (ib_instance *)comp;
     ib_state *s;
@@ -539,7 +542,13 @@ fmi2Status fmi2SetFMUstate(fmi2Component comp, fmi2FMUstate state) {
         logmsg(c, fmi2Error, "fmi2SetFMUstate: no state given");
         return fmi2Error;
     }
+    if (!steps_finitely((const ib_state *)state)) {
+        logmsg(c, fmi2Error, "fmi2SetFMUstate: the state does not step to finite outputs (values too large); "
+               "the state is unchanged");
+        return fmi2Error;
+    }
     c->st = *(const ib_state *)state;
+    if (c->mode == MODE_ERROR) c->mode = c->mode_before_error; /* a restored state ends the error */
     return fmi2OK;
 }
 
@@ -601,8 +610,9 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte data[], si
         return fmi2Error;
     }
     memcpy(&tmp, data + sizeof hd, sizeof tmp);
-    if (!state_valid(&tmp)) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: corrupt state (non-finite or out-of-range values)");
+    if (!state_valid(&tmp) || !steps_finitely(&tmp)) {
+        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: corrupt state (non-finite, out-of-range or too large "
+               "values)");
         return fmi2Error;
     }
     return fmi2GetFMUstate(comp, state) == fmi2OK ? (*(ib_state *)*state = tmp, fmi2OK) : fmi2Error;
@@ -643,7 +653,20 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean n
         }
     if (IB_CAUSALITY == 1) port_admittance(&c->st, n_sub);
     else port_impedance(&c->st, n_sub);
+    c->last_n_sub = n_sub;
+    if (!outputs_finite(&c->st)) { /* finite inputs so large that the step overflowed */
+        logmsg(c, fmi2Error, "doStep(t = %.17g s): the outputs are no longer finite (an input too large); "
+               "restore a state (fmi2SetFMUstate) or reset", t);
+        c->mode_before_error = c->mode;
+        c->mode = MODE_ERROR;
+        return fmi2Error;
+    }
     return fmi2OK;
+}
+
+static void port_step(ib_state *st, int64_t n_sub) {
+    if (IB_CAUSALITY == 1) port_admittance(st, n_sub);
+    else port_impedance(st, n_sub);
 }
 
 fmi2Status fmi2CancelStep(fmi2Component comp) {
@@ -654,40 +677,35 @@ fmi2Status fmi2CancelStep(fmi2Component comp) {
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueReference vU[], size_t nU,
                                         const fmi2ValueReference vK[], size_t nK, const fmi2Real dvK[],
                                         fmi2Real dvU[]) {
-    /* d(outputs after a doStep of one internal step)/d(inputs at its end):
-     * impedance F = kw w + kv v + ..., energy by the trapezoidal rule;
-     * admittance: no feedthrough (zero) */
+    /* d(outputs after the next doStep)/d(inputs set before it), for a communication step of the length
+     * of the last one (h before the first): the step's stiffness (impedance) or compliance (admittance).
+     * The outputs are affine in the inputs over a step and the energy quadratic, so central differences
+     * of two trial steps on copies of the state are exact up to rounding (unit perturbations). */
     ib_instance *c = (ib_instance *)comp;
-    double J[5][4];
-    memset(J, 0, sizeof J);
+    double J[IB_N_OUT][IB_N_IN];
     if (!allowed(c, "fmi2GetDirectionalDerivative", M_(MODE_INIT) | M_(MODE_STEP))) return fmi2Error;
-    if (IB_CAUSALITY == 2) {
-        ib_state tmp = c->st;
-        double k[2][2];
-        step_stiffness(&ib_dofs[0], &c->st.dof[0], &k[0][0], &k[0][1]);
-        step_stiffness(&ib_dofs[1], &c->st.dof[1], &k[1][0], &k[1][1]);
-        port_impedance(&tmp, 1); /* the outputs after one step at the current inputs */
-        for (int q = 0; q < 2; ++q) {
-            const double dw = c->st.in[2 * q] - c->st.prev_in[2 * q];
-            J[q][2 * q] = k[q][0];
-            J[q][2 * q + 1] = k[q][1];
-            J[2][2 * q] = 0.5 * k[q][0] * dw + 0.5 * (c->st.out[q] + tmp.out[q]);
-            J[2][2 * q + 1] = 0.5 * k[q][1] * dw;
-        }
-    }
-    for (size_t i = 0; i < nU; ++i) {
+    for (size_t i = 0; i < nU; ++i)
         if (vU[i] < IB_VR_OUT || vU[i] >= IB_VR_OUT + IB_N_OUT) {
             logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: %u is not an output", (unsigned)vU[i]);
             return fmi2Error;
         }
-        dvU[i] = 0.0;
-        for (size_t j = 0; j < nK; ++j) {
-            if (vK[j] < IB_VR_IN || vK[j] >= IB_VR_IN + IB_N_IN) {
-                logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: %u is not an input", (unsigned)vK[j]);
-                return fmi2Error;
-            }
-            dvU[i] += J[vU[i] - IB_VR_OUT][vK[j] - IB_VR_IN] * dvK[j];
+    for (size_t j = 0; j < nK; ++j)
+        if (vK[j] < IB_VR_IN || vK[j] >= IB_VR_IN + IB_N_IN) {
+            logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: %u is not an input", (unsigned)vK[j]);
+            return fmi2Error;
         }
+    for (int k = 0; k < IB_N_IN; ++k) {
+        ib_state plus = c->st, minus = c->st;
+        const double d = fmax(1.0, fabs(c->st.in[k]));
+        plus.in[k] += d;
+        minus.in[k] -= d;
+        port_step(&plus, c->last_n_sub);
+        port_step(&minus, c->last_n_sub);
+        for (int o = 0; o < IB_N_OUT; ++o) J[o][k] = (plus.out[o] - minus.out[o]) / (2.0 * d);
+    }
+    for (size_t i = 0; i < nU; ++i) {
+        dvU[i] = 0.0;
+        for (size_t j = 0; j < nK; ++j) dvU[i] += J[vU[i] - IB_VR_OUT][vK[j] - IB_VR_IN] * dvK[j];
     }
     return fmi2OK;
 }

@@ -21,7 +21,7 @@ import scipy.integrate
 from .beam import Beam
 from .checks import check_model, check_real
 from .exceptions import ParameterError
-from .track import element_matrices
+from .track import element_stiffness
 
 __all__ = ["critical_speed", "steady_deflection", "moving_load_response", "shape_functions", "local_deflection"]
 
@@ -128,6 +128,5 @@ def local_deflection(beam, model, xi, l) -> float:
     sub-elements of length xi and l - xi, condensed to the load point."""
     if xi <= 1e-12 * l or xi >= l * (1 - 1e-12):
         return 0.0
-    Ka = element_matrices(beam, xi, model)[0]
-    Kb = element_matrices(beam, l - xi, model)[0]
-    return float(np.linalg.solve(Ka[2:, 2:] + Kb[:2, :2], [1.0, 0.0])[0])
+    S = element_stiffness(beam, xi, model)[2:, 2:] + element_stiffness(beam, l - xi, model)[:2, :2]
+    return float(S[1, 1] / (S[0, 0] * S[1, 1] - S[0, 1] * S[1, 0]))  # (S^-1)[0, 0]

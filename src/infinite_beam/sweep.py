@@ -31,7 +31,7 @@ from .beam import uic60
 from .checks import check_choice, check_real
 from .exceptions import ParameterError
 from .moving_load import moving_load_response, steady_deflection
-from .rational.matrix_fit import fit_end_stiffness
+from .rational.cache import cached_fit
 from .track import TrackSection
 from . import vehicle_track_case as vtc
 
@@ -155,7 +155,7 @@ def end_fit(key: tuple):
     """The right end fit of ``fit_key`` (kept per process)."""
     if key not in _FITS:
         beam, model, h = key
-        _FITS[key] = fit_end_stiffness(beam, model=model, h=h)
+        _FITS[key] = cached_fit(beam, kind="end", model=model, side="right", h=h)  # the disk cache too
     return _FITS[key]
 
 

@@ -26,19 +26,23 @@ v_n = 2 (u_n - u_{n-1})/h - v_{n-1} is the one the super-element assumes.
 """
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 import scipy.sparse
 import scipy.sparse.linalg
+from scipy.linalg import lapack
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from .beam import Beam
 from .checks import check_choice, check_model, check_real
 from .end_stiffness import end_asymptote
 from .exceptions import ParameterError
 from .ports.end import EndBoundary
-from .rational.matrix_fit import fit_end_stiffness
+from .rational.cache import cached_fit
 from .supports import DiscreteSupports
 
-__all__ = ["ENDS", "element_matrices", "TrackSection"]
+__all__ = ["ENDS", "element_matrices", "element_stiffness", "TrackSection", "BandedCholesky", "factorize"]
 
 ENDS = ("absorbing", "free", "clamped", "dashpot")
 
@@ -68,6 +72,73 @@ def element_matrices(beam: Beam, l: float, model: str = "timoshenko") -> tuple:
     q = (-1 / 30 - P / 6 + P * P / 6) * l * l
     Mr = np.array([[6 / 5, g, -6 / 5, g], [g, p, -g, q], [-6 / 5, -g, 6 / 5, -g], [g, q, -g, p]]) / ((1 + P) ** 2 * l)
     return K, rhoA * Mt + rhoI * Mr, beam.b * Mt
+
+
+def element_stiffness(beam: Beam, l: float, model: str = "timoshenko") -> np.ndarray:
+    """The stiffness K of ``element_matrices`` alone (4 x 4)."""
+    EI = beam.EI
+    P = 12.0 * EI / (beam.kGA * l * l) if model == "timoshenko" else 0.0
+    return EI / ((1.0 + P) * l**3) * np.array([
+        [12.0, 6 * l, -12.0, 6 * l],
+        [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
+        [-12.0, -6 * l, 12.0, -6 * l],
+        [6 * l, (2 - P) * l * l, -6 * l, (4 + P) * l * l]])
+
+
+class BandedCholesky:
+    """A sparse symmetric positive definite matrix factorised once as a band: the DOFs in
+    reverse Cuthill-McKee order (the sleepers' DOFs, numbered after the rail's, come next to
+    their rail nodes: bandwidth 7 instead of the whole section), then LAPACK's banded
+    Cholesky (pbtrf); ``solve`` is one banded back-substitution (pbtrs), for one right-hand
+    side or the columns of a matrix."""
+
+    def __init__(self, A):
+        A = scipy.sparse.csr_matrix(A)
+        n = A.shape[0]
+        self.p = reverse_cuthill_mckee(A, symmetric_mode=True)
+        self.inv = np.empty(n, dtype=np.intp)
+        self.inv[self.p] = np.arange(n)
+        Ap = A[self.p][:, self.p].tocoo()
+        Ap.sum_duplicates()
+        upper = Ap.row <= Ap.col
+        self.bandwidth = int(np.max(Ap.col[upper] - Ap.row[upper], initial=0))
+        ab = np.zeros((self.bandwidth + 1, n))
+        ab[self.bandwidth + Ap.row[upper] - Ap.col[upper], Ap.col[upper]] = Ap.data[upper]
+        self.c, info = lapack.dpbtrf(ab)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"not positive definite (pbtrf info {info})")
+
+    def solve(self, b):
+        x, info = lapack.dpbtrs(self.c, b[self.p])
+        return x[self.inv]
+
+
+class _SuperLU:
+    """``scipy.sparse.linalg.splu`` with the ``solve`` of ``BandedCholesky`` (any nonsingular matrix)."""
+
+    def __init__(self, A):
+        self.lu = scipy.sparse.linalg.splu(scipy.sparse.csc_matrix(A))
+        self.bandwidth = None
+
+    def solve(self, b):
+        return self.lu.solve(b)
+
+
+def factorize(A):
+    """The step matrix factorised for repeated solves: ``BandedCholesky`` when it is symmetric
+    positive definite with a narrow band (every section of this module: Newmark's matrix
+    K + 2/h C + 4/h^2 M with the ends' symmetric K_eff), else sparse LU."""
+    A = scipy.sparse.csc_matrix(A)
+    n = A.shape[0]
+    scale = abs(A).max()
+    if n > 8 and abs(A - A.T).max() <= 1e-14 * scale:
+        try:
+            f = BandedCholesky(A)
+            if f.bandwidth <= max(16, n // 8):
+                return f
+        except np.linalg.LinAlgError:
+            pass
+    return _SuperLU(A)
 
 
 class TrackSection:
@@ -161,11 +232,15 @@ class TrackSection:
         if self.ends == "clamped":
             self._free = np.setdiff1d(np.arange(self.n_dof), [0, 1, self.n_rail - 2, self.n_rail - 1])
         self._K_eff = None
+        self._checked_at = -1
         self.reset()
 
     def _factorize(self):
         """LU of the step matrix with the ends' current K_eff (refactored only when it changes)."""
+        if self._K_eff is not None and self._checked_at == self.n_steps:
+            return  # the ends' K_eff change only when they step (or are reset)
         K_eff = [bd.K_eff for _, bd in self._bounds]
+        self._checked_at = self.n_steps
         if self._K_eff is not None and all(np.array_equal(a, b) for a, b in zip(K_eff, self._K_eff)):
             return
         A = self._A0.copy()
@@ -173,8 +248,9 @@ class TrackSection:
             A[sl, sl] = A[sl, sl].toarray() + Ke
         for sl, Ke in zip((self._left, self._right), getattr(self, "_external", ())):
             A[sl, sl] = A[sl, sl].toarray() + Ke
-        self._lu = scipy.sparse.linalg.splu(A.tocsc()[self._free][:, self._free])
+        self._lu = factorize(A.tocsc()[self._free][:, self._free])
         self._K_eff = K_eff
+        self._units = OrderedDict()  # element -> its unit responses (they depend on the factorisation)
 
     def _support_nodes(self, supports) -> list:
         """The rail nodes of the sleepers (they must fall on nodes)."""
@@ -209,7 +285,8 @@ class TrackSection:
                                      f"{fit.model}")
             right = fit
         else:
-            right = fit_end_stiffness(self.end_beam, model=self.model, side="right", h=self.h, **options)
+            # from the fit cache (rational.cache) when this end was fitted before: a second run never fits
+            right = cached_fit(self.end_beam, kind="end", model=self.model, side="right", h=self.h, **options)
         self.end_fit = right
         return [(sl, EndBoundary(fit, h=self.h, causality="impedance"))
                 for sl, fit in ((self._left, right.mirrored()), (self._right, right))]
@@ -237,6 +314,7 @@ class TrackSection:
         self.n_steps = 0
         for _, bd in self._bounds:
             bd.reset()
+        self._checked_at = -1
         self._factorize()
 
     def solve_load(self, f) -> np.ndarray:
@@ -246,6 +324,25 @@ class TrackSection:
         u = np.zeros(self.n_dof)
         u[self._free] = self._lu.solve(np.asarray(f, dtype=float)[self._free])
         return u
+
+    def unit_responses(self, e: int) -> np.ndarray:
+        """(n_dof, 4): the next step's displacements under unit nodal loads at the four DOFs
+        of element e (``solve_load`` of each; kept for the last few elements until the step
+        matrix changes): a load N F on the element moves the section by ``unit_responses(e) @ N F``."""
+        self._factorize()
+        G = self._units.get(e)
+        if G is None:
+            rows = np.arange(2 * e, 2 * e + 4)
+            E = np.zeros((self.n_dof, 4))
+            E[rows, np.arange(4)] = 1.0
+            G = np.zeros((self.n_dof, 4))
+            G[self._free] = self._lu.solve(E[self._free])
+            self._units[e] = G
+            while len(self._units) > 8:  # the elements under the wheels now and just before
+                self._units.popitem(last=False)
+        else:
+            self._units.move_to_end(e)
+        return G
 
     def trial(self, f) -> np.ndarray:
         """The displacements the next step would give under the nodal loads f

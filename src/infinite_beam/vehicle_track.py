@@ -23,6 +23,7 @@ search for several (I + diag(phi') C is nonsingular, so the root is unique).
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -98,15 +99,23 @@ def hertz_forces(delta0, Cm, k_H, F_start):
             return F
         d = np.maximum(delta0 - Cm @ F, 0.0)
         J = np.eye(F.size) + (1.5 * k_H * np.sqrt(d))[:, None] * Cm
-        dF = np.linalg.solve(J, -g)
-        t, norm = 1.0, np.linalg.norm(g)
+        dF = _solve_small(J, -g)
+        t, norm = 1.0, math.sqrt(g @ g)
         while True:
             g_new = residual(F + t * dF)
-            if np.linalg.norm(g_new) <= (1.0 - 1e-4 * t) * norm or t < 1e-10:
+            if math.sqrt(g_new @ g_new) <= (1.0 - 1e-4 * t) * norm or t < 1e-10:
                 break
             t *= 0.5
         F, g = F + t * dF, g_new
     raise ContactSolveError(f"the contact forces did not converge (residual {np.max(np.abs(g)):.3g} N)")
+
+
+def _solve_small(J, b):
+    """J^-1 b; two contacts (a bogie) by Cramer's rule (J = I + diag(phi') C: well conditioned)."""
+    if J.shape == (2, 2):
+        det = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
+        return np.array([(J[1, 1] * b[0] - J[0, 1] * b[1]) / det, (J[0, 0] * b[1] - J[1, 0] * b[0]) / det])
+    return np.linalg.solve(J, b)
 
 
 def _irregularities(irregularity, n_c):
@@ -264,18 +273,18 @@ class RailResponse:
 def rail_response(section, xc, f, l, Phi) -> RailResponse:
     """The section's next step under the nodal loads f plus unit contact forces at
     xc [m] (consistent loads from the element's shape functions, plus the local
-    deflection inside the element): 1 + len(xc) solves with its factorised matrix."""
+    deflection inside the element): one solve with its factorised matrix, and the
+    unit responses of the elements under the contacts (``TrackSection.unit_responses``:
+    four solves when a contact enters an element, none while it stays there)."""
     u0 = section.trial(f)
     dofs, Ns, gs, loc = [], [], [], np.zeros(len(xc))
     for i, x in enumerate(xc):
         e = min(int(x // l), section.x.size - 2)
         xi = x - e * l
         N = shape_functions(xi, l, Phi)
-        unit = np.zeros(section.n_dof)
-        unit[2 * e:2 * e + 4] = N
         dofs.append(slice(2 * e, 2 * e + 4))
         Ns.append(N)
-        gs.append(section.solve_load(unit))
+        gs.append(section.unit_responses(e) @ N)
         loc[i] = local_deflection(section.beam, section.model, xi, l)
     n_c = len(xc)
     C = np.array([[Ns[i] @ gs[j][dofs[i]] for j in range(n_c)] for i in range(n_c)]) + np.diag(loc)

@@ -1,9 +1,8 @@
 """The FMI 2.0 model description of the port FMUs: units, ranges, dependencies.
 
 One owner for what both FMU kinds declare: SI units with UnitDefinitions, the
-min/max of every parameter from its range in ``fmu_port.PARAMETERS``, and the
-output dependencies (admittance: no feedthrough; impedance: F on w and v, M
-on phi and phi_dot, energy on all inputs). ``model_description`` writes the
+min/max of every parameter from its range in ``fmu.parameters.PARAMETERS``, and the
+output dependencies (none: every output is computed by doStep, ``dependencies``). ``model_description`` writes the
 native FMU's XML; ``annotate`` adds the same declarations to the XML that
 pythonfmu writes (pythonfmu 0.7 has no unit attributes and no dependencies).
 """
@@ -48,20 +47,13 @@ def _tables(kind: str):
 
 
 def dependencies(causality: str, kind: str = "point") -> dict:
-    """output -> the inputs it depends on at the same communication point.
-    End impedance: F and M through the end dashpots and the constant coupling;
-    the super-element outputs depend on the state only. The co-simulation
-    components: every output on the state only (doStep computes them; the inputs
-    set at a communication point act in the next step), so a master sees no
-    algebraic loop between the vehicle and the track."""
-    ins, outs = _tables(kind)[1][causality]
-    if kind in COMPONENTS or causality == "admittance":
-        return {o: [] for o in outs}
-    if kind == "end":
-        deps = {o: [] for o in outs}
-        deps.update(F=["w", "v", "phi"], M=["w", "phi", "phi_dot"], energy=list(ins))
-        return deps
-    return {"F": ["w", "v"], "M": ["phi", "phi_dot"], "energy": list(ins)}
+    """output -> the inputs it depends on at the same communication point: none, for every FMU of
+    the project. doStep computes every output; an input set at a communication point acts in the
+    next step (the impedance ports take it as the value at that step's end), and no output changes
+    between setReal and the next doStep, so none is declared to feed through (a master then sees no
+    algebraic loop). The native FMU's directional derivatives are those of that step (docs/native-fmu.md)."""
+    _, outs = _tables(kind)[1][causality]
+    return {o: [] for o in outs}
 
 
 def _range(name, table=PARAMETERS) -> dict:

@@ -195,8 +195,10 @@ class EulerBernoulliBoundary:
         xw = self._xw
         xw[:-1] = self._x
         xw[-1] = self._wh[1]
-        xp = self._K.dot(xw)
-        return xp, float(self._C.dot(xp))
+        # the sums left to right, as the native FMU's C loops: bit for bit with any BLAS (a BLAS gemv/dot
+        # sums in its own order, and the native FMU then drifted from the library by 2e-11 after 1.4e5 steps)
+        xp = np.add.accumulate(self._K * xw, axis=1)[:, -1]
+        return xp, float(np.add.accumulate(self._C * xp)[-1])
 
     def _velocity(self, w):
         w1, w2 = self._wh[1], self._wh[0]

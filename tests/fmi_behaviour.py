@@ -1,0 +1,383 @@
+"""The FMI behaviour table (docs/fmi-behaviour.md): every FMU kind of the project driven as
+masters drive it, one check per row. ``tests/test_fmi_behaviour.py`` asserts every cell;
+``python tests/fmi_behaviour.py`` runs the same checks and writes the table.
+
+A cell is "yes", "n/a" (the row does not apply), or "limit" — a measured limit of pythonfmu 0.7
+that the project cannot remove (``LIMITS`` says which and why); anything else fails.
+"""
+from __future__ import annotations
+
+import math
+import re
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
+
+from fmpy.fmi1 import FMICallException  # noqa: E402
+
+from fmu_helpers import Slave, fmutool_check  # noqa: E402
+
+#: (kind, row) -> why the cell is a limit of pythonfmu 0.7 (it answers a Python call with fmi2OK,
+#: fmi2Discard or fmi2Fatal, never fmi2Error; docs/native-fmu.md)
+_PYTHONFMU = ("pythonfmu admittance", "pythonfmu impedance", "pythonfmu end", "pythonfmu end-impedance",
+              "pythonfmu vehicle", "pythonfmu track")
+LIMITS = {
+    **{(k, "garbled state blob"): "refused and logged with status error, the state kept; the call returns "
+                                  "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
+    **{(k, "bad parameter"): "logged with status error at exitInitializationMode, which returns fmi2OK; "
+                             "every doStep is then fmi2Discard" for k in _PYTHONFMU},
+}
+
+
+class Kind:
+    """An FMU kind: how to build it, its start values, inputs (with amplitudes) and step."""
+
+    def __init__(self, name, build, *, params=None, inputs, h, bad):
+        self.name, self.build, self.params, self.inputs, self.h, self.bad = name, build, params or {}, inputs, h, bad
+        self.path = None
+
+    @property
+    def native(self) -> bool:
+        return self.name.startswith("native")
+
+
+def kinds():
+    from infinite_beam.cosim.system import component_parameters
+    from infinite_beam.fmu.build import build_fmu
+    from infinite_beam.fmu.native import build_native_fmu
+    from infinite_beam.vehicle_track_case import check_config, with_overrides
+
+    quick = component_parameters(with_overrides(check_config({}), {
+        "support.kind": "continuous", "irregularity.kind": "none", "run.dt": 1e-4, "run.ramp": 0.05,
+        "run.t_end": 0.06, "section.element_size": 0.1, "run.snapshots": 0}))
+    force = {"F": 1e3, "M": 10.0}
+    motion = {"w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
+    return [
+        Kind("pythonfmu admittance", lambda d: build_fmu("admittance", d), inputs=force, h=1e-7,
+             bad=("E", -1.0)),
+        Kind("pythonfmu impedance", lambda d: build_fmu("impedance", d), inputs=motion, h=1e-7, bad=("E", -1.0)),
+        Kind("pythonfmu end", lambda d: build_fmu("end", d), inputs=force, h=1e-7, bad=("E", -1.0)),
+        Kind("pythonfmu end-impedance", lambda d: build_fmu("end-impedance", d), inputs=motion, h=1e-7,
+             bad=("E", -1.0)),
+        Kind("pythonfmu vehicle", lambda d: build_fmu("vehicle", d), params=quick["vehicle"],
+             inputs={"F_1": 6e4, "F_2": 6e4}, h=1e-4, bad=("m_w", -1.0)),
+        Kind("pythonfmu track", lambda d: build_fmu("track", d), params=quick["track"],
+             inputs={"z00_1": 1e-4, "z00_2": 1e-4}, h=1e-4, bad=("k_p", -1.0)),
+        Kind("native admittance", lambda d: build_native_fmu("admittance", Path(d) / "na.fmu",
+                                                             params={"b": 0.0, "k": 5e8}),
+             inputs=force, h=1e-7, bad=("E", 1.0)),
+        Kind("native impedance", lambda d: build_native_fmu("impedance", Path(d) / "ni.fmu",
+                                                            params={"b": 0.0, "k": 5e8}),
+             inputs=motion, h=1e-7, bad=("E", 1.0)),
+    ]
+
+
+# ------------------------------------------------------------------------------------------ driving
+def _open(kind, name="x", start_time=0.0, init=True):
+    s = Slave(kind.path, name=name, params=kind.params, init=False, start_time=start_time)
+    if init:
+        s.s.exitInitializationMode()
+    return s
+
+
+def _inputs(kind, i):
+    return {k: a * math.sin(0.3 * i + j) for j, (k, a) in enumerate(kind.inputs.items())}
+
+
+def _outputs(s):
+    names = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    return s.get(*names)
+
+
+def _run(s, kind, k0, k1, t0=0.0, record=True, offset=0):
+    out = []
+    for i in range(k0, k1):
+        s.set(**_inputs(kind, i + offset))
+        s.s.doStep(t0 + i * kind.h, kind.h)
+        if record:
+            out.append(_outputs(s))
+    return out
+
+
+def _close(s):
+    s.s.terminate()
+    s.s.freeInstance()
+
+
+# ------------------------------------------------------------------------------------------- rows
+def row_fmpy(kind):
+    from fmpy.validation import validate_fmu
+
+    problems = validate_fmu(str(kind.path))
+    return ("yes", "") if not problems else ("NO", "; ".join(problems)[:200])
+
+
+def row_fmutool(kind):
+    report = fmutool_check(kind.path)
+    return ("yes", "") if not report else ("NO", report[-200:])
+
+
+def row_units(kind):
+    from fmpy import read_model_description
+
+    from infinite_beam.fmu.description import UNITS
+
+    md = read_model_description(str(kind.path))
+    missing = [v.name for v in md.modelVariables if v.type == "Real" and v.unit is None
+               and (m := re.search(r"\[([^\]]+)\]\s*$", v.description or "")) and m.group(1) in UNITS]
+    return ("yes", "") if not missing else ("NO", f"no unit: {missing[:5]}")
+
+
+def row_dependencies(kind):
+    """Declared: no output depends on an input; probed: no output changes between setReal and doStep."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(kind.path))
+    if not md.outputs or any(u.dependencies for u in md.outputs):
+        return "NO", "an output is declared to depend on inputs"
+    s = _open(kind)
+    _run(s, kind, 0, 3, record=False)
+    before = _outputs(s)
+    s.set(**{k: 2.0 * a for k, a in kind.inputs.items()})
+    after = _outputs(s)
+    _close(s)
+    return ("yes", "") if before == after else ("NO", "an output changed on setReal")
+
+
+def row_start_time(kind):
+    """t0 = 3600 s with fmpy's communication points (t0 + k h): every step taken, equal to the t0 = 0 run."""
+    runs = []
+    for t0 in (0.0, 3600.0):
+        s = _open(kind, start_time=t0)
+        t = t0 + kind.h * np.arange(21)
+        out = []
+        for i in range(20):
+            s.set(**_inputs(kind, i))
+            s.s.doStep(float(t[i]), float(t[i + 1] - t[i]))
+            out.append(_outputs(s))
+        runs.append(out)
+        _close(s)
+    return ("yes", "") if runs[0] == runs[1] else ("NO", "differs from the t0 = 0 run")
+
+
+def row_bad_step(kind):
+    """A step that is no multiple of h is fmi2Discard; the instance steps on."""
+    s = _open(kind)
+    try:
+        s.s.doStep(0.0, 1.5 * kind.h)
+        return "NO", "1.5 h accepted"
+    except FMICallException as exc:
+        if exc.status != 2:
+            return "NO", f"status {exc.status}"
+    _run(s, kind, 0, 2, record=False)
+    _close(s)
+    return "yes", ""
+
+
+def row_variable_step(kind):
+    """As declared: steps of h, 2h, 3h taken (or, declared fixed, 2h refused with fmi2Discard)."""
+    from fmpy import read_model_description
+
+    variable = read_model_description(str(kind.path)).coSimulation.canHandleVariableCommunicationStepSize
+    s = _open(kind)
+    t = 0.0
+    try:
+        for m in (1, 2, 3, 1):
+            s.set(**_inputs(kind, m))
+            s.s.doStep(t, m * kind.h)
+            t += m * kind.h
+        ok = variable
+    except FMICallException as exc:
+        ok = not variable and exc.status == 2
+    _close(s)
+    return ("yes", "variable" if variable else "fixed (declared)") if ok else ("NO", "not as declared")
+
+
+def row_rollback(kind):
+    """get/set and serialise/deserialise mid-run: the repeated steps are bit-identical."""
+    s = _open(kind)
+    _run(s, kind, 0, 10, record=False)
+    st = s.s.getFMUstate()
+    blob = s.s.serializeFMUstate(st)
+    ref = _run(s, kind, 10, 20)
+    s.s.setFMUstate(st)
+    again = _run(s, kind, 10, 20)
+    s.s.setFMUstate(s.s.deSerializeFMUstate(blob))
+    third = _run(s, kind, 10, 20)
+    s.s.freeFMUstate(st)
+    _close(s)
+    return ("yes", "") if ref == again == third else ("NO", "not bit-identical")
+
+
+def row_garbled(kind):
+    """A garbled blob is refused and the state kept."""
+    s = _open(kind, "g")
+    _run(s, kind, 0, 5, record=False)
+    st = s.s.getFMUstate()
+    ref = _run(s, kind, 5, 10)
+    s.s.setFMUstate(st)
+    status = "yes"
+    try:
+        bad = s.s.deSerializeFMUstate(b"\x00garbage" * 8)
+        s.s.setFMUstate(bad)
+        status = "limit"  # returned fmi2OK
+    except FMICallException as exc:
+        if exc.status != 3:
+            return "NO", f"status {exc.status}"
+    if status == "limit" and not any(st_ == 3 and ("rejected" in m or "failed" in m) for st_, m in s.log):
+        return "NO", "accepted without an error in the log"
+    after = _run(s, kind, 5, 10)
+    _close(s)
+    return (status, "") if after == ref else ("NO", "the state changed")
+
+
+def row_instances(kind):
+    """Two instances stepped interleaved, with other inputs, equal their solo runs."""
+    solo = []
+    for j in range(2):
+        s = _open(kind, f"solo{j}")
+        solo.append(_run(s, kind, 0, 10, offset=100 * j))
+        _close(s)
+    a, b = _open(kind, "a"), _open(kind, "b")
+    ra, rb = [], []
+    for i in range(10):
+        ra += _run(a, kind, i, i + 1)
+        rb += _run(b, kind, i, i + 1, offset=100)
+    _close(a)
+    _close(b)
+    return ("yes", "") if ra == solo[0] and rb == solo[1] else ("NO", "instances interfere")
+
+
+def row_reset(kind):
+    """fmi2Reset, then a new run: equal to a fresh instance's."""
+    s = _open(kind, "r")
+    _run(s, kind, 0, 5, record=False)
+    s.s.reset()
+    s.s.setupExperiment(startTime=0.0)
+    s.s.enterInitializationMode()
+    for k, v in kind.params.items():
+        (s.s.setInteger if isinstance(v, int) else s.s.setReal)([s.vr[k]], [v])
+    s.s.exitInitializationMode()
+    again = _run(s, kind, 0, 5)
+    _close(s)
+    f = _open(kind, "fresh")
+    fresh = _run(f, kind, 0, 5)
+    _close(f)
+    return ("yes", "") if again == fresh else ("NO", "differs from a fresh instance")
+
+
+def row_state_before_init(kind):
+    """get, serialise, deserialise, set and free a state before initialisation; then a normal run."""
+    s = _open(kind, "pre", init=False)
+    st = s.s.getFMUstate()
+    s.s.setFMUstate(s.s.deSerializeFMUstate(s.s.serializeFMUstate(st)))
+    s.s.freeFMUstate(st)
+    s.s.exitInitializationMode()
+    _run(s, kind, 0, 3, record=False)
+    _close(s)
+    return "yes", ""
+
+
+def row_bad_parameter(kind):
+    """A refused parameter: named in the log with its unit; the status FMI prescribes (native: fmi2Error)."""
+    name, value = kind.bad
+    s = _open(kind, "bad", init=False)
+    try:
+        s.s.setReal([s.vr[name]], [value])
+        s.s.exitInitializationMode()
+    except FMICallException as exc:
+        ok = kind.native and exc.status == 3 and any(name in m for _, m in s.log)
+        s.s.freeInstance()
+        return ("yes", "fmi2Error at setReal") if ok else ("NO", f"status {exc.status}")
+    named = any(name in m and st == 3 for st, m in s.log)
+    try:
+        s.s.doStep(0.0, kind.h)
+        refused = False
+    except FMICallException as exc:
+        refused = exc.status == 2
+    s.s.freeInstance()
+    if kind.native:
+        return "NO", "accepted"
+    return ("limit", "") if named and refused else ("NO", "not refused or not named")
+
+
+def row_directional_derivatives(kind):
+    """d(outputs)/d(inputs) of the step taken against finite differences of real steps (native)."""
+    if not kind.native:
+        return "n/a", "pythonfmu has none"
+    s = _open(kind, "dd")
+    t = 0.0
+    for i in range(10):
+        s.set(**_inputs(kind, i))
+        s.s.doStep(t, 2 * kind.h)
+        t += 2 * kind.h
+    st = s.s.getFMUstate()
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    name, amp = next(iter(kind.inputs.items()))
+    base = _inputs(kind, 99)
+    got = []
+    for sign in (1, -1):
+        s.s.setFMUstate(st)
+        s.set(**{**base, name: base[name] + sign * 1e-3 * amp})
+        s.s.doStep(t, 2 * kind.h)
+        got.append(np.array(s.get(*outs)))
+    fd = (got[0] - got[1]) / (2e-3 * amp)
+    s.s.setFMUstate(st)
+    s.set(**base)
+    dd = np.array(s.s.getDirectionalDerivative([s.vr[o] for o in outs], [s.vr[name]], [1.0]))
+    _close(s)
+    ok = np.all(np.abs(dd - fd) <= 1e-6 * np.abs(fd) + 1e-12 * np.max(np.abs(fd)))
+    return ("yes", "at dt = 2h") if ok else ("NO", f"{dd} vs {fd}")
+
+
+ROWS = {
+    "fmpy validation": row_fmpy, "fmutool -check": row_fmutool, "units": row_units,
+    "dependencies = behaviour": row_dependencies, "start time 3600 s": row_start_time,
+    "step ≠ n h refused, then on": row_bad_step, "variable step as declared": row_variable_step,
+    "rollback mid-run": row_rollback, "garbled state blob": row_garbled, "two instances": row_instances,
+    "reset": row_reset, "state before initialisation": row_state_before_init, "bad parameter": row_bad_parameter,
+    "directional derivatives": row_directional_derivatives,
+}
+
+
+def cell(kind, row):
+    """(status, note) of one cell; an exception is a failed cell."""
+    try:
+        return ROWS[row](kind)
+    except Exception as exc:  # noqa: BLE001 - a cell that raises has failed
+        return "NO", f"{type(exc).__name__}: {exc}"[:200]
+
+
+def table(directory) -> str:
+    ks = kinds()
+    for k in ks:
+        k.path = k.build(directory)
+    lines = ["| check | " + " | ".join(k.name for k in ks) + " |", "|---|" + "---|" * len(ks)]
+    for row in ROWS:
+        cells = []
+        for k in ks:
+            status, note = cell(k, row)
+            cells.append(status + (f" ({note})" if note and status != "yes" else ""))
+        lines.append(f"| {row} | " + " | ".join(cells) + " |")
+    lines.append("")
+    lines += [f"* limit, {row}: {why}" for row, why in sorted({(r, w) for (_, r), w in LIMITS.items()})]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    out = Path(__file__).resolve().parents[1] / "docs" / "fmi-behaviour.md"
+    with tempfile.TemporaryDirectory() as d:
+        body = table(d)
+    text = out.read_text()
+    start, end = "<!-- table -->\n", "<!-- /table -->"
+    out.write_text(text[:text.index(start) + len(start)] + body + "\n" + text[text.index(end):])
+    print(body)
+    import os
+
+    os._exit(0)  # pythonfmu 0.7 may abort at interpreter exit (docs/native-fmu.md)
