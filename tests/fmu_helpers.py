@@ -3,6 +3,36 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 
+_LOGS: dict = {}  # instance name -> its log of (status, message)
+_CALLBACKS = []
+
+
+def _dispatch(component, instance, status, category, message):
+    log = _LOGS.get(instance.decode() if instance else "")
+    if log is not None:
+        log.append((status, message.decode()))
+
+
+def _callbacks():
+    """One set of callbacks for every Slave: fmpy's native proxy formats "%s"-style messages with their
+    arguments (which ctypes cannot pass) and calls one Python logger, which keeps one proxy for all
+    instances (the proxy holds a single logger: one per instance would route every message to the last)."""
+    if not _CALLBACKS:
+        from ctypes import byref
+
+        from fmpy.fmi2 import defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+        from fmpy.logging import addLoggerProxy
+
+        logger = fmi2CallbackLoggerTYPE(_dispatch)
+        cb = fmi2CallbackFunctions()
+        cb.logger = logger
+        cb.allocateMemory = defaultCallbacks.allocateMemory
+        cb.freeMemory = defaultCallbacks.freeMemory
+        _CALLBACKS.append((cb, logger))  # keep references (the C side holds only pointers)
+        addLoggerProxy(byref(cb))
+    return _CALLBACKS[0][0]
+
+
 class Slave:
     """A small fmpy wrapper that collects the FMU's log messages."""
 
@@ -11,25 +41,11 @@ class Slave:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.log = []
 
-        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, defaultCallbacks
-
-        def logger(component, instance, status, category, message):
-            self.log.append((status, message.decode()))
-
-        self._logger = fmi2CallbackLoggerTYPE(logger)  # keep a reference
-        cb = fmi2CallbackFunctions()
-        cb.logger = self._logger
-        cb.allocateMemory = defaultCallbacks.allocateMemory
-        cb.freeMemory = defaultCallbacks.freeMemory
-        from ctypes import byref
-
-        from fmpy.logging import addLoggerProxy
-
-        addLoggerProxy(byref(cb))  # fmpy's native proxy formats "%s"-style messages with their arguments
-        self._cb = cb
+        self._cb = _callbacks()
+        _LOGS[name] = self.log  # the logger dispatches by instance name (unique among live Slaves)
         self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
                            modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.s.instantiate(loggingOn=True, callbacks=cb)
+        self.s.instantiate(loggingOn=True, callbacks=self._cb)
         self.s.setupExperiment(startTime=start_time)
         self.s.enterInitializationMode()
         for k, v in (params or {}).items():

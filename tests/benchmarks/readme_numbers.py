@@ -74,7 +74,7 @@ def block_timings() -> str:
     return (f"Measured by `python tests/benchmarks/readme_numbers.py timings` ({load} at the start):\n\n"
             "| command | wall time [s] | note |\n|---|---|---|\n"
             f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated: "
-            f"{vt / t_sim:.0f}× slower than real time, end fit included |\n"
+            f"{vt / t_sim:.0f}× slower than real time (end fit from the cache when made before) |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases |\n"
             f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× faster; tables "
             f"{'identical' if same else 'DIFFERENT'} |")
@@ -100,7 +100,71 @@ def block_cosim() -> str:
             f"**{_e(e['libcosim'])}** in libcosim (OSP).")
 
 
-BLOCKS = {"results": block_results, "cosim": block_cosim, "timings": block_timings}
+def _script(name, *args) -> str:
+    """The stdout of ``tests/benchmarks/<name> args`` (a fresh process)."""
+    r = subprocess.run([sys.executable, str(ROOT / "tests" / "benchmarks" / name), *args], capture_output=True,
+                       text=True, check=True, cwd=ROOT)
+    return r.stdout.strip()
+
+
+def _printed(name, *args, markdown=False) -> str:
+    load = _load()
+    out = _script(name, *args)
+    cmd = " ".join(["python tests/benchmarks/" + name, *args])
+    body = out if markdown else f"```text\n{out}\n```"
+    return f"`{cmd}` ({load} at the start):\n\n{body}"
+
+
+def block_demo() -> str:
+    """What ``infinite-beam demo`` reports: the FMUs through fmpy and the native one in a C host."""
+    with tempfile.TemporaryDirectory() as d:
+        r = subprocess.run([sys.executable, "-m", "infinite_beam.cli", "demo", "--out", f"{d}/demo"],
+                           capture_output=True, text=True, cwd=ROOT)
+    keep = [ln.strip() for ln in r.stdout.splitlines()
+            if ln.startswith("building") or "error against" in ln or "problem" in ln]
+    return "`infinite-beam demo`:\n\n```text\n" + "\n".join(keep) + "\n```"
+
+
+def block_smooth_rail() -> str:
+    """The bogie on a smooth continuously supported rail against two superposed closed-form moving loads
+    (the case of tests/test_vehicle_track.py::test_bogie_on_a_smooth_rail_is_two_moving_loads)."""
+    import numpy as np
+
+    from infinite_beam import uic60
+    from infinite_beam.moving_load import steady_deflection
+    from infinite_beam.track import TrackSection
+    from infinite_beam.vehicle import Bogie
+    from infinite_beam.vehicle_track import simulate
+
+    beam, h, v, t_end = uic60(b=4e7, c=1e5), 5e-5, 50.0, 0.5
+    bogie = Bogie()
+    sec = TrackSection(beam, length=v * t_end + 12.0, element_size=0.05, h=h)
+    res = simulate(sec, bogie, speed=v, x0=6.0, t_end=t_end, ramp=0.2)
+    after = res.t >= 0.4
+    W = bogie.static_wheel_loads
+    force = float(np.max(np.abs(res.F[:, after] / W[:, None] - 1.0)))
+    two_a = 2 * bogie.half_wheelbase
+    rail = max(float(np.max(np.abs(res.w[i, after] / (steady_deflection(beam, load=W[0], speed=v)
+                                                       + steady_deflection(beam, load=W[0], speed=v, xi=xi)) - 1.0)))
+               for i, xi in enumerate((two_a, -two_a)))
+    return (f"The bogie at {v:g} m/s on a smooth continuously supported rail (b = 4e7 N/m², c = 1e5 N s/m², "
+            f"absorbing ends, h = {h:g} s, 5 cm elements), 0.4–0.5 s: contact forces within **{_e(force)}** of the "
+            f"static wheel loads ({W[0] / 1e3:.1f} kN), the rail under each wheel within **{_e(rail)}** of two "
+            f"superposed closed-form moving loads.")
+
+
+BLOCKS = {
+    "results": block_results, "demo": block_demo,
+    "throughput": lambda: _printed("native_throughput.py"),
+    "truncation": lambda: _printed("truncation.py"),
+    "moving_load": lambda: _printed("moving_load.py"),
+    "smooth_rail": block_smooth_rail,
+    "dipped_joint": lambda: _printed("dipped_joint.py", markdown=True),
+    "vehicle_speed": lambda: _printed("vehicle_track_speed.py", markdown=True),
+    "cosim": block_cosim,
+    "cosim_couplings": lambda: _printed("cosim.py", markdown=True),
+    "timings": block_timings,
+}
 
 
 def _pattern(name):
