@@ -87,19 +87,6 @@ def _sim_time(folder) -> float:
     return float(t[-1])
 
 
-def block_cosim() -> str:
-    """The example as four FMUs in fmpy and libcosim against the monolithic solver (the cosim CLI)."""
-    from infinite_beam.cosim.system import cosimulate
-    from infinite_beam.vehicle_track_case import load_config
-
-    with tempfile.TemporaryDirectory() as d:
-        res = cosimulate(load_config(ROOT / "examples/vehicle_track.toml"), d, progress=None)
-    e = res["errors"]
-    return (f"The example (`infinite-beam cosim --config examples/vehicle_track.toml`), contact force of the leading "
-            f"wheel, largest |co-simulation − monolithic| / max |F|: **{_e(e['fmpy'])}** in fmpy (SSP), "
-            f"**{_e(e['libcosim'])}** in libcosim (OSP).")
-
-
 def _script(name, *args) -> str:
     """The stdout of ``tests/benchmarks/<name> args`` (a fresh process)."""
     r = subprocess.run([sys.executable, str(ROOT / "tests" / "benchmarks" / name), *args], capture_output=True,
@@ -161,7 +148,6 @@ BLOCKS = {
     "smooth_rail": block_smooth_rail,
     "dipped_joint": lambda: _printed("dipped_joint.py", markdown=True),
     "vehicle_speed": lambda: _printed("vehicle_track_speed.py", markdown=True),
-    "cosim": block_cosim,
     "cosim_couplings": lambda: _printed("cosim.py", markdown=True),
     "timings": block_timings,
 }
