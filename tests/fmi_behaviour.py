@@ -23,8 +23,8 @@ from fmpy.fmi1 import FMICallException  # noqa: E402
 
 from fmu_helpers import Slave, fmutool_check  # noqa: E402
 
-#: (kind, row) -> why the cell is a limit of pythonfmu 0.7 (it answers a Python call with fmi2OK,
-#: fmi2Discard or fmi2Fatal, never fmi2Error; docs/native-fmu.md)
+#: (kind, row) -> why the cell is a limit of a third-party tool: pythonfmu 0.7 (it answers a Python call
+#: with fmi2OK, fmi2Discard or fmi2Fatal, never fmi2Error; docs/native-fmu.md) or fmpy
 _PYTHONFMU = ("pythonfmu admittance", "pythonfmu impedance", "pythonfmu end", "pythonfmu end-impedance",
               "pythonfmu vehicle", "pythonfmu track")
 LIMITS = {
@@ -32,6 +32,10 @@ LIMITS = {
                                   "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "bad parameter"): "logged with status error at exitInitializationMode, which returns fmi2OK; "
                              "every doStep is then fmi2Discard" for k in _PYTHONFMU},
+    **{(k, "fmpy defaults"): "fmpy's simulate_fmu ignores canHandleVariableCommunicationStepSize = false and "
+                             "steps with its output interval, which the FMU refuses (fmi2Discard, the run ends); "
+                             "pass output_interval=h (docs/cosimulation.md)"
+       for k in ("pythonfmu vehicle", "pythonfmu track")},
 }
 
 
@@ -336,8 +340,25 @@ def row_directional_derivatives(kind):
     return ("yes", "at dt = 2h") if ok else ("NO", f"{dd} vs {fd}")
 
 
+def row_fmpy_defaults(kind):
+    """``fmpy.simulate_fmu`` with its defaults (the DefaultExperiment; output_interval doubled to at most
+    1000 steps) runs to the stop time."""
+    from fmpy import read_model_description, simulate_fmu
+
+    md = read_model_description(str(kind.path))
+    stop = float(md.defaultExperiment.stopTime)
+    res = simulate_fmu(str(kind.path), start_values=kind.params, validate=False)
+    reached = abs(float(res["time"][-1]) - stop) <= 1e-9 * max(stop, 1.0)
+    if reached:
+        return "yes", ""
+    if not md.coSimulation.canHandleVariableCommunicationStepSize:
+        return "limit", f"stopped at t = {float(res['time'][-1]):g} s"
+    return "NO", f"stopped at t = {float(res['time'][-1]):g} s of {stop:g}"
+
+
 ROWS = {
-    "fmpy validation": row_fmpy, "fmutool -check": row_fmutool, "units": row_units,
+    "fmpy validation": row_fmpy, "fmutool -check": row_fmutool, "fmpy defaults": row_fmpy_defaults,
+    "units": row_units,
     "dependencies = behaviour": row_dependencies, "start time 3600 s": row_start_time,
     "step ≠ n h refused, then on": row_bad_step, "variable step as declared": row_variable_step,
     "rollback mid-run": row_rollback, "garbled state blob": row_garbled, "two instances": row_instances,
