@@ -134,6 +134,8 @@ def test_every_command_refuses_a_bad_output_path_before_it_works(tmp_path):
     commands += [(["vehicle-track", "--config", str(cfg)], "folder"), (["cosim", "--config", str(cfg)], "folder"),
                  (["sweep", "--config", str(study)], "folder"), (["paper"], "folder")]
     if shutil.which("cc"):
+        commands.append((["demo"], "folder"))
+    if shutil.which("cc"):
         commands.append((["build-fmu", "--native"], "file"))
     for argv, kind in commands:
         for out in outs[kind]:
@@ -149,6 +151,8 @@ def test_every_command_refuses_a_bad_output_path_before_it_works(tmp_path):
     (["stiffness", "--omega-max", "1e12", "--omega-step", "1e-3"], r"needs about .* more than --max-memory = 4 GiB"),
     (["response", "--dt", "1e-12", "--t-end", "100"], r"needs about .* PiB, more than --max-memory"),
     (["response", "--t-end", "1e-5", "--max-memory", "0"], r"--max-memory \[GiB\] must be finite and in \(0, inf\)"),
+    (["validate-fmu", "x.fmu", "--max-memory", "-1"], r"--max-memory \[GiB\] must be finite"),
+    (["paper", "--max-memory", "nan", "--out", "p"], r"--max-memory \[GiB\] must be finite"),
     (["track-response", "--length", "2", "--element-size", "1e-7"], r"2e\+07 elements .* more than --max-memory"),
     (["track-response", "--length", "2", "--element-size", "3"], r"at most half of --length\) \[m\].*received 3.0"),
     (["track-response", "--length", "2", "--element-size", "0.4"], r"even number of elements"),

@@ -15,12 +15,17 @@ import numpy as np
 
 from .exceptions import InputError, ParameterError
 
-__all__ = ["MODELS", "DOFS", "CAUSALITIES", "MAX_ORDER", "DofQuantities", "dof_quantities", "check_real",
-           "check_finite_array", "check_model", "check_dof", "check_order", "check_choice"]
+__all__ = ["MODELS", "DOFS", "CAUSALITIES", "FIT_METHODS", "WEIGHTS", "REALIZATIONS", "MAX_ORDER", "DofQuantities", "dof_quantities", "check_real",
+           "check_finite_array", "check_model", "check_dof", "check_order", "check_choice", "check_fit_tol",
+           "check_fit_horizon", "check_fit_options", "check_history_tol"]
 
 MODELS = ("timoshenko", "euler-bernoulli")
 DOFS = ("force", "moment")
 CAUSALITIES = ("admittance", "impedance")
+#: the fit methods of ``fit_stiffness``, its residual weights, and the realisations of the Timoshenko port
+FIT_METHODS = ("vf", "sk", "paper")
+WEIGHTS = ("compliance", "relative", "uniform")
+REALIZATIONS = ("splitting", "state-space")
 #: the largest rational degree M of a fit
 MAX_ORDER = 40
 
@@ -180,6 +185,30 @@ def check_order(order) -> int:
     if not 1 <= int(order) <= MAX_ORDER:
         raise ParameterError(msg)
     return int(order)
+
+
+def check_fit_tol(tol) -> float:
+    """The bound on a fit's impulse-response error, in (0, 1)."""
+    return check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True)
+
+
+def check_fit_horizon(horizon) -> float:
+    """The time over which a fit's response matters [s], > 0."""
+    return check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
+
+
+def check_fit_options(*, tol, max_order, horizon, order="auto") -> None:
+    """The options of ``fit_stiffness`` a caller checks before any work (ParameterError naming each)."""
+    check_fit_tol(tol)
+    check_order(max_order)
+    check_fit_horizon(horizon)
+    if order != "auto":
+        check_order(order)
+
+
+def check_history_tol(tol) -> float:
+    """The relative tolerance of the fast fractional history, in (0, 1e-2]."""
+    return check_real("history tolerance history_tol", tol, "-", low=0.0, high=1e-2, low_open=True)
 
 
 def check_fields(obj, table) -> None:

@@ -18,13 +18,9 @@ import numpy as np
 
 from .beam import Beam, uic60
 from . import cli_checks as chk
-from .checks import CAUSALITIES, MODELS
+from .checks import CAUSALITIES, FIT_METHODS, MODELS, REALIZATIONS, WEIGHTS
 from .exceptions import InfiniteBeamError, ParameterError
 from .fmu.parameters import PARAMETERS
-from .ports import REALIZATIONS
-from .rational import FIT_METHODS, WEIGHTS, fit_paper, fit_stiffness
-from .realization import split_continued_fraction
-from .stiffness import dynamic_stiffness
 
 __all__ = ["main", "build_parser"]
 
@@ -156,6 +152,8 @@ def _fit_args(p):
 
 
 def _make_fit(a, beam, *, spring=0.0, h=None):
+    from .rational import fit_paper, fit_stiffness
+
     paper_opts = {k: v for k, v in (("omega_end", a.omega_end), ("omega_step", a.omega_step),
                                     ("p0_zero", a.p0_zero)) if v is not None}
     method = a.method or ("paper" if paper_opts else "vf")
@@ -176,6 +174,8 @@ def _write_csv(path, header, cols):
 
 
 def cmd_stiffness(a):
+    from .stiffness import dynamic_stiffness
+
     w = _omega_grid(a)
     K = dynamic_stiffness(_beam(a), w, model=a.model, dof=a.dof)
     _write_csv(a.out, ["omega", "re", "im"], [w, K.real, K.imag])
@@ -209,6 +209,8 @@ def cmd_end_stiffness(a):
 
 
 def cmd_fit(a):
+    from .realization import split_continued_fraction
+
     beam = _beam(a)
     fit = _make_fit(a, beam, spring=a.spring, h=a.h)
     d = fit.as_dict()
@@ -451,7 +453,7 @@ def check_stiffness(a):
 
 
 def _check_fit_flags(a):
-    from .rational.search import check_fit_options
+    from .checks import check_fit_options
 
     check_fit_options(tol=a.tol, max_order=a.max_order, horizon=a.horizon, order=a.order)
 
@@ -476,7 +478,7 @@ def _check_series(a, n, *, exact, what="the run"):
 
 
 def check_response(a):
-    from .fractional import check_history_tol
+    from .checks import check_history_tol
 
     _beam(a)
     _check_fit_flags(a)
@@ -887,6 +889,7 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:
+        chk.check_flag("--max-memory", args.max_memory, "GiB", low=0.0, low_open=True)  # every command's
         if getattr(args, "check", None) is not None:
             args.check(args)  # every input, before any work
         return int(args.execute(args) or 0)

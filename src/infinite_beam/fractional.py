@@ -43,10 +43,10 @@ import math
 import numpy as np
 from scipy.special import gamma
 
-from .checks import check_real
+from .checks import check_history_tol, check_real
 from .exceptions import InputError, ParameterError
 
-__all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "check_history_tol", "FractionalDerivative"]
+__all__ = ["SCHEMES", "HISTORIES", "cq_weights", "soe_weights", "FractionalDerivative"]
 
 SCHEMES = ("bdf2", "gl")
 HISTORIES = ("full", "fast")
@@ -119,11 +119,6 @@ def soe_weights(nu: float, scheme: str = "bdf2", tol: float = 1e-8, n0: int = N_
     rate = np.exp(-y)
     keep = amp != 0
     return amp[keep], rate[keep]
-
-
-def check_history_tol(tol) -> float:
-    """The relative tolerance of the fast history, in (0, 1e-2] (ParameterError naming it)."""
-    return check_real("history tolerance history_tol", tol, "-", low=0.0, high=1e-2, low_open=True)
 
 
 class FractionalDerivative:

@@ -14,10 +14,6 @@ import numpy as np
 from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
-from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
-from ..ports.end import EndBoundary
-from ..rational import fit_stiffness
-from ..rational.cache import cached_fit
 
 __all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
            "TIME_TOL", "internal_steps",
@@ -172,6 +168,10 @@ def build_boundaries(p: dict, causality: str) -> dict:
     """The two port boundaries ("force", "moment") of validated parameters
     ``p``: the one place where FMU parameters become library objects (the
     pythonfmu FMU steps them, the native FMU exports their matrices)."""
+    from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+    from ..rational import fit_stiffness
+    from ..rational.cache import cached_fit
+
     beam = beam_from(p)
     model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
     out = {}
@@ -201,5 +201,8 @@ def end_fit_options(p: dict) -> dict:
 def build_end_boundary(p: dict, causality: str) -> dict:
     """The end boundary ("end") of validated end parameters ``p``: the fit for
     the end springs and h (``fit_end_stiffness``), then ``EndBoundary``."""
+    from ..ports.end import EndBoundary
+    from ..rational.cache import cached_fit
+
     fit = cached_fit(beam_from(p), kind="end", **end_fit_options(p))
     return {"end": EndBoundary(fit, h=p["h"], causality=causality, history="fast" if p["history"] == 1 else "full")}

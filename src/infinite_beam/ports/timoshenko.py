@@ -44,7 +44,7 @@ from .common import check_causality, check_fit_step, check_loads, check_step, ch
 
 __all__ = ["TimoshenkoBoundary", "REALIZATIONS"]
 
-REALIZATIONS = ("splitting", "state-space")
+from ..checks import REALIZATIONS  # noqa: E402  (defined with the other choices)
 
 
 class TimoshenkoBoundary:

@@ -12,7 +12,7 @@ from .model import RationalFit
 
 __all__ = ["WEIGHTS", "weights", "compliance_error", "impulse_error", "relative_compliance_error"]
 
-WEIGHTS = ("compliance", "relative", "uniform")
+from ..checks import WEIGHTS  # noqa: E402  (defined with the other choices)
 
 
 def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,

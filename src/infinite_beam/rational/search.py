@@ -11,7 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..beam import Beam
-from ..checks import check_choice, check_dof, check_model, check_order, check_real, dof_quantities
+from ..checks import (check_choice, check_dof, check_fit_horizon, check_fit_options, check_fit_tol, check_model,
+                      check_order, check_real, dof_quantities)
 from ..exceptions import FitError, ParameterError
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
 from .grids import default_grid
@@ -20,9 +21,9 @@ from .metrics import WEIGHTS
 from .model import RationalFit
 from .problem import Candidate, FitProblem
 
-__all__ = ["fit_stiffness", "check_fit_options", "FIT_METHODS"]
+__all__ = ["fit_stiffness", "FIT_METHODS"]
 
-FIT_METHODS = ("vf", "sk", "paper")
+from ..checks import FIT_METHODS  # noqa: E402  (defined with the other choices)
 
 
 @dataclass(frozen=True)
@@ -45,34 +46,17 @@ class _Settings:
         """The settings, each checked (ParameterError naming it)."""
         return cls(
             method=method, order=order if order == "auto" else check_order(order),
-            tol=_check_tol(tol),
+            tol=check_fit_tol(tol),
             max_order=check_order(max_order), passive=passive, static=static,
             stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
             passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
             n_iter=n_iter)
 
 
-def _check_tol(tol) -> float:
-    return check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True)
-
-
-def _check_horizon(horizon) -> float:
-    return check_real("fit horizon", horizon, "s", low=0.0, low_open=True)
-
-
-def check_fit_options(*, tol, max_order, horizon, order="auto") -> None:
-    """The options of ``fit_stiffness`` that a caller checks before any work (ParameterError naming each)."""
-    _check_tol(tol)
-    check_order(max_order)
-    _check_horizon(horizon)
-    if order != "auto":
-        check_order(order)
-
-
 def _line_and_step(beam, horizon, h, omega):
     """sigma = 1/horizon [1/s], the checked step h [s] and the h the grid is cut
     for (pi/h below 10 omega~2 with the default grid; else None)."""
-    sigma = 1.0 / _check_horizon(horizon)
+    sigma = 1.0 / check_fit_horizon(horizon)
     if h is not None:
         h = check_real("time step h", h, "s", low=0.0, low_open=True)
     h_cut = h if omega is None and h is not None and np.pi / h < 10.0 * beam.omega2 else None
