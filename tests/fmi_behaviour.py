@@ -356,6 +356,40 @@ def row_fmpy_defaults(kind):
     return "NO", f"stopped at t = {float(res['time'][-1]):g} s of {stop:g}"
 
 
+_HOST = {}
+
+
+def row_c_host(kind):
+    """The C host (fmu/native/fmu_host.c) in a process without Python: its behaviour list (rollback before
+    the first step, start time, NaN input, bad steps, state into another instance, corrupt blobs, fixed
+    parameters, reset) all ok."""
+    import os
+    import shutil
+    import subprocess
+    import zipfile
+
+    from fmpy import read_model_description
+
+    if not kind.native:
+        return "n/a", "a pythonfmu FMU needs Python in the host"
+    if shutil.which("cc") is None:
+        return "NO", "no C compiler to build the host"
+    if "exe" not in _HOST:
+        from infinite_beam.fmu.native import compile_c_host
+
+        _HOST["dir"] = tempfile.mkdtemp()
+        _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
+    d = Path(_HOST["dir"]) / kind.path.stem
+    with zipfile.ZipFile(kind.path) as z:
+        z.extractall(d)
+    md = read_model_description(str(d))
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+    r = subprocess.run([str(_HOST["exe"]), "check", str(d), md.coSimulation.modelIdentifier, md.guid],
+                       capture_output=True, text=True, env=env, timeout=120)
+    ok = r.returncode == 0 and "FAIL" not in r.stdout and r.stdout.count("ok ") >= 20
+    return ("yes", f"{r.stdout.count('ok ')} checks") if ok else ("NO", (r.stdout + r.stderr)[-200:])
+
+
 ROWS = {
     "fmpy validation": row_fmpy, "fmutool -check": row_fmutool, "fmpy defaults": row_fmpy_defaults,
     "units": row_units,
@@ -363,7 +397,7 @@ ROWS = {
     "step ≠ n h refused, then on": row_bad_step, "variable step as declared": row_variable_step,
     "rollback mid-run": row_rollback, "garbled state blob": row_garbled, "two instances": row_instances,
     "reset": row_reset, "state before initialisation": row_state_before_init, "bad parameter": row_bad_parameter,
-    "directional derivatives": row_directional_derivatives,
+    "directional derivatives": row_directional_derivatives, "C host without Python": row_c_host,
 }
 
 

@@ -25,7 +25,7 @@ __version__ = "0.1.0"
 #: ``import infinite_beam`` and the command line start without loading scipy's signal and stats
 _EXPORTS = {
     "beam": ("Beam", "uic60"),
-    "ports": ("TimoshenkoBoundary", "EulerBernoulliBoundary"),
+    "ports": ("TimoshenkoBoundary", "EulerBernoulliBoundary", "port_response"),
     "rational": ("PoleResidue", "RationalFit", "compliance_error", "default_grid", "fit_paper", "fit_stiffness",
                  "impulse_error"),
     "reference": ("Load", "raised_cosine_pulse", "rectangular_pulse", "sampled_load", "Response", "exact_response",

@@ -236,7 +236,7 @@ def cmd_fit(a):
 
 
 def cmd_response(a):
-    from .ports import TimoshenkoBoundary
+    from .ports import TimoshenkoBoundary, port_response
     from .reference.loads import rectangular_pulse
     from .reference.yardstick import exact_response
 
@@ -257,18 +257,16 @@ def cmd_response(a):
     else:
         fit = _make_fit(a, beam, spring=a.spring, h=a.dt)
         bd = TimoshenkoBoundary(fit, h=a.dt, spring=a.spring, realization=a.realization)
-    n = int(round(a.t_end / a.dt))
-    t = a.dt * np.arange(n + 1)
-    F = load(t[:-1] + 0.5 * a.dt)  # held value per step: exact for a pulse on the grid
     if abs(a.duration / a.dt - round(a.duration / a.dt)) > 1e-9:
         print("warning: --duration is not a multiple of --dt; the pulse is sampled at step "
               "midpoints", file=sys.stderr)
-    w = np.concatenate([[0.0], bd.run(F)])
-    _write_csv(a.out, ["t", col], [t, w])
+    r = port_response(bd, load, t_end=a.t_end)
+    _write_csv(a.out, ["t", col], [r.t, r.w])
     return 0
 
 
 def cmd_end_response(a):
+    from .ports import held_samples
     from .ports.end import EndBoundary
     from .rational.matrix_fit import fit_end_stiffness
     from .reference.end_yardstick import end_response
@@ -286,8 +284,8 @@ def cmd_end_response(a):
     fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
     n = int(round(a.t_end / a.dt))
     t = a.dt * np.arange(n + 1)
-    mid = t[:-1] + 0.5 * a.dt  # held value per step: exact for a pulse on the grid
-    w, phi = EndBoundary(fit, h=a.dt).run(F(mid) if F else np.zeros(n), M(mid) if M else np.zeros(n))
+    w, phi = EndBoundary(fit, h=a.dt).run(held_samples(F, a.dt, n) if F else np.zeros(n),
+                                          held_samples(M, a.dt, n) if M else np.zeros(n))
     _write_csv(a.out, ["t", "w", "phi"], [t, np.concatenate([[0.0], w]), np.concatenate([[0.0], phi])])
     return 0
 

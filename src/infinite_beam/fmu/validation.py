@@ -14,7 +14,7 @@ import numpy as np
 
 from ..beam import uic60
 from ..exceptions import InputError
-from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary, port_response
 from ..ports.end import EndBoundary
 from ..rational.cache import cached_fit
 from ..reference.end_yardstick import end_response
@@ -131,13 +131,11 @@ def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=No
 def _library_admittance(model, t_end):
     beam = uic60(b=0.0)
     load = rectangular_pulse(1.0, 1e-6)
-    n = int(round(t_end / H))
-    F = load((np.arange(n) + 0.5) * H)
     if model == 1:
         bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8)
     else:
         bd = EulerBernoulliBoundary(beam, h=H, spring=5e8, history="fast")
-    return np.concatenate([[0.0], bd.run(F)])
+    return port_response(bd, load, t_end=t_end).w
 
 
 def _validate_admittance(path, fixed, progress, problems, rows) -> None:

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..beam import uic60
-from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
+from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary, port_response
 from ..rational import compliance_error, fit_paper, fit_stiffness, impulse_error
 from ..reference.loads import rectangular_pulse
 from ..realization import split_continued_fraction
@@ -57,13 +57,12 @@ def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progre
     load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
     ref = exact_response(beam, load, spring=FIG5["spring"], t_end=t_end, dt=h)
     n = ref.t.size - 1
-    F = load(h * np.arange(n) + 0.5 * h)  # held value over each step (exact for the pulse)
     stepped = {}
     for M in orders:
         if progress:
             progress(f"  time stepping M = {M} ({n} steps)")
         bd = TimoshenkoBoundary(fit_paper(beam, order=M, p0_zero=True), h=h, spring=FIG5["spring"])
-        stepped[M] = np.concatenate([[0.0], bd.run(F)])
+        stepped[M] = port_response(bd, load, t_end=n * h).w
     return ref.t, ref.w, stepped
 
 
@@ -95,16 +94,15 @@ def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) 
     ref_e = exact_response(beam, load, model="euler-bernoulli", spring=k, t_end=t_end, dt=h)
     ref_t = exact_response(beam, load, model="timoshenko", spring=k, t_end=t_end, dt=h)
     n = ref_e.t.size - 1
-    F = load(h * np.arange(n) + 0.5 * h)
     for scheme in ("gl", "bdf2"):
         if progress:
             progress(f"  Euler-Bernoulli, {scheme}, fast history ({n} steps)")
         bd = EulerBernoulliBoundary(beam, h=h, spring=k, scheme=scheme, history="fast")
-        out[f"eb_{scheme}"] = np.concatenate([[0.0], bd.run(F)])
+        out[f"eb_{scheme}"] = port_response(bd, load, t_end=n * h).w
     if progress:
         progress(f"  Timoshenko, default fit ({n} steps)")
     bd = TimoshenkoBoundary(fit_stiffness(beam, spring=k), h=h, spring=k)
-    out["timoshenko"] = np.concatenate([[0.0], bd.run(F)])
+    out["timoshenko"] = port_response(bd, load, t_end=n * h).w
     out["errors"] = {"eb_gl": relative_l2_error(out["eb_gl"], ref_e.w),
                      "eb_bdf2": relative_l2_error(out["eb_bdf2"], ref_e.w),
                      "timoshenko": relative_l2_error(out["timoshenko"], ref_t.w),
@@ -119,8 +117,7 @@ def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"], *, series=False):
         bd = EulerBernoulliBoundary(beam, h=h, dof=dof, spring=spring, history="fast", fit=fit)
     else:
         bd = TimoshenkoBoundary(fit, h=h, spring=spring)
-    n = ref.t.size - 1
-    w = np.concatenate([[0.0], bd.run(load(h * np.arange(n) + 0.5 * h))])
+    w = port_response(bd, load, t_end=(ref.t.size - 1) * h).w
     return (relative_l2_error(w, ref.w), w) if series else relative_l2_error(w, ref.w)
 
 
@@ -319,7 +316,7 @@ def default_fit_fig5(t):
     beam0 = uic60(b=0.0)
     bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5["spring"]), h=FIG5["h"])
     load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
-    w = np.concatenate([[0.0], bd.run(load(FIG5["h"] * np.arange(t.size - 1) + 0.5 * FIG5["h"]))])
+    w = port_response(bd, load, t_end=(t.size - 1) * FIG5["h"]).w
     return w, bd.fit.order
 
 
