@@ -17,6 +17,9 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        from pythonfmu import DefaultExperiment
+
+        self.default_experiment = DefaultExperiment(start_time=0.0, stop_time=0.01, step_size=1e-6)
         self.params = {k: v[0] for k, v in WHEEL_PARAMETERS.items()}
         self.w_rail = 0.0
         self.wheel = None
@@ -45,6 +48,42 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
         except Exception as exc:  # logged; doStep is refused (raising would be fmi2Fatal)
             self.wheel = None
             self.log(f"initialisation failed: {exc}", Fmi2Status.error)
+
+    # ------------------------------------------------------------ state (rollback)
+    def _get_fmu_state(self):
+        w = self.wheel
+        return {"params": dict(self.params), "ready": w is not None, "w_rail": float(self.w_rail),
+                **({"z": w.z.tolist(), "t": w.t, "F_contact": w.F_contact} if w is not None else {})}
+
+    def _set_fmu_state(self, state):
+        """Restore ``_get_fmu_state``; a state that is not one of this wheel is logged and changes nothing
+        (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
+        import math
+
+        try:
+            if "rejected_state" in state:
+                raise ValueError(f"the deserialised state was rejected: {state['rejected_state']}")
+            if state.get("params") != self.params or bool(state.get("ready")) != (self.wheel is not None):
+                raise ValueError("the state belongs to an instance with other parameters or another mode")
+            values = [float(state["w_rail"])]
+            if self.wheel is not None:
+                z = [float(v) for v in state["z"]]
+                values += [*z, float(state["t"]), float(state["F_contact"])]
+                if len(z) != 2:
+                    raise ValueError("not a wheel state")
+            if not all(math.isfinite(v) for v in values):
+                raise ValueError("a state value is not finite")
+        except (KeyError, TypeError, ValueError) as exc:
+            self.log(f"setFMUstate failed, state unchanged: {exc}", Fmi2Status.error)
+            return
+        self.w_rail = values[0]
+        if self.wheel is not None:
+            import numpy as np
+
+            self.wheel.z, self.wheel.t, self.wheel.F_contact = np.array(values[1:3]), values[3], values[4]
+
+    _fmu_state_to_bytes = staticmethod(fmu_slave.state_to_bytes)
+    _fmu_state_from_bytes = staticmethod(fmu_slave.state_from_bytes)
 
     def do_step(self, current_time, step_size):
         if self.wheel is None:

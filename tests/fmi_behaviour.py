@@ -26,7 +26,7 @@ from fmu_helpers import Slave, fmutool_check  # noqa: E402
 #: (kind, row) -> why the cell is a limit of a third-party tool: pythonfmu 0.7 (it answers a Python call
 #: with fmi2OK, fmi2Discard or fmi2Fatal, never fmi2Error; docs/native-fmu.md) or fmpy
 _PYTHONFMU = ("pythonfmu admittance", "pythonfmu impedance", "pythonfmu end", "pythonfmu end-impedance",
-              "pythonfmu vehicle", "pythonfmu track")
+              "pythonfmu vehicle", "pythonfmu track", "pythonfmu wheel")
 LIMITS = {
     **{(k, "garbled state blob"): "refused and logged with status error, the state kept; the call returns "
                                   "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
@@ -42,8 +42,9 @@ LIMITS = {
 class Kind:
     """An FMU kind: how to build it, its start values, inputs (with amplitudes) and step."""
 
-    def __init__(self, name, build, *, params=None, inputs, h, bad):
+    def __init__(self, name, build, *, params=None, inputs, h, bad, internal_step=True):
         self.name, self.build, self.params, self.inputs, self.h, self.bad = name, build, params or {}, inputs, h, bad
+        self.internal_step = internal_step  # False: no internal step h (any communication step is exact)
         self.path = None
 
     @property
@@ -73,6 +74,8 @@ def kinds():
              inputs={"F_1": 6e4, "F_2": 6e4}, h=1e-4, bad=("m_w", -1.0)),
         Kind("pythonfmu track", lambda d: build_fmu("track", d), params=quick["track"],
              inputs={"z00_1": 1e-4, "z00_2": 1e-4}, h=1e-4, bad=("k_p", -1.0)),
+        Kind("pythonfmu wheel", lambda d: build_fmu("wheel", d), inputs={"w_rail": 1e-5}, h=1e-6,
+             bad=("m", -1.0), internal_step=False),
         Kind("native admittance", lambda d: build_native_fmu("admittance", Path(d) / "na.fmu",
                                                              params={"b": 0.0, "k": 5e8}),
              inputs=force, h=1e-7, bad=("E", 1.0)),
@@ -167,11 +170,20 @@ def row_start_time(kind):
             out.append(_outputs(s))
         runs.append(out)
         _close(s)
-    return ("yes", "") if runs[0] == runs[1] else ("NO", "differs from the t0 = 0 run")
+    if runs[0] == runs[1]:
+        return "yes", ""
+    if not kind.internal_step:  # its steps are fmpy's differences of times, which differ by ~1e-12 s at 3600 s
+        a, b = np.array(runs[0]), np.array(runs[1])
+        diff = float(np.max(np.abs(a - b)) / max(np.max(np.abs(a)), 1e-300))
+        if diff <= 1e-6:
+            return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
+    return "NO", "differs from the t0 = 0 run"
 
 
 def row_bad_step(kind):
     """A step that is no multiple of h is fmi2Discard; the instance steps on."""
+    if not kind.internal_step:
+        return "n/a", "no internal step: every step size is exact"
     s = _open(kind)
     try:
         s.s.doStep(0.0, 1.5 * kind.h)

@@ -88,7 +88,7 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
                 canGetAndSetFMUstate=True, canSerializeFMUstate=True,
                 # the vehicle and the track exchange once per internal step (cosim.models): they refuse dt != h
                 canHandleVariableCommunicationStepSize=causality not in ("vehicle", "track"))
-    if causality in ("vehicle", "track"):
+    if causality in ("vehicle", "track", "wheel"):
         _annotate(Path(path), "component", causality)
     elif causality not in _COMPONENTS:
         kind = "end" if causality.startswith("end") else "point"

@@ -36,8 +36,19 @@ TABLES = {"point": (PARAMETERS, VARIABLES), "end": (END_PARAMETERS, END_VARIABLE
 COMPONENTS = ("vehicle", "track")
 
 
+#: the wheel FMU's port variables (fmu/ib_wheel_contact.py)
+WHEEL_VARIABLES = ({"w_rail": ("m", "rail displacement under the wheel")},
+                   {"F_contact": ("N", "contact force on the rail"), "x": ("m", "wheel displacement"),
+                    "x_dot": ("m/s", "wheel velocity")})
+
+
 def _tables(kind: str):
     """(parameter table, causality -> (inputs, outputs)) of a port kind or a component."""
+    if kind == "wheel":
+        from ..wheel import WHEEL_PARAMETERS
+
+        table = {n: ("Real", d, u, desc, r) for n, (d, u, desc, r) in WHEEL_PARAMETERS.items()}
+        return table, {"component": WHEEL_VARIABLES}
     if kind in COMPONENTS:
         from ..cosim.models import TrackModel, VehicleModel
 
