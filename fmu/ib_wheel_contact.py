@@ -2,7 +2,10 @@
 of InfiniteBeam in the tests and examples). A thin shell over
 ``infinite_beam.wheel.WheelContact``: input w_rail [m]; outputs F_contact
 [N] (force on the rail), x [m], x_dot [m/s]."""
-from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
+import math
+
+import numpy as np
+from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
 from pythonfmu.enums import Fmi2Status
 
 from infinite_beam.fmu import slave as fmu_slave
@@ -17,8 +20,6 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        from pythonfmu import DefaultExperiment
-
         self.default_experiment = DefaultExperiment(start_time=0.0, stop_time=0.01, step_size=1e-6)
         self.params = {k: v[0] for k, v in WHEEL_PARAMETERS.items()}
         self.w_rail = 0.0
@@ -58,8 +59,6 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
     def _set_fmu_state(self, state):
         """Restore ``_get_fmu_state``; a state that is not one of this wheel is logged and changes nothing
         (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
-        import math
-
         try:
             if "rejected_state" in state:
                 raise ValueError(f"the deserialised state was rejected: {state['rejected_state']}")
@@ -78,8 +77,6 @@ class WheelOnContactSpring(fmu_slave.SafeAccess, Fmi2Slave):
             return
         self.w_rail = values[0]
         if self.wheel is not None:
-            import numpy as np
-
             self.wheel.z, self.wheel.t, self.wheel.F_contact = np.array(values[1:3]), values[3], values[4]
 
     _fmu_state_to_bytes = staticmethod(fmu_slave.state_to_bytes)

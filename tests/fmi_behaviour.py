@@ -375,12 +375,10 @@ def row_c_host(kind):
     """The C host (fmu/native/fmu_host.c) in a process without Python: its behaviour list (rollback before
     the first step, start time, NaN input, bad steps, state into another instance, corrupt blobs, fixed
     parameters, reset) all ok."""
-    import os
     import shutil
     import subprocess
-    import zipfile
 
-    from fmpy import read_model_description
+    from fmu_helpers import no_python_env, unpack
 
     if not kind.native:
         return "n/a", "a pythonfmu FMU needs Python in the host"
@@ -391,13 +389,9 @@ def row_c_host(kind):
 
         _HOST["dir"] = tempfile.mkdtemp()
         _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
-    d = Path(_HOST["dir"]) / kind.path.stem
-    with zipfile.ZipFile(kind.path) as z:
-        z.extractall(d)
-    md = read_model_description(str(d))
-    env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
-    r = subprocess.run([str(_HOST["exe"]), "check", str(d), md.coSimulation.modelIdentifier, md.guid],
-                       capture_output=True, text=True, env=env, timeout=120)
+    d, ident, guid = unpack(kind.path, _HOST["dir"])
+    r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid], capture_output=True, text=True,
+                       env=no_python_env(), timeout=120)
     ok = r.returncode == 0 and "FAIL" not in r.stdout and r.stdout.count("ok ") >= 20
     return ("yes", f"{r.stdout.count('ok ')} checks") if ok else ("NO", (r.stdout + r.stderr)[-200:])
 

@@ -76,3 +76,22 @@ def fmutool_check(path) -> str:
     ok = ("seems to be compliant with FMI-2.0" in out and "No semantic error" in out
           and not any(tag in out for tag in ("CRITICAL", "ERROR ", "WARNING")))
     return "" if ok and r.returncode == 0 else out
+
+
+def no_python_env() -> dict:
+    """The environment of a host process without Python: no Python variables, no preloaded libpython."""
+    import os
+
+    return {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+
+
+def unpack(path, directory):
+    """Extract an FMU into directory/<its stem>; returns (folder, model identifier, GUID)."""
+    import zipfile
+    from pathlib import Path
+
+    d = Path(directory) / Path(path).stem
+    with zipfile.ZipFile(path) as z:
+        z.extractall(d)
+    md = read_model_description(str(d))
+    return d, md.coSimulation.modelIdentifier, md.guid

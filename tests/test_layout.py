@@ -5,7 +5,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 
 import infinite_beam
 from infinite_beam import fit_paper, fit_stiffness, uic60

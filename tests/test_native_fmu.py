@@ -3,11 +3,8 @@ its defaults, libcosim, valgrind; and native == library.
 
 Reference values: the exact yardstick (``exact_response``) and the library's
 own boundary objects (``fmu_port.PortModel`` with the same parameters)."""
-import os
 import shutil
 import subprocess
-import zipfile
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,6 +12,7 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 
 from fmpy import read_model_description  # noqa: E402
+from fmu_helpers import no_python_env, unpack  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
@@ -43,19 +41,6 @@ def native(tmp_path_factory):
 @pytest.fixture(scope="module")
 def host(tmp_path_factory):
     return compile_c_host(tmp_path_factory.mktemp("host") / "fmu_host", cc=CC)
-
-
-def unpack(path, tmp_path):
-    d = tmp_path / Path(path).stem
-    with zipfile.ZipFile(path) as z:
-        z.extractall(d)
-    md = read_model_description(str(d))
-    return d, md.coSimulation.modelIdentifier, md.guid
-
-
-def no_python_env():
-    """The environment of a host process without Python: no Python variables."""
-    return {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
 
 
 def test_model_description_declares_units_dependencies_and_fixed_parameters(native):

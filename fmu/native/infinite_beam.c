@@ -651,8 +651,7 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean n
                    "(the state is unchanged)", t, ib_in_names[k], ib_in_units[k], c->st.in[k]);
             return fmi2Discard;
         }
-    if (IB_CAUSALITY == 1) port_admittance(&c->st, n_sub);
-    else port_impedance(&c->st, n_sub);
+    port_step(&c->st, n_sub);
     c->last_n_sub = n_sub;
     if (!outputs_finite(&c->st)) { /* finite inputs so large that the step overflowed */
         logmsg(c, fmi2Error, "doStep(t = %.17g s): the outputs are no longer finite (an input too large); "

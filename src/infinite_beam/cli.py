@@ -578,8 +578,7 @@ def check_sweep(a):
     _check_plots(a)
     chk.check_workers(a.workers)
     a.study = load_study(a.config)
-    n = check_cases(a.study)
-    _mem(a, 0, f"{n} cases", "")  # the cases run one per worker; their sizes are checked in check_cases
+    check_cases(a.study)  # every case's values, without running one
     chk.check_scheduler(a.scheduler)
     chk.check_output_folder(a.out, force=a.force)
 

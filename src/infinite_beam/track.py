@@ -55,11 +55,7 @@ def element_matrices(beam: Beam, l: float, model: str = "timoshenko") -> tuple:
     P = 12.0 * EI / (kGA * l * l) if model == "timoshenko" else 0.0
     if model != "timoshenko":
         rhoI = 0.0
-    K = EI / ((1.0 + P) * l**3) * np.array([
-        [12.0, 6 * l, -12.0, 6 * l],
-        [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
-        [-12.0, -6 * l, 12.0, -6 * l],
-        [6 * l, (2 - P) * l * l, -6 * l, (4 + P) * l * l]])
+    K = element_stiffness(beam, l, model)
     a = 13 / 35 + 7 * P / 10 + P * P / 3
     b = (11 / 210 + 11 * P / 120 + P * P / 24) * l
     c = 9 / 70 + 3 * P / 10 + P * P / 6

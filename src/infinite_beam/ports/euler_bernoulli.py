@@ -125,6 +125,7 @@ class EulerBernoulliBoundary:
         self._cg1 = float(self._C @ self._G1)
         n = self._Phi.shape[0]
         self._K = np.hstack([self._Phi, (self._G0 - self._G1)[:, None]])  # xp = K [x; w_prev]
+        self._kbuf, self._cbuf = np.empty_like(self._K), np.empty(n)  # the predictor's products (scratch)
         self._xw = np.zeros(n + 1)
 
     @property
@@ -197,8 +198,10 @@ class EulerBernoulliBoundary:
         xw[-1] = self._wh[1]
         # the sums left to right, as the native FMU's C loops: bit for bit with any BLAS (a BLAS gemv/dot
         # sums in its own order, and the native FMU then drifted from the library by 2e-11 after 1.4e5 steps)
-        xp = np.add.accumulate(self._K * xw, axis=1)[:, -1]
-        return xp, float(np.add.accumulate(self._C * xp)[-1])
+        kb, cb = self._kbuf, self._cbuf  # scratch: no allocation per step but the returned xp
+        np.add.accumulate(np.multiply(self._K, xw, out=kb), axis=1, out=kb)
+        xp = kb[:, -1].copy()  # (kept as the next x by _commit)
+        return xp, float(np.add.accumulate(np.multiply(self._C, xp, out=cb), out=cb)[-1])
 
     def _velocity(self, w):
         w1, w2 = self._wh[1], self._wh[0]

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..beam import Beam
-from ..checks import (check_choice, check_dof, check_fit_horizon, check_fit_options, check_fit_tol, check_model,
+from ..checks import (check_choice, check_dof, check_fit_horizon, check_fit_tol, check_model,
                       check_order, check_real, dof_quantities)
 from ..exceptions import FitError, ParameterError
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
