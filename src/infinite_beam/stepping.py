@@ -22,7 +22,7 @@ import scipy.linalg
 from .checks import check_real
 from .exceptions import InputError
 
-__all__ = ["ExactDiscretization", "discretize"]
+__all__ = ["ExactDiscretization", "discretize", "StepKernel", "RationalPart", "backward_velocity"]
 
 
 @dataclass(frozen=True)
@@ -62,3 +62,133 @@ def discretize(A, B, h: float) -> ExactDiscretization:
     E = scipy.linalg.expm(Aug * (1.0 / scale)[:, None] * scale[None, :])
     E = E * scale[:, None] * (1.0 / scale)[None, :]
     return ExactDiscretization(h=h, Phi=E[:n, :n], G0=E[:n, n:n + m], G1=E[:n, n + m:])
+
+
+class StepKernel:
+    """One exact step of z' = A z + B u (p inputs, linear over the step) with
+    the output rows y = c z, as a single matrix-vector product.
+
+    The buffers hold [z; u0; du; y] (m + 3p values). A step writes u0 and du
+    = u1 - u0 into the current buffer and multiplies
+
+        [z_new; 0; 0; c z_new] = K [z; u0; du],
+        K = [[Phi, G0, G1], [0], [0], [c Phi, c G0, c G1]],
+
+    into the other buffer, which then holds the next step's z in place (the
+    two zero row blocks keep the input slots), so a step allocates nothing.
+    Every port that steps a linear system exactly composes this kernel (the
+    point Timoshenko port, p = 1; the Timoshenko end, p = 2)."""
+
+    def __init__(self, A, B, c_out, h: float):
+        A = np.atleast_2d(np.asarray(A, dtype=float))
+        B = np.asarray(B, dtype=float)
+        B = B[:, None] if B.ndim == 1 else B
+        c_out = np.atleast_2d(np.asarray(c_out, dtype=float))
+        m, p = B.shape
+        K = np.zeros((m + 3 * p, m + 2 * p))
+        if m:
+            d = discretize(A, B, h)
+            K[:m, :m], K[:m, m:m + p], K[:m, m + p:m + 2 * p] = d.Phi, d.G0, d.G1
+            K[m + 2 * p:, :] = c_out @ K[:m, :]
+        self.matrix, self.m, self.p, self.h = K, m, p, float(h)
+        # the input slots: an index for one input (scalar stores are cheapest), a slice for more
+        self._iu0 = m if p == 1 else slice(m, m + p)
+        self._idu = m + 1 if p == 1 else slice(m + p, m + 2 * p)
+        self.reset()
+
+    def reset(self) -> None:
+        """Zero state."""
+        n = self.m + 3 * self.p
+        self._bufs = (np.zeros(n), np.zeros(n))
+        self._ins = (self._bufs[0][:-self.p], self._bufs[1][:-self.p])  # [z; u0; du] views, made once
+        self._cur = 0
+
+    @property
+    def z(self) -> np.ndarray:
+        """The state (a view into the current buffer: assign with ``z[:] = ...``)."""
+        return self._bufs[self._cur][:self.m]
+
+    @property
+    def y(self) -> np.ndarray:
+        """The outputs c z of the last step (a view)."""
+        return self._bufs[self._cur][-self.p:]
+
+    def advance(self, u0, du) -> np.ndarray:
+        """Step with the input u0 at the start and u0 + du at the end; returns
+        the new buffer [z_new; 0; 0; c z_new] (a view, valid until the next step)."""
+        cur = self._cur
+        b_in = self._bufs[cur]
+        b_in[self._iu0] = u0
+        b_in[self._idu] = du
+        b = self._bufs[1 - cur]
+        self.matrix.dot(self._ins[cur], out=b)  # ndarray.dot: far less call overhead than matmul
+        self._cur = 1 - cur
+        return b
+
+    def trial(self, u0, du) -> np.ndarray:
+        """The buffer a step would give, the state unchanged (a new array)."""
+        m, p = self.m, self.p
+        return self.matrix @ np.concatenate([self.z, np.broadcast_to(u0, (p,)), np.broadcast_to(du, (p,))])
+
+    def export(self) -> dict:
+        """The kernel's matrices for the C export: K, and Phi, G0, G1, c of it."""
+        m, p, K = self.m, self.p, self.matrix
+        return {"K": K.copy(), "Phi": K[:m, :m].copy(), "G0": K[:m, m:m + p].copy(),
+                "G1": K[:m, m + p:m + 2 * p].copy(), "m": m, "p": p}
+
+
+class RationalPart:
+    """The rational part x' = A x + B q, y = C x of an implicitly collocated
+    port, stepped exactly with q linear over the step from q_prev to the step
+    end's q, which is solved for only after the prediction:
+
+        xp = Phi x + (G0 - G1) q_prev,   x_new = xp + G1 q,   y = C xp + (C G1) q.
+
+    ``predict`` gives (xp, C xp) with its sums taken left to right, as the
+    native FMU's C loops take them (so both agree bit for bit with any BLAS);
+    ``commit`` stores x_new. Composed by the Euler-Bernoulli point port (p = 1)
+    and end (p = 2)."""
+
+    def __init__(self, ss, h: float):
+        d = discretize(ss.A, ss.B, h)
+        self.n, self.p = ss.A.shape[0], ss.B.shape[1]
+        self.Phi, self.G0, self.G1 = d.Phi, d.G0, d.G1
+        self.C = np.atleast_2d(ss.C)
+        self.CG1 = self.C @ d.G1  # p x p
+        self.K = np.hstack([d.Phi, d.G0 - d.G1])  # xp = K [x; q_prev]
+        self._kbuf, self._cbuf = np.empty_like(self.K), np.empty_like(self.C)
+        self._xq = np.zeros(self.n + self.p)
+        self.reset()
+
+    def reset(self) -> None:
+        self.x = np.zeros(self.n)
+
+    def predict(self, q_prev):
+        """(xp, C xp) for the step from q_prev (a float or p values)."""
+        xq = self._xq
+        xq[:self.n] = self.x
+        xq[self.n:] = q_prev
+        kb, cb = self._kbuf, self._cbuf  # scratch: no allocation per step but the returned xp
+        np.add.accumulate(np.multiply(self.K, xq, out=kb), axis=1, out=kb)
+        xp = kb[:, -1].copy()
+        y = np.add.accumulate(np.multiply(self.C, xp, out=cb), axis=1, out=cb)[:, -1]
+        return xp, y
+
+    def commit(self, xp, q) -> None:
+        """Store x_new = xp + G1 q (xp is taken over)."""
+        xp += self.G1 @ np.atleast_1d(q) if self.p > 1 else self.G1[:, 0] * q
+        self.x = xp
+
+    def export(self) -> dict:
+        """Phi, G0 - G1, G1, C and C G1 for the C export."""
+        return {"Phi": self.Phi.copy(), "G0mG1": self.G0 - self.G1, "G1": self.G1.copy(), "C": self.C.copy(),
+                "CG1": self.CG1.copy()}
+
+
+def backward_velocity(q, q1, q2, h: float, n_steps: int, bdf2: bool = True):
+    """The rate at the step end from the last values (q_n, q_{n-1}, q_{n-2}):
+    BDF2 (3 q_n - 4 q_{n-1} + q_{n-2}) / (2 h) from the second step on (with
+    ``bdf2``), else the backward difference (q_n - q_{n-1}) / h."""
+    if bdf2 and n_steps >= 1:
+        return (3.0 * q - 4.0 * q1 + q2) / (2.0 * h)
+    return (q - q1) / h

@@ -18,11 +18,14 @@ with a constant 2 x 2 ``K_eff`` and a history force from the state
 (``history_force()``); the FE code adds K_eff to the end node's stiffness and
 -f_hist to its load, solves, and calls ``commit(q_n)``.
 
-Timoshenko: S = s D + E + C (sI - A)^-1 B, stepped exactly (one kernel, as
-``timoshenko``). Euler-Bernoulli: the tempered fractional asymptote, one
-convolution quadrature per entry and DOF (orders 3/2, 1, 1/2), plus the
-rational part; the 2 x 2 port equation is collocated at the step end and
-solved each step (implicit, stable for any h).
+One class per beam model, as the point ports: ``EndBoundary(fit, ...)``
+builds the one of ``fit.model``. Timoshenko (``TimoshenkoEnd``): S = s D + E +
+C (sI - A)^-1 B, stepped exactly by the point port's kernel
+(``stepping.StepKernel``, two inputs). Euler-Bernoulli
+(``EulerBernoulliEnd``): the tempered fractional asymptote, one convolution
+quadrature per entry and DOF (orders 3/2, 1, 1/2), plus the rational part
+(``stepping.RationalPart``, as the point port); the 2 x 2 port equation is
+collocated at the step end and solved each step (implicit, stable for any h).
 """
 from __future__ import annotations
 
@@ -32,10 +35,10 @@ from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..fractional import FractionalDerivative
 from ..rational.matrix_fit import fit_end_stiffness
-from ..stepping import discretize
+from ..stepping import RationalPart, StepKernel, backward_velocity, discretize
 from .common import check_causality, check_step
 
-__all__ = ["EndBoundary", "end_boundary"]
+__all__ = ["EndBoundary", "TimoshenkoEnd", "EulerBernoulliEnd", "end_boundary"]
 
 _NAMES = (("force F", "N"), ("moment M", "N m"))
 _DISP = (("displacement w", "m"), ("velocity v", "m/s"), ("rotation phi", "rad"), ("rotation rate phi_dot", "rad/s"))
@@ -54,7 +57,8 @@ def _springs_of(fit, springs):
 
 
 class EndBoundary:
-    """Time-stepped semi-infinite beam end (module docstring).
+    """Time-stepped semi-infinite beam end (module docstring); ``EndBoundary(fit,
+    ...)`` is the ``TimoshenkoEnd`` or ``EulerBernoulliEnd`` of the fit's model.
 
     Parameters
     ----------
@@ -69,6 +73,15 @@ class EndBoundary:
         Euler-Bernoulli: the fractional history (fast: sum of exponentials).
     """
 
+    def __new__(cls, fit, **kwargs):
+        if cls is EndBoundary:
+            model = getattr(fit, "model", None)
+            if model not in _CLASSES:
+                raise ParameterError(f"fit must be an end fit (fit_end_stiffness) of model {tuple(_CLASSES)}; "
+                                     f"received {type(fit).__name__} of model {model!r}")
+            cls = _CLASSES[model]
+        return super().__new__(cls)
+
     def __init__(self, fit, *, h: float, causality: str = "admittance", springs=None, history: str = "fast"):
         self.fit = fit
         self.model, self.side = fit.model, fit.side
@@ -78,84 +91,12 @@ class EndBoundary:
             raise ParameterError(f"time step h [s] = {self.h:g} differs from the h = {fit.h:g} the fit's grid was "
                                  "cut for: fit with this h")
         self.Ks = np.diag(_springs_of(fit, springs))
-        self._K_lag = None  # the Timoshenko end's constant lagged stiffness, once found
+        self._K_lag = None  # the constant lagged stiffness of a time-invariant end, once found
         self.history = history
-        ss = fit.rational.state_space() if fit.order else None
-        self._ss = ss
-        self.n_x = 0 if ss is None else ss.order
-        if self.model == "timoshenko":
-            self._build_timoshenko()
-        else:
-            self._build_euler_bernoulli()
+        self._ss = fit.rational.state_space() if fit.order else None
+        self.n_x = 0 if self._ss is None else self._ss.order
+        self._build()
         self.reset()
-
-    # ------------------------------------------------------------ Timoshenko
-    def _build_timoshenko(self):
-        D, EK, ss, n = self.fit.D, self.fit.E + self.Ks, self._ss, self.n_x
-        A_x = ss.A if ss is not None else np.zeros((0, 0))
-        B_x = ss.B if ss is not None else np.zeros((0, 2))
-        C_x = ss.C if ss is not None else np.zeros((2, 0))
-        Dinv = np.linalg.inv(D)
-        if self.causality == "admittance":  # z = [q, x]: D q' = F - (E + K) q - C x ; x' = A x + B q
-            A = np.block([[-Dinv @ EK, -Dinv @ C_x], [B_x, A_x]])
-            B = np.vstack([Dinv, np.zeros((n, 2))])
-            c_out = np.hstack([EK, C_x])  # (E + K) q + C x
-        else:  # z = x, driven by q linear over the step
-            A, B, c_out = A_x, B_x, C_x
-        disc = discretize(A, B, self.h) if A.size else None
-        m = A.shape[0]
-        K = np.zeros((m + 2, m + 4))  # [z_new; c . z_new] = K [z; u0; u1 - u0]
-        if disc is not None:
-            K[:m, :m], K[:m, m:m + 2], K[:m, m + 2:] = disc.Phi, disc.G0, disc.G1
-            K[m:, :] = c_out @ K[:m, :]
-        self._K, self._m, self._c_out, self._Dinv = K, m, c_out, Dinv
-        # super-element (impedance form, trapezoidal velocity): the x-system's G1
-        G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
-        self._K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
-
-    # ------------------------------------------------------- Euler-Bernoulli
-    def _build_euler_bernoulli(self):
-        h, a = self.h, self.fit.shift
-        corr = "linear" if self.causality == "impedance" else None
-
-        def frac(nu):
-            return FractionalDerivative(nu, h, history=self.history, correction=corr, shift=a)
-
-        # F = c11 D^(3/2) w + c12 D^1 phi ;  M = c12 D^1 w + c22 D^(1/2) phi  (+ rational + springs)
-        self._ops = {"w15": frac(1.5), "p1": frac(1.0), "w1": frac(1.0), "p05": frac(0.5)}
-        ss = self._ss
-        if ss is not None:
-            d = discretize(ss.A, ss.B, h)
-            self._Kx = np.hstack([d.Phi, d.G0 - d.G1])  # xp = Kx [x; q_prev]
-            self._G1, self._C = d.G1, ss.C
-            self._CG1 = ss.C @ d.G1
-        else:
-            self._CG1 = np.zeros((2, 2))
-
-    def _eb_matrix(self):
-        """The 2 x 2 implicit coefficient of q_n in [F, M]_n."""
-        c, o = self.fit.c, self._ops
-        return self.Ks + self._CG1 + np.array([
-            [c[0, 0] * o["w15"].implicit_coefficient(), c[0, 1] * o["p1"].implicit_coefficient()],
-            [c[0, 1] * o["w1"].implicit_coefficient(), c[1, 1] * o["p05"].implicit_coefficient()]])
-
-    def _eb_history(self):
-        """[F, M]_n - (coefficient) q_n: fractional histories and the rational prediction; and xp."""
-        c, o = self.fit.c, self._ops
-        hist = np.array([c[0, 0] * o["w15"].history_term() + c[0, 1] * o["p1"].history_term(),
-                         c[0, 1] * o["w1"].history_term() + c[1, 1] * o["p05"].history_term()])
-        xp = None
-        if self._ss is not None:
-            xp = self._Kx @ np.concatenate([self._x, self._q])
-            hist = hist + self._C @ xp
-        return hist, xp
-
-    def _eb_commit(self, q, xp):
-        o = self._ops
-        for key, val in (("w15", q[0]), ("w1", q[0]), ("p1", q[1]), ("p05", q[1])):
-            o[key].push(float(val))
-        if xp is not None:
-            self._x = xp + self._G1 @ q
 
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
@@ -163,55 +104,25 @@ class EndBoundary:
         self._q = np.zeros(2)
         self._v = np.zeros(2)
         self.n_steps = 0
-        if self.model == "timoshenko":
-            self._z = np.zeros(self._m)
-        else:
-            for D in self._ops.values():
-                D.reset()
-            self._x = np.zeros(self.n_x)
-            self._q_prev = np.zeros(2)
+        self._reset_model()
 
     @property
     def t(self) -> float:
         return self.n_steps * self.h
 
     def get_state(self) -> dict:
-        st = {"q": self._q.copy(), "v": self._v.copy(), "n_steps": self.n_steps}
-        if self.model == "timoshenko":
-            st["z"] = self._z.copy()
-        else:
-            st.update(x=self._x.copy(), q_prev=self._q_prev.copy(),
-                      ops={k: D.get_state() for k, D in self._ops.items()})
-        return st
+        return {"q": self._q.copy(), "v": self._v.copy(), "n_steps": self.n_steps, **self._model_state()}
 
     def set_state(self, st: dict) -> None:
         try:
             q, v, n = np.array(st["q"], dtype=float), np.array(st["v"], dtype=float), int(st["n_steps"])
-            arrays = [q, v]
-            if self.model == "timoshenko":
-                z = np.array(st["z"], dtype=float)
-                ok = z.shape == self._z.shape
-                arrays.append(z)
-            else:
-                x, qp = np.array(st["x"], dtype=float), np.array(st["q_prev"], dtype=float)
-                ok = x.shape == self._x.shape
-                arrays += [x, qp]
+            restore = self._model_restorer(st)
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError(f"not an end boundary state: {exc}") from None
-        if not ok or q.shape != (2,) or not all(np.all(np.isfinite(a)) for a in arrays):
+        if restore is None or q.shape != (2,) or v.shape != (2,) or not (np.all(np.isfinite(q))
+                                                                          and np.all(np.isfinite(v))):
             raise InputError("the state belongs to another end boundary or is not finite")
-        if self.model == "timoshenko":
-            self._z = z
-        else:
-            saved = {k: D.get_state() for k, D in self._ops.items()}
-            try:
-                for k, D in self._ops.items():
-                    D.set_state(st["ops"][k])
-            except (InputError, KeyError, TypeError) as exc:
-                for k, D in self._ops.items():
-                    D.set_state(saved[k])
-                raise InputError(f"not an end boundary state: {exc}") from None
-            self._x, self._q_prev = x, qp
+        restore()
         self._q, self._v, self.n_steps = q, v, n
 
     # --------------------------------------------------------------- stepping
@@ -225,8 +136,7 @@ class EndBoundary:
         if self.causality == "admittance":
             if len(args) != 2:
                 raise InputError("admittance end step takes (F, M)")
-            u = self._inputs(args, _NAMES)
-            q, v = self._step_admittance(u)
+            q, v = self._step_admittance(self._inputs(args, _NAMES))
             return float(q[0]), float(v[0]), float(q[1]), float(v[1])
         if len(args) != 4:
             raise InputError("impedance end step takes (w, v, phi, phi_dot)")
@@ -234,37 +144,13 @@ class EndBoundary:
         return tuple(float(x) for x in self._step_impedance(np.array([w, phi]), np.array([v, phid])))
 
     def _step_admittance(self, u):
-        if self.model == "timoshenko":
-            m = self._m
-            out = self._K @ np.concatenate([self._z, u, np.zeros(2)])
-            self._z = out[:m]
-            q, v = out[:2], self._Dinv @ (u - out[m:])
-        else:
-            hist, xp = self._eb_history()
-            q = np.linalg.solve(self._eb_matrix(), u - hist)
-            self._eb_commit(q, xp)
-            v = self._eb_velocity(q)
-            self._q_prev = self._q.copy()
+        q, v = self._solve_admittance(u)
         self._q, self._v = q.copy(), v
         self.n_steps += 1
         return q, v
 
-    def _eb_velocity(self, q):
-        if self.n_steps >= 1:
-            return (3.0 * q - 4.0 * self._q + self._q_prev) / (2.0 * self.h)
-        return (q - self._q) / self.h
-
     def _step_impedance(self, q, v):
-        if self.model == "timoshenko":
-            m = self._m
-            out = self._K @ np.concatenate([self._z, self._q, q - self._q])
-            self._z = out[:m]
-            F = self.fit.D @ v + (self.fit.E + self.Ks) @ q + out[m:]
-        else:
-            hist, xp = self._eb_history()
-            F = self._eb_matrix() @ q + hist
-            self._eb_commit(q, xp)
-            self._q_prev = self._q.copy()
+        F = self._force(q, v)
         self._q, self._v = q.copy(), v.copy()
         self.n_steps += 1
         return F
@@ -287,18 +173,13 @@ class EndBoundary:
         [F, M]_n = K_eff q_n + f_hist. Constant for the Timoshenko end; for the
         Euler-Bernoulli end it differs at the first step only (the fractional
         quadrature's first weight)."""
-        return self._K_eff.copy() if self.model == "timoshenko" else self._eb_matrix()
+        raise NotImplementedError
 
     def history_force(self) -> np.ndarray:
         """f_hist [N, N m] of the next step: [F, M]_n = K_eff q_n + f_hist."""
         if self.causality != "impedance":
             raise ParameterError("the super-element is the impedance causality")
-        if self.model != "timoshenko":
-            return self._eb_history()[0]
-        m = self._m
-        out = self._K @ np.concatenate([self._z, self._q, -self._q])  # the step with q_n = 0
-        D = self.fit.D
-        return -D @ (2.0 * self._q / self.h + self._v) + out[m:]
+        return self._history_force()
 
     def lagged_super_element(self) -> tuple:
         """(K_lag, f_lag): the super-element of the step after the next, for a
@@ -319,7 +200,7 @@ class EndBoundary:
         finally:
             self.set_state(st)
         K_lag = self._K_lag if self._K_lag is not None else np.column_stack([hist[1] - hist[0], hist[2] - hist[0]])
-        if self.model == "timoshenko":
+        if self._time_invariant:
             self._K_lag = K_lag
         return K_lag.copy(), hist[0]
 
@@ -333,6 +214,161 @@ class EndBoundary:
     def transfer(self, s) -> np.ndarray:
         """The modelled stiffness S_fit(s) + K_s at complex s: shape s.shape + (2, 2)."""
         return self.fit.stiffness_laplace(s) + self.Ks
+
+
+class TimoshenkoEnd(EndBoundary):
+    """The Timoshenko end: S = s D + E + C (sI - A)^-1 B, stepped exactly."""
+
+    _time_invariant = True
+
+    def _build(self):
+        D, EK, ss, n = self.fit.D, self.fit.E + self.Ks, self._ss, self.n_x
+        A_x = ss.A if ss is not None else np.zeros((0, 0))
+        B_x = ss.B if ss is not None else np.zeros((0, 2))
+        C_x = ss.C if ss is not None else np.zeros((2, 0))
+        Dinv = np.linalg.inv(D)
+        if self.causality == "admittance":  # z = [q, x]: D q' = F - (E + K) q - C x ; x' = A x + B q
+            A = np.block([[-Dinv @ EK, -Dinv @ C_x], [B_x, A_x]])
+            B = np.vstack([Dinv, np.zeros((n, 2))])
+            c_out = np.hstack([EK, C_x])  # (E + K) q + C x
+        else:  # z = x, driven by q linear over the step
+            A, B, c_out = A_x, B_x, C_x
+        self._kernel = StepKernel(A, B, c_out, self.h)
+        self._Dinv = Dinv
+        # super-element (impedance form, trapezoidal velocity): the x-system's G1
+        G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
+        self._K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
+
+    def _reset_model(self):
+        self._kernel.reset()
+
+    def _model_state(self) -> dict:
+        return {"z": self._kernel.z.copy()}
+
+    def _model_restorer(self, st):
+        z = np.array(st["z"], dtype=float)
+        if z.shape != self._kernel.z.shape or not np.all(np.isfinite(z)):
+            return None
+
+        def restore():
+            self._kernel.z[:] = z
+        return restore
+
+    def _solve_admittance(self, u):
+        b = self._kernel.advance(u, 0.0)
+        return b[:2].copy(), self._Dinv @ (u - b[-2:])
+
+    def _force(self, q, v):
+        b = self._kernel.advance(self._q, q - self._q)
+        return self.fit.D @ v + (self.fit.E + self.Ks) @ q + b[-2:]
+
+    @property
+    def K_eff(self) -> np.ndarray:
+        return self._K_eff.copy()
+
+    def _history_force(self):
+        y = self._kernel.trial(self._q, -self._q)[-2:]  # the step with q_n = 0
+        return -self.fit.D @ (2.0 * self._q / self.h + self._v) + y
+
+
+class EulerBernoulliEnd(EndBoundary):
+    """The Euler-Bernoulli end: the tempered fractional asymptote (one
+    quadrature per entry and DOF) plus the rational part, collocated at the
+    step end."""
+
+    _time_invariant = False
+
+    def _build(self):
+        h, a = self.h, self.fit.shift
+        corr = "linear" if self.causality == "impedance" else None
+
+        def frac(nu):
+            return FractionalDerivative(nu, h, history=self.history, correction=corr, shift=a)
+
+        # F = c11 D^(3/2) w + c12 D^1 phi ;  M = c12 D^1 w + c22 D^(1/2) phi  (+ rational + springs)
+        self._ops = {"w15": frac(1.5), "p1": frac(1.0), "w1": frac(1.0), "p05": frac(0.5)}
+        self._rat = RationalPart(self._ss, h) if self._ss is not None else None
+        self._CG1 = self._rat.CG1 if self._rat is not None else np.zeros((2, 2))
+
+    def _reset_model(self):
+        for D in self._ops.values():
+            D.reset()
+        if self._rat is not None:
+            self._rat.reset()
+        self._q_prev = np.zeros(2)
+
+    def _matrix(self):
+        """The 2 x 2 implicit coefficient of q_n in [F, M]_n."""
+        c, o = self.fit.c, self._ops
+        return self.Ks + self._CG1 + np.array([
+            [c[0, 0] * o["w15"].implicit_coefficient(), c[0, 1] * o["p1"].implicit_coefficient()],
+            [c[0, 1] * o["w1"].implicit_coefficient(), c[1, 1] * o["p05"].implicit_coefficient()]])
+
+    def _history(self):
+        """[F, M]_n - (coefficient) q_n: fractional histories and the rational prediction; and xp."""
+        c, o = self.fit.c, self._ops
+        hist = np.array([c[0, 0] * o["w15"].history_term() + c[0, 1] * o["p1"].history_term(),
+                         c[0, 1] * o["w1"].history_term() + c[1, 1] * o["p05"].history_term()])
+        xp = None
+        if self._rat is not None:
+            xp, y = self._rat.predict(self._q)
+            hist = hist + y
+        return hist, xp
+
+    def _advance_history(self, q, xp):
+        o = self._ops
+        for key, val in (("w15", q[0]), ("w1", q[0]), ("p1", q[1]), ("p05", q[1])):
+            o[key].push(float(val))
+        if xp is not None:
+            self._rat.commit(xp, q)
+        q2, self._q_prev = self._q_prev, self._q.copy()
+        return q2
+
+    def _model_state(self) -> dict:
+        x = self._rat.x.copy() if self._rat is not None else np.zeros(0)
+        return {"x": x, "q_prev": self._q_prev.copy(), "ops": {k: D.get_state() for k, D in self._ops.items()}}
+
+    def _model_restorer(self, st):
+        x, qp = np.array(st["x"], dtype=float), np.array(st["q_prev"], dtype=float)
+        if x.shape != (self.n_x,) or qp.shape != (2,) or not (np.all(np.isfinite(x)) and np.all(np.isfinite(qp))):
+            return None
+        ops_state = st["ops"]
+
+        def restore():
+            saved = {k: D.get_state() for k, D in self._ops.items()}
+            try:
+                for k, D in self._ops.items():
+                    D.set_state(ops_state[k])
+            except (InputError, KeyError, TypeError) as exc:
+                for k, D in self._ops.items():
+                    D.set_state(saved[k])
+                raise InputError(f"not an end boundary state: {exc}") from None
+            if self._rat is not None:
+                self._rat.x = x
+            self._q_prev = qp
+        return restore
+
+    def _solve_admittance(self, u):
+        hist, xp = self._history()
+        q = np.linalg.solve(self._matrix(), u - hist)
+        q2 = self._advance_history(q, xp)  # (the value q_{n-2} it replaced by q_{n-1})
+        return q, backward_velocity(q, self._q, q2, self.h, self.n_steps)
+
+    def _force(self, q, v):
+        hist, xp = self._history()
+        F = self._matrix() @ q + hist
+        self._advance_history(q, xp)
+        return F
+
+    @property
+    def K_eff(self) -> np.ndarray:
+        return self._matrix()
+
+    def _history_force(self):
+        return self._history()[0]
+
+
+_CLASSES = {"timoshenko": TimoshenkoEnd, "euler-bernoulli": EulerBernoulliEnd}
 
 
 def end_boundary(beam, *, model: str = "timoshenko", side: str = "right", h: float, causality: str = "admittance",

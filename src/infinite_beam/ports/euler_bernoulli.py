@@ -5,8 +5,8 @@ fitted rational remainder.
 The port equation is collocated at the step end and solved for the current
 value (implicit, stable for any h). The fractional term is a convolution
 quadrature (``fractional``); the rational part is advanced exactly with w
-linear over each step, by one kernel: [xp; ] = [Phi, G0 - G1] [x; w_prev],
-then x = xp + G1 w once w is known (v1 = C xp + (C G1) w).
+linear over each step (``stepping.RationalPart``: xp = [Phi, G0 - G1] [x; w_prev],
+then x = xp + G1 w once w is known, v1 = C xp + (C G1) w).
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ from ..checks import check_dof, check_real, dof_quantities
 from ..exceptions import InputError, ParameterError
 from ..fractional import FractionalDerivative
 from ..rational import RationalFit, fit_stiffness
-from ..stepping import discretize
+from ..stepping import RationalPart, backward_velocity
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
 from .common import check_causality, check_fit_step, check_loads, check_step, check_step_change, spring_of
 
@@ -115,25 +115,16 @@ class EulerBernoulliBoundary:
                                     correction=self._correction, shift=self.shift)
 
     def _discretize(self):
-        if self.internal is None:
-            self._Phi = self._G0 = self._G1 = self._C = None
-            self._cg1 = 0.0
-            return
-        d = discretize(self.internal.A, self.internal.B, self.h)
-        self._Phi, self._G0, self._G1 = d.Phi, d.G0[:, 0], d.G1[:, 0]
-        self._C = self.internal.C[0]
-        self._cg1 = float(self._C @ self._G1)
-        n = self._Phi.shape[0]
-        self._K = np.hstack([self._Phi, (self._G0 - self._G1)[:, None]])  # xp = K [x; w_prev]
-        self._kbuf, self._cbuf = np.empty_like(self._K), np.empty(n)  # the predictor's products (scratch)
-        self._xw = np.zeros(n + 1)
+        self._rat = None if self.internal is None else RationalPart(self.internal, self.h)
+        self._cg1 = 0.0 if self._rat is None else float(self._rat.CG1[0, 0])
 
     @property
     def matrices(self) -> tuple:
         """(Phi, G0 - G1, G1, C) of the rational part (None without one)."""
-        if self.internal is None:
+        if self._rat is None:
             return None
-        return self._Phi.copy(), self._G0 - self._G1, self._G1.copy(), self._C.copy()
+        e = self._rat.export()
+        return e["Phi"], e["G0mG1"][:, 0], e["G1"][:, 0], e["C"][0]
 
     # ------------------------------------------------------------------ state
     @property
@@ -152,7 +143,8 @@ class EulerBernoulliBoundary:
     def reset(self) -> None:
         self._D.reset()
         self._a_steady = None
-        self._x = np.zeros(self.n_states)
+        if self._rat is not None:
+            self._rat.reset()
         self._wh = (0.0, 0.0)  # (w_{n-1}, w_n)
         self._out = (0.0, 0.0)
         self.n_steps = 0
@@ -166,7 +158,7 @@ class EulerBernoulliBoundary:
         self._discretize()
 
     def get_state(self) -> dict:
-        return {"D": self._D.get_state(), "x": self._x.copy(), "wh": self._wh, "out": self._out,
+        return {"D": self._D.get_state(), "x": np.zeros(0) if self._rat is None else self._rat.x.copy(), "wh": self._wh, "out": self._out,
                 "n_steps": self.n_steps, "n_states": self.n_states, "h": self.h}
 
     def set_state(self, state: dict) -> None:
@@ -186,35 +178,23 @@ class EulerBernoulliBoundary:
         except InputError:
             self._D.set_state(saved)
             raise
-        self._x, self._wh, self._out, self.n_steps = x, wh, out, n_steps
+        if self._rat is not None:
+            self._rat.x = x
+        self._wh, self._out, self.n_steps = wh, out, n_steps
 
     # ---------------------------------------------------------------- stepping
     def _rational_pred(self):
         """x_n and v1_n as affine functions of w_n: x = xp + G1 w, v1 = C xp + cg1 w."""
-        if self.internal is None:
+        if self._rat is None:
             return None, 0.0
-        xw = self._xw
-        xw[:-1] = self._x
-        xw[-1] = self._wh[1]
-        # the sums left to right, as the native FMU's C loops: bit for bit with any BLAS (a BLAS gemv/dot
-        # sums in its own order, and the native FMU then drifted from the library by 2e-11 after 1.4e5 steps)
-        kb, cb = self._kbuf, self._cbuf  # scratch: no allocation per step but the returned xp
-        np.add.accumulate(np.multiply(self._K, xw, out=kb), axis=1, out=kb)
-        xp = kb[:, -1].copy()  # (kept as the next x by _commit)
-        return xp, float(np.add.accumulate(np.multiply(self._C, xp, out=cb), out=cb)[-1])
-
-    def _velocity(self, w):
-        w1, w2 = self._wh[1], self._wh[0]
-        if self.scheme == "bdf2" and self.n_steps >= 1:
-            return (3.0 * w - 4.0 * w1 + w2) / (2.0 * self.h)
-        return (w - w1) / self.h
+        xp, y = self._rat.predict(self._wh[1])
+        return xp, float(y[0])
 
     def _commit(self, w, xp):
         self._D.push(w)
         if xp is not None:
-            xp += self._G1 * w
-            self._x = xp
-        v = self._velocity(w)
+            self._rat.commit(xp, w)
+        v = backward_velocity(w, self._wh[1], self._wh[0], self.h, self.n_steps, self.scheme == "bdf2")
         self._wh = (self._wh[1], w)
         self.n_steps += 1
         return v

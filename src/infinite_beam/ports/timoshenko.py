@@ -22,11 +22,10 @@ hold, right for the paper's rectangular pulse), ``step(u, u_end)`` ramps it
 linearly from u to u_end (first-order hold). The impedance port drives the
 internal variables with w linear from the previous step's w.
 
-One step kernel does every step (``step``, ``run``): a single matrix-vector
-product [z_new; 0; 0; c . z_new] = K [z; u0; u1 - u0] into a second buffer,
-with K = [[Phi, G0, G1], 0, 0, c [Phi, G0, G1]] and c the output row
-(admittance: c . z = k w + C x, so v = (u1 - c . z) / d; impedance: C x).
-``kernel`` exposes it (the native FMU exports it).
+One step kernel does every step (``step``, ``run``): ``stepping.StepKernel``,
+a single matrix-vector product [z_new; 0; 0; c . z_new] = K [z; u0; u1 - u0]
+with c the output row (admittance: c . z = k w + C x, so v = (u1 - c . z) / d;
+impedance: C x). ``kernel`` exposes it (the native FMU exports it).
 """
 from __future__ import annotations
 
@@ -39,7 +38,7 @@ from ..checks import check_choice, check_real, dof_quantities
 from ..exceptions import FitError, InputError, ParameterError
 from ..rational import RationalFit, fit_paper, fit_stiffness
 from ..realization import StateSpace, split_continued_fraction
-from ..stepping import discretize
+from ..stepping import StepKernel
 from .common import check_causality, check_fit_step, check_loads, check_step, check_step_change, spring_of
 
 __all__ = ["TimoshenkoBoundary", "REALIZATIONS"]
@@ -130,20 +129,15 @@ class TimoshenkoBoundary:
         return fit.state_space()
 
     def _set_discretization(self, h):
-        disc = discretize(self._A, self._B, h)
-        n = disc.Phi.shape[0]
-        K = np.zeros((n + 3, n + 2))
-        K[:n, :n] = disc.Phi
-        K[:n, n] = disc.G0[:, 0]
-        K[:n, n + 1] = disc.G1[:, 0]
-        K[n + 2, :] = self._c_out @ K[:n, :]
-        self._K = K
-        self._n = n
+        self._kernel = StepKernel(self._A, self._B, self._c_out, h)
+        self._advance_kernel = self._kernel.advance
+        self._K = self._kernel.matrix
+        self._n = self._kernel.m
 
     @property
     def kernel(self) -> np.ndarray:
         """The step kernel K, shape (n + 3, n + 2): [z_new; 0; 0; c . z_new] =
-        K [z; u0; u1 - u0] (module docstring); a copy."""
+        K [z; u0; u1 - u0] (``stepping.StepKernel``); a copy."""
         return self._K.copy()
 
     @property
@@ -156,8 +150,8 @@ class TimoshenkoBoundary:
     @property
     def matrices(self) -> tuple:
         """(Phi, G0, G1, C) of the exact discretisation and the output row."""
-        n, K = self._n, self._K
-        return K[:n, :n].copy(), K[:n, n].copy(), K[:n, n + 1].copy(), self._c_out.copy()
+        e = self._kernel.export()
+        return e["Phi"], e["G0"][:, 0], e["G1"][:, 0], self._c_out.copy()
 
     # ------------------------------------------------------------------ build
     @classmethod
@@ -183,15 +177,12 @@ class TimoshenkoBoundary:
 
     @property
     def _z(self):
-        """The state vector (a view into the current buffer)."""
-        return self._bufs[self._cur][: self._n]
+        """The state vector (a view into the kernel's current buffer)."""
+        return self._kernel.z
 
     def reset(self) -> None:
         """Return to rest: zero state, t = 0."""
-        n = self._n
-        self._bufs = (np.zeros(n + 3), np.zeros(n + 3))  # [z; u0; du; c . z], double-buffered
-        self._ins = (self._bufs[0][:-1], self._bufs[1][:-1])  # [z; u0; du] views, made once
-        self._cur = 0
+        self._kernel.reset()
         self._u_prev = 0.0  # impedance: w at the last step end
         self._out = (0.0, 0.0)
         self.n_steps = 0
@@ -234,17 +225,9 @@ class TimoshenkoBoundary:
 
     # ---------------------------------------------------------------- stepping
     def _advance(self, u0: float, du: float) -> np.ndarray:
-        """The step kernel: one product into the other buffer, which it returns
-        ([z_new; 0; 0; c . z_new])."""
-        cur = self._cur
-        b_in = self._bufs[cur]
-        b_in[-3] = u0
-        b_in[-2] = du
-        b = self._bufs[1 - cur]
-        self._K.dot(self._ins[cur], out=b)  # ndarray.dot: far less call overhead than matmul
-        self._cur = 1 - cur
+        """One kernel step; returns its buffer [z_new; 0; 0; c . z_new]."""
         self.n_steps += 1
-        return b
+        return self._advance_kernel(u0, du)
 
     def _load(self, value, end=False) -> float:
         if type(value) is not float or value - value != 0.0:  # not a finite float: full check
@@ -300,8 +283,8 @@ class TimoshenkoBoundary:
         advance = self._advance
         out = np.array([advance(u0, du).item(0) for u0, du in zip(u.tolist(), (ue - u).tolist())])
         if u.size:
-            b = self._bufs[self._cur]
-            self._out = (float(b[0]), (float(ue[-1]) - float(b[-1])) / self.d)
+            k = self._kernel
+            self._out = (float(k.z[0]), (float(ue[-1]) - float(k.y[0])) / self.d)
         return out
 
     def transfer(self, s) -> np.ndarray:
