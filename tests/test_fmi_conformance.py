@@ -75,13 +75,25 @@ def test_step_tolerance_after_1e7_steps_and_at_3600_s():
 
 
 def test_native_step_tolerance_constants_are_the_library_ones():
-    from infinite_beam.fmu.build import fmu_dir
-
+    # one source of truth: the fixed C sources define none of the library's settings, the generated
+    # config.h carries them from the library
     import re
 
-    src = (fmu_dir() / "native" / "infinite_beam.c").read_text()
-    defined = {k: float(v) for k, v in re.findall(r"#define (IB_STEP_\w+) (\S+)", src)}
-    assert defined == {"IB_STEP_RTOL": STEP_RTOL, "IB_STEP_ULPS": STEP_ULPS}
+    from infinite_beam.fmu.native import FIXED_SOURCES, model_config, native_sources_dir
+    from infinite_beam.fmu.parameters import TIME_TOL, build_boundaries
+    from infinite_beam.fractional import N_BATCH, N_LOCAL
+
+    names = {"IB_STEP_RTOL": STEP_RTOL, "IB_STEP_ULPS": STEP_ULPS, "IB_TIME_TOL": TIME_TOL,
+             "IB_N_LOCAL": N_LOCAL, "IB_N_BATCH": N_BATCH}
+    for f in FIXED_SOURCES:
+        fixed = (native_sources_dir() / f).read_text()
+        assert not set(re.findall(r"#define (IB_\w+)", fixed)) & set(names), f
+    port = PortModel("admittance")
+    port.set_parameter("model", 2)  # Euler-Bernoulli: the fast history's sizes are used
+    p = port.validated()
+    config, _ = model_config(p, "admittance", build_boundaries(p, "admittance"))
+    defined = {k: float(v) for k, v in re.findall(r"#define (IB_\w+) (\S+)", config) if k in names}
+    assert defined == names
 
 
 def test_port_state_with_nan_is_refused_and_changes_nothing():

@@ -5,6 +5,7 @@ Reference values: the exact yardstick (``exact_response``) and the library's
 own boundary objects (``fmu_port.PortModel`` with the same parameters)."""
 import shutil
 import subprocess
+import zipfile
 
 import numpy as np
 import pytest
@@ -62,7 +63,12 @@ def test_model_description_declares_units_dependencies_and_fixed_parameters(nati
     assert all(not u.dependencies for u in md.outputs)  # admittance: no feedthrough
     assert float(md.defaultExperiment.stepSize) == 1e-7
     assert {u.name for u in md.unitDefinitions} >= {"N", "m", "rad", "J", "Pa"}
-    assert md.buildConfigurations[0].sourceFileSets[0].sourceFiles == ["infinite_beam.c"]
+    # the C files a master compiles (the FMI shell, the model, the generated data), all in sources/
+    listed = md.buildConfigurations[0].sourceFileSets[0].sourceFiles
+    assert listed == ["fmi2.c", "model.c", "model_data.c"]
+    with zipfile.ZipFile(native["fig5"]) as z:
+        names = set(z.namelist())
+    assert {f"sources/{f}" for f in listed + ["model.h", "config.h"]} <= names
 
 
 def test_c_host_without_python_runs_figs_5_and_6(native, host, tmp_path):
@@ -150,6 +156,27 @@ def test_native_equals_library_euler_bernoulli(native):
     # part is still a numpy matrix product (measured 4e-18)
     assert _drive(native["fig6"], "admittance", FIG6) == 0.0
     assert _drive(native["imp_eb"], "impedance", {"model": 2}) <= 1e-12
+
+
+def test_sources_rebuild_with_fmpy_and_give_the_same_numbers(native, tmp_path):
+    # a master on another platform compiles the FMU from its sources/ (the model description's
+    # SourceFiles); fmpy does that with CMake. The rebuilt binary must give the shipped one's numbers
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake is needed to rebuild an FMU from its sources (apt-get install cmake)")
+    from fmpy import simulate_fmu
+    from fmpy.build import build_platform_binary
+
+    for name, u, y in (("fig6", "F", "w"), ("imp", "w", "F")):
+        d, _, _ = unpack(native[name], tmp_path)
+        shutil.rmtree(d / "binaries")
+        (tmp_path / f"build-{name}").mkdir()
+        build_platform_binary(d, build_dir=tmp_path / f"build-{name}")  # (its own temporary folder leaks)
+        sig = np.array([(0.0, 1e3 if u == "F" else 1e-6), (1.0, 1e3 if u == "F" else 1e-6)],
+                       dtype=[("time", float), (u, float)])
+        kw = dict(stop_time=2e-5, output_interval=1e-7, input=sig, output=[y])
+        a, b = simulate_fmu(str(native[name]), **kw), simulate_fmu(str(d), **kw)
+        assert np.all(a[y][1:] != 0.0)
+        assert np.array_equal(a[y], b[y])
 
 
 def yardstick_at(t):

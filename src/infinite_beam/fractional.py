@@ -207,6 +207,22 @@ class FractionalDerivative:
         w = cq_weights(self.nu, n, self.scheme)
         return w * self._rho ** np.arange(n) if self.shift > 0 else w
 
+    def export(self) -> dict:
+        """The fast history's data for the C export (``fmu.native``): the term
+        count L, h^-nu, the first weight, the history rows Cm (N_BATCH x (W + L)),
+        the folding E (L x N_BATCH) and r^N_BATCH; W = N_LOCAL + N_BATCH values;
+        and, with a starting correction, its exponent, exact coefficient, rho
+        and h^gamma with the shadow operator's export."""
+        if self.history != "fast":
+            raise ParameterError("only the fast history has a fixed-size export (history='fast')")
+        out = {"L": self._L, "W": self._W, "scale": float(self.scale), "w0": float(self._w_local[0]),
+               "Cm": self._C.copy(), "E": self._E.copy(), "rB": self._rB.copy(), "correction": None}
+        if self.correction is not None:
+            out["correction"] = {"gamma": float(self.correction), "exact_coef": float(self._exact_coef),
+                                 "rho": float(self._rho), "h_gamma": float(self.h ** self.correction),
+                                 "shadow": self._shadow.export()}
+        return out
+
     # ------------------------------------------------------------------ state
     def reset(self) -> None:
         self.n = 0  # number of values pushed after w_0 = 0

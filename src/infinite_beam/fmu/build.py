@@ -40,7 +40,7 @@ def fmu_dir() -> Path:
     package = Path(__file__).resolve().parents[1]  # infinite_beam
     tree, wheel = package.parents[1] / "fmu", package / "_fmu"
     for d in (tree, wheel):
-        if (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "infinite_beam.c").is_file():
+        if (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "fmi2.c").is_file():
             return d
     raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not in {tree} "
                          f"or {wheel}: reinstall infinite-beam")

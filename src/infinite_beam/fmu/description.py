@@ -115,7 +115,10 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
                        canGetAndSetFMUstate="true", canSerializeFMUstate="true",
                        providesDirectionalDerivative="true")
     sf = ET.SubElement(cs, "SourceFiles")
-    ET.SubElement(sf, "File", name="infinite_beam.c")
+    from .native import C_FILES
+
+    for name in C_FILES:
+        ET.SubElement(sf, "File", name=name)
     used = {PARAMETERS[n][2] for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
     root.append(_unit_definitions(used & set(UNITS)))
     lc = ET.SubElement(root, "LogCategories")

@@ -1,10 +1,13 @@
 """Native FMU export: the boundary as C99 source, compiled, no Python at run time.
 
 ``build_native_fmu`` validates the parameters exactly as the pythonfmu FMU
-does (``fmu_port.PortModel``), builds the same library boundaries
-(``fmu_port.build_boundaries``: fits and discretisation happen here, at build
-time), writes their matrices into ``ib_model.h``, and compiles that with the
-fixed runtime ``fmu/native/infinite_beam.c`` into
+does (``fmu.port.PortModel``), builds the same library boundaries
+(``fmu.parameters.build_boundaries``: fits and discretisation happen here, at
+build time), writes what their public ``export()`` gives into ``config.h``
+(sizes and constants, the tolerances from the library's settings) and
+``model_data.c`` (the arrays, C99 designated initialisers), and compiles them
+with the fixed sources in ``fmu/native`` (the Reference-FMUs layout: the model
+``model.h``/``model.c`` and the FMI 2.0 shell ``fmi2.c``) into
 ``binaries/<platform>/<model identifier>.so``. The FMU carries its sources
 (listed in the model description) so it can be rebuilt for another platform
 (docs/native-fmu.md). Every parameter is baked in: declared ``fixed`` with
@@ -23,9 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from ..exceptions import ParameterError
-from ..ports import TimoshenkoBoundary
 from .description import model_description
-from .parameters import DEFAULT_STEP, PARAMETERS, VARIABLES, build_boundaries
+from .parameters import (DEFAULT_STEP, PARAMETERS, STEP_RTOL, STEP_ULPS, TIME_TOL, VARIABLES,
+                         build_boundaries)
 from .port import PortModel
 
 __all__ = ["NATIVE_NAMES", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
@@ -38,7 +41,7 @@ STOP_TIME = 4.5e-3
 
 
 def native_sources_dir() -> Path:
-    """The fixed C sources (``ib_types.h``, ``infinite_beam.c``)."""
+    """The fixed C sources (``FIXED_SOURCES``: the model's interface and code, the FMI 2.0 shell)."""
     from .build import fmu_dir
 
     return fmu_dir() / "native"
@@ -70,53 +73,56 @@ def _arr(name, values) -> str:
     return f"static const double {name}[{v.size}] = {{\n  {body}}};\n"
 
 
-def _frac_data(prefix, D) -> tuple[str, str, int]:
-    """C arrays and the initializer of one fast-history operator."""
-    text = _arr(prefix + "_Cm", D._C) + _arr(prefix + "_E", D._E) + _arr(prefix + "_rB", D._rB)
-    init = (f"{{{D._L}, {float(D.scale)!r}, {float(D._w_local[0])!r}, {prefix}_Cm, {prefix}_E, "
-            f"{prefix}_rB}}")
-    return text, init, D._W + D._L
+def _init(fields: dict) -> str:
+    """A C99 designated initialiser of the fields (name -> C text); the others are zero."""
+    return "{" + ", ".join(f".{k} = {v}" for k, v in fields.items()) + "}"
 
 
-def _dof_data(name, bd, causality) -> tuple[str, str, int, int]:
-    """C arrays and the ib_dof_data initializer of one boundary object."""
-    zero = "{0, 0.0, 0.0, 0, 0, 0}"
-    if isinstance(bd, TimoshenkoBoundary):
-        if causality == "admittance":
-            text = _arr(name + "_Mzoh", bd.held_input_kernel)
-            init = (f"{{IB_TIM_ADM, {bd.n_states}, {name}_Mzoh, 0, 0, 0, 0, {bd.d!r}, {bd.spring!r}, "
-                    f"0.0, 0.0, 0.0, 0, {bd.h!r}, {zero}, 0, 0.0, 0.0, 0.0, 0.0, {zero}}}")
-            return text, init, bd.n_states, 1
-        n = bd.n_states
-        text = "".join(_arr(name + suffix, a) for suffix, a in zip(("_Phi", "_G0", "_G1", "_C"), bd.matrices))
-        init = (f"{{IB_TIM_IMP, {n}, 0, {name}_Phi, {name}_G0, {name}_G1, {name}_C, {bd.d!r}, {bd.spring!r}, "
-                f"0.0, 0.0, 0.0, 0, {bd.h!r}, {zero}, 0, 0.0, 0.0, 0.0, 0.0, {zero}}}")
-        return text, init, n, 1
-    n = bd.n_states
+def _frac_data(prefix, e: dict) -> tuple[str, str, int]:
+    """C arrays and the ib_frac_data initialiser of one fast-history operator (from its ``export()``)."""
+    text = _arr(prefix + "_Cm", e["Cm"]) + _arr(prefix + "_E", e["E"]) + _arr(prefix + "_rB", e["rB"])
+    init = _init({"L": e["L"], "scale": repr(e["scale"]), "w0": repr(e["w0"]), "Cm": prefix + "_Cm",
+                  "E": prefix + "_E", "rB": prefix + "_rB"})
+    return text, init, e["W"] + e["L"]
+
+
+def _dof_data(name, bd) -> tuple[str, str, int, int]:
+    """C arrays and the ib_dof_data initialiser of one boundary, from its public ``export()``."""
+    e = bd.export()
+    n = e["n"]
+    if e["model"] == "timoshenko":
+        f = {"n": n, "d": repr(e["d"]), "spring": repr(e["spring"]), "h": repr(e["h"])}
+        if e["causality"] == "admittance":
+            return _arr(name + "_Mzoh", e["held_input_kernel"]), _init(
+                {"kind": "IB_TIM_ADM", **f, "Mzoh": name + "_Mzoh"}), n, 1
+        text = "".join(_arr(name + "_" + k, e[k]) for k in ("Phi", "G0", "G1", "C"))
+        return text, _init({"kind": "IB_TIM_IMP", **f, **{k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")}}), n, 1
     text = ""
-    if n:  # the G0 slot holds G0 - G1 (the kernel's column)
-        text = "".join(_arr(name + suffix, a) for suffix, a in zip(("_Phi", "_G0", "_G1", "_C"), bd.matrices))
-    rat = f"{name}_Phi, {name}_G0, {name}_G1, {name}_C" if n else "0, 0, 0, 0"
-    D = bd._D
-    t, Dinit, nf = _frac_data(name + "_D", D)
+    f = {"kind": "IB_EB", "n": n, "spring": repr(e["spring"]), "c": repr(e["c"]), "nu": repr(e["nu"]),
+         "cg1": repr(e["cg1"]), "bdf2": int(e["bdf2"]), "h": repr(e["h"])}
+    if n:  # the G0 slot holds G0 - G1 (the predictor's column, stepping.RationalPart)
+        text = "".join(_arr(f"{name}_{k}", a) for k, a in zip(("Phi", "G0", "G1", "C"), e["rational"]))
+        f.update({k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")})
+    t, f["D"], nf = _frac_data(name + "_D", e["fractional"])
     text += t
-    corr = "0, 0.0, 0.0, 0.0, 0.0, " + zero
-    if D.correction is not None:
-        t, Sinit, nf2 = _frac_data(name + "_S", D._shadow)
+    corr = e["fractional"]["correction"]
+    if corr is not None:
+        t, f["S"], nf2 = _frac_data(name + "_S", corr["shadow"])
         text += t
         nf = max(nf, nf2)
-        g = float(D.correction)
-        corr = f"1, {g!r}, {float(D._exact_coef)!r}, {float(D._rho)!r}, {float(D.h ** g)!r}, {Sinit}"
-    init = (f"{{IB_EB, {n}, 0, {rat}, 0.0, {bd.spring!r}, {bd.c!r}, {float(bd.nu)!r}, {float(bd._cg1)!r}, "
-            f"{1 if bd.scheme == 'bdf2' else 0}, {bd.h!r}, {Dinit}, {corr}}}")
-    return text, init, n, nf
+        f.update({"has_corr": 1, "gamma": repr(corr["gamma"]), "exact_coef": repr(corr["exact_coef"]),
+                  "rho": repr(corr["rho"]), "h_gamma": repr(corr["h_gamma"])})
+    return text, _init(f), n, nf
 
 
-def model_header(p: dict, causality: str, bds: dict) -> str:
-    """The generated ``ib_model.h`` (without its hash and GUID lines)."""
+def model_config(p: dict, causality: str, bds: dict) -> tuple[str, str]:
+    """The generated ``config.h`` (sizes and constants; without its hash and GUID lines) and
+    ``model_data.c`` (the arrays) of a native FMU."""
+    from ..fractional import N_BATCH, N_LOCAL
+
     parts, inits, nz, nf = [], [], 1, 1
     for dof, bd in bds.items():
-        text, init, n, f = _dof_data("ib_" + dof, bd, causality)
+        text, init, n, f = _dof_data("ib_" + dof, bd)
         parts.append(text)
         inits.append(init)
         nz, nf = max(nz, n), max(nf, f)
@@ -126,27 +132,40 @@ def model_header(p: dict, causality: str, bds: dict) -> str:
         f'{float(p[n])!r}}}' for n in names)
     ins, outs = VARIABLES[causality]
     pulse = (p["pulse_impulse"], p["pulse_duration"]) if causality == "admittance" else (0.0, 1.0)
-    return (
+    config = (
         f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
         f"#define IB_CAUSALITY {1 if causality == 'admittance' else 2}\n"
         f"#define IB_H {float(p['h'])!r}\n"
         f"#define IB_PULSE_IMPULSE {float(pulse[0])!r}\n#define IB_PULSE_DURATION {float(pulse[1])!r}\n"
         f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n"
         f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n#define IB_N_PARAMS {len(names)}\n"
-        '#include "ib_types.h"\n\n'
+        f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
+        f"#define IB_N_BATCH {N_BATCH}  /* fractional.N_BATCH: values folded into the exponentials together */\n"
+        f"#define IB_STEP_RTOL {STEP_RTOL!r}  /* parameters.STEP_RTOL: dt = n h within this relative tolerance */\n"
+        f"#define IB_STEP_ULPS {STEP_ULPS}  /* parameters.STEP_ULPS: ... plus this many ulp of |t| + dt */\n"
+        f"#define IB_TIME_TOL {TIME_TOL!r}  /* parameters.TIME_TOL: the communication point within this * h */\n")
+    data = (
+        '#include "model.h"\n\n'
         + "".join(parts)
-        + f"\nstatic const ib_dof_data ib_dofs[2] = {{\n  {inits[0]},\n  {inits[1]}}};\n"
-        + f"static const ib_param ib_params[IB_N_PARAMS] = {{\n  {prm}}};\n"
-        + "static const char *ib_in_names[] = {" + ", ".join(f'"{n}"' for n in ins) + "};\n"
-        + "static const char *ib_in_units[] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
+        + f"\nconst ib_dof_data ib_dofs[2] = {{\n  {inits[0]},\n  {inits[1]}}};\n"
+        + f"const ib_param ib_params[IB_N_PARAMS] = {{\n  {prm}}};\n"
+        + "const char *const ib_in_names[IB_N_IN] = {" + ", ".join(f'"{n}"' for n in ins) + "};\n"
+        + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
+    return config, data
+
+
+#: the fixed C sources (``native_sources_dir``) and the generated ones, as the FMU lists them
+FIXED_SOURCES = ("model.h", "model.c", "fmi2.c")
+GENERATED_SOURCES = ("config.h", "model_data.c")
+C_FILES = ("fmi2.c", "model.c", "model_data.c")
 
 
 def compile_native(sources: Path, binary: Path, *, cc: str = "cc") -> None:
     """Compile the sources into a shared library (C99, -O2, libm only)."""
     binary.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [cc, "-std=c99", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Werror=implicit-function-declaration",
-           "-I", str(sources), "-I", str(fmi2_headers_dir()), str(sources / "infinite_beam.c"), "-o", str(binary),
-           "-lm"]
+    cmd = [cc, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-Wall", "-Wextra",
+           "-Werror=implicit-function-declaration", "-I", str(sources), "-I", str(fmi2_headers_dir()),
+           *(str(sources / f) for f in C_FILES), "-o", str(binary), "-lm"]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True)
     except FileNotFoundError:
@@ -187,19 +206,21 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
                              f"received {p['history']}")
     bds = build_boundaries(p, causality)
     ident = NATIVE_NAMES[causality]
-    header = model_header(p, causality, bds)
-    digest = hashlib.sha256(header.encode()).hexdigest()
+    config, data = model_config(p, causality, bds)
+    digest = hashlib.sha256((config + data).encode()).hexdigest()
     guid = str(uuid.UUID(digest[:32]))
-    header = (f"/* generated by infinite-beam build-fmu --native: {causality}, do not edit */\n"
-              f"#define IB_GUID \"{{{guid}}}\"\n#define IB_MODEL_HASH 0x{digest[:16]}ULL\n" + header)
+    stamp = f"/* generated by infinite-beam build-fmu --native: {causality}, do not edit */\n"
+    config = (stamp + "#ifndef IB_CONFIG_H\n#define IB_CONFIG_H\n"
+              f"#define IB_GUID \"{{{guid}}}\"\n#define IB_MODEL_HASH 0x{digest[:16]}ULL\n" + config + "#endif\n")
     out = _target(out, ident)
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         src = root / "sources"
         src.mkdir()
-        for f in ("ib_types.h", "infinite_beam.c"):
+        for f in FIXED_SOURCES:
             shutil.copy(native_sources_dir() / f, src / f)
-        (src / "ib_model.h").write_text(header)
+        (src / "config.h").write_text(config)
+        (src / "model_data.c").write_text(stamp + data)
         compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension))
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality), vr_in=VR_IN, vr_out=VR_OUT,

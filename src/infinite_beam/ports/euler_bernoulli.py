@@ -126,6 +126,15 @@ class EulerBernoulliBoundary:
         e = self._rat.export()
         return e["Phi"], e["G0mG1"][:, 0], e["G1"][:, 0], e["C"][0]
 
+    def export(self) -> dict:
+        """What the C export needs (``fmu.native``), by name: n, spring, c, nu,
+        C G1, BDF2 or not, h, the rational part (Phi, G0 - G1, G1, C; None for
+        b = 0) and the fractional operator's ``export()`` (fast history only)."""
+        return {"model": "euler-bernoulli", "causality": self.causality, "n": self.n_states,
+                "spring": self.spring, "c": self.c, "nu": float(self.nu), "cg1": self._cg1,
+                "bdf2": self.scheme == "bdf2", "h": self.h, "rational": self.matrices,
+                "fractional": self._D.export()}
+
     # ------------------------------------------------------------------ state
     @property
     def n_states(self) -> int:

@@ -153,6 +153,18 @@ class TimoshenkoBoundary:
         e = self._kernel.export()
         return e["Phi"], e["G0"][:, 0], e["G1"][:, 0], self._c_out.copy()
 
+    def export(self) -> dict:
+        """What the C export needs (``fmu.native``), by name: the causality, the
+        state count n, the dashpot d, the spring, h, the exact discretisation
+        (Phi, G0, G1) with the output row C and, for the admittance, the held-
+        input kernel."""
+        Phi, G0, G1, C = self.matrices
+        out = {"model": "timoshenko", "causality": self.causality, "n": self.n_states, "d": self.d,
+               "spring": self.spring, "h": self.h, "Phi": Phi, "G0": G0, "G1": G1, "C": C}
+        if self._admittance:
+            out["held_input_kernel"] = self.held_input_kernel
+        return out
+
     # ------------------------------------------------------------------ build
     @classmethod
     def from_beam(cls, beam: Beam, *, dof: str = "force", h: float, causality: str = "admittance",
