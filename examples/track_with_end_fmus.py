@@ -25,7 +25,7 @@ import scipy.sparse.linalg
 from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
 from infinite_beam.fmu.build import build_fmu
 from infinite_beam.fmu.validation import open_slave
-from infinite_beam.track import TrackSection
+from infinite_beam.track.section import TrackSection
 
 H, L, DX, K_CENTRE = 1e-6, 2.0, 0.01, 5e8
 END_PARAMS = {"h": H, "order": 30}  # the default rail; a fixed order keeps the fit at initialisation short

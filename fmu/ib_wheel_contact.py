@@ -1,6 +1,6 @@
 """FMI 2.0 co-simulation slave: a wheel on a contact spring (coupling partner
 of InfiniteBeam in the tests and examples). A thin shell over
-``infinite_beam.wheel.WheelContact``: input w_rail [m]; outputs F_contact
+``infinite_beam.cosim.wheel.WheelContact``: input w_rail [m]; outputs F_contact
 [N] (force on the rail), x [m], x_dot [m/s]."""
 import math
 
@@ -9,7 +9,7 @@ from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, 
 from pythonfmu.enums import Fmi2Status
 
 from infinite_beam.fmu import slave as fmu_slave
-from infinite_beam.wheel import WHEEL_PARAMETERS, WheelContact
+from infinite_beam.cosim.wheel import WHEEL_PARAMETERS, WheelContact
 
 fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
 

@@ -56,7 +56,7 @@ def kinds():
     from infinite_beam.cosim.system import component_parameters
     from infinite_beam.fmu.build import build_fmu
     from infinite_beam.fmu.native import build_native_fmu
-    from infinite_beam.vehicle_track_case import check_config, with_overrides
+    from infinite_beam.vehicle_track.case import check_config, with_overrides
 
     quick = component_parameters(with_overrides(check_config({}), {
         "support.kind": "continuous", "irregularity.kind": "none", "run.dt": 1e-4, "run.ramp": 0.05,

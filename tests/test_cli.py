@@ -147,7 +147,7 @@ def test_track_response_csv(tmp_path, beam_b):
 
 def test_moving_load_csv(tmp_path):
     from infinite_beam import uic60
-    from infinite_beam.moving_load import steady_deflection
+    from infinite_beam.track.moving_load import steady_deflection
 
     out = tmp_path / "m.csv"
     assert main(["moving-load", "--model", "euler-bernoulli", "--b", "4e7", "--c", "2e5", "--speed", "200",

@@ -16,8 +16,8 @@ from infinite_beam.cosim.system import (component_parameters, cosimulate, run_in
 from infinite_beam.exceptions import InputError, ParameterError
 from infinite_beam.ports.end import EndBoundary
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
-from infinite_beam.vehicle_track import simulate
-from infinite_beam.vehicle_track_case import check_config, load_config, with_overrides
+from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track.case import check_config, load_config, with_overrides
 
 ROOT = Path(__file__).resolve().parents[1]
 # a short case: continuous Kelvin bed, bogie at 40 m/s over a 1 mm cosine dip, step 1e-4 s (0.26 s)

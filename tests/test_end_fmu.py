@@ -84,7 +84,7 @@ def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
 
     from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
     from infinite_beam.rational.matrix_fit import fit_end_stiffness
-    from infinite_beam.track import TrackSection
+    from infinite_beam.track.section import TrackSection
 
     load = raised_cosine_pulse(1.0, 2e-4, H)
     t, w = run_with_end_fmus(end_fmus["end-impedance"], load, 2e-3)

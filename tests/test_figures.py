@@ -8,10 +8,10 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from infinite_beam.impact import low_passed  # noqa: E402
+from infinite_beam.vehicle_track.impact import low_passed  # noqa: E402
 from infinite_beam.sweep import moving_load_figure, vehicle_track_figure  # noqa: E402
-from infinite_beam.vehicle_track_case import case_metrics, run_case, with_overrides  # noqa: E402
-from infinite_beam.vehicle_track_plots import contact_force_figure, displacement_figure, snapshot_figure  # noqa: E402
+from infinite_beam.vehicle_track.case import case_metrics, run_case, with_overrides  # noqa: E402
+from infinite_beam.vehicle_track.plots import contact_force_figure, displacement_figure, snapshot_figure  # noqa: E402
 
 UNIT = re.compile(r"\[[^\]]+\]")
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from infinite_beam import ParameterError, stiffness_laplace, uic60
-from infinite_beam.moving_load import critical_speed, moving_load_response, steady_deflection
-from infinite_beam.track import TrackSection
+from infinite_beam.track.moving_load import critical_speed, moving_load_response, steady_deflection
+from infinite_beam.track.section import TrackSection
 
 RAMP, SETTLE, H, DX = 0.12, 0.06, 5e-5, 0.05
 

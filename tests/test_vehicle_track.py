@@ -11,14 +11,14 @@ import pytest
 
 from infinite_beam import ParameterError, uic60
 from infinite_beam.cli import main
-from infinite_beam.impact import equivalent_track, jenkins_p2, track_receptance
-from infinite_beam.moving_load import steady_deflection
+from infinite_beam.vehicle_track.impact import equivalent_track, jenkins_p2, track_receptance
+from infinite_beam.track.moving_load import steady_deflection
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
-from infinite_beam.supports import DiscreteSupports
-from infinite_beam.track import TrackSection
-from infinite_beam.vehicle import GRAVITY, Bogie
-from infinite_beam.vehicle_track import hertz_forces, simulate
-from infinite_beam.vehicle_track_case import case_metrics, check_config, run_case, with_overrides
+from infinite_beam.track.supports import DiscreteSupports
+from infinite_beam.track.section import TrackSection
+from infinite_beam.vehicle_track.vehicles import GRAVITY, Bogie
+from infinite_beam.vehicle_track.solver import hertz_forces, simulate
+from infinite_beam.vehicle_track.case import case_metrics, check_config, run_case, with_overrides
 
 
 def testhertz_forces_solve_the_contact_equations():

@@ -1,14 +1,14 @@
-"""A wheel rolling over a section with absorbing ends, Hertz contact (wheel_rail.py).
+"""A wheel rolling over a section with absorbing ends, Hertz contact (vehicle_track.solver, vehicle_track.irregularities).
 References: on a smooth rail the steady state is the moving load W (the
 closed form of moving_load.py) with the Hertz compression (W/k_H)^(2/3)."""
 import numpy as np
 import pytest
 
 from infinite_beam import uic60
-from infinite_beam.moving_load import steady_deflection
+from infinite_beam.track.moving_load import steady_deflection
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
-from infinite_beam.track import TrackSection
-from infinite_beam.wheel_rail import Wheel, dipped_joint, rolling_wheel_response, wheel_flat
+from infinite_beam.track.section import TrackSection
+from infinite_beam.vehicle_track import Wheel, dipped_joint, rolling_wheel_response, wheel_flat
 
 H, RAMP, SETTLE, V = 5e-5, 0.12, 0.06, 50.0
 
@@ -55,7 +55,7 @@ def test_wheel_flat_repeats_every_circumference():
 
 
 def test_random_roughness_has_its_psd_and_is_seeded():
-    from infinite_beam.wheel_rail import fra_psd, random_roughness
+    from infinite_beam.vehicle_track.irregularities import fra_psd, random_roughness
     from scipy.integrate import quad
 
     S = fra_psd()

@@ -1,16 +1,21 @@
 """infinite-beam: infinite beams on a Winkler bed as absorbing time-domain boundaries.
 
-The pipeline, as the tree shows it: ``beam`` (data) -> ``stiffness`` (exact
-dynamic stiffness) -> ``rational/`` (the fitted rational model: fits,
-passivity, forms, cache) -> ``realization`` (the paper's continued-fraction
-splitting) -> ``stepping`` (exact discretisation) and ``fractional``
-(convolution quadrature) -> ``ports/`` (time-stepped boundaries) ->
-``fmu/`` (FMU port model, slaves, native export, validation).
-``reference/`` holds the loads and the exact yardstick, ``reproduction/``
-the paper's results, ``wheel`` a wheel on a contact spring (the coupling
-partner of the examples), ``checks`` the input checks and unit labels,
-``cli`` the command line. docs/ has the theory and the design.
+Two pipelines, as the tree shows them. The point port: ``beam`` (data) ->
+``stiffness`` (exact dynamic stiffness; ``end_stiffness`` of the semi-infinite
+end) -> ``rational/`` (the fitted rational model: fits, passivity, forms,
+cache) -> ``realization`` (the paper's continued-fraction splitting) ->
+``stepping`` (exact discretisation and the step kernels) and ``fractional``
+(convolution quadrature) -> ``ports/`` (time-stepped boundaries: point ports
+and ends) -> ``fmu/`` (FMU port models, slaves, native export, validation).
+The track: ``track/`` (supports -> element -> section -> reflection -> moving
+load) -> ``vehicle_track/`` (vehicles, irregularities, solver, case, impact,
+plots) -> ``cosim/`` (the same system as FMUs; the wheel on a contact spring
+for the point port) -> ``sweep`` (studies of many cases on Dask).
+``reference/`` holds the loads and the exact yardsticks, ``reproduction/``
+the paper's results, ``checks`` the input checks and unit labels, ``plotting``
+the figure helper, ``cli`` the command line. docs/ has the theory and the design.
 """
+from ._lazy import lazy_exports
 from .exceptions import (
     BeamParameterError,
     FitError,
@@ -35,22 +40,7 @@ _EXPORTS = {
     "stepping": ("ExactDiscretization", "discretize"),
     "stiffness": ("asymptotic_coefficient", "asymptotic_stiffness", "dynamic_stiffness", "stiffness_laplace"),
 }
-_WHERE = {name: module for module, names in _EXPORTS.items() for name in names}
-
-
-def __getattr__(name):
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import importlib
-
-    value = getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
-
+__getattr__, __dir__, _PUBLIC = lazy_exports(__name__, _EXPORTS)
 
 __all__ = [
     "BeamParameterError",
@@ -58,6 +48,6 @@ __all__ = [
     "InfiniteBeamError",
     "InputError",
     "ParameterError",
-    *_WHERE,
+    *_PUBLIC,
     "__version__",
 ]

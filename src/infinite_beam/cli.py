@@ -60,7 +60,7 @@ EPILOG_MOVING = """examples:
       --element-size 0.05 --dt 5e-5 --t-end 0.18 --ramp 0.12 --out damped.csv
 
 w is the rail displacement under the load [m]; compare with the steady state of the infinite beam
-(infinite_beam.moving_load.steady_deflection) once the ramp's transient has gone
+(infinite_beam.track.moving_load.steady_deflection) once the ramp's transient has gone
 """
 
 EPILOG_SWEEP = """examples:
@@ -292,7 +292,7 @@ def cmd_end_response(a):
 
 def cmd_track_response(a):
     from .reference.loads import raised_cosine_pulse, rectangular_pulse
-    from .track import TrackSection
+    from .track.section import TrackSection
 
     load = (raised_cosine_pulse(a.impulse, a.duration, a.dt) if a.pulse == "hann"
             else rectangular_pulse(a.impulse, a.duration))
@@ -304,8 +304,8 @@ def cmd_track_response(a):
 
 
 def cmd_moving_load(a):
-    from .moving_load import moving_load_response
-    from .track import TrackSection
+    from .track.moving_load import moving_load_response
+    from .track.section import TrackSection
 
     x0 = -a.speed * a.t_end / 2 if a.x0 is None else a.x0  # the section is -L/2 <= x <= L/2
     sec = TrackSection(_beam(a), length=a.length, element_size=a.element_size, h=a.dt, model=a.model)
@@ -327,7 +327,7 @@ def _override(text):
 
 
 def cmd_vehicle_track(a):
-    from .vehicle_track_case import run_case, write_case
+    from .vehicle_track.case import run_case, write_case
 
     cfg = a.case  # checked by check_vehicle_track
     case, res = run_case(cfg, progress=not a.quiet)
@@ -542,7 +542,7 @@ def check_moving_load(a):
 
 
 def _case(a):
-    from .vehicle_track_case import case_geometry, load_config, with_overrides
+    from .vehicle_track.case import case_geometry, load_config, with_overrides
 
     cfg = with_overrides(load_config(a.config), dict(a.set or ()))
     g = case_geometry(cfg)

@@ -2,7 +2,7 @@
 
 A study is a TOML file: what to compute (``[study] kind``: "moving-load",
 the moving-load check of ``moving_load``, or "vehicle-track", a case of
-``vehicle_track_case``), its settings and the cases, either a full grid
+``vehicle_track.case``), its settings and the cases, either a full grid
 (``[grid]``: parameter -> list of values) or a random sample (``[sample]``:
 ``n``, ``seed`` and parameter -> [low, high]). Moving load: the beam
 (``[beam]``: overrides of the 60E1 rail) and the run settings (``[run]``);
@@ -10,7 +10,7 @@ parameters speed, b, c, load. Vehicle-track: ``[study] config`` (a
 ``vehicle-track`` TOML file, relative to the study; default: the built-in
 defaults) and ``[base.TABLE]`` overrides of it; parameters "TABLE.KEY" (e.g.
 "vehicle.speed", "support.k_p", "irregularity.seed"); each row holds the
-case's ``vehicle_track_case.METRICS`` (peak and RMS contact force, P1, P2). Every case runs in a Dask
+case's ``vehicle_track.case.METRICS`` (peak and RMS contact force, P1, P2). Every case runs in a Dask
 worker process (``dask.distributed``: a LocalCluster by default, or an
 existing scheduler). The end fit of each distinct beam is a task of its own,
 made once and passed to the cases that need it. The results are one row per case, in case order,
@@ -30,10 +30,10 @@ import numpy as np
 from .beam import uic60
 from .checks import check_choice, check_real
 from .exceptions import ParameterError
-from .moving_load import moving_load_response, steady_deflection
+from .track.moving_load import moving_load_response, steady_deflection
 from .rational.cache import cached_fit
-from .track import TrackSection
-from . import vehicle_track_case as vtc
+from .track.section import TrackSection
+from .vehicle_track import case as vtc
 
 __all__ = ["load_study", "check_cases", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
 
@@ -162,7 +162,7 @@ def end_fit(key: tuple):
 def run_case(study: dict, case: dict, fit=None) -> dict:
     """One moving-load case: the load on a section with absorbing ends against
     the steady state (the row: the case's parameters and ``COLUMNS``), or one
-    vehicle-track case (the row: its parameters and ``vehicle_track_case.METRICS``); ``fit``
+    vehicle-track case (the row: its parameters and ``vehicle_track.case.METRICS``); ``fit``
     the end fit of its ``fit_key`` (default: made or found in this process)."""
     if _kind(study) == "vehicle-track":
         cfg = vtc.with_overrides(study["_base"], case)

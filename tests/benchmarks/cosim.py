@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 
 from infinite_beam.cosim.system import COUPLINGS, component_parameters, cosimulate, run_in_process
-from infinite_beam.vehicle_track import simulate
-from infinite_beam.vehicle_track_case import load_config, with_overrides
+from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track.case import load_config, with_overrides
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 PROBE = 0.02  # [s]: an explicit coupling must stay bounded this long, and over 2000 steps, to count as stable

@@ -8,7 +8,7 @@ import argparse
 import time
 from pathlib import Path
 
-from infinite_beam.vehicle_track_case import case_metrics, load_config, run_case, with_overrides
+from infinite_beam.vehicle_track.case import case_metrics, load_config, run_case, with_overrides
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 

@@ -118,10 +118,10 @@ def block_smooth_rail() -> str:
     import numpy as np
 
     from infinite_beam import uic60
-    from infinite_beam.moving_load import steady_deflection
-    from infinite_beam.track import TrackSection
-    from infinite_beam.vehicle import Bogie
-    from infinite_beam.vehicle_track import simulate
+    from infinite_beam.track.moving_load import steady_deflection
+    from infinite_beam.track.section import TrackSection
+    from infinite_beam.vehicle_track.vehicles import Bogie
+    from infinite_beam.vehicle_track.solver import simulate
 
     beam, h, v, t_end = uic60(b=4e7, c=1e5), 5e-5, 50.0, 0.5
     bogie = Bogie()

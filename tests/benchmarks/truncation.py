@@ -22,8 +22,8 @@ import numpy as np
 
 from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
-from infinite_beam.reflection import reflection_coefficient
-from infinite_beam.track import TrackSection
+from infinite_beam.track.reflection import reflection_coefficient
+from infinite_beam.track.section import TrackSection
 
 H, T_END, DX = 1e-6, 1e-2, 0.01
 

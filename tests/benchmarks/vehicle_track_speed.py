@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
-from infinite_beam import track
-from infinite_beam.vehicle_track import simulate
-from infinite_beam.vehicle_track_case import build_case, load_config, with_overrides
+from infinite_beam.track import section as track
+from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track.case import build_case, load_config, with_overrides
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 

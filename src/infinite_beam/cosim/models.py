@@ -35,11 +35,11 @@ from ..beam import uic60
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..fmu.parameters import TIME_TOL, internal_steps, validated
-from ..supports import DiscreteSupports
-from ..track import TrackSection
-from ..vehicle import Bogie, Wheel
-from ..vehicle_track import VehicleIntegrator, element_shear_parameter, hertz_forces, rail_response
-from ..wheel_rail import dipped_joint, dipped_joint_angle
+from ..track.supports import DiscreteSupports
+from ..track.section import TrackSection
+from ..vehicle_track.vehicles import Bogie, Wheel
+from ..vehicle_track.solver import VehicleIntegrator, hertz_forces, rail_response
+from ..vehicle_track.irregularities import dipped_joint, dipped_joint_angle
 
 __all__ = ["VehicleModel", "TrackModel", "END_OUTPUTS"]
 
@@ -319,8 +319,7 @@ class TrackModel(_Component):
         if self._positions(0).min() < 0 or self._positions(0).max() > self.section.length:
             raise ParameterError(f"a wheel starts outside the section [0, {self.section.length:g}] m: "
                                  f"x = {self._positions(0)} m")
-        self.l = self.section.length / (self.section.x.size - 1)
-        self.Phi = element_shear_parameter(self.section)
+        self.l, self.Phi = self.section.element_size, self.section.shear_parameter
         self.k_H = np.full(self.n_c, p["k_H"])
         self.F = np.zeros(self.n_c)
         self.K_ends = None  # the end stiffnesses in the step matrix (a cache of the inputs)

@@ -1,5 +1,5 @@
 """The vehicle-track system as four co-simulation components (docs/cosimulation.md):
-parameters from a vehicle-track case (``vehicle_track_case``), the
+parameters from a vehicle-track case (``vehicle_track.case``), the
 connections, a plain in-process Jacobi master (the models without FMUs),
 and the system structure files: SSP (``.ssp``: SystemStructure.ssd with the
 four FMUs and their start values, run by fmpy's ``simulate_ssp``) and OSP
@@ -21,7 +21,7 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..fmu.end_port import EndPortModel
-from ..vehicle_track_case import build_case
+from ..vehicle_track.case import build_case
 from .models import END_OUTPUTS, TRACK_COUPLINGS, TrackModel, VehicleModel
 
 __all__ = ["COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
@@ -60,7 +60,7 @@ def component_parameters(cfg: dict, *, coupling: int = 1) -> dict:
                                                         if bogie else ("m", "W"))})
     model = 1 if cfg["rail"]["model"] == "timoshenko" else 2
     track = {"model": model, **{k: float(getattr(rail, k)) for k in ("E", "nu", "I", "A", "rhoA", "kappa")},
-             "length": float(sec.length), "element_size": float(sec.length / (sec.x.size - 1)), "h": h,
+             "length": float(sec.length), "element_size": float(sec.element_size), "h": h,
              "speed": float(case["speed"]), "x0": float(case["x0"]), "n_contacts": len(offsets),
              "offset_1": float(offsets[0]), "offset_2": float(offsets[1] if len(offsets) > 1 else 0.0),
              "k_H": float(veh.system().k_H[0]), "irregularity": kinds[irr["kind"]], "coupling": coupling}
@@ -316,7 +316,7 @@ def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: st
     them in ``masters`` and the monolithic solver; returns {"t", "monolithic": F,
     master: F or the error text, "errors": master -> largest |F - F_mono| / max |F_mono|}
     and writes cosim.csv (and cosim.png with matplotlib) in out_dir."""
-    from ..vehicle_track import simulate
+    from ..vehicle_track.solver import simulate
 
     if coupling not in COUPLINGS:
         raise ParameterError(f"coupling must be one of {tuple(COUPLINGS)}; received {coupling!r}")

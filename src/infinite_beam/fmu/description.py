@@ -45,7 +45,7 @@ WHEEL_VARIABLES = ({"w_rail": ("m", "rail displacement under the wheel")},
 def _tables(kind: str):
     """(parameter table, causality -> (inputs, outputs)) of a port kind or a component."""
     if kind == "wheel":
-        from ..wheel import WHEEL_PARAMETERS
+        from ..cosim.wheel import WHEEL_PARAMETERS
 
         table = {n: ("Real", d, u, desc, r) for n, (d, u, desc, r) in WHEEL_PARAMETERS.items()}
         return table, {"component": WHEEL_VARIABLES}

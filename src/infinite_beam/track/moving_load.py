@@ -18,12 +18,12 @@ from __future__ import annotations
 import numpy as np
 import scipy.integrate
 
-from .beam import Beam
-from .checks import check_model, check_real
-from .exceptions import ParameterError
-from .track import element_stiffness
+from ..beam import Beam
+from ..checks import check_model, check_real
+from ..exceptions import ParameterError
+from .element import local_deflection, shape_functions, shear_parameter
 
-__all__ = ["critical_speed", "steady_deflection", "moving_load_response", "shape_functions", "local_deflection"]
+__all__ = ["critical_speed", "steady_deflection", "moving_load_response"]
 
 
 def critical_speed(beam: Beam) -> float:
@@ -71,19 +71,6 @@ def steady_deflection(beam: Beam, *, load: float, speed: float, model: str = "ti
     return P * total / np.pi
 
 
-def shape_functions(xi, l, P=0.0):
-    """The element's displacement shape functions [N_w1, N_phi1, N_w2, N_phi2]
-    at local xi in [0, l]: the interdependent cubic interpolation of the
-    Timoshenko element with P = 12 EI / (kGA l^2) (Friedman & Kosmatka), the
-    cubic Hermite functions for P = 0 (Euler-Bernoulli)."""
-    r = xi / l
-    d = 1.0 + P
-    return np.array([(2 * r**3 - 3 * r * r - P * r + 1 + P) / d,
-                     l * (r**3 - (2 + P / 2) * r * r + (1 + P / 2) * r) / d,
-                     (-2 * r**3 + 3 * r * r + P * r) / d,
-                     l * (r**3 - (1 - P / 2) * r * r - (P / 2) * r) / d])
-
-
 def moving_load_response(section, *, load: float, speed: float, x0: float, ramp: float = 0.0,
                          t_end: float) -> tuple:
     """A constant load P [N] moving at v [m/s] from x0 [m] (section coordinates,
@@ -103,9 +90,8 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
         raise ParameterError(f"the load leaves the section: x(t) in [{x.min():g}, {x.max():g}] m, the section "
                              f"is [0, {section.length:g}] m; shorten t_end [s] or lengthen the section")
     amp = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0) * P
-    l = section.length / (section.x.size - 1)
-    beam = section.beam
-    Phi = 12.0 * beam.EI / (beam.kGA * l * l) if section.model == "timoshenko" else 0.0
+    l, beam = section.element_size, section.beam
+    Phi = shear_parameter(beam, l, section.model)
     w = np.zeros(n + 1)
     section.reset()
     f = np.zeros(section.n_dof)
@@ -118,15 +104,3 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
         u = section.step(f)
         w[k] = float(N @ u[2 * e:2 * e + 4]) + amp[k] * local_deflection(beam, section.model, xi, l)
     return t, x, w
-
-
-def local_deflection(beam, model, xi, l) -> float:
-    """The deflection under a unit load at xi inside an element with its ends
-    held (the part the element's shape functions cannot show: for the
-    Timoshenko element it is mostly shear, P l / (4 kGA) at mid-element, 1.7e-3
-    of the rail's deflection with 5 cm elements, measured): the two exact
-    sub-elements of length xi and l - xi, condensed to the load point."""
-    if xi <= 1e-12 * l or xi >= l * (1 - 1e-12):
-        return 0.0
-    S = element_stiffness(beam, xi, model)[2:, 2:] + element_stiffness(beam, l - xi, model)[:2, :2]
-    return float(S[1, 1] / (S[0, 0] * S[1, 1] - S[0, 1] * S[1, 0]))  # (S^-1)[0, 0]

@@ -28,9 +28,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.signal
 
-from .checks import check_real
-from .reflection import periodic_end_stiffness
-from .stiffness import dynamic_stiffness
+from ..checks import check_real
+from ..track.reflection import periodic_end_stiffness
+from ..stiffness import dynamic_stiffness
 
 __all__ = ["track_receptance", "equivalent_track", "jenkins_p2", "low_passed", "impact_forces", "P2_CUTOFF"]
 

@@ -17,13 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .checks import check_real
-from .exceptions import ParameterError
-from .vehicle import Wheel
-from .vehicle_track import simulate
+from ..checks import check_real
+from ..exceptions import ParameterError
 
-__all__ = ["Wheel", "dipped_joint", "dipped_joint_angle", "wheel_flat", "fra_psd", "random_roughness",
-           "rolling_wheel_response"]
+__all__ = ["dipped_joint", "dipped_joint_angle", "wheel_flat", "fra_psd", "random_roughness"]
 
 
 def dipped_joint(x_joint: float, depth: float, length: float):
@@ -107,14 +104,3 @@ def random_roughness(psd, *, seed: int, wavelengths=(0.1, 30.0), n: int = 2000):
 
     r.variance = float(np.sum(amp**2) / 2.0)  # of the profile: the PSD's integral over the band
     return r
-
-
-def rolling_wheel_response(section, wheel: Wheel, *, speed: float, x0: float, t_end: float, ramp: float = 0.0,
-                           irregularity=None) -> dict:
-    """The wheel rolling from x0 [m] (section coordinates) at ``speed`` [m/s]
-    over ``section`` (a ``TrackSection``); its static load ramped in over
-    ``ramp`` [s] (raised cosine); ``irregularity`` r(x) [m] (default none).
-    Returns arrays t, x (contact point), F (contact force [N]), z (wheel [m]),
-    w (rail under the contact point [m]). (``vehicle_track.simulate`` with one wheel.)"""
-    res = simulate(section, wheel, speed=speed, x0=x0, t_end=t_end, ramp=ramp, irregularity=irregularity)
-    return {"t": res.t, "x": res.x, "F": res.F[0], "z": res.q[0], "w": res.w[0]}

@@ -25,9 +25,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .checks import check_real
-from .exceptions import InputError
-from .stepping import discretize
+from ..checks import check_real
+from ..exceptions import InputError
+from ..stepping import discretize
 
 __all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled"]
 
@@ -96,7 +96,7 @@ def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> 
     """Wheel + Timoshenko rail boundary (rational fit ``fit``) as one linear
     system, stepped exactly with step h [s]; the excitation is held at the
     midpoint of each step. Returns (t, w_rail, F_contact)."""
-    from .realization import StateSpace
+    from ..realization import StateSpace
 
     wc = WheelContact(**wheel)
     p = wc.p
@@ -132,9 +132,9 @@ def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> 
 def exact_coupled(beam, *, spring: float = 0.0, t_end: float, dt: float, **wheel):
     """Exact rail displacement under the wheel for the force excitation
     (z_amp = 0), from the exact stiffness: w = F_ext^ / K_eff."""
-    from .reference.loads import rectangular_pulse
-    from .stiffness import asymptotic_coefficient, stiffness_laplace
-    from .reference.yardstick import inverse_response
+    from ..reference.loads import rectangular_pulse
+    from ..stiffness import asymptotic_coefficient, stiffness_laplace
+    from ..reference.yardstick import inverse_response
 
     wc = WheelContact(**wheel)
     p = wc.p

@@ -34,51 +34,18 @@ import scipy.sparse.linalg
 from scipy.linalg import lapack
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from .beam import Beam
-from .checks import check_choice, check_model, check_real
-from .end_stiffness import end_asymptote
-from .exceptions import ParameterError
-from .ports.end import EndBoundary
-from .rational.cache import cached_fit
+from ..beam import Beam
+from ..checks import check_choice, check_model, check_real
+from ..end_stiffness import end_asymptote
+from ..exceptions import ParameterError
+from ..ports.end import EndBoundary
+from ..rational.cache import cached_fit
+from .element import element_matrices, shear_parameter
 from .supports import DiscreteSupports
 
-__all__ = ["ENDS", "element_matrices", "element_stiffness", "TrackSection", "BandedCholesky", "factorize"]
+__all__ = ["ENDS", "TrackSection", "BandedCholesky", "factorize"]
 
 ENDS = ("absorbing", "free", "clamped", "dashpot")
-
-
-def element_matrices(beam: Beam, l: float, model: str = "timoshenko") -> tuple:
-    """(K, M, K_bed) of one element of length l [m], DOFs [w1, phi1, w2, phi2]:
-    Timoshenko, or Euler-Bernoulli (the same with no shear deformation, Phi = 0,
-    and no rotary inertia)."""
-    EI, kGA, rhoA, rhoI = beam.EI, beam.kGA, beam.rhoA, beam.rhoI
-    P = 12.0 * EI / (kGA * l * l) if model == "timoshenko" else 0.0
-    if model != "timoshenko":
-        rhoI = 0.0
-    K = element_stiffness(beam, l, model)
-    a = 13 / 35 + 7 * P / 10 + P * P / 3
-    b = (11 / 210 + 11 * P / 120 + P * P / 24) * l
-    c = 9 / 70 + 3 * P / 10 + P * P / 6
-    d = (13 / 420 + 3 * P / 40 + P * P / 24) * l
-    e = (1 / 105 + P / 60 + P * P / 120) * l * l
-    f = (1 / 140 + P / 60 + P * P / 120) * l * l
-    Mt = np.array([[a, b, c, -d], [b, e, d, -f], [c, d, a, -b], [-d, -f, -b, e]]) * l / (1 + P) ** 2
-    g = (1 / 10 - P / 2) * l
-    p = (2 / 15 + P / 6 + P * P / 3) * l * l
-    q = (-1 / 30 - P / 6 + P * P / 6) * l * l
-    Mr = np.array([[6 / 5, g, -6 / 5, g], [g, p, -g, q], [-6 / 5, -g, 6 / 5, -g], [g, q, -g, p]]) / ((1 + P) ** 2 * l)
-    return K, rhoA * Mt + rhoI * Mr, beam.b * Mt
-
-
-def element_stiffness(beam: Beam, l: float, model: str = "timoshenko") -> np.ndarray:
-    """The stiffness K of ``element_matrices`` alone (4 x 4)."""
-    EI = beam.EI
-    P = 12.0 * EI / (beam.kGA * l * l) if model == "timoshenko" else 0.0
-    return EI / ((1.0 + P) * l**3) * np.array([
-        [12.0, 6 * l, -12.0, 6 * l],
-        [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
-        [-12.0, -6 * l, 12.0, -6 * l],
-        [6 * l, (2 - P) * l * l, -6 * l, (4 + P) * l * l]])
 
 
 class BandedCholesky:
@@ -188,10 +155,12 @@ class TrackSection:
             self.end_beam = beam.with_(b=b_eq, c=c_eq)
         n_el = max(int(round(self.length / dx)), 2)
         self.x = np.linspace(0.0, self.length, n_el + 1)
+        self.element_size = self.length / n_el  # [m], the rounded one
+        self.shear_parameter = shear_parameter(beam, self.element_size, self.model)  # Phi of its elements
         self.n_rail = 2 * (n_el + 1)
         self.sleepers = self._support_nodes(supports)
         self.n_dof = self.n_rail + len(self.sleepers)
-        Ke, Me, Kb = element_matrices(beam, self.length / n_el, self.model)
+        Ke, Me, Kb = element_matrices(beam, self.element_size, self.model)
         rows = (2 * np.arange(n_el)[:, None, None] + np.arange(4)[None, :, None]) * np.ones((1, 1, 4), dtype=int)
         cols = np.swapaxes(rows, 1, 2)
 
@@ -210,7 +179,7 @@ class TrackSection:
         lumped = [(2 * self.node(xs), 2 * self.node(xs), check_real("point mass", m, "kg", low=0.0))
                   for xs, m in (masses or {}).items()]
         M = assemble(Me, lumped + sleeper_m)
-        C_bed = assemble(element_matrices(beam.with_(b=1.0), self.length / n_el, self.model)[2] * beam.c, pads_c)
+        C_bed = assemble(element_matrices(beam.with_(b=1.0), self.element_size, self.model)[2] * beam.c, pads_c)
         self._left, self._right = slice(0, 2), slice(self.n_rail - 2, self.n_rail)
         ends_extra = []
         self._bounds = []

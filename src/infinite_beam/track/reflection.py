@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .beam import Beam
-from .checks import check_choice, check_finite_array
-from .end_stiffness import end_asymptote, end_stiffness_laplace
-from .exceptions import ParameterError
+from ..beam import Beam
+from ..checks import check_choice, check_finite_array
+from ..end_stiffness import end_asymptote, end_stiffness_laplace
+from ..exceptions import ParameterError
 
-__all__ = ["END_CONDITIONS", "reflection_coefficient"]
+__all__ = ["END_CONDITIONS", "reflection_coefficient", "periodic_end_stiffness", "periodic_reflection"]
 
 END_CONDITIONS = ("absorbing", "exact", "free", "clamped", "dashpot")
 
@@ -80,7 +80,7 @@ def _cell(beam: Beam, supports, elements_per_bay: int, spacing: float | None = N
     """K, C, M of one bay of a discretely supported rail, mid-span to mid-span
     (the support in the middle), and the indices of its two boundary nodes' DOFs;
     with supports None, a length ``spacing`` [m] of the beam on its own bed."""
-    from .track import TrackSection  # (track imports this module's siblings; no cycle at import time)
+    from .section import TrackSection  # (track imports this module's siblings; no cycle at import time)
     a = supports.spacing if supports is not None else spacing
     bay = TrackSection(beam, length=a, element_size=a / elements_per_bay, h=1.0, ends="free",
                        supports=None if supports is None else supports.with_(offset=0.5 * a))

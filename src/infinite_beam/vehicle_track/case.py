@@ -30,15 +30,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .beam import uic60
-from .checks import check_choice, check_model, check_real
-from .exceptions import ParameterError
+from ..beam import uic60
+from ..checks import check_choice, check_model, check_real
+from ..exceptions import ParameterError
 from .impact import equivalent_track, impact_forces, jenkins_p2
-from .supports import DiscreteSupports
-from .track import TrackSection
-from .vehicle import Bogie, Wheel
-from .vehicle_track import simulate
-from .wheel_rail import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
+from ..track.supports import DiscreteSupports
+from ..track.section import TrackSection
+from .vehicles import Bogie, Wheel
+from .solver import simulate
+from .irregularities import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
 
 __all__ = ["DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics", "write_case",
            "end_fit_key", "METRICS", "UNITS", "case_geometry"]
@@ -271,7 +271,7 @@ def write_case(cfg: dict, case: dict, res, out_dir, *, plot: bool = True) -> dic
                    section_length=case["section"].length, n_dof=case["section"].n_dof)
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
     if plot:
-        from .vehicle_track_plots import plot_case
+        from .plots import plot_case
 
         plot_case(res, summary, out)
     return summary

@@ -31,12 +31,12 @@ import numpy as np
 import scipy.optimize
 from tqdm.auto import tqdm
 
-from .checks import check_real
-from .exceptions import InfiniteBeamError, ParameterError
-from .moving_load import local_deflection, shape_functions
+from ..checks import check_real
+from ..exceptions import InfiniteBeamError, ParameterError
+from ..track.element import local_deflection, shape_functions
 
 __all__ = ["VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response", "RailResponse",
-           "VehicleIntegrator", "element_shear_parameter"]
+           "VehicleIntegrator", "rolling_wheel_response"]
 
 
 class ContactSolveError(InfiniteBeamError, RuntimeError):
@@ -230,8 +230,7 @@ class _Stepper:
     def __init__(self, section, sysv, h):
         self.sec, self.vehicle = section, VehicleIntegrator(sysv, h)
         self.k_H = np.asarray(sysv.k_H, dtype=float)
-        self.l = section.length / (section.x.size - 1)
-        self.Phi = element_shear_parameter(section)
+        self.l, self.Phi = section.element_size, section.shear_parameter
 
     def step(self, xc, r, f_ext, F_prev):
         veh, sec = self.vehicle, self.sec
@@ -240,13 +239,6 @@ class _Stepper:
         F = hertz_forces(veh.B.T @ q0 - rail.w0 - r, rail.C + veh.B.T @ veh.G, self.k_H, F_prev)
         w = rail.commit(F)
         return F, w, veh.commit(q0, F)
-
-
-def element_shear_parameter(section) -> float:
-    """Phi = 12 EI / (kGA l^2) of the section's elements (0 for Euler-Bernoulli)."""
-    l = section.length / (section.x.size - 1)
-    beam = section.beam
-    return 12.0 * beam.EI / (beam.kGA * l * l) if section.model == "timoshenko" else 0.0
 
 
 @dataclass
@@ -290,3 +282,14 @@ def rail_response(section, xc, f, l, Phi) -> RailResponse:
     C = np.array([[Ns[i] @ gs[j][dofs[i]] for j in range(n_c)] for i in range(n_c)]) + np.diag(loc)
     w0 = np.array([Ns[i] @ u0[dofs[i]] for i in range(n_c)])
     return RailResponse(section, u0, gs, Ns, dofs, loc, w0, C)
+
+
+def rolling_wheel_response(section, wheel, *, speed: float, x0: float, t_end: float, ramp: float = 0.0,
+                           irregularity=None) -> dict:
+    """The wheel rolling from x0 [m] (section coordinates) at ``speed`` [m/s]
+    over ``section`` (a ``TrackSection``); its static load ramped in over
+    ``ramp`` [s] (raised cosine); ``irregularity`` r(x) [m] (default none).
+    Returns arrays t, x (contact point), F (contact force [N]), z (wheel [m]),
+    w (rail under the contact point [m]). (``simulate`` with one wheel, a ``vehicles.Wheel``.)"""
+    res = simulate(section, wheel, speed=speed, x0=x0, t_end=t_end, ramp=ramp, irregularity=irregularity)
+    return {"t": res.t, "x": res.x, "F": res.F[0], "z": res.q[0], "w": res.w[0]}

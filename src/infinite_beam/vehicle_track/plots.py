@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plotting import finish
+from ..plotting import finish
 
 __all__ = ["plot_case", "contact_force_figure", "displacement_figure", "snapshot_figure"]
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .checks import check_fields
+from ..checks import check_fields
 
 __all__ = ["VehicleSystem", "Wheel", "Bogie", "GRAVITY"]
 

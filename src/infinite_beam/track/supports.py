@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from .checks import check_fields, check_model, check_real
+from ..checks import check_fields, check_model, check_real
 
 __all__ = ["DiscreteSupports"]
 

@@ -1,0 +1,19 @@
+"""The finite track, in the order a track model is built: ``supports``
+(discrete pads, sleepers, ballast and their equivalent bed) -> ``element``
+(the beam element, its shape functions and local deflection) -> ``section``
+(a section of elements, Newmark-stepped, with absorbing or other ends: the
+semi-infinite rail of ``ports.end`` as a super-element) -> ``reflection``
+(what an end reflects; the periodic track's Bloch waves) -> ``moving_load``
+(a load moving over a section, and the closed-form steady state).
+
+The main names are importable from here (loaded on first use)."""
+from .._lazy import lazy_exports
+
+_EXPORTS = {
+    "supports": ("DiscreteSupports",),
+    "element": ("shear_parameter", "element_matrices", "element_stiffness", "shape_functions", "local_deflection"),
+    "section": ("ENDS", "TrackSection", "BandedCholesky", "factorize"),
+    "reflection": ("END_CONDITIONS", "reflection_coefficient", "periodic_end_stiffness", "periodic_reflection"),
+    "moving_load": ("critical_speed", "steady_deflection", "moving_load_response"),
+}
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _EXPORTS)
