@@ -15,7 +15,8 @@ from infinite_beam import (
     relative_l2_error,
 )
 from infinite_beam.rational import fit_stiffness, impulse_error
-from infinite_beam.reproduction.paper import TARGETS, target_errors
+from infinite_beam.cases import TARGETS
+from infinite_beam.reproduction.paper import target_errors
 
 H = 1e-7
 T_END = 4.5e-3

@@ -16,14 +16,15 @@ from fmpy import read_model_description  # noqa: E402
 from fmu_helpers import no_python_env, unpack  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
+from infinite_beam import cases  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
 from infinite_beam.fmu.parameters import VARIABLES  # noqa: E402
 from infinite_beam.fmu.port import PortModel  # noqa: E402
 from infinite_beam.fmu.validation import open_slave  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
 
-FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
-FIG6 = {**FIG5, "model": 2}
+FIG5 = cases.FIG5.fmu_parameters()  # the paper's Fig. 5 / Fig. 6 systems as FMU parameters
+FIG6 = cases.FIG6.fmu_parameters()
 CC = shutil.which("cc") or shutil.which("gcc")
 pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
 

@@ -20,6 +20,7 @@ from .beam import Beam, uic60
 from . import cli_checks as chk
 from .checks import CAUSALITIES, FIT_METHODS, MODELS, REALIZATIONS, WEIGHTS
 from .exceptions import InfiniteBeamError, ParameterError
+from .fit_options import FIT_DEFAULTS
 from .fmu.parameters import PARAMETERS
 
 __all__ = ["main", "build_parser"]
@@ -135,14 +136,14 @@ def _fit_args(p):
                    help="vf: vector fitting, stable, passive and statically exact (default); sk: "
                         "Sanathanan-Koerner with the same guarantees; paper: the paper's Levy fit "
                         "(default when --omega-end, --omega-step or --p0-zero is given)")
-    g.add_argument("--order", type=_order, default="auto",
+    g.add_argument("--order", type=_order, default=FIT_DEFAULTS.order,
                    help="rational degree M, or 'auto' (smallest M meeting --tol; default)")
-    g.add_argument("--tol", type=float, default=5e-4,
+    g.add_argument("--tol", type=float, default=FIT_DEFAULTS.tol,
                    help="bound on the impulse-response error for --order auto [-] (default %(default)g)")
-    g.add_argument("--max-order", type=int, default=40, help="largest M for --order auto (default %(default)s)")
-    g.add_argument("--horizon", type=float, default=0.01,
+    g.add_argument("--max-order", type=int, default=FIT_DEFAULTS.max_order, help="largest M for --order auto (default %(default)s)")
+    g.add_argument("--horizon", type=float, default=FIT_DEFAULTS.horizon,
                    help="time over which the response matters [s] (weighting; default %(default)g)")
-    g.add_argument("--weight", choices=WEIGHTS, default="compliance", help="residual weight (default %(default)s)")
+    g.add_argument("--weight", choices=WEIGHTS, default=FIT_DEFAULTS.weight, help="residual weight (default %(default)s)")
     g.add_argument("--omega-end", type=float, default=None,
                    help="paper method: upper end of the linear fit grid [rad/s] (default 80000)")
     g.add_argument("--omega-step", type=float, default=None,

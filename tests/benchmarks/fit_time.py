@@ -14,7 +14,7 @@ import warnings
 
 from infinite_beam import fit_paper, uic60
 from infinite_beam.rational import fit_stiffness
-from infinite_beam.reproduction.paper import TARGETS
+from infinite_beam.cases import TARGETS
 
 GOAL = 0.5
 
@@ -47,8 +47,8 @@ def main():
     print(f"slowest guaranteed fit: {worst:.3f} s -> {'meets' if worst < GOAL else 'MISSES'} the goal")
     # the default (order auto) on the target cases of the README (no goal)
     print(f"\n{'order auto, target case':<32} {'M':>3} {'impulse err':>11} {'fit [s]':>8}")
-    for name, (b, spring, dof, model) in TARGETS.items():
-        beam = uic60(b=b)
+    for name, case in TARGETS.items():
+        beam, model, dof, spring = case.beam(), case.model, case.dof, case.spring
         t = best_of(lambda: fit_stiffness(beam, model=model, dof=dof, spring=spring), n=2)
         fit = fit_stiffness(beam, model=model, dof=dof, spring=spring)
         print(f"{name:<32} {fit.order:>3} {fit.report['impulse_error']:>11.2e} {t:>8.3f}")

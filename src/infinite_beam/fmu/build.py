@@ -9,6 +9,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from ..cases import FIG5
 from ..exceptions import ParameterError
 
 __all__ = ["FMU_NAMES", "fmu_dir", "build_fmu", "BUNDLED_PARAMETER_SETS", "c_host_environment"]
@@ -17,7 +18,7 @@ __all__ = ["FMU_NAMES", "fmu_dir", "build_fmu", "BUNDLED_PARAMETER_SETS", "c_hos
 #: build time and shipped in the FMU (``resources/fit_cache``), so that they
 #: initialise in well under a second: the defaults (60E1 rail on its bed,
 #: Timoshenko), the Fig. 5 start values, and the Euler-Bernoulli model.
-BUNDLED_PARAMETER_SETS = ({}, {"b": 0.0, "k": 5e8}, {"model": 2})
+BUNDLED_PARAMETER_SETS = ({}, FIG5.fmu_parameters(pulse=False), {"model": 2})
 #: the same for the end FMUs: the defaults (right end, no end springs), both sides
 BUNDLED_END_PARAMETER_SETS = ({}, {"side": 2})
 

@@ -10,16 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..beam import uic60
-from ..reference.loads import rectangular_pulse
-from ..reference.yardstick import exact_response, relative_l2_error
+from ..cases import FIG5, FIG6, IMPEDANCE_FIG5
+from ..reference.yardstick import relative_l2_error
 
 __all__ = ["run_demo", "C_HOST_BOUND"]
 
 #: the Fig. 5 response in the C host against the yardstick: the fit's own bound (validation.py uses
 #: the same 1e-3 for every case through fmpy)
 C_HOST_BOUND = 1e-3
-_FIG5 = {"b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
 
 
 def _builds(out: Path):
@@ -29,9 +27,9 @@ def _builds(out: Path):
     builds = [(f"pythonfmu {c}", c, lambda c=c: build_fmu(c, out)) for c in ("admittance", "impedance")]
     builds += [(f"native {name}", name, lambda c=c, prm=prm, name=name: build_native_fmu(
         c, out / f"{name}.fmu", params=prm)) for name, c, prm in (
-        ("InfiniteBeamNativeFig5", "admittance", _FIG5),
-        ("InfiniteBeamNativeFig6", "admittance", {**_FIG5, "model": 2}),
-        ("InfiniteBeamImpedanceNative", "impedance", {"b": 0.0, "k": 5e8}))]
+        ("InfiniteBeamNativeFig5", "admittance", FIG5.fmu_parameters()),
+        ("InfiniteBeamNativeFig6", "admittance", FIG6.fmu_parameters()),
+        ("InfiniteBeamImpedanceNative", "impedance", IMPEDANCE_FIG5.fmu_parameters(pulse=False)))]
     return builds
 
 
@@ -61,8 +59,8 @@ def _c_host(out: Path, progress, written: list) -> int:
     progress("running the native Fig. 5 FMU in a C host process without Python (fmu/native/fmu_host.c)")
     host = compile_c_host(out / "fmu_host")
     written.append(host)
-    rows = run_in_c_host(host, out / "InfiniteBeamNativeFig5.fmu", dt=1e-7, n_steps=45000)
-    ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=4.5e-3, dt=1e-7)
+    rows = run_in_c_host(host, out / "InfiniteBeamNativeFig5.fmu", dt=FIG5.h, n_steps=FIG5.n_steps)
+    ref = FIG5.exact()
     err = relative_l2_error(np.concatenate([[0.0], rows[:, 1]])[:ref.w.size], ref.w)
     progress(f"  Fig. 5 in the C host: relative L2 error against the exact yardstick {err:.3e}")
     if err > C_HOST_BOUND:

@@ -14,6 +14,7 @@ import numpy as np
 from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
+from ..fit_options import FIT_DEFAULTS
 
 __all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
            "TIME_TOL", "internal_steps",
@@ -60,9 +61,9 @@ PARAMETERS = {
                (1, 2)),
     "fit_method": ("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
                    (1, 2, 3)),
-    "fit_tol": ("Real", 5e-4, "-", "fit tolerance for order = 0 (impulse-response error)",
+    "fit_tol": ("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error)",
                 dict(low=0.0, high=1.0, low_open=True, high_open=True)),
-    "fit_horizon": ("Real", 0.01, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
+    "fit_horizon": ("Real", FIT_DEFAULTS.horizon, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
     "pulse_impulse": ("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
     "pulse_duration": ("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
 }

@@ -22,15 +22,16 @@ from .end_port import EndPortModel
 from .parameters import END_PARAMETERS, end_fit_options
 from .parameters import validated as check_params
 from ..rational import fit_stiffness
+from ..cases import FIG5, FIG6, IMPEDANCE_FIG5
 from ..reference.loads import raised_cosine_pulse, rectangular_pulse
 from ..reference.yardstick import exact_response, relative_l2_error
 
 __all__ = ["FIG5_START", "FIG6_START", "check_fmu_file", "open_slave", "simulate", "validate"]
 
-H = 1e-7
-#: start values that turn the default FMU into the paper's Fig. 5 / Fig. 6 systems
-FIG5_START = {"model": 1, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6}
-FIG6_START = {"model": 2, "b": 0.0, "k": 5e8, "pulse_impulse": 1.0, "pulse_duration": 1e-6, "history": 1}
+H = FIG5.h
+#: start values that turn the default FMU into the paper's Fig. 5 / Fig. 6 systems (``cases``)
+FIG5_START = FIG5.fmu_parameters()
+FIG6_START = {**FIG6.fmu_parameters(), "history": 1}
 #: FMU vs library boundary, relative to the peak (both FMU kinds, both models: the native Euler-Bernoulli
 #: FMU is the library bit for bit, since the library sums the fractional history in the C loops' order)
 AGREEMENT = 1e-12
@@ -128,25 +129,22 @@ def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=No
                         step_size=dt, input=inputs, output=outputs, validate=False)
 
 
-def _library_admittance(model, t_end):
-    beam = uic60(b=0.0)
-    load = rectangular_pulse(1.0, 1e-6)
-    if model == 1:
-        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, spring=5e8)
+def _library_admittance(case):
+    beam = case.beam()
+    if case.model == "timoshenko":
+        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=case.spring), h=case.h, spring=case.spring)
     else:
-        bd = EulerBernoulliBoundary(beam, h=H, spring=5e8, history="fast")
-    return port_response(bd, load, t_end=t_end).w
+        bd = EulerBernoulliBoundary(beam, h=case.h, spring=case.spring, history="fast")
+    return port_response(bd, case.load(), t_end=case.t_end).w
 
 
 def _validate_admittance(path, fixed, progress, problems, rows) -> None:
     """Figs. 5 and 6 through an admittance FMU, against the yardstick and the library."""
-    beam = uic60(b=0.0)
-    load = rectangular_pulse(1.0, 1e-6)
     if fixed is not None and not (_applies(fixed, FIG5_START) or _applies(fixed, FIG6_START)):
         problems.append("a native admittance FMU is validated when built with the Fig. 5 or Fig. 6 values "
                         "(--b 0 --k 5e8 --pulse-impulse 1 --pulse-duration 1e-6 [--model euler-bernoulli])")
-    for name, sv, model, t_end in (("Fig. 5 (Timoshenko)", FIG5_START, 1, 4.5e-3),
-                                   ("Fig. 6 (Euler-Bernoulli)", FIG6_START, 2, 5e-3)):
+    for name, sv, case in (("Fig. 5 (Timoshenko)", FIG5_START, FIG5), ("Fig. 6 (Euler-Bernoulli)", FIG6_START, FIG6)):
+        t_end = case.t_end
         if not _applies(fixed, sv):
             continue
         if fixed is not None:
@@ -154,9 +152,8 @@ def _validate_admittance(path, fixed, progress, problems, rows) -> None:
         progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
         res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
         w = np.asarray(res["w"])
-        ref = exact_response(beam, load, model="timoshenko" if model == 1 else "euler-bernoulli",
-                             spring=5e8, t_end=t_end, dt=H)
-        lib = _library_admittance(model, t_end)
+        ref = case.exact()
+        lib = _library_admittance(case)
         n = min(w.size, ref.w.size)
         err = relative_l2_error(w[:n], ref.w[:n])
         diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
@@ -170,23 +167,24 @@ def _validate_admittance(path, fixed, progress, problems, rows) -> None:
 
 def _validate_impedance(path, fixed, progress, problems, rows) -> None:
     """The Fig. 5 system through an impedance FMU driven by the exact w(t)."""
-    if not _applies(fixed, {"b": 0.0, "k": 5e8, "model": 1}):
-        problems.append("impedance: a native FMU is validated when built with --b 0 --k 5e8")
+    case = IMPEDANCE_FIG5
+    start = case.fmu_parameters(pulse=False)
+    if not _applies(fixed, start):
+        problems.append(f"impedance: a native FMU is validated when built with --b {case.b:g} --k {case.spring:g}")
         return
-    beam = uic60(b=0.0)
-    t_end = 4.5e-3
-    progress("simulating the Fig. 5 system (b = 0, k = 5e8) through the impedance FMU, driven by the "
-             "exact w(t) under a raised-cosine pulse (1 N s over 20 us)")
-    smooth = raised_cosine_pulse(1.0, 2e-5, H)
-    ref = exact_response(beam, smooth, spring=5e8, t_end=t_end, dt=H)
+    beam, t_end = case.beam(), case.t_end
+    progress(f"simulating the Fig. 5 system (b = {case.b:g}, k = {case.spring:g}) through the impedance FMU, "
+             "driven by the exact w(t) under a raised-cosine pulse (1 N s over 20 us)")
+    smooth = raised_cosine_pulse(case.impulse, 2e-5, case.h)
+    ref = exact_response(beam, smooth, spring=case.spring, t_end=t_end, dt=case.h)
     v = np.gradient(ref.w, ref.t)
     sig = np.zeros(ref.t.size, dtype=[("time", float), ("w", float), ("v", float), ("phi", float),
                                       ("phi_dot", float)])
     sig["time"], sig["w"], sig["v"] = ref.t, ref.w, v
-    res = simulate(path, {} if fixed is not None else {"b": 0.0, "k": 5e8}, t_end=t_end, inputs=sig,
+    res = simulate(path, {} if fixed is not None else start, t_end=t_end, inputs=sig,
                    outputs=["F", "energy"])
     F = np.asarray(res["F"])
-    bd = TimoshenkoBoundary(fit_stiffness(beam, spring=5e8), h=H, causality="impedance")
+    bd = TimoshenkoBoundary(fit_stiffness(beam, spring=case.spring), h=case.h, causality="impedance")
     # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
     # the step end (see fmu.port): the port force lags the load by one step
     lib = np.array([0.0] + [bd.step(ref.w[i], v[i]) for i in range(0, ref.t.size - 1)])

@@ -6,6 +6,7 @@ import numpy as np
 from ..beam import Beam
 from ..checks import check_model
 from ..exceptions import ParameterError
+from ..fit_options import FIT_DEFAULTS
 
 __all__ = ["frequency_grid", "default_grid", "line_quadrature"]
 
@@ -21,7 +22,7 @@ def frequency_grid(omega_end: float, omega_step: float) -> np.ndarray:
 
 
 def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = None,
-                 horizon: float = 0.01, points_per_decade: int = 100) -> np.ndarray:
+                 horizon: float = FIT_DEFAULTS.horizon, points_per_decade: int = 100) -> np.ndarray:
     """Fit grid chosen from the beam, the time step and the horizon [rad/s].
 
     Logarithmic from w_lo to w_hi = min(10 omega~2, pi / h), plus points

@@ -33,12 +33,14 @@ from ..beam import Beam
 from ..checks import check_model, check_real
 from ..end_stiffness import check_side, end_asymptote, end_stiffness_laplace
 from ..exceptions import FitError, ParameterError
+from ..fit_options import END_FIT_DEFAULTS as _D
+from ..fit_options import FitOptions
 from .basis import expand, n_coefficients, real_basis
 from .grids import default_grid, line_quadrature
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
 from .problem import CandidateSteps
-from .search import _line_and_step, _one_blas_thread, _search, _Settings
+from .search import _line_and_step, _one_blas_thread, _search
 from .vector_fitting import fit_coefficients, weighted_system
 
 __all__ = ["EndFit", "fit_end_stiffness", "ENTRIES"]
@@ -330,23 +332,20 @@ class _EndFitProblem(CandidateSteps):
                       report=report)
 
 
-def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "right", order="auto",
-                      tol: float = 5e-4, max_order: int = 40, springs=(0.0, 0.0), horizon: float = 0.01,
-                      h: float | None = None, static: bool = True, passive: bool = True,
-                      stability_margin: float = 1e-4, passivity_margin: float = 1e-8,
-                      n_iter: int = 12) -> EndFit:
+def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "right", order=_D.order,
+                      tol: float = _D.tol, max_order: int = _D.max_order, springs=(0.0, 0.0),
+                      horizon: float = _D.horizon, h: float | None = None, static: bool = _D.static,
+                      passive: bool = _D.passive, stability_margin: float = _D.stability_margin,
+                      passivity_margin: float = _D.passivity_margin, n_iter: int = _D.n_iter) -> EndFit:
     """Stable, passive, statically exact fit of the 2 x 2 end stiffness.
 
     Options as ``fit_stiffness`` (SI units): ``order`` (int in [1, 40] or
     "auto": the smallest M whose matrix impulse error meets ``tol``),
     ``springs`` = (k [N/m], k_phi [N m/rad]) the end springs the fit is
     weighted for, ``horizon`` [s], ``h`` [s] (the grid ends at pi/h below
-    10 omega~2), the guarantees and margins. The default passivity margin is
-    1e-8 (1e-6 for the point fits): the exact Im S is singular wherever one
-    end mode does not radiate, so the margin is extra loss in that direction,
-    where the end compliance is large (measured, Euler-Bernoulli b = 4.375e6:
-    M = 40 could not meet tol = 5e-4 with 1e-6; M = 20 meets it with 1e-8). Euler-Bernoulli with b = 0 has
-    no rational part (the asymptote is exact).
+    10 omega~2), the guarantees and margins; defaults ``fit_options.END_FIT_DEFAULTS``
+    (its passivity margin 1e-8, against 1e-6 for the point fits, and why).
+    Euler-Bernoulli with b = 0 has no rational part (the asymptote is exact).
 
     Warns (RuntimeWarning) if ``order="auto"`` cannot meet ``tol`` or
     passivity cannot be enforced.
@@ -354,8 +353,9 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
     model, side = check_model(model), check_side(side)
     springs = (check_real("end spring k", springs[0], "N/m", low=0.0),
                check_real("end spring k_phi", springs[1], "N m/rad", low=0.0))
-    st = _Settings.checked(method="vf", order=order, tol=tol, max_order=max_order, passive=passive, static=static,
-                           stability_margin=stability_margin, passivity_margin=passivity_margin, n_iter=n_iter)
+    st = FitOptions(method="vf", order=order, tol=tol, max_order=max_order, horizon=horizon, passive=passive,
+                    static=static, stability_margin=stability_margin, passivity_margin=passivity_margin,
+                    n_iter=n_iter).checked()
     sigma, h, h_cut = _line_and_step(beam, horizon, h, None)
     omega = default_grid(beam, model=model, h=h, horizon=horizon)
     shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0

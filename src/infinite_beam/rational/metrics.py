@@ -6,6 +6,7 @@ import numpy as np
 
 from ..beam import Beam
 from ..exceptions import ParameterError
+from ..fit_options import FIT_DEFAULTS
 from ..stiffness import dynamic_stiffness, stiffness_laplace
 from .grids import default_grid, line_quadrature
 from .model import RationalFit
@@ -15,7 +16,7 @@ __all__ = ["WEIGHTS", "weights", "compliance_error", "impulse_error", "relative_
 from ..checks import WEIGHTS  # noqa: E402  (defined with the other choices)
 
 
-def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = FIT_DEFAULTS.horizon,
                      omega=None) -> float:
     """Weighted relative RMS error of the port compliance, the default
     objective of ``fit_stiffness``, for any fit (to compare methods) [-]."""
@@ -27,7 +28,7 @@ def compliance_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horiz
     return float(np.linalg.norm(w * (fit.stiffness(omega) - K)) / np.linalg.norm(w * np.abs(spring + K)))
 
 
-def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = 0.01,
+def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = FIT_DEFAULTS.horizon,
                   omega=None) -> float:
     """Relative L2 error of the port's impulse response, weighted by
     exp(-t / horizon), for any fit [-]: by Parseval,

@@ -6,14 +6,14 @@ from __future__ import annotations
 import contextlib
 import inspect
 import warnings
-from dataclasses import dataclass
-
 import numpy as np
 
 from ..beam import Beam
 from ..checks import (check_choice, check_dof, check_fit_horizon, check_fit_tol, check_model,
                       check_order, check_real, dof_quantities)
 from ..exceptions import FitError, ParameterError
+from ..fit_options import FIT_DEFAULTS as _D
+from ..fit_options import FitOptions
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
 from .grids import default_grid
 from .levy import fit_paper
@@ -24,33 +24,6 @@ from .problem import Candidate, FitProblem
 __all__ = ["fit_stiffness", "FIT_METHODS"]
 
 from ..checks import FIT_METHODS  # noqa: E402  (defined with the other choices)
-
-
-@dataclass(frozen=True)
-class _Settings:
-    """The validated options of one ``fit_stiffness`` call."""
-
-    method: str
-    order: object  # int or "auto"
-    tol: float
-    max_order: int
-    passive: bool
-    static: bool
-    stability_margin: float
-    passivity_margin: float
-    n_iter: int
-
-    @classmethod
-    def checked(cls, *, method, order, tol, max_order, passive, static, stability_margin, passivity_margin,
-                n_iter) -> "_Settings":
-        """The settings, each checked (ParameterError naming it)."""
-        return cls(
-            method=method, order=order if order == "auto" else check_order(order),
-            tol=check_fit_tol(tol),
-            max_order=check_order(max_order), passive=passive, static=static,
-            stability_margin=check_real("stability_margin", stability_margin, "-", low=0.0, high=0.5),
-            passivity_margin=check_real("passivity_margin", passivity_margin, "-", low=0.0, high=0.1),
-            n_iter=n_iter)
 
 
 def _line_and_step(beam, horizon, h, omega):
@@ -95,7 +68,7 @@ def _asymptote_shift(beam, model, shift):
     return shift
 
 
-def _search(problem: FitProblem, st: _Settings) -> Candidate | None:
+def _search(problem: FitProblem, st: FitOptions) -> Candidate | None:
     """The candidate of the given order, or the order search: doubling
     (4, 8, 16, ...), then bisection between the last order that failed and the
     first that met tol (the error falls with M, though not strictly). A
@@ -143,19 +116,20 @@ def _search(problem: FitProblem, st: _Settings) -> Candidate | None:
     return best
 
 
-def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force", method: str = "vf",
-                   order="auto", tol: float = 5e-4, max_order: int = 40, spring: float = 0.0,
-                   weight: str = "compliance", horizon: float = 0.01, h: float | None = None, omega=None,
-                   static: bool = True, passive: bool = True, stability_margin: float = 1e-4,
-                   passivity_margin: float = 1e-6, n_iter: int = 12, shift=None) -> RationalFit:
+def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force", method: str = _D.method,
+                   order=_D.order, tol: float = _D.tol, max_order: int = _D.max_order, spring: float = 0.0,
+                   weight: str = _D.weight, horizon: float = _D.horizon, h: float | None = None, omega=None,
+                   static: bool = _D.static, passive: bool = _D.passive, stability_margin: float = _D.stability_margin,
+                   passivity_margin: float = _D.passivity_margin, n_iter: int = _D.n_iter, shift=None) -> RationalFit:
     model, dof = check_model(model), check_dof(dof)
     check_choice("method", method, FIT_METHODS)
     if method == "paper":
         return fit_paper(beam, model=model, dof=dof, order=order)
     check_choice("weight", weight, WEIGHTS)
     spring = check_real("support spring k", spring, dof_quantities(dof).stiffness_unit, low=0.0)
-    st = _Settings.checked(method=method, order=order, tol=tol, max_order=max_order, passive=passive, static=static,
-                           stability_margin=stability_margin, passivity_margin=passivity_margin, n_iter=n_iter)
+    st = FitOptions(method=method, order=order, tol=tol, max_order=max_order, horizon=horizon, weight=weight,
+                    passive=passive, static=static, stability_margin=stability_margin,
+                    passivity_margin=passivity_margin, n_iter=n_iter).checked()
     sigma, h, h_cut = _line_and_step(beam, horizon, h, omega)
     omega = _grid(beam, model, h, horizon, omega)
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
@@ -230,7 +204,7 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
     RationalFit
         ``report``: grid, weighting, iterations, condition numbers, stability
         and passivity margins, enforcement, impulse and static errors
-        (``problem.FitReport``).
+        (``problem.FitReport``). Defaults: ``fit_options.FIT_DEFAULTS``.
 
     Warns
     -----

@@ -14,9 +14,9 @@ from pathlib import Path
 import numpy as np
 
 from ..beam import uic60
+from ..cases import FIG5, FIG6, TARGETS
 from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary, port_response
 from ..rational import compliance_error, fit_paper, fit_stiffness, impulse_error
-from ..reference.loads import rectangular_pulse
 from ..realization import split_continued_fraction
 from ..stiffness import asymptotic_stiffness, dynamic_stiffness
 from ..reference.yardstick import exact_response, relative_l2_error
@@ -35,7 +35,6 @@ TABLE1_PAPER = {
 
 #: The time-domain example (Fig. 2, Eq. 82): spring [N/m], impulse [N s],
 #: pulse length [s], time step [s], end time [s].
-FIG5 = dict(spring=5.0e8, impulse=1.0, duration=1e-6, h=1e-7, t_end=4.5e-3)
 
 
 def table1():
@@ -44,7 +43,7 @@ def table1():
     return fit, split_continued_fraction(fit.P, fit.Q)
 
 
-def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progress=None):
+def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5.t_end, h=FIG5.h, progress=None):
     """Time-stepped Fig. 5 responses and the yardstick.
 
     Returns
@@ -54,33 +53,19 @@ def fig5_responses(orders=(5, 7, 8), *, t_end=FIG5["t_end"], h=FIG5["h"], progre
     stepped : dict  M -> ndarray, shape (n,) [m]
     """
     beam = uic60(b=0.0)
-    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
-    ref = exact_response(beam, load, spring=FIG5["spring"], t_end=t_end, dt=h)
+    load = FIG5.load()
+    ref = exact_response(beam, load, spring=FIG5.spring, t_end=t_end, dt=h)
     n = ref.t.size - 1
     stepped = {}
     for M in orders:
         if progress:
             progress(f"  time stepping M = {M} ({n} steps)")
-        bd = TimoshenkoBoundary(fit_paper(beam, order=M, p0_zero=True), h=h, spring=FIG5["spring"])
+        bd = TimoshenkoBoundary(fit_paper(beam, order=M, p0_zero=True), h=h, spring=FIG5.spring)
         stepped[M] = port_response(bd, load, t_end=n * h).w
     return ref.t, ref.w, stepped
 
 
-#: Time-domain target cases of the improved fits: name -> (b [N/m^2], spring,
-#: dof, model); pulse of Eq. (82) (a moment pulse for the moment DOF),
-#: h = 1e-7 s, 0-4.5 ms.
-TARGETS = {
-    "Fig. 5: b = 0, k = 5e8 N/m": (0.0, 5e8, "force", "timoshenko"),
-    "b = 4.375e6, k = 0": (4.375e6, 0.0, "force", "timoshenko"),
-    "b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force", "timoshenko"),
-    "moment, b = 0, k = 0": (0.0, 0.0, "moment", "timoshenko"),
-    "moment, b = 4.375e6, k = 0": (4.375e6, 0.0, "moment", "timoshenko"),
-    "EB, b = 4.375e6, k = 0": (4.375e6, 0.0, "force", "euler-bernoulli"),
-    "EB, b = 4.375e6, k = 5e8 N/m": (4.375e6, 5e8, "force", "euler-bernoulli"),
-}
-
-
-def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) -> dict:
+def fig6_responses(*, t_end: float = FIG6.t_end, h: float = FIG6.h, progress=None) -> dict:
     """Fig. 6: Euler-Bernoulli (Eq. 83) against Timoshenko on the Fig. 2 system.
 
     Returns a dict with ``t`` [s], the yardsticks ``exact_eb``, ``exact_t``
@@ -88,8 +73,8 @@ def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) 
     ``timoshenko`` (default fit) [m], and their relative L2 errors ``errors``.
     """
     beam = uic60(b=0.0)
-    k = FIG5["spring"]
-    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
+    k = FIG5.spring
+    load = FIG5.load()
     out = {}
     ref_e = exact_response(beam, load, model="euler-bernoulli", spring=k, t_end=t_end, dt=h)
     ref_t = exact_response(beam, load, model="timoshenko", spring=k, t_end=t_end, dt=h)
@@ -111,8 +96,8 @@ def fig6_responses(*, t_end: float = 5e-3, h: float = FIG5["h"], progress=None) 
     return out
 
 
-def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"], *, series=False):
-    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
+def _stepped_error(beam, fit, spring, dof, ref, h=FIG5.h, *, series=False):
+    load = FIG5.with_(dof=dof).load()
     if fit.model == "euler-bernoulli":
         bd = EulerBernoulliBoundary(beam, h=h, dof=dof, spring=spring, history="fast", fit=fit)
     else:
@@ -123,7 +108,7 @@ def _stepped_error(beam, fit, spring, dof, ref, h=FIG5["h"], *, series=False):
 
 def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("vf", 6), ("vf", 8),
                          ("vf", 12), ("sk", 4), ("sk", 6), ("sk", 8), ("sk", 12)),
-                   *, b: float = 0.0, spring: float = FIG5["spring"], progress=None) -> list:
+                   *, b: float = 0.0, spring: float = FIG5.spring, progress=None) -> list:
     """Method x M on the Fig. 5 system: compliance fit error, time-stepped
     error against the yardstick, stability and passivity margins, K_fit(0).
 
@@ -132,8 +117,8 @@ def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("
     import warnings
 
     beam = uic60(b=b)
-    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
-    ref = exact_response(beam, load, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+    load = FIG5.load()
+    ref = exact_response(beam, load, spring=spring, t_end=FIG5.t_end, dt=FIG5.h)
     out = []
     for method, M in rows:
         if progress:
@@ -163,12 +148,12 @@ def target_errors(cases=None, *, progress=None) -> list:
 
     out = []
     for name in (TARGETS if cases is None else cases):
-        b, spring, dof, model = TARGETS[name]
+        case = TARGETS[name]
+        b, spring, dof, model = case.b, case.spring, case.dof, case.model
         if progress:
             progress(f"  {name}")
-        beam = uic60(b=b)
-        load = rectangular_pulse(FIG5["impulse"], FIG5["duration"], unit="N" if dof == "force" else "N m")
-        ref = exact_response(beam, load, model=model, dof=dof, spring=spring, t_end=FIG5["t_end"], dt=FIG5["h"])
+        beam = case.beam()
+        ref = case.exact()
         t0 = time.perf_counter()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
@@ -314,9 +299,9 @@ def _write_fit_tables(out, progress):
 def default_fit_fig5(t):
     """The Fig. 5 response with the default fit (vector fitting, order auto) at the times t [s]."""
     beam0 = uic60(b=0.0)
-    bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5["spring"]), h=FIG5["h"])
-    load = rectangular_pulse(FIG5["impulse"], FIG5["duration"])
-    w = port_response(bd, load, t_end=(t.size - 1) * FIG5["h"]).w
+    bd = TimoshenkoBoundary(fit_stiffness(beam0, spring=FIG5.spring), h=FIG5.h)
+    load = FIG5.load()
+    w = port_response(bd, load, t_end=(t.size - 1) * FIG5.h).w
     return w, bd.fit.order
 
 
