@@ -19,10 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from masters import cosimulate_fmpy, cosimulate_libcosim  # noqa: E402
-
 from infinite_beam import relative_l2_error, uic60
+from infinite_beam.cosim.masters import cosimulate_fmpy, cosimulate_libcosim
 from infinite_beam.cosim.wheel import exact_coupled, monolithic
 from infinite_beam.rational import fit_stiffness
 from infinite_beam.fmu.build import build_fmu

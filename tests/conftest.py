@@ -6,8 +6,7 @@ import pytest
 
 from infinite_beam import uic60
 
-# the example masters (examples/masters.py) drive the FMUs in the tests too; tests/fmu_helpers.py
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "examples"))
+# tests/fmu_helpers.py and tests/fmi_behaviour.py
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 

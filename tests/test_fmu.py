@@ -16,7 +16,7 @@ from fmpy.fmi1 import FMICallException  # noqa: E402
 from infinite_beam import relative_l2_error, uic60  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
 from infinite_beam.cosim.wheel import exact_coupled, monolithic  # noqa: E402
-from masters import cosimulate_fmpy, cosimulate_libcosim  # noqa: E402  (examples/masters.py)
+from infinite_beam.cosim.masters import cosimulate_fmpy, cosimulate_libcosim  # noqa: E402
 from infinite_beam.rational import fit_stiffness  # noqa: E402
 from infinite_beam.fmu.build import build_fmu  # noqa: E402
 from infinite_beam.fmu.validation import FIG5_START, validate  # noqa: E402

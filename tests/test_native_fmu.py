@@ -223,7 +223,7 @@ def test_wheel_on_native_rail_in_libcosim_and_fmpy(tmp_path):
     pytest.importorskip("libcosimpy")
     pytest.importorskip("pythonfmu")
     from infinite_beam.cosim.wheel import monolithic
-    from masters import cosimulate_fmpy, cosimulate_libcosim
+    from infinite_beam.cosim.masters import cosimulate_fmpy, cosimulate_libcosim
     from infinite_beam.rational import fit_stiffness
     from infinite_beam.fmu.build import build_fmu
 

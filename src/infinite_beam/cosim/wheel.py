@@ -19,7 +19,7 @@ and F_c loads the rail port (admittance: F = F_c in, w_rail out).
   k_c m s^2] / k_c and the exact K.
 
 The two FMUs coupled by a master (a plain fmpy loop; libcosim) are examples,
-``examples/masters.py``.
+``cosim.masters``.
 """
 from __future__ import annotations
 

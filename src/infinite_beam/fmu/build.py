@@ -36,15 +36,24 @@ _COMPONENTS = ("wheel", "vehicle", "track")  # no fits to bundle, no port descri
 
 
 def fmu_dir() -> Path:
-    """The FMU sources: ``fmu/`` of the source tree, or the copy an installed
-    wheel carries (``infinite_beam/_fmu``)."""
-    package = Path(__file__).resolve().parents[1]  # infinite_beam
-    tree, wheel = package.parents[1] / "fmu", package / "_fmu"
-    for d in (tree, wheel):
-        if (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "fmi2.c").is_file():
+    """The FMU sources (slave scripts, native C sources): the package data
+    ``infinite_beam._fmu`` of an installed wheel (``importlib.resources``), or
+    ``fmu/`` of the source tree (an editable install)."""
+    import importlib.resources
+
+    def complete(d):
+        return (d / FMU_NAMES["admittance"][0]).is_file() and (d / "native" / "fmi2.c").is_file()
+
+    try:
+        wheel = Path(str(importlib.resources.files("infinite_beam._fmu")))
+    except ModuleNotFoundError:
+        wheel = None
+    tree = Path(str(importlib.resources.files("infinite_beam"))).parents[1] / "fmu"  # src/infinite_beam -> fmu
+    for d in (wheel, tree):
+        if d is not None and complete(d):
             return d
-    raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not in {tree} "
-                         f"or {wheel}: reinstall infinite-beam")
+    raise ParameterError(f"the FMU sources (slave scripts, native C sources) are not installed (looked in "
+                         f"{wheel or 'the package data infinite_beam._fmu'} and {tree}): reinstall infinite-beam")
 
 
 def build_fmu(causality: str = "admittance", out=None) -> Path:

@@ -1,14 +1,15 @@
 """Two masters that couple the rail FMU and the wheel FMU (``infinite-beam
 build-fmu``; ``--component wheel`` for the wheel) as an integration engineer
 would: a plain fmpy loop (Jacobi) and libcosim's fixed-step algorithm
-(libcosimpy, the ``cosim`` extra). ``wheel_cosimulation.py`` runs both against
-the monolithic and exact solutions; the tests import them from here.
+(libcosimpy, the ``cosim`` extra). ``examples/wheel_cosimulation.py`` runs
+both against the monolithic and exact solutions (``cosim.wheel``); the tests
+drive the FMUs with them.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from infinite_beam import InputError
+from ..exceptions import InputError
 
 __all__ = ["cosimulate_fmpy", "cosimulate_libcosim"]
 
