@@ -127,7 +127,7 @@ class StepKernel:
 
     def trial(self, u0, du) -> np.ndarray:
         """The buffer a step would give, the state unchanged (a new array)."""
-        m, p = self.m, self.p
+        p = self.p
         return self.matrix @ np.concatenate([self.z, np.broadcast_to(u0, (p,)), np.broadcast_to(du, (p,))])
 
     def export(self) -> dict:

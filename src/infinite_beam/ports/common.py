@@ -8,8 +8,8 @@ import numpy as np
 from ..checks import CAUSALITIES, check_choice, check_real, dof_quantities
 from ..exceptions import InputError, ParameterError
 
-__all__ = ["CAUSALITIES", "check_causality", "check_step", "check_step_change", "spring_of", "check_fit_step",
-           "check_loads"]
+__all__ = ["CAUSALITIES", "check_causality", "check_step", "check_step_change", "springs_of", "spring_of",
+           "check_fit_step", "check_loads"]
 
 
 def check_causality(causality) -> str:
@@ -31,28 +31,40 @@ def check_step_change(boundary, h) -> float:
     return h
 
 
-def spring_of(fit, spring, dof) -> float:
-    """The support spring of a boundary built from ``fit``: the fit's own
-    (``fit.report["spring"]``, the spring its weights were made for) when
-    ``spring`` is None; a different explicit value is refused. Fits without a
-    recorded spring (the paper's fit, which does not depend on it) take any."""
-    unit = dof_quantities(dof).stiffness_unit
-    fitted = None if fit is None else fit.report.get("spring")
-    if spring is None:
-        return 0.0 if fitted is None else float(fitted)
-    spring = check_real("support spring k", spring, unit, low=0.0)
-    if fitted is not None and spring != fitted:
+def springs_of(fit, springs, names, group: str | None = None) -> tuple:
+    """The springs of a boundary built from ``fit``: the fit's own (``fit.springs``,
+    what its weights were made for) when ``springs`` is None; other explicit values
+    are refused. A fit without recorded springs (the paper's fit, which does not
+    depend on them) takes any (default 0). ``names``: (quantity, unit) per spring;
+    ``group``: what the error calls several springs. The one rule for the point
+    ports and the ends (docs/design.md)."""
+    fitted = None if fit is None else fit.springs
+    if springs is None:
+        return tuple(0.0 for _ in names) if fitted is None else tuple(float(k) for k in fitted)
+    springs = tuple(check_real(n, k, u, low=0.0) for k, (n, u) in zip(springs, names))
+    if fitted is None or springs == tuple(fitted):
+        return springs
+    if group is None:
+        (n, u), = names
         raise ParameterError(
-            f"support spring k [{unit}] = {spring:g} differs from the k = {fitted:g} the fit was weighted "
-            f"for: fit with spring={spring:g}, or pass spring=None to use the fit's")
-    return spring
+            f"{n} [{u}] = {springs[0]:g} differs from the {n.split()[-1]} = {fitted[0]:g} the fit was weighted for: "
+            f"fit with spring={springs[0]:g}, or pass spring=None to use the fit's")
+    labels = ", ".join(f"{n.split()[-1]} [{u}]" for n, u in names)
+    raise ParameterError(f"{group} ({labels}) = {springs} differ from the {tuple(fitted)} the fit was weighted for: "
+                         "fit with these springs, or pass springs=None")
+
+
+def spring_of(fit, spring, dof) -> float:
+    """The support spring of a point port built from ``fit`` (``springs_of``)."""
+    return springs_of(fit, None if spring is None else (spring,),
+                      (("support spring k", dof_quantities(dof).stiffness_unit),))[0]
 
 
 def check_fit_step(fit, h) -> None:
     """Refuse a step h [s] other than the one a fit's grid was cut for: when
-    the fit's grid ends at pi/h_fit (``fit.report["h"]``, recorded only then),
-    the model depends on h_fit, and a boundary must step with it."""
-    h_fit = None if fit is None else fit.report.get("h")
+    the fit's grid ends at pi/h_fit (``fit.h``, recorded only then), the model
+    depends on h_fit, and a boundary must step with it."""
+    h_fit = None if fit is None else fit.h
     if h_fit is not None and h != h_fit:
         raise ParameterError(
             f"time step h [s] = {h:g} differs from the h = {h_fit:g} the fit's grid was cut for "

@@ -36,24 +36,13 @@ from ..exceptions import InputError, ParameterError
 from ..fractional import FractionalDerivative
 from ..rational.matrix_fit import fit_end_stiffness
 from ..stepping import RationalPart, StepKernel, backward_velocity, discretize
-from .common import check_causality, check_step
+from .common import check_causality, check_fit_step, check_step, springs_of
 
 __all__ = ["EndBoundary", "TimoshenkoEnd", "EulerBernoulliEnd", "end_boundary"]
 
 _NAMES = (("force F", "N"), ("moment M", "N m"))
+_SPRINGS = (("end spring k", "N/m"), ("end spring k_phi", "N m/rad"))
 _DISP = (("displacement w", "m"), ("velocity v", "m/s"), ("rotation phi", "rad"), ("rotation rate phi_dot", "rad/s"))
-
-
-def _springs_of(fit, springs):
-    """The end springs: the fit's when None; another value is refused (docs/design.md)."""
-    if springs is None:
-        return np.array(fit.springs, dtype=float)
-    k = (check_real("end spring k", springs[0], "N/m", low=0.0),
-         check_real("end spring k_phi", springs[1], "N m/rad", low=0.0))
-    if tuple(k) != tuple(fit.springs):
-        raise ParameterError(f"end springs (k [N/m], k_phi [N m/rad]) = {k} differ from the {fit.springs} the fit "
-                             "was weighted for: fit with these springs, or pass springs=None")
-    return np.array(k)
 
 
 class EndBoundary:
@@ -87,10 +76,8 @@ class EndBoundary:
         self.model, self.side = fit.model, fit.side
         self.causality = check_causality(causality)
         self.h = check_step(h)
-        if fit.h is not None and self.h != fit.h:
-            raise ParameterError(f"time step h [s] = {self.h:g} differs from the h = {fit.h:g} the fit's grid was "
-                                 "cut for: fit with this h")
-        self.Ks = np.diag(_springs_of(fit, springs))
+        check_fit_step(fit, self.h)
+        self.Ks = np.diag(springs_of(fit, springs, _SPRINGS, group="end springs"))
         self._K_lag = None  # the constant lagged stiffness of a time-invariant end, once found
         self.history = history
         self._ss = fit.rational.state_space() if fit.order else None

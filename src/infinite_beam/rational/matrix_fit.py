@@ -39,9 +39,9 @@ from .basis import expand, n_coefficients, real_basis
 from .grids import default_grid, line_quadrature
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
-from .problem import CandidateSteps
+from .problem import FitProblemBase
 from .search import _line_and_step, _one_blas_thread, _search
-from .vector_fitting import fit_coefficients, weighted_system
+from .vector_fitting import weighted_system
 
 __all__ = ["EndFit", "fit_end_stiffness", "ENTRIES"]
 
@@ -135,7 +135,7 @@ class EndFit:
                 "passive": bool(stab > 0 and not ints and rel.min() >= -PASSIVITY_RTOL)}
 
 
-class _EndFitProblem(CandidateSteps):
+class _EndFitProblem(FitProblemBase):
     """Data, weights and scaling of one end fit; the interface ``search._search`` uses."""
 
     def __init__(self, beam, model, side, omega, springs, sigma, shift):
@@ -156,6 +156,7 @@ class _EndFitProblem(CandidateSteps):
         self.Hs = np.max(np.abs(H), axis=0)
         self.st = 1j * omega / self.ws
         self.Ht = H / self.Hs
+        self.H0t = self.H0 / self.Hs
         # weights: the effect of each entry on the end compliance, sqrt(grid interval) (Parseval)
         Y = np.linalg.inv(end_stiffness_laplace(beam, sigma + 1j * omega, model=model, side=side) + self.Ks)
         col = np.linalg.norm(Y, axis=1)  # |Y e_i|
@@ -186,22 +187,12 @@ class _EndFitProblem(CandidateSteps):
         return self.s_inf(s) + _sym((real_basis(np.asarray(s) / self.ws, poles) @ c) * self.Hs)
 
     # -------------------------------------------------------------- errors
-    def error(self, poles, c) -> float:
-        return float(np.linalg.norm(self.wt * (real_basis(self.st, poles) @ c - self.Ht)) / self.ref_norm)
-
     def impulse_error(self, cand) -> float:
         Y_fit = np.linalg.inv(self._s_fit(cand.poles, cand.c, self.s_line) + self.Ks)
         q = self.q_line[:, None, None]
         return float(np.linalg.norm(q * (Y_fit - self.Y_line)) / np.linalg.norm(q * self.Y_line))
 
     # ----------------------------------------------------------- candidates
-    def set_poles(self, cand, poles):
-        rows = [real_basis(np.array([0j]), poles)[0].real] if cand.static else None
-        rhs = (self.H0 / self.Hs)[None, :] if cand.static else None
-        c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows, eq_rhs=rhs)
-        cand.poles, cand.c, cand.rows, cand.rhs, cand.cond = poles, c, rows or [], rhs, cond
-        cand.err, cand.M = self.error(poles, c), n_coefficients(poles)
-
     def fit(self, M, method, n_iter, stability_margin, static):
         if method != "vf":
             raise ParameterError(f"the end fit uses vector fitting (method 'vf'); received {method!r}")
@@ -275,17 +266,17 @@ class _EndFitProblem(CandidateSteps):
             pts = np.unique(np.concatenate([pts, w1 * (1 - offs), w1 * (1 + offs)]))
         return pts
 
-    def enforce(self, cand, margin) -> None:
-        """Residue perturbation (QP, poles fixed, all entries at once) until no
-        violation is left: a cutting-plane method. Rows v^T Im S_fit v >= target
+    def enforce(self, cand, margin):
+        """The candidate with its residues perturbed (QP, poles fixed, all entries
+        at once) until no violation is left: a cutting-plane method. Rows v^T Im S_fit v >= target
         start with v = e1, e2 on a base grid; each round adds, at every point
         (base grid and the worst points of each violating interval) where the
         smallest eigenvalue misses the target, the row of its eigenvector."""
         poles, c0 = cand.poles, cand.c
         ints = self.violations(poles, c0)
-        cand.violations_found = len(ints)
+        cand = dataclasses.replace(cand, violations_found=len(ints))
         if not ints:
-            return
+            return cand
         As, bb, scale, eq_rows, eq_rhs = self._stacked_system(poles, cand.static)
         N = n_coefficients(poles)
         base = self._base_points()
@@ -314,8 +305,9 @@ class _EndFitProblem(CandidateSteps):
             c = x.reshape(3, N).T
             ints = self.violations(poles, c)
         H0, H1 = real_basis(self.st, poles) @ c0, real_basis(self.st, poles) @ c
-        cand.c, cand.err, cand.points_enforced, cand.violations_left = c, self.error(poles, c), n_pts, len(ints)
-        cand.perturbation = float(np.linalg.norm(self.wt * (H1 - H0)) / np.linalg.norm(self.wt * H0))
+        return dataclasses.replace(
+            cand, c=c, err=self.error(poles, c), points_enforced=n_pts, violations_left=len(ints),
+            perturbation=float(np.linalg.norm(self.wt * (H1 - H0)) / np.linalg.norm(self.wt * H0)))
 
     # --------------------------------------------------------------- result
     def result(self, best, springs, h, horizon) -> EndFit:

@@ -157,6 +157,22 @@ class RationalFit:
         return len(self.Q) - 1
 
     @property
+    def springs(self) -> tuple | None:
+        """What the fit was made for: (k,), the support spring its weights were made
+        for [N/m] or [N m/rad]; None for a fit that does not depend on one (the
+        paper's). The ends' ``EndFit.springs`` is (k, k_phi); ``ports.common``
+        reads both."""
+        k = self.report.get("spring")
+        return None if k is None else (float(k),)
+
+    @property
+    def h(self) -> float | None:
+        """What the fit was made for: the step [s] its grid was cut for (pi/h below
+        10 omega~2), or None (the fit serves any step)."""
+        h = self.report.get("h")
+        return None if h is None else float(h)
+
+    @property
     def poles(self) -> np.ndarray:
         """Poles of P/Q (roots of Q) [1/s], sorted by imaginary part."""
         if self.pole_residue is not None:

@@ -15,13 +15,16 @@ around every resonant pole on the scale of its damping (where Im K_fit
 varies fastest), and the crossings with their neighbours. The fit (during
 enforcement) and ``RationalFit.check`` call the same function, so they agree.
 
-Enforcement (in ``fitting``) perturbs the residues (poles fixed): at the
+Enforcement (``enforce``, the point fits; the end fit's own cutting-plane
+method is ``matrix_fit``) perturbs the residues (poles fixed): at the
 worst frequency of each violating interval the constraint
 Im K_fit >= margin |K| w / (w + w_min) is added to a least-squares problem of
 the residues with inequality constraints (solved exactly), and the check is
 repeated until none is left.
 """
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import scipy.linalg
@@ -124,8 +127,8 @@ def crossing_frequencies(poles, residues, c_inf, w_max: float) -> list:
 
 
 # --------------------------------------------------------------- enforcement
-def enforce(problem, cand, margin) -> None:
-    """Make the candidate (``problem.Candidate``) of a ``problem.FitProblem`` passive; updates it.
+def enforce(problem, cand, margin):
+    """The candidate (``problem.Candidate``) of a ``problem.FitProblem`` made passive (a new one).
 
     First the residues alone are perturbed (``residue_qp``). If that
     costs more than half the fit error again and violations lie below the
@@ -144,37 +147,32 @@ def enforce(problem, cand, margin) -> None:
     """
     poles = cand.poles
     ints = problem.violations(poles, cand.c)
-    cand.violations_found = len(ints)
+    cand = dataclasses.replace(cand, violations_found=len(ints))
     if not ints:
-        return
-    plain = cand.copy()
-    residue_qp(problem, plain, ints, margin)
+        return cand
+    plain = residue_qp(problem, cand, ints, margin)
     if not plain.violations_left and plain.err <= 1.5 * cand.err:
-        cand.adopt(plain)
-        return
+        return plain
     cplx = poles[poles.imag != 0]
     low = float(np.min(np.abs(cplx if cplx.size else poles)))  # real poles may sit in the band
     w_floor = 1e-3 * float(problem.st.imag.min())
     extra = sorted({hi / 3.0**j for lo, hi in ints if hi < 0.5 * low for j in range(3)
                     if hi / 3.0**j > max(lo, w_floor)})
     if not extra:
-        cand.adopt(plain)
-        return
-    aug = cand.copy()
-    problem.set_poles(aug, np.concatenate([poles, -np.asarray(extra) + 0j]))
-    aug.poles_added = len(extra)
+        return plain
+    aug = dataclasses.replace(problem.set_poles(cand, np.concatenate([poles, -np.asarray(extra) + 0j])),
+                              poles_added=len(extra))
     ints = problem.violations(aug.poles, aug.c)
     if ints:
-        residue_qp(problem, aug, ints, margin)
+        aug = residue_qp(problem, aug, ints, margin)
     if aug.violations_left <= plain.violations_left and \
             (plain.violations_left or aug.err < plain.err / 1.5):
-        cand.adopt(aug)
-    else:
-        cand.adopt(plain)
+        return aug
+    return plain
 
 
-def residue_qp(problem, cand, ints, margin) -> None:
-    """Residue perturbation (QP, poles fixed) until no violation is left."""
+def residue_qp(problem, cand, ints, margin):
+    """The candidate with its residues perturbed (QP, poles fixed) until no violation is left."""
     poles, c0 = cand.poles, cand.c
     c = c0
     cands = np.logspace(np.log10(problem.st.imag.min()) - 3, np.log10(problem.st.imag.max()) + 3, 600)
@@ -190,8 +188,9 @@ def residue_qp(problem, cand, ints, margin) -> None:
             break
     H0 = real_basis(problem.st, poles) @ c0
     H1 = real_basis(problem.st, poles) @ c
-    cand.c, cand.err, cand.points_enforced, cand.violations_left = c, problem.error(poles, c), n_pts, len(ints)
-    cand.perturbation = float(np.linalg.norm(problem.wt * (H1 - H0)) / np.linalg.norm(problem.wt * H0))
+    return dataclasses.replace(
+        cand, c=c, err=problem.error(poles, c), points_enforced=n_pts, violations_left=len(ints),
+        perturbation=float(np.linalg.norm(problem.wt * (H1 - H0)) / np.linalg.norm(problem.wt * H0)))
 
 
 def passivity_qp(st, Ht, wt, poles, c0, eq_rows, eq_rhs, G, g):

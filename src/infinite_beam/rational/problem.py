@@ -25,19 +25,21 @@ from .passivity import crossing_frequencies, enforce, violation_intervals
 from .sk import sk_fit
 from .vector_fitting import fit_coefficients, relaxed_vector_fit
 
-__all__ = ["Candidate", "CandidateSteps", "FitProblem"]
+__all__ = ["Candidate", "FitProblemBase", "FitProblem"]
 
 
-@dataclass
+@dataclass(frozen=True)
 class Candidate:
-    """One candidate fit in scaled variables, with its history."""
+    """One candidate fit in scaled variables, with its history. Immutable: every
+    step of a fit (coefficients, passivity enforcement, the impulse error)
+    returns a new candidate (``dataclasses.replace``)."""
 
     poles: np.ndarray
     static: bool
     info: dict = field(default_factory=dict)  # iterations, condition number of the pole identification
     c: np.ndarray | None = None
     rows: list = field(default_factory=list)  # static-consistency constraint rows c = rhs
-    rhs: list = field(default_factory=list)
+    rhs: object = field(default_factory=list)
     cond: float = float("nan")
     err: float = float("nan")
     M: int = 0
@@ -51,19 +53,32 @@ class Candidate:
     enforced: bool = False
     impulse_error: float = float("nan")
 
-    def copy(self) -> "Candidate":
-        return dataclasses.replace(self)
 
-    def adopt(self, other: "Candidate") -> None:
-        """Take every field of ``other``."""
-        self.__dict__.update(other.__dict__)
+class FitProblemBase:
+    """What every fit problem does (the scalar point fit, p = 1, and the
+    symmetric p x p end fit): the data H~ (n, or n x entries) in scaled
+    variables with their weights, the least-squares coefficients of a set of
+    poles (with the static constraint), the fit error, the pole relocation by
+    vector fitting, the stability clamp, and the enforcement and impulse error
+    of a candidate. A subclass sets ``st``, ``Ht``, ``wt``, ``ref_norm`` and
+    ``H0t`` (the rational part's scaled static value) and provides
+    ``impulse_error`` and ``enforce`` (a new, passive candidate)."""
 
+    def error(self, poles, c) -> float:
+        """Weighted relative fit error of H on the grid."""
+        return float(np.linalg.norm(self.wt * (real_basis(self.st, poles) @ c - self.Ht)) / self.ref_norm)
 
-class CandidateSteps:
-    """What every fit problem does with a candidate (the scalar point fit and
-    the 2 x 2 end fit): clamp new poles to the stability margin and fit the
-    coefficients, then enforce passivity and record the impulse error. A
-    subclass provides ``set_poles``, ``enforce`` and ``impulse_error``."""
+    def set_poles(self, cand: Candidate, poles) -> Candidate:
+        """The candidate with ``poles`` and their least-squares coefficients (with
+        the static constraint if the candidate has it)."""
+        rows, rhs = [], []
+        if cand.static:
+            rows = [real_basis(np.array([0.0 + 0j]), poles)[0].real]
+            rhs = [self.H0t] if np.ndim(self.H0t) == 0 else np.asarray(self.H0t)[None, :]
+        c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows or None,
+                                   eq_rhs=rhs if cand.static else None)
+        return dataclasses.replace(cand, poles=poles, c=c, rows=rows, rhs=rhs, cond=cond, err=self.error(poles, c),
+                                   M=n_coefficients(poles))
 
     def relocate(self, M, n_iter, stability_margin, static):
         """Poles of order M by relaxed vector fitting from log-spaced starting
@@ -72,9 +87,7 @@ class CandidateSteps:
             p = clamp_stability(p, stability_margin)
             if n_coefficients(p) != M:
                 return np.inf
-            trial = Candidate(poles=p, static=static)
-            self.set_poles(trial, p)
-            return trial.err
+            return self.set_poles(Candidate(poles=p, static=static), p).err
 
         st = self.st
         return relaxed_vector_fit(st, self.Ht, self.wt, initial_poles(M, st.imag.min(), st.imag.max()),
@@ -87,21 +100,17 @@ class CandidateSteps:
         poles = clamp_stability(poles, stability_margin)
         if n_coefficients(poles) != M:
             return None
-        cand = Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved)))
-        self.set_poles(cand, poles)
-        cand.err_before = cand.err
-        return cand
+        cand = self.set_poles(Candidate(poles=poles, static=static, info=info, n_moved=int(np.sum(moved))), poles)
+        return dataclasses.replace(cand, err_before=cand.err)
 
     def finish(self, cand: Candidate, passive: bool, margin: float) -> Candidate:
-        """Enforce passivity (if asked) and record the impulse error."""
+        """The candidate made passive (if asked), with its impulse error."""
         if passive:
-            self.enforce(cand, margin)
-            cand.enforced = True
-        cand.impulse_error = self.impulse_error(cand)
-        return cand
+            cand = dataclasses.replace(self.enforce(cand, margin), enforced=True)
+        return dataclasses.replace(cand, impulse_error=self.impulse_error(cand))
 
 
-class FitProblem(CandidateSteps):
+class FitProblem(FitProblemBase):
     """Data, weights and scaling of one fit; builds candidates of any order."""
 
     def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift=0.0):
@@ -120,6 +129,7 @@ class FitProblem(CandidateSteps):
         self.Hs = float(np.max(np.abs(H)))
         self.st = 1j * omega / self.ws
         self.Ht = H / self.Hs
+        self.H0t = self.K0_rational / self.Hs
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
         # impulse error: port compliance on s = sigma + i w, trapezoidal rule from w = 0
@@ -136,10 +146,6 @@ class FitProblem(CandidateSteps):
         the port compliance 1/(k + K_fit) (Parseval on s = sigma + i w)."""
         Kf = self.Kinf_line + self.Hs * (real_basis(self.s_line / self.ws, cand.poles) @ cand.c)
         return relative_compliance_error(self.q_line, self.Y_line, self.spring + Kf)
-
-    def error(self, poles, c) -> float:
-        """Weighted relative fit error of H on the grid."""
-        return float(np.linalg.norm(self.wt * (real_basis(self.st, poles) @ c - self.Ht)) / self.ref_norm)
 
     # ---------------------------------------------------------- candidates
     def _initial_fit(self, M, method, n_iter, stability_margin, static):
@@ -159,20 +165,9 @@ class FitProblem(CandidateSteps):
         poles, info = self._initial_fit(M, method, n_iter, stability_margin, static)
         return self.candidate(poles, info, M, stability_margin, static)
 
-    def set_poles(self, cand: Candidate, poles) -> None:
-        """Least-squares coefficients of ``poles`` (with the static constraint
-        if the candidate has it); updates cand."""
-        rows, rhs = [], []
-        if cand.static:
-            rows.append(real_basis(np.array([0.0 + 0j]), poles)[0].real)
-            rhs.append(self.K0_rational / self.Hs)
-        c, cond = fit_coefficients(self.st, self.Ht, self.wt, poles, eq_rows=rows or None, eq_rhs=rhs or None)
-        cand.poles, cand.c, cand.rows, cand.rhs, cand.cond = poles, c, rows, rhs, cond
-        cand.err, cand.M = self.error(poles, c), n_coefficients(poles)
-
-    def enforce(self, cand: Candidate, margin: float) -> None:
-        """Make the candidate passive (``passivity.enforce``)."""
-        enforce(self, cand, margin)
+    def enforce(self, cand: Candidate, margin: float) -> Candidate:
+        """The candidate made passive (``passivity.enforce``)."""
+        return enforce(self, cand, margin)
 
     # ----------------------------------------------------------- passivity
     def imag(self, poles, c, w_scaled, relative=False):

@@ -9,8 +9,7 @@ import warnings
 import numpy as np
 
 from ..beam import Beam
-from ..checks import (check_choice, check_dof, check_fit_horizon, check_fit_tol, check_model,
-                      check_order, check_real, dof_quantities)
+from ..checks import check_choice, check_dof, check_fit_horizon, check_model, check_real, dof_quantities
 from ..exceptions import FitError, ParameterError
 from ..fit_options import FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
