@@ -641,9 +641,14 @@ def _add_stiffness(sub):
     _beam_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
-    s.add_argument("--out", help="CSV file (default: stdout)")
-    s.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(s, help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_stiffness, check=check_stiffness)
+
+
+def _out_args(p, **out) -> None:
+    """``--out`` (its help and default as given) and ``--force`` (overwrite it), for every command that writes."""
+    p.add_argument("--out", **out)
+    p.add_argument("--force", action="store_true", help="overwrite existing output")
 
 
 def _floats(p, rows):
@@ -665,8 +670,7 @@ def _add_end_stiffness(sub):
     _end_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
-    s.add_argument("--out", help="CSV file (default: stdout)")
-    s.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(s, help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_end_stiffness, check=check_stiffness)
 
 
@@ -682,8 +686,7 @@ def _add_end_response(sub):
                 ("--t-end", 4.5e-3, "end time [s]")))
     r.add_argument("--exact", action="store_true", help="the exact yardstick instead of time stepping")
     r.add_argument("--order", type=_order, default="auto", help="rational degree M or auto (default auto)")
-    r.add_argument("--out", help="CSV file (default: stdout)")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_end_response, check=check_end_response)
 
 
@@ -702,8 +705,7 @@ def _add_track_response(sub):
     _floats(r, (("--dt", 1e-6, "time step [s]"), ("--t-end", 1e-2, "end time [s]")))
     r.add_argument("--ends", choices=("absorbing", "free", "clamped", "dashpot"), default="absorbing",
                    help="end conditions (default absorbing: the semi-infinite beam beyond, as a super-element)")
-    r.add_argument("--out", help="CSV file (default: stdout)")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_track_response, check=check_track_response)
 
 
@@ -719,8 +721,7 @@ def _add_moving_load(sub):
     _floats(r, (("--ramp", 0.0, "raised-cosine ramp of the load from t = 0 [s]"),))
     r.add_argument("--x0", type=float, default=None,
                    help="start position [m] on the section -L/2 <= x <= L/2 (default -speed t_end / 2)")
-    r.add_argument("--out", help="CSV file (default: stdout)")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_moving_load, check=check_moving_load)
 
 
@@ -735,8 +736,7 @@ def _add_vehicle_track(sub):
     r = _sub(sub, "vehicle-track", "a vehicle (bogie or wheel) over a track section with absorbing ends and an "
                                     "irregularity: CSV, summary and figures", EPILOG_VEHICLE)
     _case_args(r)
-    r.add_argument("--out", required=True, help="output folder")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, required=True, help="output folder")
     r.add_argument("--no-plots", action="store_true", help="CSV and JSON only")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(execute=cmd_vehicle_track, check=check_vehicle_track)
@@ -751,8 +751,7 @@ def _add_cosim(sub):
     r.add_argument("--coupling", default="implicit", choices=("implicit", "explicit", "explicit-contact",
                                                               "explicit-ends"),
                    help="implicit: lag-compensated predictors (default); explicit: plain port variables")
-    r.add_argument("--out", required=True, help="output folder (FMUs, vehicle_track.ssp, osp/, cosim.csv, cosim.png)")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, required=True, help="output folder (FMUs, vehicle_track.ssp, osp/, cosim.csv, cosim.png)")
     r.set_defaults(execute=cmd_cosim, check=check_cosim)
 
 
@@ -761,8 +760,7 @@ def _add_sweep(sub):
     r.add_argument("--config", required=True, help="the study (TOML; docs/sweep.md)")
     r.add_argument("--scheduler", default=None, help="address of a running dask scheduler (default: a local cluster)")
     r.add_argument("--workers", type=int, default=None, help="worker processes of the local cluster (default 1)")
-    r.add_argument("--out", required=True, help="output folder")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, required=True, help="output folder")
     r.add_argument("--no-plots", action="store_true", help="CSV only")
     r.set_defaults(execute=cmd_sweep, check=check_sweep)
 
@@ -802,8 +800,7 @@ def _add_response(sub):
                    help="Euler-Bernoulli: relative tolerance of the fast history, (0, 1e-2] (default %(default)g)")
     r.add_argument("--realization", choices=REALIZATIONS, default="state-space",
                    help="realisation of the rational part (default %(default)s)")
-    r.add_argument("--out", help="CSV file (default: stdout)")
-    r.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(r, help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_response, check=check_response)
 
 
@@ -823,8 +820,7 @@ def _add_build_fmu(sub):
     bf.add_argument("--end", action="store_true",
                     help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
                          "docs/end.md) instead of the point port")
-    bf.add_argument("--out", help="FMU file or existing folder (default fmu/dist/<model identifier>.fmu)")
-    bf.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(bf, help="FMU file or existing folder (default fmu/dist/<model identifier>.fmu)")
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)
@@ -846,12 +842,10 @@ def _add_tools(sub):
     vf.add_argument("path", help="the FMU")
     vf.set_defaults(execute=cmd_validate_fmu, check=check_validate_fmu)
     dm = _sub(sub, "demo", "build both FMUs, validate them, plot FMU output against the yardstick")
-    dm.add_argument("--out", default=None, help="folder for the FMUs, the C host and the plot (default: demo_out, or demo_out-2, -3, ... if that holds files)")
-    dm.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(dm, default=None, help="folder for the FMUs, the C host and the plot (default: demo_out, or demo_out-2, -3, ... if that holds files)")
     dm.set_defaults(execute=cmd_demo, check=check_demo)
     q = _sub(sub, "paper", "reproduce Table 1 and Figs. 3-6 of the paper, with errors")
-    q.add_argument("--out", default="paper_out", help="output folder (default %(default)s)")
-    q.add_argument("--force", action="store_true", help="overwrite existing output")
+    _out_args(q, default="paper_out", help="output folder (default %(default)s)")
     q.add_argument("--no-plots", action="store_true", help="CSV files only")
     q.set_defaults(execute=cmd_paper, check=check_paper)
 
