@@ -1,13 +1,15 @@
 """FMI 2.0 co-simulation slave: the infinite beam, admittance port.
 
 Inputs F [N], M [N m]; outputs w [m], v [m/s], phi [rad], phi_dot [rad/s],
-energy [J]. Everything is ``infinite_beam.fmu.slave.PortSlave`` (bundled in
-the FMU's resources). Build with ``infinite-beam build-fmu``.
+energy [J].
+Everything is ``infinite_beam.fmu.slave.Slave`` with the component
+``point`` (bundled in the FMU's resources). Build with ``infinite-beam build-fmu``.
 """
 from infinite_beam.fmu import slave as fmu_slave
 
 fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
 
 
-class InfiniteBeam(fmu_slave.PortSlave):
+class InfiniteBeam(fmu_slave.Slave):
+    kind = "point"
     causality = "admittance"

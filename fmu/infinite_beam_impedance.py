@@ -1,13 +1,15 @@
 """FMI 2.0 co-simulation slave: the infinite beam, impedance port.
 
 Inputs w [m], v [m/s], phi [rad], phi_dot [rad/s]; outputs F [N], M [N m],
-energy [J]. Everything is ``infinite_beam.fmu.slave.PortSlave`` (bundled in
-the FMU's resources). Build with ``infinite-beam build-fmu``.
+energy [J].
+Everything is ``infinite_beam.fmu.slave.Slave`` with the component
+``point`` (bundled in the FMU's resources). Build with ``infinite-beam build-fmu --causality impedance``.
 """
 from infinite_beam.fmu import slave as fmu_slave
 
 fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
 
 
-class InfiniteBeamImpedance(fmu_slave.PortSlave):
+class InfiniteBeamImpedance(fmu_slave.Slave):
+    kind = "point"
     causality = "impedance"

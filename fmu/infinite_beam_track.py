@@ -1,11 +1,14 @@
-"""FMI 2.0 co-simulation slave: the track section of a vehicle-track
-co-simulation (``infinite_beam.cosim.slaves.TrackSlave``; docs/cosimulation.md).
-Build with ``infinite-beam build-fmu --track``."""
-from infinite_beam.cosim import slaves
+"""FMI 2.0 co-simulation slave: the track section of a vehicle-track co-simulation.
+
+The vehicle's predictors and the end FMUs' super-elements in, contact forces and end-node motion out
+(docs/cosimulation.md).
+Everything is ``infinite_beam.fmu.slave.Slave`` with the component
+``track`` (bundled in the FMU's resources). Build with ``infinite-beam build-fmu --component track``.
+"""
 from infinite_beam.fmu import slave as fmu_slave
 
 fmu_slave.pin_module_globals(globals())  # works around a reference-count bug of pythonfmu 0.7
 
 
-class InfiniteBeamTrack(slaves.TrackSlave):
-    pass
+class InfiniteBeamTrack(fmu_slave.Slave):
+    kind = "track"

@@ -95,3 +95,20 @@ def unpack(path, directory):
         z.extractall(d)
     md = read_model_description(str(d))
     return d, md.coSimulation.modelIdentifier, md.guid
+
+
+def example(name: str):
+    """The example script ``examples/<name>.py`` as a module (run as a user runs it: its own file,
+    nothing added to sys.path)."""
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "examples" / f"{name}.py"
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # (dataclasses in the script look their module up)
+    spec.loader.exec_module(module)
+    return module

@@ -80,7 +80,10 @@ def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
     # coupled through the super-element outputs; against the library's section with absorbing ends
     # (the FMU fits its left end itself instead of mirroring the right: measured 1.3e-8) and the
     # exact infinite beam over 2 ms
-    from track_with_end_fmus import H, K_CENTRE, L, run_with_end_fmus
+    from fmu_helpers import example
+
+    ex = example("track_with_end_fmus")
+    H, K_CENTRE, L, run_with_end_fmus = ex.H, ex.K_CENTRE, ex.L, ex.run_with_end_fmus
 
     from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
     from infinite_beam.rational.matrix_fit import fit_end_stiffness

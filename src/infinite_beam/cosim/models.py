@@ -34,6 +34,7 @@ import numpy as np
 from ..beam import uic60
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
+from ..fmu.component import Parameter
 from ..fmu.parameters import TIME_TOL, internal_steps, validated
 from ..track.supports import DiscreteSupports
 from ..track.section import TrackSection
@@ -48,25 +49,25 @@ _B = Bogie()
 _POS = dict(low=0.0, low_open=True)
 _NONNEG = dict(low=0.0)
 
-_STEP = ("Real", 5e-5, "s", "internal step h = the communication step", _POS)
-_COUPLING = ("Integer", 1, "-", "coupling: 1 implicit (lag-compensated predictors), 2 explicit (plain)", (1, 2))
-_TRACK_COUPLING = ("Integer", 1, "-", "coupling: 1 implicit, 2 explicit, 3 explicit contact and implicit ends, "
+_STEP = Parameter("Real", 5e-5, "s", "internal step h = the communication step", _POS)
+_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit (lag-compensated predictors), 2 explicit (plain)", (1, 2))
+_TRACK_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit, 2 explicit, 3 explicit contact and implicit ends, "
                                       "4 implicit contact and explicit ends", (1, 2, 3, 4))
 #: track coupling -> (contact implicit, ends implicit); the vehicle's coupling is 1 iff the contact is implicit
 TRACK_COUPLINGS = {1: (True, True), 2: (False, False), 3: (False, True), 4: (True, False)}
 
 VEHICLE_PARAMETERS = {
-    "kind": ("Integer", 1, "-", "vehicle: 1 two-axle bogie, 2 single wheel", (1, 2)),
-    "m_w": ("Real", _B.m_w, "kg", "bogie: wheel mass (unsprung, per rail)", _POS),
-    "M_b": ("Real", _B.M_b, "kg", "bogie: frame mass per rail", _POS),
-    "J_b": ("Real", _B.J_b, "kg m^2", "bogie: frame pitch inertia per rail", _POS),
-    "half_wheelbase": ("Real", _B.half_wheelbase, "m", "bogie: half wheelbase", _POS),
-    "k_1": ("Real", _B.k_1, "N/m", "bogie: primary stiffness per wheel", _POS),
-    "c_1": ("Real", _B.c_1, "N s/m", "bogie: primary damping per wheel", _NONNEG),
-    "W_c": ("Real", _B.W_c, "N", "bogie: car-body load on the frame per rail", _NONNEG),
-    "m": ("Real", Wheel().m, "kg", "wheel: mass", _POS),
-    "W": ("Real", Wheel().W, "N", "wheel: static load", _NONNEG),
-    "ramp": ("Real", 0.2, "s", "the static loads ramp in over this time (raised cosine)", _NONNEG),
+    "kind": Parameter("Integer", 1, "-", "vehicle: 1 two-axle bogie, 2 single wheel", (1, 2)),
+    "m_w": Parameter("Real", _B.m_w, "kg", "bogie: wheel mass (unsprung, per rail)", _POS),
+    "M_b": Parameter("Real", _B.M_b, "kg", "bogie: frame mass per rail", _POS),
+    "J_b": Parameter("Real", _B.J_b, "kg m^2", "bogie: frame pitch inertia per rail", _POS),
+    "half_wheelbase": Parameter("Real", _B.half_wheelbase, "m", "bogie: half wheelbase", _POS),
+    "k_1": Parameter("Real", _B.k_1, "N/m", "bogie: primary stiffness per wheel", _POS),
+    "c_1": Parameter("Real", _B.c_1, "N s/m", "bogie: primary damping per wheel", _NONNEG),
+    "W_c": Parameter("Real", _B.W_c, "N", "bogie: car-body load on the frame per rail", _NONNEG),
+    "m": Parameter("Real", Wheel().m, "kg", "wheel: mass", _POS),
+    "W": Parameter("Real", Wheel().W, "N", "wheel: static load", _NONNEG),
+    "ramp": Parameter("Real", 0.2, "s", "the static loads ramp in over this time (raised cosine)", _NONNEG),
     "h": _STEP,
     "coupling": _COUPLING,
 }
@@ -84,33 +85,33 @@ VEHICLE_OUTPUTS = {
 _SIDES = ("left", "right")
 END_OUTPUTS = ("K11", "K12", "K21", "K22", "KL11", "KL12", "KL21", "KL22", "F_lag", "M_lag", "F", "M")
 TRACK_PARAMETERS = {
-    "model": ("Integer", 1, "-", "rail elements: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
-    **{n: ("Real", getattr(_R, n), u, d, r) for n, u, d, r in (
+    "model": Parameter("Integer", 1, "-", "rail elements: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
+    **{n: Parameter("Real", getattr(_R, n), u, d, r) for n, u, d, r in (
         ("E", "Pa", "rail Young's modulus", _POS), ("nu", "-", "rail Poisson's ratio", dict(low=-1.0, high=0.5)),
         ("I", "m^4", "rail second moment of area", _POS), ("A", "m^2", "rail cross-section area", _POS),
         ("rhoA", "kg/m", "rail mass per unit length", _POS), ("kappa", "-", "rail shear coefficient", _POS))},
-    "support": ("Integer", 2, "-", "support: 1 continuous Kelvin bed, 2 discrete (pad, sleeper, ballast)", (1, 2)),
-    "b": ("Real", 4e7, "N/m^2", "continuous bed stiffness", _NONNEG),
-    "c": ("Real", 1e5, "N s/m^2", "continuous bed damping", _NONNEG),
-    **{n: ("Real", getattr(DiscreteSupports(), n), u, d, r) for n, u, d, r in (
+    "support": Parameter("Integer", 2, "-", "support: 1 continuous Kelvin bed, 2 discrete (pad, sleeper, ballast)", (1, 2)),
+    "b": Parameter("Real", 4e7, "N/m^2", "continuous bed stiffness", _NONNEG),
+    "c": Parameter("Real", 1e5, "N s/m^2", "continuous bed damping", _NONNEG),
+    **{n: Parameter("Real", getattr(DiscreteSupports(), n), u, d, r) for n, u, d, r in (
         ("spacing", "m", "support spacing", _POS), ("k_p", "N/m", "rail pad stiffness", _POS),
         ("c_p", "N s/m", "rail pad damping", _NONNEG), ("m_s", "kg", "sleeper mass per rail", _NONNEG),
         ("k_b", "N/m", "ballast stiffness", _POS), ("c_b", "N s/m", "ballast damping", _NONNEG))},
-    "length": ("Real", 30.0, "m", "section length", _POS),
-    "element_size": ("Real", 0.05, "m", "element size", _POS),
+    "length": Parameter("Real", 30.0, "m", "section length", _POS),
+    "element_size": Parameter("Real", 0.05, "m", "element size", _POS),
     "h": _STEP,
-    "speed": ("Real", 40.0, "m/s", "vehicle speed", _NONNEG),
-    "x0": ("Real", 7.25, "m", "the vehicle's reference point at the start time", _NONNEG),
-    "n_contacts": ("Integer", 2, "-", "number of wheels", (1, 2)),
-    "offset_1": ("Real", _B.half_wheelbase, "m", "wheel 1 ahead of the reference point", dict()),
-    "offset_2": ("Real", -_B.half_wheelbase, "m", "wheel 2 ahead of the reference point", dict()),
-    "k_H": ("Real", _B.k_H, "N/m^1.5", "Hertz constant", _POS),
-    "irregularity": ("Integer", 0, "-", "rail irregularity: 0 none, 1 dipped joint (angle), 2 cosine dip", (0, 1, 2)),
-    "x_irregularity": ("Real", 20.0, "m", "position of the joint / the dip's centre", _NONNEG),
-    "angle": ("Real", 0.01, "rad", "dipped joint: total angle 2 alpha", _NONNEG),
-    "ramp_length": ("Real", 1.0, "m", "dipped joint: ramp length each side", _POS),
-    "depth": ("Real", 1e-3, "m", "cosine dip: depth", dict()),
-    "dip_length": ("Real", 0.5, "m", "cosine dip: length", _POS),
+    "speed": Parameter("Real", 40.0, "m/s", "vehicle speed", _NONNEG),
+    "x0": Parameter("Real", 7.25, "m", "the vehicle's reference point at the start time", _NONNEG),
+    "n_contacts": Parameter("Integer", 2, "-", "number of wheels", (1, 2)),
+    "offset_1": Parameter("Real", _B.half_wheelbase, "m", "wheel 1 ahead of the reference point", dict()),
+    "offset_2": Parameter("Real", -_B.half_wheelbase, "m", "wheel 2 ahead of the reference point", dict()),
+    "k_H": Parameter("Real", _B.k_H, "N/m^1.5", "Hertz constant", _POS),
+    "irregularity": Parameter("Integer", 0, "-", "rail irregularity: 0 none, 1 dipped joint (angle), 2 cosine dip", (0, 1, 2)),
+    "x_irregularity": Parameter("Real", 20.0, "m", "position of the joint / the dip's centre", _NONNEG),
+    "angle": Parameter("Real", 0.01, "rad", "dipped joint: total angle 2 alpha", _NONNEG),
+    "ramp_length": Parameter("Real", 1.0, "m", "dipped joint: ramp length each side", _POS),
+    "depth": Parameter("Real", 1e-3, "m", "cosine dip: depth", dict()),
+    "dip_length": Parameter("Real", 0.5, "m", "cosine dip: length", _POS),
     "coupling": _TRACK_COUPLING,
 }
 TRACK_INPUTS = {
@@ -137,6 +138,18 @@ class _Component:
     PARAMETERS: dict = {}
     INPUTS: dict = {}
     OUTPUTS: dict = {}
+    #: the FMU's default experiment (start, stop, step [s]) and description
+    EXPERIMENT = (0.0, 0.5, 5e-5)
+    description = ""
+
+    def parameter_table(self) -> dict:
+        return self.PARAMETERS
+
+    def input_table(self) -> dict:
+        return self.INPUTS
+
+    def output_table(self) -> dict:
+        return self.OUTPUTS
 
     def __init__(self):
         self.params = {n: spec[1] for n, spec in self.PARAMETERS.items()}
@@ -187,6 +200,8 @@ class _Component:
         """Restore ``get_state``; everything is checked before anything changes (InputError)."""
         if not isinstance(st, dict):
             raise InputError("not a state of this component")
+        if st.get("params") != self.params:
+            raise InputError("the state belongs to an instance with other parameters")
         for key, table in (("inputs", self.INPUTS), ("outputs", self.OUTPUTS)):
             values = st.get(key)
             if not isinstance(values, dict) or set(values) != set(table):
@@ -211,6 +226,8 @@ class VehicleModel(_Component):
     """The vehicle of the co-simulation (module docstring)."""
 
     PARAMETERS, INPUTS, OUTPUTS = VEHICLE_PARAMETERS, VEHICLE_INPUTS, VEHICLE_OUTPUTS
+    description = ("Vehicle (two-axle bogie or wheel, per rail) for vehicle-track co-simulation: contact forces in, "
+                   "wheel predictors out (docs/cosimulation.md)")
 
     def _build(self):
         p = self.p
@@ -297,6 +314,8 @@ class TrackModel(_Component):
     """The track section of the co-simulation (module docstring)."""
 
     PARAMETERS, INPUTS, OUTPUTS = TRACK_PARAMETERS, TRACK_INPUTS, TRACK_OUTPUTS
+    description = ("Track section (rail elements, continuous or discrete supports, Hertz contacts, rail "
+                   "irregularity) coupled to end FMUs and a vehicle FMU (docs/cosimulation.md)")
 
     def _build(self):
         p = self.p

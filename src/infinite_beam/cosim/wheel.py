@@ -26,19 +26,20 @@ from __future__ import annotations
 import numpy as np
 
 from ..checks import check_real
-from ..exceptions import InputError
+from ..exceptions import InputError, ParameterError
+from ..fmu.component import Parameter
 from ..stepping import discretize
 
-__all__ = ["WheelContact", "WHEEL_PARAMETERS", "monolithic", "exact_coupled"]
+__all__ = ["WheelContact", "WheelModel", "WHEEL_PARAMETERS", "monolithic", "exact_coupled"]
 
-#: name -> (default, unit, description, check kwargs)
+#: name -> the wheel's parameters (``fmu.component.Parameter``)
 WHEEL_PARAMETERS = {
-    "m": (600.0, "kg", "wheel mass", dict(low=0.0, low_open=True)),
-    "k_c": (1.2e9, "N/m", "contact spring stiffness", dict(low=0.0, low_open=True)),
-    "F_impulse": (100.0, "N s", "force pulse on the wheel: impulse", dict()),
-    "F_duration": (1e-4, "s", "force pulse on the wheel: duration", dict(low=0.0, low_open=True)),
-    "z_amp": (0.0, "m", "harmonic irregularity amplitude", dict()),
-    "z_omega": (1000.0, "rad/s", "harmonic irregularity angular frequency", dict(low=0.0)),
+    "m": Parameter("Real", 600.0, "kg", "wheel mass", dict(low=0.0, low_open=True)),
+    "k_c": Parameter("Real", 1.2e9, "N/m", "contact spring stiffness", dict(low=0.0, low_open=True)),
+    "F_impulse": Parameter("Real", 100.0, "N s", "force pulse on the wheel: impulse", dict()),
+    "F_duration": Parameter("Real", 1e-4, "s", "force pulse on the wheel: duration", dict(low=0.0, low_open=True)),
+    "z_amp": Parameter("Real", 0.0, "m", "harmonic irregularity amplitude", dict()),
+    "z_omega": Parameter("Real", 1000.0, "rad/s", "harmonic irregularity angular frequency", dict(low=0.0)),
 }
 
 
@@ -46,13 +47,13 @@ class WheelContact:
     """The wheel on its contact spring, stepped with the rail displacement held."""
 
     def __init__(self, **params):
-        p = {k: v[0] for k, v in WHEEL_PARAMETERS.items()}
+        p = {k: v.default for k, v in WHEEL_PARAMETERS.items()}
         unknown = set(params) - set(p)
         if unknown:
             raise InputError(f"unknown wheel parameter(s) {sorted(unknown)}")
         p.update(params)
-        for name, (_, unit, desc, rng) in WHEEL_PARAMETERS.items():
-            p[name] = check_real(f"{name} ({desc})", p[name], unit, **rng)
+        for name, spec in WHEEL_PARAMETERS.items():
+            p[name] = check_real(f"{name} ({spec.description})", p[name], spec.unit, **spec.range)
         self.p = p
         self._A = np.array([[0.0, 1.0], [-p["k_c"] / p["m"], 0.0]])
         self._B = np.array([0.0, 1.0 / p["m"]])
@@ -90,6 +91,82 @@ class WheelContact:
         self.t += dt
         self.F_contact = self.p["k_c"] * (self.z[0] - w_rail - self.irregularity(self.t))
         return self.F_contact
+
+
+class WheelModel:
+    """The wheel FMU's component (``fmu.component``): a ``WheelContact`` with its
+    rail input. Input w_rail [m]; outputs F_contact [N] (the force on the rail),
+    x [m], x_dot [m/s]. Any communication step (the wheel is stepped exactly for
+    the step given)."""
+
+    EXPERIMENT = (0.0, 0.01, 1e-6)
+    description = "Wheel mass on a linear contact spring, excited by a force pulse and/or an irregularity"
+    INPUTS = {"w_rail": ("m", "rail displacement under the wheel")}
+    OUTPUTS = {"F_contact": ("N", "contact force on the rail"), "x": ("m", "wheel displacement"),
+               "x_dot": ("m/s", "wheel velocity")}
+
+    def __init__(self):
+        self.params = {k: v.default for k, v in WHEEL_PARAMETERS.items()}
+        self.inputs = {"w_rail": 0.0}
+        self.wheel = None
+
+    def parameter_table(self) -> dict:
+        return WHEEL_PARAMETERS
+
+    def input_table(self) -> dict:
+        return self.INPUTS
+
+    def output_table(self) -> dict:
+        return self.OUTPUTS
+
+    @property
+    def outputs(self) -> dict:
+        w = self.wheel
+        if w is None:
+            return dict.fromkeys(self.OUTPUTS, 0.0)
+        return {"F_contact": float(w.F_contact), "x": float(w.z[0]), "x_dot": float(w.z[1])}
+
+    def set_parameter(self, name, value) -> None:
+        if name not in WHEEL_PARAMETERS:
+            raise ParameterError(f"unknown parameter {name!r}")
+        if self.wheel is not None and value != self.params[name]:
+            spec = WHEEL_PARAMETERS[name]
+            raise ParameterError(f"parameter {name} ({spec.description}) [{spec.unit}] is fixed after "
+                                 f"initialisation (value {self.params[name]!r}); received {value!r}")
+        self.params[name] = value
+
+    def initialize(self, start_time: float = 0.0) -> None:
+        self.wheel = None
+        self.wheel = WheelContact(**self.params)
+
+    def do_step(self, t: float, dt: float) -> None:
+        if self.wheel is None:
+            raise InputError("the wheel is not initialised (parameters were rejected)")
+        self.wheel.step(dt, self.inputs["w_rail"])
+
+    def get_state(self) -> dict:
+        w = self.wheel
+        return {"params": dict(self.params), "ready": w is not None, "w_rail": float(self.inputs["w_rail"]),
+                **({"z": w.z.tolist(), "t": w.t, "F_contact": w.F_contact} if w is not None else {})}
+
+    def set_state(self, state: dict) -> None:
+        """Restore ``get_state``; a state that is not one of this wheel raises InputError and changes nothing."""
+        try:
+            if state.get("params") != self.params or bool(state.get("ready")) != (self.wheel is not None):
+                raise ValueError("the state belongs to an instance with other parameters or another mode")
+            values = [float(state["w_rail"])]
+            if self.wheel is not None:
+                z = [float(v) for v in state["z"]]
+                values += [*z, float(state["t"]), float(state["F_contact"])]
+                if len(z) != 2:
+                    raise ValueError("not a wheel state")
+            if not all(np.isfinite(values)):
+                raise ValueError("a state value is not finite")
+        except (AttributeError, KeyError, TypeError, ValueError) as exc:
+            raise InputError(f"not a state of this wheel: {exc}") from None
+        self.inputs["w_rail"] = values[0]
+        if self.wheel is not None:
+            self.wheel.z, self.wheel.t, self.wheel.F_contact = np.array(values[1:3]), values[3], values[4]
 
 
 def monolithic(fit, *, spring: float = 0.0, t_end: float, h: float, **wheel) -> tuple:

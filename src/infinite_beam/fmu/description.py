@@ -11,9 +11,10 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ET
 
+from .component import component
 from .parameters import END_PARAMETERS, END_VARIABLES, PARAMETERS, VARIABLES
 
-__all__ = ["UNITS", "COMPONENTS", "model_description", "annotate", "dependencies"]
+__all__ = ["UNITS", "model_description", "annotate", "dependencies"]
 
 #: unit -> SI base-unit exponents (kg, m, s, rad); "-" is dimensionless (no unit attribute)
 UNITS = {
@@ -32,29 +33,12 @@ UNITS = {
 TABLES = {"point": (PARAMETERS, VARIABLES), "end": (END_PARAMETERS, END_VARIABLES)}
 
 
-#: the co-simulation components (``cosim.models``): their outputs are computed in doStep from the state
-COMPONENTS = ("vehicle", "track")
-
-
-#: the wheel FMU's port variables (fmu/ib_wheel_contact.py)
-WHEEL_VARIABLES = ({"w_rail": ("m", "rail displacement under the wheel")},
-                   {"F_contact": ("N", "contact force on the rail"), "x": ("m", "wheel displacement"),
-                    "x_dot": ("m/s", "wheel velocity")})
-
-
 def _tables(kind: str):
-    """(parameter table, causality -> (inputs, outputs)) of a port kind or a component."""
-    if kind == "wheel":
-        from ..cosim.wheel import WHEEL_PARAMETERS
-
-        table = {n: ("Real", d, u, desc, r) for n, (d, u, desc, r) in WHEEL_PARAMETERS.items()}
-        return table, {"component": WHEEL_VARIABLES}
-    if kind in COMPONENTS:
-        from ..cosim.models import TrackModel, VehicleModel
-
-        m = VehicleModel if kind == "vehicle" else TrackModel
-        return m.PARAMETERS, {"component": (m.INPUTS, m.OUTPUTS)}
-    return TABLES[kind]
+    """(parameter table, causality -> (inputs, outputs)) of a port kind or a component (``component``)."""
+    if kind in TABLES:
+        return TABLES[kind]
+    m = component(kind)
+    return m.parameter_table(), {"component": (m.input_table(), m.output_table())}
 
 
 def dependencies(causality: str, kind: str = "point") -> dict:

@@ -22,6 +22,7 @@ class EndPortModel(PortModel):
     """The end port as an FMU slave needs it (``PortModel``'s interface)."""
 
     PARAMETERS, VARIABLES = END_PARAMETERS, END_VARIABLES
+    WHAT = "end of a semi-infinite beam"
 
     def _build(self, p: dict) -> dict:
         return build_end_boundary(p, self.causality)

@@ -15,6 +15,7 @@ from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
 from ..fit_options import FIT_DEFAULTS
+from .component import Parameter
 
 __all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
            "TIME_TOL", "internal_steps",
@@ -40,32 +41,32 @@ def internal_steps(t: float, dt: float, h: float) -> int | None:
 
 #: name -> (type, default, unit, description, check kwargs for check_real or allowed ints)
 PARAMETERS = {
-    "model": ("Integer", 1, "-", "beam model: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
-    "E": ("Real", _D.E, "Pa", "Young's modulus", dict(low=0.0, low_open=True)),
-    "nu": ("Real", _D.nu, "-", "Poisson's ratio", dict(low=-1.0, high=0.5, low_open=True, high_open=True)),
-    "I": ("Real", _D.I, "m^4", "second moment of area", dict(low=0.0, low_open=True)),
-    "A": ("Real", _D.A, "m^2", "cross-section area", dict(low=0.0, low_open=True)),
-    "rhoA": ("Real", _D.rhoA, "kg/m", "mass per unit length", dict(low=0.0, low_open=True)),
-    "kappa": ("Real", _D.kappa, "-", "shear coefficient", dict(low=0.0, low_open=True)),
-    "b": ("Real", _D.b, "N/m^2", "Winkler bed stiffness", dict(low=0.0)),
-    "k": ("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
-    "k_phi": ("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
-    "order": ("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
+    "model": Parameter("Integer", 1, "-", "beam model: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
+    "E": Parameter("Real", _D.E, "Pa", "Young's modulus", dict(low=0.0, low_open=True)),
+    "nu": Parameter("Real", _D.nu, "-", "Poisson's ratio", dict(low=-1.0, high=0.5, low_open=True, high_open=True)),
+    "I": Parameter("Real", _D.I, "m^4", "second moment of area", dict(low=0.0, low_open=True)),
+    "A": Parameter("Real", _D.A, "m^2", "cross-section area", dict(low=0.0, low_open=True)),
+    "rhoA": Parameter("Real", _D.rhoA, "kg/m", "mass per unit length", dict(low=0.0, low_open=True)),
+    "kappa": Parameter("Real", _D.kappa, "-", "shear coefficient", dict(low=0.0, low_open=True)),
+    "b": Parameter("Real", _D.b, "N/m^2", "Winkler bed stiffness", dict(low=0.0)),
+    "k": Parameter("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
+    "k_phi": Parameter("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
+    "order": Parameter("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
               tuple(range(0, 41))),
-    "h": ("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
+    "h": Parameter("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
           dict(low=0.0, low_open=True)),
-    "history": ("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
-    "history_tol": ("Real", 1e-8, "-", "relative tolerance of the fast history",
+    "history": Parameter("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
+    "history_tol": Parameter("Real", 1e-8, "-", "relative tolerance of the fast history",
                     dict(low=0.0, high=1e-2, low_open=True)),
-    "scheme": ("Integer", 1, "-", "Euler-Bernoulli quadrature: 1 BDF2 (order 2), 2 Gruenwald-Letnikov (order 1)",
+    "scheme": Parameter("Integer", 1, "-", "Euler-Bernoulli quadrature: 1 BDF2 (order 2), 2 Gruenwald-Letnikov (order 1)",
                (1, 2)),
-    "fit_method": ("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
+    "fit_method": Parameter("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
                    (1, 2, 3)),
-    "fit_tol": ("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error)",
+    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error)",
                 dict(low=0.0, high=1.0, low_open=True, high_open=True)),
-    "fit_horizon": ("Real", FIT_DEFAULTS.horizon, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
-    "pulse_impulse": ("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
-    "pulse_duration": ("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
+    "fit_horizon": Parameter("Real", FIT_DEFAULTS.horizon, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
+    "pulse_impulse": Parameter("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
+    "pulse_duration": Parameter("Real", 1e-6, "s", "built-in force pulse: duration", dict(low=0.0, low_open=True)),
 }
 
 _IN_ADM = {"F": ("N", "vertical force on the beam at the port"),
@@ -90,13 +91,13 @@ VARIABLES = {
 #: FMU where they mean the same, the side, end springs and the built-in end pulses
 END_PARAMETERS = {
     **{n: PARAMETERS[n] for n in ("model", "E", "nu", "I", "A", "rhoA", "kappa", "b")},
-    "c": ("Real", 0.0, "N s/m^2", "bed damping (a Kelvin bed b + c s)", dict(low=0.0)),
-    "side": ("Integer", 1, "-", "where the semi-infinite beam lies: 1 right (x >= 0), 2 left (x <= 0)", (1, 2)),
-    "k": ("Real", 0.0, "N/m", "end spring on w", dict(low=0.0)),
-    "k_phi": ("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
+    "c": Parameter("Real", 0.0, "N s/m^2", "bed damping (a Kelvin bed b + c s)", dict(low=0.0)),
+    "side": Parameter("Integer", 1, "-", "where the semi-infinite beam lies: 1 right (x >= 0), 2 left (x <= 0)", (1, 2)),
+    "k": Parameter("Real", 0.0, "N/m", "end spring on w", dict(low=0.0)),
+    "k_phi": Parameter("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
     **{n: PARAMETERS[n] for n in ("order", "h", "history", "fit_tol", "fit_horizon")},
-    "pulse_impulse": ("Real", 0.0, "N s", "built-in end force pulse added to F: impulse (0 = off)", dict()),
-    "pulse_moment_impulse": ("Real", 0.0, "N m s", "built-in end moment pulse added to M: impulse (0 = off)",
+    "pulse_impulse": Parameter("Real", 0.0, "N s", "built-in end force pulse added to F: impulse (0 = off)", dict()),
+    "pulse_moment_impulse": Parameter("Real", 0.0, "N m s", "built-in end moment pulse added to M: impulse (0 = off)",
                              dict()),
     "pulse_duration": PARAMETERS["pulse_duration"],
 }

@@ -3,7 +3,8 @@
 ``PortModel`` is everything an FMI 2.0
 co-simulation slave needs, with no dependency on pythonfmu: the FMU scripts
 under ``fmu/`` are thin shells that declare the variables
-(``parameters.VARIABLES``) and forward to it through ``slave.SlaveShell``.
+(``parameters.VARIABLES``) and forward to it through the one slave ``slave.Slave``
+(``component`` is the protocol).
 
 Both degrees of freedom are ports at once: vertical (F/w) and rotational
 (M/phi), each its own boundary object (Timoshenko or Euler-Bernoulli).
@@ -38,8 +39,8 @@ import numpy as np
 from ..checks import check_real
 from ..exceptions import InputError, ParameterError
 from ..reference.loads import rectangular_pulse
-from .parameters import (PARAMETERS, STEP_RTOL, STEP_ULPS, TIME_TOL, VARIABLES, beam_from, build_boundaries,
-                         internal_steps, validated)
+from .parameters import (DEFAULT_STEP, PARAMETERS, STEP_RTOL, STEP_ULPS, TIME_TOL, VARIABLES, beam_from,
+                         build_boundaries, internal_steps, validated)
 
 __all__ = ["PortModel", "STATE_MAGIC", "STATE_VERSION"]
 
@@ -53,6 +54,12 @@ class PortModel:
 
     #: the parameter and variable tables of this kind of port (``parameters``)
     PARAMETERS, VARIABLES = PARAMETERS, VARIABLES
+    #: the FMU's default experiment (start, stop, step [s]): Fig. 5 of Ruge & Birk (2007) with the start
+    #: values of ``cases.FIG5`` (docs/fmu.md)
+    EXPERIMENT = (0.0, 4.5e-3, DEFAULT_STEP)
+    WHAT = "port"
+    _DOING = {"admittance": "force and moment in, displacement and rotation out",
+              "impedance": "displacement, rotation and their rates in, force and moment out"}
 
     def __init__(self, causality: str = "admittance"):
         if causality not in self.VARIABLES:
@@ -75,6 +82,23 @@ class PortModel:
         self._energy = 0.0
         for name in self.outputs:
             self.outputs[name] = 0.0
+
+    # ---------------------------------------------------- the component protocol
+    @property
+    def description(self) -> str:
+        return (f"Infinite Timoshenko / Euler-Bernoulli beam on a Winkler bed as an absorbing {self.WHAT} "
+                f"({self.causality}: {self._DOING[self.causality]})")
+
+    def parameter_table(self) -> dict:
+        """The FMU's parameters (the impedance port has no built-in pulse: its load is an output)."""
+        return {n: spec for n, spec in self.PARAMETERS.items()
+                if not (self.causality == "impedance" and n.startswith("pulse_"))}
+
+    def input_table(self) -> dict:
+        return self.VARIABLES[self.causality][0]
+
+    def output_table(self) -> dict:
+        return self.VARIABLES[self.causality][1]
 
     # -------------------------------------------------------------- parameters
     def set_parameter(self, name, value):

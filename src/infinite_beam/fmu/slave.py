@@ -1,9 +1,8 @@
-"""The one pythonfmu slave class of the port FMUs.
+"""The one pythonfmu slave class of every FMU of the project (``Slave``).
 
-The slave scripts under ``fmu/`` only name the causality; everything else
-(variables, statuses, state) is here (``SlaveShell`` binds a ``port.PortModel``
-to pythonfmu) and in ``port``. Imported only when an FMU is built or run (it
-needs pythonfmu).
+The slave scripts under ``fmu/`` only name the component (``component``) and
+the causality; everything else (variables, statuses, state) is here and in the
+component. Imported only when an FMU is built or run (it needs pythonfmu).
 """
 from __future__ import annotations
 
@@ -13,11 +12,10 @@ from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, 
 from pythonfmu.enums import Fmi2Status
 
 from ..exceptions import InputError
-from .end_port import EndPortModel
-from .parameters import DEFAULT_STEP
+from .component import component
 from .port import PortModel
 
-__all__ = ["PortSlave", "EndSlave", "SlaveShell", "SafeAccess", "pin_module_globals", "state_to_bytes", "state_from_bytes"]
+__all__ = ["Slave", "SafeAccess", "pin_module_globals", "state_to_bytes", "state_from_bytes"]
 
 _PINNED = []
 
@@ -106,141 +104,85 @@ class SafeAccess:
 _CAST = {"Real": float, "Integer": int, "Boolean": bool, "String": str}
 
 
-class SlaveShell:
-    """Bind a ``PortModel`` to a pythonfmu ``Fmi2Slave``: declare the variables
-    and turn every exception into a logged FMI status.
+class Slave(SafeAccess, Fmi2Slave):
+    """The one pythonfmu slave of the project: any component (``component``:
+    the point port, the end, the vehicle, the track, the wheel) as an FMI 2.0
+    co-simulation slave. A slave script under ``fmu/`` only names the kind and
+    the causality.
 
-    pythonfmu turns an exception raised at initialisation into fmi2Fatal (after
-    which hosts crash on free/re-instantiate), so initialisation never raises
-    here: a rejected parameter is logged as an error at initialisation and
-    every later doStep is refused with that message (fmi2Discard)."""
+    Nothing raises into pythonfmu (which would answer fmi2Fatal, after which
+    hosts crash on free or re-instantiate): a rejected parameter is logged as an
+    error at initialisation and every later doStep is refused with that message
+    (fmi2Discard); a rejected step (fmi2Discard) or state (logged as an error)
+    changes nothing; warnings at initialisation (a fit missing its tolerance)
+    reach the master's log."""
 
-    def __init__(self, slave, causality: str, port_class=PortModel):
-        self.slave = slave
-        self.port = port_class(causality)
-        self._status = Fmi2Status
-        self._start_time = 0.0
-        self._init_error = None
-        port = self.port
-        for name, (typ, default, unit, desc, _) in port.PARAMETERS.items():
-            if causality == "impedance" and name.startswith("pulse_"):
-                continue  # the built-in pulse is a force input
-            cls = Integer if typ == "Integer" else Real
-            slave.register_variable(cls(
-                name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
-                description=f"{desc} [{unit}]",
-                getter=(lambda n=name: port.params[n]),
-                setter=(lambda v, n=name: self._set_parameter(n, v))))
-        ins, outs = port.VARIABLES[causality]
-        for name, (unit, desc) in ins.items():
-            slave.register_variable(Real(
-                name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
-                description=f"{desc} [{unit}]", getter=(lambda n=name: port.inputs[n]),
-                setter=(lambda v, n=name: port.inputs.__setitem__(n, v))))
-        for name, (unit, desc) in outs.items():
-            slave.register_variable(Real(
-                name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
-                initial=Fmi2Initial.exact, description=f"{desc} [{unit}]",
-                getter=(lambda n=name: port.outputs[n])))
-
-    def _set_parameter(self, name, value):
-        """Refused values raise ParameterError: ``SafeAccess`` logs them as errors
-        and leaves the value unchanged (raising into pythonfmu would be fatal)."""
-        self.port.set_parameter(name, value)
-
-    def setup_experiment(self, start_time):
-        self._start_time = float(start_time)
-
-    def exit_initialization_mode(self):
-        self._init_error = None
-        try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always", RuntimeWarning)
-                self.port.initialize(self._start_time)
-        except Exception as exc:  # reported, and every doStep is refused (never fmi2Fatal)
-            self._init_error = f"initialisation failed: {exc}"
-            self.slave.log(self._init_error, self._status.error)
-            return
-        for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
-            self.slave.log(f"warning: {w.message}", self._status.warning)
-
-    def do_step(self, t, dt) -> bool:
-        if self._init_error is not None:
-            self.slave.log(f"doStep refused: {self._init_error}", self._status.discard)
-            return False
-        try:
-            self.port.do_step(t, dt)
-            return True
-        except Exception as exc:  # -> fmi2Discard with a message; the state is unchanged
-            self.slave.log(f"doStep(t = {t!r} s, dt = {dt!r} s) rejected: {exc}", self._status.discard)
-            return False
-
-    def get_state(self):
-        return self.port.get_state()
-
-    def set_state(self, state):
-        """Restore a state; a rejected one is logged as an error and changes
-        nothing (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
-        try:
-            if "rejected_state" in state:
-                raise InputError(f"the deserialised state was rejected: {state['rejected_state']}")
-            self.port.set_state(state)
-        except Exception as exc:
-            self.slave.log(f"setFMUstate failed, state unchanged: {exc}", self._status.error)
-
-    def state_from_bytes(self, data):
-        try:
-            return PortModel.from_bytes(data)
-        except Exception as exc:
-            self.slave.log(f"deSerializeFMUstate failed: {exc}", self._status.error)
-            raise
-
-
-_DESCRIPTION = {
-    "admittance": "force and moment in, displacement and rotation out",
-    "impedance": "displacement, rotation and their rates in, force and moment out",
-}
-
-
-class PortSlave(SafeAccess, Fmi2Slave):
-    """FMI 2.0 co-simulation slave of the infinite beam at a port."""
-
-    causality = "admittance"
-    port_class = PortModel
-    what = "port"
+    kind = "point"
+    causality = None
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        m = self.m = component(self.kind, self.causality)
         self.author = "infinite-beam"
-        self.description = (f"Infinite Timoshenko / Euler-Bernoulli beam on a Winkler bed as an absorbing "
-                            f"{self.what} ({self.causality}: {_DESCRIPTION[self.causality]})")
-        # Fig. 5 of Ruge & Birk (2007) with the start values b = 0, k = 5e8,
-        # pulse_impulse = 1, pulse_duration = 1e-6 (docs/fmu.md)
-        self.default_experiment = DefaultExperiment(start_time=0.0, stop_time=4.5e-3, step_size=DEFAULT_STEP)
-        self.shell = SlaveShell(self, self.causality, self.port_class)
+        self.description = m.description
+        start, stop, step = m.EXPERIMENT
+        self.default_experiment = DefaultExperiment(start_time=start, stop_time=stop, step_size=step)
+        self._start, self._error = 0.0, None
+        for name, spec in m.parameter_table().items():
+            cls = Integer if spec.type == "Integer" else Real
+            self.register_variable(cls(
+                name, causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed,
+                description=f"{spec.description} [{spec.unit}]", getter=(lambda n=name: m.params[n]),
+                setter=(lambda v, n=name: m.set_parameter(n, v))))  # refused: logged by SafeAccess
+        for name, (unit, desc) in m.input_table().items():
+            self.register_variable(Real(
+                name, causality=Fmi2Causality.input, variability=Fmi2Variability.continuous,
+                description=f"{desc} [{unit}]", getter=(lambda n=name: m.inputs[n]),
+                setter=(lambda v, n=name: m.inputs.__setitem__(n, v))))
+        for name, (unit, desc) in m.output_table().items():
+            self.register_variable(Real(
+                name, causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                initial=Fmi2Initial.exact, description=f"{desc} [{unit}]", getter=(lambda n=name: m.outputs[n])))
 
     def setup_experiment(self, start_time, stop_time, tolerance):
-        self.shell.setup_experiment(start_time)
+        self._start = float(start_time)
 
     def exit_initialization_mode(self):
-        self.shell.exit_initialization_mode()
+        self._error = None
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always", RuntimeWarning)
+                self.m.initialize(self._start)
+        except Exception as exc:  # reported, and every doStep is refused (never fmi2Fatal)
+            self._error = f"initialisation failed: {exc}"
+            self.log(self._error, Fmi2Status.error)
+            return
+        for w in caught:  # e.g. a fit that does not meet fit_tol: the master's log says so
+            self.log(f"warning: {w.message}", Fmi2Status.warning)
 
     def do_step(self, current_time, step_size):
-        return self.shell.do_step(current_time, step_size)
+        if self._error is not None:
+            self.log(f"doStep refused: {self._error}", Fmi2Status.discard)
+            return False
+        try:
+            self.m.do_step(current_time, step_size)
+            return True
+        except Exception as exc:  # -> fmi2Discard with a message; the state is unchanged
+            self.log(f"doStep(t = {current_time!r} s, dt = {step_size!r} s) rejected: {exc}", Fmi2Status.discard)
+            return False
 
     def _get_fmu_state(self):
-        return self.shell.get_state()
+        return self.m.get_state()
 
     def _set_fmu_state(self, state):
-        self.shell.set_state(state)
+        """Restore a state; a rejected one is logged as an error and changes nothing
+        (raising here would make pythonfmu 0.7 return fmi2Fatal)."""
+        try:
+            if "rejected_state" in state:
+                raise InputError(f"the deserialised state was rejected: {state['rejected_state']}")
+            self.m.set_state(state)
+        except Exception as exc:
+            self.log(f"setFMUstate failed, state unchanged: {exc}", Fmi2Status.error)
 
     _fmu_state_to_bytes = staticmethod(state_to_bytes)
     _fmu_state_from_bytes = staticmethod(state_from_bytes)
-
-
-class EndSlave(PortSlave):
-    """FMI 2.0 co-simulation slave of the semi-infinite beam end (the 2 x 2 end;
-    impedance: with the super-element outputs)."""
-
-    port_class = EndPortModel
-    what = "end of a semi-infinite beam"
