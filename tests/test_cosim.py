@@ -30,7 +30,7 @@ QUICK = {"support.kind": "continuous", "support.b": 4e7, "support.c": 1e5, "irre
 def quick():
     cfg = with_overrides(check_config({}), QUICK)
     params = component_parameters(cfg)
-    case = params["_case"]
+    case = params.case
     ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
                    ramp=case["ramp"], irregularity=case["irregularity"])
     return cfg, params, ref
@@ -53,17 +53,17 @@ def test_lagged_super_element_predicts_the_history_force(model):
 
 def test_implicit_coupling_takes_the_monolithic_steps(quick):
     cfg, params, ref = quick
-    out = run_in_process(params, params["_t_end"])
+    out = run_in_process(params, params.t_end)
     scale = np.abs(ref.F[0]).max()
     # measured 3.0e-12 (both wheels)
     for i in (1, 2):
         assert np.max(np.abs(out[f"F_{i}"] - ref.F[i - 1])) <= 1e-9 * scale
     # the explicit contact (plain wheel displacement / contact force) is stable here but first order:
     # measured 3.9e-2 at 1e-4 s; explicit ends (plain end forces) diverge
-    expl = run_in_process(component_parameters(cfg, coupling=3), params["_t_end"])
+    expl = run_in_process(component_parameters(cfg, coupling=3), params.t_end)
     assert 1e-2 < np.max(np.abs(expl["F_1"] - ref.F[0])) / scale < 0.2
     with pytest.raises(Exception), np.errstate(all="ignore"):  # (the contact solve fails on the blown-up rail)
-        run_in_process(component_parameters(cfg, coupling=4), params["_t_end"])
+        run_in_process(component_parameters(cfg, coupling=4), params.t_end)
 
 
 def test_fmus_in_fmpy_and_libcosim(quick, tmp_path):
@@ -176,9 +176,9 @@ def test_implicit_coupling_with_one_wheel_and_both_rail_models(model):
     cfg = with_overrides(check_config({}), {**QUICK, "rail.model": model, "vehicle.kind": "wheel",
                                             "vehicle.W": 6e4})
     params = component_parameters(cfg)
-    case = params["_case"]
+    case = params.case
     ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
                    ramp=case["ramp"], irregularity=case["irregularity"])
-    out = run_in_process(params, params["_t_end"])
+    out = run_in_process(params, params.t_end)
     assert np.max(np.abs(out["F_1"] - ref.F[0])) <= 1e-9 * np.max(np.abs(ref.F[0]))
     assert np.all(out["F_2"] == 0.0)  # the unused second contact slot

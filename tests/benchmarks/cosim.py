@@ -23,7 +23,7 @@ PROBE = 0.02  # [s]: an explicit coupling must stay bounded this long, and over 
 
 def error(cfg, coupling, t_end=None):
     params = component_parameters(cfg, coupling=COUPLINGS[coupling])
-    case = params["_case"]
+    case = params.case
     h = cfg["run"]["dt"]
     t_end = case["t_end"] if t_end is None else min(max(t_end, 2000 * h), case["t_end"])
     ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=t_end,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import shutil
 import zipfile
+from dataclasses import dataclass
 from pathlib import Path
 from xml.etree import ElementTree
 from xml.sax.saxutils import quoteattr
@@ -24,7 +25,7 @@ from ..fmu.end_port import EndPortModel
 from ..vehicle_track.case import build_case
 from .models import END_OUTPUTS, TRACK_COUPLINGS, TrackModel, VehicleModel
 
-__all__ = ["COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
+__all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
            "write_ssp", "run_ssp", "write_osp", "run_osp", "fmu_names", "build_system_fmus", "write_structures",
            "structure_texts", "cosimulate"]
 
@@ -40,10 +41,23 @@ def fmu_names() -> dict:
     return {c: FMU_NAMES[k][1] for c, k in COMPONENTS.items()}
 
 
-def component_parameters(cfg: dict, *, coupling: int = 1) -> dict:
+@dataclass(frozen=True)
+class SystemParameters:
+    """The start values of the four components of a case (``params["track"]``: by component name),
+    the case's end time ``t_end`` [s] and the built case (``vehicle_track.case.build_case``)."""
+
+    components: dict
+    t_end: float
+    case: dict
+
+    def __getitem__(self, name: str) -> dict:
+        return self.components[name]
+
+
+def component_parameters(cfg: dict, *, coupling: int = 1) -> SystemParameters:
     """Start values of the four components for a checked vehicle-track configuration
     (``models.TRACK_COUPLINGS``: 1 implicit, 2 explicit, 3 explicit contact, 4 explicit ends):
-    {"vehicle": {...}, "track": {...}, "left": {...}, "right": {...}}."""
+    the components "vehicle", "track", "left", "right" with the case's end time and the case."""
     case = build_case(cfg)
     sec, veh, rail, sup = case["section"], case["vehicle"], case["rail"], case["supports"]
     h = sec.h
@@ -78,8 +92,8 @@ def component_parameters(cfg: dict, *, coupling: int = 1) -> dict:
                      dip_length=float(irr["length"]))
     end = {"model": model, **{k: float(getattr(end_beam, k)) for k in ("E", "nu", "I", "A", "rhoA", "kappa", "b", "c")},
            "h": h}
-    return {"vehicle": vehicle, "track": track, "left": {**end, "side": 2}, "right": {**end, "side": 1},
-            "_t_end": float(case["t_end"]), "_case": case}
+    return SystemParameters({"vehicle": vehicle, "track": track, "left": {**end, "side": 2},
+                             "right": {**end, "side": 1}}, float(case["t_end"]), case)
 
 
 def connections(n_contacts: int = 2) -> list:
@@ -164,7 +178,7 @@ def _ssd(params: dict, names: dict) -> str:
 {conns}
     </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0.0" stopTime={quoteattr(repr(params["_t_end"]))}/>
+  <ssd:DefaultExperiment startTime="0.0" stopTime={quoteattr(repr(params.t_end))}/>
 </ssd:SystemStructureDescription>
 """
 
@@ -252,7 +266,7 @@ def run_osp(path, params: dict, t_end: float | None = None) -> dict:
 
     log_output_level(CosimLogLevel.WARNING)
     h = params["track"]["h"]
-    t_end = params["_t_end"] if t_end is None else t_end
+    t_end = params.t_end if t_end is None else t_end
     ex = CosimExecution.from_osp_config_file(str(Path(path).parent))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
@@ -325,7 +339,7 @@ def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: st
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     params = component_parameters(cfg, coupling=COUPLINGS[coupling])
-    case = params["_case"]
+    case = params.case
     progress("monolithic solver ...")
     ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
                    ramp=case["ramp"], irregularity=case["irregularity"])
@@ -335,7 +349,7 @@ def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: st
         progress("building the FMUs ...")
         files = write_structures(params, build_system_fmus(out / "fmus"), out)
     runners = {"fmpy": lambda: run_ssp(files["ssp"]), "libcosim": lambda: run_osp(files["osp"], params),
-               "python": lambda: run_in_process(params, params["_t_end"])}
+               "python": lambda: run_in_process(params, params.t_end)}
     for m in masters:
         progress(f"{m} ...")
         try:
