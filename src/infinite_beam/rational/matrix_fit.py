@@ -135,30 +135,61 @@ class EndFit:
                 "passive": bool(stab > 0 and not ints and rel.min() >= -PASSIVITY_RTOL)}
 
 
-class _EndFitProblem(FitProblemBase):
-    """Data, weights and scaling of one end fit; the interface ``search._search`` uses."""
+@dataclass(frozen=True)
+class MatrixStiffness:
+    """A symmetric 2 x 2 stiffness to fit, as the fit sees it: its values at any
+    complex s (``laplace``: s -> (..., 2, 2) [N/m, N/rad; N, N m/rad]), its
+    high-frequency asymptote S_inf (``model`` "timoshenko": s D + E, a dashpot;
+    "euler-bernoulli": c o (s + shift)^alpha entrywise) and the cut-off ``cutoff``
+    [rad/s] below which it does not radiate (the fit's grid crowds there; None:
+    none). ``end_data`` gives the semi-infinite beam's end; any other computed or
+    measured stiffness with the same kind of asymptote fits the same way."""
 
-    def __init__(self, beam, model, side, omega, springs, sigma, shift):
-        self.beam, self.model, self.side, self.omega, self.shift = beam, model, side, omega, shift
+    laplace: object
+    model: str
+    D: np.ndarray
+    E: np.ndarray
+    c: np.ndarray
+    alpha: np.ndarray
+    shift: float = 0.0
+    cutoff: float | None = None
+
+    def s_inf(self, s) -> np.ndarray:
+        s = np.asarray(s, dtype=complex)
+        if self.model == "timoshenko":
+            return s[..., None, None] * self.D + self.E
+        return self.c * (s[..., None, None] + self.shift) ** self.alpha
+
+
+def end_data(beam: Beam, model: str, side: str, shift: float) -> MatrixStiffness:
+    """The semi-infinite beam's end stiffness (``end_stiffness``) as fit data."""
+    asym = end_asymptote(beam, model=model, side=side)
+    zero = np.zeros((2, 2))
+    if model == "timoshenko":
+        D, E, c, alpha = asym["D"], asym["E"], zero, np.ones((2, 2))
+    else:
+        D, E, c, alpha = zero, zero, asym["c"], asym["alpha"]
+    return MatrixStiffness(laplace=lambda s: end_stiffness_laplace(beam, s, model=model, side=side), model=model,
+                           D=D, E=E, c=c, alpha=alpha, shift=shift, cutoff=beam.omega1 if beam.b > 0 else None)
+
+
+class _EndFitProblem(FitProblemBase):
+    """Data, weights and scaling of one fit of a ``MatrixStiffness``; the interface ``search._search`` uses."""
+
+    def __init__(self, data: MatrixStiffness, omega, springs, sigma):
+        self.data, self.model, self.omega, self.shift = data, data.model, omega, data.shift
         self.Ks = np.diag(springs)
-        asym = end_asymptote(beam, model=model, side=side)
-        if model == "timoshenko":
-            self.D, self.E = asym["D"], asym["E"]
-            self.c, self.alpha = np.zeros((2, 2)), np.ones((2, 2))
-        else:
-            self.D, self.E = np.zeros((2, 2)), np.zeros((2, 2))
-            self.c, self.alpha = asym["c"], asym["alpha"]
-        S = end_stiffness_laplace(beam, 1j * omega, model=model, side=side)
+        self.D, self.E, self.c, self.alpha = data.D, data.E, data.c, data.alpha
+        S = data.laplace(1j * omega)
         H = self._cols(S - self.s_inf(1j * omega))
-        self.H0 = self._cols(end_stiffness_laplace(beam, np.array([0j]), model=model, side=side)[0].real
-                             - self.s_inf(np.array([0j]))[0].real)
-        self.ws = float(omega.max()) / 10 if model == "timoshenko" else float(np.sqrt(omega.min() * omega.max()))
+        self.H0 = self._cols(data.laplace(np.array([0j]))[0].real - self.s_inf(np.array([0j]))[0].real)
+        self.ws = float(omega.max()) / 10 if self.model == "timoshenko" else float(np.sqrt(omega.min() * omega.max()))
         self.Hs = np.max(np.abs(H), axis=0)
         self.st = 1j * omega / self.ws
         self.Ht = H / self.Hs
         self.H0t = self.H0 / self.Hs
         # weights: the effect of each entry on the end compliance, sqrt(grid interval) (Parseval)
-        Y = np.linalg.inv(end_stiffness_laplace(beam, sigma + 1j * omega, model=model, side=side) + self.Ks)
+        Y = np.linalg.inv(data.laplace(sigma + 1j * omega) + self.Ks)
         col = np.linalg.norm(Y, axis=1)  # |Y e_i|
         wts = np.stack([col[:, i] * col[:, j] for i, j in ENTRIES], axis=1) * self.Hs
         wts[:, 1] *= np.sqrt(2.0)  # the off-diagonal entry appears twice
@@ -167,8 +198,7 @@ class _EndFitProblem(FitProblemBase):
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(H) / self.Hs))
         wl, self.q_line = line_quadrature(omega)
         self.s_line = sigma + 1j * wl
-        S_line = end_stiffness_laplace(beam, self.s_line, model=model, side=side)
-        self.Y_line = np.linalg.inv(S_line + self.Ks)
+        self.Y_line = np.linalg.inv(data.laplace(self.s_line) + self.Ks)
         self.Sinf_line = self.s_inf(self.s_line)
         self.S_norm = np.linalg.norm(S, axis=(1, 2), ord=2)
 
@@ -177,10 +207,7 @@ class _EndFitProblem(FitProblemBase):
         return np.stack([M[..., i, j] for i, j in ENTRIES], axis=-1)
 
     def s_inf(self, s):
-        s = np.asarray(s, dtype=complex)
-        if self.model == "timoshenko":
-            return s[..., None, None] * self.D + self.E
-        return self.c * (s[..., None, None] + self.shift) ** self.alpha
+        return self.data.s_inf(s)
 
     def _s_fit(self, poles, c, s):
         """S_fit at s (physical) from scaled poles and coefficients."""
@@ -228,7 +255,7 @@ class _EndFitProblem(FitProblemBase):
         end: margin |S| w/(w + w_min) in the fit range, falling like (w_max / w)^3
         above it, where the rational part decays and the asymptote alone cannot
         give it."""
-        S_ex = end_stiffness_laplace(self.beam, 1j * w_scaled * self.ws, model=self.model, side=self.side)
+        S_ex = self.data.laplace(1j * w_scaled * self.ws)
         w_min, w_max = float(self.omega.min()) / self.ws, float(self.omega.max()) / self.ws
         return (margin * np.linalg.norm(S_ex, axis=(1, 2), ord=2) * w_scaled / (w_scaled + w_min)
                 * np.minimum(1.0, (w_max / w_scaled) ** 3))
@@ -260,9 +287,9 @@ class _EndFitProblem(FitProblemBase):
 
     def _base_points(self):
         pts = np.logspace(np.log10(self.st.imag.min()) - 3, np.log10(self.st.imag.max()) + 3, 600)
-        if self.beam.b > 0:  # the cut-off, where Im S = 0 below and poles crowd the branch point
+        if self.data.cutoff is not None:  # the cut-off, where Im S = 0 below and poles crowd the branch point
             offs = np.logspace(-7, np.log10(0.95), 150)
-            w1 = self.beam.omega1 / self.ws
+            w1 = self.data.cutoff / self.ws
             pts = np.unique(np.concatenate([pts, w1 * (1 - offs), w1 * (1 + offs)]))
         return pts
 
@@ -310,7 +337,7 @@ class _EndFitProblem(FitProblemBase):
             perturbation=float(np.linalg.norm(self.wt * (H1 - H0)) / np.linalg.norm(self.wt * H0)))
 
     # --------------------------------------------------------------- result
-    def result(self, best, springs, h, horizon) -> EndFit:
+    def result(self, best, springs, h, horizon, beam, side) -> EndFit:
         pf, rf = expand(best.poles, best.c)
         rational = PoleResidue.of(pf * self.ws, _sym(rf * self.Hs * self.ws))
         report = {"impulse_error": best.impulse_error, "fit_error": best.err,
@@ -319,7 +346,7 @@ class _EndFitProblem(FitProblemBase):
                   "passivity_violations_left": best.violations_left,
                   "passivity_perturbation": best.perturbation, "horizon": horizon,
                   "omega_min": float(self.omega.min()), "omega_max": float(self.omega.max())}
-        return EndFit(beam=self.beam, model=self.model, side=self.side, D=self.D, E=self.E, c=self.c, alpha=self.alpha,
+        return EndFit(beam=beam, model=self.model, side=side, D=self.D, E=self.E, c=self.c, alpha=self.alpha,
                       shift=self.shift, rational=rational, omega=self.omega, springs=tuple(springs), h=h,
                       report=report)
 
@@ -358,7 +385,7 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
                       alpha=asym["alpha"], shift=0.0, rational=empty, omega=omega, springs=springs, h=h_cut,
                       report={"impulse_error": 0.0, "note": "b = 0: S = S_inf exactly"})
     with _one_blas_thread():
-        problem = _EndFitProblem(beam, model, side, omega, springs, sigma, shift)
+        problem = _EndFitProblem(end_data(beam, model, side, shift), omega, springs, sigma)
         best = _search(problem, st)
     if best is None:
         raise FitError("no end fit could be built: the poles collapsed at every order; give `order` explicitly")
@@ -368,4 +395,4 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
     if passive and best.violations_left:
         warnings.warn(f"end fit: passivity could not be enforced ({best.violations_left} interval(s) left)",
                       RuntimeWarning, stacklevel=2)
-    return problem.result(best, springs, h_cut, horizon)
+    return problem.result(best, springs, h_cut, horizon, beam, side)
