@@ -185,7 +185,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         Target file (``.fmu``) or folder; default ``fmu/dist/<identifier>.fmu``
         (``./<identifier>.fmu`` outside a source tree).
     params : dict, optional
-        Changes to the FMU parameters (names of ``fmu_port.PARAMETERS``, SI
+        Changes to the FMU parameters (names of ``fmu.parameters.PARAMETERS``, SI
         units), validated as the pythonfmu FMU validates them.
 
     Returns

@@ -1,17 +1,8 @@
-"""Rail and wheel irregularities, and a wheel rolling over a track section with
-absorbing ends, with nonlinear Hertz contact, solved monolithically
-(docs/moving-load.md, "A rolling wheel"; the solver is ``vehicle_track``).
-
-The wheel: mass m [kg] under a static load W [N] (its share of the vehicle),
-rolling at speed v. Displacements are positive downward (as the load on the
-rail). The contact compression is delta = z - w_rail(x_c) - r(x_c), z the
-wheel's displacement, w_rail the rail's under the contact point, r the
-irregularity (positive: the running surface lies lower, e.g. in a dip); the
-contact force is F = k_H max(delta, 0)^(3/2) (Hertz; no tension, so the
-wheel may lose contact).
-
-The step is solved exactly (``vehicle_track``: the rail is affine in the
-contact force, and the compression decreases in it).
+"""Rail and wheel irregularities r(x) [m] (positive: the running surface lies
+lower, e.g. in a dip): a cosine dip, a dipped joint of given angle, a wheel
+flat, and random roughness from a PSD (the FRA spectrum). The contact
+compression of a wheel is delta = z - w_rail(x_c) - r(x_c) (``solver``;
+docs/moving-load.md, "A rolling wheel", and docs/vehicle-track.md).
 """
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """A vehicle rolling over a track section, solved monolithically
-(docs/vehicle-track.md): the vehicle (``vehicle``), the nonlinear Hertz
+(docs/vehicle-track.md): the vehicle (``vehicles``), the nonlinear Hertz
 contacts and the track section (``TrackSection``, with its absorbing ends)
 in one implicit step loop.
 
