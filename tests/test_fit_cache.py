@@ -94,3 +94,35 @@ def test_export_fit_writes_the_record(beam_b, tmp_path):
     fit_cache._MEMO.clear()
     _same(cached_fit(beam_b, dirs=[tmp_path / "b"], order=6), fit_stiffness(beam_b, order=6))
     assert path.is_file()
+
+
+def test_the_key_hashes_every_module_a_fit_depends_on():
+    # a fit depends on the modules the rational package imports (transitively, within the project);
+    # each must be in the key's code hash, or a change there (e.g. a default in fit_options) would
+    # serve a stale cached fit. Found from the import statements, not listed.
+    import ast
+    from pathlib import Path
+
+    from infinite_beam.rational import cache
+
+    src = Path(cache.__file__).resolve().parents[1]
+    hashed = {p.resolve() for p in cache._sources()}
+    todo, seen = list((src / "rational").glob("*.py")), set()
+    while todo:
+        path = todo.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        pkg = path.parent
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                base = pkg
+                for _ in range(node.level - 1):
+                    base = base.parent
+                target = base.joinpath(*(node.module or "").split("."))
+                for cand in (target.with_suffix(".py"), target / "__init__.py"):
+                    if cand.is_file():
+                        todo.append(cand.resolve())
+    needed = {p for p in seen if p.name not in ("exceptions.py", "_lazy.py", "__init__.py")}
+    # (the error classes and the package's lazy names do not change a fit)
+    assert needed <= hashed, sorted(str(p.relative_to(src)) for p in needed - hashed)

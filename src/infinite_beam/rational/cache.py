@@ -40,11 +40,16 @@ _MEMO: dict = {}
 
 
 def _sources() -> list:
-    """Every source a fit depends on: the beam, the stiffness, the checks and
-    the whole ``rational`` package (found, not listed, so a new module counts)."""
+    """Every source a fit depends on: the beam, the point and end stiffnesses,
+    the checks, the fit defaults (an option left at its default is not in the
+    key's options), the splitting and the whole ``rational`` package (a new
+    module there counts; tests/test_fit_cache.py checks the list against the
+    imports)."""
     here = Path(__file__).resolve().parent
     top = here.parent
-    return [top / "beam.py", top / "stiffness.py", top / "checks.py"] + sorted(here.glob("*.py"))
+    return [top / f for f in ("beam.py", "stiffness.py", "end_stiffness.py", "checks.py", "fit_options.py",
+                              "realization.py")] + \
+        sorted(here.glob("*.py"))
 
 
 def _code_hash() -> str:
