@@ -126,3 +126,24 @@ def test_the_key_hashes_every_module_a_fit_depends_on():
     needed = {p for p in seen if p.name not in ("exceptions.py", "_lazy.py", "__init__.py")}
     # (the error classes and the package's lazy names do not change a fit)
     assert needed <= hashed, sorted(str(p.relative_to(src)) for p in needed - hashed)
+
+
+def test_the_default_cases_end_fits_ship_with_the_package(tmp_path, monkeypatch):
+    # a run of a default vehicle-track case never fits: its end fit is shipped (package data), and it
+    # is the current code's (the key hashes the fitting code). If this fails after a change of the
+    # fitting code: python tests/ship_fits.py
+    from infinite_beam.rational import cache
+    from infinite_beam.vehicle_track.case import SHIPPED_END_FITS, build_case, check_config, shipped_end_fits
+
+    missing = [o for b, o in shipped_end_fits() if not cache.end_fit_file(b, cache.shipped_cache_dir(), **o).is_file()]
+    assert not missing, f"stale or missing shipped end fits {missing}: run python tests/ship_fits.py"
+    monkeypatch.setenv("INFINITE_BEAM_CACHE", str(tmp_path / "empty"))
+    monkeypatch.setattr(cache, "_MEMO", {})
+
+    def no_fit(*args, **kwargs):
+        raise AssertionError("the end was fitted")
+
+    monkeypatch.setitem(cache._KINDS, "end", (no_fit, *cache._KINDS["end"][1:]))
+    for changes in SHIPPED_END_FITS:
+        case = build_case(check_config(changes))
+        assert case["section"].end_fit.order > 0

@@ -40,7 +40,7 @@ from .vehicles import Bogie, Wheel
 from .solver import simulate
 from .irregularities import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
 
-__all__ = ["DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics", "write_case",
+__all__ = ["SHIPPED_END_FITS", "shipped_end_fits", "DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics", "write_case",
            "end_fit_key", "METRICS", "UNITS", "case_geometry"]
 
 DEFAULTS = {
@@ -138,6 +138,21 @@ def _vehicle(cfg):
         return cls(**args)
     except TypeError as exc:
         raise ParameterError(f"[vehicle] kind = {cfg['vehicle']['kind']!r}: {exc}") from None
+
+
+#: the cases whose end fits ship with the package (``rational.cache.shipped_cache_dir``): the defaults
+#: (the example examples/vehicle_track.toml) with both rail models and both supports
+SHIPPED_END_FITS = tuple({"rail": {"model": m}, "support": {"kind": k}}
+                         for m in ("timoshenko", "euler-bernoulli") for k in ("discrete", "continuous"))
+
+
+def shipped_end_fits() -> list:
+    """(end beam, fit options) of the end fits of ``SHIPPED_END_FITS``, as a section asks for them."""
+    out = []
+    for changes in SHIPPED_END_FITS:
+        beam, model, dt = end_fit_key(check_config(changes))
+        out.append((beam, {"model": model, "side": "right", "h": dt}))
+    return out
 
 
 def end_fit_key(cfg: dict) -> tuple:

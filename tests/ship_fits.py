@@ -1,0 +1,27 @@
+"""Regenerate the end fits that ship with the package (``rational.cache.shipped_cache_dir``): the
+default vehicle-track cases of ``vehicle_track.case.SHIPPED_END_FITS``, so that a run of them never
+fits. Run after any change of the fitting code (``tests/test_fit_cache.py`` says when):
+
+    python tests/ship_fits.py
+"""
+from __future__ import annotations
+
+import shutil
+import time
+
+
+def main() -> None:
+    from infinite_beam.rational.cache import export_fit, shipped_cache_dir
+    from infinite_beam.vehicle_track.case import shipped_end_fits
+
+    d = shipped_cache_dir()
+    shutil.rmtree(d, ignore_errors=True)
+    for beam, options in shipped_end_fits():
+        t0 = time.perf_counter()
+        path = export_fit(beam, d, kind="end", **options)
+        print(f"{options['model']:>15}, b = {beam.b:.4g} N/m^2, c = {beam.c:.4g} N s/m^2, h = {options['h']:g} s: "
+              f"{path.name} ({path.stat().st_size / 1e3:.0f} kB, {time.perf_counter() - t0:.1f} s)")
+
+
+if __name__ == "__main__":
+    main()
