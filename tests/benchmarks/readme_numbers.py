@@ -74,7 +74,7 @@ def block_timings() -> str:
     return (f"Measured by `python tests/benchmarks/readme_numbers.py timings` ({load} at the start):\n\n"
             "| command | wall time [s] | note |\n|---|---|---|\n"
             f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated: "
-            f"{vt / t_sim:.0f}× slower than real time (end fit from the cache when made before) |\n"
+            f"{vt / t_sim:.0f}× slower than real time (its end fit ships with the package: no fit) |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases |\n"
             f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× faster; tables "
             f"{'identical' if same else 'DIFFERENT'} |")
