@@ -82,6 +82,12 @@ def kinds():
         Kind("native impedance", lambda d: build_native_fmu("impedance", Path(d) / "ni.fmu",
                                                             params={"b": 0.0, "k": 5e8}),
              inputs=motion, h=1e-7, bad=("E", 1.0)),
+        Kind("native end", lambda d: build_native_fmu("admittance", Path(d) / "ne.fmu", kind="end",
+                                                      params={"c": 1e4, "k": 1e6}),
+             inputs=force, h=1e-7, bad=("E", 1.0)),
+        Kind("native end-impedance", lambda d: build_native_fmu("impedance", Path(d) / "nei.fmu", kind="end",
+                                                                params={"c": 1e4}),
+             inputs=motion, h=1e-7, bad=("E", 1.0)),
     ]
 
 

@@ -90,7 +90,7 @@ def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
     from infinite_beam.track.section import TrackSection
 
     load = raised_cosine_pulse(1.0, 2e-4, H)
-    t, w = run_with_end_fmus(end_fmus["end-impedance"], load, 2e-3)
+    t, w = run_with_end_fmus({1: end_fmus["end-impedance"], 2: end_fmus["end-impedance"]}, load, 2e-3)
     lib = TrackSection(uic60(), length=L, element_size=0.01, h=H, springs={L / 2: K_CENTRE},
                        end_fit=fit_end_stiffness(uic60(), h=H, order=30))
     _, w_lib = lib.point_response(load, x=L / 2, t_end=2e-3)

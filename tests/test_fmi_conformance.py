@@ -85,7 +85,7 @@ def test_native_step_tolerance_constants_are_the_library_ones():
 
     names = {"IB_STEP_RTOL": STEP_RTOL, "IB_STEP_ULPS": STEP_ULPS, "IB_TIME_TOL": TIME_TOL,
              "IB_N_LOCAL": N_LOCAL, "IB_N_BATCH": N_BATCH}
-    for f in FIXED_SOURCES:
+    for f in {f for files in FIXED_SOURCES.values() for f in files}:
         fixed = (native_sources_dir() / f).read_text()
         assert not set(re.findall(r"#define (IB_\w+)", fixed)) & set(names), f
     port = PortModel("admittance")

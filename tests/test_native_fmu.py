@@ -66,10 +66,10 @@ def test_model_description_declares_units_dependencies_and_fixed_parameters(nati
     assert {u.name for u in md.unitDefinitions} >= {"N", "m", "rad", "J", "Pa"}
     # the C files a master compiles (the FMI shell, the model, the generated data), all in sources/
     listed = md.buildConfigurations[0].sourceFileSets[0].sourceFiles
-    assert listed == ["fmi2.c", "model.c", "model_data.c"]
+    assert listed == ["fmi2.c", "port.c", "model_data.c"]
     with zipfile.ZipFile(native["fig5"]) as z:
         names = set(z.namelist())
-    assert {f"sources/{f}" for f in listed + ["model.h", "config.h"]} <= names
+    assert {f"sources/{f}" for f in listed + ["model.h", "port_types.h", "config.h"]} <= names
 
 
 def test_c_host_without_python_runs_figs_5_and_6(native, host, tmp_path):

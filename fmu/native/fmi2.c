@@ -135,7 +135,7 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component comp) {
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component comp) {
     ib_instance *c = (ib_instance *)comp;
-    double in[4];
+    double in[IB_N_IN];
     if (!allowed(c, "fmi2ExitInitializationMode", M_(MODE_INIT))) return fmi2Error;
     memcpy(in, c->st.in, sizeof in);
     ib_reset_state(&c->st, c->start_time);

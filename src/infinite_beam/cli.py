@@ -21,7 +21,7 @@ from . import cli_checks as chk
 from .checks import CAUSALITIES, FIT_METHODS, MODELS, REALIZATIONS, WEIGHTS
 from .exceptions import InfiniteBeamError, ParameterError
 from .fit_options import FIT_DEFAULTS
-from .fmu.parameters import PARAMETERS
+from .fmu.parameters import END_PARAMETERS, PARAMETERS
 
 __all__ = ["main", "build_parser"]
 
@@ -366,11 +366,14 @@ def cmd_sweep(a):
 #: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
 _FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
               "history_tol", "fit_tol", "fit_horizon")
+_END_FLAGS = ("c", "pulse_moment_impulse")  # the end FMU's own (fmu.parameters.END_PARAMETERS)
 
 
 def _fmu_params(a) -> dict:
     """The FMU parameters given on the command line (None = the FMU default)."""
-    params = {name: getattr(a, name) for name in _FMU_FLAGS if getattr(a, name) is not None}
+    params = {name: getattr(a, name) for name in _FMU_FLAGS + _END_FLAGS if getattr(a, name) is not None}
+    if a.side is not None:
+        params["side"] = 1 if a.side == "right" else 2
     if a.model is not None:
         params["model"] = 1 if a.model == "timoshenko" else 2
     if a.order is not None:
@@ -389,7 +392,7 @@ def cmd_build_fmu(a):
 
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
-            path = build_native_fmu(a.causality, a.out, params=params)
+            path = build_native_fmu(a.causality, a.out, params=params, kind="end" if a.end else "point")
         for w in caught:
             print(f"warning: {w.message}", file=sys.stderr)
     else:
@@ -585,17 +588,13 @@ def check_sweep(a):
 
 
 def check_build_fmu(a):
-    if a.end and a.native:
-        raise InfiniteBeamError("--end builds the pythonfmu end FMU; a native end FMU is not available yet")
     if a.component is not None and (a.native or a.end):
         raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without --native or --end")
     if a.native:
-        from .fmu.port import PortModel
+        from .fmu.native import native_parameters
 
-        port = PortModel(a.causality)  # the parameter values first: the FMU's own checks
-        for name, value in _fmu_params(a).items():
-            port.set_parameter(name, value)
-        port.validated()
+        # the parameter values first: the FMU's own checks, and what the native runtime implements
+        native_parameters("end" if a.end else "point", a.causality, _fmu_params(a))
         if shutil.which("cc") is None:
             raise InfiniteBeamError("--native needs a C compiler on the PATH (cc); install gcc or clang")
     else:
@@ -824,11 +823,13 @@ def _add_build_fmu(sub):
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)
-    for name in _FMU_FLAGS:  # units and meanings from the FMU's own parameter table
-        _, default, unit, desc, _ = PARAMETERS[name]
-        extra = " (not an abbreviation of --help)" if name == "h" else ""
+    for name in _FMU_FLAGS + _END_FLAGS:  # units and meanings from the FMU's own parameter tables
+        _, default, unit, desc, _ = PARAMETERS[name] if name in PARAMETERS else END_PARAMETERS[name]
+        extra = " (not an abbreviation of --help)" if name == "h" else " (--end)" if name in _END_FLAGS else ""
         g.add_argument("--" + name.replace("_", "-"), type=float, default=None,
                        help=f"{desc}{extra} [{unit}] (default {default:g})")
+    g.add_argument("--side", choices=("right", "left"), default=None,
+                   help="--end: where the semi-infinite beam lies, right (x >= 0, default) or left (x <= 0)")
     g.add_argument("--order", type=_order, default=None, help="rational degree M or auto (default auto)")
     g.add_argument("--scheme", choices=("bdf2", "gl"), default=None,
                    help="Euler-Bernoulli convolution quadrature (default bdf2)")

@@ -82,13 +82,17 @@ def _typed(parent, typ, unit, **attrs):
     return ET.SubElement(parent, typ, a)
 
 
-def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop) -> str:
-    """The native FMU's modelDescription.xml (parameters fixed at the values ``p``)."""
+def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop,
+                      kind: str = "point") -> str:
+    """The native FMU's modelDescription.xml (parameters fixed at the values ``p``; ``kind`` "point"
+    or "end")."""
     from .. import __version__
 
-    ins, outs = VARIABLES[causality]
+    table, variables = _tables(kind)
+    ins, outs = variables[causality]
+    what = "port" if kind == "point" else "end of a semi-infinite beam"
     root = ET.Element("fmiModelDescription", fmiVersion="2.0", modelName=identifier, guid=guid,
-                      description=f"Infinite beam on a Winkler bed as an absorbing port ({causality}); "
+                      description=f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); "
                                   "native C, parameters fixed at build",
                       generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat",
                       numberOfEventIndicators="0")
@@ -101,9 +105,9 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     sf = ET.SubElement(cs, "SourceFiles")
     from .native import C_FILES
 
-    for name in C_FILES:
+    for name in C_FILES[kind]:
         ET.SubElement(sf, "File", name=name)
-    used = {PARAMETERS[n][2] for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
+    used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
     root.append(_unit_definitions(used & set(UNITS)))
     lc = ET.SubElement(root, "LogCategories")
     for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
@@ -112,11 +116,11 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     mv = ET.SubElement(root, "ModelVariables")
     index = {}
     for vr, name in enumerate(parameters):
-        typ, _, unit, desc, _ = PARAMETERS[name]
+        typ, _, unit, desc, _ = table[name]
         sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr), causality="parameter",
                            variability="fixed", description=f"{desc} [{unit}]")
         start = str(int(p[name])) if typ == "Integer" else repr(float(p[name]))
-        _typed(sv, typ, unit, start=start, **_range(name))
+        _typed(sv, typ, unit, start=start, **_range(name, table))
     for k, (name, (unit, desc)) in enumerate(ins.items()):
         sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr_in + k), causality="input",
                            variability="continuous", description=f"{desc} [{unit}]")
@@ -128,7 +132,7 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     for i, sv in enumerate(mv, start=1):
         index[sv.get("name")] = i
     ms = ET.SubElement(root, "ModelStructure")
-    ms.append(_outputs(causality, index))
+    ms.append(_outputs(causality, index, kind))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 

@@ -27,14 +27,16 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from .description import model_description
-from .parameters import (DEFAULT_STEP, PARAMETERS, STEP_RTOL, STEP_ULPS, TIME_TOL, VARIABLES,
-                         build_boundaries)
+from .description import _tables
+from .end_port import EndPortModel
+from .parameters import DEFAULT_STEP, STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_end_boundary
 from .port import PortModel
 
-__all__ = ["NATIVE_NAMES", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
+__all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
 
-#: causality -> model identifier of the native FMU
+#: causality -> model identifier of the native FMU (point port, end)
 NATIVE_NAMES = {"admittance": "InfiniteBeamNative", "impedance": "InfiniteBeamImpedanceNative"}
+END_NATIVE_NAMES = {"admittance": "InfiniteBeamEndNative", "impedance": "InfiniteBeamEndImpedanceNative"}
 #: value references: parameters 0.., inputs and outputs from these
 VR_IN, VR_OUT = 100, 200
 STOP_TIME = 4.5e-3
@@ -60,9 +62,9 @@ def fmi2_headers_dir() -> Path:
     return d
 
 
-def parameter_list(causality: str) -> list:
-    """The parameters of an FMU of this causality, in value-reference order."""
-    return [n for n in PARAMETERS if not (causality == "impedance" and n.startswith("pulse_"))]
+def parameter_list(causality: str, kind: str = "point") -> list:
+    """The parameters of an FMU of this kind and causality, in value-reference order."""
+    return [n for n in _tables(kind)[0] if not (causality == "impedance" and n.startswith("pulse_"))]
 
 
 def _arr(name, values) -> str:
@@ -115,57 +117,91 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
     return text, _init(f), n, nf
 
 
-def model_config(p: dict, causality: str, bds: dict) -> tuple[str, str]:
-    """The generated ``config.h`` (sizes and constants; without its hash and GUID lines) and
-    ``model_data.c`` (the arrays) of a native FMU."""
+def _common_config(p, causality, kind, nz, nf) -> str:
+    """The defines every native FMU has: sizes, causality, step, value references and the library's
+    own tolerances and fast-history sizes (one source of truth)."""
     from ..fractional import N_BATCH, N_LOCAL
 
+    ins, outs = _tables(kind)[1][causality]
+    return (
+        f"#define IB_MODEL_TYPES \"{'port' if kind == 'point' else 'end'}_types.h\"\n"
+        f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
+        f"#define IB_CAUSALITY {1 if causality == 'admittance' else 2}\n"
+        f"#define IB_H {float(p['h'])!r}\n"
+        f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n"
+        f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n"
+        f"#define IB_N_PARAMS {len(parameter_list(causality, kind))}\n"
+        f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
+        f"#define IB_N_BATCH {N_BATCH}  /* fractional.N_BATCH: values folded into the exponentials together */\n"
+        f"#define IB_STEP_RTOL {STEP_RTOL!r}  /* parameters.STEP_RTOL: dt = n h within this relative tolerance */\n"
+        f"#define IB_STEP_ULPS {STEP_ULPS}  /* parameters.STEP_ULPS: ... plus this many ulp of |t| + dt */\n"
+        f"#define IB_TIME_TOL {TIME_TOL!r}  /* parameters.TIME_TOL: the communication point within this * h */\n")
+
+
+def _common_data(p, causality, kind) -> str:
+    """The parameter table and the input names and units (model_data.c)."""
+    table = _tables(kind)[0]
+    names = parameter_list(causality, kind)
+    prm = ",\n  ".join(
+        f'{{"{n}", "{table[n].unit}", "{table[n].description}", {1 if table[n].type == "Integer" else 0}, '
+        f'{float(p[n])!r}}}' for n in names)
+    ins = _tables(kind)[1][causality][0]
+    return (f"const ib_param ib_params[IB_N_PARAMS] = {{\n  {prm}}};\n"
+            + "const char *const ib_in_names[IB_N_IN] = {" + ", ".join(f'"{n}"' for n in ins) + "};\n"
+            + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
+
+
+def model_config(p: dict, causality: str, bds: dict, kind: str = "point") -> tuple[str, str]:
+    """The generated ``config.h`` (sizes and constants; without its hash and GUID lines) and
+    ``model_data.c`` (the arrays) of a native FMU of this kind ("point" or "end")."""
+    if kind == "end":
+        return _end_config(p, causality, bds["end"])
     parts, inits, nz, nf = [], [], 1, 1
     for dof, bd in bds.items():
         text, init, n, f = _dof_data("ib_" + dof, bd)
         parts.append(text)
         inits.append(init)
         nz, nf = max(nz, n), max(nf, f)
-    names = parameter_list(causality)
-    prm = ",\n  ".join(
-        f'{{"{n}", "{PARAMETERS[n][2]}", "{PARAMETERS[n][3]}", {1 if PARAMETERS[n][0] == "Integer" else 0}, '
-        f'{float(p[n])!r}}}' for n in names)
-    ins, outs = VARIABLES[causality]
     pulse = (p["pulse_impulse"], p["pulse_duration"]) if causality == "admittance" else (0.0, 1.0)
-    config = (
-        f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
-        f"#define IB_CAUSALITY {1 if causality == 'admittance' else 2}\n"
-        f"#define IB_H {float(p['h'])!r}\n"
-        f"#define IB_PULSE_IMPULSE {float(pulse[0])!r}\n#define IB_PULSE_DURATION {float(pulse[1])!r}\n"
-        f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n"
-        f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n#define IB_N_PARAMS {len(names)}\n"
-        f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
-        f"#define IB_N_BATCH {N_BATCH}  /* fractional.N_BATCH: values folded into the exponentials together */\n"
-        f"#define IB_STEP_RTOL {STEP_RTOL!r}  /* parameters.STEP_RTOL: dt = n h within this relative tolerance */\n"
-        f"#define IB_STEP_ULPS {STEP_ULPS}  /* parameters.STEP_ULPS: ... plus this many ulp of |t| + dt */\n"
-        f"#define IB_TIME_TOL {TIME_TOL!r}  /* parameters.TIME_TOL: the communication point within this * h */\n")
-    data = (
-        '#include "model.h"\n\n'
-        + "".join(parts)
-        + f"\nconst ib_dof_data ib_dofs[2] = {{\n  {inits[0]},\n  {inits[1]}}};\n"
-        + f"const ib_param ib_params[IB_N_PARAMS] = {{\n  {prm}}};\n"
-        + "const char *const ib_in_names[IB_N_IN] = {" + ", ".join(f'"{n}"' for n in ins) + "};\n"
-        + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
+    config = (_common_config(p, causality, kind, nz, nf)
+              + f"#define IB_PULSE_IMPULSE {float(pulse[0])!r}\n#define IB_PULSE_DURATION {float(pulse[1])!r}\n")
+    data = ('#include "model.h"\n\n' + "".join(parts)
+            + f"\nconst ib_dof_data ib_dofs[2] = {{\n  {inits[0]},\n  {inits[1]}}};\n" + _common_data(p, causality, kind))
     return config, data
 
 
-#: the fixed C sources (``native_sources_dir``) and the generated ones, as the FMU lists them
-FIXED_SOURCES = ("model.h", "model.c", "fmi2.c")
+def _mat(a) -> str:
+    return "{" + ", ".join(repr(float(x)) for x in np.asarray(a, dtype=float).ravel()) + "}"
+
+
+def _end_config(p, causality, bd) -> tuple[str, str]:
+    """config.h and model_data.c of the end FMU, from ``TimoshenkoEnd.export()``."""
+    e = bd.export()
+    pulses = ((p["pulse_impulse"], p["pulse_moment_impulse"], p["pulse_duration"]) if causality == "admittance"
+              else (0.0, 0.0, 1.0))
+    config = (_common_config(p, causality, "end", e["m"], 1)
+              + f"#define IB_PULSE_IMPULSE {float(pulses[0])!r}\n#define IB_PULSE_MOMENT_IMPULSE {float(pulses[1])!r}\n"
+              f"#define IB_PULSE_DURATION {float(pulses[2])!r}\n")
+    init = _init({"m": e["m"], "K": "ib_end_K", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
+                  "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
+    data = ('#include "model.h"\n\n' + _arr("ib_end_K", e["K"]) + f"\nconst ib_end_data ib_end = {init};\n"
+            + _common_data(p, causality, "end"))
+    return config, data
+
+
+#: the fixed C sources (``native_sources_dir``) of each kind and the generated ones, as the FMU lists them
+FIXED_SOURCES = {"point": ("model.h", "port_types.h", "port.c", "fmi2.c"),
+                 "end": ("model.h", "end_types.h", "end.c", "fmi2.c")}
 GENERATED_SOURCES = ("config.h", "model_data.c")
-C_FILES = ("fmi2.c", "model.c", "model_data.c")
+C_FILES = {"point": ("fmi2.c", "port.c", "model_data.c"), "end": ("fmi2.c", "end.c", "model_data.c")}
 
 
-def compile_native(sources: Path, binary: Path, *, cc: str = "cc") -> None:
+def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "point") -> None:
     """Compile the sources into a shared library (C99, -O2, libm only)."""
     binary.parent.mkdir(parents=True, exist_ok=True)
     cmd = [cc, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-Wall", "-Wextra",
            "-Werror=implicit-function-declaration", "-I", str(sources), "-I", str(fmi2_headers_dir()),
-           *(str(sources / f) for f in C_FILES), "-o", str(binary), "-lm"]
+           *(str(sources / f) for f in C_FILES[kind]), "-o", str(binary), "-lm"]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True)
     except FileNotFoundError:
@@ -175,7 +211,33 @@ def compile_native(sources: Path, binary: Path, *, cc: str = "cc") -> None:
         raise ParameterError(f"compiling the native FMU failed:\n{' '.join(cmd)}\n{r.stderr}")
 
 
-def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None) -> Path:
+def native_parameters(kind: str, causality: str, params: dict | None = None) -> dict:
+    """The validated parameters of a native FMU of this kind and causality (the pythonfmu FMU's checks,
+    and what the native runtime implements); ParameterError naming the first it refuses."""
+    names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES if kind == "end" else None
+    if names is None:
+        raise ParameterError(f"native FMU kind must be 'point' or 'end'; received {kind!r}")
+    if causality not in names:
+        raise ParameterError(f"causality must be one of {tuple(names)}; received {causality!r}")
+    port = (PortModel if kind == "point" else EndPortModel)(causality)
+    for name, value in (params or {}).items():
+        if name not in port.PARAMETERS:
+            raise ParameterError(f"{name} is not a parameter of the {'point' if kind == 'point' else 'end'} FMU; "
+                                 f"its parameters: {', '.join(port.PARAMETERS)}")
+        port.set_parameter(name, value)
+    p = port.validated()
+    if kind == "point" and p["history"] != 1 and p["model"] == 2:
+        raise ParameterError("parameter history [-]: the native FMU implements the fast history only (1); "
+                             f"received {p['history']}")
+    if kind == "end" and p["model"] != 1:
+        raise ParameterError("parameter model [-]: the native end FMU implements the Timoshenko end (1) so far; "
+                             f"received {p['model']} (the Euler-Bernoulli end: the pythonfmu end FMU, --end "
+                             "without --native)")
+    return p
+
+
+def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None,
+                     kind: str = "point") -> Path:
     """Build a native FMU (no Python at run time) for fixed parameters.
 
     Parameters
@@ -185,8 +247,12 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         Target file (``.fmu``) or folder; default ``fmu/dist/<identifier>.fmu``
         (``./<identifier>.fmu`` outside a source tree).
     params : dict, optional
-        Changes to the FMU parameters (names of ``fmu.parameters.PARAMETERS``, SI
-        units), validated as the pythonfmu FMU validates them.
+        Changes to the FMU parameters (names of ``fmu.parameters.PARAMETERS``, or of
+        ``END_PARAMETERS`` for the end; SI units), validated as the pythonfmu FMU
+        validates them.
+    kind : {"point", "end"}
+        The point port (both DOFs) or the semi-infinite beam end (the 2 x 2 port;
+        Timoshenko; the impedance end with its super-element outputs).
 
     Returns
     -------
@@ -195,21 +261,14 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     """
     import fmpy
 
-    if causality not in NATIVE_NAMES:
-        raise ParameterError(f"causality must be one of {tuple(NATIVE_NAMES)}; received {causality!r}")
-    port = PortModel(causality)
-    for name, value in (params or {}).items():
-        port.set_parameter(name, value)
-    p = port.validated()
-    if p["history"] != 1 and p["model"] == 2:
-        raise ParameterError("parameter history [-]: the native FMU implements the fast history only (1); "
-                             f"received {p['history']}")
-    bds = build_boundaries(p, causality)
-    ident = NATIVE_NAMES[causality]
-    config, data = model_config(p, causality, bds)
+    p = native_parameters(kind, causality, params)
+    names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
+    bds = build_boundaries(p, causality) if kind == "point" else build_end_boundary(p, causality)
+    ident = names[causality]
+    config, data = model_config(p, causality, bds, kind)
     digest = hashlib.sha256((config + data).encode()).hexdigest()
     guid = str(uuid.UUID(digest[:32]))
-    stamp = f"/* generated by infinite-beam build-fmu --native: {causality}, do not edit */\n"
+    stamp = f"/* generated by infinite-beam build-fmu --native: {kind} {causality}, do not edit */\n"
     config = (stamp + "#ifndef IB_CONFIG_H\n#define IB_CONFIG_H\n"
               f"#define IB_GUID \"{{{guid}}}\"\n#define IB_MODEL_HASH 0x{digest[:16]}ULL\n" + config + "#endif\n")
     out = _target(out, ident)
@@ -217,14 +276,14 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         root = Path(tmp)
         src = root / "sources"
         src.mkdir()
-        for f in FIXED_SOURCES:
+        for f in FIXED_SOURCES[kind]:
             shutil.copy(native_sources_dir() / f, src / f)
         (src / "config.h").write_text(config)
         (src / "model_data.c").write_text(stamp + data)
-        compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension))
+        compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension), kind=kind)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
-                                parameters=parameter_list(causality), vr_in=VR_IN, vr_out=VR_OUT,
-                                step=DEFAULT_STEP, stop=STOP_TIME)
+                                parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
+                                step=DEFAULT_STEP, stop=STOP_TIME, kind=kind)
         (root / "modelDescription.xml").write_text(xml)
         out.parent.mkdir(parents=True, exist_ok=True)
         with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:

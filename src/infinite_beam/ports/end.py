@@ -226,6 +226,20 @@ class TimoshenkoEnd(EndBoundary):
         G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
         self._K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
 
+    def export(self) -> dict:
+        """What the C export needs (``fmu.native``), by name: the kernel (``stepping.StepKernel``,
+        p = 2; its matrix K of shape (m + 6, m + 4)), D^-1, D, E + K_s, the super-element's K_eff and
+        the (constant) lagged stiffness K_lag, all 2 x 2, and h."""
+        st = self.get_state()
+        self.reset()
+        try:
+            K_lag = self.lagged_super_element()[0] if self.causality == "impedance" else np.zeros((2, 2))
+        finally:
+            self.set_state(st)
+        return {"model": "timoshenko", "causality": self.causality, "m": self._kernel.m,
+                "K": self._kernel.matrix.copy(), "Dinv": self._Dinv.copy(), "D": np.array(self.fit.D, dtype=float),
+                "EK": self.fit.E + self.Ks, "K_eff": self._K_eff.copy(), "K_lag": K_lag, "h": self.h}
+
     def _reset_model(self):
         self._kernel.reset()
 

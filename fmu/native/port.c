@@ -1,4 +1,4 @@
-/* infinite-beam native FMU: the model (the discretised boundary at a port), without FMI.
+/* infinite-beam native FMU: the point port model (the discretised boundary at a port), without FMI.
  *
  * C99, libm only. The stepping mirrors the library's PortModel operation by operation
  * (docs/native-fmu.md), so the FMU and the library agree to rounding. */

@@ -1,0 +1,177 @@
+/* infinite-beam native FMU: the semi-infinite beam end (Timoshenko), without FMI.
+ *
+ * C99, libm only. The stepping mirrors the library's EndPortModel and TimoshenkoEnd operation by
+ * operation (docs/native-fmu.md): sub-steps of h with the inputs held (admittance, plus the built-in
+ * end pulses) or reached linearly (impedance), the work done on the end, and after every
+ * communication step of the impedance end its super-element (K_eff, the history force) and the
+ * lagged super-element a Jacobi master needs (K_lag, and f_lag from a trial commit). */
+#include <math.h>
+#include <string.h>
+
+#include "model.h"
+
+/* outputs of the impedance end: F, M, energy, K11..K22, F_hist, M_hist, KL11..KL22, F_lag, M_lag */
+enum { O_F, O_M, O_E, O_K, O_FH = O_K + 4, O_KL = O_FH + 2, O_FL = O_KL + 4 };
+
+static double row_dot(const double *row, const double *x, int n) {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) s += row[k] * x[k];
+    return s;
+}
+
+/* one kernel product: znew (m values) and y (2) for the input u0 at the start and u0 + du at the end */
+static void kernel(const ib_end_state *s, const double u0[2], const double du[2], double *znew, double y[2]) {
+    const int m = ib_end.m, n = m + 4;
+    double x[IB_NZ_MAX + 4];
+    memcpy(x, s->z, (size_t)m * sizeof(double));
+    x[m] = u0[0]; x[m + 1] = u0[1]; x[m + 2] = du[0]; x[m + 3] = du[1];
+    for (int i = 0; i < m; ++i) znew[i] = row_dot(ib_end.K + (size_t)i * (size_t)n, x, n);
+    for (int r = 0; r < 2; ++r) y[r] = row_dot(ib_end.K + (size_t)(m + 4 + r) * (size_t)n, x, n);
+}
+
+static void mat2(const double A[4], const double x[2], double out[2]) {
+    out[0] = A[0] * x[0] + A[1] * x[1];
+    out[1] = A[2] * x[0] + A[3] * x[1];
+}
+
+/* admittance: the load u = [F, M] held over the step -> q = [w, phi], v */
+static void step_admittance(ib_end_state *s, const double u[2]) {
+    const double zero[2] = {0.0, 0.0};
+    double znew[IB_NZ_MAX], y[2], r[2];
+    kernel(s, u, zero, znew, y);
+    memcpy(s->z, znew, (size_t)ib_end.m * sizeof(double));
+    r[0] = u[0] - y[0]; r[1] = u[1] - y[1];
+    s->q[0] = znew[0]; s->q[1] = znew[1];
+    mat2(ib_end.Dinv, r, s->v);
+    s->n_steps++;
+}
+
+/* impedance: q, v at the step end (q linear from the last step) -> [F, M] */
+static void step_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
+    double znew[IB_NZ_MAX], y[2], dq[2] = {q[0] - s->q[0], q[1] - s->q[1]}, a[2], b[2];
+    kernel(s, s->q, dq, znew, y);
+    memcpy(s->z, znew, (size_t)ib_end.m * sizeof(double));
+    mat2(ib_end.D, v, a);
+    mat2(ib_end.EK, q, b);
+    F[0] = a[0] + b[0] + y[0];
+    F[1] = a[1] + b[1] + y[1];
+    s->q[0] = q[0]; s->q[1] = q[1]; s->v[0] = v[0]; s->v[1] = v[1];
+    s->n_steps++;
+}
+
+/* f_hist of the next step: [F, M]_n = K_eff q_n + f_hist (the step with q_n = 0) */
+static void history_force(const ib_end_state *s, double f[2]) {
+    double znew[IB_NZ_MAX], y[2], mq[2] = {-s->q[0], -s->q[1]}, w[2], a[2];
+    kernel(s, s->q, mq, znew, y);
+    w[0] = 2.0 * s->q[0] / ib_end.h + s->v[0];
+    w[1] = 2.0 * s->q[1] / ib_end.h + s->v[1];
+    mat2(ib_end.D, w, a);
+    f[0] = -a[0] + y[0];
+    f[1] = -a[1] + y[1];
+}
+
+/* the super-element outputs after a step (and at rest) */
+static void super_outputs(ib_state *st) {
+    ib_end_state trial = st->e;
+    const double q0[2] = {0.0, 0.0};
+    double v[2], F[2], f[2];
+    for (int k = 0; k < 4; ++k) {
+        st->out[O_K + k] = ib_end.Keff[k];
+        st->out[O_KL + k] = ib_end.Klag[k];
+    }
+    history_force(&st->e, f);
+    st->out[O_FH] = f[0];
+    st->out[O_FH + 1] = f[1];
+    /* f_lag: the history force after committing q_next = 0 (trapezoidal velocity), as the library's
+       lagged_super_element */
+    v[0] = 2.0 * (q0[0] - trial.q[0]) / ib_end.h - trial.v[0];
+    v[1] = 2.0 * (q0[1] - trial.q[1]) / ib_end.h - trial.v[1];
+    step_impedance(&trial, q0, v, F);
+    history_force(&trial, f);
+    st->out[O_FL] = f[0];
+    st->out[O_FL + 1] = f[1];
+}
+
+static double pulse_force(int64_t j, double impulse) {
+    const double T = IB_PULSE_DURATION, F0 = impulse / IB_PULSE_DURATION;
+    const double a = (double)j * IB_H;
+    if (a >= T * (1.0 - 1e-9)) return 0.0;
+    if (a + IB_H <= T * (1.0 + 1e-9)) return F0;
+    return F0 * (T - a) / IB_H;
+}
+
+static void port_admittance(ib_state *st, int64_t n_sub) {
+    const int pulsed = IB_PULSE_IMPULSE != 0.0 || IB_PULSE_MOMENT_IMPULSE != 0.0;
+    double q0 = st->out[0], q1 = st->out[2], E = st->energy;
+    for (int64_t j = 0; j < n_sub; ++j) {
+        double u[2] = {st->in[0], st->in[1]};
+        if (pulsed) {
+            u[0] += pulse_force(st->n_internal + j, IB_PULSE_IMPULSE);
+            u[1] += pulse_force(st->n_internal + j, IB_PULSE_MOMENT_IMPULSE);
+        }
+        step_admittance(&st->e, u);
+        E += u[0] * (st->e.q[0] - q0) + u[1] * (st->e.q[1] - q1);
+        q0 = st->e.q[0];
+        q1 = st->e.q[1];
+    }
+    st->n_internal += n_sub;
+    st->energy = E;
+    st->out[0] = st->e.q[0]; st->out[1] = st->e.v[0]; st->out[2] = st->e.q[1]; st->out[3] = st->e.v[1];
+    st->out[4] = E;
+}
+
+static void port_impedance(ib_state *st, int64_t n_sub) {
+    const double *i = st->in, *p = st->prev_in;  /* w, v, phi, phi_dot */
+    double F = st->out[O_F], M = st->out[O_M], E = st->energy;
+    for (int64_t j = 1; j <= n_sub; ++j) {
+        const double a = (double)j / (double)n_sub, b = a - 1.0 / (double)n_sub;
+        double lin[4], q[2], v[2], FM[2];
+        for (int k = 0; k < 4; ++k) lin[k] = p[k] + a * (i[k] - p[k]);
+        const double w0 = p[0] + b * (i[0] - p[0]), f0 = p[2] + b * (i[2] - p[2]);
+        q[0] = lin[0]; q[1] = lin[2]; v[0] = lin[1]; v[1] = lin[3];
+        step_impedance(&st->e, q, v, FM);
+        E += 0.5 * (F + FM[0]) * (lin[0] - w0) + 0.5 * (M + FM[1]) * (lin[2] - f0);
+        F = FM[0];
+        M = FM[1];
+    }
+    st->n_internal += n_sub;
+    st->energy = E;
+    st->out[O_F] = F; st->out[O_M] = M; st->out[O_E] = E;
+    memcpy(st->prev_in, st->in, sizeof st->prev_in);
+    super_outputs(st);
+}
+
+void ib_port_step(ib_state *st, int64_t n_sub) {
+    if (IB_CAUSALITY == 1) port_admittance(st, n_sub);
+    else port_impedance(st, n_sub);
+}
+
+double ib_port_time(const ib_state *st) { return st->t0 + (double)st->n_internal * IB_H; }
+
+void ib_reset_state(ib_state *st, double t0) {
+    memset(st, 0, sizeof *st);
+    st->t0 = t0;
+    if (IB_CAUSALITY == 2) super_outputs(st);
+}
+
+static int finite_all(const double *x, size_t n) {
+    for (size_t k = 0; k < n; ++k)
+        if (!isfinite(x[k])) return 0;
+    return 1;
+}
+
+int ib_state_valid(const ib_state *st) {
+    const ib_end_state *s = &st->e;
+    return finite_all(st->in, IB_N_IN) && finite_all(st->out, IB_N_OUT) && finite_all(st->prev_in, IB_N_IN) &&
+           isfinite(st->energy) && isfinite(st->t0) && st->n_internal >= 0 && finite_all(s->z, IB_NZ_MAX) &&
+           finite_all(s->q, 2) && finite_all(s->v, 2) && s->n_steps >= 0;
+}
+
+int ib_outputs_finite(const ib_state *st) { return finite_all(st->out, IB_N_OUT); }
+
+/* a state from which one internal step stays finite (a crafted state of huge finite numbers does not) */
+int ib_steps_finitely(const ib_state *st) {
+    ib_state trial = *st;
+    ib_port_step(&trial, 1);
+    return ib_outputs_finite(&trial);
+}

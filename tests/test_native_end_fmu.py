@@ -1,0 +1,142 @@
+"""The native end FMU (the semi-infinite Timoshenko end, both causalities, the super-element outputs)
+as outside masters use it: equal to the library's end port model, a track truncated by two of them in a
+plain fmpy master, a C host without Python under valgrind, the CLI. The FMI behaviour table
+(tests/fmi_behaviour.py: rollback, start time, bad input, instances, reset, directional derivatives,
+fmpy defaults, fmutool, the C host's checks) has both kinds as rows.
+
+Reference values: the library's own ``EndPortModel`` with the same parameters, the library's section
+with absorbing ends, and the exact infinite beam (``exact_response``)."""
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+pytest.importorskip("fmpy")
+
+from fmu_helpers import example, no_python_env, unpack  # noqa: E402
+from infinite_beam.fmu.end_port import EndPortModel  # noqa: E402
+from infinite_beam.fmu.native import build_native_fmu, compile_c_host  # noqa: E402
+from infinite_beam.fmu.parameters import END_VARIABLES  # noqa: E402
+from infinite_beam.fmu.validation import open_slave  # noqa: E402
+
+CC = shutil.which("cc") or shutil.which("gcc")
+pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
+#: a left end on a damped bed with end springs, a short step and a fixed order (quick fits)
+PARAMS = {"b": 4e7, "c": 1e5, "k": 1e7, "k_phi": 1e5, "side": 2, "h": 1e-6, "order": 8}
+AMP = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
+
+
+def _drive(path, caus, n=3000, t0=0.3):
+    """Native FMU (through fmpy) and EndPortModel under the same inputs and communication steps of 1,
+    2 and 3 internal steps from t0 = 0.3 s; max |difference| / peak per output."""
+    s, vr = open_slave(path, name="x", start_time=t0)
+    port = EndPortModel(caus)
+    for k, v in PARAMS.items():
+        port.set_parameter(k, v)
+    port.initialize(t0)
+    ins, outs = END_VARIABLES[caus]
+    t, A, B = t0, [], []
+    for i in range(n):
+        m = (1, 1, 2, 3, 1)[i % 5]
+        u = {name: float(np.sin(0.01 * i + j) * AMP[name]) for j, name in enumerate(ins)}
+        s.setReal([vr[k] for k in ins], list(u.values()))
+        port.inputs.update(u)
+        s.doStep(t, m * port.h)
+        port.do_step(t, m * port.h)
+        t += m * port.h
+        A.append(s.getReal([vr[k] for k in outs]))
+        B.append([port.outputs[k] for k in outs])
+    s.terminate()
+    s.freeInstance()
+    A, B = np.array(A), np.array(B)
+    return dict(zip(outs, np.max(np.abs(A - B), axis=0) / np.max(np.abs(B), axis=0)))
+
+
+@pytest.mark.parametrize("caus", ["admittance", "impedance"])
+def test_native_end_equals_the_library(caus, tmp_path):
+    # the same operations as the library's TimoshenkoEnd and EndPortModel; only the summation order of
+    # the kernel's dot products (BLAS vs C loops) differs: measured <= 1.9e-13 (phi_dot, admittance)
+    path = build_native_fmu(caus, tmp_path / f"{caus}.fmu", kind="end", params=PARAMS)
+    diff = _drive(path, caus)
+    assert max(diff.values()) <= 1e-12, diff
+    if caus == "impedance":  # the super-element outputs are there, and not trivially zero
+        assert set(diff) >= {"K11", "K22", "F_hist", "M_hist", "KL11", "F_lag", "M_lag"}
+
+
+def test_track_truncated_by_two_native_end_fmus(tmp_path):
+    # examples/track_with_end_fmus.py --native: the FE section in a plain fmpy master, its ends two native
+    # end FMUs (one per side) coupled through their super-element outputs; against the library's section
+    # with absorbing ends (measured 2.2e-8, as with the pythonfmu end FMUs) and the exact infinite beam
+    # over 2 ms (measured 6.4e-5)
+    from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
+    from infinite_beam.rational.matrix_fit import fit_end_stiffness
+    from infinite_beam.track.section import TrackSection
+
+    ex = example("track_with_end_fmus")
+    load = raised_cosine_pulse(1.0, 2e-4, ex.H)
+    t, w = ex.run_with_end_fmus(ex.build_end_fmus(tmp_path, native=True), load, 2e-3)
+    lib = TrackSection(uic60(), length=ex.L, element_size=ex.DX, h=ex.H, springs={ex.L / 2: ex.K_CENTRE},
+                       end_fit=fit_end_stiffness(uic60(), h=ex.H, order=30))
+    _, w_lib = lib.point_response(load, x=ex.L / 2, t_end=2e-3)
+    assert np.max(np.abs(w - w_lib)) <= 1e-6 * np.max(np.abs(w_lib))
+    ref = exact_response(uic60(), load, spring=ex.K_CENTRE, t_end=2e-3, dt=ex.H)
+    assert relative_l2_error(w, ref.w) <= 2e-3
+
+
+def test_c_host_without_python_and_valgrind(tmp_path):
+    # the built-in end pulses in a C process with no Python variables: no Python symbol in the binary,
+    # the response equal to the library's, and valgrind-clean over a run and 200 instance cycles
+    path = build_native_fmu("admittance", tmp_path / "pulse.fmu", kind="end",
+                            params={**PARAMS, "pulse_impulse": 1.0, "pulse_moment_impulse": 0.1,
+                                    "pulse_duration": 1e-5})
+    host = compile_c_host(tmp_path / "fmu_host", cc=CC)
+    d, ident, guid = unpack(path, tmp_path)
+    so = next((d / "binaries").rglob("*.so"))
+    nm = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True).stdout
+    assert "fmi2DoStep" in nm and "Py" not in nm and " ib_" not in nm  # the FMI functions only
+    r = subprocess.run([str(host), "run", str(d), ident, guid, "1e-6", "2000", "0", "5"], capture_output=True,
+                       text=True, env=no_python_env())
+    assert r.returncode == 0, r.stderr
+    rows = np.loadtxt(r.stdout.splitlines(), delimiter=",", ndmin=2)
+    port = EndPortModel("admittance")
+    for k, v in {**PARAMS, "pulse_impulse": 1.0, "pulse_moment_impulse": 0.1, "pulse_duration": 1e-5}.items():
+        port.set_parameter(k, v)
+    port.initialize(0.0)
+    lib = []
+    for i in range(2000):
+        port.do_step(i * 1e-6, 1e-6)
+        lib.append([port.outputs[k] for k in ("w", "v", "phi", "phi_dot", "energy")])
+    lib = np.array(lib)
+    assert np.max(np.abs(rows[:, 1:] - lib) / np.max(np.abs(lib), axis=0)) <= 1e-12
+    vg = shutil.which("valgrind")
+    if vg is None:
+        pytest.skip("valgrind is not installed (apt-get install valgrind)")
+    for args in (["run", str(d), ident, guid, "1e-6", "20000", "0", "1"], ["cycles", str(d), ident, guid, "200"]):
+        r = subprocess.run([vg, "--error-exitcode=9", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect",
+                            str(host), *args], capture_output=True, text=True, env=no_python_env())
+        assert r.returncode == 0, r.stderr[-2000:]
+        assert "ERROR SUMMARY: 0 errors" in r.stderr
+
+
+def test_cli_builds_the_native_end_and_refuses_what_it_does_not_implement(tmp_path, capsys):
+    from infinite_beam.cli import main
+
+    out = tmp_path / "end.fmu"
+    assert main(["build-fmu", "--end", "--native", "--causality", "impedance", "--h", "1e-6", "--order", "8",
+                 "--side", "left", "--c", "1e5", "--out", str(out)]) == 0
+    assert out.is_file()
+    from fmpy import read_model_description
+
+    md = read_model_description(str(out))
+    v = {x.name: x for x in md.modelVariables}
+    assert md.coSimulation.modelIdentifier == "InfiniteBeamEndImpedanceNative"
+    assert v["side"].start == "2" and float(v["c"].start) == 1e5 and v["K11"].unit == "N/m"
+    assert md.buildConfigurations[0].sourceFileSets[0].sourceFiles == ["fmi2.c", "end.c", "model_data.c"]
+    capsys.readouterr()
+    # the Euler-Bernoulli end is not native yet: refused before any work, naming the pythonfmu FMU
+    assert main(["build-fmu", "--end", "--native", "--model", "euler-bernoulli", "--out", str(tmp_path / "x.fmu")]) == 2
+    assert "Timoshenko end" in capsys.readouterr().err
+    # a flag of the other kind is named
+    assert main(["build-fmu", "--end", "--native", "--history-tol", "1e-9", "--out", str(tmp_path / "y.fmu")]) == 2
+    assert "history_tol is not a parameter of the end FMU" in capsys.readouterr().err
