@@ -28,6 +28,7 @@ from fmpy import read_model_description
 
 from infinite_beam.fmu.build import build_fmu, c_host_environment
 from infinite_beam.fmu.validation import open_slave
+from infinite_beam.fmu.end_port import EndPortModel
 from infinite_beam.fmu.native import build_native_fmu, compile_c_host
 
 FIG5 = {"b": 0.0, "k": 5e8, "order": 8}
@@ -92,6 +93,10 @@ def main(n=200000):
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         native = build_native_fmu("admittance", tmp / "native.fmu", params=FIG5)
+        end = build_native_fmu("admittance", tmp / "end.fmu", kind="end")  # the default end (order auto)
+        end_port = EndPortModel("admittance")
+        end_port.initialize()
+        end_order = end_port.bd["end"].fit.order  # the same fit as the FMU's (the fit cache)
         pyfmu = build_fmu("admittance", tmp)
         host = compile_c_host(tmp / "fmu_host")
         loop_src = tmp / "loop.c"
@@ -104,7 +109,7 @@ def main(n=200000):
         pyenv = c_host_environment()
         # the pythonfmu FMU in the C host runs with its defaults (start values are
         # not set by the host): Timoshenko, b = 4.375e6, order auto (M = 15, shipped fit)
-        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy")}
+        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host")}
         n_py = max(n // 20, 2000)
         for _ in range(REPEATS):
             r = subprocess.run([str(tmp / "loop"), str(n_states), str(10 * n)], capture_output=True, text=True)
@@ -113,6 +118,7 @@ def main(n=200000):
             res["py_host"].append(host_us(host, pyfmu, n_py, pyenv))
             res["nat_fmpy"].append(fmpy_us(native, n))
             res["py_fmpy"].append(fmpy_us(pyfmu, n_py, {**FIG5}))
+            res["end_host"].append(host_us(host, end, 10 * n, clean))
     best = {k: (min(v) if not np.all(np.isnan(v)) else float("nan")) for k, v in res.items()}
     print(f"native FMU {md.coSimulation.modelIdentifier} (Fig. 5, M = 8) vs the pythonfmu FMU; "
           f"fastest of {REPEATS} interleaved runs, us per set + doStep + get")
@@ -122,6 +128,8 @@ def main(n=200000):
           f"{best['py_host'] / best['nat_host']:>7.0f}x  native <= 0.2 us, >= 100x")
     print(f"{'fmpy (FMU2Slave, ctypes)':<44} {best['nat_fmpy']:>10.2f} {best['py_fmpy']:>10.2f} "
           f"{best['py_fmpy'] / best['nat_fmpy']:>7.2f}x  >= 1.8x")
+    print(f"{'native end InfiniteBeamEndNative, C host':<44} {best['end_host']:>10.4f} {'':>10} {'':>8}  "
+          f"<= 0.3 us (the default end, Timoshenko, M = {end_order})")
     if np.isnan(best["py_host"]):
         print("the pythonfmu FMU did not run in the C host (libpython preloaded, PYTHONHOME/PYTHONPATH set)")
     for name, code, err in dict.fromkeys(EXIT_FAILURES):
