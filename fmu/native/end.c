@@ -13,20 +13,18 @@
 /* outputs of the impedance end: F, M, energy, K11..K22, F_hist, M_hist, KL11..KL22, F_lag, M_lag */
 enum { O_F, O_M, O_E, O_K, O_FH = O_K + 4, O_KL = O_FH + 2, O_FL = O_KL + 4 };
 
-static double row_dot(const double *row, const double *x, int n) {
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) s += row[k] * x[k];
-    return s;
-}
-
 /* one kernel product: znew (m values) and y (2) for the input u0 at the start and u0 + du at the end */
 static void kernel(const ib_end_state *s, const double u0[2], const double du[2], double *znew, double y[2]) {
-    const int m = ib_end.m, n = m + 4;
+    const int m = ib_end.m;
     double x[IB_NZ_MAX + 4];
     memcpy(x, s->z, (size_t)m * sizeof(double));
     x[m] = u0[0]; x[m + 1] = u0[1]; x[m + 2] = du[0]; x[m + 3] = du[1];
-    for (int i = 0; i < m; ++i) znew[i] = row_dot(ib_end.K + (size_t)i * (size_t)n, x, n);
-    for (int r = 0; r < 2; ++r) y[r] = row_dot(ib_end.K + (size_t)(m + 4 + r) * (size_t)n, x, n);
+    for (int r = 0; r < m + 2; ++r) {
+        double a = 0.0;
+        for (int k = ib_end.ptr[r]; k < ib_end.ptr[r + 1]; ++k) a += ib_end.val[k] * x[ib_end.col[k]];
+        if (r < m) znew[r] = a;
+        else y[r - m] = a;
+    }
 }
 
 static void mat2(const double A[4], const double x[2], double out[2]) {

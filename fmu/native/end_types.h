@@ -9,7 +9,11 @@
 
 typedef struct {
     int m;                 /* kernel states */
-    const double *K;       /* (m + 6) x (m + 4), row-major */
+    /* the kernel's m + 2 rows that are not zero (z' and y), compressed (CSR: the nonzeros of row r are
+       val[ptr[r] .. ptr[r + 1]) in columns col[]): the impedance end's block-diagonal Phi makes it ~10x
+       sparser than dense, and skipping exact zeros changes no sum */
+    const int *ptr, *col;
+    const double *val;
     double Dinv[4], D[4];  /* the end dashpots D [N s/m ...] and their inverse, row-major 2 x 2 */
     double EK[4];          /* E + K_s: the constant coupling and the end springs */
     double Keff[4];        /* super-element: [F, M]_n = K_eff q_n + f_hist (trapezoidal velocity) */

@@ -74,14 +74,14 @@ def fmpy_us(path, n, start=None):
     return dt
 
 
-def host_us(host, path, n, env):
+def host_us(host, path, n, env, io=("F", "w")):
     with tempfile.TemporaryDirectory() as tmp:
         with zipfile.ZipFile(path) as z:
             z.extractall(tmp)
         md = read_model_description(tmp)
         vr = {v.name: v.valueReference for v in md.modelVariables}  # (the two FMU kinds number them differently)
         r = subprocess.run([str(host), "bench", tmp, md.coSimulation.modelIdentifier, md.guid, str(n), "1e-7",
-                            str(vr["F"]), str(vr["w"])], capture_output=True, text=True, env=env)
+                            str(vr[io[0]]), str(vr[io[1]])], capture_output=True, text=True, env=env)
     if not r.stdout.strip():
         return float("nan")  # the host process died before it measured (reported in the table)
     if r.returncode != 0:
@@ -94,6 +94,7 @@ def main(n=200000):
         tmp = Path(tmp)
         native = build_native_fmu("admittance", tmp / "native.fmu", params=FIG5)
         end = build_native_fmu("admittance", tmp / "end.fmu", kind="end")  # the default end (order auto)
+        end_imp = build_native_fmu("impedance", tmp / "end_imp.fmu", kind="end")
         end_port = EndPortModel("admittance")
         end_port.initialize()
         end_order = end_port.bd["end"].fit.order  # the same fit as the FMU's (the fit cache)
@@ -109,7 +110,7 @@ def main(n=200000):
         pyenv = c_host_environment()
         # the pythonfmu FMU in the C host runs with its defaults (start values are
         # not set by the host): Timoshenko, b = 4.375e6, order auto (M = 15, shipped fit)
-        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host")}
+        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host", "end_imp_host")}
         n_py = max(n // 20, 2000)
         for _ in range(REPEATS):
             r = subprocess.run([str(tmp / "loop"), str(n_states), str(10 * n)], capture_output=True, text=True)
@@ -119,6 +120,7 @@ def main(n=200000):
             res["nat_fmpy"].append(fmpy_us(native, n))
             res["py_fmpy"].append(fmpy_us(pyfmu, n_py, {**FIG5}))
             res["end_host"].append(host_us(host, end, 10 * n, clean))
+            res["end_imp_host"].append(host_us(host, end_imp, 10 * n, clean, io=("w", "F")))
     best = {k: (min(v) if not np.all(np.isnan(v)) else float("nan")) for k, v in res.items()}
     print(f"native FMU {md.coSimulation.modelIdentifier} (Fig. 5, M = 8) vs the pythonfmu FMU; "
           f"fastest of {REPEATS} interleaved runs, us per set + doStep + get")
@@ -130,6 +132,8 @@ def main(n=200000):
           f"{best['py_fmpy'] / best['nat_fmpy']:>7.2f}x  >= 1.8x")
     print(f"{'native end InfiniteBeamEndNative, C host':<44} {best['end_host']:>10.4f} {'':>10} {'':>8}  "
           f"<= 0.3 us (the default end, Timoshenko, M = {end_order})")
+    print(f"{'native end, impedance (+ super-element), C host':<44} {best['end_imp_host']:>10.4f} {'':>10} {'':>8}  "
+          "<= 0.3 us (the same end; 4 kernel products per step: the step, f_hist, f_lag)")
     if np.isnan(best["py_host"]):
         print("the pythonfmu FMU did not run in the C host (libpython preloaded, PYTHONHOME/PYTHONPATH set)")
     for name, code, err in dict.fromkeys(EXIT_FAILURES):

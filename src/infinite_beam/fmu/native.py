@@ -170,6 +170,11 @@ def model_config(p: dict, causality: str, bds: dict, kind: str = "point") -> tup
     return config, data
 
 
+def _ints(name, values) -> str:
+    body = ", ".join(str(int(v)) for v in values) or "0"
+    return f"static const int {name}[{max(len(values), 1)}] = {{{body}}};\n"
+
+
 def _mat(a) -> str:
     return "{" + ", ".join(repr(float(x)) for x in np.asarray(a, dtype=float).ravel()) + "}"
 
@@ -182,9 +187,18 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
     config = (_common_config(p, causality, "end", e["m"], 1)
               + f"#define IB_PULSE_IMPULSE {float(pulses[0])!r}\n#define IB_PULSE_MOMENT_IMPULSE {float(pulses[1])!r}\n"
               f"#define IB_PULSE_DURATION {float(pulses[2])!r}\n")
-    init = _init({"m": e["m"], "K": "ib_end_K", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
+    m = e["m"]
+    rows = e["K"][np.r_[0:m, m + 4:m + 6]]  # z' and y (the four rows between are zero)
+    ptr, col = [0], []
+    for row in rows:
+        nz = np.flatnonzero(row)
+        col += nz.tolist()
+        ptr.append(ptr[-1] + nz.size)
+    val = rows[rows != 0]  # (row-major: the same order as ptr, col)
+    arrays = _ints("ib_end_ptr", ptr) + _ints("ib_end_col", col) + _arr("ib_end_val", val)
+    init = _init({"m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
-    data = ('#include "model.h"\n\n' + _arr("ib_end_K", e["K"]) + f"\nconst ib_end_data ib_end = {init};\n"
+    data = ('#include "model.h"\n\n' + arrays + f"\nconst ib_end_data ib_end = {init};\n"
             + _common_data(p, causality, "end"))
     return config, data
 
