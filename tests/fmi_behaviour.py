@@ -62,6 +62,7 @@ def kinds():
         "support.kind": "continuous", "irregularity.kind": "none", "run.dt": 1e-4, "run.ramp": 0.05,
         "run.t_end": 0.06, "section.element_size": 0.1, "run.snapshots": 0}))
     force = {"F": 1e3, "M": 10.0}
+    END_QUICK = {"c": 1e4, "h": 1e-6, "order": 8}  # the native ends: a damped bed, a short fit
     motion = {"w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
     return [
         Kind("pythonfmu admittance", lambda d: build_fmu("admittance", d), inputs=force, h=1e-7,
@@ -83,11 +84,11 @@ def kinds():
                                                             params={"b": 0.0, "k": 5e8}),
              inputs=motion, h=1e-7, bad=("E", 1.0)),
         Kind("native end", lambda d: build_native_fmu("admittance", Path(d) / "ne.fmu", kind="end",
-                                                      params={"c": 1e4, "k": 1e6}),
-             inputs=force, h=1e-7, bad=("E", 1.0)),
+                                                      params={**END_QUICK, "k": 1e6}),
+             inputs=force, h=1e-6, bad=("E", 1.0)),
         Kind("native end-impedance", lambda d: build_native_fmu("impedance", Path(d) / "nei.fmu", kind="end",
-                                                                params={"c": 1e4}),
-             inputs=motion, h=1e-7, bad=("E", 1.0)),
+                                                                params=END_QUICK),
+             inputs=motion, h=1e-6, bad=("E", 1.0)),
     ]
 
 
@@ -396,7 +397,7 @@ def row_c_host(kind):
         _HOST["dir"] = tempfile.mkdtemp()
         _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
     d, ident, guid = unpack(kind.path, _HOST["dir"])
-    r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid], capture_output=True, text=True,
+    r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid, repr(kind.h)], capture_output=True, text=True,
                        env=no_python_env(), timeout=120)
     ok = r.returncode == 0 and "FAIL" not in r.stdout and r.stdout.count("ok ") >= 20
     return ("yes", f"{r.stdout.count('ok ')} checks") if ok else ("NO", (r.stdout + r.stderr)[-200:])

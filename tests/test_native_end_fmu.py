@@ -112,7 +112,7 @@ def test_c_host_without_python_and_valgrind(tmp_path):
     vg = shutil.which("valgrind")
     if vg is None:
         pytest.skip("valgrind is not installed (apt-get install valgrind)")
-    for args in (["run", str(d), ident, guid, "1e-6", "20000", "0", "1"], ["cycles", str(d), ident, guid, "200"]):
+    for args in (["run", str(d), ident, guid, "1e-6", "20000", "0", "1"], ["cycles", str(d), ident, guid, "200", "1e-6"]):
         r = subprocess.run([vg, "--error-exitcode=9", "--leak-check=full", "--errors-for-leak-kinds=definite,indirect",
                             str(host), *args], capture_output=True, text=True, env=no_python_env())
         assert r.returncode == 0, r.stderr[-2000:]

@@ -3,9 +3,10 @@
  * benchmark; links nothing of Python.
  *
  *   fmu_host run     DIR ID GUID DT N START   -> CSV of all outputs after each step
- *   fmu_host check   DIR ID GUID              -> one line per FMI behaviour, exit status = failures
- *   fmu_host threads DIR ID GUID N            -> N instances on N threads == one after the other
- *   fmu_host cycles  DIR ID GUID N            -> N instantiate/step/free cycles (for valgrind)
+ *   fmu_host check   DIR ID GUID [H]          -> one line per FMI behaviour, exit status = failures
+ *   fmu_host threads DIR ID GUID N [H]        -> N instances on N threads == one after the other
+ *   fmu_host cycles  DIR ID GUID N [H]        -> N instantiate/step/free cycles (for valgrind)
+ *   (H: the FMU's internal step [s], default 1e-7; every step of these commands is a multiple of it)
  *   fmu_host bench   DIR ID GUID N [DT VR_IN VR_OUT]
  *                                             -> us per setReal + doStep + getReal (one internal step);
  *                                                VR_IN, VR_OUT: the value references of the input set and
@@ -142,8 +143,7 @@ static void expect(int ok, const char *what) {
     if (!ok) failures++;
 }
 
-static int cmd_check(void) {
-    const double h = 1e-7;
+static int cmd_check(double h) {
     double y0[5], y1[5], y2[5], nan_in = NAN, u = 1e3;
     fmi2FMUstate s = NULL, s2 = NULL;
     size_t size;
@@ -240,24 +240,25 @@ static int cmd_check(void) {
     return failures;
 }
 
-typedef struct { long n; double y[5]; } job;
+typedef struct { long n; double h, y[5]; } job;
 
 static void *run_job(void *arg) {
     job *j = (job *)arg;
     fmi2Component c = start("thread", 0.0);
-    for (long i = 0; i < j->n; ++i) F.doStep(c, i * 1e-7, 1e-7, fmi2True);
+    for (long i = 0; i < j->n; ++i) F.doStep(c, i * j->h, j->h, fmi2True);
     F.getReal(c, OUT, 3, j->y);
     F.freeInstance(c);
     return NULL;
 }
 
-static int cmd_threads(int n) {
+static int cmd_threads(int n, double h) {
     pthread_t th[16];
-    job jobs[16], ref = {20000, {0}};
+    job jobs[16], ref = {20000, h, {0}};
     if (n > 16) n = 16;
     run_job(&ref);
     for (int k = 0; k < n; ++k) {
         jobs[k].n = 20000;
+        jobs[k].h = h;
         pthread_create(&th[k], NULL, run_job, &jobs[k]);
     }
     for (int k = 0; k < n; ++k) pthread_join(th[k], NULL);
@@ -265,11 +266,11 @@ static int cmd_threads(int n) {
     return failures;
 }
 
-static int cmd_cycles(long n) {
+static int cmd_cycles(long n, double h) {
     for (long k = 0; k < n; ++k) {
         fmi2Component c = start("cycle", 0.0);
         fmi2FMUstate s = NULL;
-        F.doStep(c, 0.0, 1e-7, fmi2True);
+        F.doStep(c, 0.0, h, fmi2True);
         F.getState(c, &s);
         F.freeState(c, &s);
         F.freeInstance(c);
@@ -311,9 +312,9 @@ int main(int argc, char **argv) {
     load(argv[2]);
     if (!strcmp(argv[1], "run") && argc >= 9)
         return cmd_run(atof(argv[5]), atol(argv[6]), atof(argv[7]), argc > 8 ? atoi(argv[8]) : 5);
-    if (!strcmp(argv[1], "check")) return cmd_check();
-    if (!strcmp(argv[1], "threads")) return cmd_threads(argc > 5 ? atoi(argv[5]) : 4);
-    if (!strcmp(argv[1], "cycles")) return cmd_cycles(argc > 5 ? atol(argv[5]) : 100);
+    if (!strcmp(argv[1], "check")) return cmd_check(argc > 5 ? atof(argv[5]) : 1e-7);
+    if (!strcmp(argv[1], "threads")) return cmd_threads(argc > 5 ? atoi(argv[5]) : 4, argc > 6 ? atof(argv[6]) : 1e-7);
+    if (!strcmp(argv[1], "cycles")) return cmd_cycles(argc > 5 ? atol(argv[5]) : 100, argc > 6 ? atof(argv[6]) : 1e-7);
     if (!strcmp(argv[1], "bench"))
         return cmd_bench(argc > 5 ? atol(argv[5]) : 100000, argc > 6 ? atof(argv[6]) : 1e-7,
                          argc > 7 ? (fmi2ValueReference)atol(argv[7]) : IN[0],

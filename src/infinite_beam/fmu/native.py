@@ -29,7 +29,7 @@ from ..exceptions import ParameterError
 from .description import model_description
 from .description import _tables
 from .end_port import EndPortModel
-from .parameters import DEFAULT_STEP, STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_end_boundary
+from .parameters import STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_end_boundary
 from .port import PortModel
 
 __all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
@@ -297,7 +297,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension), kind=kind)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
-                                step=DEFAULT_STEP, stop=STOP_TIME, kind=kind)
+                                step=float(p["h"]), stop=STOP_TIME, kind=kind)
         (root / "modelDescription.xml").write_text(xml)
         out.parent.mkdir(parents=True, exist_ok=True)
         with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
