@@ -112,3 +112,31 @@ def example(name: str):
     sys.modules[name] = module  # (dataclasses in the script look their module up)
     spec.loader.exec_module(module)
     return module
+
+
+def drive_with_library(path, model, amp, *, n=3000, t0=0.3):
+    """The FMU at ``path`` (through fmpy) and the library component ``model`` (``fmu.component``, its
+    parameters set; initialised here) under the same inputs (sines of amplitude ``amp(name)``) and
+    communication steps of 1, 2 and 3 internal steps from the start time t0 [s]. Returns (outputs
+    names, FMU outputs, library outputs), one row per communication step."""
+    import numpy as np
+
+    from infinite_beam.fmu.validation import open_slave
+
+    s, vr = open_slave(path, name="x", start_time=t0)
+    model.initialize(t0)
+    ins, outs = list(model.input_table()), list(model.output_table())
+    t, A, B = t0, [], []
+    for i in range(n):
+        m = (1, 1, 2, 3, 1)[i % 5]
+        u = {name: float(np.sin(0.01 * i + j) * amp(name)) for j, name in enumerate(ins)}
+        s.setReal([vr[k] for k in ins], list(u.values()))
+        model.inputs.update(u)
+        s.doStep(t, m * model.h)
+        model.do_step(t, m * model.h)
+        t += m * model.h
+        A.append(s.getReal([vr[k] for k in outs]))
+        B.append([model.outputs[k] for k in outs])
+    s.terminate()
+    s.freeInstance()
+    return outs, np.array(A), np.array(B)

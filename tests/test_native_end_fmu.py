@@ -14,11 +14,9 @@ import pytest
 
 pytest.importorskip("fmpy")
 
-from fmu_helpers import example, no_python_env, unpack  # noqa: E402
+from fmu_helpers import drive_with_library, example, no_python_env, unpack  # noqa: E402
 from infinite_beam.fmu.end_port import EndPortModel  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu, compile_c_host  # noqa: E402
-from infinite_beam.fmu.parameters import END_VARIABLES  # noqa: E402
-from infinite_beam.fmu.validation import open_slave  # noqa: E402
 
 CC = shutil.which("cc") or shutil.which("gcc")
 pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
@@ -30,26 +28,10 @@ AMP = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
 def _drive(path, caus, n=3000, t0=0.3):
     """Native FMU (through fmpy) and EndPortModel under the same inputs and communication steps of 1,
     2 and 3 internal steps from t0 = 0.3 s; max |difference| / peak per output."""
-    s, vr = open_slave(path, name="x", start_time=t0)
     port = EndPortModel(caus)
     for k, v in PARAMS.items():
         port.set_parameter(k, v)
-    port.initialize(t0)
-    ins, outs = END_VARIABLES[caus]
-    t, A, B = t0, [], []
-    for i in range(n):
-        m = (1, 1, 2, 3, 1)[i % 5]
-        u = {name: float(np.sin(0.01 * i + j) * AMP[name]) for j, name in enumerate(ins)}
-        s.setReal([vr[k] for k in ins], list(u.values()))
-        port.inputs.update(u)
-        s.doStep(t, m * port.h)
-        port.do_step(t, m * port.h)
-        t += m * port.h
-        A.append(s.getReal([vr[k] for k in outs]))
-        B.append([port.outputs[k] for k in outs])
-    s.terminate()
-    s.freeInstance()
-    A, B = np.array(A), np.array(B)
+    outs, A, B = drive_with_library(path, port, AMP.get, n=n, t0=t0)
     return dict(zip(outs, np.max(np.abs(A - B), axis=0) / np.max(np.abs(B), axis=0)))
 
 

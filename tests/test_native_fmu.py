@@ -13,12 +13,11 @@ import pytest
 fmpy = pytest.importorskip("fmpy")
 
 from fmpy import read_model_description  # noqa: E402
-from fmu_helpers import no_python_env, unpack  # noqa: E402
+from fmu_helpers import drive_with_library, no_python_env, unpack  # noqa: E402
 
 from infinite_beam import exact_response, rectangular_pulse, relative_l2_error, uic60  # noqa: E402
 from infinite_beam import cases  # noqa: E402
 from infinite_beam.cli import main as cli_main  # noqa: E402
-from infinite_beam.fmu.parameters import VARIABLES  # noqa: E402
 from infinite_beam.fmu.port import PortModel  # noqa: E402
 from infinite_beam.fmu.validation import open_slave  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu, compile_c_host, run_in_c_host  # noqa: E402
@@ -118,27 +117,11 @@ def test_valgrind_no_invalid_access_no_leak(native, host, tmp_path):
 def _drive(path, caus, params, n=3000, t0=0.3):
     """Native FMU (through fmpy) and PortModel under the same inputs and
     communication steps of 1, 2 and 3 internal steps; max |difference| / peak."""
-    s, vr = open_slave(path, name="x", start_time=t0)
     port = PortModel(caus)
     for k, v in params.items():
         port.set_parameter(k, v)
-    port.initialize(t0)
-    ins, outs = VARIABLES[caus]
     amp = 1e4 if caus == "admittance" else 1e-6
-    t, A, B = t0, [], []
-    for i in range(n):
-        m = (1, 1, 2, 3, 1)[i % 5]
-        u = {name: float(np.sin(0.01 * i + j) * amp) for j, name in enumerate(ins)}
-        s.setReal([vr[k] for k in ins], list(u.values()))
-        port.inputs.update(u)
-        s.doStep(t, m * port.h)
-        port.do_step(t, m * port.h)
-        t += m * port.h
-        A.append(s.getReal([vr[k] for k in outs]))
-        B.append([port.outputs[k] for k in outs])
-    s.terminate()
-    s.freeInstance()
-    A, B = np.array(A), np.array(B)
+    _, A, B = drive_with_library(path, port, lambda name: amp, n=n, t0=t0)
     return np.max(np.abs(A - B) / np.max(np.abs(B), axis=0))
 
 
