@@ -7,7 +7,8 @@ build time), writes what their public ``export()`` gives into ``config.h``
 (sizes and constants, the tolerances from the library's settings) and
 ``model_data.c`` (the arrays, C99 designated initialisers), and compiles them
 with the fixed sources in ``fmu/native`` (the Reference-FMUs layout: the model
-``model.h``/``model.c`` and the FMI 2.0 shell ``fmi2.c``) into
+interface ``model.h``, the models ``port.c`` and ``end.c`` with their types
+headers, and the FMI 2.0 shell ``fmi2.c``) into
 ``binaries/<platform>/<model identifier>.so``. The FMU carries its sources
 (listed in the model description) so it can be rebuilt for another platform
 (docs/native-fmu.md). Every parameter is baked in: declared ``fixed`` with
