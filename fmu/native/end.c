@@ -90,22 +90,14 @@ static void super_outputs(ib_state *st) {
     st->out[O_FL + 1] = f[1];
 }
 
-static double pulse_force(int64_t j, double impulse) {
-    const double T = IB_PULSE_DURATION, F0 = impulse / IB_PULSE_DURATION;
-    const double a = (double)j * IB_H;
-    if (a >= T * (1.0 - 1e-9)) return 0.0;
-    if (a + IB_H <= T * (1.0 + 1e-9)) return F0;
-    return F0 * (T - a) / IB_H;
-}
-
 static void port_admittance(ib_state *st, int64_t n_sub) {
     const int pulsed = IB_PULSE_IMPULSE != 0.0 || IB_PULSE_MOMENT_IMPULSE != 0.0;
     double q0 = st->out[0], q1 = st->out[2], E = st->energy;
     for (int64_t j = 0; j < n_sub; ++j) {
         double u[2] = {st->in[0], st->in[1]};
         if (pulsed) {
-            u[0] += pulse_force(st->n_internal + j, IB_PULSE_IMPULSE);
-            u[1] += pulse_force(st->n_internal + j, IB_PULSE_MOMENT_IMPULSE);
+            u[0] += ib_pulse_force(st->n_internal + j, IB_PULSE_IMPULSE);
+            u[1] += ib_pulse_force(st->n_internal + j, IB_PULSE_MOMENT_IMPULSE);
         }
         step_admittance(&st->e, u);
         E += u[0] * (st->e.q[0] - q0) + u[1] * (st->e.q[1] - q1);

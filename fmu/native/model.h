@@ -35,4 +35,14 @@ int ib_state_valid(const ib_state *st);                /* finite, in range (a de
 int ib_outputs_finite(const ib_state *st);
 int ib_steps_finitely(const ib_state *st);             /* one step from st stays finite */
 
+/* the built-in pulse's mean load over internal step j (``impulse`` [N s] or [N m s] over
+   IB_PULSE_DURATION): its exact integral over the step divided by h, as fmu.port.PortModel.pulse_force */
+static inline double ib_pulse_force(int64_t j, double impulse) {
+    const double T = IB_PULSE_DURATION, F0 = impulse / IB_PULSE_DURATION;
+    const double a = (double)j * IB_H;
+    if (a >= T * (1.0 - 1e-9)) return 0.0;
+    if (a + IB_H <= T * (1.0 + 1e-9)) return F0;
+    return F0 * (T - a) / IB_H;
+}
+
 #endif

@@ -138,21 +138,13 @@ static double step_impedance(const ib_dof_data *d, ib_dof_state *s, double w1, d
 }
 
 /* ------------------------------------------------------------ port level */
-static double pulse_force(int64_t j) {
-    const double T = IB_PULSE_DURATION, F0 = IB_PULSE_IMPULSE / IB_PULSE_DURATION;
-    const double a = (double)j * IB_H;
-    if (a >= T * (1.0 - 1e-9)) return 0.0;
-    if (a + IB_H <= T * (1.0 + 1e-9)) return F0;
-    return F0 * (T - a) / IB_H;
-}
-
 static void port_admittance(ib_state *st, int64_t n_sub) {
     const double F_in = st->in[0], M_in = st->in[1];
     const int rot = !(M_in == 0.0 && st->dof[1].n_steps == 0);
     double w = st->out[0], v = st->out[1], phi = st->out[2], phid = st->out[3], E = st->energy;
     for (int64_t j = 0; j < n_sub; ++j) {
         double F = F_in, w1, phi1;
-        if (IB_PULSE_IMPULSE != 0.0) F += pulse_force(st->n_internal + j);
+        if (IB_PULSE_IMPULSE != 0.0) F += ib_pulse_force(st->n_internal + j, IB_PULSE_IMPULSE);
         step_admittance(&ib_dofs[0], &st->dof[0], F, &w1, &v);
         E += F * (w1 - w);
         w = w1;

@@ -124,6 +124,9 @@ def _common_config(p, causality, kind, nz, nf) -> str:
     from ..fractional import N_BATCH, N_LOCAL
 
     ins, outs = _tables(kind)[1][causality]
+    # the fast history's ring is always sized (a Timoshenko build never runs its loops, but a compiler
+    # that sees them index beyond a shorter array warns of undefined behaviour)
+    nf = max(nf, N_LOCAL + N_BATCH)
     return (
         f"#define IB_MODEL_TYPES \"{'port' if kind == 'point' else 'end'}_types.h\"\n"
         f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
@@ -204,10 +207,10 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
     return config, data
 
 
-#: the fixed C sources (``native_sources_dir``) of each kind and the generated ones, as the FMU lists them
+#: the fixed C sources (``native_sources_dir``) of each kind (config.h and model_data.c are generated), and
+#: the C files compiled, as the FMU lists them
 FIXED_SOURCES = {"point": ("model.h", "port_types.h", "port.c", "fmi2.c"),
                  "end": ("model.h", "end_types.h", "end.c", "fmi2.c")}
-GENERATED_SOURCES = ("config.h", "model_data.c")
 C_FILES = {"point": ("fmi2.c", "port.c", "model_data.c"), "end": ("fmi2.c", "end.c", "model_data.c")}
 
 

@@ -221,7 +221,7 @@ class TimoshenkoEnd(EndBoundary):
         else:  # z = x, driven by q linear over the step
             A, B, c_out = A_x, B_x, C_x
         self._kernel = StepKernel(A, B, c_out, self.h)
-        self._Dinv = Dinv
+        self._Dinv, self._EK = Dinv, EK
         # super-element (impedance form, trapezoidal velocity): the x-system's G1
         G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
         self._K_eff = 2.0 * D / self.h + self.fit.E + self.Ks + C_x @ G1
@@ -238,7 +238,7 @@ class TimoshenkoEnd(EndBoundary):
             self.set_state(st)
         return {"model": "timoshenko", "causality": self.causality, "m": self._kernel.m,
                 "K": self._kernel.matrix.copy(), "Dinv": self._Dinv.copy(), "D": np.array(self.fit.D, dtype=float),
-                "EK": self.fit.E + self.Ks, "K_eff": self._K_eff.copy(), "K_lag": K_lag, "h": self.h}
+                "EK": self._EK.copy(), "K_eff": self._K_eff.copy(), "K_lag": K_lag, "h": self.h}
 
     def _reset_model(self):
         self._kernel.reset()
@@ -261,7 +261,7 @@ class TimoshenkoEnd(EndBoundary):
 
     def _force(self, q, v):
         b = self._kernel.advance(self._q, q - self._q)
-        return self.fit.D @ v + (self.fit.E + self.Ks) @ q + b[-2:]
+        return self.fit.D @ v + self._EK @ q + b[-2:]
 
     @property
     def K_eff(self) -> np.ndarray:
