@@ -32,6 +32,8 @@ LIMITS = {
                                   "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "bad parameter"): "logged with status error at exitInitializationMode, which returns fmi2OK; "
                              "every doStep is then fmi2Discard" for k in _PYTHONFMU},
+    **{(k, "set after initialisation"): "refused, logged with status error, the value kept; the call returns "
+                                        "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "fmpy defaults"): "fmpy's simulate_fmu ignores canHandleVariableCommunicationStepSize = false and "
                              "steps with its output interval, which the FMU refuses (fmi2Discard, the run ends); "
                              "pass output_interval=h (docs/cosimulation.md)"
@@ -165,9 +167,10 @@ def row_dependencies(kind):
 
 
 def row_start_time(kind):
-    """t0 = 3600 s with fmpy's communication points (t0 + k h): every step taken, equal to the t0 = 0 run."""
+    """t0 = 1.0000001, 3.7 and 3600 s with fmpy's communication points (t0 + k h): every step taken, equal
+    to the t0 = 0 run."""
     runs = []
-    for t0 in (0.0, 3600.0):
+    for t0 in START_TIMES:
         s = _open(kind, start_time=t0)
         t = t0 + kind.h * np.arange(21)
         out = []
@@ -177,30 +180,40 @@ def row_start_time(kind):
             out.append(_outputs(s))
         runs.append(out)
         _close(s)
-    if runs[0] == runs[1]:
+    if all(r == runs[0] for r in runs[1:]):
         return "yes", ""
     if not kind.internal_step:  # its steps are fmpy's differences of times, which differ by ~1e-12 s at 3600 s
-        a, b = np.array(runs[0]), np.array(runs[1])
-        diff = float(np.max(np.abs(a - b)) / max(np.max(np.abs(a)), 1e-300))
+        a = np.array(runs[0])
+        diff = max(float(np.max(np.abs(a - np.array(r))) / max(np.max(np.abs(a)), 1e-300)) for r in runs[1:])
         if diff <= 1e-6:
             return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
     return "NO", "differs from the t0 = 0 run"
 
 
+START_TIMES = (0.0, 1.0000001, 3.7, 3600.0)
+
+
 def row_bad_step(kind):
-    """A step that is no multiple of h is fmi2Discard; the instance steps on."""
+    """A step that is no multiple of h is fmi2Discard; the retry with a right step and the steps after it
+    equal a run that never saw the refused step, bit for bit."""
     if not kind.internal_step:
         return "n/a", "no internal step: every step size is exact"
     s = _open(kind)
+    _run(s, kind, 0, 3, record=False)
+    s.set(**_inputs(kind, 3))
     try:
-        s.s.doStep(0.0, 1.5 * kind.h)
+        s.s.doStep(3 * kind.h, 1.5 * kind.h)
         return "NO", "1.5 h accepted"
     except FMICallException as exc:
         if exc.status != 2:
             return "NO", f"status {exc.status}"
-    _run(s, kind, 0, 2, record=False)
+    after = _run(s, kind, 3, 8)
     _close(s)
-    return "yes", ""
+    ref = _open(kind, "ref")
+    _run(ref, kind, 0, 3, record=False)
+    clean = _run(ref, kind, 3, 8)
+    _close(ref)
+    return ("yes", "") if after == clean else ("NO", "the retry differs from a run without the refused step")
 
 
 def row_variable_step(kind):
@@ -258,6 +271,45 @@ def row_garbled(kind):
     after = _run(s, kind, 5, 10)
     _close(s)
     return (status, "") if after == ref else ("NO", "the state changed")
+
+
+def row_rollback_at_start(kind):
+    """A state taken right after initialisation (t = 0), restored after 10 steps, directly and through
+    serialise/deserialise: the repeated steps are bit-identical."""
+    s = _open(kind, "r0")
+    st = s.s.getFMUstate()
+    blob = s.s.serializeFMUstate(st)
+    ref = _run(s, kind, 0, 10)
+    s.s.setFMUstate(st)
+    again = _run(s, kind, 0, 10)
+    s.s.setFMUstate(s.s.deSerializeFMUstate(blob))
+    third = _run(s, kind, 0, 10)
+    s.s.freeFMUstate(st)
+    _close(s)
+    return ("yes", "") if ref == again == third else ("NO", "not bit-identical")
+
+
+def row_set_after_init(kind):
+    """A parameter set after initialisation is refused, named in the log, and keeps its value (native:
+    fmi2Error, the status FMI prescribes); the instance steps on."""
+    name, _ = kind.bad
+    s = _open(kind, "late")
+    _run(s, kind, 0, 2, record=False)
+    before = s.s.getReal([s.vr[name]])
+    status = "limit"
+    try:
+        s.s.setReal([s.vr[name]], [2.0 * before[0] + 1.0])
+    except FMICallException as exc:
+        if not (kind.native and exc.status == 3):
+            return "NO", f"status {exc.status}"
+        status = "yes"
+    named = any(name in m and st == 3 for st, m in s.log)
+    kept = s.s.getReal([s.vr[name]]) == before
+    _run(s, kind, 2, 4, record=False)
+    _close(s)
+    if not (named and kept):
+        return "NO", f"named in the log: {named}, value kept: {kept}"
+    return (status, "fmi2Error") if status == "yes" else ("limit", "")
 
 
 def row_instances(kind):
@@ -375,6 +427,105 @@ def row_fmpy_defaults(kind):
     return "NO", f"stopped at t = {float(res['time'][-1]):g} s of {stop:g}"
 
 
+_EXIT_SCRIPT = """
+import sys
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+path, h, params = sys.argv[1], float(sys.argv[2]), eval(sys.argv[3])
+md = read_model_description(path)
+vr = {v.name: v.valueReference for v in md.modelVariables}
+s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+              instanceName="exit")
+s.instantiate()
+s.setupExperiment(startTime=0.0)
+s.enterInitializationMode()
+for k, v in params.items():
+    (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
+s.exitInitializationMode()
+st = s.getFMUstate()
+for i in range(5):
+    s.doStep(i * h, h)
+s.setFMUstate(s.deSerializeFMUstate(s.serializeFMUstate(st)))
+s.freeFMUstate(st)
+s.terminate()
+s.freeInstance()
+print("OK", flush=True)
+"""
+
+
+def row_clean_exit(kind):
+    """A Python host (fmpy) that ran the FMU ends with exit status 0, in each of three fresh processes
+    (pythonfmu 0.7 double-freed at exit before the exit guard: SIGABRT in some runs)."""
+    import subprocess
+
+    for _ in range(3):
+        r = subprocess.run([sys.executable, "-c", _EXIT_SCRIPT, str(kind.path), repr(kind.h), repr(kind.params)],
+                           capture_output=True, text=True, timeout=300)
+        if r.returncode != 0 or "OK" not in r.stdout:
+            return "NO", f"exit status {r.returncode}: {r.stderr[-150:]}"
+    return "yes", "3 of 3 runs"
+
+
+_LIBCOSIM_SCRIPT = """
+import json, sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
+path, step_ns, n, params, inputs, outputs = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), *map(eval, sys.argv[4:])
+log_output_level(CosimLogLevel.ERROR)
+ex = CosimExecution.from_step_size(step_size=step_ns)
+i = ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name="x"))
+ref = {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+for k, v in {**params, **inputs}.items():
+    (ex.integer_initial_value if isinstance(v, int) else ex.real_initial_value)(i, ref[k], v)
+obs = CosimObserver.create_last_value()
+ex.add_observer(obs)
+rows = []
+for _ in range(n):
+    if not ex.step():
+        print("STEP FAILED", flush=True)
+        sys.exit(3)
+    rows.append(obs.last_real_values(i, [ref[o] for o in outputs]))
+print(json.dumps(rows), flush=True)
+"""
+
+
+def row_libcosim(kind):
+    """libcosim (libcosimpy's fixed-step master, in a process of its own: it aborts the process when an
+    initialisation fails) runs 20 steps of h with the parameters and constant inputs as initial values;
+    the outputs equal fmpy's run of the same steps bit for bit (a kind without an internal step, whose
+    result follows the step sizes libcosim computes, to rounding)."""
+    import json
+    import subprocess
+
+    step_ns = round(kind.h * 1e9)
+    if abs(step_ns * 1e-9 - kind.h) > 1e-12 * kind.h:
+        return "NO", "h is no whole number of nanoseconds (libcosim's clock)"
+    inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
+    s = _open(kind, "fmpy")
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    ref = []
+    for i in range(20):
+        s.set(**inputs)
+        s.s.doStep(i * step_ns * 1e-9, step_ns * 1e-9)
+        ref.append(s.get(*outs))
+    _close(s)
+    r = subprocess.run([sys.executable, "-c", _LIBCOSIM_SCRIPT, str(kind.path), str(step_ns), "20", repr(kind.params),
+                        repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        return "NO", f"exit status {r.returncode}: {(r.stdout + r.stderr)[-150:]}"
+    got = json.loads(r.stdout.strip().splitlines()[-1])
+    if got == ref:
+        return "yes", ""
+    if not kind.internal_step:  # libcosim's steps are differences of its times: ~1e-22 s from h
+        a, b = np.array(ref), np.array(got)
+        diff = float(np.max(np.abs(a - b) / np.maximum(np.max(np.abs(a), axis=0), 1e-300)))
+        if diff <= 1e-9:
+            return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
+    return "NO", "differs from the fmpy run"
+
+
 _HOST = {}
 
 
@@ -406,11 +557,13 @@ def row_c_host(kind):
 ROWS = {
     "fmpy validation": row_fmpy, "fmutool -check": row_fmutool, "fmpy defaults": row_fmpy_defaults,
     "units": row_units,
-    "dependencies = behaviour": row_dependencies, "start time 3600 s": row_start_time,
-    "step ≠ n h refused, then on": row_bad_step, "variable step as declared": row_variable_step,
-    "rollback mid-run": row_rollback, "garbled state blob": row_garbled, "two instances": row_instances,
+    "dependencies = behaviour": row_dependencies, "start times 1.0000001 / 3.7 / 3600 s": row_start_time,
+    "step ≠ n h: fmi2Discard, retry exact": row_bad_step, "variable step as declared": row_variable_step,
+    "rollback at t = 0": row_rollback_at_start, "rollback mid-run": row_rollback,
+    "garbled state blob": row_garbled, "set after initialisation": row_set_after_init, "two instances": row_instances,
     "reset": row_reset, "state before initialisation": row_state_before_init, "bad parameter": row_bad_parameter,
     "directional derivatives": row_directional_derivatives, "C host without Python": row_c_host,
+    "libcosim": row_libcosim, "Python host exits cleanly": row_clean_exit,
 }
 
 
@@ -446,6 +599,3 @@ if __name__ == "__main__":
     start, end = "<!-- table -->\n", "<!-- /table -->"
     out.write_text(text[:text.index(start) + len(start)] + body + "\n" + text[text.index(end):])
     print(body)
-    import os
-
-    os._exit(0)  # pythonfmu 0.7 may abort at interpreter exit (docs/native-fmu.md)

@@ -163,10 +163,12 @@ def test_component_descriptions_declare_units_steps_and_no_feedthrough(component
 
 
 def test_state_calls_before_initialisation_do_not_crash_a_host(components, tmp_path):
-    # in a fresh process, as a host would: get/serialise/deserialise/set/free state before
-    # initialisation, then initialise and step (was fmi2Fatal, then a segfault at the next call)
+    # in fresh processes, as a host would: get/serialise/deserialise/set/free state before
+    # initialisation, then initialise and step (was fmi2Fatal, then a segfault at the next call), and
+    # then exit as a user's script does. Before the exit guard (fmu.exit_guard) pythonfmu 0.7 double-
+    # freed its interpreter state at exit: SIGABRT in 2 of 20 runs of this script, and in 2 of 5 here
+    # (tests/benchmarks/pythonfmu_exit.py measures the rates); each guarded binary is reported.
     script = textwrap.dedent(f"""
-        import os
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
         for path in {[str(components['vehicle']), str(components['track'])]!r}:
@@ -183,11 +185,12 @@ def test_state_calls_before_initialisation_do_not_crash_a_host(components, tmp_p
             s.exitInitializationMode()
             s.terminate()
             s.freeInstance()
-        print("OK", flush=True)
-        os._exit(0)  # pythonfmu 0.7's library destructor may abort at exit (docs/native-fmu.md)
+        from infinite_beam.fmu import exit_guard
+        print("OK", len(exit_guard._GUARDED), flush=True)
     """)
-    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
-    assert r.returncode == 0 and "OK" in r.stdout, (r.returncode, r.stdout[-500:], r.stderr[-2000:])
+    for _ in range(4):
+        r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0 and "OK 2" in r.stdout, (r.returncode, r.stdout[-500:], r.stderr[-2000:])
 
 
 def test_native_fmu_at_any_start_time_equals_its_t0_zero_run(tmp_path):

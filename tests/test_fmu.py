@@ -3,6 +3,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -184,27 +185,36 @@ def test_bad_step_size(fmus, params, dt, text):
 
 
 def test_fmu_runs_without_infinite_beam_installed(fmus, tmp_path):
-    # a fresh venv with numpy, scipy and fmpy only: the FMU brings the library
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
-    py = venv / "bin" / "python"
-    r = subprocess.run([str(py), "-m", "pip", "install", "-q", "numpy", "scipy", "fmpy"],
-                       capture_output=True, text=True, timeout=900)
-    if r.returncode != 0:
-        pytest.skip(f"cannot install numpy/scipy/fmpy into a fresh venv here: {r.stderr[-300:]}")
+    # a Python that has numpy, scipy and fmpy but not this package: the FMU brings the library. The
+    # interpreter runs without site (-S: no .pth file, so no editable install) on a folder of links to
+    # every entry of this environment's site-packages except infinite_beam's own (was a fresh venv and a
+    # pip install, 30 s of the suite's time for the same property)
+    import site
+
+    env_dir = tmp_path / "site"
+    env_dir.mkdir()
+    for base in {*site.getsitepackages()}:
+        for entry in Path(base).iterdir():
+            name = entry.name.lower()
+            if name.startswith(("infinite_beam", "infinite-beam", "__editable__")) or name.endswith(".pth") \
+                    or (env_dir / entry.name).exists():
+                continue
+            (env_dir / entry.name).symlink_to(entry)
     script = textwrap.dedent(f"""
-        import importlib.util, sys
-        assert importlib.util.find_spec("infinite_beam") is None, "infinite_beam must not be installed"
+        import sys
+        sys.path.insert(0, {str(env_dir)!r})
+        import importlib.util
+        assert importlib.util.find_spec("infinite_beam") is None, "infinite_beam must not be importable"
         from fmpy import simulate_fmu
         r = simulate_fmu({str(fmus['admittance'])!r}, start_values={dict(FIG5_START, order=8)!r}, stop_time=2e-5,
                          output_interval=1e-7, output=["w"])
         print(repr(float(r["w"][-1])))
     """)
-    out = subprocess.run([str(py), "-c", script], capture_output=True, text=True, timeout=300,
-                         env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    out = subprocess.run([sys.executable, "-S", "-I", "-c", script], capture_output=True, text=True, timeout=300,
+                         cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    # the same value as the library here (Fig. 5 response at 20 us); the venv's
-    # numpy/scipy versions may differ in the last digits
+    # the same value as the library here (Fig. 5 response at 20 us), to 1e-8 (as when the check ran
+    # in a venv whose numpy/scipy versions could differ in the last digits)
     from infinite_beam import TimoshenkoBoundary, rectangular_pulse
 
     beam0 = uic60(b=0.0)
@@ -403,3 +413,23 @@ def test_fmutool_finds_nothing(fmus):
 
     for path in fmus.values():
         assert fmutool_check(path) == "", path
+
+
+def test_two_kinds_one_after_the_other_in_one_python_process(fmus, tmp_path):
+    # fmpy's simulate_fmu extracts each FMU to a temporary folder and deletes it afterwards; the host
+    # kept the first FMU's copy of the package in sys.modules, and the next FMU of another kind failed
+    # to instantiate ("No module named 'infinite_beam.fmu.end_port'"; fmu/ib_bootstrap.py). A fresh
+    # process (none of the package imported by the host), as a user's script: point, end, point.
+    end = build_fmu("end", tmp_path)
+    script = textwrap.dedent(f"""
+        import fmpy
+        a = fmpy.simulate_fmu({str(fmus['admittance'])!r}, start_values={FIG5_START!r}, stop_time=2e-5,
+                              output_interval=1e-7, output=["w"])
+        fmpy.simulate_fmu({str(end)!r}, stop_time=1e-5, output_interval=1e-7)
+        b = fmpy.simulate_fmu({str(fmus['admittance'])!r}, start_values={FIG5_START!r}, stop_time=2e-5,
+                              output_interval=1e-7, output=["w"])
+        assert (a["w"] == b["w"]).all() and abs(a["w"]).max() > 0
+        print("OK", flush=True)
+    """)
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "OK" in r.stdout, (r.returncode, r.stderr[-2000:])

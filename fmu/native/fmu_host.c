@@ -13,8 +13,20 @@
  *                                                the output read (default 100, 200: F and w of the native
  *                                                FMU; a pythonfmu FMU numbers its variables otherwise)
  *
- * DIR is the unzipped FMU; ID its model identifier; GUID from its model description. */
+ * DIR is the unzipped FMU; ID its model identifier; GUID from its model description.
+ * On Windows (built with MinGW-w64, -static) it loads binaries/win64/ID.dll. */
+#ifdef _WIN32
+#define WIN32_LEAN_AND_MEAN
+#include <windows.h>
+#undef IN  /* windows.h's empty annotation macros; IN and OUT are value-reference tables here */
+#undef OUT
+#define IB_PLATFORM "win64"
+#define IB_SUFFIX ".dll"
+#else
 #include <dlfcn.h>
+#define IB_PLATFORM "linux64"
+#define IB_SUFFIX ".so"
+#endif
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
@@ -64,8 +76,22 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status st,
 
 static fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
 
+#ifdef _WIN32
+static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
+static const char *library_error(void) {
+    static char msg[64];
+    snprintf(msg, sizeof msg, "LoadLibrary error %lu", (unsigned long)GetLastError());
+    return msg;
+}
+static void *library_symbol(void *lib, const char *name) { return (void *)GetProcAddress((HMODULE)lib, name); }
+#else
+static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static const char *library_error(void) { return dlerror(); }
+static void *library_symbol(void *lib, const char *name) { return dlsym(lib, name); }
+#endif
+
 static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+    void *p = library_symbol(lib, name);
     if (!p) {
         fprintf(stderr, "missing symbol %s\n", name);
         exit(3);
@@ -76,10 +102,10 @@ static void *sym(void *lib, const char *name) {
 static void load(const char *dir) {
     char path[4096];
     void *lib;
-    snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", dir, ident);
-    lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    snprintf(path, sizeof path, "%s/binaries/" IB_PLATFORM "/%s" IB_SUFFIX, dir, ident);
+    lib = open_library(path);
     if (!lib) {
-        fprintf(stderr, "dlopen failed: %s\n", dlerror());
+        fprintf(stderr, "loading %s failed: %s\n", path, library_error());
         exit(3);
     }
     F.instantiate = sym(lib, "fmi2Instantiate");

@@ -86,7 +86,7 @@ def build_fmu(causality: str = "admittance", out=None) -> Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     package = Path(__file__).resolve().parents[1]  # the infinite_beam package, bundled whole
     with tempfile.TemporaryDirectory() as tmp:
-        files = [package, src / "resources" / "requirements.txt"]
+        files = [package, src / "resources" / "requirements.txt", src / "ib_bootstrap.py"]
         if causality not in _COMPONENTS:
             bundle = Path(tmp) / "fit_cache"
             _bundle_fits(bundle, end=causality.startswith("end"))

@@ -9,7 +9,9 @@ build time), writes what their public ``export()`` gives into ``config.h``
 with the fixed sources in ``fmu/native`` (the Reference-FMUs layout: the model
 interface ``model.h``, the models ``port.c`` and ``end.c`` with their types
 headers, and the FMI 2.0 shell ``fmi2.c``) into
-``binaries/<platform>/<model identifier>.so``. The FMU carries its sources
+``binaries/<platform>/<model identifier>.so`` and, where the MinGW-w64 cross
+compiler is installed (Debian: ``gcc-mingw-w64-x86-64``), also into
+``binaries/win64/<model identifier>.dll``. The FMU carries its sources
 (listed in the model description) so it can be rebuilt for another platform
 (docs/native-fmu.md). Every parameter is baked in: declared ``fixed`` with
 its value; setting another value is an error.
@@ -33,7 +35,8 @@ from .end_port import EndPortModel
 from .parameters import STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_end_boundary
 from .port import PortModel
 
-__all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir", "compile_native", "fmi2_headers_dir"]
+__all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir",
+           "compile_native", "fmi2_headers_dir", "WIN64_CC", "binary_platforms"]
 
 #: causality -> model identifier of the native FMU (point port, end)
 NATIVE_NAMES = {"admittance": "InfiniteBeamNative", "impedance": "InfiniteBeamImpedanceNative"}
@@ -41,6 +44,9 @@ END_NATIVE_NAMES = {"admittance": "InfiniteBeamEndNative", "impedance": "Infinit
 #: value references: parameters 0.., inputs and outputs from these
 VR_IN, VR_OUT = 100, 200
 STOP_TIME = 4.5e-3
+#: the cross compiler of the win64 binaries (MinGW-w64; Debian package gcc-mingw-w64-x86-64)
+WIN64_CC = "x86_64-w64-mingw32-gcc"
+_SUFFIX = {"linux64": ".so", "win64": ".dll", "darwin64": ".dylib"}
 
 
 def native_sources_dir() -> Path:
@@ -214,10 +220,14 @@ FIXED_SOURCES = {"point": ("model.h", "port_types.h", "port.c", "fmi2.c"),
 C_FILES = {"point": ("fmi2.c", "port.c", "model_data.c"), "end": ("fmi2.c", "end.c", "model_data.c")}
 
 
-def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "point") -> None:
-    """Compile the sources into a shared library (C99, -O2, libm only)."""
+def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "point",
+                   target: str | None = None) -> None:
+    """Compile the sources into a shared library (C99, -O2, libm only); ``target`` "win64" cross-compiles
+    a DLL with ``cc`` (the MinGW-w64 compiler), linking libgcc statically (it imports KERNEL32 and msvcrt
+    only)."""
     binary.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [cc, "-std=c99", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-Wall", "-Wextra",
+    flags = ["-static-libgcc"] if target == "win64" else ["-fPIC"]
+    cmd = [cc, "-std=c99", "-O2", *flags, "-shared", "-fvisibility=hidden", "-Wall", "-Wextra",
            "-Werror=implicit-function-declaration", "-I", str(sources), "-I", str(fmi2_headers_dir()),
            *(str(sources / f) for f in C_FILES[kind]), "-o", str(binary), "-lm"]
     try:
@@ -227,6 +237,25 @@ def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "
                              "(e.g. apt-get install gcc)") from None
     if r.returncode != 0:
         raise ParameterError(f"compiling the native FMU failed:\n{' '.join(cmd)}\n{r.stderr}")
+
+
+def binary_platforms(platforms=None) -> tuple[str, ...]:
+    """The platforms a native FMU gets binaries for: this machine's, and win64 where the MinGW-w64
+    cross compiler is installed (``None``, the default); or exactly those named (a compiler missing for
+    one of them is an error)."""
+    import fmpy
+
+    if platforms is None:
+        return (fmpy.platform,) + (("win64",) if fmpy.platform == "linux64" and shutil.which(WIN64_CC) else ())
+    platforms = tuple(dict.fromkeys(platforms))
+    for name in platforms:
+        if name not in (fmpy.platform, "win64") or (name == "win64" and fmpy.platform != "linux64"):
+            raise ParameterError(f"platform must be this machine's ({fmpy.platform}) or win64 (cross-compiled "
+                                 f"on linux64); received {name!r}")
+        if name == "win64" and name != fmpy.platform and shutil.which(WIN64_CC) is None:
+            raise ParameterError(f"the win64 binary needs the MinGW-w64 cross compiler {WIN64_CC} "
+                                 "(Debian: apt-get install gcc-mingw-w64-x86-64)")
+    return platforms
 
 
 def native_parameters(kind: str, causality: str, params: dict | None = None) -> dict:
@@ -255,7 +284,7 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
 
 
 def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None,
-                     kind: str = "point") -> Path:
+                     kind: str = "point", platforms=None) -> Path:
     """Build a native FMU (no Python at run time) for fixed parameters.
 
     Parameters
@@ -271,6 +300,9 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     kind : {"point", "end"}
         The point port (both DOFs) or the semi-infinite beam end (the 2 x 2 port;
         Timoshenko; the impedance end with its super-element outputs).
+    platforms : sequence of str, optional
+        Binaries to build (``binary_platforms``): default this machine's, plus win64 where the
+        MinGW-w64 cross compiler is installed.
 
     Returns
     -------
@@ -280,6 +312,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     import fmpy
 
     p = native_parameters(kind, causality, params)
+    targets = binary_platforms(platforms)
     names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
     bds = build_boundaries(p, causality) if kind == "point" else build_end_boundary(p, causality)
     ident = names[causality]
@@ -298,7 +331,10 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
             shutil.copy(native_sources_dir() / f, src / f)
         (src / "config.h").write_text(config)
         (src / "model_data.c").write_text(stamp + data)
-        compile_native(src, root / "binaries" / fmpy.platform / (ident + fmpy.sharedLibraryExtension), kind=kind)
+        for target in targets:
+            cross = target != fmpy.platform
+            compile_native(src, root / "binaries" / target / (ident + _SUFFIX[target]), kind=kind,
+                           cc=WIN64_CC if cross else "cc", target=target)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
                                 step=float(p["h"]), stop=STOP_TIME, kind=kind)
@@ -324,32 +360,49 @@ def _target(out, ident) -> Path:
 
 
 
-def compile_c_host(exe: Path, *, cc: str = "cc") -> Path:
-    """Compile the minimal C master ``fmu/native/fmu_host.c`` (dlopen, no Python)."""
+def compile_c_host(exe: Path, *, cc: str = "cc", target: str | None = None) -> Path:
+    """Compile the minimal C master ``fmu/native/fmu_host.c`` (dlopen, no Python); ``target`` "win64"
+    cross-compiles a static ``.exe`` with the MinGW-w64 compiler (run it under Wine: ``run_in_c_host``)."""
     exe = Path(exe)
     exe.parent.mkdir(parents=True, exist_ok=True)
-    cmd = [cc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-I", str(fmi2_headers_dir()),
-           str(native_sources_dir() / "fmu_host.c"), "-o", str(exe), "-ldl", "-lpthread", "-lm"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    if target == "win64":
+        cmd = [WIN64_CC, "-std=c99", "-O2", "-static", "-I", str(fmi2_headers_dir()),
+               str(native_sources_dir() / "fmu_host.c"), "-o", str(exe), "-lpthread", "-lm"]
+    else:
+        cmd = [cc, "-std=c99", "-D_POSIX_C_SOURCE=200809L", "-O2", "-I", str(fmi2_headers_dir()),
+               str(native_sources_dir() / "fmu_host.c"), "-o", str(exe), "-ldl", "-lpthread", "-lm"]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True)
+    except FileNotFoundError:
+        raise ParameterError(f"no C compiler {cmd[0]!r} found for the C host") from None
     if r.returncode != 0:
         raise ParameterError(f"compiling the C host failed:\n{' '.join(cmd)}\n{r.stderr}")
     return exe
 
 
-def run_in_c_host(host: Path, fmu: Path, *, dt: float, n_steps: int, start_time: float = 0.0,
-                  n_outputs: int = 1) -> np.ndarray:
-    """Run a native FMU in the C host, in a process without Python variables;
-    returns rows (t, outputs...) after each step."""
+def host_command(host: Path) -> tuple[list[str], dict]:
+    """The command prefix and environment that run the C host: directly, or a win64 ``.exe`` under Wine
+    (its diagnostics off); no Python variables, no preloaded libraries."""
     import os
 
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
+    if Path(host).suffix == ".exe":
+        return ["wine", str(host)], {**env, "WINEDEBUG": "-all"}
+    return [str(host)], env
+
+
+def run_in_c_host(host: Path, fmu: Path, *, dt: float, n_steps: int, start_time: float = 0.0,
+                  n_outputs: int = 1) -> np.ndarray:
+    """Run a native FMU in the C host (a win64 host under Wine), in a process without Python variables;
+    returns rows (t, outputs...) after each step."""
     from fmpy import read_model_description
 
+    prefix, env = host_command(host)
     with tempfile.TemporaryDirectory() as tmp:
         with zipfile.ZipFile(fmu) as z:
             z.extractall(tmp)
         md = read_model_description(tmp)
-        env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON") and k != "LD_PRELOAD"}
-        r = subprocess.run([str(host), "run", tmp, md.coSimulation.modelIdentifier, md.guid, repr(dt),
+        r = subprocess.run([*prefix, "run", tmp, md.coSimulation.modelIdentifier, md.guid, repr(dt),
                             str(n_steps), repr(start_time), str(n_outputs)], capture_output=True, text=True,
                            env=env)
     if r.returncode != 0:

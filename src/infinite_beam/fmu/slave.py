@@ -13,6 +13,7 @@ from pythonfmu.enums import Fmi2Status
 
 from ..exceptions import InputError
 from .component import component
+from .exit_guard import guard_library_exit
 from .port import PortModel
 
 __all__ = ["Slave", "SafeAccess", "pin_module_globals", "state_to_bytes", "state_from_bytes"]
@@ -122,6 +123,10 @@ class Slave(SafeAccess, Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
+        try:  # a clean exit of a Python host (pythonfmu 0.7 double-frees at exit otherwise)
+            guard_library_exit(self.resources)
+        except Exception as exc:  # never into pythonfmu; the run itself is unaffected
+            self.log(f"warning: exit guard not installed: {exc}", Fmi2Status.warning)
         m = self.m = component(self.kind, self.causality)
         self.author = "infinite-beam"
         self.description = m.description
