@@ -73,7 +73,8 @@ def fmutool_check(path) -> str:
         pytest.skip("fmutool (pip install fmu-manipulation-toolbox, in the test extra) is not installed")
     r = subprocess.run([exe, "-input", str(path), "-check"], capture_output=True, text=True, timeout=120)
     out = r.stdout + r.stderr
-    ok = ("seems to be compliant with FMI-2.0" in out and "No semantic error" in out
+    ok = (("seems to be compliant with FMI-2.0" in out or "seems to be compliant with FMI-3.0" in out)
+          and "No semantic error" in out
           and not any(tag in out for tag in ("CRITICAL", "ERROR ", "WARNING")))
     return "" if ok and r.returncode == 0 else out
 

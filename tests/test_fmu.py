@@ -379,10 +379,14 @@ def test_fmpy_defaults_deliver_the_pulse_and_long_runs_do_not_fail(fmus):
     ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=r["time"][-1] + 1e-7,
                          dt=1e-7)
     assert relative_l2_error(r["w"], np.interp(r["time"], ref.t, ref.w)) < 1e-3
-    # 2 s at dt = 1e-6 s (2e6 communication steps; h = 1e-6 s to keep it short)
-    r = simulate_fmu(str(fmus["admittance"]), start_values={"h": 1e-6, "order": 8}, stop_time=2.0,
-                     output_interval=1e-6, output=["w"])
-    assert r["time"][-1] == pytest.approx(2.0)
+    # a long run where fmpy's communication points are rounded at the ulp of the time (4.5e-13 s at
+    # 3600 s; the step check failed there before its tolerance followed the time value): 2e5 steps of
+    # 1e-6 s from t0 = 3600 s, every one taken (h = 1e-6 s to keep it short; the arithmetic of the check
+    # after 1e7 steps: test_fmi_conformance.test_step_tolerance_after_1e7_steps_and_at_3600_s)
+    r = simulate_fmu(str(fmus["admittance"]), start_values={"h": 1e-6, "order": 8}, start_time=3600.0,
+                     stop_time=3600.2, output_interval=1e-6, output=["w"])
+    # (fmpy ends where its isclose(time, stop_time), rel 1e-9, holds: 3 steps before 3600.2 s here)
+    assert r["time"][-1] == pytest.approx(3600.2, rel=1e-9) and len(r) == round((r["time"][-1] - 3600.0) / 1e-6) + 1
 
 
 def test_pythonfmu_fmu_in_a_c_host(fmus, tmp_path):

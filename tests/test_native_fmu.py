@@ -177,8 +177,12 @@ def test_fmpy_defaults_and_long_runs(native):
     # (h = 1e-7 s divides it); against the yardstick sampled at the same times
     r = simulate_fmu(str(native["fig5"]))
     assert relative_l2_error(r["w"], yardstick_at(r["time"])) < 1e-3
-    r = simulate_fmu(str(native["default"]), stop_time=2.0, output_interval=1e-6, output=["w"])
-    assert r["time"][-1] == pytest.approx(2.0) and np.all(np.isfinite(r["w"]))
+    # a long run where fmpy's communication points are rounded at the ulp of the time (3600 s): 2e5
+    # steps of 1e-6 s, every one taken and finite (was 2e6 steps from t = 0, ten times the time)
+    r = simulate_fmu(str(native["default"]), start_time=3600.0, stop_time=3600.2, output_interval=1e-6,
+                     output=["w"])
+    assert r["time"][-1] == pytest.approx(3600.2, rel=1e-9)  # fmpy's own end test (isclose, rel 1e-9)
+    assert len(r) == round((r["time"][-1] - 3600.0) / 1e-6) + 1 and np.all(np.isfinite(r["w"]))
 
 
 def test_directional_derivative_is_the_step_stiffness(native):

@@ -18,15 +18,7 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
-#include "model.h"
-
-#define IB_STATE_VERSION 1u
-
-typedef struct {
-    char magic[8];
-    uint32_t version, size;
-    uint64_t model_hash;
-} ib_header;
+#include "shell.h"
 
 enum { MODE_INSTANTIATED, MODE_INIT, MODE_STEP, MODE_TERMINATED, MODE_ERROR };
 
@@ -315,53 +307,30 @@ fmi2Status fmi2FreeFMUstate(fmi2Component comp, fmi2FMUstate *state) {
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component comp, fmi2FMUstate state, size_t *size) {
     (void)state;
     if (!comp || !size) return fmi2Error;
-    *size = sizeof(ib_header) + sizeof(ib_state);
+    *size = IB_SERIALIZED_SIZE;
     return fmi2OK;
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate state, fmi2Byte data[], size_t size) {
     ib_instance *c = (ib_instance *)comp;
-    ib_header hd;
     if (!allowed(c, "fmi2SerializeFMUstate", M_ANY)) return fmi2Error;
-    if (!state || !data || size < sizeof hd + sizeof(ib_state)) {
+    if (!state || !data || size < IB_SERIALIZED_SIZE) {
         logmsg(c, fmi2Error, "fmi2SerializeFMUstate: no state or a buffer of %lu bytes (need %lu)",
-               (unsigned long)size, (unsigned long)(sizeof hd + sizeof(ib_state)));
+               (unsigned long)size, (unsigned long)IB_SERIALIZED_SIZE);
         return fmi2Error;
     }
-    memset(&hd, 0, sizeof hd);
-    memcpy(hd.magic, "IBSTATE", 8);
-    hd.version = IB_STATE_VERSION;
-    hd.size = (uint32_t)sizeof(ib_state);
-    hd.model_hash = IB_MODEL_HASH;
-    memcpy(data, &hd, sizeof hd);
-    memcpy(data + sizeof hd, state, sizeof(ib_state));
+    ib_serialize((const ib_state *)state, (unsigned char *)data);
     return fmi2OK;
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte data[], size_t size, fmi2FMUstate *state) {
     ib_instance *c = (ib_instance *)comp;
-    ib_header hd;
     ib_state tmp;
+    const char *why;
     if (!allowed(c, "fmi2DeSerializeFMUstate", M_ANY) || !state) return fmi2Error;
-    if (!data || size != sizeof hd + sizeof tmp) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: %lu bytes is not a state of this FMU (%lu bytes)",
-               (unsigned long)size, (unsigned long)(sizeof hd + sizeof tmp));
-        return fmi2Error;
-    }
-    memcpy(&hd, data, sizeof hd);
-    if (memcmp(hd.magic, "IBSTATE", 8) != 0 || hd.version != IB_STATE_VERSION || hd.size != sizeof tmp) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: not an infinite-beam state of format version %u",
-               IB_STATE_VERSION);
-        return fmi2Error;
-    }
-    if (hd.model_hash != IB_MODEL_HASH) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: the state belongs to an FMU with other parameters");
-        return fmi2Error;
-    }
-    memcpy(&tmp, data + sizeof hd, sizeof tmp);
-    if (!ib_state_valid(&tmp) || !ib_steps_finitely(&tmp)) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: corrupt state (non-finite, out-of-range or too large "
-               "values)");
+    why = ib_deserialize((const unsigned char *)data, size, &tmp);
+    if (why) {
+        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: %lu bytes refused: %s", (unsigned long)size, why);
         return fmi2Error;
     }
     return fmi2GetFMUstate(comp, state) == fmi2OK ? (*(ib_state *)*state = tmp, fmi2OK) : fmi2Error;
@@ -370,36 +339,31 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte data[], si
 /* --------------------------------------------------------------- stepping */
 fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean noSetPrior) {
     ib_instance *c = (ib_instance *)comp;
-    double m, t_port;
-    int64_t n_sub;
+    int64_t n_sub = 0;
+    int bad = 0;
     (void)noSetPrior;
     if (!allowed(c, "fmi2DoStep", M_(MODE_STEP))) return fmi2Error;
-    if (!(dt > 0.0) || !isfinite(dt)) {
+    switch (ib_check_step(&c->st, t, dt, &n_sub, &bad)) {
+    case IB_STEP_BAD_SIZE:
         logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be finite and in "
                "(0, inf); received %.17g", t, dt);
         return fmi2Discard;
-    }
-    m = dt / IB_H;
-    n_sub = (int64_t)llround(m);
-    if (n_sub < 1 || fabs(dt - (double)n_sub * IB_H) >
-                     IB_STEP_RTOL * dt + IB_STEP_ULPS * (nextafter(fabs(t) + dt, INFINITY) - (fabs(t) + dt))) {
+    case IB_STEP_NOT_MULTIPLE:
         logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple "
                "of the internal step h = %.17g s; received %.17g (ratio %.9g; tolerance %g relative + %d ulp of t + dt)",
-               t, IB_H, dt, m, IB_STEP_RTOL, IB_STEP_ULPS);
+               t, IB_H, dt, dt / IB_H, IB_STEP_RTOL, IB_STEP_ULPS);
         return fmi2Discard;
-    }
-    t_port = ib_port_time(&c->st);
-    if (!(fabs(t - t_port) <= IB_TIME_TOL * IB_H)) {
+    case IB_STEP_WRONG_TIME:
         logmsg(c, fmi2Discard, "doStep: current communication point [s] must continue from %.17g; received "
-               "%.17g", t_port, t);
+               "%.17g", ib_port_time(&c->st), t);
         return fmi2Discard;
+    case IB_STEP_BAD_INPUT:
+        logmsg(c, fmi2Discard, "doStep(t = %.17g s) rejected: input %s [%s] must be finite; received %g "
+               "(the state is unchanged)", t, ib_in_names[bad], ib_in_units[bad], c->st.in[bad]);
+        return fmi2Discard;
+    default:
+        break;
     }
-    for (int k = 0; k < IB_N_IN; ++k)
-        if (!isfinite(c->st.in[k])) {
-            logmsg(c, fmi2Discard, "doStep(t = %.17g s) rejected: input %s [%s] must be finite; received %g "
-                   "(the state is unchanged)", t, ib_in_names[k], ib_in_units[k], c->st.in[k]);
-            return fmi2Discard;
-        }
     ib_port_step(&c->st, n_sub);
     c->last_n_sub = n_sub;
     if (!ib_outputs_finite(&c->st)) { /* finite inputs so large that the step overflowed */
@@ -421,9 +385,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
                                         const fmi2ValueReference vK[], size_t nK, const fmi2Real dvK[],
                                         fmi2Real dvU[]) {
     /* d(outputs after the next doStep)/d(inputs set before it), for a communication step of the length
-     * of the last one (h before the first): the step's stiffness (impedance) or compliance (admittance).
-     * The outputs are affine in the inputs over a step and the energy quadratic, so central differences
-     * of two trial steps on copies of the state are exact up to rounding (unit perturbations). */
+     * of the last one (h before the first): shell.h, ib_jacobian */
     ib_instance *c = (ib_instance *)comp;
     double J[IB_N_OUT][IB_N_IN];
     if (!allowed(c, "fmi2GetDirectionalDerivative", M_(MODE_INIT) | M_(MODE_STEP))) return fmi2Error;
@@ -437,15 +399,7 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
             logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: %u is not an input", (unsigned)vK[j]);
             return fmi2Error;
         }
-    for (int k = 0; k < IB_N_IN; ++k) {
-        ib_state plus = c->st, minus = c->st;
-        const double d = fmax(1.0, fabs(c->st.in[k]));
-        plus.in[k] += d;
-        minus.in[k] -= d;
-        ib_port_step(&plus, c->last_n_sub);
-        ib_port_step(&minus, c->last_n_sub);
-        for (int o = 0; o < IB_N_OUT; ++o) J[o][k] = (plus.out[o] - minus.out[o]) / (2.0 * d);
-    }
+    ib_jacobian(&c->st, c->last_n_sub, J);
     for (size_t i = 0; i < nU; ++i) {
         dvU[i] = 0.0;
         for (size_t j = 0; j < nK; ++j) dvU[i] += J[vU[i] - IB_VR_OUT][vK[j] - IB_VR_IN] * dvK[j];

@@ -392,10 +392,13 @@ def cmd_build_fmu(a):
 
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
-            path = build_native_fmu(a.causality, a.out, params=params, kind="end" if a.end else "point")
+            path = build_native_fmu(a.causality, a.out, params=params, kind="end" if a.end else "point", fmi=a.fmi)
         for w in caught:
             print(f"warning: {w.message}", file=sys.stderr)
     else:
+        if a.fmi != 2:
+            raise ParameterError(f"FMI version [-] {a.fmi}: only --native FMUs are built for FMI 3.0 (the pythonfmu "
+                                 "FMUs are FMI 2.0); add --native")
         if params:
             raise ParameterError(
                 f"parameter flags ({', '.join('--' + k.replace('_', '-') for k in params)}) are for --native "
@@ -812,6 +815,8 @@ def _add_build_fmu(sub):
     bf.add_argument("--causality", choices=CAUSALITIES, default="admittance")
     bf.add_argument("--native", action="store_true",
                     help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")
+    bf.add_argument("--fmi", type=int, choices=(2, 3), default=2,
+                    help="FMI version of a --native FMU: 2 (2.0, default) or 3 (3.0 co-simulation; the same model)")
     bf.add_argument("--component", choices=("wheel", "vehicle", "track"), default=None,
                     help="a pythonfmu co-simulation component instead of the rail: the wheel on a contact spring "
                          "(docs/fmu.md), the vehicle or the track of the vehicle-track co-simulation "

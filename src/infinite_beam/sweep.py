@@ -199,7 +199,9 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
     cluster = None
     if scheduler is None:
         n = workers or 1
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
+        # a second study on the same machine warned "Port 8787 is already in use"
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
         client = Client(cluster)
     else:
         client = Client(scheduler)

@@ -83,10 +83,14 @@ def _typed(parent, typ, unit, **attrs):
 
 
 def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop,
-                      kind: str = "point") -> str:
+                      kind: str = "point", fmi: int = 2) -> str:
     """The native FMU's modelDescription.xml (parameters fixed at the values ``p``; ``kind`` "point"
-    or "end")."""
+    or "end"; ``fmi`` 2 or 3, the FMI version)."""
     from .. import __version__
+
+    if fmi == 3:
+        return _model_description_3(causality, p, identifier=identifier, token=guid, parameters=parameters,
+                                    vr_in=vr_in, vr_out=vr_out, step=step, stop=stop, kind=kind)
 
     table, variables = _tables(kind)
     ins, outs = variables[causality]
@@ -105,7 +109,7 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     sf = ET.SubElement(cs, "SourceFiles")
     from .native import C_FILES
 
-    for name in C_FILES[kind]:
+    for name in C_FILES[kind, 2]:
         ET.SubElement(sf, "File", name=name)
     used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
     root.append(_unit_definitions(used & set(UNITS)))
@@ -133,6 +137,59 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
         index[sv.get("name")] = i
     ms = ET.SubElement(root, "ModelStructure")
     ms.append(_outputs(causality, index, kind))
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, vr_out, step, stop, kind):
+    """FMI 3.0: the same variables, units, ranges and (no) dependencies as the FMI 2.0 description;
+    Float64 and Int32 variables, the internal step as ``fixedInternalStepSize``, no event mode."""
+    from .. import __version__
+
+    table, variables = _tables(kind)
+    ins, outs = variables[causality]
+    what = "port" if kind == "point" else "end of a semi-infinite beam"
+    root = ET.Element("fmiModelDescription", fmiVersion="3.0", modelName=identifier, instantiationToken=token,
+                      description=f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); "
+                                  "native C, parameters fixed at build",
+                      generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat")
+    ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
+                  canBeInstantiatedOnlyOncePerProcess="false", canGetAndSetFMUState="true",
+                  canSerializeFMUState="true", providesDirectionalDerivatives="true",
+                  providesAdjointDerivatives="true", canHandleVariableCommunicationStepSize="true",
+                  fixedInternalStepSize=repr(float(step)), maxOutputDerivativeOrder="0",
+                  hasEventMode="false", canReturnEarlyAfterIntermediateUpdate="false")
+    used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
+    root.append(_unit_definitions(used & set(UNITS)))
+    lc = ET.SubElement(root, "LogCategories")
+    for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
+        ET.SubElement(lc, "Category", name=cat)
+    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
+    mv = ET.SubElement(root, "ModelVariables")
+    from .native import VR_TIME
+
+    ET.SubElement(mv, "Float64", name="time", valueReference=str(VR_TIME), causality="independent",
+                  variability="continuous", description="simulation time [s]", unit="s")
+    for vr, name in enumerate(parameters):
+        typ, _, unit, desc, _ = table[name]
+        attrs = dict(name=name, valueReference=str(vr), causality="parameter", variability="fixed",
+                     description=f"{desc} [{unit}]",
+                     start=str(int(p[name])) if typ == "Integer" else repr(float(p[name])), **_range(name, table))
+        if typ != "Integer" and unit in UNITS:
+            attrs["unit"] = unit
+        ET.SubElement(mv, "Int32" if typ == "Integer" else "Float64", attrs)
+    for k, (name, (unit, desc)) in enumerate(ins.items()):
+        ET.SubElement(mv, "Float64", dict(name=name, valueReference=str(vr_in + k), causality="input",
+                                          variability="continuous", description=f"{desc} [{unit}]", start="0.0",
+                                          **({"unit": unit} if unit in UNITS else {})))
+    for k, (name, (unit, desc)) in enumerate(outs.items()):
+        ET.SubElement(mv, "Float64", dict(name=name, valueReference=str(vr_out + k), causality="output",
+                                          variability="continuous", initial="exact", description=f"{desc} [{unit}]",
+                                          start="0.0", **({"unit": unit} if unit in UNITS else {})))
+    ms = ET.SubElement(root, "ModelStructure")
+    vrs = {name: str(vr_out + k) for k, name in enumerate(outs)} | {name: str(vr_in + k) for k, name in enumerate(ins)}
+    for name, deps in dependencies(causality, kind).items():
+        ET.SubElement(ms, "Output", valueReference=vrs[name], dependencies=" ".join(vrs[d] for d in deps))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 

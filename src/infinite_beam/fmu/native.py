@@ -36,13 +36,15 @@ from .parameters import STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_
 from .port import PortModel
 
 __all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir",
-           "compile_native", "fmi2_headers_dir", "WIN64_CC", "binary_platforms"]
+           "compile_native", "fmi2_headers_dir", "WIN64_CC", "binary_platforms", "build_description"]
 
 #: causality -> model identifier of the native FMU (point port, end)
 NATIVE_NAMES = {"admittance": "InfiniteBeamNative", "impedance": "InfiniteBeamImpedanceNative"}
 END_NATIVE_NAMES = {"admittance": "InfiniteBeamEndNative", "impedance": "InfiniteBeamEndImpedanceNative"}
 #: value references: parameters 0.., inputs and outputs from these
 VR_IN, VR_OUT = 100, 200
+#: FMI 3.0: the independent variable time [s] (get only)
+VR_TIME = 99
 STOP_TIME = 4.5e-3
 #: the cross compiler of the win64 binaries (MinGW-w64; Debian package gcc-mingw-w64-x86-64)
 WIN64_CC = "x86_64-w64-mingw32-gcc"
@@ -57,7 +59,7 @@ def native_sources_dir() -> Path:
 
 
 def fmi2_headers_dir() -> Path:
-    """The FMI 2.0 headers (from fmpy, which ships the standard's headers)."""
+    """The standard's FMI 2.0 and FMI 3.0 headers (from fmpy, which ships them)."""
     try:
         import fmpy
     except ImportError:
@@ -138,7 +140,7 @@ def _common_config(p, causality, kind, nz, nf) -> str:
         f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
         f"#define IB_CAUSALITY {1 if causality == 'admittance' else 2}\n"
         f"#define IB_H {float(p['h'])!r}\n"
-        f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n"
+        f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n#define IB_VR_TIME {VR_TIME}\n"
         f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n"
         f"#define IB_N_PARAMS {len(parameter_list(causality, kind))}\n"
         f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
@@ -213,15 +215,21 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
     return config, data
 
 
-#: the fixed C sources (``native_sources_dir``) of each kind (config.h and model_data.c are generated), and
-#: the C files compiled, as the FMU lists them
-FIXED_SOURCES = {"point": ("model.h", "port_types.h", "port.c", "fmi2.c"),
-                 "end": ("model.h", "end_types.h", "end.c", "fmi2.c")}
-C_FILES = {"point": ("fmi2.c", "port.c", "model_data.c"), "end": ("fmi2.c", "end.c", "model_data.c")}
+#: the FMI shell of each FMI version (the same models under both)
+SHELLS = {2: "fmi2.c", 3: "fmi3.c"}
+_MODELS = {"point": ("port_types.h", "port.c"), "end": ("end_types.h", "end.c")}
+#: (kind, FMI version) -> the fixed C sources (``native_sources_dir``; config.h and model_data.c are
+#: generated), and the C files compiled, as the FMU lists them
+FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", *files, shell) for kind, files in _MODELS.items()
+                 for v, shell in SHELLS.items()}
+C_FILES = {(kind, v): (shell, files[1], "model_data.c") for kind, files in _MODELS.items()
+           for v, shell in SHELLS.items()}
+#: FMI 2.0 platform folder -> FMI 3.0 platform tuple (binaries/<tuple>/)
+PLATFORM_TUPLES = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "darwin64": "x86_64-darwin"}
 
 
 def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "point",
-                   target: str | None = None) -> None:
+                   target: str | None = None, fmi: int = 2) -> None:
     """Compile the sources into a shared library (C99, -O2, libm only); ``target`` "win64" cross-compiles
     a DLL with ``cc`` (the MinGW-w64 compiler), linking libgcc statically (it imports KERNEL32 and msvcrt
     only)."""
@@ -229,7 +237,7 @@ def compile_native(sources: Path, binary: Path, *, cc: str = "cc", kind: str = "
     flags = ["-static-libgcc"] if target == "win64" else ["-fPIC"]
     cmd = [cc, "-std=c99", "-O2", *flags, "-shared", "-fvisibility=hidden", "-Wall", "-Wextra",
            "-Werror=implicit-function-declaration", "-I", str(sources), "-I", str(fmi2_headers_dir()),
-           *(str(sources / f) for f in C_FILES[kind]), "-o", str(binary), "-lm"]
+           *(str(sources / f) for f in C_FILES[kind, fmi]), "-o", str(binary), "-lm"]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True)
     except FileNotFoundError:
@@ -284,7 +292,7 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
 
 
 def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None,
-                     kind: str = "point", platforms=None) -> Path:
+                     kind: str = "point", platforms=None, fmi: int = 2) -> Path:
     """Build a native FMU (no Python at run time) for fixed parameters.
 
     Parameters
@@ -303,6 +311,10 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     platforms : sequence of str, optional
         Binaries to build (``binary_platforms``): default this machine's, plus win64 where the
         MinGW-w64 cross compiler is installed.
+    fmi : {2, 3}
+        The FMI version: 2.0 (default) or 3.0 co-simulation (the same model and numbers; FMI 3.0
+        declares the internal step as ``fixedInternalStepSize``; binaries in ``binaries/<platform
+        tuple>``, the sources listed in ``sources/buildDescription.xml``).
 
     Returns
     -------
@@ -311,6 +323,8 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     """
     import fmpy
 
+    if fmi not in SHELLS:
+        raise ParameterError(f"FMI version must be one of {tuple(SHELLS)}; received {fmi!r}")
     p = native_parameters(kind, causality, params)
     targets = binary_platforms(platforms)
     names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
@@ -327,17 +341,20 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         root = Path(tmp)
         src = root / "sources"
         src.mkdir()
-        for f in FIXED_SOURCES[kind]:
+        for f in FIXED_SOURCES[kind, fmi]:
             shutil.copy(native_sources_dir() / f, src / f)
         (src / "config.h").write_text(config)
         (src / "model_data.c").write_text(stamp + data)
         for target in targets:
             cross = target != fmpy.platform
-            compile_native(src, root / "binaries" / target / (ident + _SUFFIX[target]), kind=kind,
-                           cc=WIN64_CC if cross else "cc", target=target)
+            folder = target if fmi == 2 else PLATFORM_TUPLES[target]
+            compile_native(src, root / "binaries" / folder / (ident + _SUFFIX[target]), kind=kind,
+                           cc=WIN64_CC if cross else "cc", target=target, fmi=fmi)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
-                                step=float(p["h"]), stop=STOP_TIME, kind=kind)
+                                step=float(p["h"]), stop=STOP_TIME, kind=kind, fmi=fmi)
+        if fmi == 3:
+            (src / "buildDescription.xml").write_text(build_description(ident, C_FILES[kind, fmi]))
         (root / "modelDescription.xml").write_text(xml)
         out.parent.mkdir(parents=True, exist_ok=True)
         with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
@@ -345,6 +362,15 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
                 if f.is_file():
                     z.write(f, f.relative_to(root).as_posix())
     return out
+
+
+def build_description(ident: str, files) -> str:
+    """FMI 3.0 ``sources/buildDescription.xml``: the C99 files that build the binary; the headers are
+    beside them (and the standard FMI 3.0 headers, which every FMI tool ships)."""
+    rows = "\n".join(f'      <SourceFile name="{f}"/>' for f in files)
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n<fmiBuildDescription fmiVersion="3.0">\n'
+            f'  <BuildConfiguration modelIdentifier="{ident}">\n    <SourceFileSet language="C99">\n'
+            f'{rows}\n    </SourceFileSet>\n    <Library name="m"/>\n  </BuildConfiguration>\n</fmiBuildDescription>\n')
 
 
 def _target(out, ident) -> Path:
