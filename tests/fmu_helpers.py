@@ -141,3 +141,30 @@ def drive_with_library(path, model, amp, *, n=3000, t0=0.3):
     s.terminate()
     s.freeInstance()
     return outs, np.array(A), np.array(B)
+
+
+FMUSIM_DIR = __import__("pathlib").Path(__file__).resolve().parent / "third_party" / "fmusim"
+
+
+def build_fmusim(directory):
+    """Compile the vendored C fmusim (third_party/fmusim/README.md) into directory/fmusim; skips the
+    calling test with the reason when the compiler, libxml2 or minizip is missing."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    import pytest
+
+    cc = shutil.which("cc") or shutil.which("gcc")
+    xml, minizip = Path("/usr/include/libxml2"), Path("/usr/include/minizip")
+    if cc is None or not (xml / "libxml" / "parser.h").is_file() or not (minizip / "unzip.h").is_file():
+        pytest.skip("fmusim needs a C compiler, libxml2 and minizip headers (apt-get install libxml2-dev "
+                    "libminizip-dev zlib1g-dev; .ci/run installs them)")
+    d = FMUSIM_DIR
+    sources = sorted((d / "fmusim").glob("*.c")) + sorted((d / "src").glob("*.c"))
+    exe = Path(directory) / "fmusim"
+    cmd = [cc, "-O2", "-w", "-DFMUSIM_VERSION=", "-I", str(d / "fmusim"), "-I", str(d / "include"), "-I", str(xml),
+           "-I", str(minizip), *map(str, sources), "-o", str(exe), "-lxml2", "-lminizip", "-lz", "-lm", "-ldl"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return exe

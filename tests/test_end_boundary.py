@@ -20,6 +20,9 @@ CASES = {  # (model, b, end springs) -> the default fit, made once
 }
 
 
+# one worker builds this module's fixture (pytest-xdist, --dist loadgroup in pyproject.toml)
+pytestmark = pytest.mark.xdist_group("end_fits")
+
 @pytest.fixture(scope="module")
 def fits():
     return {key: fit_end_stiffness(uic60(b=key[1]), model=key[0], springs=sp, h=H) for key, sp in CASES.items()}

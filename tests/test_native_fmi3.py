@@ -21,7 +21,8 @@ from fmpy.fmi3 import FMU3Slave  # noqa: E402
 from fmu_helpers import fmutool_check  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu  # noqa: E402
 
-pytestmark = pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler: the native FMU is compiled at build")
+pytestmark = [pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler: the native FMU is compiled at build"),
+              pytest.mark.xdist_group("fmi3")]
 
 END = {"c": 1e4, "h": 1e-6, "order": 8}
 #: kind -> (build arguments, internal step h [s], input amplitudes)

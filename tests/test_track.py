@@ -13,6 +13,9 @@ from infinite_beam.track.section import TrackSection, element_matrices
 H = 1e-6
 
 
+# one worker builds this module's fixture (pytest-xdist, --dist loadgroup in pyproject.toml)
+pytestmark = pytest.mark.xdist_group("end_fits")
+
 @pytest.fixture(scope="module")
 def end_fits():
     beam = uic60()

@@ -27,6 +27,19 @@ static void kernel(const ib_end_state *s, const double u0[2], const double du[2]
     }
 }
 
+/* the kernel's two y rows only (the same sums as kernel's): y for the input u0 and u0 + du */
+static void kernel_y(const ib_end_state *s, const double u0[2], const double du[2], double y[2]) {
+    const int m = ib_end.m;
+    double x[IB_NZ_MAX + 4];
+    memcpy(x, s->z, (size_t)m * sizeof(double));
+    x[m] = u0[0]; x[m + 1] = u0[1]; x[m + 2] = du[0]; x[m + 3] = du[1];
+    for (int r = m; r < m + 2; ++r) {
+        double a = 0.0;
+        for (int k = ib_end.ptr[r]; k < ib_end.ptr[r + 1]; ++k) a += ib_end.val[k] * x[ib_end.col[k]];
+        y[r - m] = a;
+    }
+}
+
 static void mat2(const double A[4], const double x[2], double out[2]) {
     out[0] = A[0] * x[0] + A[1] * x[1];
     out[1] = A[2] * x[0] + A[3] * x[1];
@@ -59,8 +72,8 @@ static void step_impedance(ib_end_state *s, const double q[2], const double v[2]
 
 /* f_hist of the next step: [F, M]_n = K_eff q_n + f_hist (the step with q_n = 0) */
 static void history_force(const ib_end_state *s, double f[2]) {
-    double znew[IB_NZ_MAX], y[2], mq[2] = {-s->q[0], -s->q[1]}, w[2], a[2];
-    kernel(s, s->q, mq, znew, y);
+    double y[2], mq[2] = {-s->q[0], -s->q[1]}, w[2], a[2];
+    kernel_y(s, s->q, mq, y);
     w[0] = 2.0 * s->q[0] / ib_end.h + s->v[0];
     w[1] = 2.0 * s->q[1] / ib_end.h + s->v[1];
     mat2(ib_end.D, w, a);
@@ -70,24 +83,31 @@ static void history_force(const ib_end_state *s, double f[2]) {
 
 /* the super-element outputs after a step (and at rest) */
 static void super_outputs(ib_state *st) {
-    ib_end_state trial = st->e;
-    const double q0[2] = {0.0, 0.0};
-    double v[2], F[2], f[2];
+    const ib_end_state *s = &st->e;
+    const int m = ib_end.m;
+    double f[2], vt[2], a[2], y[2] = {0.0, 0.0};
     for (int k = 0; k < 4; ++k) {
         st->out[O_K + k] = ib_end.Keff[k];
         st->out[O_KL + k] = ib_end.Klag[k];
     }
-    history_force(&st->e, f);
+    history_force(s, f);
     st->out[O_FH] = f[0];
     st->out[O_FH + 1] = f[1];
-    /* f_lag: the history force after committing q_next = 0 (trapezoidal velocity), as the library's
-       lagged_super_element */
-    v[0] = 2.0 * (q0[0] - trial.q[0]) / ib_end.h - trial.v[0];
-    v[1] = 2.0 * (q0[1] - trial.q[1]) / ib_end.h - trial.v[1];
-    step_impedance(&trial, q0, v, F);
-    history_force(&trial, f);
-    st->out[O_FL] = f[0];
-    st->out[O_FL + 1] = f[1];
+    /* f_lag: the history force after a trial commit of q_next = 0 (trapezoidal velocity), as the library's
+       lagged_super_element. The trial's kernel states are K_z [z; q; -q], and the history force reads them
+       through the y rows only, so both products are one precomputed 2 x (m + 4) matrix (ib_end.lag) */
+    for (int r = 0; r < 2; ++r) {
+        const double *L = ib_end.lag + r * (m + 4);
+        double acc = 0.0;
+        for (int k = 0; k < m; ++k) acc += L[k] * s->z[k];
+        acc += L[m] * s->q[0] + L[m + 1] * s->q[1] - L[m + 2] * s->q[0] - L[m + 3] * s->q[1];
+        y[r] = acc;
+    }
+    vt[0] = 2.0 * (0.0 - s->q[0]) / ib_end.h - s->v[0];  /* the trial's velocity; its q is 0 */
+    vt[1] = 2.0 * (0.0 - s->q[1]) / ib_end.h - s->v[1];
+    mat2(ib_end.D, vt, a);
+    st->out[O_FL] = -a[0] + y[0];
+    st->out[O_FL + 1] = -a[1] + y[1];
 }
 
 static void port_admittance(ib_state *st, int64_t n_sub) {

@@ -14,6 +14,9 @@ typedef struct {
        sparser than dense, and skipping exact zeros changes no sum */
     const int *ptr, *col;
     const double *val;
+    /* the lagged history force's kernel part in one product: lag = K_y[:, :m] K_z (2 x (m + 4), row-major),
+       K_z and K_y the kernel's z' and y rows; applied to [z; q; -q] */
+    const double *lag;
     double Dinv[4], D[4];  /* the end dashpots D [N s/m ...] and their inverse, row-major 2 x 2 */
     double EK[4];          /* E + K_s: the constant coupling and the end springs */
     double Keff[4];        /* super-element: [F, M]_n = K_eff q_n + f_hist (trapezoidal velocity) */

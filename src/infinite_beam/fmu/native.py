@@ -207,8 +207,11 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
         col += nz.tolist()
         ptr.append(ptr[-1] + nz.size)
     val = rows[rows != 0]  # (row-major: the same order as ptr, col)
-    arrays = _ints("ib_end_ptr", ptr) + _ints("ib_end_col", col) + _arr("ib_end_val", val)
-    init = _init({"m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
+    lag = rows[m:, :m] @ rows[:m]  # the trial commit and the history force's y rows in one product
+    arrays = (_ints("ib_end_ptr", ptr) + _ints("ib_end_col", col) + _arr("ib_end_val", val)
+              + _arr("ib_end_lag", lag.ravel()))
+    init = _init({"m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val", "lag": "ib_end_lag",
+                  "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
     data = ('#include "model.h"\n\n' + arrays + f"\nconst ib_end_data ib_end = {init};\n"
             + _common_data(p, causality, "end"))
