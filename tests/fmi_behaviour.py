@@ -53,6 +53,10 @@ class Kind:
     def native(self) -> bool:
         return self.name.startswith("native")
 
+    @property
+    def fmi3(self) -> bool:
+        return self.name.endswith("FMI 3")
+
 
 def kinds():
     from infinite_beam.cosim.system import component_parameters
@@ -90,6 +94,19 @@ def kinds():
              inputs=force, h=1e-6, bad=("E", 1.0)),
         Kind("native end-impedance", lambda d: build_native_fmu("impedance", Path(d) / "nei.fmu", kind="end",
                                                                 params=END_QUICK),
+             inputs=motion, h=1e-6, bad=("E", 1.0)),
+        # the FMI 3.0 variants (build-fmu --native --fmi 3): the same models under the FMI 3.0 shell
+        Kind("native admittance FMI 3", lambda d: build_native_fmu("admittance", Path(d) / "na3.fmu", fmi=3,
+                                                                   params={"b": 0.0, "k": 5e8}),
+             inputs=force, h=1e-7, bad=("E", 1.0)),
+        Kind("native impedance FMI 3", lambda d: build_native_fmu("impedance", Path(d) / "ni3.fmu", fmi=3,
+                                                                  params={"model": 2, "k": 5e8, "order": 8}),
+             inputs=motion, h=1e-7, bad=("E", 1.0)),
+        Kind("native end FMI 3", lambda d: build_native_fmu("admittance", Path(d) / "ne3.fmu", kind="end", fmi=3,
+                                                            params={**END_QUICK, "k": 1e6}),
+             inputs=force, h=1e-6, bad=("E", 1.0)),
+        Kind("native end-impedance FMI 3", lambda d: build_native_fmu("impedance", Path(d) / "nei3.fmu", kind="end",
+                                                                      fmi=3, params=END_QUICK),
              inputs=motion, h=1e-6, bad=("E", 1.0)),
     ]
 
@@ -145,7 +162,7 @@ def row_units(kind):
     from infinite_beam.fmu.description import UNITS
 
     md = read_model_description(str(kind.path))
-    missing = [v.name for v in md.modelVariables if v.type == "Real" and v.unit is None
+    missing = [v.name for v in md.modelVariables if v.type in ("Real", "Float64") and v.unit is None
                and (m := re.search(r"\[([^\]]+)\]\s*$", v.description or "")) and m.group(1) in UNITS]
     return ("yes", "") if not missing else ("NO", f"no unit: {missing[:5]}")
 
@@ -235,20 +252,31 @@ def row_variable_step(kind):
     return ("yes", "variable" if variable else "fixed (declared)") if ok else ("NO", "not as declared")
 
 
-def row_rollback(kind):
-    """get/set and serialise/deserialise mid-run: the repeated steps are bit-identical."""
-    s = _open(kind)
-    _run(s, kind, 0, 10, record=False)
+def _rollback(kind, k0):
+    """A state taken after k0 steps, 10 steps, restored directly and through serialise/deserialise: the
+    repeated steps are bit-identical."""
+    s = _open(kind, f"r{k0}")
+    _run(s, kind, 0, k0, record=False)
     st = s.s.getFMUstate()
     blob = s.s.serializeFMUstate(st)
-    ref = _run(s, kind, 10, 20)
+    ref = _run(s, kind, k0, k0 + 10)
     s.s.setFMUstate(st)
-    again = _run(s, kind, 10, 20)
+    again = _run(s, kind, k0, k0 + 10)
     s.s.setFMUstate(s.s.deSerializeFMUstate(blob))
-    third = _run(s, kind, 10, 20)
+    third = _run(s, kind, k0, k0 + 10)
     s.s.freeFMUstate(st)
     _close(s)
     return ("yes", "") if ref == again == third else ("NO", "not bit-identical")
+
+
+def row_rollback(kind):
+    """get/set and serialise/deserialise mid-run (after 10 steps): the repeated steps are bit-identical."""
+    return _rollback(kind, 10)
+
+
+def row_rollback_at_start(kind):
+    """A state taken right after initialisation (t = 0): the repeated steps are bit-identical."""
+    return _rollback(kind, 0)
 
 
 def row_garbled(kind):
@@ -271,22 +299,6 @@ def row_garbled(kind):
     after = _run(s, kind, 5, 10)
     _close(s)
     return (status, "") if after == ref else ("NO", "the state changed")
-
-
-def row_rollback_at_start(kind):
-    """A state taken right after initialisation (t = 0), restored after 10 steps, directly and through
-    serialise/deserialise: the repeated steps are bit-identical."""
-    s = _open(kind, "r0")
-    st = s.s.getFMUstate()
-    blob = s.s.serializeFMUstate(st)
-    ref = _run(s, kind, 0, 10)
-    s.s.setFMUstate(st)
-    again = _run(s, kind, 0, 10)
-    s.s.setFMUstate(s.s.deSerializeFMUstate(blob))
-    third = _run(s, kind, 0, 10)
-    s.s.freeFMUstate(st)
-    _close(s)
-    return ("yes", "") if ref == again == third else ("NO", "not bit-identical")
 
 
 def row_set_after_init(kind):
@@ -429,26 +441,17 @@ def row_fmpy_defaults(kind):
 
 _EXIT_SCRIPT = """
 import sys
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+sys.path.insert(0, sys.argv[4])
+from fmu_helpers import Slave
 path, h, params = sys.argv[1], float(sys.argv[2]), eval(sys.argv[3])
-md = read_model_description(path)
-vr = {v.name: v.valueReference for v in md.modelVariables}
-s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
-              instanceName="exit")
-s.instantiate()
-s.setupExperiment(startTime=0.0)
-s.enterInitializationMode()
-for k, v in params.items():
-    (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
-s.exitInitializationMode()
-st = s.getFMUstate()
+s = Slave(path, name="exit", params=params)
+st = s.s.getFMUstate()
 for i in range(5):
-    s.doStep(i * h, h)
-s.setFMUstate(s.deSerializeFMUstate(s.serializeFMUstate(st)))
-s.freeFMUstate(st)
-s.terminate()
-s.freeInstance()
+    s.s.doStep(i * h, h)
+s.s.setFMUstate(s.s.deSerializeFMUstate(s.s.serializeFMUstate(st)))
+s.s.freeFMUstate(st)
+s.s.terminate()
+s.s.freeInstance()
 print("OK", flush=True)
 """
 
@@ -459,8 +462,8 @@ def row_clean_exit(kind):
     import subprocess
 
     for _ in range(3):
-        r = subprocess.run([sys.executable, "-c", _EXIT_SCRIPT, str(kind.path), repr(kind.h), repr(kind.params)],
-                           capture_output=True, text=True, timeout=300)
+        r = subprocess.run([sys.executable, "-c", _EXIT_SCRIPT, str(kind.path), repr(kind.h), repr(kind.params),
+                            str(HERE)], capture_output=True, text=True, timeout=300)
         if r.returncode != 0 or "OK" not in r.stdout:
             return "NO", f"exit status {r.returncode}: {r.stderr[-150:]}"
     return "yes", "3 of 3 runs"
@@ -499,6 +502,8 @@ def row_libcosim(kind):
     import json
     import subprocess
 
+    if kind.fmi3:  # measured: libcosimpy 0.0.6 dies with SIGSEGV loading an FMI 3.0 FMU
+        return "n/a", "libcosim loads FMI 1.0/2.0 only, libcosim issue #741"
     step_ns = round(kind.h * 1e9)
     if abs(step_ns * 1e-9 - kind.h) > 1e-12 * kind.h:
         return "NO", "h is no whole number of nanoseconds (libcosim's clock)"
@@ -540,6 +545,8 @@ def row_c_host(kind):
 
     if not kind.native:
         return "n/a", "a pythonfmu FMU needs Python in the host"
+    if kind.fmi3:
+        return "n/a", "the project's C host is an FMI 2.0 master; fmusim runs the FMI 3.0 FMUs (test_fmusim.py)"
     if shutil.which("cc") is None:
         return "NO", "no C compiler to build the host"
     if "exe" not in _HOST:

@@ -41,11 +41,14 @@ class Slave:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.log = []
 
-        self._cb = _callbacks()
-        _LOGS[name] = self.log  # the logger dispatches by instance name (unique among live Slaves)
-        self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
-                           modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.s.instantiate(loggingOn=True, callbacks=self._cb)
+        if self.md.fmiVersion == "3.0":
+            self.s = FMI3AsFMI2(self.md, str(path), name, self.log)
+        else:
+            self._cb = _callbacks()
+            _LOGS[name] = self.log  # the logger dispatches by instance name (unique among live Slaves)
+            self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
+                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+            self.s.instantiate(loggingOn=True, callbacks=self._cb)
         self.s.setupExperiment(startTime=start_time)
         self.s.enterInitializationMode()
         for k, v in (params or {}).items():
@@ -58,6 +61,46 @@ class Slave:
 
     def get(self, *names):
         return self.s.getReal([self.vr[n] for n in names])
+
+
+class FMI3AsFMI2:
+    """fmpy's FMU3Slave behind the FMI 2.0 call names the behaviour checks use (setReal -> setFloat64,
+    setupExperiment + enterInitializationMode -> enterInitializationMode(startTime), the FMU state calls),
+    with its log kept: the same checks then drive an FMI 3.0 FMU."""
+
+    def __init__(self, md, path, name, log):
+        from fmpy.fmi3 import FMU3Slave
+
+        def keep(env, status, category, message):
+            log.append((status, message.decode()))
+
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.fmu.instantiate(loggingOn=True, logMessage=keep)
+        self._start = 0.0
+
+    def setupExperiment(self, startTime=0.0, **_):
+        self._start = startTime
+
+    def enterInitializationMode(self):
+        self.fmu.enterInitializationMode(startTime=self._start)
+
+    def doStep(self, t, dt):
+        return self.fmu.doStep(t, dt)
+
+    def reset(self):
+        self.fmu.reset()
+        self._start = 0.0
+
+    def getDirectionalDerivative(self, unknowns, knowns, seed):
+        return self.fmu.getDirectionalDerivative(unknowns, knowns, seed)
+
+    def __getattr__(self, name):
+        names = {"setReal": "setFloat64", "getReal": "getFloat64", "setInteger": "setInt32",
+                 "getInteger": "getInt32", "getFMUstate": "getFMUState", "setFMUstate": "setFMUState",
+                 "freeFMUstate": "freeFMUState", "serializeFMUstate": "serializeFMUState",
+                 "deSerializeFMUstate": "deserializeFMUState"}
+        return getattr(self.fmu, names.get(name, name))
 
 
 def fmutool_check(path) -> str:

@@ -206,11 +206,10 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 /* parameters are fixed at build: the same value is accepted, another is an error */
 static fmi2Status set_param(ib_instance *c, const ib_param *p, double v) {
+    char msg[512];
     if (v == p->value) return fmi2OK;
-    logmsg(c, fmi2Error,
-           "parameter %s (%s) [%s] is fixed at %.17g in this native FMU; received %.17g: build another FMU "
-           "with infinite-beam build-fmu --native and the wanted value",
-           p->name, p->description, p->unit, p->value, v);
+    ib_fixed_message(p, v, "", msg, sizeof msg);
+    logmsg(c, fmi2Error, "%s", msg);
     return fmi2Error;
 }
 
@@ -340,29 +339,15 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte data[], si
 fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean noSetPrior) {
     ib_instance *c = (ib_instance *)comp;
     int64_t n_sub = 0;
-    int bad = 0;
+    int bad = 0, why;
     (void)noSetPrior;
     if (!allowed(c, "fmi2DoStep", M_(MODE_STEP))) return fmi2Error;
-    switch (ib_check_step(&c->st, t, dt, &n_sub, &bad)) {
-    case IB_STEP_BAD_SIZE:
-        logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be finite and in "
-               "(0, inf); received %.17g", t, dt);
+    why = ib_check_step(&c->st, t, dt, &n_sub, &bad);
+    if (why != IB_STEP_OK) {
+        char msg[512];
+        ib_step_message(why, &c->st, t, dt, bad, msg, sizeof msg);
+        logmsg(c, fmi2Discard, "%s", msg);
         return fmi2Discard;
-    case IB_STEP_NOT_MULTIPLE:
-        logmsg(c, fmi2Discard, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple "
-               "of the internal step h = %.17g s; received %.17g (ratio %.9g; tolerance %g relative + %d ulp of t + dt)",
-               t, IB_H, dt, dt / IB_H, IB_STEP_RTOL, IB_STEP_ULPS);
-        return fmi2Discard;
-    case IB_STEP_WRONG_TIME:
-        logmsg(c, fmi2Discard, "doStep: current communication point [s] must continue from %.17g; received "
-               "%.17g", ib_port_time(&c->st), t);
-        return fmi2Discard;
-    case IB_STEP_BAD_INPUT:
-        logmsg(c, fmi2Discard, "doStep(t = %.17g s) rejected: input %s [%s] must be finite; received %g "
-               "(the state is unchanged)", t, ib_in_names[bad], ib_in_units[bad], c->st.in[bad]);
-        return fmi2Discard;
-    default:
-        break;
     }
     ib_port_step(&c->st, n_sub);
     c->last_n_sub = n_sub;

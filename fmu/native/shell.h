@@ -5,6 +5,7 @@
 #define IB_SHELL_H
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "model.h"
@@ -39,6 +40,35 @@ static int ib_check_step(const ib_state *st, double t, double dt, int64_t *n_sub
         }
     *n_sub = n;
     return IB_STEP_OK;
+}
+
+/* the message of a refused step (IB_STEP_*, from ib_check_step) into buf */
+static void ib_step_message(int why, const ib_state *st, double t, double dt, int bad, char *buf, size_t n) {
+    switch (why) {
+    case IB_STEP_BAD_SIZE:
+        snprintf(buf, n, "doStep(t = %.17g s): communication step size dt [s] must be finite and in (0, inf); "
+                 "received %.17g", t, dt);
+        break;
+    case IB_STEP_NOT_MULTIPLE:
+        snprintf(buf, n, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple of the "
+                 "internal step h = %.17g s; received %.17g (ratio %.9g; tolerance %g relative + %d ulp of t + dt)",
+                 t, IB_H, dt, dt / IB_H, IB_STEP_RTOL, IB_STEP_ULPS);
+        break;
+    case IB_STEP_WRONG_TIME:
+        snprintf(buf, n, "doStep: current communication point [s] must continue from %.17g; received %.17g",
+                 ib_port_time(st), t);
+        break;
+    default:
+        snprintf(buf, n, "doStep(t = %.17g s) rejected: input %s [%s] must be finite; received %g (the state is "
+                 "unchanged)", t, ib_in_names[bad], ib_in_units[bad], st->in[bad]);
+    }
+}
+
+/* the message of a parameter set to another value than the one baked in at build */
+static void ib_fixed_message(const ib_param *p, double v, const char *how, char *buf, size_t n) {
+    snprintf(buf, n, "parameter %s (%s) [%s] is fixed at %.17g in this native FMU; received %.17g: build another "
+             "FMU with infinite-beam build-fmu --native%s and the wanted value", p->name, p->description, p->unit,
+             p->value, v, how);
 }
 
 static void ib_serialize(const ib_state *st, unsigned char *data) {

@@ -133,7 +133,7 @@ def main(n=200000):
     print(f"{'native end InfiniteBeamEndNative, C host':<44} {best['end_host']:>10.4f} {'':>10} {'':>8}  "
           f"<= 0.3 us (the default end, Timoshenko, M = {end_order})")
     print(f"{'native end, impedance (+ super-element), C host':<44} {best['end_imp_host']:>10.4f} {'':>10} {'':>8}  "
-          "<= 0.3 us (the same end; 4 kernel products per step: the step, f_hist, f_lag)")
+          "<= 0.3 us (the same end; one kernel product per step, and 2-row products for f_hist, f_lag)")
     if np.isnan(best["py_host"]):
         print("the pythonfmu FMU did not run in the C host (libpython preloaded, PYTHONHOME/PYTHONPATH set)")
     for name, code, err in dict.fromkeys(EXIT_FAILURES):

@@ -111,12 +111,7 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
 
     for name in C_FILES[kind, 2]:
         ET.SubElement(sf, "File", name=name)
-    used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
-    root.append(_unit_definitions(used & set(UNITS)))
-    lc = ET.SubElement(root, "LogCategories")
-    for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
-        ET.SubElement(lc, "Category", name=cat)
-    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
+    _units_logs_experiment(root, table, parameters, ins, outs, step, stop)
     mv = ET.SubElement(root, "ModelVariables")
     index = {}
     for vr, name in enumerate(parameters):
@@ -141,6 +136,16 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
+def _units_logs_experiment(root, table, parameters, ins, outs, step, stop) -> None:
+    """The native description's UnitDefinitions, LogCategories and DefaultExperiment (both FMI versions)."""
+    used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
+    root.append(_unit_definitions(used & set(UNITS)))
+    lc = ET.SubElement(root, "LogCategories")
+    for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
+        ET.SubElement(lc, "Category", name=cat)
+    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
+
+
 def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, vr_out, step, stop, kind):
     """FMI 3.0: the same variables, units, ranges and (no) dependencies as the FMI 2.0 description;
     Float64 and Int32 variables, the internal step as ``fixedInternalStepSize``, no event mode."""
@@ -159,12 +164,7 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
                   providesAdjointDerivatives="true", canHandleVariableCommunicationStepSize="true",
                   fixedInternalStepSize=repr(float(step)), maxOutputDerivativeOrder="0",
                   hasEventMode="false", canReturnEarlyAfterIntermediateUpdate="false")
-    used = {table[n].unit for n in parameters} | {u for u, _ in ins.values()} | {u for u, _ in outs.values()}
-    root.append(_unit_definitions(used & set(UNITS)))
-    lc = ET.SubElement(root, "LogCategories")
-    for cat in ("logStatusWarning", "logStatusDiscard", "logStatusError", "logAll"):
-        ET.SubElement(lc, "Category", name=cat)
-    ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
+    _units_logs_experiment(root, table, parameters, ins, outs, step, stop)
     mv = ET.SubElement(root, "ModelVariables")
     from .native import VR_TIME
 
