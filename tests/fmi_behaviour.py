@@ -32,6 +32,8 @@ LIMITS = {
                                   "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "bad parameter"): "logged with status error at exitInitializationMode, which returns fmi2OK; "
                              "every doStep is then fmi2Discard" for k in _PYTHONFMU},
+    **{(k, "crafted state blob"): "refused, logged with status error, the state kept; the call returns "
+                                  "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "set after initialisation"): "refused, logged with status error, the value kept; the call returns "
                                         "fmi2OK (pythonfmu has no fmi2Error)" for k in _PYTHONFMU},
     **{(k, "fmpy defaults"): "fmpy's simulate_fmu ignores canHandleVariableCommunicationStepSize = false and "
@@ -250,6 +252,45 @@ def row_variable_step(kind):
         ok = not variable and exc.status == 2
     _close(s)
     return ("yes", "variable" if variable else "fixed (declared)") if ok else ("NO", "not as declared")
+
+
+def _crafted(kind, blob: bytes) -> bytes:
+    """A blob of the right format with one value made wrong: native, the first number of the state record
+    (after the 24-byte header) set to 1e300, finite but too large to step; pythonfmu, the first number
+    of the JSON body made a string (the header and the JSON stay valid)."""
+    import struct
+
+    if kind.native:
+        return blob[:24] + struct.pack("<d", 1e300) + blob[32:]
+    head, body = blob.split(b"\n", 1)
+    crafted = re.sub(rb'(": *)(-?[0-9][0-9.eE+-]*)', rb'\1"abc"', body, count=1)
+    assert crafted != body
+    return head + b"\n" + crafted
+
+
+def row_crafted(kind):
+    """A crafted blob (``_crafted``) is refused, named in the log with status error, and the state kept
+    (native: fmi2Error at deserialisation, the status FMI prescribes)."""
+    s = _open(kind, "c")
+    _run(s, kind, 0, 5, record=False)
+    st = s.s.getFMUstate()
+    ref = _run(s, kind, 5, 10)
+    s.s.setFMUstate(st)
+    bad = _crafted(kind, bytes(s.s.serializeFMUstate(st)))
+    status = "yes"
+    try:
+        s.s.setFMUstate(s.s.deSerializeFMUstate(bad))
+        status = "limit"  # returned fmi2OK
+    except FMICallException as exc:
+        if exc.status != 3:
+            return "NO", f"status {exc.status}"
+    if not any(st_ == 3 for st_, _ in s.log):
+        return "NO", "accepted without an error in the log"
+    after = _run(s, kind, 5, 10)
+    _close(s)
+    if after != ref:
+        return "NO", "the state changed"
+    return (status, "fmi2Error") if status == "yes" else ("limit", "")
 
 
 def _rollback(kind, k0):
@@ -531,6 +572,123 @@ def row_libcosim(kind):
     return "NO", "differs from the fmpy run"
 
 
+_ECOS_SCRIPT = """
+import json, sys
+from ecospy import EcosSimulation, EcosSimulationStructure
+path, h, n, params, inputs, outputs = sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), *map(eval, sys.argv[4:])
+ss = EcosSimulationStructure()
+ss.add_model("x", path)
+if params:
+    ss.add_parameter_set("start", {f"x::{k}": v for k, v in params.items()})
+sim = EcosSimulation(structure=ss, step_size=h)
+sim.init(parameter_set="start" if params else None)
+for k, v in inputs.items():
+    sim.set_real(f"x::{k}", v)
+rows = []
+for _ in range(n):
+    sim.step()
+    rows.append([sim.get_real(f"x::{o}") for o in outputs])
+sim.terminate()
+sim.free()
+print(json.dumps(rows), flush=True)
+"""
+
+
+def row_ecos(kind):
+    """Ecos (ecospy's fixed-step master, in a process of its own) runs 20 steps of h, the parameters as a
+    parameter set and the inputs set after initialisation; the outputs equal fmpy's run of the same steps
+    (bit for bit; a kind without an internal step to rounding)."""
+    import importlib.util
+    import json
+    import subprocess
+
+    if importlib.util.find_spec("ecospy") is None:
+        return "NO", "ecospy is not installed (the test extra has it)"
+    inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
+    s = _open(kind, "fmpy")
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    ref = []
+    for i in range(20):
+        s.set(**inputs)
+        s.s.doStep(i * kind.h, kind.h)
+        ref.append(s.get(*outs))
+    _close(s)
+    r = subprocess.run([sys.executable, "-c", _ECOS_SCRIPT, str(kind.path), repr(kind.h), "20", repr(kind.params),
+                        repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        return "NO", f"exit status {r.returncode}: {(r.stdout + r.stderr)[-150:]}"
+    got = json.loads(r.stdout.strip().splitlines()[-1])
+    if got == ref:
+        return "yes", ""
+    a, b = np.array(ref), np.array(got)
+    diff = float(np.max(np.abs(a - b) / np.maximum(np.max(np.abs(a), axis=0), 1e-300)))
+    if not kind.internal_step and diff <= 1e-9:
+        return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
+    return "NO", f"differs from the fmpy run by {diff:.1e}"
+
+
+#: steps of the long random run: the native FMI 2.0 kinds in the C host (~1 s per 1e6 steps); through fmpy
+#: (~5 to 30 us per step, the vehicle and the track ~1 ms) fewer, so that a cell takes seconds
+RANDOM_STEPS = {"C host": 1_000_000, "native": 20_000, "pythonfmu": 5_000, "component": 2_000}
+
+
+def row_random(kind):
+    """A long run of steps of 1, 2 or 3 h with random inputs, every 100th (C host: 1000th) repeated after
+    a rollback: every call OK, the repeat bit-identical, the outputs finite (RANDOM_STEPS says how many)."""
+    import subprocess
+
+    if kind.native and not kind.fmi3:
+        n = RANDOM_STEPS["C host"]
+        exe = _c_host()
+        if exe is None:
+            return "NO", "no C compiler to build the host"
+        from fmu_helpers import no_python_env, unpack
+
+        d, ident, guid = unpack(kind.path, _HOST["dir"])
+        amps = ",".join(repr(a) for a in kind.inputs.values())
+        r = subprocess.run([str(exe), "random", str(d), ident, guid, str(n), repr(kind.h), amps], capture_output=True,
+                           text=True, env=no_python_env(), timeout=300)
+        ok = r.returncode == 0 and r.stdout.startswith(f"ok {n} steps")
+        return ("yes", f"{n:,} steps, C host") if ok else ("NO", (r.stdout + r.stderr)[-200:])
+    n = RANDOM_STEPS["native" if kind.native else "component" if kind.name.endswith(("vehicle", "track"))
+                     else "pythonfmu"]
+    rng = np.random.default_rng(7)
+    s = _open(kind, "random")
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    variable = kind.internal_step and s.md.coSimulation.canHandleVariableCommunicationStepSize  # else steps of h
+    t = 0.0
+    for i in range(n):
+        m = int(rng.integers(1, 4)) if variable else 1
+        s.set(**{k: a * float(rng.uniform(-1, 1)) for k, a in kind.inputs.items()})
+        st = s.s.getFMUstate() if i % 100 == 0 else None
+        s.s.doStep(t, m * kind.h)
+        y = s.get(*outs)
+        if st is not None:
+            s.s.setFMUstate(st)
+            s.s.doStep(t, m * kind.h)
+            if s.get(*outs) != y:
+                return "NO", f"step {i} repeated after a rollback differs"
+            s.s.freeFMUstate(st)
+        if not np.all(np.isfinite(y)):
+            return "NO", f"step {i}: outputs not finite"
+        t += m * kind.h
+    _close(s)
+    return "yes", f"{n:,} steps, fmpy"
+
+
+def _c_host():
+    import shutil
+
+    if shutil.which("cc") is None:
+        return None
+    if "exe" not in _HOST:
+        from infinite_beam.fmu.native import compile_c_host
+
+        _HOST["dir"] = tempfile.mkdtemp()
+        _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
+    return _HOST["exe"]
+
+
 _HOST = {}
 
 
@@ -547,13 +705,8 @@ def row_c_host(kind):
         return "n/a", "a pythonfmu FMU needs Python in the host"
     if kind.fmi3:
         return "n/a", "the project's C host is an FMI 2.0 master; fmusim runs the FMI 3.0 FMUs (test_fmusim.py)"
-    if shutil.which("cc") is None:
+    if _c_host() is None:
         return "NO", "no C compiler to build the host"
-    if "exe" not in _HOST:
-        from infinite_beam.fmu.native import compile_c_host
-
-        _HOST["dir"] = tempfile.mkdtemp()
-        _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
     d, ident, guid = unpack(kind.path, _HOST["dir"])
     r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid, repr(kind.h)], capture_output=True, text=True,
                        env=no_python_env(), timeout=120)
@@ -567,10 +720,12 @@ ROWS = {
     "dependencies = behaviour": row_dependencies, "start times 1.0000001 / 3.7 / 3600 s": row_start_time,
     "step ≠ n h: fmi2Discard, retry exact": row_bad_step, "variable step as declared": row_variable_step,
     "rollback at t = 0": row_rollback_at_start, "rollback mid-run": row_rollback,
-    "garbled state blob": row_garbled, "set after initialisation": row_set_after_init, "two instances": row_instances,
+    "garbled state blob": row_garbled, "crafted state blob": row_crafted,
+    "set after initialisation": row_set_after_init, "two instances": row_instances,
     "reset": row_reset, "state before initialisation": row_state_before_init, "bad parameter": row_bad_parameter,
     "directional derivatives": row_directional_derivatives, "C host without Python": row_c_host,
-    "libcosim": row_libcosim, "Python host exits cleanly": row_clean_exit,
+    "libcosim": row_libcosim, "Ecos": row_ecos, "random steps, rollbacks": row_random,
+    "Python host exits cleanly": row_clean_exit,
 }
 
 

@@ -6,6 +6,11 @@
  *   fmu_host check   DIR ID GUID [H]          -> one line per FMI behaviour, exit status = failures
  *   fmu_host threads DIR ID GUID N [H]        -> N instances on N threads == one after the other
  *   fmu_host cycles  DIR ID GUID N [H]        -> N instantiate/step/free cycles (for valgrind)
+ *   fmu_host random  DIR ID GUID N H AMPS     -> N steps of 1, 2 or 3 H with random inputs (AMPS: their
+ *                                                amplitudes, comma-separated, one per input from value
+ *                                                reference 100), every 1000th repeated after a state
+ *                                                rollback; every call fmi2OK, outputs finite, the repeat
+ *                                                bit-identical; prints "ok N steps, t = ..."
  *   (H: the FMU's internal step [s], default 1e-7; every step of these commands is a multiple of it)
  *   fmu_host bench   DIR ID GUID N [DT VR_IN VR_OUT]
  *                                             -> us per setReal + doStep + getReal (one internal step);
@@ -158,6 +163,55 @@ static int cmd_run(double dt, long n, double t0, int n_out) {
         for (int k = 0; k < n_out; ++k) printf(",%.17g", y[k]);
         printf("\n");
     }
+    F.terminate(c);
+    F.freeInstance(c);
+    return 0;
+}
+
+/* a small deterministic generator (the same sequence on every platform) */
+static unsigned long long lcg_state = 88172645463325252ULL;
+static double uniform(void) {  /* in [-1, 1) */
+    lcg_state = lcg_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(lcg_state >> 11) / 4503599627370496.0 - 1.0;
+}
+
+static int cmd_random(long n, double h, const char *amps) {
+    double amp[4], u[4], y[5], y_again[5];
+    int n_in = 0, n_out = 5;
+    const char *p = amps;
+    long long k = 0;  /* internal steps so far: the communication point is k h */
+    fmi2Component c;
+    while (n_in < 4 && *p) {
+        char *end;
+        amp[n_in++] = strtod(p, &end);
+        p = *end == ',' ? end + 1 : end;
+    }
+    c = start("random", 0.0);
+    if (F.getReal(c, OUT, 5, y) != fmi2OK) n_out = 3; /* the end impedance has more outputs; 3 suffice */
+    for (long i = 0; i < n; ++i) {
+        const int m = 1 + (int)((uniform() + 1.0) * 1.5) % 3;
+        fmi2FMUstate st = NULL;
+        for (int j = 0; j < n_in; ++j) u[j] = amp[j] * uniform();
+        for (int j = 0; j < n_in; ++j)
+            if (F.setReal(c, &IN[j], 1, &u[j]) != fmi2OK) return fprintf(stderr, "setReal failed\n"), 5;
+        if (i % 1000 == 0 && F.getState(c, &st) != fmi2OK) return fprintf(stderr, "getFMUstate failed\n"), 5;
+        if (F.doStep(c, (double)k * h, m * h, fmi2True) != fmi2OK || F.getReal(c, OUT, (size_t)n_out, y) != fmi2OK) {
+            fprintf(stderr, "step %ld (t = %.17g s, dt = %d h) failed: %s\n", i, (double)k * h, m, last_log);
+            return 5;
+        }
+        if (st) {  /* roll back and repeat: the same outputs bit for bit */
+            if (F.setState(c, st) != fmi2OK || F.doStep(c, (double)k * h, m * h, fmi2True) != fmi2OK ||
+                F.getReal(c, OUT, (size_t)n_out, y_again) != fmi2OK || memcmp(y, y_again, sizeof(double) * n_out)) {
+                fprintf(stderr, "step %ld repeated after a rollback differs\n", i);
+                return 5;
+            }
+            F.freeState(c, &st);
+        }
+        for (int o = 0; o < n_out; ++o)
+            if (!isfinite(y[o])) return fprintf(stderr, "step %ld: output %d not finite\n", i, o), 5;
+        k += m;
+    }
+    printf("ok %ld steps, t = %.17g s\n", n, (double)k * h);
     F.terminate(c);
     F.freeInstance(c);
     return 0;
@@ -340,6 +394,7 @@ int main(int argc, char **argv) {
         return cmd_run(atof(argv[5]), atol(argv[6]), atof(argv[7]), argc > 8 ? atoi(argv[8]) : 5);
     if (!strcmp(argv[1], "check")) return cmd_check(argc > 5 ? atof(argv[5]) : 1e-7);
     if (!strcmp(argv[1], "threads")) return cmd_threads(argc > 5 ? atoi(argv[5]) : 4, argc > 6 ? atof(argv[6]) : 1e-7);
+    if (!strcmp(argv[1], "random") && argc >= 8) return cmd_random(atol(argv[5]), atof(argv[6]), argv[7]);
     if (!strcmp(argv[1], "cycles")) return cmd_cycles(argc > 5 ? atol(argv[5]) : 100, argc > 6 ? atof(argv[6]) : 1e-7);
     if (!strcmp(argv[1], "bench"))
         return cmd_bench(argc > 5 ? atol(argv[5]) : 100000, argc > 6 ? atof(argv[6]) : 1e-7,
