@@ -391,9 +391,10 @@ def test_fmpy_defaults_deliver_the_pulse_and_long_runs_do_not_fail(fmus):
 
 def test_pythonfmu_fmu_in_a_c_host(fmus, tmp_path):
     # the recipe (fmu.build.c_host_environment): libpython preloaded, PYTHONHOME, PYTHONPATH with numpy
-    # and scipy; the C host (no Python of its own) sets F, steps and reads w 2000 times, every call fmi2OK.
-    # What it cannot help: with scipy.linalg loaded, the embedded interpreter's teardown (pythonfmu 0.7)
-    # corrupts the heap at process exit (also with a trivial pythonfmu FMU that imports scipy.linalg)
+    # and scipy; the C host (no Python of its own) sets F, steps and reads w 2000 times, every call fmi2OK,
+    # and exits cleanly: before the exit guard (fmu.exit_guard) pythonfmu 0.7's double free of its
+    # interpreter state crashed 5 of 58 such runs at exit (SIGSEGV), with it 0 of 52
+    # (tests/benchmarks/pythonfmu_exit.py)
     import zipfile
 
     from infinite_beam.fmu.build import c_host_environment
@@ -410,6 +411,7 @@ def test_pythonfmu_fmu_in_a_c_host(fmus, tmp_path):
                        timeout=300)
     assert "a call failed" not in r.stderr, r.stderr
     assert float(r.stdout.split()[0]) > 0  # us per step, printed after the 2000 steps
+    assert r.returncode == 0, (r.returncode, r.stderr[-2000:])
 
 
 def test_fmutool_finds_nothing(fmus):

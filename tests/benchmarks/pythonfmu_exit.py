@@ -1,25 +1,28 @@
-"""Measurement: how often a Python host that ran a pythonfmu FMU of the project
-dies at exit, with the exit guard (``infinite_beam.fmu.exit_guard``) and
-without it, side by side in one run.
+"""Measurement: how often a host that ran a pythonfmu FMU of the project dies
+at exit, with the exit guard (``infinite_beam.fmu.exit_guard``) and without it
+(``INFINITE_BEAM_EXIT_GUARD=0``), side by side in one run.
 
     python tests/benchmarks/pythonfmu_exit.py [RUNS]
 
-Each run is a fresh ``python`` process (fmpy as the host) doing one of two
-scripts a user writes: (a) instantiate the vehicle and the track FMU, take,
-serialise and restore a state, initialise, terminate, free; (b) fmpy's
-``simulate_fmu`` of the point FMU and of the end FMU with their defaults.
-"Without the guard" runs the same script and unregisters the guard's atexit
-handler before the interpreter exits (what every run did before the guard).
-The table gives the runs that ended with a non-zero status (SIGABRT is -6).
+Each run is a fresh process: (a) and (b) a ``python`` process (fmpy as the
+host) doing a script a user writes — instantiate the vehicle and the track
+FMU, take, serialise and restore a state, initialise, terminate, free; or
+fmpy's ``simulate_fmu`` of the point FMU and of the end FMU with their
+defaults; (c) the project's C host (no Python of its own; libpython preloaded
+as ``fmu.build.c_host_environment`` says) doing 200 set/step/get of the point
+FMU. The table gives the runs that ended with a non-zero status (SIGABRT is
+-6, SIGSEGV -11).
 """
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tempfile
+import zipfile
 from pathlib import Path
 
-from infinite_beam.fmu.build import build_fmu
+from infinite_beam.fmu.build import build_fmu, c_host_environment
 
 RUNS = int(sys.argv[1]) if len(sys.argv) > 1 else 20
 
@@ -46,35 +49,47 @@ import fmpy
 for path in sys.argv[2:]:
     fmpy.simulate_fmu(path, stop_time=2e-4)
 """
-UNGUARD = """
-if sys.argv[1] == "off":
-    import atexit
-    from infinite_beam.fmu import exit_guard
-    atexit.unregister(exit_guard._release)
-"""
 
 
-def crashes(script: str, guard: str, fmus: list[str]) -> tuple[int, set]:
+def crashes(argv: list[str], guard: str, env=None) -> tuple[int, set]:
+    env = {**(env or os.environ), "INFINITE_BEAM_EXIT_GUARD": "1" if guard == "on" else "0"}
     bad, codes = 0, set()
     for _ in range(RUNS):
-        r = subprocess.run([sys.executable, "-c", script + UNGUARD, guard, *fmus], capture_output=True,
-                           text=True, timeout=600)
+        r = subprocess.run(argv, capture_output=True, text=True, timeout=600, env=env)
         if r.returncode != 0:
             bad, codes = bad + 1, codes | {r.returncode}
     return bad, codes
 
 
+def c_host_argv(directory: Path, fmu: str) -> list[str]:
+    from fmpy import read_model_description
+
+    from infinite_beam.fmu.native import compile_c_host
+
+    host = compile_c_host(directory / "fmu_host")
+    d = directory / "point"
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(d)
+    md = read_model_description(str(d))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    return [str(host), "bench", str(d), md.coSimulation.modelIdentifier, md.guid, "200", "1e-7", str(vr["F"]),
+            str(vr["w"])]
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory() as d:
         fmus = {k: str(build_fmu(k, Path(d) / f"{k}.fmu")) for k in ("vehicle", "track", "admittance", "end")}
-        cases = [("state: vehicle + track", STATE, [fmus["vehicle"], fmus["track"]]),
-                 ("simulate_fmu: point + end", SIMULATE, [fmus["admittance"], fmus["end"]])]
-        print(f"| script ({RUNS} runs each) | without the guard | with the guard |")
+        cases = [("fmpy: state of vehicle + track", [sys.executable, "-c", STATE, "-", fmus["vehicle"], fmus["track"]],
+                  None),
+                 ("fmpy: simulate_fmu of point + end", [sys.executable, "-c", SIMULATE, "-", fmus["admittance"],
+                                                        fmus["end"]], None),
+                 ("C host: 200 steps of the point FMU", c_host_argv(Path(d), fmus["admittance"]), c_host_environment())]
+        print(f"| host and script ({RUNS} runs each) | without the guard | with the guard |")
         print("|---|---|---|")
-        for name, script, paths in cases:
+        for name, argv, env in cases:
             cells = []
             for guard in ("off", "on"):
-                bad, codes = crashes(script, guard, paths)
+                bad, codes = crashes(argv, guard, env)
                 cells.append(f"{bad} of {RUNS}" + (f" (status {sorted(codes)})" if codes else ""))
             print(f"| {name} | {cells[0]} | {cells[1]} |", flush=True)
 

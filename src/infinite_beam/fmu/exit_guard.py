@@ -1,4 +1,4 @@
-"""A clean process exit for a Python host that ran a pythonfmu FMU (Linux).
+"""A clean process exit for a host that ran a pythonfmu FMU (Linux).
 
 pythonfmu 0.7's binary keeps its interpreter state in a global
 ``std::shared_ptr`` and also resets that pointer in a library destructor
@@ -11,13 +11,15 @@ valgrind shows as an invalid read in ``finalizePythonInterpreter``.
 The binary exports ``finalizePythonInterpreter``. Called once while the
 process is still whole — a Python ``atexit`` handler of the host's own
 interpreter — it drops the state then; at exit both destructors find an
-empty pointer and do nothing. Only done where it is safe: on Linux (on
-Windows the library's ``DllMain`` runs before the static destructors, so
-there is no double free) and when the interpreter is the host's own (its
-main thread is the process's main thread). When pythonfmu itself started
-the interpreter (a C host), releasing the state would finalise the
-interpreter the call runs in; nothing is done there (docs/native-fmu.md:
-use the native FMU in a C host).
+empty pointer and do nothing. Only on Linux (on Windows the library's
+``DllMain`` runs before the static destructors, so there is no double free),
+and from Python only when the interpreter is the host's own (its main thread
+is the process's main thread). When pythonfmu itself started the interpreter
+(a C host), releasing the state from Python would finalise the interpreter
+the call runs in; there ``finalizePythonInterpreter`` itself is
+registered with the C library's exit handlers instead (``_release_at_c_exit``).
+The environment variable ``INFINITE_BEAM_EXIT_GUARD=0`` turns the guard off
+(to measure what it prevents: tests/benchmarks/pythonfmu_exit.py).
 """
 from __future__ import annotations
 
@@ -59,14 +61,35 @@ def _release(path: str) -> None:
         release()
 
 
+def _release_at_c_exit(path: str) -> None:
+    """A C host: register ``finalizePythonInterpreter`` itself (a C function, no Python frame) with the C
+    library's exit handlers. It runs on the host's thread at exit, before the C++ static destructors
+    (registered earlier, when the binary was loaded) and without the interpreter lock held (the host is
+    between calls), so pythonfmu's own thread finalises the interpreter as it intends, and both
+    destructors then find an empty pointer. The binary is pinned (RTLD_NODELETE) so that the handler
+    stays mapped even if the host unloads the FMU."""
+    lib = ctypes.CDLL(path, mode=os.RTLD_NOW | os.RTLD_NOLOAD | os.RTLD_NODELETE)
+    release = getattr(lib, "finalizePythonInterpreter", None)
+    if release is None:
+        return
+    cxa_atexit = ctypes.CDLL(None).__cxa_atexit
+    cxa_atexit.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+    cxa_atexit.restype = ctypes.c_int
+    cxa_atexit(ctypes.cast(release, ctypes.c_void_p), None, None)
+
+
 def guard_library_exit(resources) -> list[str]:
-    """Register, once per FMU binary, the release of pythonfmu's interpreter state at the host
-    interpreter's exit (module docstring). ``resources``: the FMU's resources folder (the slave's
-    ``self.resources``). Returns the binaries newly guarded (none where it does not apply)."""
-    if not sys.platform.startswith("linux") or resources is None or not host_owns_interpreter():
+    """Register, once per FMU binary, the release of pythonfmu's interpreter state at exit (module
+    docstring): at the host interpreter's exit in a Python host, among the C library's exit handlers in
+    a C host. ``resources``: the FMU's resources folder (the slave's ``self.resources``). Returns the
+    binaries newly guarded (none where it does not apply)."""
+    if not sys.platform.startswith("linux") or resources is None or os.environ.get("INFINITE_BEAM_EXIT_GUARD") == "0":
         return []
     new = [p for p in _mapped_binaries(Path(resources).parent) if p not in _GUARDED]
     for path in new:
         _GUARDED.add(path)
-        atexit.register(_release, path)
+        if host_owns_interpreter():
+            atexit.register(_release, path)
+        else:
+            _release_at_c_exit(path)
     return new
