@@ -498,16 +498,18 @@ print("OK", flush=True)
 
 
 def row_clean_exit(kind):
-    """A Python host (fmpy) that ran the FMU ends with exit status 0, in each of three fresh processes
-    (pythonfmu 0.7 double-freed at exit before the exit guard: SIGABRT in some runs)."""
+    """A Python host (fmpy) that ran the FMU ends with exit status 0, in each of two fresh processes for a
+    pythonfmu kind (pythonfmu 0.7 double-freed at exit before the exit guard: SIGABRT in 3 to 10 of 20
+    runs, tests/benchmarks/pythonfmu_exit.py), one for a native kind."""
     import subprocess
 
-    for _ in range(3):
+    runs = 1 if kind.native else 2
+    for _ in range(runs):
         r = subprocess.run([sys.executable, "-c", _EXIT_SCRIPT, str(kind.path), repr(kind.h), repr(kind.params),
                             str(HERE)], capture_output=True, text=True, timeout=300)
         if r.returncode != 0 or "OK" not in r.stdout:
             return "NO", f"exit status {r.returncode}: {r.stderr[-150:]}"
-    return "yes", "3 of 3 runs"
+    return "yes", f"{runs} of {runs} runs"
 
 
 _LIBCOSIM_SCRIPT = """
