@@ -512,6 +512,21 @@ def row_clean_exit(kind):
     return "yes", f"{runs} of {runs} runs"
 
 
+def _master_reference(kind, dt):
+    """What the libcosim and Ecos rows compare with: constant inputs (half the amplitudes), the output
+    names, and the outputs of 20 steps of dt through fmpy."""
+    inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
+    s = _open(kind, "fmpy")
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    ref = []
+    for i in range(20):
+        s.set(**inputs)
+        s.s.doStep(i * dt, dt)
+        ref.append(s.get(*outs))
+    _close(s)
+    return inputs, outs, ref
+
+
 _LIBCOSIM_SCRIPT = """
 import json, sys
 from libcosimpy.CosimExecution import CosimExecution
@@ -550,15 +565,7 @@ def row_libcosim(kind):
     step_ns = round(kind.h * 1e9)
     if abs(step_ns * 1e-9 - kind.h) > 1e-12 * kind.h:
         return "NO", "h is no whole number of nanoseconds (libcosim's clock)"
-    inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
-    s = _open(kind, "fmpy")
-    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
-    ref = []
-    for i in range(20):
-        s.set(**inputs)
-        s.s.doStep(i * step_ns * 1e-9, step_ns * 1e-9)
-        ref.append(s.get(*outs))
-    _close(s)
+    inputs, outs, ref = _master_reference(kind, step_ns * 1e-9)
     r = subprocess.run([sys.executable, "-c", _LIBCOSIM_SCRIPT, str(kind.path), str(step_ns), "20", repr(kind.params),
                         repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
@@ -606,15 +613,7 @@ def row_ecos(kind):
 
     if importlib.util.find_spec("ecospy") is None:
         return "NO", "ecospy is not installed (the test extra has it)"
-    inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
-    s = _open(kind, "fmpy")
-    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
-    ref = []
-    for i in range(20):
-        s.set(**inputs)
-        s.s.doStep(i * kind.h, kind.h)
-        ref.append(s.get(*outs))
-    _close(s)
+    inputs, outs, ref = _master_reference(kind, kind.h)
     r = subprocess.run([sys.executable, "-c", _ECOS_SCRIPT, str(kind.path), repr(kind.h), "20", repr(kind.params),
                         repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
