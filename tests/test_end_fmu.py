@@ -18,6 +18,9 @@ from infinite_beam.fmu.validation import validate  # noqa: E402
 from test_fmu import Slave  # noqa: E402  (the logging fmpy wrapper)
 
 
+# one worker builds this module's fixture (pytest-xdist, --dist loadgroup in pyproject.toml)
+pytestmark = pytest.mark.xdist_group("end_fmus")
+
 @pytest.fixture(scope="module")
 def end_fmus(tmp_path_factory):
     d = tmp_path_factory.mktemp("end_fmus")

@@ -13,6 +13,9 @@ KINDS = {k.name: k for k in fb.kinds()}
 
 
 
+# one worker builds this module's fixture (pytest-xdist, --dist loadgroup in pyproject.toml)
+pytestmark = pytest.mark.xdist_group("behaviour")
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     d = tmp_path_factory.mktemp("behaviour")

@@ -24,6 +24,9 @@ from infinite_beam.fmu.validation import FIG5_START, validate  # noqa: E402
 from fmu_helpers import Slave  # noqa: E402  (tests/fmu_helpers.py)
 
 
+# one worker builds this module's fixture (pytest-xdist, --dist loadgroup in pyproject.toml)
+pytestmark = pytest.mark.xdist_group("pythonfmu_fmus")
+
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory):
     d = tmp_path_factory.mktemp("fmus")

@@ -25,7 +25,8 @@ from infinite_beam.fmu.native import build_native_fmu, compile_c_host, run_in_c_
 FIG5 = cases.FIG5.fmu_parameters()  # the paper's Fig. 5 / Fig. 6 systems as FMU parameters
 FIG6 = cases.FIG6.fmu_parameters()
 CC = shutil.which("cc") or shutil.which("gcc")
-pytestmark = pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time")
+pytestmark = [pytest.mark.skipif(CC is None, reason="no C compiler: the native FMU is compiled at build time"),
+              pytest.mark.xdist_group("native_fmus")]
 
 
 @pytest.fixture(scope="module")
