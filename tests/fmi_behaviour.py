@@ -512,9 +512,14 @@ def row_clean_exit(kind):
     return "yes", f"{runs} of {runs} runs"
 
 
-def _master_reference(kind, dt):
-    """What the libcosim and Ecos rows compare with: constant inputs (half the amplitudes), the output
-    names, and the outputs of 20 steps of dt through fmpy."""
+def _external_master(kind, script, step_arg, dt):
+    """Run ``script`` (a master in a process of its own: 20 steps, the parameters and constant inputs, the
+    outputs as JSON) and compare with fmpy's run of the same 20 steps of dt: bit for bit, or for a kind
+    without an internal step (its result follows the step sizes the master computes as differences of
+    its times) to 1e-9 of each output's peak."""
+    import json
+    import subprocess
+
     inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
     s = _open(kind, "fmpy")
     outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
@@ -524,7 +529,18 @@ def _master_reference(kind, dt):
         s.s.doStep(i * dt, dt)
         ref.append(s.get(*outs))
     _close(s)
-    return inputs, outs, ref
+    r = subprocess.run([sys.executable, "-c", script, str(kind.path), step_arg, "20", repr(kind.params),
+                        repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        return "NO", f"exit status {r.returncode}: {(r.stdout + r.stderr)[-150:]}"
+    got = json.loads(r.stdout.strip().splitlines()[-1])
+    if got == ref:
+        return "yes", ""
+    a, b = np.array(ref), np.array(got)
+    diff = float(np.max(np.abs(a - b) / np.maximum(np.max(np.abs(a), axis=0), 1e-300)))
+    if not kind.internal_step and diff <= 1e-9:
+        return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
+    return "NO", f"differs from the fmpy run by {diff:.1e}"
 
 
 _LIBCOSIM_SCRIPT = """
@@ -557,28 +573,12 @@ def row_libcosim(kind):
     initialisation fails) runs 20 steps of h with the parameters and constant inputs as initial values;
     the outputs equal fmpy's run of the same steps bit for bit (a kind without an internal step, whose
     result follows the step sizes libcosim computes, to rounding)."""
-    import json
-    import subprocess
-
     if kind.fmi3:  # measured: libcosimpy 0.0.6 dies with SIGSEGV loading an FMI 3.0 FMU
         return "n/a", "libcosim loads FMI 1.0/2.0 only, libcosim issue #741"
     step_ns = round(kind.h * 1e9)
     if abs(step_ns * 1e-9 - kind.h) > 1e-12 * kind.h:
         return "NO", "h is no whole number of nanoseconds (libcosim's clock)"
-    inputs, outs, ref = _master_reference(kind, step_ns * 1e-9)
-    r = subprocess.run([sys.executable, "-c", _LIBCOSIM_SCRIPT, str(kind.path), str(step_ns), "20", repr(kind.params),
-                        repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
-    if r.returncode != 0:
-        return "NO", f"exit status {r.returncode}: {(r.stdout + r.stderr)[-150:]}"
-    got = json.loads(r.stdout.strip().splitlines()[-1])
-    if got == ref:
-        return "yes", ""
-    if not kind.internal_step:  # libcosim's steps are differences of its times: ~1e-22 s from h
-        a, b = np.array(ref), np.array(got)
-        diff = float(np.max(np.abs(a - b) / np.maximum(np.max(np.abs(a), axis=0), 1e-300)))
-        if diff <= 1e-9:
-            return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
-    return "NO", "differs from the fmpy run"
+    return _external_master(kind, _LIBCOSIM_SCRIPT, str(step_ns), step_ns * 1e-9)
 
 
 _ECOS_SCRIPT = """
@@ -608,24 +608,10 @@ def row_ecos(kind):
     parameter set and the inputs set after initialisation; the outputs equal fmpy's run of the same steps
     (bit for bit; a kind without an internal step to rounding)."""
     import importlib.util
-    import json
-    import subprocess
 
     if importlib.util.find_spec("ecospy") is None:
         return "NO", "ecospy is not installed (the test extra has it)"
-    inputs, outs, ref = _master_reference(kind, kind.h)
-    r = subprocess.run([sys.executable, "-c", _ECOS_SCRIPT, str(kind.path), repr(kind.h), "20", repr(kind.params),
-                        repr(inputs), repr(outs)], capture_output=True, text=True, timeout=300)
-    if r.returncode != 0:
-        return "NO", f"exit status {r.returncode}: {(r.stdout + r.stderr)[-150:]}"
-    got = json.loads(r.stdout.strip().splitlines()[-1])
-    if got == ref:
-        return "yes", ""
-    a, b = np.array(ref), np.array(got)
-    diff = float(np.max(np.abs(a - b) / np.maximum(np.max(np.abs(a), axis=0), 1e-300)))
-    if not kind.internal_step and diff <= 1e-9:
-        return "yes", f"to {diff:.0e} (steps of t_k+1 - t_k)"
-    return "NO", f"differs from the fmpy run by {diff:.1e}"
+    return _external_master(kind, _ECOS_SCRIPT, repr(kind.h), kind.h)
 
 
 #: steps of the long random run: the native FMI 2.0 kinds in the C host (~1 s per 1e6 steps); through fmpy
@@ -697,7 +683,6 @@ def row_c_host(kind):
     """The C host (fmu/native/fmu_host.c) in a process without Python: its behaviour list (rollback before
     the first step, start time, NaN input, bad steps, state into another instance, corrupt blobs, fixed
     parameters, reset) all ok."""
-    import shutil
     import subprocess
 
     from fmu_helpers import no_python_env, unpack

@@ -3,7 +3,8 @@ vendored source, tests/third_party/fmusim), for FMI 2.0 and FMI 3.0.
 
 Reference values: fmpy's run of the same FMU with the same output interval (fmusim prints 16
 significant digits), the FMI 2.0 run for the FMI 3.0 FMU (bit for bit: the CSVs are byte-identical),
-and for the Fig. 5 point port the exact yardstick (``exact_response``; the FMU's own error, 3.1e-4)."""
+and for the Fig. 5 point port the exact yardstick (``exact_response``; measured 3.1e-4 in fmusim, as
+through fmpy; bound 1e-3)."""
 import shutil
 import subprocess
 
