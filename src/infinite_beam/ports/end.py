@@ -191,6 +191,43 @@ class EndBoundary:
             self._K_lag = K_lag
         return K_lag.copy(), hist[0]
 
+    def state_vector(self) -> np.ndarray:
+        """The state as one vector s = [q, v, model state] (``linear_super_element``)."""
+        return np.concatenate([self._q, self._v, self._model_vector()])
+
+    def set_state_vector(self, s) -> None:
+        """Set the state from a ``state_vector`` (n_steps unchanged)."""
+        s = np.asarray(s, dtype=float)
+        st = self.get_state()
+        st.update(q=s[:2], v=s[2:4], **self._model_from_vector(s[4:]))
+        self.set_state(st)
+
+    def linear_super_element(self) -> tuple:
+        """(H, P, Q) of a time-invariant end in the impedance causality, the super-element
+        as a linear map of the state vector s (``state_vector``): f_hist = H s, and
+        ``commit(q)`` makes the state P s + Q q. Found by trial steps from unit states (the
+        history and the step are linear in the state and q); the state is unchanged. For
+        compiled steppers that hold the end as three matrices (``vehicle_track.compiled``)."""
+        if self.causality != "impedance" or not self._time_invariant:
+            raise ParameterError(f"a linear super-element needs a time-invariant end in the impedance causality; "
+                                 f"this is a {self.model} end ({self.causality})")
+        st = self.get_state()
+        n = self.state_vector().size
+        H, P, Q = np.zeros((2, n)), np.zeros((n, n)), np.zeros((n, 2))
+        try:
+            for k in range(n):
+                self.set_state_vector(np.eye(n)[k])
+                H[:, k] = self.history_force()
+                self.commit(np.zeros(2))
+                P[:, k] = self.state_vector()
+            for j in range(2):
+                self.set_state_vector(np.zeros(n))
+                self.commit(np.eye(2)[j])
+                Q[:, j] = self.state_vector()
+        finally:
+            self.set_state(st)
+        return H, P, Q
+
     def commit(self, q) -> np.ndarray:
         """Advance with the end displacement q_n = [w, phi] the FE code solved
         for (trapezoidal velocity); returns [F, M]_n = K_eff q_n + f_hist."""
@@ -245,6 +282,12 @@ class TimoshenkoEnd(EndBoundary):
 
     def _model_state(self) -> dict:
         return {"z": self._kernel.z.copy()}
+
+    def _model_vector(self):
+        return self._kernel.z.copy()
+
+    def _model_from_vector(self, s) -> dict:
+        return {"z": s}
 
     def _model_restorer(self, st):
         z = np.array(st["z"], dtype=float)
@@ -324,6 +367,9 @@ class EulerBernoulliEnd(EndBoundary):
             self._rat.commit(xp, q)
         q2, self._q_prev = self._q_prev, self._q.copy()
         return q2
+
+    def _model_vector(self):
+        raise ParameterError("the Euler-Bernoulli end's state (fractional histories) is not one fixed vector")
 
     def _model_state(self) -> dict:
         x = self._rat.x.copy() if self._rat is not None else np.zeros(0)

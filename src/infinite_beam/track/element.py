@@ -41,14 +41,17 @@ def element_matrices(beam: Beam, l: float, model: str = "timoshenko") -> tuple:
     return K, rhoA * Mt + rhoI * Mr, beam.b * Mt
 
 
-def element_stiffness(beam: Beam, l: float, model: str = "timoshenko") -> np.ndarray:
-    """The stiffness K of ``element_matrices`` alone (4 x 4)."""
+def element_stiffness(beam: Beam, l, model: str = "timoshenko") -> np.ndarray:
+    """The stiffness K of ``element_matrices`` alone: (4, 4), or (4, 4) + l.shape for an
+    array of element lengths l [m]."""
     EI = beam.EI
+    l = np.asarray(l, dtype=float)
     P = shear_parameter(beam, l, model)
+    one = np.ones_like(l)
     return EI / ((1.0 + P) * l**3) * np.array([
-        [12.0, 6 * l, -12.0, 6 * l],
+        [12.0 * one, 6 * l, -12.0 * one, 6 * l],
         [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
-        [-12.0, -6 * l, 12.0, -6 * l],
+        [-12.0 * one, -6 * l, 12.0 * one, -6 * l],
         [6 * l, (2 - P) * l * l, -6 * l, (4 + P) * l * l]])
 
 
@@ -65,13 +68,16 @@ def shape_functions(xi, l, P=0.0):
                      l * (r**3 - (1 - P / 2) * r * r - (P / 2) * r) / d])
 
 
-def local_deflection(beam, model, xi, l) -> float:
-    """The deflection under a unit load at xi inside an element with its ends
+def local_deflection(beam, model, xi, l):
+    """The deflection [m/N] under a unit load at xi inside an element with its ends
     held (the part the element's shape functions cannot show: for the
     Timoshenko element it is mostly shear, P l / (4 kGA) at mid-element, 1.7e-3
     of the rail's deflection with 5 cm elements, measured): the two exact
-    sub-elements of length xi and l - xi, condensed to the load point."""
-    if xi <= 1e-12 * l or xi >= l * (1 - 1e-12):
-        return 0.0
-    S = element_stiffness(beam, xi, model)[2:, 2:] + element_stiffness(beam, l - xi, model)[:2, :2]
-    return float(S[1, 1] / (S[0, 0] * S[1, 1] - S[0, 1] * S[1, 0]))  # (S^-1)[0, 0]
+    sub-elements of length xi and l - xi, condensed to the load point. A float for
+    a float xi, an array for an array of positions (0 at the nodes)."""
+    xi = np.asarray(xi, dtype=float)
+    inside = (xi > 1e-12 * l) & (xi < l * (1 - 1e-12))
+    xs = np.where(inside, xi, 0.5 * l)
+    S = element_stiffness(beam, xs, model)[2:, 2:] + element_stiffness(beam, l - xs, model)[:2, :2]
+    out = np.where(inside, S[1, 1] / (S[0, 0] * S[1, 1] - S[0, 1] * S[1, 0]), 0.0)  # (S^-1)[0, 0]
+    return float(out) if out.ndim == 0 else out

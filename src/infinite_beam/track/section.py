@@ -50,21 +50,28 @@ ENDS = ("absorbing", "free", "clamped", "dashpot")
 
 class BandedCholesky:
     """A sparse symmetric positive definite matrix factorised once as a band: the DOFs in
-    reverse Cuthill-McKee order (the sleepers' DOFs, numbered after the rail's, come next to
-    their rail nodes: bandwidth 7 instead of the whole section), then LAPACK's banded
-    Cholesky (pbtrf); ``solve`` is one banded back-substitution (pbtrs), for one right-hand
-    side or the columns of a matrix."""
+    the narrower of two orders — ``order`` if given (the section's node order: per node the
+    sleeper, w, phi; bandwidth 4) and reverse Cuthill-McKee (bandwidth 7 for a sleepered
+    section) — then LAPACK's banded Cholesky A = U^T U (pbtrf, upper storage);
+    ``solve`` is one banded back-substitution (pbtrs), for one right-hand side or the
+    columns of a matrix. ``p`` (the band's unknowns as rows of A), ``bandwidth`` and the
+    factor ``c`` are public for compiled steppers (``vehicle_track.compiled``)."""
 
-    def __init__(self, A):
+    def __init__(self, A, order=None):
         A = scipy.sparse.csr_matrix(A)
         n = A.shape[0]
-        self.p = reverse_cuthill_mckee(A, symmetric_mode=True)
+        best = None
+        for p in ([] if order is None else [np.asarray(order, dtype=np.intp)]) + \
+                [reverse_cuthill_mckee(A, symmetric_mode=True)]:
+            Ap = A[p][:, p].tocoo()
+            Ap.sum_duplicates()
+            upper = Ap.row <= Ap.col
+            kd = int(np.max(Ap.col[upper] - Ap.row[upper], initial=0))
+            if best is None or kd < best[0]:
+                best = (kd, p, Ap, upper)
+        self.bandwidth, self.p, Ap, upper = best
         self.inv = np.empty(n, dtype=np.intp)
         self.inv[self.p] = np.arange(n)
-        Ap = A[self.p][:, self.p].tocoo()
-        Ap.sum_duplicates()
-        upper = Ap.row <= Ap.col
-        self.bandwidth = int(np.max(Ap.col[upper] - Ap.row[upper], initial=0))
         ab = np.zeros((self.bandwidth + 1, n))
         ab[self.bandwidth + Ap.row[upper] - Ap.col[upper], Ap.col[upper]] = Ap.data[upper]
         self.c, info = lapack.dpbtrf(ab)
@@ -87,16 +94,17 @@ class _SuperLU:
         return self.lu.solve(b)
 
 
-def factorize(A):
-    """The step matrix factorised for repeated solves: ``BandedCholesky`` when it is symmetric
-    positive definite with a narrow band (every section of this module: Newmark's matrix
-    K + 2/h C + 4/h^2 M with the ends' symmetric K_eff), else sparse LU."""
+def factorize(A, order=None):
+    """The step matrix factorised for repeated solves: ``BandedCholesky`` (in ``order`` or
+    reverse Cuthill-McKee) when it is symmetric positive definite with a narrow band (every
+    section of this module: Newmark's matrix K + 2/h C + 4/h^2 M with the ends' symmetric
+    K_eff), else sparse LU."""
     A = scipy.sparse.csc_matrix(A)
     n = A.shape[0]
     scale = abs(A).max()
     if n > 8 and abs(A - A.T).max() <= 1e-14 * scale:
         try:
-            f = BandedCholesky(A)
+            f = BandedCholesky(A, order)
             if f.bandwidth <= max(16, n // 8):
                 return f
         except np.linalg.LinAlgError:
@@ -213,9 +221,16 @@ class TrackSection:
             A[sl, sl] = A[sl, sl].toarray() + Ke
         for sl, Ke in zip((self._left, self._right), getattr(self, "_external", ())):
             A[sl, sl] = A[sl, sl].toarray() + Ke
-        self._lu = factorize(A.tocsc()[self._free][:, self._free])
+        self._lu = factorize(A.tocsc()[self._free][:, self._free], order=self._node_order())
         self._K_eff = K_eff
         self._units = OrderedDict()  # element -> its unit responses (they depend on the factorisation)
+
+    def _node_order(self) -> np.ndarray:
+        """The free DOFs (positions in ``_free``) in node order: per node its sleeper, w, phi."""
+        node = np.concatenate([np.repeat(np.arange(self.x.size), 2), np.asarray(self.sleepers, dtype=float)])
+        sub = np.concatenate([np.tile([1, 2], self.x.size), np.zeros(len(self.sleepers))])
+        key = (3 * node + sub)[self._free]
+        return np.argsort(key, kind="stable")
 
     def _support_nodes(self, supports) -> list:
         """The rail nodes of the sleepers (they must fall on nodes)."""
@@ -266,6 +281,40 @@ class TrackSection:
         self._external = K
         self._K_eff = None
         self._factorize()
+
+    def linear_description(self) -> dict:
+        """The step as arrays, for a compiled stepper (``vehicle_track.compiled``) that does what
+        ``trial`` and ``commit`` do: M and C (CSR: indptr, indices, data), the banded factor of
+        the step matrix (``U`` of shape (n_band, bandwidth + 1), row j holding U[j - bandwidth .. j,
+        j]; ``rows``: the DOF of each band unknown, the others held at 0) and the absorbing ends as
+        (first DOF, H, P, Q) of ``EndBoundary.linear_super_element``. Raises ParameterError when
+        the step is not of that form (an end that is not time-invariant, a matrix that is not
+        banded positive definite)."""
+        self._factorize()
+        if not isinstance(self._lu, BandedCholesky):
+            raise ParameterError("the section's step matrix is not a banded positive definite matrix")
+        ends = [(sl.start,) + bd.linear_super_element() for sl, bd in self._bounds]
+        def csr(X):
+            X = scipy.sparse.csr_matrix(X)
+            X.eliminate_zeros()
+            X.sort_indices()
+            return X.indptr.astype(np.int64), X.indices.astype(np.int64), X.data.astype(float)
+
+        return {"M": csr(self.M), "C": csr(self.C), "U": np.ascontiguousarray(self._lu.c.T), "bandwidth": self._lu.bandwidth,
+                "rows": self._free[self._lu.p].astype(np.int64), "ends": ends}
+
+    def step_state(self) -> dict:
+        """u, v, a, n_steps and the ends' state vectors (copies)."""
+        return {"u": self.u.copy(), "v": self.v.copy(), "a": self.a.copy(), "n_steps": self.n_steps,
+                "ends": [bd.state_vector() for _, bd in self._bounds]}
+
+    def set_step_state(self, st: dict) -> None:
+        """Take over a ``step_state`` (e.g. after a compiled stepper ran the steps)."""
+        self.u, self.v, self.a = (np.array(st[k], dtype=float) for k in ("u", "v", "a"))
+        self.n_steps = int(st["n_steps"])
+        for (_, bd), s in zip(self._bounds, st["ends"]):
+            bd.set_state_vector(s)
+            bd.n_steps = self.n_steps
 
     def node(self, x: float) -> int:
         """The node nearest to x [m]."""

@@ -19,7 +19,8 @@ Tables (every key optional; SI units):
 * ``[section]``: element_size [m], margin [m] (beyond the wheels' path);
 * ``[run]``: dt [s], ramp [s], settle [s] (after the ramp, before the
   irregularity), after [s] (run on after the last wheel passed it), t_end [s]
-  (for roughness and smooth rails), snapshots (number of deflection snapshots).
+  (for roughness and smooth rails), snapshots (number of deflection snapshots),
+  engine ("auto", "compiled" or "numpy": the step loop of ``simulate``).
 """
 from __future__ import annotations
 
@@ -37,7 +38,7 @@ from .impact import equivalent_track, impact_forces, jenkins_p2
 from ..track.supports import DiscreteSupports
 from ..track.section import TrackSection
 from .vehicles import Bogie, Wheel
-from .solver import simulate
+from .solver import ENGINES, simulate
 from .irregularities import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
 
 __all__ = ["SHIPPED_END_FITS", "shipped_end_fits", "DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics", "write_case",
@@ -49,7 +50,7 @@ DEFAULTS = {
     "vehicle": {"kind": "bogie", "speed": 40.0},
     "irregularity": {"kind": "dipped-joint", "angle": 0.01, "ramp_length": 1.0},
     "section": {"element_size": 0.05, "margin": 6.0},
-    "run": {"dt": 5e-5, "ramp": 0.2, "settle": 0.1, "after": 0.03, "t_end": 0.5, "snapshots": 4},
+    "run": {"dt": 5e-5, "ramp": 0.2, "settle": 0.1, "after": 0.03, "t_end": 0.5, "snapshots": 4, "engine": "auto"},
 }
 _KEYS = {
     "rail": {"model", "E", "nu", "I", "A", "rhoA", "kappa"},
@@ -58,7 +59,7 @@ _KEYS = {
     "irregularity": {"kind", "angle", "ramp_length", "depth", "length", "radius", "seed", "A_v", "Omega_c",
                      "shortest", "longest", "at"},
     "section": {"element_size", "margin"},
-    "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots"},
+    "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots", "engine"},
 }
 #: the unit of every numeric TABLE.KEY of a case (SI)
 UNITS = {
@@ -106,6 +107,7 @@ def check_config(config: dict) -> dict:
     check_choice("support kind", out["support"]["kind"], ("discrete", "continuous"))
     check_choice("vehicle kind", out["vehicle"]["kind"], ("bogie", "wheel"))
     check_choice("irregularity kind", out["irregularity"]["kind"], IRREGULARITIES)
+    check_choice("[run] engine", out["run"]["engine"], ENGINES)
     return out
 
 
@@ -247,7 +249,7 @@ def run_case(cfg: dict, *, end_fit=None, progress: bool = False) -> tuple:
     case = build_case(cfg, end_fit=end_fit)
     res = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
                    ramp=case["ramp"], irregularity=case["irregularity"], snapshots=case["snapshots"],
-                   progress=progress)
+                   progress=progress, engine=cfg["run"]["engine"])
     return case, res
 
 

@@ -26,7 +26,6 @@ plausibility check, not a bound: it linearises the contact and lumps the track.
 from __future__ import annotations
 
 import numpy as np
-import scipy.signal
 
 from ..checks import check_real
 from ..track.reflection import periodic_end_stiffness
@@ -74,6 +73,8 @@ def low_passed(t, F, cutoff: float = P2_CUTOFF) -> np.ndarray:
     """F(t) low-pass filtered at ``cutoff`` [Hz] (4th-order Butterworth, zero phase): the signal P2 is
     the maximum of."""
     t, F = np.asarray(t, dtype=float), np.asarray(F, dtype=float)
+    import scipy.signal  # (1 s to import: only where P2 is asked for)
+
     sos = scipy.signal.butter(4, cutoff, fs=1.0 / (t[1] - t[0]), output="sos")
     return scipy.signal.sosfiltfilt(sos, F)
 

@@ -31,11 +31,11 @@ import numpy as np
 import scipy.optimize
 from tqdm.auto import tqdm
 
-from ..checks import check_real
+from ..checks import check_choice, check_real
 from ..exceptions import InfiniteBeamError, ParameterError
 from ..track.element import local_deflection, shape_functions
 
-__all__ = ["VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response", "RailResponse",
+__all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response", "RailResponse",
            "VehicleIntegrator", "rolling_wheel_response"]
 
 
@@ -48,7 +48,8 @@ class VehicleTrackResult:
     """Arrays of a run (SI units): t [s] (n,), x the vehicle's reference point [m] (n,),
     F contact forces [N] (n_c, n), w rail displacement under each contact [m] (n_c, n),
     r irregularity under each contact [m] (n_c, n), q vehicle DOFs (n_q, n) named by
-    ``names``; rail deflection snapshots [m] (n_s, n_nodes) at ``snapshot_t`` along ``section_x``."""
+    ``names``; rail deflection snapshots [m] (n_s, n_nodes) at ``snapshot_t`` along ``section_x``;
+    ``engine``: the step loop that ran ("numpy" or "compiled", ``simulate``)."""
 
     t: np.ndarray
     x: np.ndarray
@@ -61,6 +62,7 @@ class VehicleTrackResult:
     snapshots: np.ndarray
     section_x: np.ndarray
     static_loads: np.ndarray = field(default=None)
+    engine: str = "numpy"
 
     def write_csv(self, path) -> Path:
         """t, x, F1.., w1.., r1.., and the vehicle DOFs, one row per step."""
@@ -127,8 +129,11 @@ def _irregularities(irregularity, n_c):
     return irr
 
 
+ENGINES = ("auto", "compiled", "numpy")
+
+
 def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: float = 0.2,
-             irregularity=None, snapshots=(), progress: bool = False
+             irregularity=None, snapshots=(), progress: bool = False, engine: str = "auto"
              ) -> VehicleTrackResult:
     """Roll ``vehicle`` (a ``Wheel``, ``Bogie`` or anything with ``system()``) over
     ``section`` (a ``TrackSection``) from its reference point at x0 [m] at
@@ -139,7 +144,10 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     not ring on after the ramp). ``irregularity``: r(x)
     [m] for every contact, or one per contact (None: smooth). ``snapshots``:
     times [s] at which to keep the rail's deflection along the section.
-    ``progress``: show a progress bar (tqdm) on stderr."""
+    ``progress``: show a progress bar (tqdm) on stderr. ``engine``: "numpy" (this module's
+    step), "compiled" (the same step compiled with Numba, ``compiled``; equal to rounding,
+    docs/vehicle-track.md "Speed") or "auto" (compiled when Numba is installed and the
+    section's ends are time-invariant, else numpy); the result says which ran."""
     sysv = vehicle.system()
     v = check_real("speed", speed, "m/s")
     ramp = check_real("ramp time", ramp, "s", low=0.0)
@@ -159,25 +167,53 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     snap_k = sorted({min(max(int(round(check_real("snapshot time", ts, "s", low=0.0) / h)), 0), n)
                      for ts in snapshots})
     ramp_f = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0)
+    engine = _engine(check_choice("engine", engine, ENGINES), section)
     stepper = _Stepper(section, sysv, h)
     hold = stepper.vehicle.start_static()
+    section.reset()
+    with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar:
+        if engine == "compiled":
+            from .compiled import run_compiled
+
+            F, w, q, snap_u = run_compiled(section, stepper.vehicle, xc=xc, r=r, ramp_f=ramp_f, hold=hold,
+                                           snap_k=snap_k, n=n, progress=bar.update)
+        else:
+            F, w, q, snap_u = _run_numpy(stepper, xc, r, ramp_f, hold, snap_k, n, bar.update)
+    static = getattr(vehicle, "static_wheel_loads", None)
+    return VehicleTrackResult(t=t, x=x, F=F, w=w, r=r, q=q, names=sysv.names, snapshot_t=t[snap_k],
+                              snapshots=snap_u, section_x=section.x.copy(), static_loads=static, engine=engine)
+
+
+def _engine(engine, section) -> str:
+    """The engine that runs: "compiled" or "numpy" (``simulate``)."""
+    if engine == "numpy":
+        return engine
+    from .compiled import unsupported
+
+    why = unsupported(section)
+    if why is None:
+        return "compiled"
+    if engine == "compiled":
+        raise ParameterError(f"engine 'compiled' cannot run this case: {why}")
+    return "numpy"
+
+
+def _run_numpy(stepper, xc, r, ramp_f, hold, snap_k, n, progress):
+    """The step loop in NumPy: (F, w, q, snapshots)."""
+    section, sysv = stepper.sec, stepper.vehicle.sys
+    n_c = xc.shape[0]
     F = np.zeros((n_c, n + 1))
     w = np.zeros((n_c, n + 1))
     q = np.zeros((len(sysv.names), n + 1))
     q[:, 0] = stepper.vehicle.qv[0]
     snaps = {0: np.zeros(section.x.size)}
-    section.reset()
-    with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar:
-        for k in range(1, n + 1):
-            f_ext = sysv.f + (1.0 - ramp_f[k]) * hold
-            F[:, k], w[:, k], q[:, k] = stepper.step(xc[:, k], r[:, k], f_ext, F[:, k - 1])
-            if k in snap_k:
-                snaps[k] = section.u[0:section.n_rail:2].copy()
-            bar.update()
-    static = getattr(vehicle, "static_wheel_loads", None)
-    return VehicleTrackResult(t=t, x=x, F=F, w=w, r=r, q=q, names=sysv.names, snapshot_t=t[snap_k],
-                              snapshots=np.array([snaps[k] for k in snap_k]).reshape(len(snap_k), section.x.size),
-                              section_x=section.x.copy(), static_loads=static)
+    for k in range(1, n + 1):
+        f_ext = sysv.f + (1.0 - ramp_f[k]) * hold
+        F[:, k], w[:, k], q[:, k] = stepper.step(xc[:, k], r[:, k], f_ext, F[:, k - 1])
+        if k in snap_k:
+            snaps[k] = section.u[0:section.n_rail:2].copy()
+        progress()
+    return F, w, q, np.array([snaps[k] for k in snap_k]).reshape(len(snap_k), section.x.size)
 
 
 class VehicleIntegrator:

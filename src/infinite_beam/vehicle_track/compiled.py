@@ -1,0 +1,429 @@
+"""The vehicle-track step loop compiled with Numba (docs/vehicle-track.md, "Speed").
+
+The same step as ``solver`` (the NumPy path, which stays the reference): per step
+the rail's trial under the ends' history forces (two sparse products with M and C,
+one banded back-substitution of the factor ``TrackSection`` made), the contact
+compliance from the unit responses of the elements under the wheels (four
+back-substitutions when a wheel enters an element), the vehicle's prediction, the
+Hertz contact forces (one monotone scalar equation per wheel, Newton's method with a
+backtracking line search for several, as ``solver.hertz_forces``), then the step
+taken: u = u0 + sum g_i F_i, the ends' state s <- P s + Q q_end
+(``EndBoundary.linear_super_element``), Newmark's velocities and accelerations.
+Every per-step quantity that does not depend on the solution (each wheel's element,
+shape functions, local deflection, irregularity, the ramp) is computed before the
+loop by the NumPy functions of ``track.element``.
+
+The whole loop runs in one compiled function (``cache=True``: compiled once per
+machine, then loaded from Numba's cache); the results equal the NumPy path to
+rounding (tests/test_vehicle_track_compiled.py). Numba is an optional dependency
+(``pip install infinite-beam[fast]``); without it ``simulate`` takes the NumPy path.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    from numba import njit
+except ImportError:  # the NumPy path (solver) runs instead
+    njit = None
+
+__all__ = ["available", "unsupported", "run_compiled"]
+
+_CHUNK = 4000  # steps per call of the compiled loop (the progress bar moves between calls)
+
+
+def available() -> bool:
+    """True when Numba can be imported."""
+    return njit is not None
+
+
+def unsupported(section) -> str | None:
+    """Why the compiled loop cannot step ``section`` (None: it can)."""
+    if not available():
+        return "Numba is not installed (pip install infinite-beam[fast])"
+    try:
+        d = section.linear_description()
+    except Exception as exc:  # ParameterError: the reason, by name
+        return str(exc)
+    if d["bandwidth"] > KD:
+        return f"the step matrix's bandwidth is {d['bandwidth']} (the compiled loop takes at most {KD})"
+    return None
+
+
+#: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
+#: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
+KD = 4
+
+
+def _band_rows(X, rows, pos):
+    """The sparse matrix X on the band's unknowns as (n_band, 2 KD + 1) rows: B[i, t] = X[rows[i],
+    rows[i + t - KD]] (entries outside the band refused)."""
+    X = X.tocoo()
+    i, j = pos[X.row], pos[X.col]
+    keep = (i < rows.size) & (j < rows.size) & (X.data != 0.0)
+    i, j, val = i[keep], j[keep], X.data[keep]
+    if np.any(np.abs(j - i) > KD):
+        raise ValueError("a matrix entry lies outside the band")
+    B = np.zeros((rows.size, 2 * KD + 1))
+    np.add.at(B, (i, j - i + KD), val)
+    return B
+
+
+def _factor_rows(U, kd, nb):
+    """(L, R, 1 / diag U) of the LAPACK factor (upper storage U[kd + i - j, j] = U_ij) padded to
+    the band KD: L[j, t] = U_(j-KD+t, j), R[i, t] = U_(i, i+t), zero outside the matrix."""
+    L = np.zeros((nb, KD + 1))
+    for t in range(KD + 1):
+        r = kd - KD + t
+        if r >= 0:
+            L[KD - t:, t] = U[r, KD - t:]
+    R = np.zeros((nb, KD + 1))
+    for t in range(KD + 1):
+        R[:nb - t, t] = L[t:, KD - t]
+    return L, R, 1.0 / L[:, KD]
+
+
+def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=None):
+    """Run the n steps of ``solver.simulate`` compiled; returns (F, w, q, snapshots) as the
+    NumPy path fills them (``vehicle`` a ``VehicleIntegrator`` after ``start_static``) and
+    leaves the section and the vehicle in the state of the last step. The loop runs on the
+    band's unknowns (the section's DOFs in the factor's order; a held DOF maps to a slot that
+    stays 0)."""
+    from ..track.element import local_deflection, shape_functions
+    from .solver import ContactSolveError
+
+    d = section.linear_description()
+    rows = d["rows"]
+    nb = rows.size
+    pos = np.full(section.n_dof, nb, dtype=np.int64)
+    pos[rows] = np.arange(nb)
+    L, R, dinv = _factor_rows(d["U"].T, d["bandwidth"], nb)
+    Mb = _band_rows(section.M, rows, pos)
+    Cb = _band_rows(section.C, rows, pos)
+    ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
+    C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
+    C_v = Cb[ci, ct]
+    l, Phi = section.element_size, section.shear_parameter
+    n_c = xc.shape[0]
+    e = np.minimum(np.floor_divide(xc, l).astype(np.int64), section.x.size - 2)
+    xi = xc - e * l
+    N = np.ascontiguousarray(np.moveaxis(shape_functions(xi, l, Phi), 0, -1))  # (n_c, n + 1, 4)
+    loc = np.asarray(local_deflection(section.beam, section.model, xi, l), dtype=float).reshape(xc.shape)
+    ends = d["ends"]
+    n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
+    E_pos = np.array([[pos[o], pos[o + 1]] for o, *_ in ends], dtype=np.int64).reshape(len(ends), 2)
+    E_H = np.zeros((len(ends), 2, n_s))
+    E_P = np.zeros((len(ends), n_s, n_s))
+    E_Q = np.zeros((len(ends), n_s, 2))
+    for j, (_, H, P, Q) in enumerate(ends):
+        E_H[j], E_P[j], E_Q[j] = H, P, Q
+    st = section.step_state()
+    u, v, a = (np.append(st[k][rows], 0.0) for k in ("u", "v", "a"))  # + the held slot
+    E_s = np.array(st["ends"], dtype=float).reshape(len(ends), n_s)
+    sysv = vehicle.sys
+    qv = np.array(vehicle.qv, dtype=float)  # (3, n_q): q, q', q''
+    F = np.zeros((n_c, n + 1))
+    w = np.zeros((n_c, n + 1))
+    q = np.zeros((qv.shape[1], n + 1))
+    q[:, 0] = qv[0]
+    snap_k = np.asarray(snap_k, dtype=np.int64)
+    snaps = np.zeros((snap_k.size, section.x.size))
+    Gc = np.zeros((n_c, nb + 1, 4))
+    ec = np.full(n_c, -1, dtype=np.int64)
+    args = (section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, e, N, loc, r, vehicle.A_inv,
+            sysv.M, sysv.C, vehicle.G, np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
+            np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k, snaps,
+            F, w, q)
+    for k0 in range(1, n + 1, _CHUNK):
+        k1 = min(k0 + _CHUNK, n + 1)
+        bad = _steps(k0, k1, *args)
+        if bad:
+            raise ContactSolveError(f"the contact forces did not converge at step {bad} (t = {bad * section.h:g} s)")
+        if progress is not None:
+            progress(k1 - k0)
+    full = [np.zeros(section.n_dof) for _ in range(3)]
+    for x, y in zip(full, (u, v, a)):
+        x[rows] = y[:nb]
+    section.set_step_state({"u": full[0], "v": full[1], "a": full[2], "n_steps": n, "ends": list(E_s)})
+    vehicle.qv = [qv[0].copy(), qv[1].copy(), qv[2].copy()]
+    return F, w, q, snaps
+
+
+if njit is not None:  # the compiled functions (module level, so that Numba can cache them)
+    @njit(cache=True)
+    def _band_solve(L, R, dinv, b, y):
+        """y = A^-1 b on the band's unknowns, A = U^T U of bandwidth KD = 4: L[j, t] = U_(j-4+t, j),
+        R[i, t] = U_(i, i+t) (zero outside the matrix), dinv = 1 / diag U. The last four
+        unknowns stay in registers and the newest is added last (the recursion's latency is one
+        multiply-add and one multiply per unknown)."""
+        nb = dinv.size
+        y0 = y1 = y2 = y3 = 0.0
+        for j in range(nb):
+            s = b[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2
+            yn = (s - L[j, 3] * y3) * dinv[j]
+            y[j] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
+        y0 = y1 = y2 = y3 = 0.0
+        for i in range(nb - 1, -1, -1):
+            s = y[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2
+            yn = (s - R[i, 1] * y3) * dinv[i]
+            y[i] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
+
+    @njit(cache=True)
+    def _unit_responses(L, R, dinv, cols, G):
+        """G[:, d] = A^-1 e_cols[d] for the four unknowns cols (a column of zeros for the held
+        slot): the four right-hand sides in one sweep (four independent recursions), each sum
+        taken in the order of ``_band_solve``."""
+        nb = dinv.size
+        G[:, :] = 0.0
+        for d in range(4):
+            if cols[d] < nb:
+                G[cols[d], d] = 1.0
+        for j in range(nb):
+            for d in range(4):
+                s = G[j, d]
+                for t in range(KD):
+                    s -= L[j, t] * (G[j - KD + t, d] if j - KD + t >= 0 else 0.0)
+                G[j, d] = s * dinv[j]
+        for i in range(nb - 1, -1, -1):
+            for d in range(4):
+                s = G[i, d]
+                for t in range(KD, 0, -1):
+                    s -= R[i, t] * (G[i + t, d] if i + t < nb else 0.0)
+                G[i, d] = s * dinv[i]
+
+    @njit(cache=True)
+    def _residual(d0, Cm, kH, F, out):
+        """out = F - k_H max(d0 - Cm F, 0)^1.5; returns its Euclidean norm."""
+        n_c, norm = d0.size, 0.0
+        for i in range(n_c):
+            s = d0[i]
+            for j in range(n_c):
+                s -= Cm[i, j] * F[j]
+            out[i] = F[i] - kH[i] * max(s, 0.0) ** 1.5
+            norm += out[i] * out[i]
+        return np.sqrt(norm)
+
+    @njit(cache=True)
+    def _solve_small(J, b, x):
+        """x = J^-1 b by Gaussian elimination with partial pivoting (J, b overwritten)."""
+        n = b.size
+        for c in range(n):
+            p = c
+            for i in range(c + 1, n):
+                if abs(J[i, c]) > abs(J[p, c]):
+                    p = i
+            for j in range(n):
+                J[c, j], J[p, j] = J[p, j], J[c, j]
+            b[c], b[p] = b[p], b[c]
+            for i in range(c + 1, n):
+                f = J[i, c] / J[c, c]
+                for j in range(c, n):
+                    J[i, j] -= f * J[c, j]
+                b[i] -= f * b[c]
+        for i in range(n - 1, -1, -1):
+            s = b[i]
+            for j in range(i + 1, n):
+                s -= J[i, j] * x[j]
+            x[i] = s / J[i, i]
+
+    @njit(cache=True)
+    def _hertz(d0, Cm, kH, F_prev, F):
+        """The contact forces F = k_H max(d0 - Cm F, 0)^1.5 into F (``solver.hertz_forces``: one
+        contact by a bracketed Newton iteration to 1e-14 of d0 / Cm, several by Newton's method
+        with a backtracking line search to a residual of 1e-12 of the largest force); False if
+        they did not converge."""
+        n_c = d0.size
+        if n_c == 1:
+            if d0[0] <= 0.0:
+                F[0] = 0.0
+                return True
+            c, k = Cm[0, 0], kH[0]
+            F0 = d0[0] / c
+            lo, hi = 0.0, F0
+            f = min(max(F_prev[0], 0.0), F0)
+            tol = 1e-14 * max(F0, 1.0)
+            for _ in range(200):
+                dlt = max(d0[0] - f * c, 0.0)
+                g = f - k * dlt ** 1.5
+                if g == 0.0:
+                    F[0] = f
+                    return True
+                if g < 0.0:
+                    lo = f
+                else:
+                    hi = f
+                fn = f - g / (1.0 + 1.5 * k * np.sqrt(dlt) * c)
+                if not (lo < fn < hi):
+                    fn = 0.5 * (lo + hi)
+                if abs(fn - f) <= tol or hi - lo <= tol:
+                    F[0] = fn
+                    return True
+                f = fn
+            return False
+        scale = 1.0
+        for i in range(n_c):
+            scale = max(scale, kH[i] * max(d0[i], 0.0) ** 1.5)
+            F[i] = max(F_prev[i], 0.0)
+        g, gt, dF, Ft = np.empty(n_c), np.empty(n_c), np.empty(n_c), np.empty(n_c)
+        J = np.empty((n_c, n_c))
+        norm = _residual(d0, Cm, kH, F, g)
+        for _ in range(100):
+            if np.max(np.abs(g)) <= 1e-12 * scale:
+                return True
+            for i in range(n_c):
+                s = d0[i]
+                for j in range(n_c):
+                    s -= Cm[i, j] * F[j]
+                phi1 = 1.5 * kH[i] * np.sqrt(max(s, 0.0))
+                for j in range(n_c):
+                    J[i, j] = phi1 * Cm[i, j] + (1.0 if i == j else 0.0)
+                gt[i] = -g[i]
+            _solve_small(J, gt, dF)
+            t = 1.0
+            while True:
+                for i in range(n_c):
+                    Ft[i] = F[i] + t * dF[i]
+                norm_t = _residual(d0, Cm, kH, Ft, gt)
+                if norm_t <= (1.0 - 1e-4 * t) * norm or t < 1e-10:
+                    break
+                t *= 0.5
+            F[:] = Ft
+            g[:] = gt
+            norm = norm_t
+        return False
+
+    @njit(cache=True)
+    def _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, a, x1, rhs, u0):
+        """u0: the rail's next step without contact forces (``TrackSection.trial``)."""
+        nb, n_s = dinv.size, E_s.shape[1]
+        for i in range(nb):
+            x1[i + KD] = 4.0 / h**2 * u[i] + 4.0 / h * v[i] + a[i]
+        for i in range(nb):
+            s = 0.0
+            for t in range(2 * KD + 1):
+                s += Mb[i, t] * x1[i + t]
+            rhs[i] = s
+        for p in range(C_v.size):
+            j = C_ij[p, 1]
+            rhs[C_ij[p, 0]] += C_v[p] * (2.0 / h * u[j] + v[j])
+        for e in range(E_pos.shape[0]):
+            for c in range(2):
+                s = 0.0
+                for j in range(n_s):
+                    s += E_H[e, c, j] * E_s[e, j]
+                rhs[E_pos[e, c]] -= s
+        _band_solve(L, R, dinv, rhs, u0)
+
+    @njit(cache=True)
+    def _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, g, Cm, d0):
+        """The rail's side of the contact equations of step k (``solver.rail_response``): each
+        wheel's element DOFs cp, its response g to a unit contact force, the compliance Cm and
+        -(w0 + r) in d0."""
+        nb, n_c = dinv.size, elem.shape[0]
+        for i in range(n_c):  # the unit responses of the element under wheel i
+            el = elem[i, k]
+            for dof in range(4):
+                cp[i, dof] = pos[2 * el + dof]
+            if ec[i] != el:
+                _unit_responses(L, R, dinv, cp[i], Gc[i])
+                ec[i] = el
+            n0, n1, n2, n3 = N[i, k, 0], N[i, k, 1], N[i, k, 2], N[i, k, 3]
+            for j in range(nb):
+                g[i, j] = Gc[i, j, 0] * n0 + Gc[i, j, 1] * n1 + Gc[i, j, 2] * n2 + Gc[i, j, 3] * n3
+        for i in range(n_c):
+            w0 = 0.0
+            for dof in range(4):
+                w0 += N[i, k, dof] * u0[cp[i, dof]]
+            d0[i] = -w0 - r[i, k]
+            for j in range(n_c):
+                s = 0.0
+                for dof in range(4):
+                    s += N[i, k, dof] * g[j, cp[i, dof]]
+                Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
+
+    @njit(cache=True)
+    def _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0):
+        """q0: the vehicle's step without contact forces (``VehicleIntegrator.predict``)."""
+        n_q = q0.size
+        for i in range(n_q):
+            s = f_ext[i]
+            for j in range(n_q):
+                s += Mv[i, j] * (4.0 / h**2 * qv[0, j] + 4.0 / h * qv[1, j] + qv[2, j]) \
+                    + Cv[i, j] * (2.0 / h * qv[0, j] + qv[1, j])
+            rv[i] = s
+        for i in range(n_q):
+            s = 0.0
+            for j in range(n_q):
+                s += A_inv[i, j] * rv[j]
+            q0[i] = s
+
+    @njit(cache=True)
+    def _commit(h, F, u0, g, u, v, a, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
+        """Take the step with the contact forces F: the rail (``TrackSection.commit``), its
+        ends, the vehicle (``VehicleIntegrator.commit``)."""
+        nb, n_c, n_s = g.shape[1] - 1, F.size, E_s.shape[1]
+        for j in range(nb):
+            un = u0[j]
+            for i in range(n_c):
+                un += g[i, j] * F[i]
+            du = un - u[j]
+            a[j] = 4.0 / h**2 * du - 4.0 / h * v[j] - a[j]
+            v[j] = 2.0 / h * du - v[j]
+            u[j] = un
+        for e in range(E_pos.shape[0]):
+            for j in range(n_s):
+                s = E_Q[e, j, 0] * u[E_pos[e, 0]] + E_Q[e, j, 1] * u[E_pos[e, 1]]
+                for m in range(n_s):
+                    s += E_P[e, j, m] * E_s[e, m]
+                sn[j] = s
+            E_s[e, :] = sn
+        for i in range(qv.shape[1]):
+            s = q0[i]
+            for j in range(n_c):
+                s -= Gv[i, j] * F[j]
+            dq = s - qv[0, i]
+            qv[2, i] = 4.0 / h**2 * dq - 4.0 / h * qv[1, i] - qv[2, i]
+            qv[1, i] = 2.0 / h * dq - qv[1, i]
+            qv[0, i] = s
+
+    @njit(cache=True)
+    def _steps(k0, k1, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, elem, N, loc, r, A_inv,
+               Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, F_out, w_out, q_out):
+        """Steps k0 .. k1 - 1 (module docstring); u, v, a on the band's unknowns plus the held slot.
+        Returns 0, or the step whose contact forces did not converge."""
+        nb, n_c, n_q = dinv.size, elem.shape[0], qv.shape[1]
+        x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
+        g, cp = np.zeros((n_c, nb + 1)), np.empty((n_c, 4), dtype=np.int64)
+        Cm, d0, F, Fp = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c), np.empty(n_c)
+        f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
+        for i in range(n_c):
+            Fp[i] = F_out[i, k0 - 1]
+        for k in range(k0, k1):
+            _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, a, x1, rhs, u0)
+            _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, g, Cm, d0)
+            for i in range(n_q):
+                f_ext[i] = f_sys[i] + (1.0 - ramp_f[k]) * hold[i]
+            _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
+            for i in range(n_c):
+                d0[i] += q0[cdofs[i]]
+                for j in range(n_c):
+                    Cm[i, j] += Gv[cdofs[i], j]
+            if not _hertz(d0, Cm, kH, Fp, F):
+                return k
+            _commit(h, F, u0, g, u, v, a, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
+            for i in range(n_c):
+                wi = loc[i, k] * F[i]
+                for dof in range(4):
+                    wi += N[i, k, dof] * u[cp[i, dof]]
+                w_out[i, k] = wi
+                F_out[i, k] = F[i]
+                Fp[i] = F[i]
+            for i in range(n_q):
+                q_out[i, k] = qv[0, i]
+            for m in range(snap_k.size):
+                if snap_k[m] == k:
+                    for j in range(snaps.shape[1]):
+                        snaps[m, j] = u[pos[2 * j]]
+        return 0

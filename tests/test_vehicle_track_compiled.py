@@ -1,0 +1,118 @@
+"""The compiled vehicle-track step loop (vehicle_track/compiled.py) against the NumPy path
+(vehicle_track/solver.py), which is the reference: the same step, so equal to rounding.
+The bound 1e-10 (relative to the largest value) is issue 21's; measured 1.3e-11 on the
+example (F), 2.4e-11 (vehicle DOFs). The NumPy path itself is checked against closed forms
+in test_vehicle_track.py."""
+import numpy as np
+import pytest
+
+from infinite_beam import ParameterError, uic60
+from infinite_beam.rational.cache import cached_fit
+from infinite_beam.track.section import TrackSection
+from infinite_beam.track.supports import DiscreteSupports
+from infinite_beam.vehicle_track import compiled
+from infinite_beam.vehicle_track.case import build_case, case_metrics, load_config, with_overrides
+from infinite_beam.vehicle_track.irregularities import wheel_flat
+from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track.vehicles import Bogie, Wheel
+
+pytestmark = pytest.mark.skipif(not compiled.available(), reason="Numba is not installed (the test extra has it)")
+
+H = 5e-5
+
+
+def _rel(a, b):
+    assert a.shape == b.shape
+    return float(np.max(np.abs(a - b), initial=0.0) / max(np.max(np.abs(b), initial=0.0), 1e-300))
+
+
+def _both(make_section, vehicle, **kw):
+    out = {}
+    for engine in ("compiled", "numpy"):
+        sec = make_section()
+        res = simulate(sec, vehicle, engine=engine, **kw)
+        out[engine] = (res, {**sec.step_state(), "next": sec.trial(np.zeros(sec.n_dof))})
+    return out
+
+
+def _assert_equal(out, bound=1e-10):
+    (a, sa), (b, sb) = out["compiled"], out["numpy"]
+    assert a.engine == "compiled" and b.engine == "numpy"
+    for name in ("F", "w", "q", "snapshots"):
+        assert _rel(getattr(a, name), getattr(b, name)) <= bound, name
+    for name in ("u", "v"):  # the section is left in the same state
+        assert _rel(sa[name], sb[name]) <= bound, name
+    # the accelerations are second differences of u (4/h^2 times the step's change), which
+    # amplify the rounding of u: measured 1.6e-10 (continuous bed, absorbing ends)
+    assert _rel(sa["a"], sb["a"]) <= 10 * bound
+    # and the next step from there (the ends' state included) is the same
+    assert _rel(sa["next"], sb["next"]) <= bound
+
+
+def test_the_example_equals_the_numpy_path(example_config):
+    # the bogie over the dipped joint on sleepers (examples/vehicle_track.toml): P1, P2 and the histories
+    rows = {}
+    for engine in ("compiled", "numpy"):
+        cfg = with_overrides(example_config, {"run.engine": engine})
+        case = build_case(cfg)
+        res = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
+                       ramp=case["ramp"], irregularity=case["irregularity"], snapshots=case["snapshots"],
+                       engine=engine)
+        rows[engine] = (res, case_metrics(cfg, case, res))
+    (a, ma), (b, mb) = rows["compiled"], rows["numpy"]
+    for name in ("F", "w", "q", "snapshots"):
+        assert _rel(getattr(a, name), getattr(b, name)) <= 1e-10, name
+    for key in ("P1", "P2", "F_max", "F_rms"):
+        assert ma[key] == pytest.approx(mb[key], rel=1e-10, abs=0), key
+
+
+@pytest.mark.parametrize("ends", ["absorbing", "free", "clamped", "dashpot"])
+def test_every_end_on_a_continuous_bed(ends):
+    beam = uic60(b=4e7, c=1e5)
+    fit = cached_fit(beam, kind="end", model="timoshenko", side="right", h=H) if ends == "absorbing" else None
+    out = _both(lambda: TrackSection(beam, length=8.0, element_size=0.05, h=H, ends=ends, end_fit=fit,
+                                     springs={4.0: 1e7}, masses={3.0: 20.0}),
+                Bogie(), speed=30.0, x0=2.5, t_end=0.04, ramp=0.02, snapshots=(0.01, 0.04))
+    _assert_equal(out)
+
+
+def test_a_wheel_flat_lifts_the_wheel_off_the_sleepered_rail():
+    # one contact (the scalar root), contact lost and regained
+    sup = DiscreteSupports()
+    beam = uic60(b=0.0)
+    fit = cached_fit(beam.with_(b=sup.equivalent_bed()[0], c=sup.equivalent_bed()[1]), kind="end",
+                     model="timoshenko", side="right", h=H)
+    flat = wheel_flat(3.0, 0.05, 1e-3)
+    out = _both(lambda: TrackSection(beam, length=6.0, element_size=0.05, h=H, supports=sup, end_fit=fit),
+                Wheel(), speed=30.0, x0=1.5, t_end=0.08, ramp=0.02, irregularity=flat)
+    assert np.mean(out["numpy"][0].F[0] == 0.0) > 0.0  # the case loses contact
+    _assert_equal(out)
+
+
+def test_auto_takes_numpy_where_the_loop_cannot_run(monkeypatch):
+    beam = uic60(b=4e7, c=1e5)
+    eb = TrackSection(beam, length=4.0, element_size=0.05, h=H, model="euler-bernoulli")
+    kw = dict(speed=20.0, x0=1.0, t_end=2e-3, ramp=1e-3)
+    assert "time-invariant" in compiled.unsupported(eb)  # the Euler-Bernoulli end's fractional history
+    assert simulate(eb, Wheel(), **kw).engine == "numpy"
+    with pytest.raises(ParameterError, match="engine 'compiled' cannot run this case: .*time-invariant"):
+        simulate(eb, Wheel(), engine="compiled", **kw)
+    with pytest.raises(ParameterError, match="engine.*'numpy'.*received 'fortran'"):
+        simulate(eb, Wheel(), engine="fortran", **kw)
+    monkeypatch.setattr(compiled, "njit", None)  # as without Numba
+    sec = TrackSection(beam, length=4.0, element_size=0.05, h=H, ends="free")
+    assert "Numba is not installed" in compiled.unsupported(sec)
+    assert simulate(sec, Wheel(), **kw).engine == "numpy"
+
+
+def test_the_case_file_chooses_the_engine(example_config):
+    assert example_config["run"]["engine"] == "auto"
+    with pytest.raises(ParameterError, match=r"\[run\] engine"):
+        with_overrides(example_config, {"run.engine": "gpu"})
+
+
+@pytest.fixture
+def example_config():
+    from pathlib import Path
+
+    return load_config(Path(__file__).resolve().parents[1] / "examples" / "vehicle_track.toml")
