@@ -1,81 +1,129 @@
 """Speed of the monolithic vehicle-track solver (docs/vehicle-track.md, "Speed"), one run:
-steps per second, the real-time factor and the cost of a step in units of one banded
-back-substitution of the same section (the floor of an implicit FE step), for the example,
-a bogie on a 200 m section, and the example with the sparse LU the section used before
-(the ratio side by side). The end fit is made (or read from the cache) before timing.
+steps per second, the real-time factor (simulated / wall time) and the cost of a step in
+units of one banded back-substitution of the same section (the floor of an implicit FE step),
+measured in the same run: the compiled loop (vehicle_track/compiled.py) and the NumPy path
+on the example, the compiled loop for a bogie on sections of 10 m to 200 m (the cost per DOF),
+and the start-up of a second run in a fresh process (fit from the cache, the compiled loop
+from Numba's cache). The end fit is made (or read from the cache) before timing.
 
     python tests/benchmarks/vehicle_track_speed.py [--steps N]
 """
 import argparse
+import json
+import subprocess
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from infinite_beam.track import section as track
-from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track import compiled
 from infinite_beam.vehicle_track.case import build_case, load_config, with_overrides
+from infinite_beam.vehicle_track.solver import simulate
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 
+_STARTUP = """
+import json, sys, time
+t0 = time.perf_counter()
+from infinite_beam.vehicle_track.case import build_case, load_config
+from infinite_beam.vehicle_track.solver import simulate
+t1 = time.perf_counter()
+case = build_case(load_config(sys.argv[1]))
+t2 = time.perf_counter()
+simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["section"].h)
+t3 = time.perf_counter()
+print(json.dumps({"import": t1 - t0, "build": t2 - t1, "first_step": t3 - t2}))
+"""
 
-def _backsub_time(section, repeat=2000) -> float:
-    section._factorize()
-    b = np.random.default_rng(0).normal(size=section._free.size)
+
+def _backsub_times(section, repeat=2000) -> tuple:
+    """(compiled, LAPACK through scipy) seconds of one back-substitution of the section's factor."""
+    from numba import njit
+
+    d = section.linear_description()
+    nb = d["rows"].size
+    L, R, dinv = compiled._factor_rows(d["U"].T, d["bandwidth"], nb)
+    b = np.random.default_rng(0).normal(size=nb)
+    y = np.zeros(nb)
+
+    @njit
+    def loop(L, R, dinv, b, y, m):
+        for _ in range(m):
+            compiled._band_solve(L, R, dinv, b, y)
+
+    loop(L, R, dinv, b, y, 1)
     lu = section._lu
-    best = np.inf
+    best_c = best_l = np.inf
     for _ in range(3):
         t0 = time.perf_counter()
-        for _ in range(repeat):
+        loop(L, R, dinv, b, y, repeat)
+        best_c = min(best_c, (time.perf_counter() - t0) / repeat)
+        t0 = time.perf_counter()
+        for _ in range(repeat // 4):
             lu.solve(b)
-        best = min(best, (time.perf_counter() - t0) / repeat)
-    return best
+        best_l = min(best_l, (time.perf_counter() - t0) / (repeat // 4))
+    return best_c, best_l
 
 
-def _run(case, t_end=None):
+def _run(case, engine, t_end=None):
+    """(wall time of the run [s], set-up time of a run [s], result): the set-up (the precomputed
+    positions, the section's arrays) is the wall time of a one-step run."""
     t_end = case["t_end"] if t_end is None else t_end
+    kw = dict(speed=case["speed"], x0=case["x0"], ramp=case["ramp"], irregularity=case["irregularity"])
+    simulate(case["section"], case["vehicle"], t_end=case["section"].h, engine=engine, **kw)  # loads the loop
+    setup = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        simulate(case["section"], case["vehicle"], t_end=case["section"].h, engine=engine, **kw)
+        setup = min(setup, time.perf_counter() - t0)
     t0 = time.perf_counter()
-    res = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=t_end,
-                   ramp=case["ramp"], irregularity=case["irregularity"])
-    return time.perf_counter() - t0, res
+    res = simulate(case["section"], case["vehicle"], t_end=t_end, engine=engine, **kw)
+    return time.perf_counter() - t0, setup, res
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
-    p.add_argument("--steps", type=int, default=2000, help="steps of the 200 m run (default %(default)s)")
+    p.add_argument("--steps", type=int, default=4000, help="steps of the section-length runs (default %(default)s)")
     a = p.parse_args(argv)
+    if not compiled.available():
+        sys.exit("the compiled loop needs Numba: pip install -e '.[fast]'")
     cfg = load_config(CONFIG)
-    rows = []
     case = build_case(cfg)
-    wall, res = _run(case)
-    rows.append(("example (banded Cholesky, unit responses)", case, wall, res))
-    factorize = track.factorize
-    track.factorize = lambda A: track._SuperLU(A)  # the section's former sparse LU, same step otherwise
-    try:
-        case_lu = build_case(cfg, end_fit=case["section"].end_fit)
-        wall_lu, res_lu = _run(case_lu)
-    finally:
-        track.factorize = factorize
-    rows.append(("example, sparse LU (SuperLU)", case_lu, wall_lu, res_lu))
-    long_cfg = with_overrides(cfg, {"irregularity.kind": "none", "section.margin": 95.0, "run.t_end": 0.2})
-    long_case = build_case(long_cfg, end_fit=case["section"].end_fit)
-    h = long_cfg["run"]["dt"]
-    wall_long, res_long = _run(long_case, t_end=a.steps * h)
-    rows.append((f"bogie on a {long_case['section'].length:.0f} m section", long_case, wall_long, res_long))
-    print("| run | DOFs | steps | wall [s] | steps/s | real-time factor (simulated / wall time) | "
+    fit = case["section"].end_fit
+    rows = []
+    wall_c, setup_c, res_c = _run(case, "compiled")
+    rows.append(("example, compiled loop", case, wall_c, setup_c, res_c))
+    wall_n, setup_n, res_n = _run(case, "numpy")
+    rows.append(("example, NumPy path (the reference)", case, wall_n, setup_n, res_n))
+    h = cfg["run"]["dt"]
+    per_dof = []
+    for margin in (1.0, 20.0, 95.0):  # sections of about 10, 50 and 200 m
+        long_cfg = with_overrides(cfg, {"irregularity.kind": "none", "section.margin": margin, "run.t_end": 0.2})
+        long_case = build_case(long_cfg, end_fit=fit)
+        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case["t_end"]))
+        rows.append((f"bogie on a {long_case['section'].length:.0f} m section, compiled", long_case, wall, setup, res))
+        per_dof.append((long_case["section"].n_dof, (wall - setup) / (res.t.size - 2)))
+    print("| run | DOFs | steps | wall [s] | set-up [s] | steps/s | real-time factor | µs/step (set-up excluded) | "
           "step / back-substitution |")
-    print("|---|---|---|---|---|---|---|")
-    for name, c, w_s, r in rows:
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, c, w_s, setup, r in rows:
         n = r.t.size - 1
-        sub = _backsub_time(c["section"])
-        rtf = (r.t[-1] - r.t[0]) / w_s
-        band = c["section"]._lu.bandwidth
-        print(f"| {name} | {c['section'].n_dof} | {n} | {w_s:.2f} | {n / w_s:.0f} | {rtf:.3f} | "
-              f"{w_s / n / sub:.1f} (one back-substitution {sub * 1e6:.1f} µs"
-              + (f", bandwidth {band})" if band is not None else ")") + " |")
-    diff = float(np.max(np.abs(res.F - res_lu.F)) / np.max(np.abs(res_lu.F)))
-    print(f"\nbanded vs sparse LU: contact forces agree to {diff:.2e} (max |difference| / max |F|); "
-          f"speed-up {wall_lu / wall:.2f}x")
+        step = (w_s - setup) / (n - 1)
+        sub_c, sub_l = _backsub_times(c["section"])
+        print(f"| {name} | {c['section'].n_dof} | {n} | {w_s:.2f} | {setup:.3f} | {n / w_s:.0f} | "
+              f"{(r.t[-1] - r.t[0]) / w_s:.2f} | {step * 1e6:.1f} | {step / sub_c:.1f} (one back-substitution "
+              f"{sub_c * 1e6:.1f} µs compiled, {sub_l * 1e6:.1f} µs LAPACK pbtrs through scipy; bandwidth "
+              f"{c['section']._lu.bandwidth}) |")
+    diff = float(np.max(np.abs(res_c.F - res_n.F)) / np.max(np.abs(res_n.F)))
+    (n_a, s_a), (n_b, s_b) = per_dof[0], per_dof[-1]
+    out = subprocess.run([sys.executable, "-c", _STARTUP, str(CONFIG)], capture_output=True, text=True, check=True)
+    st = json.loads(out.stdout.strip().splitlines()[-1])
+    print(f"\ncompiled vs NumPy: contact forces agree to {diff:.2e} (max |difference| / max |F|); "
+          f"speed-up {wall_n / wall_c:.1f}x. Cost per DOF and step: {s_a / n_a * 1e9:.1f} ns ({n_a} DOFs), "
+          f"{s_b / n_b * 1e9:.1f} ns ({n_b} DOFs). Second run in a fresh process: imports {st['import']:.2f} s, "
+          f"case built (end fit from the cache) {st['build']:.2f} s, first step (the compiled loop from "
+          f"Numba's cache) {st['first_step']:.2f} s.")
 
 
 if __name__ == "__main__":

@@ -211,6 +211,11 @@ class EndBoundary:
         if self.causality != "impedance" or not self._time_invariant:
             raise ParameterError(f"a linear super-element needs a time-invariant end in the impedance causality; "
                                  f"this is a {self.model} end ({self.causality})")
+        if getattr(self, "_linear", None) is None:
+            self._linear = self._probe_linear()
+        return tuple(X.copy() for X in self._linear)
+
+    def _probe_linear(self) -> tuple:
         st = self.get_state()
         n = self.state_vector().size
         H, P, Q = np.zeros((2, n)), np.zeros((n, n)), np.zeros((n, 2))

@@ -128,7 +128,7 @@ def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=N
     q[:, 0] = qv[0]
     snap_k = np.asarray(snap_k, dtype=np.int64)
     snaps = np.zeros((snap_k.size, section.x.size))
-    Gc = np.zeros((n_c, nb + 1, 4))
+    Gc = np.zeros((n_c, 4, nb + 1))  # the unit responses of the elements under the wheels
     ec = np.full(n_c, -1, dtype=np.int64)
     args = (section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, e, N, loc, r, vehicle.A_inv,
             sysv.M, sysv.C, vehicle.G, np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
@@ -151,47 +151,46 @@ def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=N
 
 if njit is not None:  # the compiled functions (module level, so that Numba can cache them)
     @njit(cache=True)
-    def _band_solve(L, R, dinv, b, y):
-        """y = A^-1 b on the band's unknowns, A = U^T U of bandwidth KD = 4: L[j, t] = U_(j-4+t, j),
-        R[i, t] = U_(i, i+t) (zero outside the matrix), dinv = 1 / diag U. The last four
-        unknowns stay in registers and the newest is added last (the recursion's latency is one
-        multiply-add and one multiply per unknown)."""
-        nb = dinv.size
+    def _forward(L, dinv, b, y, start=0):
+        """y = U^-T b for the band (L[j, t] = U_(j-4+t, j), zero outside the matrix; dinv = 1 /
+        diag U), for a b that is zero before ``start``. The last four unknowns stay in
+        registers and the newest is added last (the recursion's latency is one multiply-add
+        and one multiply per unknown)."""
         y0 = y1 = y2 = y3 = 0.0
-        for j in range(nb):
+        y[:start] = 0.0
+        for j in range(start, dinv.size):
             s = b[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2
             yn = (s - L[j, 3] * y3) * dinv[j]
             y[j] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
+
+    @njit(cache=True)
+    def _backward(R, dinv, y):
+        """y = U^-1 y (R[i, t] = U_(i, i+t), zero outside the matrix), as ``_forward``."""
         y0 = y1 = y2 = y3 = 0.0
-        for i in range(nb - 1, -1, -1):
+        for i in range(dinv.size - 1, -1, -1):
             s = y[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2
             yn = (s - R[i, 1] * y3) * dinv[i]
             y[i] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
 
     @njit(cache=True)
+    def _band_solve(L, R, dinv, b, y):
+        """y = A^-1 b, A = U^T U of bandwidth KD = 4 (``_forward``, ``_backward``)."""
+        _forward(L, dinv, b, y)
+        _backward(R, dinv, y)
+
+    @njit(cache=True)
     def _unit_responses(L, R, dinv, cols, G):
-        """G[:, d] = A^-1 e_cols[d] for the four unknowns cols (a column of zeros for the held
-        slot): the four right-hand sides in one sweep (four independent recursions), each sum
-        taken in the order of ``_band_solve``."""
+        """G[d] = A^-1 e_cols[d] for the four unknowns cols (zeros for the held slot); each
+        forward sweep starts at its unit load (``_forward``, ``_backward``)."""
         nb = dinv.size
-        G[:, :] = 0.0
         for d in range(4):
+            G[d, :] = 0.0
             if cols[d] < nb:
-                G[cols[d], d] = 1.0
-        for j in range(nb):
-            for d in range(4):
-                s = G[j, d]
-                for t in range(KD):
-                    s -= L[j, t] * (G[j - KD + t, d] if j - KD + t >= 0 else 0.0)
-                G[j, d] = s * dinv[j]
-        for i in range(nb - 1, -1, -1):
-            for d in range(4):
-                s = G[i, d]
-                for t in range(KD, 0, -1):
-                    s -= R[i, t] * (G[i + t, d] if i + t < nb else 0.0)
-                G[i, d] = s * dinv[i]
+                G[d, cols[d]] = 1.0
+                _forward(L, dinv, G[d], G[d], cols[d])
+                _backward(R, dinv, G[d])
 
     @njit(cache=True)
     def _residual(d0, Cm, kH, F, out):
@@ -295,43 +294,38 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, a, x1, rhs, u0):
-        """u0: the rail's next step without contact forces (``TrackSection.trial``)."""
-        nb, n_s = dinv.size, E_s.shape[1]
-        for i in range(nb):
-            x1[i + KD] = 4.0 / h**2 * u[i] + 4.0 / h * v[i] + a[i]
-        for i in range(nb):
-            s = 0.0
-            for t in range(2 * KD + 1):
-                s += Mb[i, t] * x1[i + t]
-            rhs[i] = s
+    def _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0):
+        """u0: the rail's next step without contact forces (``TrackSection.trial``), x1 = 4/h^2 u
+        + 4/h v + a padded by the band (``_commit`` leaves it for the next step)."""
+        for i in range(dinv.size):  # M x1 by its band rows, three partial sums a row
+            p0 = Mb[i, 0] * x1[i] + Mb[i, 1] * x1[i + 1] + Mb[i, 2] * x1[i + 2]
+            p1 = Mb[i, 3] * x1[i + 3] + Mb[i, 4] * x1[i + 4] + Mb[i, 5] * x1[i + 5]
+            rhs[i] = (p0 + p1) + (Mb[i, 6] * x1[i + 6] + Mb[i, 7] * x1[i + 7] + Mb[i, 8] * x1[i + 8])
         for p in range(C_v.size):
             j = C_ij[p, 1]
             rhs[C_ij[p, 0]] += C_v[p] * (2.0 / h * u[j] + v[j])
         for e in range(E_pos.shape[0]):
             for c in range(2):
                 s = 0.0
-                for j in range(n_s):
+                for j in range(E_s.shape[1]):
                     s += E_H[e, c, j] * E_s[e, j]
                 rhs[E_pos[e, c]] -= s
-        _band_solve(L, R, dinv, rhs, u0)
+        _forward(L, dinv, rhs, u0)
+        _backward(R, dinv, u0)
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, g, Cm, d0):
+    def _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
-        wheel's element DOFs cp, its response g to a unit contact force, the compliance Cm and
-        -(w0 + r) in d0."""
+        wheel's element DOFs cp (the unit responses Gc of its element computed when it enters
+        it), the compliance Cm and -(w0 + r) in d0."""
         nb, n_c = dinv.size, elem.shape[0]
-        for i in range(n_c):  # the unit responses of the element under wheel i
+        for i in range(n_c):
             el = elem[i, k]
             for dof in range(4):
                 cp[i, dof] = pos[2 * el + dof]
             if ec[i] != el:
                 _unit_responses(L, R, dinv, cp[i], Gc[i])
                 ec[i] = el
-            n0, n1, n2, n3 = N[i, k, 0], N[i, k, 1], N[i, k, 2], N[i, k, 3]
-            for j in range(nb):
-                g[i, j] = Gc[i, j, 0] * n0 + Gc[i, j, 1] * n1 + Gc[i, j, 2] * n2 + Gc[i, j, 3] * n3
         for i in range(n_c):
             w0 = 0.0
             for dof in range(4):
@@ -340,7 +334,10 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             for j in range(n_c):
                 s = 0.0
                 for dof in range(4):
-                    s += N[i, k, dof] * g[j, cp[i, dof]]
+                    gj = 0.0
+                    for m in range(4):
+                        gj += Gc[j, m, cp[i, dof]] * N[j, k, m]
+                    s += N[i, k, dof] * gj
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
     @njit(cache=True)
@@ -360,18 +357,23 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, F, u0, g, u, v, a, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
-        """Take the step with the contact forces F: the rail (``TrackSection.commit``), its
-        ends, the vehicle (``VehicleIntegrator.commit``)."""
-        nb, n_c, n_s = g.shape[1] - 1, F.size, E_s.shape[1]
+    def _commit(h, k, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
+        """Take step k with the contact forces F: the rail u = u0 + sum_i Gc_i N_i F_i (u0
+        overwritten; ``TrackSection.commit``) and the next step's x1, its ends, the vehicle
+        (``VehicleIntegrator.commit``)."""
+        nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
+        c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
+        for i in range(n_c):  # u0 += G_i N_i F_i, a pass per wheel (independent rows)
+            f0, f1, f2, f3 = N[i, k, 0] * F[i], N[i, k, 1] * F[i], N[i, k, 2] * F[i], N[i, k, 3] * F[i]
+            G0, G1, G2, G3 = Gc[i, 0], Gc[i, 1], Gc[i, 2], Gc[i, 3]
+            for j in range(nb):
+                u0[j] += G0[j] * f0 + G1[j] * f1 + G2[j] * f2 + G3[j] * f3
         for j in range(nb):
-            un = u0[j]
-            for i in range(n_c):
-                un += g[i, j] * F[i]
-            du = un - u[j]
-            a[j] = 4.0 / h**2 * du - 4.0 / h * v[j] - a[j]
-            v[j] = 2.0 / h * du - v[j]
-            u[j] = un
+            un, uj, vj, aj = u0[j], u[j], v[j], a[j]
+            an = c4 * (un - uj) - c4h * vj - aj
+            vn = c2 * (un - uj) - vj
+            a[j], v[j], u[j] = an, vn, un
+            x1[j + KD] = c4 * un + c4h * vn + an
         for e in range(E_pos.shape[0]):
             for j in range(n_s):
                 s = E_Q[e, j, 0] * u[E_pos[e, 0]] + E_Q[e, j, 1] * u[E_pos[e, 1]]
@@ -395,14 +397,16 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         Returns 0, or the step whose contact forces did not converge."""
         nb, n_c, n_q = dinv.size, elem.shape[0], qv.shape[1]
         x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
-        g, cp = np.zeros((n_c, nb + 1)), np.empty((n_c, 4), dtype=np.int64)
+        cp = np.empty((n_c, 4), dtype=np.int64)
+        for j in range(nb):
+            x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F, Fp = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c), np.empty(n_c)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
         for i in range(n_c):
             Fp[i] = F_out[i, k0 - 1]
         for k in range(k0, k1):
-            _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, a, x1, rhs, u0)
-            _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, g, Cm, d0)
+            _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
+            _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[k]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -412,7 +416,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, F, u0, g, u, v, a, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, k, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 wi = loc[i, k] * F[i]
                 for dof in range(4):
