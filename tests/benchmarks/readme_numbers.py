@@ -61,11 +61,13 @@ def _timed(argv) -> float:
 def block_timings() -> str:
     """Wall times of the example commands (a cold process each, the fit cache of a fresh checkout)."""
     exe = [sys.executable, "-m", "infinite_beam.cli"]
+    vt_cmd = exe + ["vehicle-track", "--config", str(ROOT / "examples/vehicle_track.toml"), "--quiet"]
     with tempfile.TemporaryDirectory() as d:
         load = _load()
-        vt = _timed(exe + ["vehicle-track", "--config", str(ROOT / "examples/vehicle_track.toml"), "--quiet",
-                           "--out", f"{d}/vt"])
+        vt = _timed(vt_cmd + ["--out", f"{d}/vt"])
         t_sim = _sim_time(f"{d}/vt")  # [s] simulated: the last time of results.csv
+        vt_np = _timed(vt_cmd + ["--set", "run.engine=numpy", "--no-plots", "--out", f"{d}/vt_np"])
+        vt_c = _timed(vt_cmd + ["--no-plots", "--out", f"{d}/vt_c"])
         sweep1 = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "1",
                                "--no-plots", "--out", f"{d}/s1"])
         sweep2 = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "2",
@@ -73,11 +75,14 @@ def block_timings() -> str:
         same = Path(f"{d}/s1/results.csv").read_text() == Path(f"{d}/s2/results.csv").read_text()
     return (f"Measured by `python tests/benchmarks/readme_numbers.py timings` ({load} at the start):\n\n"
             "| command | wall time [s] | note |\n|---|---|---|\n"
-            f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated: "
-            f"{vt / t_sim:.0f}× slower than real time (its end fit ships with the package: no fit) |\n"
+            f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated; the whole "
+            "command: start-up, the run, CSV and three figures (its end fit ships with the package: no fit) |\n"
+            f"| `vehicle-track ... --no-plots` | {vt_c:.1f} | the compiled step loop (Numba) |\n"
+            f"| `vehicle-track ... --no-plots --set run.engine=numpy` | {vt_np:.1f} | the NumPy path: "
+            f"{vt_np / vt_c:.1f}× the compiled command |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases |\n"
-            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× faster; tables "
-            f"{'identical' if same else 'DIFFERENT'} |")
+            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× the one-worker time (two worker "
+            f"processes to start; a case takes about 0.4 s); tables {'identical' if same else 'DIFFERENT'} |")
 
 
 def _sim_time(folder) -> float:

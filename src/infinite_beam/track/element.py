@@ -45,9 +45,12 @@ def element_stiffness(beam: Beam, l, model: str = "timoshenko") -> np.ndarray:
     """The stiffness K of ``element_matrices`` alone: (4, 4), or (4, 4) + l.shape for an
     array of element lengths l [m]."""
     EI = beam.EI
-    l = np.asarray(l, dtype=float)
+    if np.ndim(l) == 0:  # (floats: a tenth of the time of 0-d arrays in the per-step NumPy path)
+        l, one = float(l), 1.0
+    else:
+        l = np.asarray(l, dtype=float)
+        one = np.ones_like(l)
     P = shear_parameter(beam, l, model)
-    one = np.ones_like(l)
     return EI / ((1.0 + P) * l**3) * np.array([
         [12.0 * one, 6 * l, -12.0 * one, 6 * l],
         [6 * l, (4 + P) * l * l, -6 * l, (2 - P) * l * l],
@@ -75,9 +78,14 @@ def local_deflection(beam, model, xi, l):
     of the rail's deflection with 5 cm elements, measured): the two exact
     sub-elements of length xi and l - xi, condensed to the load point. A float for
     a float xi, an array for an array of positions (0 at the nodes)."""
-    xi = np.asarray(xi, dtype=float)
-    inside = (xi > 1e-12 * l) & (xi < l * (1 - 1e-12))
-    xs = np.where(inside, xi, 0.5 * l)
+    if np.ndim(xi) == 0:
+        xi = float(xi)
+        inside = 1e-12 * l < xi < l * (1 - 1e-12)
+        xs = xi if inside else 0.5 * l
+    else:
+        xi = np.asarray(xi, dtype=float)
+        inside = (xi > 1e-12 * l) & (xi < l * (1 - 1e-12))
+        xs = np.where(inside, xi, 0.5 * l)
     S = element_stiffness(beam, xs, model)[2:, 2:] + element_stiffness(beam, l - xs, model)[:2, :2]
     out = np.where(inside, S[1, 1] / (S[0, 0] * S[1, 1] - S[0, 1] * S[1, 0]), 0.0)  # (S^-1)[0, 0]
     return float(out) if out.ndim == 0 else out

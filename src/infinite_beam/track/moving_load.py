@@ -16,7 +16,6 @@ critical speed of the Euler-Bernoulli beam is v_cr = (4 b EI / rhoA^2)^(1/4).
 from __future__ import annotations
 
 import numpy as np
-import scipy.integrate
 
 from ..beam import Beam
 from ..checks import check_model, check_real
@@ -50,6 +49,8 @@ def steady_deflection(beam: Beam, *, load: float, speed: float, model: str = "ti
     xi = check_real("moving coordinate xi", xi, "m")
     if beam.b <= 0:
         raise ParameterError("a steady state under a moving load needs a bed: b [N/m^2] must be > 0")
+    import scipy.integrate  # (1 s to import: only where a steady state is asked for)
+
     beta = (beam.b / (4.0 * beam.EI)) ** 0.25  # the static wavenumber scale
     edges = beta * np.array([0.0, 0.5, 1.0, 2.0, 4.0, 10.0, 100.0])
     re = (lambda k: (1.0 / _D(beam, model, v, k)).real)

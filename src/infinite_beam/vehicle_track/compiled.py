@@ -83,12 +83,13 @@ def _factor_rows(U, kd, nb):
     return L, R, 1.0 / L[:, KD]
 
 
-def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=None):
+def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=None, note=None):
     """Run the n steps of ``solver.simulate`` compiled; returns (F, w, q, snapshots) as the
     NumPy path fills them (``vehicle`` a ``VehicleIntegrator`` after ``start_static``) and
     leaves the section and the vehicle in the state of the last step. The loop runs on the
     band's unknowns (the section's DOFs in the factor's order; a held DOF maps to a slot that
-    stays 0)."""
+    stays 0). ``progress(k)``: k more steps done; ``note(text)``: a status line (the progress
+    bar's), told when the loop is about to be loaded or compiled."""
     from ..track.element import local_deflection, shape_functions
     from .solver import ContactSolveError
 
@@ -134,9 +135,13 @@ def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=N
             sysv.M, sysv.C, vehicle.G, np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
             np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k, snaps,
             F, w, q)
+    if note is not None and not _steps.signatures:  # first use in this process
+        note("loading the compiled loop (the first run on a machine compiles it: about 20 s)")
     for k0 in range(1, n + 1, _CHUNK):
         k1 = min(k0 + _CHUNK, n + 1)
         bad = _steps(k0, k1, *args)
+        if note is not None and k0 == 1:
+            note("")
         if bad:
             raise ContactSolveError(f"the contact forces did not converge at step {bad} (t = {bad * section.h:g} s)")
         if progress is not None:

@@ -176,7 +176,7 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
             from .compiled import run_compiled
 
             F, w, q, snap_u = run_compiled(section, stepper.vehicle, xc=xc, r=r, ramp_f=ramp_f, hold=hold,
-                                           snap_k=snap_k, n=n, progress=bar.update)
+                                           snap_k=snap_k, n=n, progress=bar.update, note=bar.set_postfix_str)
         else:
             F, w, q, snap_u = _run_numpy(stepper, xc, r, ramp_f, hold, snap_k, n, bar.update)
     static = getattr(vehicle, "static_wheel_loads", None)
