@@ -12,7 +12,8 @@ from infinite_beam import raised_cosine_pulse, relative_l2_error, uic60
 from infinite_beam.end_stiffness import end_stiffness_laplace
 from infinite_beam.exceptions import ParameterError
 from infinite_beam.track.moving_load import steady_deflection
-from infinite_beam.track.reflection import _bloch_waves, _cell, periodic_end_stiffness, periodic_reflection
+from infinite_beam.track.periodic import periodic_end_stiffness
+from infinite_beam.track.reflection import _bloch_waves, _cell, periodic_reflection
 from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.track.section import TrackSection
 

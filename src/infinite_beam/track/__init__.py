@@ -1,5 +1,6 @@
 """The finite track, in the order a track model is built: ``supports``
-(discrete pads, sleepers, ballast and their equivalent bed) -> ``element``
+(discrete pads, sleepers, ballast and their equivalent bed) -> ``periodic``
+(the exact end stiffness of the semi-infinite sleepered rail) -> ``element``
 (the beam element, its shape functions and local deflection) -> ``section``
 (a section of elements, Newmark-stepped, with absorbing or other ends: the
 semi-infinite rail of ``ports.end`` as a super-element) -> ``reflection``
@@ -13,7 +14,9 @@ _EXPORTS = {
     "supports": ("DiscreteSupports",),
     "element": ("shear_parameter", "element_matrices", "element_stiffness", "shape_functions", "local_deflection"),
     "section": ("ENDS", "TrackSection", "BandedCholesky", "factorize"),
-    "reflection": ("END_CONDITIONS", "reflection_coefficient", "periodic_end_stiffness", "periodic_reflection"),
+    "periodic": ("support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "bloch_waves",
+                 "periodic_end_stiffness_laplace", "periodic_end_stiffness"),
+    "reflection": ("END_CONDITIONS", "reflection_coefficient", "periodic_reflection"),
     "moving_load": ("critical_speed", "steady_deflection", "moving_load_response"),
 }
 __getattr__, __dir__, __all__ = lazy_exports(__name__, _EXPORTS)

@@ -21,8 +21,9 @@ from ..beam import Beam
 from ..checks import check_choice, check_finite_array
 from ..end_stiffness import end_asymptote, end_stiffness_laplace
 from ..exceptions import ParameterError
+from .periodic import bloch_waves
 
-__all__ = ["END_CONDITIONS", "reflection_coefficient", "periodic_end_stiffness", "periodic_reflection"]
+__all__ = ["END_CONDITIONS", "reflection_coefficient", "periodic_reflection"]
 
 END_CONDITIONS = ("absorbing", "exact", "free", "clamped", "dashpot")
 
@@ -88,37 +89,19 @@ def _cell(beam: Beam, supports, elements_per_bay: int, spacing: float | None = N
 
 
 def _bloch_waves(K, C, M, left, right, s):
-    """The Bloch waves of the periodic rail at s: eigenvalues lambda (the state
-    [w, phi, F, M] at a bay's right boundary = lambda x the left one's) and the
-    states, sorted so that the first two decay to the right (|lambda| < 1)."""
+    """The Bloch waves (``periodic.bloch_waves``) of the finite-element bay K, C, M at s: the
+    bay condensed to its boundary nodes' DOFs ``left``, ``right``."""
     D = K + s * C + s * s * M
     b = left + right
     i = np.setdiff1d(np.arange(D.shape[0]), b)
     Db = D[np.ix_(b, b)] - D[np.ix_(b, i)] @ np.linalg.solve(D[np.ix_(i, i)], D[np.ix_(i, b)])
-    LL, LR, RL, RR = Db[:2, :2], Db[:2, 2:], Db[2:, :2], Db[2:, 2:]
-    X = np.linalg.solve(LR, np.eye(2))  # qR = X (pL - LL qL); pR = -(RL qL + RR qR)
-    T = np.block([[-X @ LL, X], [-RL + RR @ X @ LL, -RR @ X]])
-    lam, V = np.linalg.eig(T)
-    order = np.argsort(np.abs(lam))
-    return lam[order], V[:, order] / V[0, order]
-
-
-def periodic_end_stiffness(beam: Beam, supports, omega, *, elements_per_bay: int = 12) -> np.ndarray:
-    """The exact end stiffness of a semi-infinite discretely supported rail cut at
-    mid-span (continuing to the right): shape omega.shape + (2, 2), from its two
-    right-decaying Bloch waves (``beam`` is the rail, b = c = 0; omega [rad/s] > 0)."""
-    omega = check_finite_array("angular frequency omega", omega, "rad/s", error=ParameterError, low=0.0)
-    cell = _cell(beam, supports, elements_per_bay)
-    out = np.empty(omega.shape + (2, 2), dtype=complex)
-    for k, w in enumerate(omega.flat):
-        lam, V = _bloch_waves(*cell, 1j * w)
-        out.reshape(-1, 2, 2)[k] = V[2:, :2] @ np.linalg.inv(V[:2, :2])
-    return out
+    return bloch_waves(Db)
 
 
 def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_bay: int = 12) -> dict:
     """How the equivalent continuous bed reflects the waves of a discretely
-    supported rail cut at mid-span (docs/track.md): the end condition is the
+    supported rail cut at mid-span (docs/vehicle-track.md), the rail in finite elements as
+    in a ``TrackSection`` (``elements_per_bay``): the end condition is the
     exact end stiffness of the rail on the supports' equivalent bed (or, with
     ``fit``, that fit: what ``TrackSection`` uses). Per omega [rad/s]: "R", the
     amplitude of the reflected least-decaying Bloch wave per unit incident one

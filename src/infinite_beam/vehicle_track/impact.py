@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..checks import check_real
-from ..track.reflection import periodic_end_stiffness
+from ..track.periodic import periodic_end_stiffness
 from ..stiffness import dynamic_stiffness
 
 __all__ = ["track_receptance", "equivalent_track", "jenkins_p2", "low_passed", "impact_forces", "P2_CUTOFF"]

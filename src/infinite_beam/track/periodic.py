@@ -1,0 +1,165 @@
+"""The exact end stiffness of a semi-infinite discretely supported rail (docs/end.md,
+"The periodic end").
+
+A rail (Timoshenko or Euler-Bernoulli beam with no bed of its own) rests on supports at
+spacing a (``DiscreteSupports``: per support a pad k_p + c_p s in series with the sleeper
+mass and the ballast, m_s s^2 + k_b + c_b s, the pad's force on the rail
+
+    k_sup(s) = (k_p + c_p s) Z_b / (k_p + c_p s + Z_b),   Z_b = m_s s^2 + k_b + c_b s).
+
+The track is cut at distance ``offset`` before a support (default a / 2: mid-span) and
+continues to infinity beyond the cut. A bay — cut to cut, the support inside — is two
+rail pieces of lengths ``offset`` and a - ``offset`` joined at the support; each piece
+enters by its exact dynamic stiffness (from the transfer matrix e^{A l} of the beam's
+first-order equations, no mesh), the support's node is condensed out, and the bay's 4 x 4
+stiffness gives the transfer matrix T of the state [w, phi, F, M] across a bay. Its
+eigenvalues come in pairs lambda, 1/lambda (Floquet multipliers); the two waves with
+|lambda| < 1 are the ones that decay away from the cut, and the end stiffness is
+
+    S(s) = P_F P_w^-1,   [P_w; P_F] the states [w, phi; F, M] of those two waves at the cut.
+
+Selection by |lambda| is the energy criterion in the damping limit: with any loss (c_p,
+c_b > 0, or Re s > 0) no wave keeps |lambda| = 1, and a propagating wave that carries
+energy away from the cut decays in the direction it travels; undamped and exactly on the
+axis, |lambda| = 1 is ambiguous, so s = i omega is evaluated at i omega + 1e-9 omega
+(the limit of light damping) when the supports have none.
+
+F, M are the force and moment on the cut end (the work-conjugates of w, phi), as for the
+uniform end (``end_stiffness``); the left end (the track continuing to x < 0) is the mirror
+image, cut at ``offset`` before its first support on that side.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from ..beam import Beam
+from ..checks import check_model, check_real
+from ..end_stiffness import check_side
+from ..exceptions import ParameterError
+from ..stiffness import _as_s
+from .supports import DiscreteSupports
+
+__all__ = ["support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "bloch_waves",
+           "periodic_end_stiffness_laplace", "periodic_end_stiffness"]
+
+
+def support_stiffness(supports: DiscreteSupports, s) -> np.ndarray:
+    """k_sup(s) [N/m]: the vertical force of one support on the rail per unit rail
+    displacement (module docstring), shape s.shape."""
+    s = _as_s(s)
+    pad = supports.k_p + supports.c_p * s
+    base = supports.m_s * s * s + supports.k_b + supports.c_b * s
+    return pad * base / (pad + base)
+
+
+def _first_order(beam: Beam, s, model: str) -> np.ndarray:
+    """A(s) of y' = A y, shape s.shape + (4, 4): Timoshenko y = [w, phi, w', phi'], Euler-Bernoulli
+    y = [w, w', w'', w'''] (the beam's own bed b + c s included)."""
+    M_Tb = beam.b + beam.c * s + beam.rhoA * s * s
+    A = np.zeros(s.shape + (4, 4), dtype=complex)
+    if model == "euler-bernoulli":
+        A[..., 0, 1] = A[..., 1, 2] = A[..., 2, 3] = 1.0
+        A[..., 3, 0] = -M_Tb / beam.EI
+        return A
+    A[..., 0, 2] = A[..., 1, 3] = 1.0
+    A[..., 2, 0] = M_Tb / beam.kGA
+    A[..., 2, 3] = 1.0
+    A[..., 3, 1] = (beam.kGA + beam.rhoI * s * s) / beam.EI
+    A[..., 3, 2] = -beam.kGA / beam.EI
+    return A
+
+
+def element_dynamic_stiffness(beam: Beam, length: float, s, *, model: str = "timoshenko") -> np.ndarray:
+    """The exact dynamic stiffness of a beam piece 0 <= x <= ``length`` [m]: [F0, M0, F1, M1] =
+    K(s) [w0, phi0, w1, phi1] (end forces and moments on the piece), shape s.shape + (4, 4).
+    From the transfer matrix T = e^{A l}: the end slopes follow from the end displacements,
+    the forces from Q = kGA (w' - phi), M = EI phi' (Euler-Bernoulli: phi = w', M = EI w'',
+    Q = -EI w'''). At s = 0 it is the finite element's stiffness (exact for the static beam)."""
+    model = check_model(model)
+    l = check_real("piece length", length, "m", low=0.0, low_open=True)
+    s = _as_s(s)
+    T = scipy.linalg.expm(_first_order(beam, s, model) * l)
+    T11, T12, T21, T22 = T[..., :2, :2], T[..., :2, 2:], T[..., 2:, :2], T[..., 2:, 2:]
+    X = np.linalg.inv(T12)
+    # the derivatives at both ends per unit end displacement: d0 = X (q1 - T11 q0), d1 = T21 q0 + T22 d0
+    d0 = np.concatenate([-X @ T11, X], axis=-1)  # (..., 2, 4)
+    d1 = np.concatenate([T21, np.zeros_like(T21)], axis=-1) + T22 @ d0
+    q = np.eye(4)
+    K = np.empty(s.shape + (4, 4), dtype=complex)
+    if model == "euler-bernoulli":  # d = [w'', w''']: Q = -EI w''', M = EI w''
+        K[..., 0, :] = beam.EI * d0[..., 1, :]
+        K[..., 1, :] = -beam.EI * d0[..., 0, :]
+        K[..., 2, :] = -beam.EI * d1[..., 1, :]
+        K[..., 3, :] = beam.EI * d1[..., 0, :]
+        return K
+    # d = [w', phi']: F0 = -kGA (w'0 - phi0), M0 = -EI phi'0, F1 = kGA (w'1 - phi1), M1 = EI phi'1
+    K[..., 0, :] = -beam.kGA * (d0[..., 0, :] - q[1])
+    K[..., 1, :] = -beam.EI * d0[..., 1, :]
+    K[..., 2, :] = beam.kGA * (d1[..., 0, :] - q[3])
+    K[..., 3, :] = beam.EI * d1[..., 1, :]
+    return K
+
+
+def bay_stiffness(beam: Beam, supports: DiscreteSupports, s, *, model: str = "timoshenko",
+                  offset: float | None = None) -> np.ndarray:
+    """The 4 x 4 dynamic stiffness of one bay, cut to cut ([w, phi] at its start and end), the
+    support at ``offset`` [m] from the start (default a / 2), its node condensed out:
+    shape s.shape + (4, 4)."""
+    a = supports.spacing
+    e = 0.5 * a if offset is None else check_real("cut offset", offset, "m", low=0.0, high=a)
+    if not 0.0 < e < a:
+        raise ParameterError(f"cut offset [m] must lie strictly between 0 and the spacing {a:g} m; received {e!r}")
+    s = _as_s(s)
+    K1 = element_dynamic_stiffness(beam, e, s, model=model)
+    K2 = element_dynamic_stiffness(beam, a - e, s, model=model)
+    K = np.zeros(s.shape + (6, 6), dtype=complex)
+    K[..., :4, :4] += K1
+    K[..., 2:, 2:] += K2
+    K[..., 2, 2] += support_stiffness(supports, s)
+    b, i = [0, 1, 4, 5], [2, 3]
+    Kbb, Kbi, Kib, Kii = (K[..., r, :][..., :, c] for r, c in ((b, b), (b, i), (i, b), (i, i)))
+    return Kbb - Kbi @ np.linalg.solve(Kii, Kib)
+
+
+def bloch_waves(Db) -> tuple:
+    """The Bloch waves of a periodic structure whose cell has the 4 x 4 stiffness Db ([w, phi]
+    at its left then right boundary): eigenvalues lambda (the state [w, phi, F, M] at a
+    cell's right boundary = lambda x the left one's; F, M the forces on the left boundary's
+    cut) and the states, sorted by |lambda| (the first two decay to the right), each
+    normalised to w = 1. Shapes (..., 4) and (..., 4, 4)."""
+    Db = np.asarray(Db)
+    LL, LR, RL, RR = Db[..., :2, :2], Db[..., :2, 2:], Db[..., 2:, :2], Db[..., 2:, 2:]
+    X = np.linalg.inv(LR)  # qR = X (pL - LL qL); pR = -(RL qL + RR qR)
+    T = np.block([[-X @ LL, X], [-RL + RR @ X @ LL, -RR @ X]])
+    lam, V = np.linalg.eig(T)
+    order = np.argsort(np.abs(lam), axis=-1)
+    lam = np.take_along_axis(lam, order, axis=-1)
+    V = np.take_along_axis(V, order[..., None, :], axis=-1)
+    return lam, V / V[..., :1, :]
+
+
+def periodic_end_stiffness_laplace(beam: Beam, supports: DiscreteSupports, s, *, model: str = "timoshenko",
+                                   side: str = "right", offset: float | None = None) -> np.ndarray:
+    """S(s) [[N/m, N/rad], [N, N m/rad]] of the semi-infinite discretely supported rail cut at
+    ``offset`` [m] before its first support (default mid-span), continuing to the right
+    (``side="right"``: the track lies at x > 0 beyond the cut) or to the left: shape
+    s.shape + (2, 2), for Re s >= 0 (module docstring). ``beam`` is the rail (its own bed b,
+    c, normally zero, is kept)."""
+    if not isinstance(supports, DiscreteSupports):
+        raise ParameterError(f"supports must be a DiscreteSupports; received {type(supports).__name__}")
+    model, side = check_model(model), check_side(side)
+    s = _as_s(s)
+    lossless = supports.c_p == 0 and supports.c_b == 0 and beam.c == 0
+    s_eval = s + 1e-9 * np.abs(s) if lossless else s  # the light-damping limit on the axis
+    _, V = bloch_waves(bay_stiffness(beam, supports, s_eval, model=model, offset=offset))
+    Pw, PF = V[..., :2, :2], V[..., 2:, :2]
+    S = PF @ np.linalg.inv(Pw)
+    if side == "left":
+        S = S * np.array([[1.0, -1.0], [-1.0, 1.0]])
+    return S
+
+
+def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwargs) -> np.ndarray:
+    """``periodic_end_stiffness_laplace`` at s = i omega (omega [rad/s] >= 0)."""
+    return periodic_end_stiffness_laplace(beam, supports, 1j * np.asarray(omega, dtype=float), **kwargs)
