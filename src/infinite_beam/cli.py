@@ -40,6 +40,7 @@ EPILOG_FIT = """examples:
 EPILOG_END_STIFFNESS = """examples:
   infinite-beam end-stiffness --omega-max 80000 --omega-step 100 --out S.csv
   infinite-beam end-stiffness --model euler-bernoulli --side left --omega-max 1e4 --omega-step 10
+  infinite-beam end-stiffness --support discrete --k-p 3e8 --omega-max 31416 --omega-step 10 --out S.csv
 
 columns: omega [rad/s], s11 [N/m], s12 [N/rad] (= s21 [N]), s22 [N m/rad], real and imaginary
 parts; [F, M] = S [w, phi] at the end, F and M acting on the beam"""
@@ -200,9 +201,14 @@ def _omega_grid(a):
 
 def cmd_end_stiffness(a):
     from .end_stiffness import end_stiffness
+    from .track.periodic import periodic_end_stiffness
 
     w = _omega_grid(a)
-    S = end_stiffness(_beam(a), w, model=a.model, side=a.side)
+    if a.support == "discrete":
+        S = periodic_end_stiffness(_beam(a).with_(b=0.0, c=0.0), _supports(a), w, model=a.model, side=a.side,
+                                   offset=a.cut_offset)
+    else:
+        S = end_stiffness(_beam(a), w, model=a.model, side=a.side)
     _write_csv(a.out, ["omega", "s11_re", "s11_im", "s12_re", "s12_im", "s22_re", "s22_im"],
                [w, S[:, 0, 0].real, S[:, 0, 0].imag, S[:, 0, 1].real, S[:, 0, 1].imag, S[:, 1, 1].real,
                 S[:, 1, 1].imag])
@@ -452,6 +458,11 @@ def _mem(a, n_bytes, what, hint):
 
 def check_stiffness(a):
     _beam(a)
+    if getattr(a, "support", "continuous") == "discrete":
+        from .track.periodic import bay_stiffness
+
+        bay_stiffness(_beam(a).with_(b=0.0, c=0.0), _supports(a), np.array([1j]), model=a.model,
+                      offset=a.cut_offset)  # every support value and the cut offset checked
     n = _omega_count(a) + 1
     _mem(a, n * chk.BYTES["frequency"], f"{n:.3g} frequencies", "use a larger --omega-step or a smaller --omega-max")
     chk.check_output_file(a.out, force=a.force)
@@ -666,10 +677,39 @@ def _end_args(p):
     _beam_args(p)
 
 
+def _support_args(p):
+    """--support and the discrete supports' flags (named as the TOML keys; defaults DiscreteSupports')."""
+    from .track.supports import DiscreteSupports
+
+    d = DiscreteSupports()
+    p.add_argument("--support", choices=("continuous", "discrete"), default="continuous",
+                   help="continuous: the beam's own bed --b, --c (default); discrete: the rail (no bed of its own) "
+                        "on pads, sleepers and ballast at --spacing")
+    g = p.add_argument_group("discrete supports (--support discrete; one rail's share per support)")
+    for flag, name, unit, help_ in (("--spacing", "spacing", "m", "support spacing"), ("--k-p", "k_p", "N/m", "pad "
+                                    "stiffness"), ("--c-p", "c_p", "N s/m", "pad damping"), ("--m-s", "m_s", "kg",
+                                    "sleeper mass"), ("--k-b", "k_b", "N/m", "ballast stiffness"),
+                                    ("--c-b", "c_b", "N s/m", "ballast damping")):
+        g.add_argument(flag, type=float, default=getattr(d, name), help=f"{help_} [{unit}] (default %(default)g)")
+    g.add_argument("--cut-offset", type=float, default=None,
+                   help="distance from the cut to the first support beyond it [m] (default: half the spacing, "
+                        "a mid-span cut)")
+
+
+def _supports(a):
+    from .track.supports import DiscreteSupports
+
+    if a.b != _D.b or a.c != _D.c:
+        raise ParameterError("--support discrete: the rail has no bed of its own (its support is --spacing, --k-p, "
+                             "--c-p, --m-s, --k-b, --c-b); leave --b and --c out")
+    return DiscreteSupports(spacing=a.spacing, k_p=a.k_p, c_p=a.c_p, m_s=a.m_s, k_b=a.k_b, c_b=a.c_b)
+
+
 def _add_end_stiffness(sub):
-    s = _sub(sub, "end-stiffness", "exact 2 x 2 end stiffness S(omega) of the semi-infinite beam as CSV",
-             EPILOG_END_STIFFNESS)
+    s = _sub(sub, "end-stiffness", "exact 2 x 2 end stiffness S(omega) of the semi-infinite beam (continuously "
+                                   "or discretely supported) as CSV", EPILOG_END_STIFFNESS)
     _end_args(s)
+    _support_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
     _out_args(s, help="CSV file (default: stdout)")
