@@ -20,6 +20,16 @@ the call runs in; there ``finalizePythonInterpreter`` itself is
 registered with the C library's exit handlers instead (``_release_at_c_exit``).
 The environment variable ``INFINITE_BEAM_EXIT_GUARD=0`` turns the guard off
 (to measure what it prevents: tests/benchmarks/pythonfmu_exit.py).
+
+Module order (a known weakness, measured): in a C host the guard's
+finalisation is a full ``Py_FinalizeEx``, whose last garbage collection
+clears scipy's ``_uarray`` functions; with ``scipy.signal`` imported when
+the FMU loads (``reference.loads`` does) the C host exits cleanly (0 of 52
+runs when the guard was made, 8 of 8 clean on 2026-12-17), but with it
+imported where it is used the same host crashed in that collection (SIGSEGV
+in ``free`` under ``_uarray Function::clear``, 4 of 6 runs). So ``reference.loads`` imports
+it at module level; an exit that does not depend on the modules loaded
+(skipping the finalisation in a C host) is still to be found.
 """
 from __future__ import annotations
 
