@@ -18,9 +18,11 @@ def main() -> None:
     shutil.rmtree(d, ignore_errors=True)
     for beam, options in shipped_end_fits():
         t0 = time.perf_counter()
-        path = export_fit(beam, d, kind="end", **options)
-        print(f"{options['model']:>15}, b = {beam.b:.4g} N/m^2, c = {beam.c:.4g} N s/m^2, h = {options['h']:g} s: "
-              f"{path.name} ({path.stat().st_size / 1e3:.0f} kB, {time.perf_counter() - t0:.1f} s)")
+        path = export_fit(beam, d, **options)
+        what = (f"periodic end, {options['supports']}" if options["kind"] == "periodic-end" else
+                f"{options['model']:>15}, b = {beam.b:.4g} N/m^2, c = {beam.c:.4g} N s/m^2")
+        print(f"{what}, h = {options['h']:g} s: {path.name} ({path.stat().st_size / 1e3:.0f} kB, "
+              f"{time.perf_counter() - t0:.1f} s)")
 
 
 if __name__ == "__main__":

@@ -143,7 +143,8 @@ def test_the_default_cases_end_fits_ship_with_the_package(tmp_path, monkeypatch)
     def no_fit(*args, **kwargs):
         raise AssertionError("the end was fitted")
 
-    monkeypatch.setitem(cache._KINDS, "end", (no_fit, *cache._KINDS["end"][1:]))
+    for kind in ("end", "periodic-end"):
+        monkeypatch.setitem(cache._KINDS, kind, (no_fit, *cache._KINDS[kind][1:]))
     for changes in SHIPPED_END_FITS:
         case = build_case(check_config(changes))
         assert case["section"].end_fit.order > 0

@@ -125,3 +125,41 @@ def test_bad_input_is_named():
         periodic_end_stiffness(RAIL, SUP, OMEGA, offset=0.6)
     with pytest.raises(ParameterError, match="supports must be a DiscreteSupports"):
         periodic_end_stiffness(RAIL, None, OMEGA)
+
+
+@pytest.fixture(scope="module")
+def periodic_fit():
+    # the end of the sleepered track for h = 2e-5 at a fixed order (the order search takes ~40 s);
+    # from the fit cache when it was made before
+    from infinite_beam.rational.cache import cached_fit
+
+    return cached_fit(RAIL, kind="periodic-end", supports=SUP, side="right", h=2e-5, order=80)
+
+
+def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
+    from infinite_beam.track.periodic import bay_stiffness, bloch_waves
+
+    fit = periodic_fit
+    assert fit.order == 80 and fit.supports == SUP and fit.h == 2e-5
+    chk = fit.check()
+    assert chk["passive"] and chk["stability_margin"] > 0
+    S0 = periodic_end_stiffness_laplace(RAIL, SUP, np.array([0j]))[0]
+    assert np.max(np.abs(fit.stiffness_laplace(np.array([0j]))[0] - S0)) <= 1e-9 * np.max(np.abs(S0))  # static
+    # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.9)
+    f = np.arange(10.0, 5000.0, 5.0)
+    _, V = bloch_waves(bay_stiffness(RAIL, SUP, 2j * np.pi * f))
+    Z = fit.stiffness_laplace(2j * np.pi * f)
+    plus, minus = V[..., :2], V[..., 2:]
+    R = np.abs(np.linalg.solve(minus[:, 2:] - Z @ minus[:, :2], plus[:, 2:] - Z @ plus[:, :2])[:, 0, 1])
+    assert R.max() <= 2e-2, R.max()  # issue 20's bound; measured 2.0e-3 (at 1195 Hz, the pinned-pinned frequency)
+
+
+def test_fit_periodic_end_refuses_what_it_cannot_fit():
+    from infinite_beam.track.periodic import fit_periodic_end
+
+    with pytest.raises(ParameterError, match="Timoshenko rail only"):
+        fit_periodic_end(RAIL, SUP, model="euler-bernoulli", h=5e-5)
+    with pytest.raises(ParameterError, match=r"rational order M \[-\] must be an integer in \[1, 120\]"):
+        fit_periodic_end(RAIL, SUP, h=5e-5, order=121)
+    with pytest.raises(ParameterError, match="cut offset"):
+        fit_periodic_end(RAIL, SUP, h=5e-5, offset=0.0)

@@ -88,7 +88,7 @@ def test_equivalent_bed_reflects_most_at_the_pinned_pinned_frequency():
 def test_truncated_discrete_section_against_a_long_one():
     # 1 ms Hann pulse (10 N s) at mid-span of the section centre, 0-20 ms, h = 2e-5: a 90 m section
     # (its reflections arrive after the window; 150 m gives the same to 1e-12) is the truth.
-    # Measured: equivalent-bed absorbing ends 2.1e-2 (6 m), free ends 4.6e-2 (12 m).
+    # Measured: equivalent-bed absorbing ends 2.1e-2 (6 m), free ends 4.6e-2 (12 m); periodic ends below.
     sup = DiscreteSupports()
     load = raised_cosine_pulse(10.0, 1e-3, 2e-5)
 
@@ -99,3 +99,9 @@ def test_truncated_discrete_section_against_a_long_one():
     ref = run(90.0, "free")
     absorbing, free = relative_l2_error(run(6.0, "absorbing"), ref), relative_l2_error(run(12.0, "free"), ref)
     assert absorbing < 3e-2 and free > 2 * absorbing
+    # the periodic end (track.periodic, the sleepered rail beyond; M = 80): measured 1.05e-3 (issue 20: <= 2e-3)
+    sec = TrackSection(RAIL, length=6.0, element_size=0.05, h=2e-5, supports=sup, end_track="periodic",
+                       end_options={"order": 80})
+    assert sec.length == pytest.approx(6.0, rel=1e-12)  # whole bays: the cuts at mid-span
+    periodic = relative_l2_error(sec.point_response(load, x=3.0, t_end=0.02)[1], ref)
+    assert periodic <= 2e-3 and periodic < absorbing / 10

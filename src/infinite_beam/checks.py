@@ -174,15 +174,17 @@ def check_choice(name: str, value, allowed) -> str:
     return value
 
 
-def check_order(order) -> int:
-    """Return the rational degree M as int, or raise ParameterError."""
-    msg = f"rational order M [-] must be an integer in [1, {MAX_ORDER}]; received {order!r}"
+def check_order(order, limit: int | None = None) -> int:
+    """Return the rational degree M as int in [1, ``limit``] (default ``MAX_ORDER``), or raise
+    ParameterError."""
+    limit = MAX_ORDER if limit is None else limit
+    msg = f"rational order M [-] must be an integer in [1, {limit}]; received {order!r}"
     if isinstance(order, (bool, np.bool_)) or not isinstance(order, (int, np.integer)):
         if isinstance(order, (float, np.floating)) and float(order).is_integer():
             order = int(order)
         else:
             raise ParameterError(msg)
-    if not 1 <= int(order) <= MAX_ORDER:
+    if not 1 <= int(order) <= limit:
         raise ParameterError(msg)
     return int(order)
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from .checks import MAX_ORDER, check_fit_horizon, check_fit_tol, check_order, check_real
 
-__all__ = ["FitOptions", "FIT_DEFAULTS", "END_FIT_DEFAULTS"]
+__all__ = ["FitOptions", "FIT_DEFAULTS", "END_FIT_DEFAULTS", "PERIODIC_END_FIT_DEFAULTS", "PERIODIC_MAX_ORDER"]
 
 
 @dataclass(frozen=True)
@@ -45,11 +45,12 @@ class FitOptions:
     passivity_margin: float = 1e-6
     n_iter: int = 12
 
-    def checked(self) -> "FitOptions":
-        """The same options, each checked (ParameterError naming it)."""
+    def checked(self, order_limit: int | None = None) -> "FitOptions":
+        """The same options, each checked (ParameterError naming it; orders up to ``order_limit``,
+        default ``MAX_ORDER``)."""
         return dataclasses.replace(
-            self, order=self.order if self.order == "auto" else check_order(self.order),
-            tol=check_fit_tol(self.tol), max_order=check_order(self.max_order),
+            self, order=self.order if self.order == "auto" else check_order(self.order, order_limit),
+            tol=check_fit_tol(self.tol), max_order=check_order(self.max_order, order_limit),
             horizon=check_fit_horizon(self.horizon),
             stability_margin=check_real("stability_margin", self.stability_margin, "-", low=0.0, high=0.5),
             passivity_margin=check_real("passivity_margin", self.passivity_margin, "-", low=0.0, high=0.1))
@@ -61,3 +62,8 @@ FIT_DEFAULTS = FitOptions()
 #: passivity margin is extra loss in that direction (measured, docs/end.md: M = 40 could not meet
 #: tol = 5e-4 with 1e-6 on the Euler-Bernoulli end with b = 4.375e6; M = 20 meets it with 1e-8)
 END_FIT_DEFAULTS = dataclasses.replace(FIT_DEFAULTS, passivity_margin=1e-8)
+#: the periodic (sleepered) end's defaults (``track.periodic.fit_periodic_end``): its stop bands need
+#: many poles (measured, docs/end.md: impulse error 1.8e-3 at M = 60, 1.05e-3 at M = 80), so its bound
+#: is 2e-3 and its search goes to M = 80; orders up to PERIODIC_MAX_ORDER may be asked for
+PERIODIC_END_FIT_DEFAULTS = dataclasses.replace(END_FIT_DEFAULTS, tol=2e-3, max_order=80)
+PERIODIC_MAX_ORDER = 120

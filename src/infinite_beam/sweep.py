@@ -166,7 +166,10 @@ def run_case(study: dict, case: dict, fit=None) -> dict:
     the end fit of its ``fit_key`` (default: made or found in this process)."""
     if _kind(study) == "vehicle-track":
         cfg = vtc.with_overrides(study["_base"], case)
-        fit = fit if fit is not None else end_fit(fit_key(study, case))
+        if cfg["section"]["end_track"] == "periodic" and cfg["support"]["kind"] == "discrete":
+            fit = None  # the section fits (or finds in the cache) its periodic ends
+        else:
+            fit = fit if fit is not None else end_fit(fit_key(study, case))
         c, res = vtc.run_case(cfg, end_fit=fit)
         metrics = vtc.case_metrics(cfg, c, res)
         return {**case, **{k: metrics[k] for k in vtc.METRICS}}

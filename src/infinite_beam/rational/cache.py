@@ -49,7 +49,7 @@ def _sources() -> list:
     here = Path(__file__).resolve().parent
     top = here.parent
     return [top / f for f in ("beam.py", "stiffness.py", "end_stiffness.py", "checks.py", "fit_options.py",
-                              "realization.py")] + \
+                              "realization.py", "track/periodic.py", "track/supports.py")] + \
         sorted(here.glob("*.py"))
 
 
@@ -134,7 +134,8 @@ def _end_to_json(fit: EndFit, messages) -> dict:
             "alpha": mat(fit.alpha), "shift": float(fit.shift), "poles": cplx(fit.rational.poles),
             "residues": cplx(fit.rational.residues), "omega": mat(fit.omega),
             "springs": [float(x) for x in fit.springs], "h": fit.h,
-            "report": {k: _plain(v) for k, v in fit.report.items()}, "warnings": list(messages)}
+            "report": {k: _plain(v) for k, v in fit.report.items()}, "warnings": list(messages),
+            "supports": None if fit.supports is None else dataclasses.asdict(fit.supports)}
 
 
 def _end_from_json(d: dict, beam: Beam) -> tuple[EndFit, list]:
@@ -145,17 +146,36 @@ def _end_from_json(d: dict, beam: Beam) -> tuple[EndFit, list]:
     fit = EndFit(beam=beam, model=d["model"], side=d["side"], D=mat(d["D"]), E=mat(d["E"]), c=mat(d["c"]),
                  alpha=mat(d["alpha"]), shift=d["shift"], rational=rational,
                  omega=np.array(d["omega"], dtype=float), springs=tuple(d["springs"]), h=d["h"],
-                 report=dict(d["report"]))
+                 report=dict(d["report"]), supports=_supports(d.get("supports")))
     return fit, list(d.get("warnings", []))
 
 
-#: kind -> (fit function, to JSON, from JSON): the point fits and the 2 x 2 end fits
+def _supports(d):
+    from ..track.supports import DiscreteSupports
+
+    return None if d is None else DiscreteSupports(**d)
+
+
+def _fit_periodic(rail, **kwargs):
+    from ..track.periodic import fit_periodic_end
+
+    return fit_periodic_end(rail, _supports(kwargs.pop("supports")), **kwargs)
+
+
+#: kind -> (fit function, to JSON, from JSON): the point fits, the 2 x 2 end fits and the periodic
+#: (sleepered) end fits (``track.periodic.fit_periodic_end``; ``supports=`` a DiscreteSupports)
 _KINDS = {"point": (fit_stiffness, _to_json, lambda d, beam: _from_json(d)),
-          "end": (fit_end_stiffness, _end_to_json, _end_from_json)}
+          "end": (fit_end_stiffness, _end_to_json, _end_from_json),
+          "periodic-end": (_fit_periodic, _end_to_json, _end_from_json)}
+
+
+def _plain_kwargs(kwargs) -> dict:
+    """The options with a DiscreteSupports as its fields (JSON; the key and the fit function take them)."""
+    return {k: dataclasses.asdict(v) if dataclasses.is_dataclass(v) else v for k, v in kwargs.items()}
 
 
 def _key(beam, kind, kwargs):
-    return fit_key(beam, kwargs if kind == "point" else {**kwargs, "kind": kind})
+    return fit_key(beam, kwargs if kind == "point" else {**_plain_kwargs(kwargs), "kind": kind})
 
 
 def _store(directory: Path, key: str, record: dict) -> None:
@@ -170,8 +190,8 @@ def _store(directory: Path, key: str, record: dict) -> None:
 
 
 def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **kwargs):
-    """``fit_stiffness(beam, **kwargs)`` (``kind="end"``: ``fit_end_stiffness``),
-    from the cache if it is there.
+    """``fit_stiffness(beam, **kwargs)`` (``kind="end"``: ``fit_end_stiffness``; ``kind="periodic-end"``:
+    ``track.periodic.fit_periodic_end`` with ``supports=``), from the cache if it is there.
 
     Parameters
     ----------
@@ -210,7 +230,7 @@ def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **
         return fit
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
-        fit = fit_fn(beam, **kwargs)
+        fit = fit_fn(beam, **_plain_kwargs(kwargs))
     messages = [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)]
     for w in caught:  # raise them for this caller as well
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
@@ -220,9 +240,9 @@ def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **
     return fit
 
 
-def end_fit_file(beam: Beam, directory, **kwargs) -> Path:
-    """Where the end fit ``cached_fit(beam, kind="end", **kwargs)`` is stored in ``directory``."""
-    return Path(directory) / f"{_key(beam, 'end', kwargs)}.json"
+def end_fit_file(beam: Beam, directory, kind: str = "end", **kwargs) -> Path:
+    """Where the end fit ``cached_fit(beam, kind=kind, **kwargs)`` is stored in ``directory``."""
+    return Path(directory) / f"{_key(beam, kind, kwargs)}.json"
 
 
 def export_fit(beam: Beam, directory, *, kind: str = "point", **kwargs) -> Path:

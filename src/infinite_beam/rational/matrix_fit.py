@@ -43,7 +43,7 @@ from .problem import FitProblemBase
 from .search import _line_and_step, _one_blas_thread, _search
 from .vector_fitting import weighted_system
 
-__all__ = ["EndFit", "fit_end_stiffness", "ENTRIES"]
+__all__ = ["EndFit", "fit_end_stiffness", "fit_matrix_stiffness", "MatrixStiffness", "ENTRIES"]
 
 #: the independent entries of a symmetric 2 x 2 stiffness, in the coefficient order
 ENTRIES = ((0, 0), (0, 1), (1, 1))
@@ -91,6 +91,8 @@ class EndFit:
     springs: tuple = (0.0, 0.0)
     h: float | None = None
     report: dict = field(default_factory=dict, repr=False)
+    #: the discrete supports of a periodic end (``track.periodic``; None: the beam's own bed)
+    supports: object = None
 
     @property
     def order(self) -> int:
@@ -384,15 +386,26 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
         return EndFit(beam=beam, model=model, side=side, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
                       alpha=asym["alpha"], shift=0.0, rational=empty, omega=omega, springs=springs, h=h_cut,
                       report={"impulse_error": 0.0, "note": "b = 0: S = S_inf exactly"})
+    return fit_matrix_stiffness(end_data(beam, model, side, shift), omega, st, beam=beam, side=side,
+                                springs=springs, sigma=sigma, h=h_cut, what="end fit")
+
+
+def fit_matrix_stiffness(data: MatrixStiffness, omega, st: FitOptions, *, beam: Beam, side: str, springs, sigma,
+                         h, what: str, report_extra=None, **fields) -> EndFit:
+    """The passive, statically exact fit of any ``MatrixStiffness`` on the grid omega [rad/s] with the
+    checked options ``st`` (``fit_end_stiffness`` for the semi-infinite beam; ``track.periodic`` for the
+    sleepered rail): the order search, the warnings (named by ``what``) and the ``EndFit`` (``beam``,
+    ``side``, ``springs``, ``h``, further ``fields`` and ``report_extra`` entries recorded on it)."""
     with _one_blas_thread():
-        problem = _EndFitProblem(end_data(beam, model, side, shift), omega, springs, sigma)
+        problem = _EndFitProblem(data, omega, springs, sigma)
         best = _search(problem, st)
     if best is None:
-        raise FitError("no end fit could be built: the poles collapsed at every order; give `order` explicitly")
-    if order == "auto" and best.impulse_error > st.tol:
-        warnings.warn(f"end fit: impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to "
-                      f"order {st.max_order} (best: M = {best.M})", RuntimeWarning, stacklevel=2)
-    if passive and best.violations_left:
-        warnings.warn(f"end fit: passivity could not be enforced ({best.violations_left} interval(s) left)",
-                      RuntimeWarning, stacklevel=2)
-    return problem.result(best, springs, h_cut, horizon, beam, side)
+        raise FitError(f"no {what} could be built: the poles collapsed at every order; give `order` explicitly")
+    if st.order == "auto" and best.impulse_error > st.tol:
+        warnings.warn(f"{what}: impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to "
+                      f"order {st.max_order} (best: M = {best.M})", RuntimeWarning, stacklevel=3)
+    if st.passive and best.violations_left:
+        warnings.warn(f"{what}: passivity could not be enforced ({best.violations_left} interval(s) left)",
+                      RuntimeWarning, stacklevel=3)
+    fit = problem.result(best, springs, h, st.horizon, beam, side)
+    return dataclasses.replace(fit, report={**fit.report, **(report_extra or {})}, **fields)

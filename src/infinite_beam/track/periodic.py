@@ -35,13 +35,15 @@ import scipy.linalg
 
 from ..beam import Beam
 from ..checks import check_model, check_real
-from ..end_stiffness import check_side
+from ..end_stiffness import check_side, end_asymptote
+from ..fit_options import PERIODIC_END_FIT_DEFAULTS as _D
+from ..fit_options import PERIODIC_MAX_ORDER
 from ..exceptions import ParameterError
 from ..stiffness import _as_s
 from .supports import DiscreteSupports
 
 __all__ = ["support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "bloch_waves",
-           "periodic_end_stiffness_laplace", "periodic_end_stiffness"]
+           "periodic_end_stiffness_laplace", "periodic_end_stiffness", "periodic_data", "fit_periodic_end"]
 
 
 def support_stiffness(supports: DiscreteSupports, s) -> np.ndarray:
@@ -163,3 +165,60 @@ def periodic_end_stiffness_laplace(beam: Beam, supports: DiscreteSupports, s, *,
 def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwargs) -> np.ndarray:
     """``periodic_end_stiffness_laplace`` at s = i omega (omega [rad/s] >= 0)."""
     return periodic_end_stiffness_laplace(beam, supports, 1j * np.asarray(omega, dtype=float), **kwargs)
+
+
+#: the periodic end is fitted up to 10 kHz [rad/s] (or pi/h, if lower): above, the rail's stop bands
+#: only cost poles (measured, docs/end.md: with h = 2e-5 and the grid to pi/h = 25 kHz, M = 80 left
+#: |R| = 7.7e-2 at 3.6 kHz; to 10 kHz, 2.0e-3 at 1195 Hz), and the fit is held passive there
+PERIODIC_FIT_BAND = 2 * np.pi * 1e4
+
+
+def periodic_data(rail: Beam, supports: DiscreteSupports, *, side: str = "right", offset: float | None = None):
+    """The periodic end stiffness as fit data (``rational.matrix_fit.MatrixStiffness``): S(s) above
+    and the asymptote s D + E of the free rail's end (Timoshenko; at high frequency the waves leave
+    the cut before they meet a support, and what the supports add stays bounded)."""
+    from ..rational.matrix_fit import MatrixStiffness
+
+    asym = end_asymptote(rail.with_(b=0.0, c=0.0), model="timoshenko", side=side)
+    return MatrixStiffness(laplace=lambda s: periodic_end_stiffness_laplace(rail, supports, s, side=side,
+                                                                            offset=offset),
+                           model="timoshenko", D=asym["D"], E=asym["E"], c=np.zeros((2, 2)),
+                           alpha=np.ones((2, 2)), cutoff=None)
+
+
+def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
+                     offset: float | None = None, h: float | None = None, order=_D.order, tol: float = _D.tol, max_order: int = _D.max_order,
+                     horizon: float = _D.horizon, passive: bool = _D.passive, n_iter: int = _D.n_iter):
+    """Passive, statically exact rational fit of the periodic end stiffness (the engine of
+    ``fit_end_stiffness``, common poles): an ``EndFit`` whose ``supports`` says what it fits, for
+    ``EndBoundary``, ``TrackSection`` and the caches; ``offset`` [m] the cut's distance to the first
+    support beyond it (default: mid-span). The grid: the end fits' default grid of the
+    rail on the supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is
+    lower, plus 3000 points from 20 Hz to its end (the stop bands). Options as ``fit_end_stiffness``; defaults ``fit_options.PERIODIC_END_FIT_DEFAULTS``
+    (tol 2e-3, orders to 80, at most PERIODIC_MAX_ORDER). Timoshenko only (the Euler-Bernoulli
+    rail's fractional asymptote is not carried through the supports yet)."""
+    import dataclasses
+
+    from ..rational.grids import default_grid
+    from ..rational.matrix_fit import fit_matrix_stiffness
+    from ..rational.search import _line_and_step
+
+    if check_model(model) != "timoshenko":
+        raise ParameterError("the periodic end is fitted for the Timoshenko rail only; received model "
+                             f"{model!r}")
+    if not isinstance(supports, DiscreteSupports):
+        raise ParameterError(f"supports must be a DiscreteSupports; received {type(supports).__name__}")
+    side = check_side(side)
+    st = dataclasses.replace(_D, order=order, tol=tol, max_order=max_order, horizon=horizon, passive=passive,
+                             n_iter=n_iter).checked(PERIODIC_MAX_ORDER)
+    rail0 = rail.with_(b=0.0, c=0.0)
+    b, c = supports.equivalent_bed()
+    eq = rail0.with_(b=b, c=c)
+    sigma, h, _ = _line_and_step(eq, st.horizon, h, None)
+    base = default_grid(eq, model="timoshenko", h=h, horizon=st.horizon)
+    base = base[base <= PERIODIC_FIT_BAND]
+    omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]))
+    bay_stiffness(rail0, supports, np.array([1j]), offset=offset)  # the offset checked before the fit
+    return fit_matrix_stiffness(periodic_data(rail0, supports, side=side, offset=offset), omega, st, beam=rail0,
+                                side=side, springs=(0.0, 0.0), sigma=sigma, h=h, what="periodic end fit",
+                                supports=supports, report_extra={"cut_offset": offset})

@@ -43,9 +43,26 @@ from ..rational.cache import cached_fit
 from .element import element_matrices, shear_parameter
 from .supports import DiscreteSupports
 
-__all__ = ["ENDS", "TrackSection", "BandedCholesky", "factorize"]
+__all__ = ["ENDS", "END_TRACKS", "TrackSection", "BandedCholesky", "factorize", "periodic_end_fit_args"]
 
 ENDS = ("absorbing", "free", "clamped", "dashpot")
+#: what the absorbing ends of a discretely supported section continue: the supports' equivalent bed
+#: (``ports.end`` on b, c of ``DiscreteSupports.equivalent_bed``) or the sleepered rail itself
+#: (``track.periodic``; the section then is whole bays long)
+END_TRACKS = ("equivalent-bed", "periodic")
+
+
+def periodic_end_fit_args(supports: DiscreteSupports, h: float) -> dict:
+    """The ``cached_fit(rail, kind="periodic-end", **args)`` arguments of a section's two periodic
+    ends, {"right": args, "left": args}: the sleepered rail beyond (``track.periodic``), cut where the
+    section ends; the right end's first support beyond lies at the supports' offset past L (whole
+    bays), the left one's at spacing - offset before 0; each a right-side fit (the left one is
+    mirrored), so at mid-span one fit serves both."""
+    track = supports.with_(offset=None)  # (where a section places the supports is not the track's)
+    a = supports.spacing
+    cuts = {"right": supports.offset % a, "left": (a - supports.offset) % a}
+    return {k: {"supports": track, "side": "right", "h": h,
+                "offset": None if abs(e - 0.5 * a) <= 1e-12 * a else e} for k, e in cuts.items()}
 
 
 class BandedCholesky:
@@ -136,17 +153,21 @@ class TrackSection:
         Discrete supports instead of the beam's continuous bed (``beam`` must
         then have b = c = 0); the element size is rounded so that the supports
         fall on nodes, the length to whole elements (``length`` holds it).
+    end_track : {"equivalent-bed", "periodic"}
+        With ``supports``: what the absorbing ends continue (``END_TRACKS``); "periodic" rounds
+        the length up to whole bays and fits the ends to the sleepered rail (Timoshenko).
     """
 
     def __init__(self, beam: Beam, *, length: float, element_size: float, h: float, ends: str = "absorbing",
                  springs=None, masses=None, model: str = "timoshenko", end_fit=None, end_options=None,
-                 supports: DiscreteSupports | None = None):
+                 supports: DiscreteSupports | None = None, end_track: str = "equivalent-bed"):
         self.beam = beam
         self.model = check_model(model)
         self.length = check_real("section length L", length, "m", low=0.0, low_open=True)
         dx = check_real("element size", element_size, "m", low=0.0, low_open=True)
         self.h = check_real("time step h", h, "s", low=0.0, low_open=True)
         self.ends = check_choice("ends", ends, ENDS)
+        self.end_track = check_choice("end_track", end_track, END_TRACKS)
         self.supports = supports
         self.end_beam = beam  # what the absorbing ends continue
         if supports is not None:
@@ -158,6 +179,9 @@ class TrackSection:
                                      f"c = {beam.c!r} N s/m^2")
             dx = supports.spacing / max(int(round(supports.spacing / dx)), 1)
             n_el = max(int(round(self.length / dx)), 2)
+            if self.end_track == "periodic" and self.ends == "absorbing":  # whole bays: both cuts alike
+                per_bay = int(round(supports.spacing / dx))
+                n_el = per_bay * max(int(np.ceil(n_el / per_bay - 1e-9)), 1)
             self.length = n_el * dx
             b_eq, c_eq = supports.equivalent_bed()
             self.end_beam = beam.with_(b=b_eq, c=c_eq)
@@ -263,13 +287,20 @@ class TrackSection:
             if fit.side != "right" or fit.model != self.model:
                 raise ParameterError(f"end_fit must be a right-side {self.model} EndFit; received {fit.side}, "
                                      f"{fit.model}")
-            right = fit
+            if (fit.supports is not None) != (self.end_track == "periodic" and self.supports is not None):
+                raise ParameterError(f"end_fit must continue the section's end track ({self.end_track}): a "
+                                     f"{'periodic' if fit.supports is not None else 'uniform-bed'} end fit was given")
+            right = left = fit
+        elif self.end_track == "periodic" and self.supports is not None:
+            fits = {k: cached_fit(self.beam, kind="periodic-end", **kw, **options)
+                    for k, kw in periodic_end_fit_args(self.supports, self.h).items()}
+            right, left = fits["right"], fits["left"]
         else:
             # from the fit cache (rational.cache) when this end was fitted before: a second run never fits
-            right = cached_fit(self.end_beam, kind="end", model=self.model, side="right", h=self.h, **options)
+            right = left = cached_fit(self.end_beam, kind="end", model=self.model, side="right", h=self.h, **options)
         self.end_fit = right
-        return [(sl, EndBoundary(fit, h=self.h, causality="impedance"))
-                for sl, fit in ((self._left, right.mirrored()), (self._right, right))]
+        return [(sl, EndBoundary(f, h=self.h, causality="impedance"))
+                for sl, f in ((self._left, left.mirrored()), (self._right, right))]
 
     def set_end_stiffness(self, left=None, right=None) -> None:
         """Stiffnesses [2 x 2] added to the end nodes' step matrix: the K_eff of end

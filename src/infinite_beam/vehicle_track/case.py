@@ -16,7 +16,8 @@ Tables (every key optional; SI units):
   A_v, Omega_c, shortest, longest wavelength [m]); a joint, dip or flat lies at
   ``at`` [m] ahead of the leading wheel's start, default: the first mid-span
   the leading wheel reaches after ramp + settle;
-* ``[section]``: element_size [m], margin [m] (beyond the wheels' path);
+* ``[section]``: element_size [m], margin [m] (beyond the wheels' path), end_track
+  ("equivalent-bed" or "periodic": what a discretely supported section's absorbing ends continue);
 * ``[run]``: dt [s], ramp [s], settle [s] (after the ramp, before the
   irregularity), after [s] (run on after the last wheel passed it), t_end [s]
   (for roughness and smooth rails), snapshots (number of deflection snapshots),
@@ -36,7 +37,7 @@ from ..checks import check_choice, check_model, check_real
 from ..exceptions import ParameterError
 from .impact import equivalent_track, impact_forces, jenkins_p2
 from ..track.supports import DiscreteSupports
-from ..track.section import TrackSection
+from ..track.section import END_TRACKS, TrackSection, periodic_end_fit_args
 from .vehicles import Bogie, Wheel
 from .solver import ENGINES, simulate
 from .irregularities import dipped_joint, dipped_joint_angle, fra_psd, random_roughness, wheel_flat
@@ -49,7 +50,7 @@ DEFAULTS = {
     "support": {"kind": "discrete"},
     "vehicle": {"kind": "bogie", "speed": 40.0},
     "irregularity": {"kind": "dipped-joint", "angle": 0.01, "ramp_length": 1.0},
-    "section": {"element_size": 0.05, "margin": 6.0},
+    "section": {"element_size": 0.05, "margin": 6.0, "end_track": "equivalent-bed"},
     "run": {"dt": 5e-5, "ramp": 0.2, "settle": 0.1, "after": 0.03, "t_end": 0.5, "snapshots": 4, "engine": "auto"},
 }
 _KEYS = {
@@ -58,7 +59,7 @@ _KEYS = {
     "vehicle": {"kind", "speed", "m_w", "M_b", "J_b", "half_wheelbase", "k_1", "c_1", "W_c", "k_H", "m", "W"},
     "irregularity": {"kind", "angle", "ramp_length", "depth", "length", "radius", "seed", "A_v", "Omega_c",
                      "shortest", "longest", "at"},
-    "section": {"element_size", "margin"},
+    "section": {"element_size", "margin", "end_track"},
     "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots", "engine"},
 }
 #: the unit of every numeric TABLE.KEY of a case (SI)
@@ -108,6 +109,7 @@ def check_config(config: dict) -> dict:
     check_choice("vehicle kind", out["vehicle"]["kind"], ("bogie", "wheel"))
     check_choice("irregularity kind", out["irregularity"]["kind"], IRREGULARITIES)
     check_choice("[run] engine", out["run"]["engine"], ENGINES)
+    check_choice("[section] end_track", out["section"]["end_track"], END_TRACKS)
     return out
 
 
@@ -145,15 +147,23 @@ def _vehicle(cfg):
 #: the cases whose end fits ship with the package (``rational.cache.shipped_cache_dir``): the defaults
 #: (the example examples/vehicle_track.toml) with both rail models and both supports
 SHIPPED_END_FITS = tuple({"rail": {"model": m}, "support": {"kind": k}}
-                         for m in ("timoshenko", "euler-bernoulli") for k in ("discrete", "continuous"))
+                         for m in ("timoshenko", "euler-bernoulli") for k in ("discrete", "continuous")) + \
+    ({"section": {"end_track": "periodic"}},)  # and the example's sleepered track with periodic ends
 
 
 def shipped_end_fits() -> list:
-    """(end beam, fit options) of the end fits of ``SHIPPED_END_FITS``, as a section asks for them."""
+    """(beam, cached_fit options with ``kind``) of the end fits of ``SHIPPED_END_FITS``, as a section
+    asks for them."""
     out = []
     for changes in SHIPPED_END_FITS:
-        beam, model, dt = end_fit_key(check_config(changes))
-        out.append((beam, {"model": model, "side": "right", "h": dt}))
+        cfg = check_config(changes)
+        if cfg["section"]["end_track"] == "periodic":
+            rail, supports = _rail_support(cfg)
+            out += [(rail, {"kind": "periodic-end", **kw})
+                    for kw in periodic_end_fit_args(supports, cfg["run"]["dt"]).values()][:1]  # (mid-span: one)
+            continue
+        beam, model, dt = end_fit_key(cfg)
+        out.append((beam, {"kind": "end", "model": model, "side": "right", "h": dt}))
     return out
 
 
@@ -219,7 +229,8 @@ def build_case(cfg: dict, end_fit=None) -> dict:
     rail, supports = _rail_support(cfg)
     vehicle, t_end, x_irr = g["vehicle"], g["t_end"], g["x_irr"]
     section = TrackSection(rail, length=g["length"], element_size=cfg["section"]["element_size"], h=g["h"],
-                           model=cfg["rail"]["model"], supports=supports, end_fit=end_fit)
+                           model=cfg["rail"]["model"], supports=supports, end_fit=end_fit,
+                           end_track=cfg["section"]["end_track"])
     r = _irregularity(cfg["irregularity"], x_irr, vehicle, g["offsets"])
     n_snap = g["n_snapshots"]
     return {"section": section, "vehicle": vehicle, "rail": rail, "supports": supports, "speed": g["speed"],
