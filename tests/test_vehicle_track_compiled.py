@@ -116,3 +116,23 @@ def example_config():
     from pathlib import Path
 
     return load_config(Path(__file__).resolve().parents[1] / "examples" / "vehicle_track.toml")
+
+
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+def test_output_every_keeps_every_mth_step_of_the_same_run(engine):
+    # decimated output is the full run's every m-th step, bit for bit (the same steps are taken); 4001
+    # steps cross a chunk boundary of the per-step inputs (solver.CHUNK = 4000)
+    beam = uic60(b=4e7, c=1e5)
+    fit = cached_fit(beam, kind="end", model="timoshenko", side="right", h=H)
+    kw = dict(speed=30.0, x0=1.0, t_end=4001 * H, ramp=0.02, snapshots=(0.1,), engine=engine)
+    runs = {}
+    for m in (1, 7):
+        sec = TrackSection(beam, length=9.0, element_size=0.05, h=H, end_fit=fit)
+        runs[m] = simulate(sec, Wheel(), output_every=m, **kw)
+    full, dec = runs[1], runs[7]
+    assert dec.t.size == 4001 // 7 + 1 and np.array_equal(dec.t, full.t[::7])
+    for name in ("x", "F", "w", "r", "q"):
+        assert np.array_equal(getattr(dec, name), getattr(full, name)[..., ::7]), name
+    assert np.array_equal(dec.snapshots, full.snapshots)
+    with pytest.raises(ParameterError, match=r"output_every \[-\] must be an integer >= 1; received 0"):
+        simulate(sec, Wheel(), output_every=0, **kw)

@@ -21,7 +21,8 @@ Tables (every key optional; SI units):
 * ``[run]``: dt [s], ramp [s], settle [s] (after the ramp, before the
   irregularity), after [s] (run on after the last wheel passed it), t_end [s]
   (for roughness and smooth rails), snapshots (number of deflection snapshots),
-  engine ("auto", "compiled" or "numpy": the step loop of ``simulate``).
+  engine ("auto", "compiled" or "numpy": the step loop of ``simulate``), output_every (keep every
+  m-th step in the results and the metrics; long runs).
 """
 from __future__ import annotations
 
@@ -51,7 +52,8 @@ DEFAULTS = {
     "vehicle": {"kind": "bogie", "speed": 40.0},
     "irregularity": {"kind": "dipped-joint", "angle": 0.01, "ramp_length": 1.0},
     "section": {"element_size": 0.05, "margin": 6.0, "end_track": "equivalent-bed"},
-    "run": {"dt": 5e-5, "ramp": 0.2, "settle": 0.1, "after": 0.03, "t_end": 0.5, "snapshots": 4, "engine": "auto"},
+    "run": {"dt": 5e-5, "ramp": 0.2, "settle": 0.1, "after": 0.03, "t_end": 0.5, "snapshots": 4, "engine": "auto",
+            "output_every": 1},
 }
 _KEYS = {
     "rail": {"model", "E", "nu", "I", "A", "rhoA", "kappa"},
@@ -60,7 +62,7 @@ _KEYS = {
     "irregularity": {"kind", "angle", "ramp_length", "depth", "length", "radius", "seed", "A_v", "Omega_c",
                      "shortest", "longest", "at"},
     "section": {"element_size", "margin", "end_track"},
-    "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots", "engine"},
+    "run": {"dt", "ramp", "settle", "after", "t_end", "snapshots", "engine", "output_every"},
 }
 #: the unit of every numeric TABLE.KEY of a case (SI)
 UNITS = {
@@ -74,7 +76,7 @@ UNITS = {
     "irregularity.length": "m", "irregularity.radius": "m", "irregularity.seed": "-", "irregularity.A_v": "m^2 rad/m",
     "irregularity.Omega_c": "rad/m", "irregularity.shortest": "m", "irregularity.longest": "m",
     "irregularity.at": "m", "section.element_size": "m", "section.margin": "m", "run.dt": "s", "run.ramp": "s",
-    "run.settle": "s", "run.after": "s", "run.t_end": "s", "run.snapshots": "-",
+    "run.settle": "s", "run.after": "s", "run.t_end": "s", "run.snapshots": "-", "run.output_every": "-",
 }
 IRREGULARITIES = ("none", "dipped-joint", "cosine-dip", "wheel-flat", "roughness")
 #: the result columns of a case
@@ -193,6 +195,9 @@ def case_geometry(cfg: dict) -> dict:
             or not 0 <= n_snap <= 1000:
         raise ParameterError(f"[run] snapshots [-] must be an integer in [0, 1000]; received {n_snap!r}")
     n_snap = int(n_snap)
+    every = run["output_every"]
+    if isinstance(every, bool) or not isinstance(every, (int, float)) or not float(every).is_integer() or every < 1:
+        raise ParameterError(f"[run] output_every [-] must be an integer >= 1; received {every!r}")
     dx = check_real("[section] element_size", cfg["section"]["element_size"], "m", low=0.0, low_open=True)
     offsets = np.asarray(vehicle.system().offsets)
     margin = check_real("[section] margin", cfg["section"]["margin"], "m", low=0.0)
@@ -260,7 +265,7 @@ def run_case(cfg: dict, *, end_fit=None, progress: bool = False) -> tuple:
     case = build_case(cfg, end_fit=end_fit)
     res = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
                    ramp=case["ramp"], irregularity=case["irregularity"], snapshots=case["snapshots"],
-                   progress=progress, engine=cfg["run"]["engine"])
+                   progress=progress, engine=cfg["run"]["engine"], output_every=int(cfg["run"]["output_every"]))
     return case, res
 
 

@@ -29,7 +29,6 @@ except ImportError:  # the NumPy path (solver) runs instead
 
 __all__ = ["available", "unsupported", "run_compiled"]
 
-_CHUNK = 4000  # steps per call of the compiled loop (the progress bar moves between calls)
 
 
 def available() -> bool:
@@ -83,15 +82,16 @@ def _factor_rows(U, kd, nb):
     return L, R, 1.0 / L[:, KD]
 
 
-def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=None, note=None):
+def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None):
     """Run the n steps of ``solver.simulate`` compiled; returns (F, w, q, snapshots) as the
-    NumPy path fills them (``vehicle`` a ``VehicleIntegrator`` after ``start_static``) and
-    leaves the section and the vehicle in the state of the last step. The loop runs on the
-    band's unknowns (the section's DOFs in the factor's order; a held DOF maps to a slot that
-    stays 0). ``progress(k)``: k more steps done; ``note(text)``: a status line (the progress
-    bar's), told when the loop is about to be loaded or compiled."""
+    NumPy path fills them (every ``every``-th step; ``vehicle`` a ``VehicleIntegrator`` after
+    ``start_static``; ``drive`` the per-step inputs, made a chunk at a time) and leaves the section
+    and the vehicle in the state of the last step. The loop runs on the band's unknowns (the
+    section's DOFs in the factor's order; a held DOF maps to a slot that stays 0). ``progress(k)``:
+    k more steps done; ``note(text)``: a status line (the progress bar's), told when the loop is
+    about to be loaded or compiled."""
     from ..track.element import local_deflection, shape_functions
-    from .solver import ContactSolveError
+    from .solver import CHUNK, ContactSolveError
 
     d = section.linear_description()
     rows = d["rows"]
@@ -105,11 +105,7 @@ def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=N
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
     C_v = Cb[ci, ct]
     l, Phi = section.element_size, section.shear_parameter
-    n_c = xc.shape[0]
-    e = np.minimum(np.floor_divide(xc, l).astype(np.int64), section.x.size - 2)
-    xi = xc - e * l
-    N = np.ascontiguousarray(np.moveaxis(shape_functions(xi, l, Phi), 0, -1))  # (n_c, n + 1, 4)
-    loc = np.asarray(local_deflection(section.beam, section.model, xi, l), dtype=float).reshape(xc.shape)
+    n_c = drive.offsets.size
     ends = d["ends"]
     n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
     E_pos = np.array([[pos[o], pos[o + 1]] for o, *_ in ends], dtype=np.int64).reshape(len(ends), 2)
@@ -123,27 +119,34 @@ def run_compiled(section, vehicle, *, xc, r, ramp_f, hold, snap_k, n, progress=N
     E_s = np.array(st["ends"], dtype=float).reshape(len(ends), n_s)
     sysv = vehicle.sys
     qv = np.array(vehicle.qv, dtype=float)  # (3, n_q): q, q', q''
-    F = np.zeros((n_c, n + 1))
-    w = np.zeros((n_c, n + 1))
-    q = np.zeros((qv.shape[1], n + 1))
+    n_out = n // every + 1
+    F = np.zeros((n_c, n_out))
+    w = np.zeros((n_c, n_out))
+    q = np.zeros((qv.shape[1], n_out))
     q[:, 0] = qv[0]
     snap_k = np.asarray(snap_k, dtype=np.int64)
     snaps = np.zeros((snap_k.size, section.x.size))
     Gc = np.zeros((n_c, 4, nb + 1))  # the unit responses of the elements under the wheels
     ec = np.full(n_c, -1, dtype=np.int64)
-    args = (section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, e, N, loc, r, vehicle.A_inv,
-            sysv.M, sysv.C, vehicle.G, np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
-            np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k, snaps,
-            F, w, q)
+    Fp = np.zeros(n_c)  # the last step's contact forces (the Newton's start)
     if note is not None and not _steps.signatures:  # first use in this process
         note("loading the compiled loop (the first run on a machine compiles it: about 20 s)")
-    for k0 in range(1, n + 1, _CHUNK):
-        k1 = min(k0 + _CHUNK, n + 1)
-        bad = _steps(k0, k1, *args)
-        if note is not None and k0 == 1:
-            note("")
+    for k0 in range(1, n + 1, CHUNK):
+        k1 = min(k0 + CHUNK, n + 1)
+        xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
+        e = np.minimum(np.floor_divide(xc, l).astype(np.int64), section.x.size - 2)
+        xi = xc - e * l
+        N = np.ascontiguousarray(np.moveaxis(shape_functions(xi, l, Phi), 0, -1))  # (n_c, chunk, 4)
+        loc = np.asarray(local_deflection(section.beam, section.model, xi, l), dtype=float).reshape(xc.shape)
+        bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a,
+                     e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
+                     np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
+                     np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k,
+                     snaps, Fp, F, w, q)
         if bad:
             raise ContactSolveError(f"the contact forces did not converge at step {bad} (t = {bad * section.h:g} s)")
+        if note is not None and k0 == 1:
+            note("")
         if progress is not None:
             progress(k1 - k0)
     full = [np.zeros(section.n_dof) for _ in range(3)]
@@ -396,24 +399,26 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True)
-    def _steps(k0, k1, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, elem, N, loc, r, A_inv,
-               Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, F_out, w_out, q_out):
-        """Steps k0 .. k1 - 1 (module docstring); u, v, a on the band's unknowns plus the held slot.
-        Returns 0, or the step whose contact forces did not converge."""
+    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, elem, N, loc,
+               r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, Fp, F_out, w_out,
+               q_out):
+        """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (elem, N, loc, r, ramp_f) of the
+        chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
+        forces (updated); every ``every``-th step stored at k // every. Returns 0, or the step
+        whose contact forces did not converge."""
         nb, n_c, n_q = dinv.size, elem.shape[0], qv.shape[1]
         x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
         cp = np.empty((n_c, 4), dtype=np.int64)
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
-        Cm, d0, F, Fp = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c), np.empty(n_c)
+        Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
-        for i in range(n_c):
-            Fp[i] = F_out[i, k0 - 1]
         for k in range(k0, k1):
+            c = k - k0
             _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
-            _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0)
+            _contacts(c, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0)
             for i in range(n_q):
-                f_ext[i] = f_sys[i] + (1.0 - ramp_f[k]) * hold[i]
+                f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
             for i in range(n_c):
                 d0[i] += q0[cdofs[i]]
@@ -421,16 +426,19 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, k, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, c, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
-                wi = loc[i, k] * F[i]
-                for dof in range(4):
-                    wi += N[i, k, dof] * u[cp[i, dof]]
-                w_out[i, k] = wi
-                F_out[i, k] = F[i]
                 Fp[i] = F[i]
-            for i in range(n_q):
-                q_out[i, k] = qv[0, i]
+            if k % every == 0:
+                o = k // every
+                for i in range(n_c):
+                    wi = loc[i, c] * F[i]
+                    for dof in range(4):
+                        wi += N[i, c, dof] * u[cp[i, dof]]
+                    w_out[i, o] = wi
+                    F_out[i, o] = F[i]
+                for i in range(n_q):
+                    q_out[i, o] = qv[0, i]
             for m in range(snap_k.size):
                 if snap_k[m] == k:
                     for j in range(snaps.shape[1]):

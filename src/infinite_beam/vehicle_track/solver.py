@@ -133,8 +133,8 @@ ENGINES = ("auto", "compiled", "numpy")
 
 
 def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: float = 0.2,
-             irregularity=None, snapshots=(), progress: bool = False, engine: str = "auto"
-             ) -> VehicleTrackResult:
+             irregularity=None, snapshots=(), progress: bool = False, engine: str = "auto",
+             output_every: int = 1) -> VehicleTrackResult:
     """Roll ``vehicle`` (a ``Wheel``, ``Bogie`` or anything with ``system()``) over
     ``section`` (a ``TrackSection``) from its reference point at x0 [m] at
     ``speed`` [m/s] for t_end [s]; the static loads ramp in over ``ramp`` [s]
@@ -147,41 +147,71 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     ``progress``: show a progress bar (tqdm) on stderr. ``engine``: "numpy" (this module's
     step), "compiled" (the same step compiled with Numba, ``compiled``; equal to rounding,
     docs/vehicle-track.md "Speed") or "auto" (compiled when Numba is installed and the
-    section's ends are time-invariant, else numpy); the result says which ran."""
+    section's ends are time-invariant, else numpy); the result says which ran.
+    ``output_every``: keep every m-th step in the result (t = 0, m h, 2 m h, ...); the per-step
+    inputs are made a chunk of steps at a time, so memory does not grow with the run beyond
+    the kept output."""
     sysv = vehicle.system()
     v = check_real("speed", speed, "m/s")
     ramp = check_real("ramp time", ramp, "s", low=0.0)
+    m = output_every
+    if isinstance(m, bool) or not isinstance(m, (int, np.integer)) or m < 1:
+        raise ParameterError(f"output_every [-] must be an integer >= 1; received {m!r}")
     h = section.h
     n = int(round(check_real("end time", t_end, "s", low=0.0, low_open=True) / h))
-    t = h * np.arange(n + 1)
-    x = x0 + v * t
-    xc = x[None, :] + np.asarray(sysv.offsets)[:, None]
-    if xc.min() < 0 or xc.max() > section.length:
-        raise ParameterError(f"a wheel leaves the section: x in [{xc.min():g}, {xc.max():g}] m, the section is "
+    drive = _Drive(h=h, x0=x0, v=v, offsets=np.asarray(sysv.offsets, dtype=float), ramp=ramp,
+                   irregularities=_irregularities(irregularity, sysv.n_contacts))
+    ends = [x0 + o + v * tt for o in drive.offsets for tt in (0.0, n * h)]
+    if min(ends) < 0 or max(ends) > section.length:
+        raise ParameterError(f"a wheel leaves the section: x in [{min(ends):g}, {max(ends):g}] m, the section is "
                              f"[0, {section.length:g}] m; shorten t_end [s] or lengthen the section")
-    n_c = sysv.n_contacts
-    r = np.zeros((n_c, n + 1))
-    for i, ri in enumerate(_irregularities(irregularity, n_c)):
-        if ri is not None:
-            r[i] = np.asarray(ri(xc[i]), dtype=float)
     snap_k = sorted({min(max(int(round(check_real("snapshot time", ts, "s", low=0.0) / h)), 0), n)
                      for ts in snapshots})
-    ramp_f = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0)
     engine = _engine(check_choice("engine", engine, ENGINES), section)
     stepper = _Stepper(section, sysv, h)
     hold = stepper.vehicle.start_static()
     section.reset()
+    kept = np.arange(0, n + 1, m)
     with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar:
         if engine == "compiled":
             from .compiled import run_compiled
 
-            F, w, q, snap_u = run_compiled(section, stepper.vehicle, xc=xc, r=r, ramp_f=ramp_f, hold=hold,
-                                           snap_k=snap_k, n=n, progress=bar.update, note=bar.set_postfix_str)
+            F, w, q, snap_u = run_compiled(section, stepper.vehicle, drive=drive, hold=hold, snap_k=snap_k, n=n,
+                                           every=m, progress=bar.update, note=bar.set_postfix_str)
         else:
-            F, w, q, snap_u = _run_numpy(stepper, xc, r, ramp_f, hold, snap_k, n, bar.update)
+            F, w, q, snap_u = _run_numpy(stepper, drive, hold, snap_k, n, m, bar.update)
+    t = h * kept
     static = getattr(vehicle, "static_wheel_loads", None)
-    return VehicleTrackResult(t=t, x=x, F=F, w=w, r=r, q=q, names=sysv.names, snapshot_t=t[snap_k],
-                              snapshots=snap_u, section_x=section.x.copy(), static_loads=static, engine=engine)
+    return VehicleTrackResult(t=t, x=x0 + v * t, F=F, w=w, r=drive.chunk(kept)[1], q=q, names=sysv.names,
+                              snapshot_t=h * np.array(snap_k, dtype=float), snapshots=snap_u,
+                              section_x=section.x.copy(), static_loads=static, engine=engine)
+
+
+#: steps per chunk of the per-step inputs (and per call of the compiled loop)
+CHUNK = 4000
+
+
+@dataclass
+class _Drive:
+    """What a step needs that does not depend on the solution, for any steps k: the contact
+    positions xc [m] (n_c, k.size), the irregularity under them r [m] and the load ramp factor."""
+
+    h: float
+    x0: float
+    v: float
+    offsets: np.ndarray
+    ramp: float
+    irregularities: list
+
+    def chunk(self, k) -> tuple:
+        t = self.h * np.asarray(k, dtype=float)
+        xc = self.x0 + self.v * t[None, :] + self.offsets[:, None]
+        r = np.zeros_like(xc)
+        for i, ri in enumerate(self.irregularities):
+            if ri is not None:
+                r[i] = np.asarray(ri(xc[i]), dtype=float)
+        ramp_f = np.where(t < self.ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(self.ramp, 1e-300))), 1.0)
+        return xc, r, ramp_f
 
 
 def _engine(engine, section) -> str:
@@ -198,21 +228,28 @@ def _engine(engine, section) -> str:
     return "numpy"
 
 
-def _run_numpy(stepper, xc, r, ramp_f, hold, snap_k, n, progress):
-    """The step loop in NumPy: (F, w, q, snapshots)."""
+def _run_numpy(stepper, drive, hold, snap_k, n, every, progress):
+    """The step loop in NumPy: (F, w, q, snapshots), every ``every``-th step kept."""
     section, sysv = stepper.sec, stepper.vehicle.sys
-    n_c = xc.shape[0]
-    F = np.zeros((n_c, n + 1))
-    w = np.zeros((n_c, n + 1))
-    q = np.zeros((len(sysv.names), n + 1))
+    n_c, n_out = len(drive.offsets), n // every + 1
+    F = np.zeros((n_c, n_out))
+    w = np.zeros((n_c, n_out))
+    q = np.zeros((len(sysv.names), n_out))
     q[:, 0] = stepper.vehicle.qv[0]
     snaps = {0: np.zeros(section.x.size)}
-    for k in range(1, n + 1):
-        f_ext = sysv.f + (1.0 - ramp_f[k]) * hold
-        F[:, k], w[:, k], q[:, k] = stepper.step(xc[:, k], r[:, k], f_ext, F[:, k - 1])
-        if k in snap_k:
-            snaps[k] = section.u[0:section.n_rail:2].copy()
-        progress()
+    F_prev = np.zeros(n_c)
+    for k0 in range(1, n + 1, CHUNK):
+        ks = np.arange(k0, min(k0 + CHUNK, n + 1))
+        xc, r, ramp_f = drive.chunk(ks)
+        for j, k in enumerate(ks):
+            f_ext = sysv.f + (1.0 - ramp_f[j]) * hold
+            Fk, wk, qk = stepper.step(xc[:, j], r[:, j], f_ext, F_prev)
+            F_prev = Fk
+            if k % every == 0:
+                F[:, k // every], w[:, k // every], q[:, k // every] = Fk, wk, qk
+            if k in snap_k:
+                snaps[k] = section.u[0:section.n_rail:2].copy()
+            progress()
     return F, w, q, np.array([snaps[k] for k in snap_k]).reshape(len(snap_k), section.x.size)
 
 
