@@ -21,6 +21,8 @@ from infinite_beam.track.periodic import (element_dynamic_stiffness, periodic_en
 from infinite_beam.track.section import TrackSection
 from infinite_beam.track.supports import DiscreteSupports
 
+pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 80), shared
+
 RAIL = uic60(b=0.0)
 SUP = DiscreteSupports()
 OMEGA = 2 * np.pi * np.geomspace(10.0, 5000.0, 60)  # 10 Hz - 5 kHz, the pinned-pinned frequency inside
@@ -132,8 +134,10 @@ def periodic_fit():
     # the end of the sleepered track for h = 2e-5 at a fixed order (the order search takes ~40 s);
     # from the fit cache when it was made before
     from infinite_beam.rational.cache import cached_fit
+    from infinite_beam.track.section import periodic_end_fit_args
 
-    return cached_fit(RAIL, kind="periodic-end", supports=SUP, side="right", h=2e-5, order=80)
+    # the arguments a TrackSection asks with (test_supports.py's section finds the same fit)
+    return cached_fit(RAIL, kind="periodic-end", **periodic_end_fit_args(SUP, 2e-5)["right"], order=80)
 
 
 def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):

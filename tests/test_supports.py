@@ -17,6 +17,8 @@ from infinite_beam.track.reflection import _bloch_waves, _cell, periodic_reflect
 from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.track.section import TrackSection
 
+pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 80), shared
+
 RAIL = uic60(b=0.0)
 
 
