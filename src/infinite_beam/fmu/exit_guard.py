@@ -24,13 +24,17 @@ The environment variable ``INFINITE_BEAM_EXIT_GUARD=0`` turns the guard off
 Module order (a known weakness, measured): in a C host the guard's
 finalisation is a full ``Py_FinalizeEx``, whose last garbage collection
 clears scipy's ``_uarray`` functions; with ``scipy.signal`` imported when
-the FMU loads the C host exits cleanly (0 of 52 runs when the guard was
-made, 8 of 8 on 2026-12-17), but without it the same host crashed in that
-collection (SIGSEGV in ``free`` under ``_uarray Function::clear``, 4 of 6
-runs; gdb). So the guard imports it in a C host (the library itself imports
-it only where it filters or convolves: 1 s of start-up); an exit that does
-not depend on the modules loaded (skipping the finalisation in a C host) is
-still to be found.
+the FMU loads (``reference.loads`` does) the C host exits cleanly (0 of 52
+runs when the guard was made, 8 of 8 clean on 2026-12-17), but with it
+imported where it is used the same host crashed in that collection (SIGSEGV
+in ``free`` under ``_uarray Function::clear``, 4 of 6 runs). So ``reference.loads`` imports
+it at module level; an exit that does not depend on the modules loaded
+(skipping the finalisation in a C host) is still to be found. Measured the
+same day with the C host of tests/test_fmu.py, 2000 steps, fresh processes:
+0 of 30 crashes at exit with the interpreter the tests ran in, but 3 of 30
+when the packages come from a virtual environment over that interpreter
+(7 of 30 with the code of 2babf45; a ``gc.freeze`` before the finalisation:
+5 of 40) — the guard does not yet make a C host's exit safe there.
 """
 from __future__ import annotations
 
@@ -102,7 +106,5 @@ def guard_library_exit(resources) -> list[str]:
         if host_owns_interpreter():
             atexit.register(_release, path)
         else:
-            import scipy.signal  # noqa: F401  (the module order the C host's exit needs: module docstring)
-
             _release_at_c_exit(path)
     return new
