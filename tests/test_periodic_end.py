@@ -18,7 +18,6 @@ from infinite_beam.end_stiffness import end_stiffness_laplace
 from infinite_beam.track.element import element_stiffness
 from infinite_beam.track.periodic import (element_dynamic_stiffness, periodic_end_stiffness,
                                           periodic_end_stiffness_laplace, support_stiffness)
-from infinite_beam.track.section import TrackSection
 from infinite_beam.track.supports import DiscreteSupports
 
 pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 80), shared
@@ -90,15 +89,9 @@ def test_symmetric_and_passive(model):
 
 def _fe_end(sup, s, n):
     """S(s) of the finite-element bay (n elements, TrackSection matrices) by the same Bloch step."""
-    from infinite_beam.track.periodic import bloch_waves
+    from infinite_beam.track.reflection import _bloch_waves, _cell
 
-    bay = TrackSection(RAIL, length=sup.spacing, element_size=sup.spacing / n, h=1.0, ends="free",
-                       supports=sup.with_(offset=0.5 * sup.spacing))
-    D = (bay.K + s * bay.C + s * s * bay.M).toarray()
-    b = [0, 1, bay.n_rail - 2, bay.n_rail - 1]
-    i = np.setdiff1d(np.arange(D.shape[0]), b)
-    Db = D[np.ix_(b, b)] - D[np.ix_(b, i)] @ np.linalg.solve(D[np.ix_(i, i)], D[np.ix_(i, b)])
-    _, V = bloch_waves(Db)
+    _, V = _bloch_waves(*_cell(RAIL, sup, n), s)
     return V[2:, :2] @ np.linalg.inv(V[:2, :2])
 
 
@@ -141,7 +134,7 @@ def periodic_fit():
 
 
 def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
-    from infinite_beam.track.periodic import bay_stiffness, bloch_waves
+    from infinite_beam.track.reflection import periodic_reflection
 
     fit = periodic_fit
     assert fit.order == 80 and fit.supports == SUP and fit.h == 2e-5
@@ -151,10 +144,7 @@ def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
     assert np.max(np.abs(fit.stiffness_laplace(np.array([0j]))[0] - S0)) <= 1e-9 * np.max(np.abs(S0))  # static
     # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.9)
     f = np.arange(10.0, 5000.0, 5.0)
-    _, V = bloch_waves(bay_stiffness(RAIL, SUP, 2j * np.pi * f))
-    Z = fit.stiffness_laplace(2j * np.pi * f)
-    plus, minus = V[..., :2], V[..., 2:]
-    R = np.abs(np.linalg.solve(minus[:, 2:] - Z @ minus[:, :2], plus[:, 2:] - Z @ plus[:, :2])[:, 0, 1])
+    R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None)["R"]
     assert R.max() <= 2e-2, R.max()  # issue 20's bound; measured 2.0e-3 (at 1195 Hz, the pinned-pinned frequency)
 
 

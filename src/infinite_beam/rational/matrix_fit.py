@@ -377,7 +377,7 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
     st = FitOptions(method="vf", order=order, tol=tol, max_order=max_order, horizon=horizon, passive=passive,
                     static=static, stability_margin=stability_margin, passivity_margin=passivity_margin,
                     n_iter=n_iter).checked()
-    sigma, h, h_cut = _line_and_step(beam, horizon, h, None)
+    _, h, h_cut = _line_and_step(beam, horizon, h, None)
     omega = default_grid(beam, model=model, h=h, horizon=horizon)
     shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
     if model == "euler-bernoulli" and beam.b == 0:
@@ -387,17 +387,18 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
                       alpha=asym["alpha"], shift=0.0, rational=empty, omega=omega, springs=springs, h=h_cut,
                       report={"impulse_error": 0.0, "note": "b = 0: S = S_inf exactly"})
     return fit_matrix_stiffness(end_data(beam, model, side, shift), omega, st, beam=beam, side=side,
-                                springs=springs, sigma=sigma, h=h_cut, what="end fit")
+                                springs=springs, h=h_cut, what="end fit")
 
 
-def fit_matrix_stiffness(data: MatrixStiffness, omega, st: FitOptions, *, beam: Beam, side: str, springs, sigma,
-                         h, what: str, report_extra=None, **fields) -> EndFit:
+def fit_matrix_stiffness(data: MatrixStiffness, omega, st: FitOptions, *, beam: Beam, side: str, springs, h,
+                         what: str, report_extra=None, **fields) -> EndFit:
     """The passive, statically exact fit of any ``MatrixStiffness`` on the grid omega [rad/s] with the
     checked options ``st`` (``fit_end_stiffness`` for the semi-infinite beam; ``track.periodic`` for the
-    sleepered rail): the order search, the warnings (named by ``what``) and the ``EndFit`` (``beam``,
-    ``side``, ``springs``, ``h``, further ``fields`` and ``report_extra`` entries recorded on it)."""
+    sleepered rail), weighted on the line s = 1/horizon + i omega: the order search, the warnings (named
+    by ``what``) and the ``EndFit`` (``beam``, ``side``, ``springs``, ``h``, further ``fields`` and
+    ``report_extra`` entries recorded on it)."""
     with _one_blas_thread():
-        problem = _EndFitProblem(data, omega, springs, sigma)
+        problem = _EndFitProblem(data, omega, springs, 1.0 / st.horizon)
         best = _search(problem, st)
     if best is None:
         raise FitError(f"no {what} could be built: the poles collapsed at every order; give `order` explicitly")

@@ -97,8 +97,7 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
     section.reset()
     f = np.zeros(section.n_dof)
     for k in range(1, n + 1):
-        e = min(int(x[k] // l), section.x.size - 2)
-        xi = x[k] - e * l
+        e, xi = section.element_at(x[k])
         N = shape_functions(xi, l, Phi)
         f[:] = 0.0
         f[2 * e:2 * e + 4] = amp[k] * N

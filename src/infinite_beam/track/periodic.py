@@ -30,6 +30,8 @@ image, cut at ``offset`` before its first support on that side.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import scipy.linalg
 
@@ -42,7 +44,7 @@ from ..exceptions import ParameterError
 from ..stiffness import _as_s
 from .supports import DiscreteSupports
 
-__all__ = ["support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "bloch_waves",
+__all__ = ["support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "condense", "bloch_waves",
            "periodic_end_stiffness_laplace", "periodic_end_stiffness", "periodic_data", "fit_periodic_end"]
 
 
@@ -119,9 +121,16 @@ def bay_stiffness(beam: Beam, supports: DiscreteSupports, s, *, model: str = "ti
     K[..., :4, :4] += K1
     K[..., 2:, 2:] += K2
     K[..., 2, 2] += support_stiffness(supports, s)
-    b, i = [0, 1, 4, 5], [2, 3]
-    Kbb, Kbi, Kib, Kii = (K[..., r, :][..., :, c] for r, c in ((b, b), (b, i), (i, b), (i, i)))
-    return Kbb - Kbi @ np.linalg.solve(Kii, Kib)
+    return condense(K, [0, 1, 4, 5])
+
+
+def condense(D, keep) -> np.ndarray:
+    """The dynamic stiffness D (..., n, n) condensed onto the DOFs ``keep`` (the others free of
+    load: D_kk - D_kr D_rr^-1 D_rk), shape (..., len(keep), len(keep))."""
+    keep = list(keep)
+    rest = [i for i in range(D.shape[-1]) if i not in keep]
+    Dkk, Dkr, Drk, Drr = (D[..., r, :][..., :, c] for r, c in ((keep, keep), (keep, rest), (rest, keep), (rest, rest)))
+    return Dkk - Dkr @ np.linalg.solve(Drr, Drk)
 
 
 def bloch_waves(Db) -> tuple:
@@ -187,21 +196,20 @@ def periodic_data(rail: Beam, supports: DiscreteSupports, *, side: str = "right"
 
 
 def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
-                     offset: float | None = None, h: float | None = None, order=_D.order, tol: float = _D.tol, max_order: int = _D.max_order,
-                     horizon: float = _D.horizon, passive: bool = _D.passive, n_iter: int = _D.n_iter):
+                     offset: float | None = None, h: float | None = None, order=_D.order, tol: float = _D.tol,
+                     max_order: int = _D.max_order, horizon: float = _D.horizon, passive: bool = _D.passive,
+                     n_iter: int = _D.n_iter):
     """Passive, statically exact rational fit of the periodic end stiffness (the engine of
     ``fit_end_stiffness``, common poles): an ``EndFit`` whose ``supports`` says what it fits, for
     ``EndBoundary``, ``TrackSection`` and the caches; ``offset`` [m] the cut's distance to the first
-    support beyond it (default: mid-span). The grid: the end fits' default grid of the
-    rail on the supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is
-    lower, plus 3000 points from 20 Hz to its end (the stop bands). Options as ``fit_end_stiffness``; defaults ``fit_options.PERIODIC_END_FIT_DEFAULTS``
-    (tol 2e-3, orders to 80, at most PERIODIC_MAX_ORDER). Timoshenko only (the Euler-Bernoulli
-    rail's fractional asymptote is not carried through the supports yet)."""
-    import dataclasses
-
+    support beyond it (default: mid-span). The grid: the end fits' default grid of the rail on the
+    supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is lower, plus
+    3000 points from 20 Hz to its end (the stop bands). Options as ``fit_end_stiffness``; defaults
+    ``fit_options.PERIODIC_END_FIT_DEFAULTS`` (tol 2e-3, orders to 80, at most PERIODIC_MAX_ORDER).
+    Timoshenko only (the Euler-Bernoulli rail's fractional asymptote is not carried through the
+    supports yet)."""
     from ..rational.grids import default_grid
     from ..rational.matrix_fit import fit_matrix_stiffness
-    from ..rational.search import _line_and_step
 
     if check_model(model) != "timoshenko":
         raise ParameterError("the periodic end is fitted for the Timoshenko rail only; received model "
@@ -211,14 +219,13 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     side = check_side(side)
     st = dataclasses.replace(_D, order=order, tol=tol, max_order=max_order, horizon=horizon, passive=passive,
                              n_iter=n_iter).checked(PERIODIC_MAX_ORDER)
+    h = None if h is None else check_real("time step h", h, "s", low=0.0, low_open=True)
     rail0 = rail.with_(b=0.0, c=0.0)
     b, c = supports.equivalent_bed()
-    eq = rail0.with_(b=b, c=c)
-    sigma, h, _ = _line_and_step(eq, st.horizon, h, None)
-    base = default_grid(eq, model="timoshenko", h=h, horizon=st.horizon)
+    base = default_grid(rail0.with_(b=b, c=c), model="timoshenko", h=h, horizon=st.horizon)
     base = base[base <= PERIODIC_FIT_BAND]
     omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]))
     bay_stiffness(rail0, supports, np.array([1j]), offset=offset)  # the offset checked before the fit
     return fit_matrix_stiffness(periodic_data(rail0, supports, side=side, offset=offset), omega, st, beam=rail0,
-                                side=side, springs=(0.0, 0.0), sigma=sigma, h=h, what="periodic end fit",
-                                supports=supports, report_extra={"cut_offset": offset})
+                                side=side, springs=(0.0, 0.0), h=h, what="periodic end fit", supports=supports,
+                                report_extra={"cut_offset": offset})

@@ -21,7 +21,7 @@ from ..beam import Beam
 from ..checks import check_choice, check_finite_array
 from ..end_stiffness import end_asymptote, end_stiffness_laplace
 from ..exceptions import ParameterError
-from .periodic import bloch_waves
+from .periodic import bay_stiffness, bloch_waves, condense
 
 __all__ = ["END_CONDITIONS", "reflection_coefficient", "periodic_reflection"]
 
@@ -91,35 +91,29 @@ def _cell(beam: Beam, supports, elements_per_bay: int, spacing: float | None = N
 def _bloch_waves(K, C, M, left, right, s):
     """The Bloch waves (``periodic.bloch_waves``) of the finite-element bay K, C, M at s: the
     bay condensed to its boundary nodes' DOFs ``left``, ``right``."""
-    D = K + s * C + s * s * M
-    b = left + right
-    i = np.setdiff1d(np.arange(D.shape[0]), b)
-    Db = D[np.ix_(b, b)] - D[np.ix_(b, i)] @ np.linalg.solve(D[np.ix_(i, i)], D[np.ix_(i, b)])
-    return bloch_waves(Db)
+    return bloch_waves(condense(K + s * C + s * s * M, left + right))
 
 
-def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_bay: int = 12) -> dict:
-    """How the equivalent continuous bed reflects the waves of a discretely
-    supported rail cut at mid-span (docs/vehicle-track.md), the rail in finite elements as
-    in a ``TrackSection`` (``elements_per_bay``): the end condition is the
-    exact end stiffness of the rail on the supports' equivalent bed (or, with
-    ``fit``, that fit: what ``TrackSection`` uses). Per omega [rad/s]: "R", the
-    amplitude of the reflected least-decaying Bloch wave per unit incident one
-    (waves normalised to w = 1 at the cut), and "decay", the incident wave's
-    attenuation per bay [Np] (large: nothing propagates; R is then a near field)."""
+def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_bay: int | None = 12) -> dict:
+    """How an end reflects the waves of a discretely supported rail cut at mid-span
+    (docs/vehicle-track.md, docs/end.md): the rail in finite elements as in a ``TrackSection``
+    (``elements_per_bay``; None: the exact rail, ``periodic.bay_stiffness``); the end condition
+    the exact end stiffness of the rail on the supports' equivalent bed or, with ``fit``, that fit
+    (an end ``TrackSection`` uses: equivalent-bed or periodic). Per omega [rad/s]: "R", the
+    amplitude of the reflected least-decaying Bloch wave per unit incident one (waves normalised
+    to w = 1 at the cut), and "decay", the incident wave's attenuation per bay [Np] (large:
+    nothing propagates; R is then a near field)."""
     omega = check_finite_array("angular frequency omega", omega, "rad/s", error=ParameterError, low=0.0)
+    s = 1j * omega.ravel()
+    if elements_per_bay is None:
+        lam, V = bloch_waves(bay_stiffness(beam, supports, s))
+    else:
+        cell = _cell(beam, supports, elements_per_bay)
+        lam, V = (np.array(x) for x in zip(*(_bloch_waves(*cell, sk) for sk in s)))
     b_eq, c_eq = supports.equivalent_bed()
-    eq = beam.with_(b=b_eq, c=c_eq)
-    cell = _cell(beam, supports, elements_per_bay)
-    R, decay = np.empty(omega.shape), np.empty(omega.shape)
-    for k, w in enumerate(omega.flat):
-        s = 1j * w
-        lam, V = _bloch_waves(*cell, s)
-        Z = (fit.stiffness_laplace(np.array([s])) if fit is not None
-             else end_stiffness_laplace(eq, np.array([s]), side="right"))[0]
-        plus, minus = V[:, :2], V[:, 2:]  # right-going (decaying to the right) and left-going
-        A = minus[2:] - Z @ minus[:2]
-        Rm = -np.linalg.solve(A, plus[2:] - Z @ plus[:2])
-        R.flat[k] = abs(Rm[0, 1])  # incident: the least decaying right-going wave; reflected: its partner
-        decay.flat[k] = -np.log(abs(lam[1]))
-    return {"R": R, "decay": decay}
+    Z = fit.stiffness_laplace(s) if fit is not None else \
+        end_stiffness_laplace(beam.with_(b=b_eq, c=c_eq), s, side="right")
+    plus, minus = V[..., :2], V[..., 2:]  # right-going (decaying to the right) and left-going
+    Rm = -np.linalg.solve(minus[:, 2:] - Z @ minus[:, :2], plus[:, 2:] - Z @ plus[:, :2])
+    # incident: the least decaying right-going wave; reflected: its partner
+    return {"R": np.abs(Rm[:, 0, 1]).reshape(omega.shape), "decay": -np.log(np.abs(lam[:, 1])).reshape(omega.shape)}

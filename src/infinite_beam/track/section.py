@@ -315,24 +315,17 @@ class TrackSection:
 
     def linear_description(self) -> dict:
         """The step as arrays, for a compiled stepper (``vehicle_track.compiled``) that does what
-        ``trial`` and ``commit`` do: M and C (CSR: indptr, indices, data), the banded factor of
-        the step matrix (``U`` of shape (n_band, bandwidth + 1), row j holding U[j - bandwidth .. j,
-        j]; ``rows``: the DOF of each band unknown, the others held at 0) and the absorbing ends as
-        (first DOF, H, P, Q) of ``EndBoundary.linear_super_element``. Raises ParameterError when
-        the step is not of that form (an end that is not time-invariant, a matrix that is not
-        banded positive definite)."""
+        ``trial`` and ``commit`` do with M and C: the banded factor of the step matrix (``U``, LAPACK's
+        upper band storage of ``BandedCholesky``, ``bandwidth``; ``rows``: the DOF of each band
+        unknown, the others held at 0) and the absorbing ends as (first DOF, H, P, Q) of
+        ``EndBoundary.linear_super_element``. Raises ParameterError when the step is not of that
+        form (an end that is not time-invariant, a matrix that is not banded positive definite)."""
         self._factorize()
         if not isinstance(self._lu, BandedCholesky):
             raise ParameterError("the section's step matrix is not a banded positive definite matrix")
         ends = [(sl.start,) + bd.linear_super_element() for sl, bd in self._bounds]
-        def csr(X):
-            X = scipy.sparse.csr_matrix(X)
-            X.eliminate_zeros()
-            X.sort_indices()
-            return X.indptr.astype(np.int64), X.indices.astype(np.int64), X.data.astype(float)
-
-        return {"M": csr(self.M), "C": csr(self.C), "U": np.ascontiguousarray(self._lu.c.T), "bandwidth": self._lu.bandwidth,
-                "rows": self._free[self._lu.p].astype(np.int64), "ends": ends}
+        return {"U": self._lu.c, "bandwidth": self._lu.bandwidth, "rows": self._free[self._lu.p].astype(np.int64),
+                "ends": ends}
 
     def step_state(self) -> dict:
         """u, v, a, n_steps and the ends' state vectors (copies)."""
@@ -346,6 +339,16 @@ class TrackSection:
         for (_, bd), s in zip(self._bounds, st["ends"]):
             bd.set_state_vector(s)
             bd.n_steps = self.n_steps
+
+    def element_at(self, x):
+        """(e, xi): the element holding x [m] (the last one at x = L) and x's distance from its first
+        node [m]; for a float or an array of positions."""
+        l = self.element_size
+        if np.ndim(x) == 0:
+            e = min(int(x // l), self.x.size - 2)
+        else:
+            e = np.minimum(np.floor_divide(x, l).astype(np.int64), self.x.size - 2)
+        return e, x - e * l
 
     def node(self, x: float) -> int:
         """The node nearest to x [m]."""

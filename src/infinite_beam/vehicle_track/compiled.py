@@ -1,8 +1,9 @@
 """The vehicle-track step loop compiled with Numba (docs/vehicle-track.md, "Speed").
 
 The same step as ``solver`` (the NumPy path, which stays the reference): per step
-the rail's trial under the ends' history forces (two sparse products with M and C,
-one banded back-substitution of the factor ``TrackSection`` made), the contact
+the rail's trial under the ends' history forces (the product with M by its band rows,
+the damping's few entries, one banded back-substitution of the factor ``TrackSection``
+made), the contact
 compliance from the unit responses of the elements under the wheels (four
 back-substitutions when a wheel enters an element), the vehicle's prediction, the
 Hertz contact forces (one monotone scalar equation per wheel, Newton's method with a
@@ -10,8 +11,8 @@ backtracking line search for several, as ``solver.hertz_forces``), then the step
 taken: u = u0 + sum g_i F_i, the ends' state s <- P s + Q q_end
 (``EndBoundary.linear_super_element``), Newmark's velocities and accelerations.
 Every per-step quantity that does not depend on the solution (each wheel's element,
-shape functions, local deflection, irregularity, the ramp) is computed before the
-loop by the NumPy functions of ``track.element``.
+shape functions, local deflection, irregularity, the ramp) is computed a chunk of steps
+ahead by the NumPy functions of ``track.element`` and ``TrackSection.element_at``.
 
 The whole loop runs in one compiled function (``cache=True``: compiled once per
 machine, then loaded from Numba's cache); the results equal the NumPy path to
@@ -22,6 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..exceptions import ParameterError
+
 try:
     from numba import njit
 except ImportError:  # the NumPy path (solver) runs instead
@@ -29,6 +32,9 @@ except ImportError:  # the NumPy path (solver) runs instead
 
 __all__ = ["available", "unsupported", "run_compiled"]
 
+#: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
+#: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
+KD = 4
 
 
 def available() -> bool:
@@ -42,16 +48,11 @@ def unsupported(section) -> str | None:
         return "Numba is not installed (pip install infinite-beam[fast])"
     try:
         d = section.linear_description()
-    except Exception as exc:  # ParameterError: the reason, by name
+    except ParameterError as exc:  # the reason, by name
         return str(exc)
     if d["bandwidth"] > KD:
         return f"the step matrix's bandwidth is {d['bandwidth']} (the compiled loop takes at most {KD})"
     return None
-
-
-#: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
-#: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
-KD = 4
 
 
 def _band_rows(X, rows, pos):
@@ -68,9 +69,10 @@ def _band_rows(X, rows, pos):
     return B
 
 
-def _factor_rows(U, kd, nb):
+def _factor_rows(U, kd):
     """(L, R, 1 / diag U) of the LAPACK factor (upper storage U[kd + i - j, j] = U_ij) padded to
     the band KD: L[j, t] = U_(j-KD+t, j), R[i, t] = U_(i, i+t), zero outside the matrix."""
+    nb = U.shape[1]
     L = np.zeros((nb, KD + 1))
     for t in range(KD + 1):
         r = kd - KD + t
@@ -98,7 +100,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     nb = rows.size
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
-    L, R, dinv = _factor_rows(d["U"].T, d["bandwidth"], nb)
+    L, R, dinv = _factor_rows(d["U"], d["bandwidth"])
     Mb = _band_rows(section.M, rows, pos)
     Cb = _band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
@@ -134,8 +136,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     for k0 in range(1, n + 1, CHUNK):
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
-        e = np.minimum(np.floor_divide(xc, l).astype(np.int64), section.x.size - 2)
-        xi = xc - e * l
+        e, xi = section.element_at(xc)
         N = np.ascontiguousarray(np.moveaxis(shape_functions(xi, l, Phi), 0, -1))  # (n_c, chunk, 4)
         loc = np.asarray(local_deflection(section.beam, section.model, xi, l), dtype=float).reshape(xc.shape)
         bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a,
@@ -404,8 +405,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (elem, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
-        forces (updated); every ``every``-th step stored at k // every. Returns 0, or the step
-        whose contact forces did not converge."""
+        forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
+        snapshot steps snap_k. Returns 0, or the step whose contact forces did not converge."""
         nb, n_c, n_q = dinv.size, elem.shape[0], qv.shape[1]
         x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
         cp = np.empty((n_c, 4), dtype=np.int64)
@@ -413,6 +414,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
+        m = 0
+        while m < snap_k.size and snap_k[m] < k0:
+            m += 1
         for k in range(k0, k1):
             c = k - k0
             _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
@@ -439,8 +443,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     F_out[i, o] = F[i]
                 for i in range(n_q):
                     q_out[i, o] = qv[0, i]
-            for m in range(snap_k.size):
-                if snap_k[m] == k:
-                    for j in range(snaps.shape[1]):
-                        snaps[m, j] = u[pos[2 * j]]
+            while m < snap_k.size and snap_k[m] == k:  # (sorted: the next one to take)
+                for j in range(snaps.shape[1]):
+                    snaps[m, j] = u[pos[2 * j]]
+                m += 1
         return 0

@@ -35,8 +35,8 @@ from ..checks import check_choice, check_real
 from ..exceptions import InfiniteBeamError, ParameterError
 from ..track.element import local_deflection, shape_functions
 
-__all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response", "RailResponse",
-           "VehicleIntegrator", "rolling_wheel_response"]
+__all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response",
+           "RailResponse", "VehicleIntegrator", "rolling_wheel_response"]
 
 
 class ContactSolveError(InfiniteBeamError, RuntimeError):
@@ -344,8 +344,7 @@ def rail_response(section, xc, f, l, Phi) -> RailResponse:
     u0 = section.trial(f)
     dofs, Ns, gs, loc = [], [], [], np.zeros(len(xc))
     for i, x in enumerate(xc):
-        e = min(int(x // l), section.x.size - 2)
-        xi = x - e * l
+        e, xi = section.element_at(x)
         N = shape_functions(xi, l, Phi)
         dofs.append(slice(2 * e, 2 * e + 4))
         Ns.append(N)
