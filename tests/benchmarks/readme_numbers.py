@@ -59,7 +59,13 @@ def _timed(argv) -> float:
 
 
 def block_timings() -> str:
-    """Wall times of the example commands (a cold process each, the fit cache of a fresh checkout)."""
+    """Wall times of the example commands (a cold process each, the fit cache of a fresh checkout; the
+    study's end fits that do not ship are made first, so that neither sweep run pays for them)."""
+    from infinite_beam import sweep
+
+    study = sweep.load_study(ROOT / "examples/vehicle_track_study.toml")
+    for case in sweep.study_cases(study):
+        sweep.end_fit(sweep.fit_key(study, case))  # (into the user cache the commands read)
     exe = [sys.executable, "-m", "infinite_beam.cli"]
     vt_cmd = exe + ["vehicle-track", "--config", str(ROOT / "examples/vehicle_track.toml"), "--quiet"]
     with tempfile.TemporaryDirectory() as d:
