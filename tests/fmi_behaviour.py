@@ -104,11 +104,13 @@ def kinds():
         Kind("native impedance FMI 3", lambda d: build_native_fmu("impedance", Path(d) / "ni3.fmu", fmi=3,
                                                                   params={"model": 2, "k": 5e8, "order": 8}),
              inputs=motion, h=1e-7, bad=("E", 1.0)),
-        Kind("native end FMI 3", lambda d: build_native_fmu("admittance", Path(d) / "ne3.fmu", kind="end", fmi=3,
-                                                            params={**END_QUICK, "k": 1e6}),
+        # (the FMI 3.0 ends are the Euler-Bernoulli end: its four fractional histories and trial commits)
+        Kind("native EB end FMI 3", lambda d: build_native_fmu("admittance", Path(d) / "ne3.fmu", kind="end", fmi=3,
+                                                               params={**END_QUICK, "model": 2, "k": 1e6}),
              inputs=force, h=1e-6, bad=("E", 1.0)),
-        Kind("native end-impedance FMI 3", lambda d: build_native_fmu("impedance", Path(d) / "nei3.fmu", kind="end",
-                                                                      fmi=3, params=END_QUICK),
+        Kind("native EB end-impedance FMI 3", lambda d: build_native_fmu("impedance", Path(d) / "nei3.fmu",
+                                                                         kind="end", fmi=3,
+                                                                         params={**END_QUICK, "model": 2}),
              inputs=motion, h=1e-6, bad=("E", 1.0)),
     ]
 

@@ -35,6 +35,10 @@ KINDS = {
                        {"F": 1e3, "M": 10.0}),
     "end impedance": (dict(causality="impedance", kind="end", params=END), 1e-6,
                       {"w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}),
+    "EB end admittance": (dict(causality="admittance", kind="end", params={**END, "model": 2, "k": 1e6}), 1e-6,
+                          {"F": 1e3, "M": 10.0}),
+    "EB end impedance": (dict(causality="impedance", kind="end", params={**END, "model": 2}), 1e-6,
+                         {"w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}),
 }
 
 

@@ -4,7 +4,7 @@ behaviour list and the same steps as the linux64 binary in the linux64 host.
 
 Reference values: the linux64 binary of the same FMU in the linux64 C host; the target (issue: win64
 under Wine == linux64 to <= 1e-14 of the peak) is met bit for bit (measured: identical rows for the
-Timoshenko and Euler-Bernoulli point ports and the Timoshenko end). CI installs the toolchain
+Timoshenko and Euler-Bernoulli point ports and ends). CI installs the toolchain
 (.ci/run: gcc-mingw-w64-x86-64, wine); where it is missing the tests say so."""
 import shutil
 import subprocess
@@ -32,6 +32,9 @@ CASES = {
                                                                    "pulse_impulse": 1.0}), 1e-7, 5),
     "end Timoshenko": (dict(causality="admittance", kind="end", params={"c": 1e4, "h": 1e-6, "order": 8,
                                                                         "pulse_impulse": 1.0}), 1e-6, 5),
+    "end Euler-Bernoulli": (dict(causality="admittance", kind="end", params={"model": 2, "c": 1e4, "h": 1e-6,
+                                                                             "order": 8, "pulse_impulse": 1.0,
+                                                                             "pulse_moment_impulse": 0.1}), 1e-6, 5),
 }
 
 

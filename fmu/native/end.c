@@ -1,7 +1,7 @@
-/* infinite-beam native FMU: the semi-infinite beam end (Timoshenko), without FMI.
+/* infinite-beam native FMU: the semi-infinite beam end (Timoshenko or Euler-Bernoulli), without FMI.
  *
- * C99, libm only. The stepping mirrors the library's EndPortModel and TimoshenkoEnd operation by
- * operation (docs/native-fmu.md): sub-steps of h with the inputs held (admittance, plus the built-in
+ * C99, libm only. The stepping mirrors the library's EndPortModel, TimoshenkoEnd and EulerBernoulliEnd
+ * operation by operation (docs/native-fmu.md): sub-steps of h with the inputs held (admittance, plus the built-in
  * end pulses) or reached linearly (impedance), the work done on the end, and after every
  * communication step of the impedance end its super-element (K_eff, the history force) and the
  * lagged super-element a Jacobi master needs (K_lag, and f_lag from a trial commit). */
@@ -46,7 +46,7 @@ static void mat2(const double A[4], const double x[2], double out[2]) {
 }
 
 /* admittance: the load u = [F, M] held over the step -> q = [w, phi], v */
-static void step_admittance(ib_end_state *s, const double u[2]) {
+static void tim_admittance(ib_end_state *s, const double u[2]) {
     const double zero[2] = {0.0, 0.0};
     double znew[IB_NZ_MAX], y[2], r[2];
     kernel(s, u, zero, znew, y);
@@ -58,7 +58,7 @@ static void step_admittance(ib_end_state *s, const double u[2]) {
 }
 
 /* impedance: q, v at the step end (q linear from the last step) -> [F, M] */
-static void step_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
+static void tim_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
     double znew[IB_NZ_MAX], y[2], dq[2] = {q[0] - s->q[0], q[1] - s->q[1]}, a[2], b[2];
     kernel(s, s->q, dq, znew, y);
     memcpy(s->z, znew, (size_t)ib_end.m * sizeof(double));
@@ -71,7 +71,7 @@ static void step_impedance(ib_end_state *s, const double q[2], const double v[2]
 }
 
 /* f_hist of the next step: [F, M]_n = K_eff q_n + f_hist (the step with q_n = 0) */
-static void history_force(const ib_end_state *s, double f[2]) {
+static void tim_history_force(const ib_end_state *s, double f[2]) {
     double y[2], mq[2] = {-s->q[0], -s->q[1]}, w[2], a[2];
     kernel_y(s, s->q, mq, y);
     w[0] = 2.0 * s->q[0] / ib_end.h + s->v[0];
@@ -81,11 +81,140 @@ static void history_force(const ib_end_state *s, double f[2]) {
     f[1] = -a[1] + y[1];
 }
 
+/* ------------------------------------------------------------ Euler-Bernoulli */
+/* the 2 x 2 implicit coefficient of q_n in [F, M]_n (the step's stiffness) */
+static void eb_matrix(const ib_end_state *s, double A[4]) {
+    const ib_frac_op *o = ib_end.ops;
+    const double f[4] = {ib_end.c11 * frac_implicit(&o[IB_OP_W15], &s->ops[IB_OP_W15]),
+                         ib_end.c12 * frac_implicit(&o[IB_OP_P1], &s->ops[IB_OP_P1]),
+                         ib_end.c12 * frac_implicit(&o[IB_OP_W1], &s->ops[IB_OP_W1]),
+                         ib_end.c22 * frac_implicit(&o[IB_OP_P05], &s->ops[IB_OP_P05])};
+    for (int k = 0; k < 4; ++k) A[k] = ib_end.Ks[k] + ib_end.CG1[k] + f[k];
+}
+
+/* [F, M]_n minus the coefficient times q_n: the fractional histories and the rational prediction
+   (xp = Phi x + (G0 - G1) q_{n-1}, y = C xp, sums left to right as stepping.RationalPart) */
+static void eb_history(const ib_end_state *s, double hist[2], double *xp) {
+    const ib_frac_op *o = ib_end.ops;
+    const int n = ib_end.n;
+    hist[0] = ib_end.c11 * frac_history(&o[IB_OP_W15], &s->ops[IB_OP_W15])
+              + ib_end.c12 * frac_history(&o[IB_OP_P1], &s->ops[IB_OP_P1]);
+    hist[1] = ib_end.c12 * frac_history(&o[IB_OP_W1], &s->ops[IB_OP_W1])
+              + ib_end.c22 * frac_history(&o[IB_OP_P05], &s->ops[IB_OP_P05]);
+    if (n == 0) return;
+    for (int i = 0; i < n; ++i) {
+        double a = 0.0;
+        for (int j = 0; j < n; ++j) a += ib_end.Phi[i * n + j] * s->z[j];
+        a += ib_end.G0[2 * i] * s->q[0];
+        a += ib_end.G0[2 * i + 1] * s->q[1];
+        xp[i] = a;
+    }
+    for (int r = 0; r < 2; ++r) {
+        double y = 0.0;
+        for (int i = 0; i < n; ++i) y += ib_end.C[r * n + i] * xp[i];
+        hist[r] = hist[r] + y;
+    }
+}
+
+/* record q_n in the histories and the rational part; returns q_{n-2} in q2 */
+static void eb_advance(ib_end_state *s, const double q[2], const double *xp, double q2[2]) {
+    const ib_frac_op *o = ib_end.ops;
+    frac_commit(&o[IB_OP_W15], &s->ops[IB_OP_W15], q[0]);
+    frac_commit(&o[IB_OP_W1], &s->ops[IB_OP_W1], q[0]);
+    frac_commit(&o[IB_OP_P1], &s->ops[IB_OP_P1], q[1]);
+    frac_commit(&o[IB_OP_P05], &s->ops[IB_OP_P05], q[1]);
+    for (int i = 0; i < ib_end.n; ++i)
+        s->z[i] = xp[i] + (ib_end.G1[2 * i] * q[0] + ib_end.G1[2 * i + 1] * q[1]);
+    q2[0] = s->q_prev[0]; q2[1] = s->q_prev[1];
+    s->q_prev[0] = s->q[0]; s->q_prev[1] = s->q[1];
+}
+
+static void eb_admittance(ib_end_state *s, const double u[2]) {
+    double hist[2], xp[IB_NZ_MAX], A[4], r[2], q[2], q2[2];
+    eb_history(s, hist, xp);
+    eb_matrix(s, A);
+    r[0] = u[0] - hist[0];
+    r[1] = u[1] - hist[1];
+    {   /* the 2 x 2 solve (Cramer; A is the step stiffness, far from singular) */
+        const double det = A[0] * A[3] - A[1] * A[2];
+        q[0] = (A[3] * r[0] - A[1] * r[1]) / det;
+        q[1] = (A[0] * r[1] - A[2] * r[0]) / det;
+    }
+    eb_advance(s, q, xp, q2);
+    for (int k = 0; k < 2; ++k)
+        s->v[k] = (ib_end.bdf2 && s->n_steps >= 1) ? (3.0 * q[k] - 4.0 * s->q[k] + q2[k]) / (2.0 * ib_end.h)
+                                                    : (q[k] - s->q[k]) / ib_end.h;
+    s->q[0] = q[0]; s->q[1] = q[1];
+    s->n_steps++;
+}
+
+static void eb_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
+    double hist[2], xp[IB_NZ_MAX], A[4], q2[2], Aq[2];
+    eb_history(s, hist, xp);
+    eb_matrix(s, A);
+    mat2(A, q, Aq);
+    F[0] = Aq[0] + hist[0];
+    F[1] = Aq[1] + hist[1];
+    eb_advance(s, q, xp, q2);
+    s->q[0] = q[0]; s->q[1] = q[1]; s->v[0] = v[0]; s->v[1] = v[1];
+    s->n_steps++;
+}
+
+/* ------------------------------------------------------------ either model */
+static void step_admittance(ib_end_state *s, const double u[2]) {
+    if (ib_end.model == IB_END_EB) eb_admittance(s, u);
+    else tim_admittance(s, u);
+}
+
+static void step_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
+    if (ib_end.model == IB_END_EB) eb_impedance(s, q, v, F);
+    else tim_impedance(s, q, v, F);
+}
+
+static void history_force(const ib_end_state *s, double f[2]) {
+    if (ib_end.model == IB_END_EB) {
+        double xp[IB_NZ_MAX];
+        eb_history(s, f, xp);
+    } else {
+        tim_history_force(s, f);
+    }
+}
+
+/* the Euler-Bernoulli end's lagged super-element by trial commits, as the library's lagged_super_element:
+   after committing q_next (trapezoidal velocity) the next history force is K_lag q_next + f_lag */
+static void eb_lagged(const ib_end_state *s, double Klag[4], double flag[2]) {
+    double hist[3][2];
+    for (int j = 0; j < 3; ++j) {
+        ib_end_state trial = *s;
+        const double q[2] = {j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0};
+        double v[2], F[2];
+        for (int k = 0; k < 2; ++k) v[k] = 2.0 * (q[k] - trial.q[k]) / ib_end.h - trial.v[k];
+        eb_impedance(&trial, q, v, F);
+        history_force(&trial, hist[j]);
+    }
+    Klag[0] = hist[1][0] - hist[0][0]; Klag[1] = hist[2][0] - hist[0][0];
+    Klag[2] = hist[1][1] - hist[0][1]; Klag[3] = hist[2][1] - hist[0][1];
+    flag[0] = hist[0][0]; flag[1] = hist[0][1];
+}
+
 /* the super-element outputs after a step (and at rest) */
 static void super_outputs(ib_state *st) {
     const ib_end_state *s = &st->e;
     const int m = ib_end.m;
     double f[2], vt[2], a[2], y[2] = {0.0, 0.0};
+    if (ib_end.model == IB_END_EB) {
+        double K[4], KL[4], fl[2];
+        eb_matrix(s, K);
+        history_force(s, f);
+        eb_lagged(s, KL, fl);
+        for (int k = 0; k < 4; ++k) {
+            st->out[O_K + k] = K[k];
+            st->out[O_KL + k] = KL[k];
+        }
+        st->out[O_FH] = f[0]; st->out[O_FH + 1] = f[1];
+        st->out[O_FL] = fl[0]; st->out[O_FL + 1] = fl[1];
+        return;
+    }
     for (int k = 0; k < 4; ++k) {
         st->out[O_K + k] = ib_end.Keff[k];
         st->out[O_KL + k] = ib_end.Klag[k];
@@ -170,11 +299,28 @@ static int finite_all(const double *x, size_t n) {
     return 1;
 }
 
+static int bounded_all(const double *x, size_t n) {
+    for (size_t k = 0; k < n; ++k)
+        if (!(fabs(x[k]) <= IB_STATE_BOUND)) return 0;
+    return 1;
+}
+
+/* the Euler-Bernoulli end's states within IB_STATE_BOUND (frac.h): its steps are affine in them with
+   coefficients far below 1e150, so what passes stays finite (the Timoshenko end: ib_steps_finitely) */
+static int ops_valid(const ib_end_state *s) {
+    if (ib_end.model != IB_END_EB) return 1;
+    if (!bounded_all(s->z, IB_NZ_MAX) || !bounded_all(s->q, 2) || !bounded_all(s->v, 2) || !bounded_all(s->q_prev, 2))
+        return 0;
+    for (int k = 0; k < IB_END_OPS; ++k)
+        if (!frac_valid(&s->ops[k])) return 0;
+    return 1;
+}
+
 int ib_state_valid(const ib_state *st) {
     const ib_end_state *s = &st->e;
     return finite_all(st->in, IB_N_IN) && finite_all(st->out, IB_N_OUT) && finite_all(st->prev_in, IB_N_IN) &&
            isfinite(st->energy) && isfinite(st->t0) && st->n_internal >= 0 && finite_all(s->z, IB_NZ_MAX) &&
-           finite_all(s->q, 2) && finite_all(s->v, 2) && s->n_steps >= 0;
+           finite_all(s->q, 2) && finite_all(s->v, 2) && finite_all(s->q_prev, 2) && s->n_steps >= 0 && ops_valid(s);
 }
 
 int ib_outputs_finite(const ib_state *st) { return finite_all(st->out, IB_N_OUT); }

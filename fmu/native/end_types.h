@@ -3,11 +3,24 @@
  * The Timoshenko end S(s) = s D + E + C (sI - A)^-1 B plus the end springs, stepped exactly by the
  * library's kernel (stepping.StepKernel with two inputs): [z'; 0 (4 rows); y] = K [z; u0; du], with
  * z = [w, phi, x] and the load [F, M] held (admittance) or z = x driven by [w, phi] linear over the
- * step (impedance, y = C x). The data are generated (model_data.c) from TimoshenkoEnd.export(). */
+ * step (impedance, y = C x). The data are generated (model_data.c) from TimoshenkoEnd.export().
+ *
+ * The Euler-Bernoulli end S(s) = the tempered fractional asymptote [[c11 D^3/2, c12 D], [c12 D, c22 D^1/2]]
+ * (four operators, frac.h) plus the rational part x' = A x + B q, y = C x (q linear over the step, as
+ * stepping.RationalPart), plus the end springs; the 2 x 2 port equation collocated at the step end. From
+ * EulerBernoulliEnd.export(). */
 #ifndef IB_END_TYPES_H
 #define IB_END_TYPES_H
 
+#include "frac.h"
+
+enum { IB_END_TIM = 1, IB_END_EB = 2 };
+/* the Euler-Bernoulli end's operators: D^3/2 and D^1 of w, D^1 and D^1/2 of phi */
+enum { IB_OP_W15, IB_OP_W1, IB_OP_P1, IB_OP_P05 };
+
 typedef struct {
+    int model;             /* IB_END_TIM or IB_END_EB */
+    /* ---- Timoshenko */
     int m;                 /* kernel states */
     /* the kernel's m + 2 rows that are not zero (z' and y), compressed (CSR: the nonzeros of row r are
        val[ptr[r] .. ptr[r + 1]) in columns col[]): the impedance end's block-diagonal Phi makes it ~10x
@@ -22,13 +35,22 @@ typedef struct {
     double Keff[4];        /* super-element: [F, M]_n = K_eff q_n + f_hist (trapezoidal velocity) */
     double Klag[4];        /* lagged super-element: the next history force = K_lag q_next + f_lag */
     double h;              /* internal step [s] */
+    /* ---- Euler-Bernoulli */
+    int n;                 /* states of the rational part */
+    const double *Phi, *G0, *G1, *C;  /* n x n, n x 2 (G0 - G1: the predictor's columns), n x 2, 2 x n (row-major) */
+    double CG1[4], Ks[4];  /* C G1 and the end springs diag(k, k_phi), 2 x 2 */
+    double c11, c12, c22;  /* the asymptote's coefficients */
+    int bdf2;              /* velocity by BDF2 from the second step on */
+    ib_frac_op ops[IB_END_OPS];
 } ib_end_data;
 
 extern const ib_end_data ib_end;
 
 typedef struct {
-    double z[IB_NZ_MAX];
+    double z[IB_NZ_MAX];   /* Timoshenko: the kernel's states; Euler-Bernoulli: the rational part's x */
     double q[2], v[2];     /* [w, phi] and their rates at the last step */
+    double q_prev[2];      /* Euler-Bernoulli: [w, phi] one step before (the BDF2 velocity) */
+    ib_frac_state ops[IB_END_OPS];
     int64_t n_steps;
 } ib_end_state;
 

@@ -7,52 +7,6 @@
 
 #include "model.h"
 
-/* -------------------------------------------------------- fractional part */
-static double frac_hist(const ib_frac_data *fd, const ib_frac *f) {
-    const int n = IB_W + fd->L;
-    const double *row = fd->Cm + (size_t)f->delta * (size_t)n;
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) s += row[k] * f->z[k];
-    return s;
-}
-
-static void frac_push(const ib_frac_data *fd, ib_frac *f, double w) {
-    f->z[IB_N_LOCAL + f->delta] = w;
-    if (++f->delta == IB_N_BATCH) { /* fold the oldest batch into the exponentials */
-        double *S = f->z + IB_W;
-        for (int l = 0; l < fd->L; ++l) {
-            const double *Er = fd->E + (size_t)l * IB_N_BATCH;
-            double e = 0.0;
-            for (int i = 0; i < IB_N_BATCH; ++i) e += Er[i] * f->z[i];
-            S[l] = S[l] * fd->rB[l] + e;
-        }
-        memmove(f->z, f->z + IB_N_BATCH, IB_N_LOCAL * sizeof(double));
-        memset(f->z + IB_N_LOCAL, 0, IB_N_BATCH * sizeof(double));
-        f->delta = 0;
-    }
-}
-
-/* the starting correction's coefficient c_n of w_1 */
-static double corr_coef(const ib_dof_data *d, const ib_dof_state *s, int64_t n) {
-    const double t_n = (double)n * d->h;
-    const double exact = d->exact_coef * pow(t_n, d->gamma - d->nu);
-    const double cq = d->S.scale * d->S.w0 * pow(t_n, d->gamma) + d->S.scale * frac_hist(&d->S, &s->S);
-    return (exact - cq) / d->h_gamma * pow(d->rho, (double)(n - 1));
-}
-
-static double implicit_coefficient(const ib_dof_data *d, const ib_dof_state *s) {
-    double a = d->D.scale * d->D.w0;
-    if (d->has_corr && s->D.n == 0) a += corr_coef(d, s, 1);
-    return a;
-}
-
-static double history_term(const ib_dof_data *d, const ib_dof_state *s) {
-    const int64_t n = s->D.n + 1;
-    double out = d->D.scale * frac_hist(&d->D, &s->D);
-    if (d->has_corr && n >= 2) out += corr_coef(d, s, n) * s->D.w1;
-    return out;
-}
-
 /* x_n = xp + G1 w_n with w linear over the step, xp = Phi x + (G0 - G1) w_{n-1}
    (the G0 slot of an Euler-Bernoulli DOF holds G0 - G1, as the library's kernel); returns C . xp */
 static double rational_pred(const ib_dof_data *d, const ib_dof_state *s, double *xp) {
@@ -68,15 +22,8 @@ static double rational_pred(const ib_dof_data *d, const ib_dof_state *s, double 
 }
 
 static double eb_commit(const ib_dof_data *d, ib_dof_state *s, double w, const double *xp) {
-    const int64_t n = s->D.n + 1;
     double v;
-    frac_push(&d->D, &s->D, w);
-    if (n == 1) s->D.w1 = w;
-    s->D.n = n;
-    if (d->has_corr) {
-        frac_push(&d->S, &s->S, pow((double)n * d->h, d->gamma));
-        s->S.n = n;
-    }
+    frac_commit(&d->F, &s->F, w);
     for (int i = 0; i < d->n; ++i) s->z[i] = xp[i] + d->G1[i] * w;
     if (d->bdf2 && s->n_steps >= 1) v = (3.0 * w - 4.0 * s->wh1 + s->wh0) / (2.0 * d->h);
     else v = (w - s->wh1) / d->h;
@@ -106,8 +53,8 @@ static void step_admittance(const ib_dof_data *d, ib_dof_state *s, double u, dou
     } else {
         double xp[IB_NZ_MAX + 1];
         const double v1p = rational_pred(d, s, xp);
-        const double a = d->spring + d->c * implicit_coefficient(d, s) + d->cg1;
-        const double ww = (u - d->c * history_term(d, s) - v1p) / a;
+        const double a = d->spring + d->c * frac_implicit(&d->F, &s->F) + d->cg1;
+        const double ww = (u - d->c * frac_history(&d->F, &s->F) - v1p) / a;
         *v = eb_commit(d, s, ww, xp);
         *w = ww;
     }
@@ -130,7 +77,7 @@ static double step_impedance(const ib_dof_data *d, ib_dof_state *s, double w1, d
     } else {
         double xp[IB_NZ_MAX + 1];
         const double v1p = rational_pred(d, s, xp);
-        const double val = implicit_coefficient(d, s) * w1 + history_term(d, s);
+        const double val = frac_implicit(&d->F, &s->F) * w1 + frac_history(&d->F, &s->F);
         const double F = d->spring * w1 + d->c * val + v1p + d->cg1 * w1;
         eb_commit(d, s, w1, xp);
         return F;
@@ -199,14 +146,9 @@ int ib_state_valid(const ib_state *st) {
     if (!isfinite(st->energy) || !isfinite(st->t0) || st->n_internal < 0) return 0;
     for (int k = 0; k < 2; ++k) {
         const ib_dof_state *s = &st->dof[k];
-        const ib_frac *f[2] = {&s->D, &s->S};
         if (!finite_all(s->z, IB_NZ_MAX + 2) || !isfinite(s->u_prev) || !isfinite(s->wh0) || !isfinite(s->wh1))
             return 0;
-        if (s->n_steps < 0) return 0;
-        for (int m = 0; m < 2; ++m)
-            if (!finite_all(f[m]->z, IB_FZ_MAX) || !isfinite(f[m]->w1) || f[m]->n < 0 || f[m]->delta < 0 ||
-                f[m]->delta >= IB_N_BATCH)
-                return 0;
+        if (s->n_steps < 0 || !frac_valid(&s->F)) return 0;
     }
     return 1;
 }

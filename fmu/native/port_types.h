@@ -4,18 +4,9 @@
 #ifndef IB_PORT_TYPES_H
 #define IB_PORT_TYPES_H
 
-#define IB_W (IB_N_LOCAL + IB_N_BATCH)  /* ring of recent values of the fast history */
+#include "frac.h"
 
 enum { IB_TIM_ADM = 1, IB_TIM_IMP = 2, IB_EB = 3 };
-
-typedef struct {
-    int L;               /* exponential terms */
-    double scale;        /* h^-nu */
-    double w0;           /* first weight (h = 1) */
-    const double *Cm;    /* IB_N_BATCH x (IB_W + L): history row per batch position */
-    const double *E;     /* L x IB_N_BATCH: folding of the oldest batch */
-    const double *rB;    /* L: rates to the power IB_N_BATCH */
-} ib_frac_data;
 
 /* one degree of freedom (force/w or moment/phi) of the port */
 typedef struct {
@@ -25,27 +16,18 @@ typedef struct {
     const double *Phi, *G0, *G1, *C;  /* rational part: n x n, n, n, n */
     double d;            /* Timoshenko dashpot [N s/m] or [N m s/rad] */
     double spring;       /* support spring [N/m] or [N m/rad] */
-    double c, nu, cg1;   /* Euler-Bernoulli: c (s + a)^nu, C . G1 */
+    double c, cg1;       /* Euler-Bernoulli: c (s + a)^nu, C . G1 */
     int bdf2;            /* velocity by BDF2 (1) or backward difference (0) */
     double h;            /* internal step [s] */
-    ib_frac_data D;      /* Euler-Bernoulli fractional part */
-    int has_corr;        /* starting correction (impedance) */
-    double gamma, exact_coef, rho, h_gamma;
-    ib_frac_data S;      /* the correction's untempered shadow operator */
+    ib_frac_op F;        /* Euler-Bernoulli fractional part (frac.h) */
 } ib_dof_data;
 
 
 /* ------------------------------------------------------------------ state */
 typedef struct {
-    double z[IB_FZ_MAX];
-    int64_t n, delta;
-    double w1;
-} ib_frac;
-
-typedef struct {
     double z[IB_NZ_MAX + 2];
     double u_prev;
-    ib_frac D, S;
+    ib_frac_state F;
     double wh0, wh1;
     int64_t n_steps;
 } ib_dof_state;

@@ -175,8 +175,12 @@ class RationalPart:
         return xp, y
 
     def commit(self, xp, q) -> None:
-        """Store x_new = xp + G1 q (xp is taken over)."""
-        xp += self.G1 @ np.atleast_1d(q) if self.p > 1 else self.G1[:, 0] * q
+        """Store x_new = xp + G1 q (xp is taken over; G1 q summed left to right, as the native FMU's C)."""
+        if self.p == 1:
+            xp += self.G1[:, 0] * q
+        else:
+            q = np.atleast_1d(q)
+            xp += np.add.accumulate(self.G1 * q, axis=1)[:, -1]
         self.x = xp
 
     def export(self) -> dict:

@@ -95,6 +95,11 @@ def main(n=200000):
         native = build_native_fmu("admittance", tmp / "native.fmu", params=FIG5)
         end = build_native_fmu("admittance", tmp / "end.fmu", kind="end")  # the default end (order auto)
         end_imp = build_native_fmu("impedance", tmp / "end_imp.fmu", kind="end")
+        eb_imp = build_native_fmu("impedance", tmp / "eb_imp.fmu", kind="end", params={"model": 2})
+        eb_order = EndPortModel("impedance")
+        eb_order.set_parameter("model", 2)
+        eb_order.initialize()
+        eb_order = eb_order.bd["end"].fit.order
         end_port = EndPortModel("admittance")
         end_port.initialize()
         end_order = end_port.bd["end"].fit.order  # the same fit as the FMU's (the fit cache)
@@ -110,7 +115,8 @@ def main(n=200000):
         pyenv = c_host_environment()
         # the pythonfmu FMU in the C host runs with its defaults (start values are
         # not set by the host): Timoshenko, b = 4.375e6, order auto (M = 15, shipped fit)
-        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host", "end_imp_host")}
+        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host", "end_imp_host",
+                                 "eb_imp_host")}
         n_py = max(n // 20, 2000)
         for _ in range(REPEATS):
             r = subprocess.run([str(tmp / "loop"), str(n_states), str(10 * n)], capture_output=True, text=True)
@@ -121,6 +127,7 @@ def main(n=200000):
             res["py_fmpy"].append(fmpy_us(pyfmu, n_py, {**FIG5}))
             res["end_host"].append(host_us(host, end, 10 * n, clean))
             res["end_imp_host"].append(host_us(host, end_imp, 10 * n, clean, io=("w", "F")))
+            res["eb_imp_host"].append(host_us(host, eb_imp, n, clean, io=("w", "F")))
     best = {k: (min(v) if not np.all(np.isnan(v)) else float("nan")) for k, v in res.items()}
     print(f"native FMU {md.coSimulation.modelIdentifier} (Fig. 5, M = 8) vs the pythonfmu FMU; "
           f"fastest of {REPEATS} interleaved runs, us per set + doStep + get")
@@ -134,6 +141,8 @@ def main(n=200000):
           f"<= 0.3 us (the default end, Timoshenko, M = {end_order})")
     print(f"{'native end, impedance (+ super-element), C host':<44} {best['end_imp_host']:>10.4f} {'':>10} {'':>8}  "
           "<= 0.3 us (the same end; one kernel product per step, and 2-row products for f_hist, f_lag)")
+    print(f"{'native Euler-Bernoulli end, impedance, C host':<44} {best['eb_imp_host']:>10.4f} {'':>10} {'':>8}  "
+          f"(the default EB end, M = {eb_order}: four fractional histories; f_lag by three trial commits)")
     if np.isnan(best["py_host"]):
         print("the pythonfmu FMU did not run in the C host (libpython preloaded, PYTHONHOME/PYTHONPATH set)")
     for name, code, err in dict.fromkeys(EXIT_FAILURES):

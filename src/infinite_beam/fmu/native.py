@@ -97,6 +97,21 @@ def _frac_data(prefix, e: dict) -> tuple[str, str, int]:
     return text, init, e["W"] + e["L"]
 
 
+def _frac_op(prefix, e: dict, nu: float, h: float) -> tuple[str, str, int]:
+    """C arrays and the ib_frac_op initialiser (frac.h) of one fractional operator, from its ``export()``:
+    its fast history and, with a starting correction, the correction's constants and shadow operator."""
+    text, D, nf = _frac_data(prefix + "_D", e)
+    f = {"D": D, "h": repr(float(h)), "nu": repr(float(nu))}
+    corr = e["correction"]
+    if corr is not None:
+        t, f["S"], nf2 = _frac_data(prefix + "_S", corr["shadow"])
+        text += t
+        nf = max(nf, nf2)
+        f.update({"has_corr": 1, "gamma": repr(corr["gamma"]), "exact_coef": repr(corr["exact_coef"]),
+                  "rho": repr(corr["rho"]), "h_gamma": repr(corr["h_gamma"])})
+    return text, _init(f), nf
+
+
 def _dof_data(name, bd) -> tuple[str, str, int, int]:
     """C arrays and the ib_dof_data initialiser of one boundary, from its public ``export()``."""
     e = bd.export()
@@ -109,20 +124,13 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
         text = "".join(_arr(name + "_" + k, e[k]) for k in ("Phi", "G0", "G1", "C"))
         return text, _init({"kind": "IB_TIM_IMP", **f, **{k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")}}), n, 1
     text = ""
-    f = {"kind": "IB_EB", "n": n, "spring": repr(e["spring"]), "c": repr(e["c"]), "nu": repr(e["nu"]),
+    f = {"kind": "IB_EB", "n": n, "spring": repr(e["spring"]), "c": repr(e["c"]),
          "cg1": repr(e["cg1"]), "bdf2": int(e["bdf2"]), "h": repr(e["h"])}
     if n:  # the G0 slot holds G0 - G1 (the predictor's column, stepping.RationalPart)
         text = "".join(_arr(f"{name}_{k}", a) for k, a in zip(("Phi", "G0", "G1", "C"), e["rational"]))
         f.update({k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")})
-    t, f["D"], nf = _frac_data(name + "_D", e["fractional"])
+    t, f["F"], nf = _frac_op(name, e["fractional"], e["nu"], e["h"])
     text += t
-    corr = e["fractional"]["correction"]
-    if corr is not None:
-        t, f["S"], nf2 = _frac_data(name + "_S", corr["shadow"])
-        text += t
-        nf = max(nf, nf2)
-        f.update({"has_corr": 1, "gamma": repr(corr["gamma"]), "exact_coef": repr(corr["exact_coef"]),
-                  "rho": repr(corr["rho"]), "h_gamma": repr(corr["h_gamma"])})
     return text, _init(f), n, nf
 
 
@@ -192,13 +200,27 @@ def _mat(a) -> str:
 
 
 def _end_config(p, causality, bd) -> tuple[str, str]:
-    """config.h and model_data.c of the end FMU, from ``TimoshenkoEnd.export()``."""
+    """config.h and model_data.c of the end FMU, from ``TimoshenkoEnd.export()`` or
+    ``EulerBernoulliEnd.export()``."""
     e = bd.export()
     pulses = ((p["pulse_impulse"], p["pulse_moment_impulse"], p["pulse_duration"]) if causality == "admittance"
               else (0.0, 0.0, 1.0))
-    config = (_common_config(p, causality, "end", e["m"], 1)
+    if e["model"] == "timoshenko":
+        arrays, init, nz, nf, n_ops = _tim_end_data(e)
+    else:
+        arrays, init, nz, nf, n_ops = _eb_end_data(e)
+    config = (_common_config(p, causality, "end", nz, nf)
+              + f"#define IB_END_OPS {n_ops}\n"
               + f"#define IB_PULSE_IMPULSE {float(pulses[0])!r}\n#define IB_PULSE_MOMENT_IMPULSE {float(pulses[1])!r}\n"
               f"#define IB_PULSE_DURATION {float(pulses[2])!r}\n")
+    data = ('#include "model.h"\n\n' + arrays + f"\nconst ib_end_data ib_end = {init};\n"
+            + _common_data(p, causality, "end"))
+    return config, data
+
+
+def _tim_end_data(e: dict) -> tuple:
+    """The Timoshenko end's arrays and ib_end_data initialiser: the kernel's nonzero rows (CSR), the lagged
+    history force's product, the 2 x 2 matrices."""
     m = e["m"]
     rows = e["K"][np.r_[0:m, m + 4:m + 6]]  # z' and y (the four rows between are zero)
     ptr, col = [0], []
@@ -210,12 +232,36 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
     lag = rows[m:, :m] @ rows[:m]  # the trial commit and the history force's y rows in one product
     arrays = (_ints("ib_end_ptr", ptr) + _ints("ib_end_col", col) + _arr("ib_end_val", val)
               + _arr("ib_end_lag", lag.ravel()))
-    init = _init({"m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val", "lag": "ib_end_lag",
-                  "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
+    init = _init({"model": "IB_END_TIM", "m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val",
+                  "lag": "ib_end_lag", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
-    data = ('#include "model.h"\n\n' + arrays + f"\nconst ib_end_data ib_end = {init};\n"
-            + _common_data(p, causality, "end"))
-    return config, data
+    return arrays, init, m, 1, 1
+
+
+#: the Euler-Bernoulli end's operators in the order of end_types.h (IB_OP_*)
+_EB_END_OPS = ("w15", "w1", "p1", "p05")
+
+
+def _eb_end_data(e: dict) -> tuple:
+    """The Euler-Bernoulli end's arrays and ib_end_data initialiser: the four fractional operators
+    (frac.h), the rational part (row-major), the asymptote's coefficients and the end springs."""
+    n, c, arrays, ops, nf = e["n"], e["c"], "", [], 1
+    for k in _EB_END_OPS:
+        nu, fe = e["ops"][k]
+        text, init, f = _frac_op(f"ib_end_{k}", fe, nu, e["h"])
+        arrays += text
+        ops.append(init)
+        nf = max(nf, f)
+    fields = {"model": "IB_END_EB", "h": repr(float(e["h"])), "n": n, "Ks": _mat(e["Ks"]),
+              "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])), "bdf2": 1,
+              "CG1": _mat(e["rational"]["CG1"] if n else np.zeros((2, 2))),
+              "ops": "{" + ", ".join(ops) + "}"}
+    if n:  # the G0 slot holds G0 - G1 (the predictor's columns, stepping.RationalPart)
+        r = e["rational"]
+        for k, a in (("Phi", r["Phi"]), ("G0", r["G0mG1"]), ("G1", r["G1"]), ("C", r["C"])):
+            arrays += _arr(f"ib_end_{k}", a)
+            fields[k] = f"ib_end_{k}"
+    return arrays, _init(fields), max(n, 1), nf, len(_EB_END_OPS)
 
 
 #: the FMI shell of each FMI version (the same models under both)
@@ -223,7 +269,7 @@ SHELLS = {2: "fmi2.c", 3: "fmi3.c"}
 _MODELS = {"point": ("port_types.h", "port.c"), "end": ("end_types.h", "end.c")}
 #: (kind, FMI version) -> the fixed C sources (``native_sources_dir``; config.h and model_data.c are
 #: generated), and the C files compiled, as the FMU lists them
-FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", *files, shell) for kind, files in _MODELS.items()
+FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", "frac.h", *files, shell) for kind, files in _MODELS.items()
                  for v, shell in SHELLS.items()}
 C_FILES = {(kind, v): (shell, files[1], "model_data.c") for kind, files in _MODELS.items()
            for v, shell in SHELLS.items()}
@@ -287,10 +333,9 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
     if kind == "point" and p["history"] != 1 and p["model"] == 2:
         raise ParameterError("parameter history [-]: the native FMU implements the fast history only (1); "
                              f"received {p['history']}")
-    if kind == "end" and p["model"] != 1:
-        raise ParameterError("parameter model [-]: the native end FMU implements the Timoshenko end (1) so far; "
-                             f"received {p['model']} (the Euler-Bernoulli end: the pythonfmu end FMU, --end "
-                             "without --native)")
+    if kind == "end" and p["model"] == 2 and p["history"] != 1:
+        raise ParameterError("parameter history [-]: the native Euler-Bernoulli end implements the fast history "
+                             f"only (1); received {p['history']}")
     return p
 
 

@@ -45,6 +45,13 @@ _SPRINGS = (("end spring k", "N/m"), ("end spring k_phi", "N m/rad"))
 _DISP = (("displacement w", "m"), ("velocity v", "m/s"), ("rotation phi", "rad"), ("rotation rate phi_dot", "rad/s"))
 
 
+def _solve2(A, r):
+    """The 2 x 2 solve of the Euler-Bernoulli end's step by Cramer's rule: the native FMU's arithmetic
+    (A is the step's stiffness, dominated by its diagonal)."""
+    det = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
+    return np.array([(A[1, 1] * r[0] - A[0, 1] * r[1]) / det, (A[0, 0] * r[1] - A[1, 0] * r[0]) / det])
+
+
 class EndBoundary:
     """Time-stepped semi-infinite beam end (module docstring); ``EndBoundary(fit,
     ...)`` is the ``TimoshenkoEnd`` or ``EulerBernoulliEnd`` of the fit's model.
@@ -339,6 +346,18 @@ class EulerBernoulliEnd(EndBoundary):
         self._rat = RationalPart(self._ss, h) if self._ss is not None else None
         self._CG1 = self._rat.CG1 if self._rat is not None else np.zeros((2, 2))
 
+    def export(self) -> dict:
+        """What the C export needs (``fmu.native``), by name: the asymptote's coefficients c (2 x 2), the
+        four operators ("w15", "w1", "p1", "p05": D^3/2 and D^1 of w, D^1 and D^1/2 of phi) with their
+        order and ``FractionalDerivative.export()`` (the fast history only), the rational part
+        (``RationalPart.export()``; None without one), the end springs K_s (2 x 2) and h."""
+        if self.history != "fast":
+            raise ParameterError("the C export needs the fast fractional history (history='fast')")
+        return {"model": "euler-bernoulli", "causality": self.causality, "n": self.n_x,
+                "c": np.array(self.fit.c, dtype=float), "Ks": self.Ks.copy(), "h": self.h,
+                "ops": {k: (float(D.nu), D.export()) for k, D in self._ops.items()},
+                "rational": self._rat.export() if self._rat is not None else None}
+
     def _reset_model(self):
         for D in self._ops.values():
             D.reset()
@@ -402,13 +421,14 @@ class EulerBernoulliEnd(EndBoundary):
 
     def _solve_admittance(self, u):
         hist, xp = self._history()
-        q = np.linalg.solve(self._matrix(), u - hist)
+        q = _solve2(self._matrix(), u - hist)
         q2 = self._advance_history(q, xp)  # (the value q_{n-2} it replaced by q_{n-1})
         return q, backward_velocity(q, self._q, q2, self.h, self.n_steps)
 
     def _force(self, q, v):
         hist, xp = self._history()
-        F = self._matrix() @ q + hist
+        A = self._matrix()
+        F = (A[:, 0] * q[0] + A[:, 1] * q[1]) + hist  # (the native FMU's order of the sums)
         self._advance_history(q, xp)
         return F
 
