@@ -355,7 +355,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         validates them.
     kind : {"point", "end"}
         The point port (both DOFs) or the semi-infinite beam end (the 2 x 2 port;
-        Timoshenko; the impedance end with its super-element outputs).
+        both beam models; the impedance end with its super-element outputs).
     platforms : sequence of str, optional
         Binaries to build (``binary_platforms``): default this machine's, plus win64 where the
         MinGW-w64 cross compiler is installed.
