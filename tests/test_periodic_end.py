@@ -157,3 +157,102 @@ def test_fit_periodic_end_refuses_what_it_cannot_fit():
         fit_periodic_end(RAIL, SUP, h=5e-5, order=121)
     with pytest.raises(ParameterError, match="cut offset"):
         fit_periodic_end(RAIL, SUP, h=5e-5, offset=0.0)
+
+
+def _yardstick_errors(fit, side, which, duration=1e-3, h=2e-5, t_end=0.04):
+    """The end of ``fit`` (admittance, the library) under a raised-cosine force or moment pulse
+    against the periodic end's exact yardstick (reference.end_yardstick with supports=): relative
+    L2 of (w, phi) over t_end; the load held over each step at its midpoint value."""
+    from infinite_beam import raised_cosine_pulse, relative_l2_error
+    from infinite_beam.ports.end import EndBoundary
+    from infinite_beam.reference.end_yardstick import end_response
+
+    load = raised_cosine_pulse(1.0, duration, h)
+    ref = end_response(RAIL, force=load if which == "F" else None, moment=load if which == "M" else None,
+                       supports=SUP, side=side, t_end=t_end, dt=h)
+    u = load(h * np.arange(ref.t.size - 1) + 0.5 * h)
+    w, phi = EndBoundary(fit, h=h).run(u if which == "F" else 0 * u, u if which == "M" else 0 * u)
+    return (relative_l2_error(np.concatenate([[0.0], w]), ref.w),
+            relative_l2_error(np.concatenate([[0.0], phi]), ref.phi)), ref
+
+
+def test_the_periodic_yardstick_is_converged():
+    # the inverse transform of the exact S_per: another period and damping window give the same
+    # response (measured 4e-12), so what it measures below is the fitted end
+    from infinite_beam import raised_cosine_pulse, relative_l2_error
+    from infinite_beam.reference.end_yardstick import end_response
+
+    load = raised_cosine_pulse(1.0, 1e-3, 2e-5)
+    a = end_response(RAIL, moment=load, supports=SUP, t_end=0.04, dt=2e-5)
+    b = end_response(RAIL, moment=load, supports=SUP, t_end=0.04, dt=2e-5, period_factor=8.0, sigma_T=40.0)
+    assert max(relative_l2_error(a.w, b.w), relative_l2_error(a.phi, b.phi)) <= 1e-10
+    with pytest.raises(ParameterError, match="Timoshenko rail"):
+        end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=0.01, dt=2e-5)
+
+
+@pytest.mark.parametrize("which", ["F", "M"])
+def test_the_periodic_end_against_its_exact_yardstick(periodic_fit, which):
+    # the fitted periodic end (M = 80, h = 2e-5), both sides (the left one mirrored), under a 1 ms
+    # raised-cosine force or moment pulse, 0-40 ms, against the inverse transform of the exact S_per.
+    # Measured (w, phi): force 1.1e-4, 2.1e-4; moment 2.1e-4, 7.1e-4; both sides alike
+    bound = {"F": (2e-4, 3e-4), "M": (3e-4, 1e-3)}[which]
+    for fit, side in ((periodic_fit, "right"), (periodic_fit.mirrored(), "left")):
+        err, ref = _yardstick_errors(fit, side, which)
+        assert err[0] <= bound[0] and err[1] <= bound[1], (side, err)
+        assert np.max(np.abs(ref.w)) > 0 and np.max(np.abs(ref.phi)) > 0
+
+
+def test_the_periodic_end_fmus(periodic_fit, tmp_path):
+    # the end FMUs with support = 2 (the track beyond the end on sleepers): the native ones equal the
+    # library's end port (both causalities, the left side; the same operations, only the summation
+    # order of the M = 80 kernel's products differs: measured <= 1.1e-12), and the native admittance
+    # end, driven through fmpy by a 1 ms moment pulse, meets the exact yardstick as the library does
+    from fmu_helpers import drive_with_library
+    from infinite_beam import raised_cosine_pulse, relative_l2_error
+    from infinite_beam.fmu.end_port import EndPortModel
+    from infinite_beam.fmu.native import build_native_fmu
+    from infinite_beam.fmu.validation import open_slave
+    from infinite_beam.reference.end_yardstick import end_response
+
+    params = {"support": 2, "h": 2e-5, "order": 80, "side": 2}
+    amp = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
+    paths = {}
+    for caus in ("admittance", "impedance"):
+        paths[caus] = build_native_fmu(caus, tmp_path / f"{caus}.fmu", kind="end", params=params)
+        port = EndPortModel(caus)
+        for k, v in params.items():
+            port.set_parameter(k, v)
+        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=2000)
+        assert np.max(np.abs(A - B) / np.max(np.abs(B), axis=0)) <= 1e-11
+    h, n = 2e-5, 2000
+    load = raised_cosine_pulse(1.0, 1e-3, h)
+    s, vr = open_slave(paths["admittance"])
+    w, phi = [0.0], [0.0]
+    for i in range(n):
+        s.setReal([vr["M"]], [float(load(h * i + 0.5 * h))])
+        s.doStep(i * h, h)
+        w_i, phi_i = s.getReal([vr["w"], vr["phi"]])
+        w.append(w_i)
+        phi.append(phi_i)
+    s.terminate()
+    s.freeInstance()
+    ref = end_response(RAIL, moment=load, supports=SUP, side="left", t_end=n * h, dt=h)
+    lib, _ = _yardstick_errors(periodic_fit.mirrored(), "left", "M")
+    err = (relative_l2_error(np.array(w), ref.w), relative_l2_error(np.array(phi), ref.phi))
+    assert err[0] <= 3e-4 and err[1] <= 1e-3, err
+    assert abs(err[0] - lib[0]) <= 1e-9 and abs(err[1] - lib[1]) <= 1e-9  # the FMU is the library's end
+
+
+def test_end_fmu_parameters_of_the_periodic_end():
+    from infinite_beam.fmu.parameters import END_PARAMETERS, build_end_boundary, end_supports, validated
+
+    base = {n: q.default for n, q in END_PARAMETERS.items()}
+    p = validated({**base, "support": 2, "cut_offset": 0.1}, END_PARAMETERS)
+    assert end_supports(p) == (SUP, 0.1)
+    assert end_supports(validated({**base, "support": 2}, END_PARAMETERS))[1] is None  # 0 = mid-span
+    with pytest.raises(ParameterError, match="Timoshenko rail"):
+        build_end_boundary(validated({**base, "support": 2, "model": 2}, END_PARAMETERS), "admittance")
+    with pytest.raises(ParameterError, match=r"cut_offset .*\[m\] must lie strictly between 0 and the spacing"):
+        end_supports(validated({**base, "support": 2, "cut_offset": 0.6}, END_PARAMETERS))
+    with pytest.raises(ParameterError, match=r"parameter k_p .*\[N/m\]"):
+        validated({**base, "support": 2, "k_p": 0.0}, END_PARAMETERS)

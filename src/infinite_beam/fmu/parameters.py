@@ -14,7 +14,8 @@ import numpy as np
 from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
-from ..fit_options import FIT_DEFAULTS
+from ..fit_options import FIT_DEFAULTS, PERIODIC_END_FIT_DEFAULTS, PERIODIC_MAX_ORDER
+from ..track.supports import DiscreteSupports
 from .component import Parameter
 
 __all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
@@ -87,15 +88,35 @@ VARIABLES = {
     "impedance": (_IN_IMP, {**_OUT_IMP, **_ENERGY}),
 }
 
+_SUP = DiscreteSupports()
 #: the end FMU (the semi-infinite beam end, docs/end.md): the beam and fit parameters of the point
-#: FMU where they mean the same, the side, end springs and the built-in end pulses
+#: FMU where they mean the same, the side, end springs, the track beyond (a continuous bed or discrete
+#: supports: the periodic end, track.periodic) and the built-in end pulses
 END_PARAMETERS = {
-    **{n: PARAMETERS[n] for n in ("model", "E", "nu", "I", "A", "rhoA", "kappa", "b")},
-    "c": Parameter("Real", 0.0, "N s/m^2", "bed damping (a Kelvin bed b + c s)", dict(low=0.0)),
+    **{n: PARAMETERS[n] for n in ("model", "E", "nu", "I", "A", "rhoA", "kappa")},
+    "b": Parameter("Real", _D.b, "N/m^2", "Winkler bed stiffness (support = 1)", dict(low=0.0)),
+    "c": Parameter("Real", 0.0, "N s/m^2", "bed damping, a Kelvin bed b + c s (support = 1)", dict(low=0.0)),
+    "support": Parameter("Integer", 1, "-", "the track beyond the end: 1 the continuous bed b, c; 2 discrete supports "
+                         "(rail pad, sleeper, ballast at the spacing; the periodic end, Timoshenko; b, c unused)",
+                         (1, 2)),
+    "spacing": Parameter("Real", _SUP.spacing, "m", "support = 2: support spacing", dict(low=0.0, low_open=True)),
+    "k_p": Parameter("Real", _SUP.k_p, "N/m", "support = 2: rail pad stiffness", dict(low=0.0, low_open=True)),
+    "c_p": Parameter("Real", _SUP.c_p, "N s/m", "support = 2: rail pad damping", dict(low=0.0)),
+    "m_s": Parameter("Real", _SUP.m_s, "kg", "support = 2: sleeper mass (one rail's share)", dict(low=0.0)),
+    "k_b": Parameter("Real", _SUP.k_b, "N/m", "support = 2: ballast stiffness", dict(low=0.0, low_open=True)),
+    "c_b": Parameter("Real", _SUP.c_b, "N s/m", "support = 2: ballast damping", dict(low=0.0)),
+    "cut_offset": Parameter("Real", 0.0, "m", "support = 2: distance from the end to the first support beyond it, "
+                            "strictly between 0 and the spacing; 0 = mid-span (half the spacing)", dict(low=0.0)),
     "side": Parameter("Integer", 1, "-", "where the semi-infinite beam lies: 1 right (x >= 0), 2 left (x <= 0)", (1, 2)),
     "k": Parameter("Real", 0.0, "N/m", "end spring on w", dict(low=0.0)),
     "k_phi": Parameter("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
-    **{n: PARAMETERS[n] for n in ("order", "h", "history", "fit_tol", "fit_horizon")},
+    "order": Parameter("Integer", 0, "-", f"rational degree M of the fit; 0 = auto (the uniform end: M <= "
+                       f"{FIT_DEFAULTS.max_order}; the periodic end: M <= {PERIODIC_MAX_ORDER}, tolerance "
+                       f"{PERIODIC_END_FIT_DEFAULTS.tol:g})", tuple(range(0, PERIODIC_MAX_ORDER + 1))),
+    **{n: PARAMETERS[n] for n in ("h", "history")},
+    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error; the "
+                         "uniform end)", dict(low=0.0, high=1.0, low_open=True, high_open=True)),
+    "fit_horizon": PARAMETERS["fit_horizon"],
     "pulse_impulse": Parameter("Real", 0.0, "N s", "built-in end force pulse added to F: impulse (0 = off)", dict()),
     "pulse_moment_impulse": Parameter("Real", 0.0, "N m s", "built-in end moment pulse added to M: impulse (0 = off)",
                              dict()),
@@ -200,11 +221,41 @@ def end_fit_options(p: dict) -> dict:
                 tol=p["fit_tol"], springs=(p["k"], p["k_phi"]), horizon=p["fit_horizon"], h=p["h"])
 
 
+def end_supports(p: dict):
+    """(DiscreteSupports, cut offset [m] or None for mid-span) of validated end parameters with
+    support = 2; ParameterError naming what the periodic end cannot take."""
+    if p["model"] != 1:
+        raise ParameterError("parameter support [-] = 2 (discrete supports, the periodic end) is for the Timoshenko "
+                             f"rail (model = 1); received model = {p['model']}")
+    sup = DiscreteSupports(spacing=p["spacing"], k_p=p["k_p"], c_p=p["c_p"], m_s=p["m_s"], k_b=p["k_b"], c_b=p["c_b"])
+    cut = p["cut_offset"]
+    if cut != 0.0 and not cut < sup.spacing:
+        raise ParameterError(f"parameter cut_offset (distance from the end to the first support beyond it) [m] must "
+                             f"lie strictly between 0 and the spacing {sup.spacing:g} m (0 = mid-span); received {cut!r}")
+    return sup, (None if cut == 0.0 or abs(cut - 0.5 * sup.spacing) <= 1e-12 * sup.spacing else cut)
+
+
 def build_end_boundary(p: dict, causality: str) -> dict:
     """The end boundary ("end") of validated end parameters ``p``: the fit for
-    the end springs and h (``fit_end_stiffness``), then ``EndBoundary``."""
+    the end springs and h (``fit_end_stiffness``; with support = 2 the periodic
+    end, ``track.periodic.fit_periodic_end``, right side, mirrored for the left),
+    then ``EndBoundary``."""
     from ..ports.end import EndBoundary
     from ..rational.cache import cached_fit
 
+    history = "fast" if p["history"] == 1 else "full"
+    if p["support"] == 2:
+        sup, cut = end_supports(p)
+        # the arguments of a TrackSection's periodic end (track.section.periodic_end_fit_args) and only the
+        # options that differ from the periodic defaults: one cache entry for the same end
+        opts = {} if p["order"] == 0 else {"order": p["order"]}
+        if p["fit_horizon"] != PERIODIC_END_FIT_DEFAULTS.horizon:
+            opts["horizon"] = p["fit_horizon"]
+        fit = cached_fit(beam_from(p).with_(b=0.0, c=0.0), kind="periodic-end", supports=sup, side="right", h=p["h"],
+                         offset=cut, **opts)
+        if p["side"] == 2:
+            fit = fit.mirrored()
+        springs = (p["k"], p["k_phi"])
+        return {"end": EndBoundary(fit, h=p["h"], causality=causality, springs=springs, history=history)}
     fit = cached_fit(beam_from(p), kind="end", **end_fit_options(p))
-    return {"end": EndBoundary(fit, h=p["h"], causality=causality, history="fast" if p["history"] == 1 else "full")}
+    return {"end": EndBoundary(fit, h=p["h"], causality=causality, history=history)}

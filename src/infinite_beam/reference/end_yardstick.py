@@ -103,19 +103,39 @@ def _euler_bernoulli_reference(beam, side, Ks):
     return laplace, terms
 
 
+def _end_stiffness(beam, s, model, side, supports, cut_offset):
+    """The exact S(s): the uniform end, or the periodic end of ``supports``."""
+    if supports is None:
+        return end_stiffness_laplace(beam, s, model=model, side=side)
+    from ..track.periodic import periodic_end_stiffness_laplace
+
+    return periodic_end_stiffness_laplace(beam, supports, s, model=model, side=side, offset=cut_offset)
+
+
 def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None = None,
                  model: str = "timoshenko", side: str = "right", springs=(0.0, 0.0), t_end: float,
-                 dt: float, period_factor: float = 4.0, sigma_T: float = 30.0, oversample: int | None = None
-                 ) -> EndResponse:
+                 dt: float, period_factor: float = 4.0, sigma_T: float = 30.0, oversample: int | None = None,
+                 supports=None, cut_offset: float | None = None) -> EndResponse:
     """Exact [w, phi](t) of the semi-infinite beam end under ``force`` [N] and
     ``moment`` [N m] (``Load`` objects; either may be None), with end springs
     ``springs`` = (k [N/m], k_phi [N m/rad]) >= 0, at t_n = n dt <= t_end [s].
+
+    ``supports`` (a ``track.DiscreteSupports``): the end of the discretely
+    supported rail instead (the periodic end, ``track.periodic``), cut
+    ``cut_offset`` [m] before its first support (default mid-span); ``beam`` is
+    the rail (its bed b, c are not used) and the model Timoshenko. The
+    reference term is that of the rail's own end (the supports act at
+    cut_offset and beyond), so the remainder decays as for the uniform end.
 
     ``oversample``: the internal grid is ``oversample`` times finer than dt
     (default: fine enough that its Nyquist frequency is at least 40 omega~2
     for the Timoshenko beam; 1 for Euler-Bernoulli, whose reference leaves a
     remainder that is zero for b = 0 without springs)."""
     model, side = check_model(model), check_side(side)
+    if supports is not None:
+        if model != "timoshenko":
+            raise ParameterError(f"the periodic end's yardstick is for the Timoshenko rail; received model {model!r}")
+        beam = beam.with_(b=0.0, c=0.0)
     t_end = check_real("end time t_end", t_end, "s", low=0.0, low_open=True)
     dt = check_real("time step dt", dt, "s", low=0.0, low_open=True)
     k = check_real("end spring k", springs[0], "N/m", low=0.0)
@@ -141,7 +161,7 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
     ref_laplace, terms = (_timoshenko_reference if model == "timoshenko" else _euler_bernoulli_reference)(
         beam, side, Ks)
     U = np.stack([force.laplace(s, period=T), moment.laplace(s, period=T)], axis=-1)
-    S = end_stiffness_laplace(beam, s, model=model, side=side) + Ks
+    S = _end_stiffness(beam, s, model, side, supports, cut_offset) + Ks
     W = np.linalg.solve(S, U[..., None])[..., 0] - (ref_laplace(s) @ U[..., None])[..., 0]
     g = np.fft.irfft(W, n=n_fft, axis=0) / dt_f
     idx = oversample * np.arange(n_out)
