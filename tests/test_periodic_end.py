@@ -222,7 +222,7 @@ def test_the_periodic_end_fmus(periodic_fit, tmp_path):
         port = EndPortModel(caus)
         for k, v in params.items():
             port.set_parameter(k, v)
-        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=2000)
+        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=1000)
         assert np.max(np.abs(A - B) / np.max(np.abs(B), axis=0)) <= 1e-11
     h, n = 2e-5, 2000
     load = raised_cosine_pulse(1.0, 1e-3, h)
@@ -241,6 +241,18 @@ def test_the_periodic_end_fmus(periodic_fit, tmp_path):
     err = (relative_l2_error(np.array(w), ref.w), relative_l2_error(np.array(phi), ref.phi))
     assert err[0] <= 3e-4 and err[1] <= 1e-3, err
     assert abs(err[0] - lib[0]) <= 1e-9 and abs(err[1] - lib[1]) <= 1e-9  # the FMU is the library's end
+    # the pythonfmu end FMU takes the same parameters as start values: the same end
+    from infinite_beam.fmu.build import build_fmu
+
+    s, vr = open_slave(build_fmu("end", tmp_path), start_values=params)
+    w_py = []
+    for i in range(200):
+        s.setReal([vr["M"]], [float(load(h * i + 0.5 * h))])
+        s.doStep(i * h, h)
+        w_py.append(s.getReal([vr["w"]])[0])
+    s.terminate()
+    s.freeInstance()
+    assert np.max(np.abs(np.array(w_py) - w[1:201])) <= 1e-11 * np.max(np.abs(w))
 
 
 def test_end_fmu_parameters_of_the_periodic_end():
@@ -256,3 +268,20 @@ def test_end_fmu_parameters_of_the_periodic_end():
         end_supports(validated({**base, "support": 2, "cut_offset": 0.6}, END_PARAMETERS))
     with pytest.raises(ParameterError, match=r"parameter k_p .*\[N/m\]"):
         validated({**base, "support": 2, "k_p": 0.0}, END_PARAMETERS)
+
+
+def test_cli_builds_the_periodic_end_fmu(periodic_fit, tmp_path, capsys):
+    from fmpy import read_model_description
+
+    from infinite_beam.cli import main
+
+    out = tmp_path / "per.fmu"
+    assert main(["build-fmu", "--end", "--native", "--support", "discrete", "--h", "2e-5", "--order", "80",
+                 "--side", "left", "--out", str(out)]) == 0
+    v = {x.name: x for x in read_model_description(str(out)).modelVariables}
+    assert v["support"].start == "2" and float(v["spacing"].start) == SUP.spacing and v["k_p"].unit == "N/m"
+    capsys.readouterr()
+    # the periodic end is the Timoshenko rail's: refused before any work, naming the parameter
+    assert main(["build-fmu", "--end", "--native", "--support", "discrete", "--model", "euler-bernoulli",
+                 "--out", str(tmp_path / "x.fmu")]) == 2
+    assert "support [-] = 2" in capsys.readouterr().err

@@ -372,7 +372,8 @@ def cmd_sweep(a):
 #: build-fmu float flags, named as the FMU parameters (SI units; the native FMU bakes them in)
 _FMU_FLAGS = ("E", "nu", "I", "A", "rhoA", "kappa", "b", "k", "k_phi", "h", "pulse_impulse", "pulse_duration",
               "history_tol", "fit_tol", "fit_horizon")
-_END_FLAGS = ("c", "pulse_moment_impulse")  # the end FMU's own (fmu.parameters.END_PARAMETERS)
+# the end FMU's own (fmu.parameters.END_PARAMETERS): the bed damping, the moment pulse, the discrete supports
+_END_FLAGS = ("c", "pulse_moment_impulse", "spacing", "k_p", "c_p", "m_s", "k_b", "c_b", "cut_offset")
 
 
 def _fmu_params(a) -> dict:
@@ -380,6 +381,8 @@ def _fmu_params(a) -> dict:
     params = {name: getattr(a, name) for name in _FMU_FLAGS + _END_FLAGS if getattr(a, name) is not None}
     if a.side is not None:
         params["side"] = 1 if a.side == "right" else 2
+    if getattr(a, "support", None) is not None:
+        params["support"] = 1 if a.support == "continuous" else 2
     if a.model is not None:
         params["model"] = 1 if a.model == "timoshenko" else 2
     if a.order is not None:
@@ -875,6 +878,9 @@ def _add_build_fmu(sub):
                        help=f"{desc}{extra} [{unit}] (default {default:g})")
     g.add_argument("--side", choices=("right", "left"), default=None,
                    help="--end: where the semi-infinite beam lies, right (x >= 0, default) or left (x <= 0)")
+    g.add_argument("--support", choices=("continuous", "discrete"), default=None,
+                   help="--end: the track beyond the end, the continuous bed --b, --c (default) or discrete supports "
+                        "(the periodic end: --spacing, --k-p, --c-p, --m-s, --k-b, --c-b, --cut-offset; Timoshenko)")
     g.add_argument("--order", type=_order, default=None, help="rational degree M or auto (default auto)")
     g.add_argument("--scheme", choices=("bdf2", "gl"), default=None,
                    help="Euler-Bernoulli convolution quadrature (default bdf2)")
