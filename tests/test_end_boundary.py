@@ -55,12 +55,15 @@ def test_euler_bernoulli_end_against_the_yardstick(fits, b, which):
     fit = fits[("euler-bernoulli", b)]
     assert fit.check()["passive"]
     unit = "N" if which == "F" else "N m"
-    # a band-limited pulse (1 N s over 20 us, raised cosine): measured 3.9e-6 .. 5.0e-4
-    ew, ephi = _errors(fit, raised_cosine_pulse(1.0, 2e-5, H, unit=unit), which, held=False)
+    # a band-limited pulse (1 N s over 20 us, raised cosine), held over each step: measured 4.6e-7 ..
+    # 8.7e-7 for b = 0 (phi under the moment 2.9e-4: the held steps' own high-frequency content, which
+    # the smooth load's yardstick does not have), 4.1e-4 .. 5.0e-4 for b > 0 (the fit's tolerance 5e-4)
+    ew, ephi = _errors(fit, raised_cosine_pulse(1.0, 2e-5, H, unit=unit), which, held=True)
     assert ew <= 1e-3 and ephi <= 1e-3
-    # the 1 us rectangular pulse: the t^(1/2) start of the fractional response is resolved
-    # poorly by 10 steps (as at the point port); after the first 20 us: measured 3.1e-4 .. 8.8e-4
-    ew, ephi = _errors(fit, rectangular_pulse(1.0, 1e-6, unit=unit), which, held=True, start=200)
+    # the 1 us rectangular pulse from t = 0: the held-load correction makes the t^(1/2) start exact
+    # for the asymptote (ports.held_load; without it 2e-2 in phi under the moment); measured 7.7e-7 ..
+    # 2.9e-5 for b = 0, 4.0e-4 .. 5.0e-4 for b > 0 (the fit)
+    ew, ephi = _errors(fit, rectangular_pulse(1.0, 1e-6, unit=unit), which, held=True)
     assert ew <= 1e-3 and ephi <= 1e-3
 
 

@@ -103,8 +103,11 @@ def test_fig6_system_against_yardstick(beam0, scheme, history):
 
 
 @pytest.mark.parametrize("scheme, order", [("gl", 1.0), ("bdf2", 2.0)])
-def test_measured_convergence_order_smooth_load(beam0, scheme, order):
-    # raised-cosine pulse (0.2 ms), b = 0, k = 5e8: measured 1.00 (GL), 2.00 (BDF2)
+@pytest.mark.parametrize("held", [True, False])
+def test_measured_convergence_order_smooth_load(beam0, scheme, order, held):
+    # raised-cosine pulse (0.2 ms), b = 0, k = 5e8, the load held over each step at its midpoint
+    # value (the held-load correction) or ramped between the step ends (read there, no correction):
+    # measured 1.00 (GL), 2.00 (BDF2) either way
     k, dt0, t_end = 5e8, 2.5e-8, 2e-3
     load = raised_cosine_pulse(1.0, 2e-4, dt0)
     ref = exact_response(beam0, load, model="euler-bernoulli", spring=k, t_end=t_end, dt=dt0)
@@ -112,11 +115,12 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order):
     for m in (16, 8, 4):
         h = dt0 * m
         n = int(round(t_end / h))
-        bd = EulerBernoulliBoundary(beam0, h=h, spring=k, scheme=scheme, history="fast")
-        w = np.concatenate([[0.0], bd.run(load(h * np.arange(1, n + 1)))])
-        errs.append(relative_l2_error(w, ref.w[::m]))
+        bd = EulerBernoulliBoundary(beam0, h=h, spring=k, scheme=scheme, history="fast", held_correction=held)
+        u = bd.run(load(h * (np.arange(n) + 0.5))) if held else bd.run(load(h * np.arange(n)),
+                                                                          load(h * np.arange(1, n + 1)))
+        errs.append(relative_l2_error(np.concatenate([[0.0], u]), ref.w[::m]))
     p = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
-    assert np.all(np.abs(p - order) < 0.1), p
+    assert np.all(np.abs(p - order) < 0.1), (p, errs)
 
 
 @pytest.mark.parametrize("spring", [5e8, 0.0])
@@ -181,8 +185,8 @@ def test_fast_history_matches_full_over_a_run(beam0):
 
 def test_impedance_matches_admittance(beam_b):
     # feed the admittance port's w into an impedance port (same discrete
-    # operator, no starting correction): it returns the force
-    adm = EulerBernoulliBoundary(beam_b, h=H, spring=5e8, scheme="bdf2")
+    # operator, no starting correction, the quadrature's own output): it returns the force
+    adm = EulerBernoulliBoundary(beam_b, h=H, spring=5e8, scheme="bdf2", held_correction=False)
     imp = EulerBernoulliBoundary(beam_b, h=H, spring=5e8, causality="impedance", fit=adm.fit,
                                  correction=None)
     F = PULSE(H * np.arange(2000) + 0.5 * H)

@@ -37,7 +37,8 @@ def test_targets_against_yardstick(case):
     # with the default fit (passive, order auto). Measured (README table):
     # Fig. 5 3.1e-4 (M = 8), b > 0 k = 0 1.9e-4 (M = 15), b > 0 k = 5e8 3.0e-4
     # (M = 10), moment b = 0 5.3e-4 (M = 25), moment b > 0 3.7e-4 (M = 32),
-    # EB b > 0 k = 0 3.3e-4 (M = 13), EB b > 0 k = 5e8 3.7e-4 (M = 7).
+    # EB b > 0 k = 0 3.1e-4 (M = 13), EB b > 0 k = 5e8 2.6e-4 (M = 7), EB moment b > 0 4.0e-4 (M = 14;
+    # the EB cases with the held-load correction: 3.3e-4, 3.7e-4 and 3.4e-2 without).
     (row,) = target_errors([case])
     assert row["time_error"] < 1e-3
     assert row["passive"] and row["tol_met"]

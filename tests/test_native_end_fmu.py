@@ -85,9 +85,8 @@ def test_track_truncated_by_two_native_end_fmus(tmp_path):
 
 #: the C host's pulse run against the exact end yardstick (reference.end_yardstick, the same beam, springs
 #: and pulses), relative L2 over 4 ms, (w, phi); measured: Timoshenko 4.2e-3, 9.8e-3 (the quick fit: order
-#: 8 at h = 1e-6); Euler-Bernoulli 1.8e-3, 2.0e-2 (phi: the quadrature's start under a moment pulse; 2.2e-3
-#: after 20 us)
-YARDSTICK = {1: (5e-3, 1.2e-2), 2: (2.5e-3, 2.5e-2)}
+#: 8 at h = 1e-6); Euler-Bernoulli 7.6e-6, 2.0e-5 (with the held-load correction; 1.8e-3, 2.0e-2 without)
+YARDSTICK = {1: (5e-3, 1.2e-2), 2: (2e-5, 5e-5)}
 
 
 @pytest.mark.parametrize("model", [1, 2])

@@ -54,6 +54,8 @@ static void tim_admittance(ib_end_state *s, const double u[2]) {
     r[0] = u[0] - y[0]; r[1] = u[1] - y[1];
     s->q[0] = znew[0]; s->q[1] = znew[1];
     mat2(ib_end.Dinv, r, s->v);
+    memcpy(s->qo, s->q, sizeof s->qo);
+    memcpy(s->vo, s->v, sizeof s->vo);
     s->n_steps++;
 }
 
@@ -146,6 +148,12 @@ static void eb_admittance(ib_end_state *s, const double u[2]) {
                                                     : (q[k] - s->q[k]) / ib_end.h;
     s->q[0] = q[0]; s->q[1] = q[1];
     s->n_steps++;
+    if (ib_end.has_held) {
+        held_output(&ib_end.H, &s->held, s->q, u, ib_end.h, s->qo, s->vo);
+    } else {
+        memcpy(s->qo, s->q, sizeof s->qo);
+        memcpy(s->vo, s->v, sizeof s->vo);
+    }
 }
 
 static void eb_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
@@ -249,13 +257,13 @@ static void port_admittance(ib_state *st, int64_t n_sub) {
             u[1] += ib_pulse_force(st->n_internal + j, IB_PULSE_MOMENT_IMPULSE);
         }
         step_admittance(&st->e, u);
-        E += u[0] * (st->e.q[0] - q0) + u[1] * (st->e.q[1] - q1);
-        q0 = st->e.q[0];
-        q1 = st->e.q[1];
+        E += u[0] * (st->e.qo[0] - q0) + u[1] * (st->e.qo[1] - q1);
+        q0 = st->e.qo[0];
+        q1 = st->e.qo[1];
     }
     st->n_internal += n_sub;
     st->energy = E;
-    st->out[0] = st->e.q[0]; st->out[1] = st->e.v[0]; st->out[2] = st->e.q[1]; st->out[3] = st->e.v[1];
+    st->out[0] = st->e.qo[0]; st->out[1] = st->e.vo[0]; st->out[2] = st->e.qo[1]; st->out[3] = st->e.vo[1];
     st->out[4] = E;
 }
 
@@ -309,7 +317,8 @@ static int bounded_all(const double *x, size_t n) {
    coefficients far below 1e150, so what passes stays finite (the Timoshenko end: ib_steps_finitely) */
 static int ops_valid(const ib_end_state *s) {
     if (ib_end.model != IB_END_EB) return 1;
-    if (!bounded_all(s->z, IB_NZ_MAX) || !bounded_all(s->q, 2) || !bounded_all(s->v, 2) || !bounded_all(s->q_prev, 2))
+    if (!bounded_all(s->z, IB_NZ_MAX) || !bounded_all(s->q, 2) || !bounded_all(s->v, 2) || !bounded_all(s->q_prev, 2)
+        || !bounded_all(s->qo, 2) || !bounded_all(s->vo, 2) || !held_valid(&s->held))
         return 0;
     for (int k = 0; k < IB_END_OPS; ++k)
         if (!frac_valid(&s->ops[k])) return 0;

@@ -42,6 +42,8 @@ typedef struct {
     double c11, c12, c22;  /* the asymptote's coefficients */
     int bdf2;              /* velocity by BDF2 from the second step on */
     ib_frac_op ops[IB_END_OPS];
+    int has_held;          /* the admittance end: the held-load correction of the outputs (frac.h) */
+    ib_held_data H;
 } ib_end_data;
 
 extern const ib_end_data ib_end;
@@ -51,6 +53,8 @@ typedef struct {
     double q[2], v[2];     /* [w, phi] and their rates at the last step */
     double q_prev[2];      /* Euler-Bernoulli: [w, phi] one step before (the BDF2 velocity) */
     ib_frac_state ops[IB_END_OPS];
+    ib_held held;
+    double qo[2], vo[2];   /* the admittance outputs: q, v (Timoshenko) or their held-load correction */
     int64_t n_steps;
 } ib_end_state;
 

@@ -57,6 +57,7 @@ static void step_admittance(const ib_dof_data *d, ib_dof_state *s, double u, dou
         const double ww = (u - d->c * frac_history(&d->F, &s->F) - v1p) / a;
         *v = eb_commit(d, s, ww, xp);
         *w = ww;
+        if (d->has_held) held_output(&d->H, &s->held, &ww, &u, d->h, w, v);
     }
 }
 
@@ -148,7 +149,7 @@ int ib_state_valid(const ib_state *st) {
         const ib_dof_state *s = &st->dof[k];
         if (!finite_all(s->z, IB_NZ_MAX + 2) || !isfinite(s->u_prev) || !isfinite(s->wh0) || !isfinite(s->wh1))
             return 0;
-        if (s->n_steps < 0 || !frac_valid(&s->F)) return 0;
+        if (s->n_steps < 0 || !frac_valid(&s->F) || !held_valid(&s->held)) return 0;
     }
     return 1;
 }

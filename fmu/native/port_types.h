@@ -20,6 +20,8 @@ typedef struct {
     int bdf2;            /* velocity by BDF2 (1) or backward difference (0) */
     double h;            /* internal step [s] */
     ib_frac_op F;        /* Euler-Bernoulli fractional part (frac.h) */
+    int has_held;        /* Euler-Bernoulli admittance: the held-load correction of the outputs (frac.h) */
+    ib_held_data H;
 } ib_dof_data;
 
 
@@ -28,6 +30,7 @@ typedef struct {
     double z[IB_NZ_MAX + 2];
     double u_prev;
     ib_frac_state F;
+    ib_held held;
     double wh0, wh1;
     int64_t n_steps;
 } ib_dof_state;

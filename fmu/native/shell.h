@@ -10,7 +10,7 @@
 
 #include "model.h"
 
-#define IB_STATE_VERSION 1u
+#define IB_STATE_VERSION 2u  /* 2: the held-load correction's state */
 
 typedef struct {
     char magic[8];

@@ -84,4 +84,5 @@ TARGETS = {c.name: c for c in (
     FIG5.with_(name="moment, b = 4.375e6, k = 0", b=4.375e6, spring=0.0, dof="moment"),
     FIG5.with_(name="EB, b = 4.375e6, k = 0", b=4.375e6, spring=0.0, model="euler-bernoulli"),
     FIG5.with_(name="EB, b = 4.375e6, k = 5e8 N/m", b=4.375e6, model="euler-bernoulli"),
+    FIG5.with_(name="EB moment, b = 4.375e6, k = 0", b=4.375e6, spring=0.0, dof="moment", model="euler-bernoulli"),
 )}

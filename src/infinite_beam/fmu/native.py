@@ -131,6 +131,9 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
         f.update({k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")})
     t, f["F"], nf = _frac_op(name, e["fractional"], e["nu"], e["h"])
     text += t
+    if e["held"] is not None:
+        text += _arr(name + "_Hm", e["held"]["Dm"])
+        f.update({"has_held": 1, "H": _init({"p": 1, "Dm": name + "_Hm"})})
     return text, _init(f), n, nf
 
 
@@ -138,6 +141,7 @@ def _common_config(p, causality, kind, nz, nf) -> str:
     """The defines every native FMU has: sizes, causality, step, value references and the library's
     own tolerances and fast-history sizes (one source of truth)."""
     from ..fractional import N_BATCH, N_LOCAL
+    from ..ports.held_load import N_HELD
 
     ins, outs = _tables(kind)[1][causality]
     # the fast history's ring is always sized (a Timoshenko build never runs its loops, but a compiler
@@ -153,6 +157,7 @@ def _common_config(p, causality, kind, nz, nf) -> str:
         f"#define IB_N_PARAMS {len(parameter_list(causality, kind))}\n"
         f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
         f"#define IB_N_BATCH {N_BATCH}  /* fractional.N_BATCH: values folded into the exponentials together */\n"
+        f"#define IB_N_HELD {N_HELD}  /* ports.held_load.N_HELD: jumps of the held load the correction keeps */\n"
         f"#define IB_STEP_RTOL {STEP_RTOL!r}  /* parameters.STEP_RTOL: dt = n h within this relative tolerance */\n"
         f"#define IB_STEP_ULPS {STEP_ULPS}  /* parameters.STEP_ULPS: ... plus this many ulp of |t| + dt */\n"
         f"#define IB_TIME_TOL {TIME_TOL!r}  /* parameters.TIME_TOL: the communication point within this * h */\n")
@@ -256,6 +261,9 @@ def _eb_end_data(e: dict) -> tuple:
               "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])), "bdf2": 1,
               "CG1": _mat(e["rational"]["CG1"] if n else np.zeros((2, 2))),
               "ops": "{" + ", ".join(ops) + "}"}
+    if e["held"] is not None:
+        arrays += _arr("ib_end_Hm", e["held"]["Dm"])
+        fields.update({"has_held": 1, "H": _init({"p": 2, "Dm": "ib_end_Hm"})})
     if n:  # the G0 slot holds G0 - G1 (the predictor's columns, stepping.RationalPart)
         r = e["rational"]
         for k, a in (("Phi", r["Phi"]), ("G0", r["G0mG1"]), ("G1", r["G1"]), ("C", r["C"])):

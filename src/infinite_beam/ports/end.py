@@ -37,6 +37,7 @@ from ..fractional import FractionalDerivative
 from ..rational.matrix_fit import fit_end_stiffness
 from ..stepping import RationalPart, StepKernel, backward_velocity, discretize
 from .common import check_causality, check_fit_step, check_step, springs_of
+from .held_load import HeldLoadCorrection, end_delta
 
 __all__ = ["EndBoundary", "TimoshenkoEnd", "EulerBernoulliEnd", "end_boundary"]
 
@@ -345,6 +346,8 @@ class EulerBernoulliEnd(EndBoundary):
         self._ops = {"w15": frac(1.5), "p1": frac(1.0), "w1": frac(1.0), "p05": frac(0.5)}
         self._rat = RationalPart(self._ss, h) if self._ss is not None else None
         self._CG1 = self._rat.CG1 if self._rat is not None else np.zeros((2, 2))
+        # the admittance end's outputs are those of the held loads (ports.held_load)
+        self._held = HeldLoadCorrection(end_delta(self.fit.c, a, h), h) if self.causality == "admittance" else None
 
     def export(self) -> dict:
         """What the C export needs (``fmu.native``), by name: the asymptote's coefficients c (2 x 2), the
@@ -356,7 +359,8 @@ class EulerBernoulliEnd(EndBoundary):
         return {"model": "euler-bernoulli", "causality": self.causality, "n": self.n_x,
                 "c": np.array(self.fit.c, dtype=float), "Ks": self.Ks.copy(), "h": self.h,
                 "ops": {k: (float(D.nu), D.export()) for k, D in self._ops.items()},
-                "rational": self._rat.export() if self._rat is not None else None}
+                "rational": self._rat.export() if self._rat is not None else None,
+                "held": self._held.export() if self._held is not None else None}
 
     def _reset_model(self):
         for D in self._ops.values():
@@ -364,6 +368,12 @@ class EulerBernoulliEnd(EndBoundary):
         if self._rat is not None:
             self._rat.reset()
         self._q_prev = np.zeros(2)
+        if self._held is not None:
+            self._held.reset()
+
+    def _step_admittance(self, u):
+        q, v = super()._step_admittance(u)  # the quadrature's q, v: the state
+        return self._held.output(q, u)
 
     def _matrix(self):
         """The 2 x 2 implicit coefficient of q_n in [F, M]_n."""
@@ -397,7 +407,8 @@ class EulerBernoulliEnd(EndBoundary):
 
     def _model_state(self) -> dict:
         x = self._rat.x.copy() if self._rat is not None else np.zeros(0)
-        return {"x": x, "q_prev": self._q_prev.copy(), "ops": {k: D.get_state() for k, D in self._ops.items()}}
+        return {"x": x, "q_prev": self._q_prev.copy(), "ops": {k: D.get_state() for k, D in self._ops.items()},
+                "held": self._held.get_state() if self._held is not None else None}
 
     def _model_restorer(self, st):
         x, qp = np.array(st["x"], dtype=float), np.array(st["q_prev"], dtype=float)
@@ -405,14 +416,21 @@ class EulerBernoulliEnd(EndBoundary):
             return None
         ops_state = st["ops"]
 
+        held_state = st.get("held")
+
         def restore():
             saved = {k: D.get_state() for k, D in self._ops.items()}
+            held_saved = self._held.get_state() if self._held is not None else None
             try:
                 for k, D in self._ops.items():
                     D.set_state(ops_state[k])
+                if self._held is not None:
+                    self._held.set_state(held_state)
             except (InputError, KeyError, TypeError) as exc:
                 for k, D in self._ops.items():
                     D.set_state(saved[k])
+                if held_saved is not None:
+                    self._held.set_state(held_saved)
                 raise InputError(f"not an end boundary state: {exc}") from None
             if self._rat is not None:
                 self._rat.x = x

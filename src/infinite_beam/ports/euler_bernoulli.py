@@ -20,6 +20,7 @@ from ..rational import RationalFit, fit_stiffness
 from ..stepping import RationalPart, backward_velocity
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
 from .common import check_causality, check_fit_step, check_loads, check_step, check_step_change, spring_of
+from .held_load import HeldLoadCorrection, point_delta
 
 __all__ = ["EulerBernoulliBoundary"]
 
@@ -64,9 +65,15 @@ class EulerBernoulliBoundary:
         Starting correction of the fractional quadrature (see
         ``FractionalDerivative``); default: "linear" for the impedance port
         (smooth prescribed w), none for the admittance port.
+    held_correction : bool
+        Admittance: the outputs are those of the load held over each step,
+        exact for the asymptote from the first step (``ports.held_load``;
+        default True). Off, the outputs are the quadrature's, which reads the
+        loads as point values at the step ends (ramped loads need that).
 
-    Inputs over a step: the load is taken at the step end (``step(F)``: the
-    held value; ``step(F, F_end)``: F_end). Outputs: w [m] and v [m/s]
+    Inputs over a step: ``step(F)``, the load held over the step (with the
+    held-load correction); ``step(F, F_end)``, ramped to F_end (read at the
+    step end; only with ``held_correction=False``). Outputs: w [m] and v [m/s]
     (rotation [rad], rate [rad/s]); v is the BDF2 (or backward, for GL)
     difference of w.
     """
@@ -74,7 +81,7 @@ class EulerBernoulliBoundary:
     def __init__(self, beam: Beam, *, h: float, dof: str = "force", causality: str = "admittance",
                  spring: float | None = None, scheme: str = "bdf2", history: str = "full",
                  history_tol: float = 1e-8, fit: RationalFit | None = None, correction="default",
-                 **fit_options):
+                 held_correction: bool = True, **fit_options):
         if not isinstance(beam, Beam):
             raise ParameterError(f"beam must be a Beam; received {type(beam).__name__}")
         dof = check_dof(dof)
@@ -89,8 +96,8 @@ class EulerBernoulliBoundary:
         # starting correction (exact for w = t) for prescribed displacements
         # (impedance), which are smooth with w(0) = 0. Under a load none: a
         # correction for the t^nu start of a jump response (correction=nu)
-        # makes pulses worse (measured 5e-2 against 2.7e-4 on Fig. 6), as the
-        # errors of a pulse's two jumps cancel without it
+        # mends the first jump only (measured 5e-2 against 2.7e-4 on Fig. 6); the
+        # held-load correction (ports.held_load) mends every jump
         if correction == "default":
             correction = "linear" if causality == "impedance" else None
         self._correction = correction
@@ -106,6 +113,7 @@ class EulerBernoulliBoundary:
             self.internal = fit.state_space()
         # the asymptote c (s + a)^nu: a = fit.shift (tempered quadrature) or 0
         self.shift = float(fit.shift) if fit is not None else 0.0
+        self.held_correction = bool(held_correction) and self.causality == "admittance"
         self._D = self._fractional(self.h)
         self._discretize()
         self.reset()
@@ -117,6 +125,8 @@ class EulerBernoulliBoundary:
     def _discretize(self):
         self._rat = None if self.internal is None else RationalPart(self.internal, self.h)
         self._cg1 = 0.0 if self._rat is None else float(self._rat.CG1[0, 0])
+        self._held = (HeldLoadCorrection(point_delta(self.c, self.nu, self.shift, self.h, self.scheme), self.h)
+                      if self.held_correction else None)
 
     @property
     def matrices(self) -> tuple:
@@ -129,11 +139,12 @@ class EulerBernoulliBoundary:
     def export(self) -> dict:
         """What the C export needs (``fmu.native``), by name: n, spring, c, nu,
         C G1, BDF2 or not, h, the rational part (Phi, G0 - G1, G1, C; None for
-        b = 0) and the fractional operator's ``export()`` (fast history only)."""
+        b = 0), the fractional operator's ``export()`` (fast history only) and
+        the held-load correction's (None without one)."""
         return {"model": "euler-bernoulli", "causality": self.causality, "n": self.n_states,
                 "spring": self.spring, "c": self.c, "nu": float(self.nu), "cg1": self._cg1,
                 "bdf2": self.scheme == "bdf2", "h": self.h, "rational": self.matrices,
-                "fractional": self._D.export()}
+                "fractional": self._D.export(), "held": self._held.export() if self._held is not None else None}
 
     # ------------------------------------------------------------------ state
     @property
@@ -157,6 +168,8 @@ class EulerBernoulliBoundary:
         self._wh = (0.0, 0.0)  # (w_{n-1}, w_n)
         self._out = (0.0, 0.0)
         self.n_steps = 0
+        if self._held is not None:
+            self._held.reset()
 
     def set_step(self, h: float) -> None:
         """Change the time step; allowed only at rest (after ``reset``)."""
@@ -168,7 +181,8 @@ class EulerBernoulliBoundary:
 
     def get_state(self) -> dict:
         return {"D": self._D.get_state(), "x": np.zeros(0) if self._rat is None else self._rat.x.copy(), "wh": self._wh, "out": self._out,
-                "n_steps": self.n_steps, "n_states": self.n_states, "h": self.h}
+                "n_steps": self.n_steps, "n_states": self.n_states, "h": self.h,
+                "held": self._held.get_state() if self._held is not None else None}
 
     def set_state(self, state: dict) -> None:
         try:
@@ -182,10 +196,15 @@ class EulerBernoulliBoundary:
         if n_states != self.n_states or x.shape != (self.n_states,) or h != self.h:
             raise InputError("state belongs to a boundary with another size or time step")
         saved = self._D.get_state()
+        held_saved = self._held.get_state() if self._held is not None else None
         try:
             self._D.set_state(Dst)
+            if self._held is not None:
+                self._held.set_state(state.get("held"))
         except InputError:
             self._D.set_state(saved)
+            if held_saved is not None:
+                self._held.set_state(held_saved)
             raise
         if self._rat is not None:
             self._rat.x = x
@@ -222,6 +241,9 @@ class EulerBernoulliBoundary:
             u = check_real(q.load, args[0], q.load_unit, error=InputError)
             if len(args) == 2:
                 u = check_real(q.load + " at step end", args[1], q.load_unit, error=InputError)
+                if self._held is not None:
+                    raise InputError("a ramped load (F, F_end) is read at the step end, but this port corrects for "
+                                     "held loads: build it with held_correction=False for ramped loads")
             xp, v1p = self._rational_pred()
             a = self._a_steady
             if a is None or self.n_steps == 0:  # the coefficient only differs at the first step
@@ -229,6 +251,8 @@ class EulerBernoulliBoundary:
                 self._a_steady = a if self.n_steps > 0 else None
             w = (u - self.c * self._D.history_term() - v1p) / a
             v = self._commit(w, xp)
+            if self._held is not None:
+                w, v = (float(x[0]) for x in self._held.output(w, u))
             self._out = (float(w), float(v))
             return self._out
         if len(args) != 2:
@@ -244,15 +268,15 @@ class EulerBernoulliBoundary:
 
     def run(self, loads, loads_end=None) -> np.ndarray:
         """Admittance: step through ``loads`` and return w after each step,
-        shape (n,) [m] (or [rad]). The port equation is collocated at the step
-        end, so a step sees its load's step-end value: ``loads`` when held,
-        ``loads_end`` when ramped (both are checked)."""
+        shape (n,) [m] (or [rad]): ``loads`` held over each step (with the
+        held-load correction), or ramped to ``loads_end`` (read at the step
+        end; ``held_correction=False``). Both are checked."""
         if self.causality != "admittance":
             raise ParameterError("run() is for the admittance causality; use step() for impedance")
         u, ue = check_loads(loads, loads_end, self._q.load_unit)
         out = np.empty(ue.size)
         for i in range(ue.size):
-            out[i] = self.step(float(ue[i]))[0]
+            out[i] = (self.step(float(u[i])) if loads_end is None else self.step(float(u[i]), float(ue[i])))[0]
         return out
 
     def transfer(self, s) -> np.ndarray:
