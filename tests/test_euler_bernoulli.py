@@ -106,7 +106,7 @@ def test_fig6_system_against_yardstick(beam0, scheme, history):
 @pytest.mark.parametrize("held", [True, False])
 def test_measured_convergence_order_smooth_load(beam0, scheme, order, held):
     # raised-cosine pulse (0.2 ms), b = 0, k = 5e8, the load held over each step at its midpoint
-    # value (the held-load correction) or ramped between the step ends (read there, no correction):
+    # value (BDF2: the held-load correction) or ramped between the step ends (read there, no correction):
     # measured 1.00 (GL), 2.00 (BDF2) either way
     k, dt0, t_end = 5e8, 2.5e-8, 2e-3
     load = raised_cosine_pulse(1.0, 2e-4, dt0)
@@ -115,7 +115,8 @@ def test_measured_convergence_order_smooth_load(beam0, scheme, order, held):
     for m in (16, 8, 4):
         h = dt0 * m
         n = int(round(t_end / h))
-        bd = EulerBernoulliBoundary(beam0, h=h, spring=k, scheme=scheme, history="fast", held_correction=held)
+        bd = EulerBernoulliBoundary(beam0, h=h, spring=k, scheme=scheme, history="fast",
+                                    held_correction=held and scheme == "bdf2")  # (GL: the quadrature's own)
         u = bd.run(load(h * (np.arange(n) + 0.5))) if held else bd.run(load(h * np.arange(n)),
                                                                           load(h * np.arange(1, n + 1)))
         errs.append(relative_l2_error(np.concatenate([[0.0], u]), ref.w[::m]))

@@ -65,11 +65,13 @@ class EulerBernoulliBoundary:
         Starting correction of the fractional quadrature (see
         ``FractionalDerivative``); default: "linear" for the impedance port
         (smooth prescribed w), none for the admittance port.
-    held_correction : bool
-        Admittance: the outputs are those of the load held over each step,
-        exact for the asymptote from the first step (``ports.held_load``;
-        default True). Off, the outputs are the quadrature's, which reads the
-        loads as point values at the step ends (ramped loads need that).
+    held_correction : bool or None
+        Admittance with BDF2: the outputs are those of the load held over each
+        step, exact for the asymptote from the first step (``ports.held_load``;
+        None, the default: on for the BDF2 admittance port). Off, the outputs
+        are the quadrature's, which reads the loads as point values at the step
+        ends (ramped loads need that; the first-order GL scheme has it off: its
+        lag is not the half step the correction advances).
 
     Inputs over a step: ``step(F)``, the load held over the step (with the
     held-load correction); ``step(F, F_end)``, ramped to F_end (read at the
@@ -81,7 +83,7 @@ class EulerBernoulliBoundary:
     def __init__(self, beam: Beam, *, h: float, dof: str = "force", causality: str = "admittance",
                  spring: float | None = None, scheme: str = "bdf2", history: str = "full",
                  history_tol: float = 1e-8, fit: RationalFit | None = None, correction="default",
-                 held_correction: bool = True, **fit_options):
+                 held_correction: bool | None = None, **fit_options):
         if not isinstance(beam, Beam):
             raise ParameterError(f"beam must be a Beam; received {type(beam).__name__}")
         dof = check_dof(dof)
@@ -113,7 +115,11 @@ class EulerBernoulliBoundary:
             self.internal = fit.state_space()
         # the asymptote c (s + a)^nu: a = fit.shift (tempered quadrature) or 0
         self.shift = float(fit.shift) if fit is not None else 0.0
-        self.held_correction = bool(held_correction) and self.causality == "admittance"
+        if held_correction and (scheme != "bdf2" or self.causality != "admittance"):
+            raise ParameterError(f"held_correction is made for the BDF2 admittance port; received scheme {scheme!r}, "
+                                 f"causality {self.causality!r}")
+        self.held_correction = (scheme == "bdf2" and self.causality == "admittance" if held_correction is None
+                                else bool(held_correction))
         self._D = self._fractional(self.h)
         self._discretize()
         self.reset()
