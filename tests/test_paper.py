@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from infinite_beam.cli import main as cli_main
+from infinite_beam.cases import TARGETS
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -39,7 +40,7 @@ def test_paper_command_writes_everything(tmp_path, capsys):
     assert np.all(np.abs(np.log(fits["time_error"] / fits["impulse_error"])) < np.log(1.5))
     with open(tmp_path / "targets.csv", newline="") as fh:
         targ = list(csv.DictReader(fh))  # case names are quoted (they hold commas)
-    assert len(targ) == 7
+    assert len(targ) == len(TARGETS)  # (cases.TARGETS: every target case, a row each)
     assert all(float(r["time_error"]) < 1e-3 and r["passive"] == "1" for r in targ), targ
     assert (tmp_path / "targets.png").stat().st_size > 10_000
     data = np.loadtxt(tmp_path / "fig5.csv", delimiter=",", skiprows=1)

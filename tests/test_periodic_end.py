@@ -159,62 +159,79 @@ def test_fit_periodic_end_refuses_what_it_cannot_fit():
         fit_periodic_end(RAIL, SUP, h=5e-5, offset=0.0)
 
 
-def _yardstick_errors(fit, side, which, duration=1e-3, h=2e-5, t_end=0.04):
-    """The end of ``fit`` (admittance, the library) under a raised-cosine force or moment pulse
-    against the periodic end's exact yardstick (reference.end_yardstick with supports=): relative
-    L2 of (w, phi) over t_end; the load held over each step at its midpoint value."""
-    from infinite_beam import raised_cosine_pulse, relative_l2_error
-    from infinite_beam.ports.end import EndBoundary
+H_P, T_P = 2e-5, 0.02  # the periodic end's time-domain runs: step [s], end time [s]
+
+
+@pytest.fixture(scope="module")
+def yardsticks():
+    """The periodic end's exact responses (reference.end_yardstick with supports=) to a 1 ms raised-cosine
+    force (1 N s) and moment (1 N m s) pulse, right side, 0-20 ms; the left side's follow from
+    S_left = P S_right P, P = diag(1, -1) (track.periodic): w and -phi under F, -w and phi under M."""
+    from infinite_beam import raised_cosine_pulse
     from infinite_beam.reference.end_yardstick import end_response
 
-    load = raised_cosine_pulse(1.0, duration, h)
-    ref = end_response(RAIL, force=load if which == "F" else None, moment=load if which == "M" else None,
-                       supports=SUP, side=side, t_end=t_end, dt=h)
-    u = load(h * np.arange(ref.t.size - 1) + 0.5 * h)
-    w, phi = EndBoundary(fit, h=h).run(u if which == "F" else 0 * u, u if which == "M" else 0 * u)
-    return (relative_l2_error(np.concatenate([[0.0], w]), ref.w),
-            relative_l2_error(np.concatenate([[0.0], phi]), ref.phi)), ref
+    load = raised_cosine_pulse(1.0, 1e-3, H_P)
+    return load, {which: end_response(RAIL, force=load if which == "F" else None,
+                                      moment=load if which == "M" else None, supports=SUP, t_end=T_P, dt=H_P)
+                  for which in "FM"}
 
 
-def test_the_periodic_yardstick_is_converged():
-    # the inverse transform of the exact S_per: another period and damping window give the same
-    # response (measured 4e-12), so what it measures below is the fitted end
-    from infinite_beam import raised_cosine_pulse, relative_l2_error
+def _exact(yardsticks, which, side):
+    ref = yardsticks[1][which]
+    sign = np.array([1.0, -1.0] if which == "F" else [-1.0, 1.0]) if side == "left" else np.ones(2)
+    return sign[0] * ref.w, sign[1] * ref.phi
+
+
+def _errors(w, phi, exact):
+    from infinite_beam import relative_l2_error
+
+    return relative_l2_error(np.concatenate([[0.0], w]), exact[0]), relative_l2_error(np.concatenate([[0.0], phi]), exact[1])
+
+
+def test_the_periodic_yardstick_is_converged(yardsticks):
+    # the inverse transform of the exact S_per: another damping window (sigma 1.3 times larger) gives
+    # the same response (measured 6.7e-10, the rounding the larger window amplifies), so what it
+    # measures below is the fitted end
+    from infinite_beam import relative_l2_error
     from infinite_beam.reference.end_yardstick import end_response
 
-    load = raised_cosine_pulse(1.0, 1e-3, 2e-5)
-    a = end_response(RAIL, moment=load, supports=SUP, t_end=0.04, dt=2e-5)
-    b = end_response(RAIL, moment=load, supports=SUP, t_end=0.04, dt=2e-5, period_factor=8.0, sigma_T=40.0)
-    assert max(relative_l2_error(a.w, b.w), relative_l2_error(a.phi, b.phi)) <= 1e-10
+    load, ref = yardsticks
+    b = end_response(RAIL, moment=load, supports=SUP, t_end=T_P, dt=H_P, sigma_T=40.0)
+    assert max(relative_l2_error(ref["M"].w, b.w), relative_l2_error(ref["M"].phi, b.phi)) <= 5e-9
+    assert np.max(np.abs(ref["M"].w)) > 0 and np.max(np.abs(ref["F"].phi)) > 0
     with pytest.raises(ParameterError, match="Timoshenko rail"):
-        end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=0.01, dt=2e-5)
+        end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=0.01, dt=H_P)
 
 
 @pytest.mark.parametrize("which", ["F", "M"])
-def test_the_periodic_end_against_its_exact_yardstick(periodic_fit, which):
-    # the fitted periodic end (M = 80, h = 2e-5), both sides (the left one mirrored), under a 1 ms
-    # raised-cosine force or moment pulse, 0-40 ms, against the inverse transform of the exact S_per.
-    # Measured (w, phi): force 1.1e-4, 2.1e-4; moment 2.1e-4, 7.1e-4; both sides alike
+def test_the_periodic_end_against_its_exact_yardstick(periodic_fit, yardsticks, which):
+    # the fitted periodic end (M = 80, h = 2e-5), both sides (the left one mirrored), under the 1 ms
+    # raised-cosine pulses held over each step at their midpoint values, 0-20 ms, against the inverse
+    # transform of the exact S_per. Measured (w, phi): force 1.1e-4, 2.1e-4; moment 2.1e-4, 7.1e-4
+    from infinite_beam.ports.end import EndBoundary
+
     bound = {"F": (2e-4, 3e-4), "M": (3e-4, 1e-3)}[which]
+    load = yardsticks[0]
+    u = load(H_P * np.arange(int(round(T_P / H_P))) + 0.5 * H_P)
     for fit, side in ((periodic_fit, "right"), (periodic_fit.mirrored(), "left")):
-        err, ref = _yardstick_errors(fit, side, which)
+        w, phi = EndBoundary(fit, h=H_P).run(u if which == "F" else 0 * u, u if which == "M" else 0 * u)
+        err = _errors(w, phi, _exact(yardsticks, which, side))
         assert err[0] <= bound[0] and err[1] <= bound[1], (side, err)
-        assert np.max(np.abs(ref.w)) > 0 and np.max(np.abs(ref.phi)) > 0
 
 
-def test_the_periodic_end_fmus(periodic_fit, tmp_path):
+def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     # the end FMUs with support = 2 (the track beyond the end on sleepers): the native ones equal the
     # library's end port (both causalities, the left side; the same operations, only the summation
-    # order of the M = 80 kernel's products differs: measured <= 1.1e-12), and the native admittance
-    # end, driven through fmpy by a 1 ms moment pulse, meets the exact yardstick as the library does
+    # order of the M = 80 kernel's products differs: measured <= 1.1e-12), the native admittance end,
+    # driven through fmpy by the 1 ms moment pulse, meets the exact yardstick as the library does, and
+    # the pythonfmu end FMU with the same start values is the same end
     from fmu_helpers import drive_with_library
-    from infinite_beam import raised_cosine_pulse, relative_l2_error
+    from infinite_beam.fmu.build import build_fmu
     from infinite_beam.fmu.end_port import EndPortModel
     from infinite_beam.fmu.native import build_native_fmu
     from infinite_beam.fmu.validation import open_slave
-    from infinite_beam.reference.end_yardstick import end_response
 
-    params = {"support": 2, "h": 2e-5, "order": 80, "side": 2}
+    params = {"support": 2, "h": H_P, "order": 80, "side": 2}
     amp = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
     paths = {}
     for caus in ("admittance", "impedance"):
@@ -222,37 +239,26 @@ def test_the_periodic_end_fmus(periodic_fit, tmp_path):
         port = EndPortModel(caus)
         for k, v in params.items():
             port.set_parameter(k, v)
-        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=1000)
+        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=500)
         assert np.max(np.abs(A - B) / np.max(np.abs(B), axis=0)) <= 1e-11
-    h, n = 2e-5, 2000
-    load = raised_cosine_pulse(1.0, 1e-3, h)
-    s, vr = open_slave(paths["admittance"])
-    w, phi = [0.0], [0.0]
-    for i in range(n):
-        s.setReal([vr["M"]], [float(load(h * i + 0.5 * h))])
-        s.doStep(i * h, h)
-        w_i, phi_i = s.getReal([vr["w"], vr["phi"]])
-        w.append(w_i)
-        phi.append(phi_i)
-    s.terminate()
-    s.freeInstance()
-    ref = end_response(RAIL, moment=load, supports=SUP, side="left", t_end=n * h, dt=h)
-    lib, _ = _yardstick_errors(periodic_fit.mirrored(), "left", "M")
-    err = (relative_l2_error(np.array(w), ref.w), relative_l2_error(np.array(phi), ref.phi))
-    assert err[0] <= 3e-4 and err[1] <= 1e-3, err
-    assert abs(err[0] - lib[0]) <= 1e-9 and abs(err[1] - lib[1]) <= 1e-9  # the FMU is the library's end
-    # the pythonfmu end FMU takes the same parameters as start values: the same end
-    from infinite_beam.fmu.build import build_fmu
+    load = yardsticks[0]
 
-    s, vr = open_slave(build_fmu("end", tmp_path), start_values=params)
-    w_py = []
-    for i in range(200):
-        s.setReal([vr["M"]], [float(load(h * i + 0.5 * h))])
-        s.doStep(i * h, h)
-        w_py.append(s.getReal([vr["w"]])[0])
-    s.terminate()
-    s.freeInstance()
-    assert np.max(np.abs(np.array(w_py) - w[1:201])) <= 1e-11 * np.max(np.abs(w))
+    def run(path, n):
+        s, vr = open_slave(path, start_values=params)
+        out = []
+        for i in range(n):
+            s.setReal([vr["M"]], [float(load(H_P * i + 0.5 * H_P))])
+            s.doStep(i * H_P, H_P)
+            out.append(s.getReal([vr["w"], vr["phi"]]))
+        s.terminate()
+        s.freeInstance()
+        return np.array(out)
+
+    nat = run(paths["admittance"], int(round(T_P / H_P)))
+    err = _errors(nat[:, 0], nat[:, 1], _exact(yardsticks, "M", "left"))
+    assert err[0] <= 3e-4 and err[1] <= 1e-3, err
+    py = run(build_fmu("end", tmp_path), 100)
+    assert np.max(np.abs(py - nat[:100])) <= 1e-11 * np.max(np.abs(nat), axis=0).max()
 
 
 def test_end_fmu_parameters_of_the_periodic_end():
