@@ -117,3 +117,22 @@ def test_mirrored_fit_is_the_left_end(fits):
     err_l = np.max(np.abs(left.stiffness(w) - exact_l)) / np.max(np.abs(exact_l))
     err_r = np.max(np.abs(fit.stiffness(w) - exact_r)) / np.max(np.abs(exact_r))
     assert abs(err_l - err_r) <= 1e-12 * max(err_r, 1e-300) + 1e-15
+
+
+def test_euler_bernoulli_lagged_stiffness_is_constant_after_the_first_step(fits):
+    # the Euler-Bernoulli end's lagged super-element takes one trial commit after the first step, with
+    # the constant K_lag found once; against the three trial commits of the general rule (measured:
+    # equal to 5e-16 of |K_lag| over 60 random steps) and against its own prediction of the history
+    from infinite_beam.ports.end import EndBoundary as Base
+
+    fit = fits[("euler-bernoulli", 4.375e6)]
+    se = EndBoundary(fit, h=H, causality="impedance")
+    rng = np.random.default_rng(5)
+    for n in range(60):
+        K, f = se.lagged_super_element()
+        K3, f3 = Base.lagged_super_element(se)  # (the three trials)
+        assert np.max(np.abs(K - K3)) <= 1e-12 * np.max(np.abs(K3)) and np.allclose(f, f3, rtol=1e-12, atol=0)
+        q = rng.normal(size=2) * np.array([1e-6, 1e-5])
+        se.commit(q)
+        if n:
+            assert np.allclose(se.history_force(), K @ q + f, rtol=1e-9, atol=1e-9 * np.max(np.abs(K @ q)))

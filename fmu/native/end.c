@@ -189,10 +189,12 @@ static void history_force(const ib_end_state *s, double f[2]) {
 }
 
 /* the Euler-Bernoulli end's lagged super-element by trial commits, as the library's lagged_super_element:
-   after committing q_next (trapezoidal velocity) the next history force is K_lag q_next + f_lag */
+   after committing q_next (trapezoidal velocity) the next history force is K_lag q_next + f_lag. After the
+   first step K_lag is a constant (ib_end.Klag, the library's steady_lagged_stiffness) and f_lag one trial */
 static void eb_lagged(const ib_end_state *s, double Klag[4], double flag[2]) {
     double hist[3][2];
-    for (int j = 0; j < 3; ++j) {
+    const int trials = s->n_steps >= 1 ? 1 : 3;
+    for (int j = 0; j < trials; ++j) {
         ib_end_state trial = *s;
         const double q[2] = {j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0};
         double v[2], F[2];
@@ -200,8 +202,12 @@ static void eb_lagged(const ib_end_state *s, double Klag[4], double flag[2]) {
         eb_impedance(&trial, q, v, F);
         history_force(&trial, hist[j]);
     }
-    Klag[0] = hist[1][0] - hist[0][0]; Klag[1] = hist[2][0] - hist[0][0];
-    Klag[2] = hist[1][1] - hist[0][1]; Klag[3] = hist[2][1] - hist[0][1];
+    if (trials == 1) {
+        memcpy(Klag, ib_end.Klag, 4 * sizeof(double));
+    } else {
+        Klag[0] = hist[1][0] - hist[0][0]; Klag[1] = hist[2][0] - hist[0][0];
+        Klag[2] = hist[1][1] - hist[0][1]; Klag[3] = hist[2][1] - hist[0][1];
+    }
     flag[0] = hist[0][0]; flag[1] = hist[0][1];
 }
 

@@ -257,7 +257,7 @@ def _eb_end_data(e: dict) -> tuple:
         arrays += text
         ops.append(init)
         nf = max(nf, f)
-    fields = {"model": "IB_END_EB", "h": repr(float(e["h"])), "n": n, "Ks": _mat(e["Ks"]),
+    fields = {"model": "IB_END_EB", "h": repr(float(e["h"])), "n": n, "Ks": _mat(e["Ks"]), "Klag": _mat(e["K_lag"]),
               "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])), "bdf2": 1,
               "CG1": _mat(e["rational"]["CG1"] if n else np.zeros((2, 2))),
               "ops": "{" + ", ".join(ops) + "}"}

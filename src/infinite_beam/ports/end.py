@@ -353,11 +353,13 @@ class EulerBernoulliEnd(EndBoundary):
         """What the C export needs (``fmu.native``), by name: the asymptote's coefficients c (2 x 2), the
         four operators ("w15", "w1", "p1", "p05": D^3/2 and D^1 of w, D^1 and D^1/2 of phi) with their
         order and ``FractionalDerivative.export()`` (the fast history only), the rational part
-        (``RationalPart.export()``; None without one), the end springs K_s (2 x 2) and h."""
+        (``RationalPart.export()``; None without one), the end springs K_s (2 x 2), h and the steady
+        lagged stiffness (``steady_lagged_stiffness``; impedance)."""
         if self.history != "fast":
             raise ParameterError("the C export needs the fast fractional history (history='fast')")
         return {"model": "euler-bernoulli", "causality": self.causality, "n": self.n_x,
                 "c": np.array(self.fit.c, dtype=float), "Ks": self.Ks.copy(), "h": self.h,
+                "K_lag": self.steady_lagged_stiffness() if self.causality == "impedance" else np.zeros((2, 2)),
                 "ops": {k: (float(D.nu), D.export()) for k, D in self._ops.items()},
                 "rational": self._rat.export() if self._rat is not None else None,
                 "held": self._held.export() if self._held is not None else None}
@@ -456,6 +458,39 @@ class EulerBernoulliEnd(EndBoundary):
 
     def _history_force(self):
         return self._history()[0]
+
+    def lagged_super_element(self) -> tuple:
+        """As ``EndBoundary.lagged_super_element``. K_lag differs only while the next commit is the first
+        (the starting correction's w_1); from then on it is a constant, found once from a state of zeros
+        (``steady_lagged_stiffness``), and f_lag takes one trial commit."""
+        if self.causality != "impedance" or self.n_steps == 0:
+            return super().lagged_super_element()
+        st = self.get_state()
+        try:
+            self.commit(np.zeros(2))
+            f_lag = self.history_force()
+        finally:
+            self.set_state(st)
+        return self.steady_lagged_stiffness(), f_lag
+
+    def steady_lagged_stiffness(self) -> np.ndarray:
+        """The constant K_lag of every step after the first (the history force's dependence on the last
+        committed q, exact: from a state of zeros after one step, where f_lag = 0)."""
+        if getattr(self, "_K_lag_steady", None) is None:
+            st = self.get_state()
+            try:
+                self.reset()
+                self.commit(np.zeros(2))
+                rest = self.get_state()
+                cols = []
+                for j in range(2):
+                    self.set_state(rest)
+                    self.commit(np.eye(2)[j])
+                    cols.append(self.history_force())
+            finally:
+                self.set_state(st)
+            self._K_lag_steady = np.column_stack(cols)
+        return self._K_lag_steady.copy()
 
 
 _CLASSES = {"timoshenko": TimoshenkoEnd, "euler-bernoulli": EulerBernoulliEnd}
