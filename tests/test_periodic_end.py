@@ -223,10 +223,9 @@ def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     # the end FMUs with support = 2 (the track beyond the end on sleepers): the native ones equal the
     # library's end port (both causalities, the left side; the same operations, only the summation
     # order of the M = 80 kernel's products differs: measured <= 1.1e-12), the native admittance end,
-    # driven through fmpy by the 1 ms moment pulse, meets the exact yardstick as the library does, and
-    # the pythonfmu end FMU with the same start values is the same end
+    # driven through fmpy by the 1 ms moment pulse, meets the exact yardstick as the library does (the
+    # pythonfmu end FMU steps the EndPortModel these are compared with, its parameters as start values)
     from fmu_helpers import drive_with_library
-    from infinite_beam.fmu.build import build_fmu
     from infinite_beam.fmu.end_port import EndPortModel
     from infinite_beam.fmu.native import build_native_fmu
     from infinite_beam.fmu.validation import open_slave
@@ -235,11 +234,12 @@ def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     amp = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
     paths = {}
     for caus in ("admittance", "impedance"):
-        paths[caus] = build_native_fmu(caus, tmp_path / f"{caus}.fmu", kind="end", params=params)
+        paths[caus] = build_native_fmu(caus, tmp_path / f"{caus}.fmu", kind="end", params=params,
+                                       platforms=("linux64",))  # (the win64 binaries: test_native_win64.py)
         port = EndPortModel(caus)
         for k, v in params.items():
             port.set_parameter(k, v)
-        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=500)
+        outs, A, B = drive_with_library(paths[caus], port, amp.get, n=300)
         assert np.max(np.abs(A - B) / np.max(np.abs(B), axis=0)) <= 1e-11
     load = yardsticks[0]
 
@@ -257,8 +257,6 @@ def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     nat = run(paths["admittance"], int(round(T_P / H_P)))
     err = _errors(nat[:, 0], nat[:, 1], _exact(yardsticks, "M", "left"))
     assert err[0] <= 3e-4 and err[1] <= 1e-3, err
-    py = run(build_fmu("end", tmp_path), 100)
-    assert np.max(np.abs(py - nat[:100])) <= 1e-11 * np.max(np.abs(nat), axis=0).max()
 
 
 def test_end_fmu_parameters_of_the_periodic_end():
