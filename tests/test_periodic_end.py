@@ -9,6 +9,8 @@ References, none of them the code under test:
 * the uniform end (end_stiffness.py, closed form) of the rail on a continuous Kelvin bed, the
   limit of supports at a vanishing spacing a with k = b a, c = c_bed a.
 """
+import re
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -289,3 +291,23 @@ def test_cli_builds_the_periodic_end_fmu(periodic_fit, tmp_path, capsys):
     assert main(["build-fmu", "--end", "--native", "--support", "discrete", "--model", "euler-bernoulli",
                  "--out", str(tmp_path / "x.fmu")]) == 2
     assert "support [-] = 2" in capsys.readouterr().err
+
+
+def test_cli_end_response_of_the_periodic_end(periodic_fit, tmp_path, capsys):
+    # end-response --support discrete: the stepped periodic end (its cached M = 80 fit) against --exact
+    # (its yardstick), a 1 ms rectangular force pulse, 0-20 ms: measured 4.8e-5 (w), 2.1e-4 (phi)
+    from infinite_beam import relative_l2_error
+    from infinite_beam.cli import main
+
+    base = ["end-response", "--support", "discrete", "--force-impulse", "1", "--duration", "1e-3", "--dt", "2e-5",
+            "--t-end", "2e-2"]
+    assert main(base + ["--order", "80", "--out", str(tmp_path / "s.csv")]) == 0
+    assert main(base + ["--exact", "--out", str(tmp_path / "e.csv")]) == 0
+    s, e = (np.loadtxt(tmp_path / f, delimiter=",", skiprows=1) for f in ("s.csv", "e.csv"))
+    assert relative_l2_error(s[:, 1], e[:, 1]) <= 1e-4 and relative_l2_error(s[:, 2], e[:, 2]) <= 4e-4
+    capsys.readouterr()
+    for extra, match in ((["--model", "euler-bernoulli"], "for the Timoshenko rail"),
+                         (["--k", "1e7"], "fitted without end springs"), (["--b", "1e7"], "no bed of its own"),
+                         (["--cut-offset", "0.6"], r"cut offset \[m\] must lie strictly between 0 and the spacing")):
+        assert main(base + extra + ["--out", str(tmp_path / "x.csv")]) == 2
+        assert re.search(match, capsys.readouterr().err), extra

@@ -48,8 +48,10 @@ parts; [F, M] = S [w, phi] at the end, F and M acting on the beam"""
 EPILOG_END_RESPONSE = """examples:
   infinite-beam end-response --b 0 --k 5e8 --k-phi 1e6 --force-impulse 1 --duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --out end.csv
   infinite-beam end-response --force-impulse 1 --moment-impulse 0.1 --duration 1e-6 --dt 1e-7 --t-end 4.5e-3 --exact --out exact.csv
+  infinite-beam end-response --support discrete --force-impulse 1 --duration 1e-3 --dt 2e-5 --t-end 2e-2 --out sleepers.csv
 
-time-stepped with the end fit (fit_end_stiffness, order auto) or, with --exact, the yardstick"""
+time-stepped with the end fit (fit_end_stiffness, order auto; --support discrete: the periodic end's fit,
+cached) or, with --exact, the yardstick"""
 
 EPILOG_TRACK = """examples:
   infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv
@@ -283,12 +285,22 @@ def cmd_end_response(a):
     F = rectangular_pulse(a.force_impulse, a.duration) if a.force_impulse else None
     M = rectangular_pulse(a.moment_impulse, a.duration, unit="N m") if a.moment_impulse else None
     springs = (a.k, a.k_phi)
+    discrete = a.support == "discrete"
+    sup = _supports(a) if discrete else None
     if a.exact:
         r = end_response(beam, force=F, moment=M, model=a.model, side=a.side, springs=springs, t_end=a.t_end,
-                         dt=a.dt)
+                         dt=a.dt, supports=sup, cut_offset=a.cut_offset if discrete else None)
         _write_csv(a.out, ["t", "w", "phi"], [r.t, r.w, r.phi])
         return 0
-    fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
+    if discrete:  # the periodic end: a right-side fit with a TrackSection's arguments (one cache entry), mirrored
+        from .rational.cache import cached_fit
+
+        opts = {} if a.order == "auto" else {"order": a.order}
+        fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end", supports=sup, side="right", h=a.dt,
+                         offset=_cut_offset(a, sup), **opts)
+        fit = fit.mirrored() if a.side == "left" else fit
+    else:
+        fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
     n = int(round(a.t_end / a.dt))
     t = a.dt * np.arange(n + 1)
     w, phi = EndBoundary(fit, h=a.dt).run(held_samples(F, a.dt, n) if F else np.zeros(n),
@@ -459,13 +471,17 @@ def _mem(a, n_bytes, what, hint):
     chk.check_memory(chk.BYTES["fixed"] + n_bytes, a.max_memory, what=what, hint=hint)
 
 
+def _check_supports(a):
+    """--support discrete: every support value and the cut offset checked (the periodic end)."""
+    from .track.periodic import bay_stiffness
+
+    bay_stiffness(_beam(a).with_(b=0.0, c=0.0), _supports(a), np.array([1j]), model=a.model, offset=a.cut_offset)
+
+
 def check_stiffness(a):
     _beam(a)
     if getattr(a, "support", "continuous") == "discrete":
-        from .track.periodic import bay_stiffness
-
-        bay_stiffness(_beam(a).with_(b=0.0, c=0.0), _supports(a), np.array([1j]), model=a.model,
-                      offset=a.cut_offset)  # every support value and the cut offset checked
+        _check_supports(a)
     n = _omega_count(a) + 1
     _mem(a, n * chk.BYTES["frequency"], f"{n:.3g} frequencies", "use a larger --omega-step or a smaller --omega-max")
     chk.check_output_file(a.out, force=a.force)
@@ -510,6 +526,14 @@ def check_response(a):
 
 def check_end_response(a):
     _beam(a)
+    if a.support == "discrete":
+        if a.model != "timoshenko":
+            raise ParameterError("--support discrete: the periodic end (its fit and its yardstick) is for the "
+                                 f"Timoshenko rail; received --model {a.model}")
+        _check_supports(a)
+        if (a.k or a.k_phi) and not a.exact:
+            raise ParameterError("--support discrete: the periodic end is fitted without end springs; leave --k and "
+                                 "--k-phi out (the --exact yardstick takes them)")
     n = chk.check_time_grid(a.dt, a.t_end)
     _check_pulse(a, ("--force-impulse", "--moment-impulse"))
     if a.force_impulse == 0 and a.moment_impulse == 0:
@@ -699,6 +723,12 @@ def _support_args(p):
                         "a mid-span cut)")
 
 
+def _cut_offset(a, sup):
+    """The cut offset as the fits key it: None for mid-span (track.section.periodic_end_fit_args)."""
+    e = a.cut_offset
+    return None if e is None or abs(e - 0.5 * sup.spacing) <= 1e-12 * sup.spacing else e
+
+
 def _supports(a):
     from .track.supports import DiscreteSupports
 
@@ -724,6 +754,7 @@ def _add_end_response(sub):
                                    "pulses, CSV t,w,phi",
              EPILOG_END_RESPONSE)
     _end_args(r)
+    _support_args(r)
     _floats(r, (("--k", 0.0, "end spring on w [N/m]"), ("--k-phi", 0.0, "end spring on phi [N m/rad]"),
                 ("--force-impulse", 0.0, "end force pulse: impulse [N s]"),
                 ("--moment-impulse", 0.0, "end moment pulse: impulse [N m s]"),
