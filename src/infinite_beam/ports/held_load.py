@@ -123,6 +123,7 @@ class HeldLoadCorrection:
         self.h = float(h)
         # the window's products as one matrix: out += Dm @ dF_window (newest first), Dm[:, m-1 block] = delta_m
         self._Dm = np.concatenate([self.delta[m] for m in range(1, N_HELD + 1)], axis=1)  # p x (p N_HELD)
+        self._buf = np.empty_like(self._Dm)  # the products of the window (scratch)
         self.reset()
 
     def reset(self) -> None:
@@ -134,18 +135,22 @@ class HeldLoadCorrection:
 
     def output(self, q, u) -> tuple:
         """(q_out, rate) after a step with the held load u (p values) that gave the quadrature's q."""
-        q, u = np.atleast_1d(np.asarray(q, dtype=float)), np.atleast_1d(np.asarray(u, dtype=float))
-        p = self.p
-        self.jumps[p:] = self.jumps[:-p].copy()
-        self.jumps[:p] = u - self.u_prev
-        corr = np.add.accumulate(self._Dm * self.jumps, axis=1)[:, -1]  # (left to right, as the C loop)
+        q = np.array(q, dtype=float, ndmin=1)
+        u = np.array(u, dtype=float, ndmin=1)
+        p, j, buf = self.p, self.jumps, self._buf
+        j[p:] = j[:-p]  # (numpy copies overlapping slices as memmove does)
+        np.subtract(u, self.u_prev, out=j[:p])
+        np.multiply(self._Dm, j, out=buf)
+        corr = np.add.accumulate(buf, axis=1, out=buf)[:, -1]  # (left to right, as the C loop)
         out = (0.5 * (3.0 * q - self.q_prev)) + corr
+        o = self.out
         if self.n >= 1:
-            rate = (3.0 * out - 4.0 * self.out[1] + self.out[0]) / (2.0 * self.h)
+            rate = (3.0 * out - 4.0 * o[1] + o[0]) / (2.0 * self.h)
         else:
-            rate = (out - self.out[1]) / self.h
-        self.u_prev, self.q_prev = u.copy(), q.copy()
-        self.out = np.stack([self.out[1], out])
+            rate = (out - o[1]) / self.h
+        self.u_prev, self.q_prev = u, q
+        o[0] = o[1]
+        o[1] = out
         self.n += 1
         return out, rate
 
