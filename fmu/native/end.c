@@ -143,29 +143,31 @@ static void eb_admittance(ib_end_state *s, const double u[2]) {
         q[1] = (A[0] * r[1] - A[2] * r[0]) / det;
     }
     eb_advance(s, q, xp, q2);
-    for (int k = 0; k < 2; ++k)
-        s->v[k] = (ib_end.bdf2 && s->n_steps >= 1) ? (3.0 * q[k] - 4.0 * s->q[k] + q2[k]) / (2.0 * ib_end.h)
-                                                    : (q[k] - s->q[k]) / ib_end.h;
+    for (int k = 0; k < 2; ++k)  /* BDF2 from the second step on (stepping.backward_velocity) */
+        s->v[k] = s->n_steps >= 1 ? (3.0 * q[k] - 4.0 * s->q[k] + q2[k]) / (2.0 * ib_end.h) : (q[k] - s->q[k]) / ib_end.h;
     s->q[0] = q[0]; s->q[1] = q[1];
     s->n_steps++;
-    if (ib_end.has_held) {
-        held_output(&ib_end.H, &s->held, s->q, u, ib_end.h, s->qo, s->vo);
-    } else {
-        memcpy(s->qo, s->q, sizeof s->qo);
-        memcpy(s->vo, s->v, sizeof s->vo);
-    }
+    held_output(&ib_end.H, &s->held, s->q, u, ib_end.h, s->qo, s->vo);  /* the outputs of the held load */
 }
 
-static void eb_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
-    double hist[2], xp[IB_NZ_MAX], A[4], q2[2], Aq[2];
-    eb_history(s, hist, xp);
-    eb_matrix(s, A);
+/* the impedance step from the state's history force hist, prediction xp and step stiffness A (eb_history,
+   eb_matrix): the super-element's trial commits start from the state these were just computed for */
+static void eb_impedance_from(ib_end_state *s, const double q[2], const double v[2], const double hist[2],
+                              const double *xp, const double A[4], double F[2]) {
+    double q2[2], Aq[2];
     mat2(A, q, Aq);
     F[0] = Aq[0] + hist[0];
     F[1] = Aq[1] + hist[1];
     eb_advance(s, q, xp, q2);
     s->q[0] = q[0]; s->q[1] = q[1]; s->v[0] = v[0]; s->v[1] = v[1];
     s->n_steps++;
+}
+
+static void eb_impedance(ib_end_state *s, const double q[2], const double v[2], double F[2]) {
+    double hist[2], xp[IB_NZ_MAX], A[4];
+    eb_history(s, hist, xp);
+    eb_matrix(s, A);
+    eb_impedance_from(s, q, v, hist, xp, A, F);
 }
 
 /* ------------------------------------------------------------ either model */
@@ -179,28 +181,21 @@ static void step_impedance(ib_end_state *s, const double q[2], const double v[2]
     else tim_impedance(s, q, v, F);
 }
 
-static void history_force(const ib_end_state *s, double f[2]) {
-    if (ib_end.model == IB_END_EB) {
-        double xp[IB_NZ_MAX];
-        eb_history(s, f, xp);
-    } else {
-        tim_history_force(s, f);
-    }
-}
-
 /* the Euler-Bernoulli end's lagged super-element by trial commits, as the library's lagged_super_element:
    after committing q_next (trapezoidal velocity) the next history force is K_lag q_next + f_lag. After the
-   first step K_lag is a constant (ib_end.Klag, the library's steady_lagged_stiffness) and f_lag one trial */
-static void eb_lagged(const ib_end_state *s, double Klag[4], double flag[2]) {
+   first step K_lag is a constant (ib_end.Klag, the library's steady_lagged_stiffness) and f_lag one trial.
+   f, xp and K: the state's history force, prediction and step stiffness, which every trial starts from */
+static void eb_lagged(const ib_end_state *s, const double f[2], const double *xp, const double K[4],
+                      double Klag[4], double flag[2]) {
     double hist[3][2];
     const int trials = s->n_steps >= 1 ? 1 : 3;
     for (int j = 0; j < trials; ++j) {
         ib_end_state trial = *s;
         const double q[2] = {j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0};
-        double v[2], F[2];
+        double v[2], F[2], xt[IB_NZ_MAX];
         for (int k = 0; k < 2; ++k) v[k] = 2.0 * (q[k] - trial.q[k]) / ib_end.h - trial.v[k];
-        eb_impedance(&trial, q, v, F);
-        history_force(&trial, hist[j]);
+        eb_impedance_from(&trial, q, v, f, xp, K, F);
+        eb_history(&trial, hist[j], xt);
     }
     if (trials == 1) {
         memcpy(Klag, ib_end.Klag, 4 * sizeof(double));
@@ -217,10 +212,10 @@ static void super_outputs(ib_state *st) {
     const int m = ib_end.m;
     double f[2], vt[2], a[2], y[2] = {0.0, 0.0};
     if (ib_end.model == IB_END_EB) {
-        double K[4], KL[4], fl[2];
+        double K[4], KL[4], fl[2], xp[IB_NZ_MAX];
         eb_matrix(s, K);
-        history_force(s, f);
-        eb_lagged(s, KL, fl);
+        eb_history(s, f, xp);
+        eb_lagged(s, f, xp, K, KL, fl);
         for (int k = 0; k < 4; ++k) {
             st->out[O_K + k] = K[k];
             st->out[O_KL + k] = KL[k];
@@ -233,7 +228,7 @@ static void super_outputs(ib_state *st) {
         st->out[O_K + k] = ib_end.Keff[k];
         st->out[O_KL + k] = ib_end.Klag[k];
     }
-    history_force(s, f);
+    tim_history_force(s, f);
     st->out[O_FH] = f[0];
     st->out[O_FH + 1] = f[1];
     /* f_lag: the history force after a trial commit of q_next = 0 (trapezoidal velocity), as the library's
@@ -321,7 +316,7 @@ static int bounded_all(const double *x, size_t n) {
 
 /* the Euler-Bernoulli end's states within IB_STATE_BOUND (frac.h): its steps are affine in them with
    coefficients far below 1e150, so what passes stays finite (the Timoshenko end: ib_steps_finitely) */
-static int ops_valid(const ib_end_state *s) {
+static int eb_state_valid(const ib_end_state *s) {
     if (ib_end.model != IB_END_EB) return 1;
     if (!bounded_all(s->z, IB_NZ_MAX) || !bounded_all(s->q, 2) || !bounded_all(s->v, 2) || !bounded_all(s->q_prev, 2)
         || !bounded_all(s->qo, 2) || !bounded_all(s->vo, 2) || !held_valid(&s->held))
@@ -335,7 +330,7 @@ int ib_state_valid(const ib_state *st) {
     const ib_end_state *s = &st->e;
     return finite_all(st->in, IB_N_IN) && finite_all(st->out, IB_N_OUT) && finite_all(st->prev_in, IB_N_IN) &&
            isfinite(st->energy) && isfinite(st->t0) && st->n_internal >= 0 && finite_all(s->z, IB_NZ_MAX) &&
-           finite_all(s->q, 2) && finite_all(s->v, 2) && finite_all(s->q_prev, 2) && s->n_steps >= 0 && ops_valid(s);
+           finite_all(s->q, 2) && finite_all(s->v, 2) && finite_all(s->q_prev, 2) && s->n_steps >= 0 && eb_state_valid(s);
 }
 
 int ib_outputs_finite(const ib_state *st) { return finite_all(st->out, IB_N_OUT); }

@@ -13,6 +13,7 @@
 #define IB_END_TYPES_H
 
 #include "frac.h"
+#include "held.h"
 
 enum { IB_END_TIM = 1, IB_END_EB = 2 };
 /* the Euler-Bernoulli end's operators: D^3/2 and D^1 of w, D^1 and D^1/2 of phi */
@@ -40,10 +41,8 @@ typedef struct {
     const double *Phi, *G0, *G1, *C;  /* n x n, n x 2 (G0 - G1: the predictor's columns), n x 2, 2 x n (row-major) */
     double CG1[4], Ks[4];  /* C G1 and the end springs diag(k, k_phi), 2 x 2 */
     double c11, c12, c22;  /* the asymptote's coefficients */
-    int bdf2;              /* velocity by BDF2 from the second step on */
     ib_frac_op ops[IB_END_OPS];
-    int has_held;          /* the admittance end: the held-load correction of the outputs (frac.h) */
-    ib_held_data H;
+    ib_held_data H;        /* the admittance end: the held-load correction of the outputs (held.h) */
 } ib_end_data;
 
 extern const ib_end_data ib_end;

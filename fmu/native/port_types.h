@@ -5,6 +5,7 @@
 #define IB_PORT_TYPES_H
 
 #include "frac.h"
+#include "held.h"
 
 enum { IB_TIM_ADM = 1, IB_TIM_IMP = 2, IB_EB = 3 };
 
@@ -20,7 +21,7 @@ typedef struct {
     int bdf2;            /* velocity by BDF2 (1) or backward difference (0) */
     double h;            /* internal step [s] */
     ib_frac_op F;        /* Euler-Bernoulli fractional part (frac.h) */
-    int has_held;        /* Euler-Bernoulli admittance: the held-load correction of the outputs (frac.h) */
+    int has_held;        /* Euler-Bernoulli admittance: the held-load correction of the outputs (held.h) */
     ib_held_data H;
 } ib_dof_data;
 

@@ -294,10 +294,11 @@ def cmd_end_response(a):
         return 0
     if discrete:  # the periodic end: a right-side fit with a TrackSection's arguments (one cache entry), mirrored
         from .rational.cache import cached_fit
+        from .track.section import periodic_end_fit_kwargs
 
         opts = {} if a.order == "auto" else {"order": a.order}
-        fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end", supports=sup, side="right", h=a.dt,
-                         offset=_cut_offset(a, sup), **opts)
+        fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end",
+                         **periodic_end_fit_kwargs(sup, a.dt, a.cut_offset), **opts)
         fit = fit.mirrored() if a.side == "left" else fit
     else:
         fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
@@ -721,12 +722,6 @@ def _support_args(p):
     g.add_argument("--cut-offset", type=float, default=None,
                    help="distance from the cut to the first support beyond it [m] (default: half the spacing, "
                         "a mid-span cut)")
-
-
-def _cut_offset(a, sup):
-    """The cut offset as the fits key it: None for mid-span (track.section.periodic_end_fit_args)."""
-    e = a.cut_offset
-    return None if e is None or abs(e - 0.5 * sup.spacing) <= 1e-12 * sup.spacing else e
 
 
 def _supports(a):

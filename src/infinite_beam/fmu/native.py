@@ -258,12 +258,12 @@ def _eb_end_data(e: dict) -> tuple:
         ops.append(init)
         nf = max(nf, f)
     fields = {"model": "IB_END_EB", "h": repr(float(e["h"])), "n": n, "Ks": _mat(e["Ks"]), "Klag": _mat(e["K_lag"]),
-              "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])), "bdf2": 1,
+              "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])),
               "CG1": _mat(e["rational"]["CG1"] if n else np.zeros((2, 2))),
               "ops": "{" + ", ".join(ops) + "}"}
-    if e["held"] is not None:
+    if e["held"] is not None:  # (the admittance end)
         arrays += _arr("ib_end_Hm", e["held"]["Dm"])
-        fields.update({"has_held": 1, "H": _init({"p": 2, "Dm": "ib_end_Hm"})})
+        fields["H"] = _init({"p": 2, "Dm": "ib_end_Hm"})
     if n:  # the G0 slot holds G0 - G1 (the predictor's columns, stepping.RationalPart)
         r = e["rational"]
         for k, a in (("Phi", r["Phi"]), ("G0", r["G0mG1"]), ("G1", r["G1"]), ("C", r["C"])):
@@ -277,7 +277,7 @@ SHELLS = {2: "fmi2.c", 3: "fmi3.c"}
 _MODELS = {"point": ("port_types.h", "port.c"), "end": ("end_types.h", "end.c")}
 #: (kind, FMI version) -> the fixed C sources (``native_sources_dir``; config.h and model_data.c are
 #: generated), and the C files compiled, as the FMU lists them
-FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", "frac.h", *files, shell) for kind, files in _MODELS.items()
+FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", "frac.h", "held.h", *files, shell) for kind, files in _MODELS.items()
                  for v, shell in SHELLS.items()}
 C_FILES = {(kind, v): (shell, files[1], "model_data.c") for kind, files in _MODELS.items()
            for v, shell in SHELLS.items()}

@@ -232,7 +232,7 @@ def end_supports(p: dict):
     if cut != 0.0 and not cut < sup.spacing:
         raise ParameterError(f"parameter cut_offset (distance from the end to the first support beyond it) [m] must "
                              f"lie strictly between 0 and the spacing {sup.spacing:g} m (0 = mid-span); received {cut!r}")
-    return sup, (None if cut == 0.0 or abs(cut - 0.5 * sup.spacing) <= 1e-12 * sup.spacing else cut)
+    return sup, (None if cut == 0.0 else cut)
 
 
 def build_end_boundary(p: dict, causality: str) -> dict:
@@ -245,14 +245,15 @@ def build_end_boundary(p: dict, causality: str) -> dict:
 
     history = "fast" if p["history"] == 1 else "full"
     if p["support"] == 2:
+        from ..track.section import periodic_end_fit_kwargs
+
         sup, cut = end_supports(p)
-        # the arguments of a TrackSection's periodic end (track.section.periodic_end_fit_args) and only the
-        # options that differ from the periodic defaults: one cache entry for the same end
+        # only the options that differ from the periodic defaults: one cache entry with a section's same end
         opts = {} if p["order"] == 0 else {"order": p["order"]}
         if p["fit_horizon"] != PERIODIC_END_FIT_DEFAULTS.horizon:
             opts["horizon"] = p["fit_horizon"]
-        fit = cached_fit(beam_from(p).with_(b=0.0, c=0.0), kind="periodic-end", supports=sup, side="right", h=p["h"],
-                         offset=cut, **opts)
+        fit = cached_fit(beam_from(p).with_(b=0.0, c=0.0), kind="periodic-end",
+                         **periodic_end_fit_kwargs(sup, p["h"], cut), **opts)
         if p["side"] == 2:
             fit = fit.mirrored()
         springs = (p["k"], p["k_phi"])

@@ -43,7 +43,8 @@ from ..rational.cache import cached_fit
 from .element import element_matrices, shear_parameter
 from .supports import DiscreteSupports
 
-__all__ = ["ENDS", "END_TRACKS", "TrackSection", "BandedCholesky", "factorize", "periodic_end_fit_args"]
+__all__ = ["ENDS", "END_TRACKS", "TrackSection", "BandedCholesky", "factorize", "periodic_end_fit_args",
+           "periodic_end_fit_kwargs"]
 
 ENDS = ("absorbing", "free", "clamped", "dashpot")
 #: what the absorbing ends of a discretely supported section continue: the supports' equivalent bed
@@ -52,17 +53,26 @@ ENDS = ("absorbing", "free", "clamped", "dashpot")
 END_TRACKS = ("equivalent-bed", "periodic")
 
 
+def periodic_end_fit_kwargs(supports: DiscreteSupports, h: float, offset: float | None = None) -> dict:
+    """The ``cached_fit(rail, kind="periodic-end", **kwargs)`` arguments of the right-side periodic end of
+    the sleepered track ``supports``, cut ``offset`` [m] before its first support (None: mid-span), for
+    the step h [s]: the one spelling of that end, so that a section's end, an end FMU and the CLI of the
+    same track share one cache entry (a cut at mid-span is None; where a section places its supports is
+    not the track's)."""
+    a = supports.spacing
+    mid = offset is None or abs(offset - 0.5 * a) <= 1e-12 * a
+    return {"supports": supports.with_(offset=None), "side": "right", "h": h, "offset": None if mid else offset}
+
+
 def periodic_end_fit_args(supports: DiscreteSupports, h: float) -> dict:
-    """The ``cached_fit(rail, kind="periodic-end", **args)`` arguments of a section's two periodic
-    ends, {"right": args, "left": args}: the sleepered rail beyond (``track.periodic``), cut where the
-    section ends; the right end's first support beyond lies at the supports' offset past L (whole
-    bays), the left one's at spacing - offset before 0; each a right-side fit (the left one is
-    mirrored), so at mid-span one fit serves both."""
-    track = supports.with_(offset=None)  # (where a section places the supports is not the track's)
+    """The ``cached_fit`` arguments (``periodic_end_fit_kwargs``) of a section's two periodic ends,
+    {"right": args, "left": args}: the sleepered rail beyond, cut where the section ends; the right
+    end's first support beyond lies at the supports' offset past L (whole bays), the left one's at
+    spacing - offset before 0; each a right-side fit (the left one is mirrored), so at mid-span one fit
+    serves both."""
     a = supports.spacing
     cuts = {"right": supports.offset % a, "left": (a - supports.offset) % a}
-    return {k: {"supports": track, "side": "right", "h": h,
-                "offset": None if abs(e - 0.5 * a) <= 1e-12 * a else e} for k, e in cuts.items()}
+    return {k: periodic_end_fit_kwargs(supports, h, e) for k, e in cuts.items()}
 
 
 class BandedCholesky:
