@@ -48,13 +48,13 @@ def _quadrature_step(matrix, history, ops, u, n):
     out = np.zeros((n + 1, u.size))
     for k in range(1, n + 1):
         q = np.linalg.solve(matrix(ops), u - history(ops))
-        for D, value in ops_values(ops, q):
+        for D, value in _ops_values(ops, q):
             D.push(float(value))
         out[k] = q
     return out
 
 
-def ops_values(ops, q):
+def _ops_values(ops, q):
     """(operator, the value it differentiates): w for the point port's one operator, and the end's
     (D^3/2 w, D^1 w, D^1 phi, D^1/2 phi)."""
     if len(ops) == 1:
