@@ -77,7 +77,7 @@ def test_response_moment_header(tmp_path):
 
 @pytest.mark.parametrize("argv, match", [
     (["fit", "--nu", "0.6"], r"Poisson's ratio nu \[-\] must be finite and in \(-1, 0.5\); received 0.6"),
-    (["fit", "--order", "0"], r"rational order M \[-\] must be an integer in \[1, 40\]; received 0"),
+    (["fit", "--order", "0"], r"rational order M \[-\] must be an integer in \[1, 60\]; received 0"),
     (["fit", "--tol", "2"], r"fit tolerance tol \[-\].*received 2.0"),
     (["fit", "--omega-step", "10", "--method", "vf"], r"belong to --method paper"),
     (["stiffness", "--omega-max", "-5", "--omega-step", "1"], r"--omega-max and --omega-step \[rad/s\]"),

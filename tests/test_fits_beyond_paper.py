@@ -14,8 +14,13 @@ from infinite_beam import (
     rectangular_pulse,
     relative_l2_error,
 )
-from infinite_beam.rational import fit_stiffness, impulse_error
+from infinite_beam import EulerBernoulliBoundary
 from infinite_beam.cases import TARGETS
+from infinite_beam.ports.response import held_samples, port_response
+from infinite_beam.rational import fit_stiffness, impulse_error, step_error
+from infinite_beam.rational.grids import default_grid, line_quadrature
+from infinite_beam.reference.loads import raised_cosine_pulse, sampled_load
+from infinite_beam.stiffness import stiffness_laplace
 from infinite_beam.reproduction.paper import target_errors
 
 H = 1e-7
@@ -33,20 +38,59 @@ def stepped_error(beam, fit, spring, dof="force"):
 
 @pytest.mark.parametrize("case", list(TARGETS))
 def test_targets_against_yardstick(case):
-    # issue targets: rel. L2 error <= 1e-3 against the yardstick, 0-4.5 ms,
-    # with the default fit (passive, order auto). Measured (README table):
-    # Fig. 5 3.1e-4 (M = 8), b > 0 k = 0 1.9e-4 (M = 15), b > 0 k = 5e8 3.0e-4
-    # (M = 10), moment b = 0 5.3e-4 (M = 25), moment b > 0 3.7e-4 (M = 32),
-    # EB b > 0 k = 0 3.1e-4 (M = 13), EB b > 0 k = 5e8 2.6e-4 (M = 7), EB moment b > 0 4.0e-4 (M = 14;
-    # the EB cases with the held-load correction: 3.3e-4, 3.7e-4 and 3.4e-2 without).
+    # issue targets: rel. L2 error <= 1e-4 against the yardstick from t = 0, 0-4.5 ms,
+    # with the default fit (passive, order auto, tol 1e-4). Measured (README table):
+    # Fig. 5 6.1e-5 (M = 12), b > 0 k = 0 8.8e-5 (M = 18), b > 0 k = 5e8 4.5e-5 (M = 16),
+    # moment b = 0 6.3e-5 (M = 34), moment b > 0 7.1e-5 (M = 47), EB b > 0 k = 0 7.8e-5 (M = 16),
+    # EB b > 0 k = 5e8 4.6e-5 (M = 9), EB moment b > 0 6.1e-5 (M = 21)
     (row,) = target_errors([case])
-    assert row["time_error"] < 1e-3
+    assert row["time_error"] < 1e-4
     assert row["passive"] and row["tol_met"]
-    assert row["impulse_error"] <= 5e-4
-    # tol bounds the impulse error; the measured pulse errors are 0.95-1.5 times it
-    assert 0.3 * row["impulse_error"] < row["time_error"] < 2.0 * row["impulse_error"]
+    assert row["impulse_error"] <= 1e-4 and row["step_error"] <= 1e-4
+    # tol bounds the larger of the two; the measured pulse errors are 0.8-1.1 times it
+    bound = max(row["impulse_error"], row["step_error"])
+    assert 0.3 * bound < row["time_error"] < 2.0 * bound
     if case.startswith("Fig. 5"):
-        assert row["M"] <= 8
+        assert row["M"] <= 12
+
+
+@pytest.mark.parametrize("duration", [2e-5, 2e-4])
+@pytest.mark.parametrize("case", list(TARGETS))
+def test_targets_under_a_band_limited_pulse(case, duration):
+    # the default fit under a raised-cosine pulse, held at step midpoints as the ports are driven,
+    # against the yardstick of that held load (the port's own error), 0-4.5 ms: <= 1e-4 (issue
+    # target). Measured 1.4e-5 .. 8.8e-5 over the cases; with the impulse error alone as the search's
+    # bound the EB moment case (M = 20) was 1.29e-4 under the 0.2 ms pulse (its step error 1.5e-4)
+    c = TARGETS[case]
+    beam, unit = c.beam(), "N" if c.dof == "force" else "N m"
+    fit = fit_stiffness(beam, model=c.model, dof=c.dof, spring=c.spring)
+    smooth = raised_cosine_pulse(1.0, duration, c.h, unit=unit)
+    held = sampled_load(held_samples(smooth, c.h, int(round(duration / c.h)) + 1), c.h, hold="zoh", unit=unit)
+    ref = exact_response(beam, held, model=c.model, dof=c.dof, spring=c.spring, t_end=c.t_end, dt=c.h)
+    if c.model == "euler-bernoulli":
+        bd = EulerBernoulliBoundary(beam, h=c.h, dof=c.dof, spring=c.spring, history="fast", fit=fit)
+    else:
+        bd = TimoshenkoBoundary(fit, h=c.h, spring=c.spring)
+    w = port_response(bd, held, t_end=c.t_end).w
+    assert relative_l2_error(w, ref.w) < 1e-4
+
+
+def test_step_error_bounds_every_pulse_between_an_impulse_and_a_step(beam_b):
+    # the mediant inequality behind tol bounding both errors (docs/fits.md): for |P|^2 = a + b/w^2
+    # the error of the pulse response is at most the larger of the impulse and the step error
+    fit = fit_stiffness(beam_b, order=10, spring=0.0)
+    e_imp, e_step = impulse_error(fit, beam_b), step_error(fit, beam_b)
+    omega = default_grid(beam_b, horizon=0.01)
+    wl, q = line_quadrature(omega)
+    s = 100.0 + 1j * wl
+    Y = 1.0 / stiffness_laplace(beam_b, s)
+    dY = 1.0 / fit.stiffness_laplace(s) - Y
+    for a, b in [(1.0, 0.0), (1.0, 1e4), (1.0, 1e8), (0.0, 1.0), (1.0, 1e12)]:
+        P = np.sqrt(a + b / np.abs(s) ** 2)
+        e = np.linalg.norm(q * P * dY) / np.linalg.norm(q * P * Y)
+        assert e <= max(e_imp, e_step) * (1 + 1e-12)
+    assert impulse_error(fit, beam_b) == pytest.approx(fit.report["impulse_error"], rel=1e-9)
+    assert e_step == pytest.approx(fit.report["step_error"], rel=1e-9)
 
 
 def test_margin_vanishing_at_zero_frequency_is_what_makes_b_positive_cheap(beam_b):
@@ -167,11 +211,11 @@ def test_bad_fit_options(beam_b, kw, match):
 def test_euler_bernoulli_rational_part(beam_b, beam0):
     # EB with b > 0: the rational part of Eq. (72) fits K - c s^(3/2) with a
     # passive total; for b = 0 there is no rational part (Eq. 76)
-    # (measured: M = 7, tempered asymptote, impulse error 2.4e-4 <= tol; max
+    # (measured: M = 9, tempered asymptote, impulse error 5.4e-5 <= tol; at tol 5e-4 M = 7 had max
     # relative error of k + K on 10..1e5 rad/s 2.5e-3, at the cut-off
     # omega~1 = 269 rad/s where K has its branch point, 1.4e-3 away from it)
     fit = fit_stiffness(beam_b, model="euler-bernoulli", spring=5e8)
-    assert fit.order <= 12 and fit.report["impulse_error"] <= 5e-4
+    assert fit.order <= 12 and fit.report["impulse_error"] <= 1e-4
     w = np.logspace(1, 5, 400)
     K = dynamic_stiffness(beam_b, w, model="euler-bernoulli")
     rel = np.abs(fit.stiffness(w) - K) / np.abs(5e8 + K)
@@ -193,7 +237,7 @@ def test_impulse_error_predicts_the_time_domain_error_for_any_fit(beam0):
     # and for the default fit it is the quantity the order search bounded
     vf = fit_stiffness(beam0, spring=5e8)
     assert impulse_error(vf, beam0, spring=5e8) == pytest.approx(vf.report["impulse_error"], rel=1e-9)
-    assert vf.report["impulse_error"] <= 5e-4
+    assert vf.report["impulse_error"] <= 1e-4 and vf.report["step_error"] <= 1e-4
 
 
 @pytest.mark.parametrize("kw", [dict(order=8), dict(order=16), dict(dof="moment", order=32)])

@@ -46,7 +46,7 @@ def test_fit_reports_error_and_poles(beam_b):
 
 
 @pytest.mark.parametrize("kw, match", [
-    (dict(order=0), r"rational order M \[-\] must be an integer in \[1, 40\]; received 0"),
+    (dict(order=0), r"rational order M \[-\] must be an integer in \[1, 60\]; received 0"),
     (dict(order=2.5), r"rational order M \[-\].*received 2.5"),
     (dict(omega_end=-1.0), r"fit upper frequency omega_end \[rad/s\].*received -1.0"),
     (dict(omega_step=0.0), r"fit frequency step omega_step \[rad/s\].*received 0.0"),

@@ -27,7 +27,7 @@ FIT_METHODS = ("vf", "sk", "paper")
 WEIGHTS = ("compliance", "relative", "uniform")
 REALIZATIONS = ("splitting", "state-space")
 #: the largest rational degree M of a fit
-MAX_ORDER = 40
+MAX_ORDER = 60
 
 _MODEL_ALIASES = {
     "timoshenko": "timoshenko",
@@ -190,7 +190,7 @@ def check_order(order, limit: int | None = None) -> int:
 
 
 def check_fit_tol(tol) -> float:
-    """The bound on a fit's impulse-response error, in (0, 1)."""
+    """The bound on a fit's impulse- and step-response errors, in (0, 1)."""
     return check_real("fit tolerance tol", tol, "-", low=0.0, high=1.0, low_open=True, high_open=True)
 
 

@@ -142,7 +142,7 @@ def _fit_args(p):
     g.add_argument("--order", type=_order, default=FIT_DEFAULTS.order,
                    help="rational degree M, or 'auto' (smallest M meeting --tol; default)")
     g.add_argument("--tol", type=float, default=FIT_DEFAULTS.tol,
-                   help="bound on the impulse-response error for --order auto [-] (default %(default)g)")
+                   help="bound on the impulse- and step-response errors for --order auto [-] (default %(default)g)")
     g.add_argument("--max-order", type=int, default=FIT_DEFAULTS.max_order, help="largest M for --order auto (default %(default)s)")
     g.add_argument("--horizon", type=float, default=FIT_DEFAULTS.horizon,
                    help="time over which the response matters [s] (weighting; default %(default)g)")
@@ -232,9 +232,10 @@ def cmd_fit(a):
     if a.json:
         print(json.dumps(d, indent=2))
     else:
-        imp = fit.report.get("impulse_error")
+        imp, stp = fit.report.get("impulse_error"), fit.report.get("step_error")
         print(f"M = {fit.order}, fit error = {fit.fit_error:.4g}"
               + ("" if imp is None else f", impulse error = {imp:.3g}")
+              + ("" if stp is None else f", step error = {stp:.3g}")
               + f", condition = {fit.condition_number:.3g}")
         print(f"K_inf = {fit.c_inf:.6g} (s + {fit.shift:.6g})^{fit.alpha:g}" if fit.shift else
               f"K_inf = {fit.c_inf:.6g} s^{fit.alpha:g}")

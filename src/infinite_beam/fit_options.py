@@ -23,7 +23,7 @@ class FitOptions:
 
     method : "vf" (vector fitting), "sk" (Sanathanan-Koerner) or "paper"
     order : int in [1, MAX_ORDER] or "auto" (the smallest order meeting ``tol``)
-    tol : bound on the impulse-response error [-], in (0, 1)
+    tol : bound on the impulse- and step-response errors [-], in (0, 1)
     max_order : the largest order the search tries
     horizon : the time over which the response matters [s] (the weighting line 1/horizon + i w)
     weight : residual weight ("compliance", "relative", "uniform")
@@ -35,7 +35,7 @@ class FitOptions:
 
     method: str = "vf"
     order: object = "auto"
-    tol: float = 5e-4
+    tol: float = 1e-4
     max_order: int = MAX_ORDER
     horizon: float = 0.01
     weight: str = "compliance"

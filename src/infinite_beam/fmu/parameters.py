@@ -53,7 +53,7 @@ PARAMETERS = {
     "k": Parameter("Real", 0.0, "N/m", "support spring at the port (vertical)", dict(low=0.0)),
     "k_phi": Parameter("Real", 0.0, "N m/rad", "rotational support spring at the port", dict(low=0.0)),
     "order": Parameter("Integer", 0, "-", "rational degree M of the fit; 0 = auto (smallest M meeting fit_tol)",
-              tuple(range(0, 41))),
+              tuple(range(0, FIT_DEFAULTS.max_order + 1))),
     "h": Parameter("Real", DEFAULT_STEP, "s", "internal time step (communication steps are multiples of it)",
           dict(low=0.0, low_open=True)),
     "history": Parameter("Integer", 1, "-", "Euler-Bernoulli fractional history: 0 full (exact), 1 fast", (0, 1)),
@@ -63,7 +63,7 @@ PARAMETERS = {
                (1, 2)),
     "fit_method": Parameter("Integer", 1, "-", "fit: 1 vector fitting, 2 Sanathanan-Koerner, 3 the paper's Levy fit",
                    (1, 2, 3)),
-    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error)",
+    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse- and step-response errors)",
                 dict(low=0.0, high=1.0, low_open=True, high_open=True)),
     "fit_horizon": Parameter("Real", FIT_DEFAULTS.horizon, "s", "time horizon of the fit weighting", dict(low=0.0, low_open=True)),
     "pulse_impulse": Parameter("Real", 0.0, "N s", "built-in force pulse added to F: impulse (0 = off)", dict()),
@@ -114,7 +114,7 @@ END_PARAMETERS = {
                        f"{FIT_DEFAULTS.max_order}; the periodic end: M <= {PERIODIC_MAX_ORDER}, tolerance "
                        f"{PERIODIC_END_FIT_DEFAULTS.tol:g})", tuple(range(0, PERIODIC_MAX_ORDER + 1))),
     **{n: PARAMETERS[n] for n in ("h", "history")},
-    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse-response error; the "
+    "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse- and step-response errors; the "
                          "uniform end)", dict(low=0.0, high=1.0, low_open=True, high_open=True)),
     "fit_horizon": PARAMETERS["fit_horizon"],
     "pulse_impulse": Parameter("Real", 0.0, "N s", "built-in end force pulse added to F: impulse (0 = off)", dict()),

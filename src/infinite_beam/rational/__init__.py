@@ -9,9 +9,9 @@ fractions), ``vector_fitting``, ``sk``, ``grids``, ``metrics`` and
 """
 from .grids import default_grid, frequency_grid
 from .levy import PAPER_AUTO_ORDER, fit_paper, levy
-from .metrics import WEIGHTS, compliance_error, impulse_error
+from .metrics import WEIGHTS, compliance_error, impulse_error, step_error
 from .model import PoleResidue, RationalFit
 from .search import FIT_METHODS, fit_stiffness
 
 __all__ = ["RationalFit", "PoleResidue", "fit_paper", "fit_stiffness", "levy", "default_grid", "frequency_grid",
-           "compliance_error", "impulse_error", "FIT_METHODS", "WEIGHTS", "PAPER_AUTO_ORDER"]
+           "compliance_error", "impulse_error", "step_error", "FIT_METHODS", "WEIGHTS", "PAPER_AUTO_ORDER"]

@@ -18,8 +18,8 @@ w > 0 -- checked by the p x p eigenvalue crossings (dashpot asymptote) and
 grids of its smallest eigenvalue, and enforced by the smallest weighted change
 of the residues (linearised at the eigenvector of each violation, repeated
 until none is left). The order is chosen by the search of ``search`` for a
-bound on the matrix impulse error: the relative Frobenius L2 error of the
-exp(-t/horizon)-weighted impulse response of Y.
+bound on the matrix impulse and step errors: the relative Frobenius L2 errors
+of the exp(-t/horizon)-weighted impulse and step responses of Y.
 """
 from __future__ import annotations
 
@@ -37,6 +37,7 @@ from ..fit_options import END_FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from .basis import expand, n_coefficients, real_basis
 from .grids import default_grid, line_quadrature
+from .metrics import line_errors
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
 from .problem import FitProblemBase
@@ -216,10 +217,10 @@ class _EndFitProblem(FitProblemBase):
         return self.s_inf(s) + _sym((real_basis(np.asarray(s) / self.ws, poles) @ c) * self.Hs)
 
     # -------------------------------------------------------------- errors
-    def impulse_error(self, cand) -> float:
+    def line_errors(self, cand) -> tuple:
+        """The matrix impulse and step errors (Frobenius norms of the compliance errors)."""
         Y_fit = np.linalg.inv(self._s_fit(cand.poles, cand.c, self.s_line) + self.Ks)
-        q = self.q_line[:, None, None]
-        return float(np.linalg.norm(q * (Y_fit - self.Y_line)) / np.linalg.norm(q * self.Y_line))
+        return line_errors(self.q_line, self.s_line, self.Y_line, Y_fit=Y_fit)
 
     # ----------------------------------------------------------- candidates
     def fit(self, M, method, n_iter, stability_margin, static):
@@ -342,7 +343,7 @@ class _EndFitProblem(FitProblemBase):
     def result(self, best, springs, h, horizon, beam, side) -> EndFit:
         pf, rf = expand(best.poles, best.c)
         rational = PoleResidue.of(pf * self.ws, _sym(rf * self.Hs * self.ws))
-        report = {"impulse_error": best.impulse_error, "fit_error": best.err,
+        report = {"impulse_error": best.impulse_error, "step_error": best.step_error, "fit_error": best.err,
                   "fit_error_before_passivity": best.err_before, "order": int(pf.size),
                   "passivity_violations_found": best.violations_found,
                   "passivity_violations_left": best.violations_left,
@@ -360,8 +361,8 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
                       passivity_margin: float = _D.passivity_margin, n_iter: int = _D.n_iter) -> EndFit:
     """Stable, passive, statically exact fit of the 2 x 2 end stiffness.
 
-    Options as ``fit_stiffness`` (SI units): ``order`` (int in [1, 40] or
-    "auto": the smallest M whose matrix impulse error meets ``tol``),
+    Options as ``fit_stiffness`` (SI units): ``order`` (int in [1, 60] or
+    "auto": the smallest M whose matrix impulse and step errors meet ``tol``),
     ``springs`` = (k [N/m], k_phi [N m/rad]) the end springs the fit is
     weighted for, ``horizon`` [s], ``h`` [s] (the grid ends at pi/h below
     10 omega~2), the guarantees and margins; defaults ``fit_options.END_FIT_DEFAULTS``
@@ -385,7 +386,7 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
         empty = PoleResidue.of(np.zeros(0), np.zeros((0, 2, 2)))
         return EndFit(beam=beam, model=model, side=side, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
                       alpha=asym["alpha"], shift=0.0, rational=empty, omega=omega, springs=springs, h=h_cut,
-                      report={"impulse_error": 0.0, "note": "b = 0: S = S_inf exactly"})
+                      report={"impulse_error": 0.0, "step_error": 0.0, "note": "b = 0: S = S_inf exactly"})
     return fit_matrix_stiffness(end_data(beam, model, side, shift), omega, st, beam=beam, side=side,
                                 springs=springs, h=h_cut, what="end fit")
 
@@ -402,8 +403,9 @@ def fit_matrix_stiffness(data: MatrixStiffness, omega, st: FitOptions, *, beam: 
         best = _search(problem, st)
     if best is None:
         raise FitError(f"no {what} could be built: the poles collapsed at every order; give `order` explicitly")
-    if st.order == "auto" and best.impulse_error > st.tol:
-        warnings.warn(f"{what}: impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to "
+    if st.order == "auto" and best.response_error > st.tol:
+        warnings.warn(f"{what}: impulse/step error {best.impulse_error:.3g}/{best.step_error:.3g} does not meet "
+                      f"tol = {st.tol:g} up to "
                       f"order {st.max_order} (best: M = {best.M})", RuntimeWarning, stacklevel=3)
     if st.passive and best.violations_left:
         warnings.warn(f"{what}: passivity could not be enforced ({best.violations_left} interval(s) left)",

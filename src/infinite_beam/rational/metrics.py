@@ -1,5 +1,6 @@
-"""Error measures of a fit: the impulse error (the order search's target), the
-compliance error (the default objective) and the residual weights."""
+"""Error measures of a fit: the impulse and step errors (the order search bounds
+the larger of the two), the compliance error (the default objective) and the
+residual weights."""
 from __future__ import annotations
 
 import numpy as np
@@ -11,7 +12,7 @@ from ..stiffness import dynamic_stiffness, stiffness_laplace
 from .grids import default_grid, line_quadrature
 from .model import RationalFit
 
-__all__ = ["WEIGHTS", "weights", "compliance_error", "impulse_error", "relative_compliance_error"]
+__all__ = ["WEIGHTS", "weights", "compliance_error", "impulse_error", "step_error", "line_errors"]
 
 from ..checks import WEIGHTS  # noqa: E402  (defined with the other choices)
 
@@ -36,19 +37,39 @@ def impulse_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon:
         || 1/(k + K_fit) - 1/(k + K) || / || 1/(k + K) ||  on s = 1/horizon + i w,
 
     integrated by the trapezoidal rule on [0] + omega (default
-    ``default_grid``). ``fit_stiffness(order="auto")`` bounds this by ``tol``.
+    ``default_grid``). ``fit_stiffness(order="auto")`` bounds this and
+    ``step_error`` by ``tol``.
     """
+    return _errors(fit, beam, spring, horizon, omega)[0]
+
+
+def step_error(fit: RationalFit, beam: Beam, *, spring: float = 0.0, horizon: float = FIT_DEFAULTS.horizon,
+               omega=None) -> float:
+    """Relative L2 error of the port's step response, weighted by exp(-t / horizon), for any
+    fit [-]: ``impulse_error`` with both compliances divided by s (docs/fits.md: with the
+    impulse error it bounds the error of every pulse whose spectrum lies between the two)."""
+    return _errors(fit, beam, spring, horizon, omega)[1]
+
+
+def _errors(fit, beam, spring, horizon, omega):
     if omega is None:
         omega = default_grid(beam, model=fit.model, horizon=horizon)
     wl, q = line_quadrature(omega)
     s = 1.0 / horizon + 1j * wl
     Y = 1.0 / (spring + stiffness_laplace(beam, s, model=fit.model, dof=fit.dof))
-    return relative_compliance_error(q, Y, spring + fit.stiffness_laplace(s))
+    return line_errors(q, s, Y, spring + fit.stiffness_laplace(s))
 
 
-def relative_compliance_error(q, Y, Z_fit):
-    """||q (1/Z_fit - Y)|| / ||q Y||: the impulse error's quadrature."""
-    return float(np.linalg.norm(q * (1.0 / Z_fit - Y)) / np.linalg.norm(q * Y))
+def line_errors(q, s, Y, Z_fit=None, *, Y_fit=None) -> tuple:
+    """The impulse and step errors on the line s (quadrature weights q) of the exact compliance Y
+    against 1/Z_fit (or Y_fit; scalars, or p x p matrices with Frobenius norms):
+    ||q (Y_fit - Y)|| / ||q Y||, and the same with q / |s|."""
+    Y_fit = 1.0 / Z_fit if Y_fit is None else Y_fit
+    d, Y = Y_fit - Y, np.asarray(Y)
+    q = q.reshape(q.shape + (1,) * (Y.ndim - 1))
+    qs = q / np.abs(s).reshape(q.shape)
+    return (float(np.linalg.norm(q * d) / np.linalg.norm(q * Y)),
+            float(np.linalg.norm(qs * d) / np.linalg.norm(qs * Y)))
 
 
 def weights(kind, Z, Z0):

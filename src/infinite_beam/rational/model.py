@@ -87,6 +87,7 @@ class FitReport:
     iteration_condition_number: float
     fit_error_before_passivity: float
     impulse_error: float
+    step_error: float
     stability_margin: float
     stability_margin_required: float
     poles_moved_for_stability: int

@@ -18,7 +18,7 @@ import numpy as np
 from ..stiffness import dynamic_stiffness, stiffness_laplace
 from .basis import clamp_stability, expand, initial_poles, n_coefficients, real_basis
 from .grids import line_quadrature
-from .metrics import relative_compliance_error, weights
+from .metrics import line_errors, weights
 from .forms import pole_residue_to_rational, rational_to_pole_residue
 from .model import FitReport, RationalFit
 from .passivity import crossing_frequencies, enforce, violation_intervals
@@ -31,7 +31,7 @@ __all__ = ["Candidate", "FitProblemBase", "FitProblem"]
 @dataclass(frozen=True)
 class Candidate:
     """One candidate fit in scaled variables, with its history. Immutable: every
-    step of a fit (coefficients, passivity enforcement, the impulse error)
+    step of a fit (coefficients, passivity enforcement, the impulse and step errors)
     returns a new candidate (``dataclasses.replace``)."""
 
     poles: np.ndarray
@@ -52,6 +52,12 @@ class Candidate:
     poles_added: int = 0
     enforced: bool = False
     impulse_error: float = float("nan")
+    step_error: float = float("nan")
+
+    @property
+    def response_error(self) -> float:
+        """What the order search bounds by ``tol``: the larger of the impulse and the step error."""
+        return max(self.impulse_error, self.step_error)
 
 
 class FitProblemBase:
@@ -59,10 +65,10 @@ class FitProblemBase:
     symmetric p x p end fit): the data H~ (n, or n x entries) in scaled
     variables with their weights, the least-squares coefficients of a set of
     poles (with the static constraint), the fit error, the pole relocation by
-    vector fitting, the stability clamp, and the enforcement and impulse error
+    vector fitting, the stability clamp, and the enforcement and impulse and step errors
     of a candidate. A subclass sets ``st``, ``Ht``, ``wt``, ``ref_norm`` and
     ``H0t`` (the rational part's scaled static value) and provides
-    ``impulse_error`` and ``enforce`` (a new, passive candidate)."""
+    ``line_errors`` (the impulse and step errors) and ``enforce`` (a new, passive candidate)."""
 
     def error(self, poles, c) -> float:
         """Weighted relative fit error of H on the grid."""
@@ -104,10 +110,11 @@ class FitProblemBase:
         return dataclasses.replace(cand, err_before=cand.err)
 
     def finish(self, cand: Candidate, passive: bool, margin: float) -> Candidate:
-        """The candidate made passive (if asked), with its impulse error."""
+        """The candidate made passive (if asked), with its impulse and step errors."""
         if passive:
             cand = dataclasses.replace(self.enforce(cand, margin), enforced=True)
-        return dataclasses.replace(cand, impulse_error=self.impulse_error(cand))
+        impulse, step = self.line_errors(cand)
+        return dataclasses.replace(cand, impulse_error=impulse, step_error=step)
 
 
 class FitProblem(FitProblemBase):
@@ -132,7 +139,7 @@ class FitProblem(FitProblemBase):
         self.H0t = self.K0_rational / self.Hs
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(spring + K) / self.Hs))
-        # impulse error: port compliance on s = sigma + i w, trapezoidal rule from w = 0
+        # impulse and step errors: port compliance on s = sigma + i w, trapezoidal rule from w = 0
         self.spring = spring
         wl, self.q_line = line_quadrature(omega)
         self.s_line = sigma + 1j * wl
@@ -141,11 +148,11 @@ class FitProblem(FitProblemBase):
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
 
     # ------------------------------------------------------------- errors
-    def impulse_error(self, cand: Candidate) -> float:
-        """Relative L2 error of the exp(-sigma t)-weighted impulse response of
-        the port compliance 1/(k + K_fit) (Parseval on s = sigma + i w)."""
+    def line_errors(self, cand: Candidate) -> tuple:
+        """The impulse and step errors of the port compliance 1/(k + K_fit): relative L2 errors
+        of its exp(-sigma t)-weighted impulse and step responses (Parseval on s = sigma + i w)."""
         Kf = self.Kinf_line + self.Hs * (real_basis(self.s_line / self.ws, cand.poles) @ cand.c)
-        return relative_compliance_error(self.q_line, self.Y_line, self.spring + Kf)
+        return line_errors(self.q_line, self.s_line, self.Y_line, self.spring + Kf)
 
     # ---------------------------------------------------------- candidates
     def _initial_fit(self, M, method, n_iter, stability_margin, static):
@@ -220,6 +227,7 @@ class FitProblem(FitProblemBase):
             iterations=int(best.info["iterations"]),
             iteration_condition_number=float(best.info["condition_number"]),
             fit_error_before_passivity=best.err_before, impulse_error=best.impulse_error,
+            step_error=best.step_error,
             stability_margin=float(np.min(-poles_phys.real / np.abs(poles_phys))),
             stability_margin_required=stability_margin, poles_moved_for_stability=best.n_moved,
             passivity_violations_found=best.violations_found, passivity_points_enforced=best.points_enforced,

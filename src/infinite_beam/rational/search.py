@@ -1,5 +1,5 @@
 """``fit_stiffness``: accurate, stable and passive fits with the order chosen
-for a bound on the impulse-response error (docs/fits.md has the why and the
+for a bound on the impulse- and step-response errors (docs/fits.md has the why and the
 measurements behind every default)."""
 from __future__ import annotations
 
@@ -78,7 +78,7 @@ def _search(problem: FitProblem, st: FitOptions) -> Candidate | None:
         cand = problem.fit(M, st.method, st.n_iter, st.stability_margin, st.static)
         if cand is None:
             return None
-        enforce = st.passive and (st.order != "auto" or problem.impulse_error(cand) <= st.tol)
+        enforce = st.passive and (st.order != "auto" or max(problem.line_errors(cand)) <= st.tol)
         return problem.finish(cand, enforce, st.passivity_margin)
 
     if st.order != "auto":
@@ -90,7 +90,7 @@ def _search(problem: FitProblem, st: FitOptions) -> Candidate | None:
         cand = attempt(M)
         if cand is not None:
             (done.__setitem__(M, cand) if cand.enforced or not st.passive else raw.append(cand))
-        return M in done and done[M].impulse_error <= st.tol
+        return M in done and done[M].response_error <= st.tol
 
     failed, found, M = 1, None, min(4, st.max_order)
     while True:
@@ -107,10 +107,10 @@ def _search(problem: FitProblem, st: FitOptions) -> Candidate | None:
             found = M
         else:
             failed = M
-    best = done[found] if found is not None else min(done.values(), key=lambda c: c.impulse_error, default=None)
-    if (best is None or best.impulse_error > st.tol) and raw:
-        extra = problem.finish(min(raw, key=lambda c: c.impulse_error), st.passive, st.passivity_margin)
-        if best is None or extra.impulse_error < best.impulse_error:
+    best = done[found] if found is not None else min(done.values(), key=lambda c: c.response_error, default=None)
+    if (best is None or best.response_error > st.tol) and raw:
+        extra = problem.finish(min(raw, key=lambda c: c.response_error), st.passive, st.passivity_margin)
+        if best is None or extra.response_error < best.response_error:
             best = extra
     return best
 
@@ -140,14 +140,15 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
         return RationalFit(P=np.zeros(0), Q=np.ones(1), c_inf=c_inf, alpha=alpha, model=model, dof=dof,
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
                            pole_residue=(empty, empty),
-                           report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0, "spring": spring})
+                           report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0, "step_error": 0.0, "spring": spring})
     problem = FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift)
     best = _search(problem, st)
     if best is None:
         raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
-    if order == "auto" and best.impulse_error > st.tol:
+    if order == "auto" and best.response_error > st.tol:
         warnings.warn(
-            f"impulse error {best.impulse_error:.3g} does not meet tol = {st.tol:g} up to order {st.max_order} "
+            f"impulse/step error {best.impulse_error:.3g}/{best.step_error:.3g} does not meet tol = {st.tol:g} "
+            f"up to order {st.max_order} "
             f"(best: M = {best.M}); returning that fit. Raise max_order, or use a coarser tol",
             RuntimeWarning, stacklevel=3)
     if passive and best.violations_left:
@@ -165,14 +166,16 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
     method : {"vf", "sk", "paper"}
         Relaxed vector fitting (default), Sanathanan-Koerner, or the paper's
         Levy fit (``fit_paper``, its own defaults; other options ignored).
-    order : int in [1, 40] or "auto"
-        "auto" (default): the smallest M <= ``max_order`` (default 40) whose
-        impulse error after the passivity enforcement meets ``tol``, found by
+    order : int in [1, 60] or "auto"
+        "auto" (default): the smallest M <= ``max_order`` (default 60) whose
+        impulse and step errors after the passivity enforcement meet ``tol``, found by
         doubling then bisection (so a smaller M may meet tol by chance).
     tol : float in (0, 1)
-        Target impulse error [-] (default 5e-4): the relative L2 error of the
-        port's exp(-t/horizon)-weighted impulse response (``impulse_error``);
-        the stepped error against the yardstick came out at 0.95-1.5 times it.
+        Bound [-] (default 1e-4) on the impulse and the step error: the relative L2
+        errors of the port's exp(-t/horizon)-weighted impulse and step responses
+        (``impulse_error``, ``step_error``; together they bound every pulse whose
+        spectrum lies between the two, docs/fits.md); the stepped error against the
+        yardstick came out at 0.8-1.1 times the larger.
     spring : float >= 0
         Support spring at the port [N/m] or [N m/rad] the fit is weighted for;
         a boundary built from the fit uses this spring.

@@ -140,8 +140,8 @@ def fit_comparison(rows=(("paper", 5), ("paper", 7), ("paper", 8), ("vf", 4), ("
 
 def target_errors(cases=None, *, progress=None) -> list:
     """The default fit (vector fitting, order auto) on the TARGETS cases
-    (all, or the names given): chosen M, fit error, impulse error (the
-    quantity ``tol`` bounds), time-stepped error against the yardstick,
+    (all, or the names given): chosen M, fit error, impulse and step errors
+    (what ``tol`` bounds), time-stepped error against the yardstick,
     passivity, fit time [s], and the series ``t`` [s], ``w`` (stepped) and
     ``exact`` [m or rad]."""
     import warnings
@@ -161,7 +161,8 @@ def target_errors(cases=None, *, progress=None) -> list:
         t_fit = time.perf_counter() - t0
         err, w = _stepped_error(beam, fit, spring, dof, ref, series=True)
         out.append(dict(case=name, M=fit.order, fit_error=fit.fit_error,
-                        impulse_error=fit.report["impulse_error"], time_error=err,
+                        impulse_error=fit.report["impulse_error"], step_error=fit.report["step_error"],
+                        time_error=err,
                         tol_met=not any("does not meet" in str(w.message) for w in caught),
                         passive=fit.check()["passive"], fit_time=t_fit, dof=dof, t=ref.t, w=w, exact=ref.w))
     return out
@@ -286,13 +287,13 @@ def _write_fit_tables(out, progress):
         ("stability_margin", "stab. margin", "{:>12.3e}"), ("passivity_margin", "pass. margin", "{:>12.3e}"),
         ("static_stiffness", "K_fit(0) [N/m]", "{:>15.4g}"), ("passive", "passive", "{:>7}"),
         ("fit_time", "fit [s]", "{:>7.2f}")])
-    progress("[7/7] default fit (vector fitting, order auto, tol 5e-4 on the impulse error) on the target "
+    progress("[7/7] default fit (vector fitting, order auto, tol 1e-4 on the impulse and step errors) on the target "
              "cases, 0-4.5 ms")
     targ = target_errors(progress=progress)
     _table(progress, out / "targets.csv", targ, [
         ("case", "case", "{:<30}"), ("M", "M", "{:>3}"), ("fit_error", "fit err", "{:>9.2e}"),
-        ("impulse_error", "impulse", "{:>9.2e}"), ("time_error", "time err", "{:>9.2e}"),
-        ("tol_met", "tol met", "{:>7}"), ("passive", "passive", "{:>7}"), ("fit_time", "fit [s]", "{:>7.2f}")])
+        ("impulse_error", "impulse", "{:>9.2e}"), ("step_error", "step", "{:>9.2e}"),
+        ("time_error", "time err", "{:>9.2e}"), ("tol_met", "tol met", "{:>7}"), ("passive", "passive", "{:>7}"), ("fit_time", "fit [s]", "{:>7.2f}")])
     return comp, targ
 
 
