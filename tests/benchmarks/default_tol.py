@@ -6,8 +6,8 @@ one run, per target case of docs/fits.md (``cases.TARGETS``).
 For each case: the order M of the default fit at each tolerance, microseconds per step of the
 library's port (``TimoshenkoBoundary``/``EulerBernoulliBoundary.step``, one DOF, fastest of 5
 blocks of N/10 steps) and of the native point FMU of the case's system in a C host process
-without Python (setReal + doStep of one internal step + getReal; the FMU steps both DOFs, the
-force fit for k and the moment fit for k_phi; fastest of 3 interleaved runs of N steps). The goal
+without Python (setReal(F) + doStep of one internal step + getReal(w); the FMU steps both DOFs,
+the force fit for k and the moment fit for k_phi = 0; fastest of 5 interleaved runs of N steps). The goal
 (issue: the default 1e-4) is a native cost at most 1.5 times the 5e-4 cost.
 """
 from __future__ import annotations
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-REPEATS = 3
+REPEATS = 5
 OLD_TOL, NEW_TOL = 5e-4, 1e-4
 
 
@@ -54,35 +54,37 @@ def main(n=200000):
     from infinite_beam.fmu.native import build_native_fmu, compile_c_host
 
     clean = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
-    rows = []
+    systems = {}  # the native point FMU's system (model, b, k; k_phi = 0) -> the target cases on it
+    for name, case in TARGETS.items():
+        p = case.fmu_parameters(pulse=False)
+        systems.setdefault(tuple(sorted(p.items())), []).append(name)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         host = compile_c_host(tmp / "fmu_host")
-        fmus = {}  # one native FMU per system (model, b, k, k_phi) and tolerance
-        for name, case in TARGETS.items():
-            p = case.fmu_parameters(pulse=False)
-            key = tuple(sorted(p.items()))
+        fmus = {}
+        for key in systems:
             for tol in (OLD_TOL, NEW_TOL):
-                if (key, tol) not in fmus:
-                    with warnings.catch_warnings():
-                        warnings.simplefilter("ignore", RuntimeWarning)
-                        fmus[key, tol] = build_native_fmu("admittance", tmp / f"f{len(fmus)}.fmu",
-                                                          params={**p, "fit_tol": tol}, platforms=("linux64",))
-            io = ("F", "w") if case.dof == "force" else ("M", "phi")
-            res = {tol: [] for tol in (OLD_TOL, NEW_TOL)}
-            for _ in range(REPEATS):
-                for tol in (OLD_TOL, NEW_TOL):
-                    res[tol].append(host_us(host, fmus[key, tol], n, clean, io=io))
-            lib = {tol: library_us(case, tol, n // 10) for tol in (OLD_TOL, NEW_TOL)}
-            rows.append((name, lib, {tol: min(v) for tol, v in res.items()}))
-    print(f"the default fit at tol = {OLD_TOL:g} and {NEW_TOL:g}: order M, us per step (library port, one DOF; "
-          f"native point FMU in a C host, both DOFs); load average {os.getloadavg()[0]:.1f} at the end")
-    print(f"{'case':<34} {'M':>9} {'library us':>14} {'native us':>14} {'native ratio':>13}  goal")
-    for name, lib, nat in rows:
-        (m0, l0), (m1, l1) = lib[OLD_TOL], lib[NEW_TOL]
-        print(f"{name:<34} {m0:>4} {m1:>4} {l0:>6.2f} {l1:>6.2f} {nat[OLD_TOL]:>6.3f} {nat[NEW_TOL]:>6.3f} "
-              f"{nat[NEW_TOL] / nat[OLD_TOL]:>12.2f}x  <= 1.5x")
-    return rows
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    fmus[key, tol] = build_native_fmu("admittance", tmp / f"f{len(fmus)}.fmu",
+                                                      params={**dict(key), "fit_tol": tol}, platforms=("linux64",))
+        native = {k: [] for k in fmus}
+        for _ in range(REPEATS):  # interleaved: every FMU once per round
+            for k, path in fmus.items():
+                native[k].append(host_us(host, path, n, clean))
+        lib = {(name, tol): library_us(TARGETS[name], tol, n // 10) for name in TARGETS for tol in (OLD_TOL, NEW_TOL)}
+    print(f"the default fit at tol = {OLD_TOL:g} and {NEW_TOL:g} (both errors bounded; the former default bounded the "
+          f"impulse error only and chose the same orders but M = 8 for Fig. 5): order M and us per step of the "
+          f"library port (one DOF) and of the native point FMU (both DOFs, k_phi = 0) in a C host; fastest of "
+          f"{REPEATS} interleaved runs; load average {os.getloadavg()[0]:.1f} at the end")
+    print(f"{'case':<34} {'M':>9} {'library us':>14}   {'native FMU us':>14} {'ratio':>7}  goal <= 1.5x")
+    for key, names in systems.items():
+        n0, n1 = min(native[key, OLD_TOL]), min(native[key, NEW_TOL])
+        for j, name in enumerate(names):
+            (m0, l0), (m1, l1) = lib[name, OLD_TOL], lib[name, NEW_TOL]
+            nat = f"{n0:>6.3f} {n1:>6.3f} {n1 / n0:>6.2f}x" if j == 0 else '  (the same FMU)'
+            print(f"{name:<34} {m0:>4} {m1:>4} {l0:>6.2f} {l1:>6.2f}   {nat}")
+    return systems, native, lib
 
 
 if __name__ == "__main__":

@@ -154,6 +154,7 @@ def block_smooth_rail() -> str:
 BLOCKS = {
     "results": block_results, "demo": block_demo,
     "throughput": lambda: _printed("native_throughput.py"),
+    "tolerance_cost": lambda: _printed("default_tol.py"),
     "truncation": lambda: _printed("truncation.py"),
     "moving_load": lambda: _printed("moving_load.py"),
     "smooth_rail": block_smooth_rail,

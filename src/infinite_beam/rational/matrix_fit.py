@@ -18,8 +18,9 @@ w > 0 -- checked by the p x p eigenvalue crossings (dashpot asymptote) and
 grids of its smallest eigenvalue, and enforced by the smallest weighted change
 of the residues (linearised at the eigenvector of each violation, repeated
 until none is left). The order is chosen by the search of ``search`` for a
-bound on the matrix impulse and step errors: the relative Frobenius L2 errors
-of the exp(-t/horizon)-weighted impulse and step responses of Y.
+bound on the impulse and step errors: the relative L2 errors of the
+exp(-t/horizon)-weighted impulse and step responses of each entry of Y (w and
+phi under a force and under a moment), the largest of them.
 """
 from __future__ import annotations
 
@@ -218,7 +219,7 @@ class _EndFitProblem(FitProblemBase):
 
     # -------------------------------------------------------------- errors
     def line_errors(self, cand) -> tuple:
-        """The matrix impulse and step errors (Frobenius norms of the compliance errors)."""
+        """The impulse and step errors of the compliance, the largest over its entries."""
         Y_fit = np.linalg.inv(self._s_fit(cand.poles, cand.c, self.s_line) + self.Ks)
         return line_errors(self.q_line, self.s_line, self.Y_line, Y_fit=Y_fit)
 

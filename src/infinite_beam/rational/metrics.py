@@ -62,14 +62,15 @@ def _errors(fit, beam, spring, horizon, omega):
 
 def line_errors(q, s, Y, Z_fit=None, *, Y_fit=None) -> tuple:
     """The impulse and step errors on the line s (quadrature weights q) of the exact compliance Y
-    against 1/Z_fit (or Y_fit; scalars, or p x p matrices with Frobenius norms):
-    ||q (Y_fit - Y)|| / ||q Y||, and the same with q / |s|."""
+    against 1/Z_fit (or Y_fit): ||q (Y_fit - Y)|| / ||q Y||, and the same with q / |s|. For p x p
+    compliances (shape (n, p, p)) each entry is measured against its own norm and the largest is
+    returned: every response of the port (w and phi under a force and under a moment) is bounded."""
     Y_fit = 1.0 / Z_fit if Y_fit is None else Y_fit
     d, Y = Y_fit - Y, np.asarray(Y)
     q = q.reshape(q.shape + (1,) * (Y.ndim - 1))
     qs = q / np.abs(s).reshape(q.shape)
-    return (float(np.linalg.norm(q * d) / np.linalg.norm(q * Y)),
-            float(np.linalg.norm(qs * d) / np.linalg.norm(qs * Y)))
+    return (float(np.max(np.linalg.norm(q * d, axis=0) / np.linalg.norm(q * Y, axis=0))),
+            float(np.max(np.linalg.norm(qs * d, axis=0) / np.linalg.norm(qs * Y, axis=0))))
 
 
 def weights(kind, Z, Z0):
