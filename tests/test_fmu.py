@@ -138,7 +138,7 @@ def test_bad_parameter_fails_initialisation_with_message(fmus):
             ({"nu": 0.6}, "parameter nu (Poisson's ratio) [-] must be finite and in (-1, 0.5); received 0.6"),
             ({"E": -1.0}, "parameter E (Young's modulus) [Pa] must be finite and in (0, inf); received -1.0"),
             ({"order": -1}, "parameter order (rational degree M of the fit; 0 = auto (smallest M meeting "
-                            "fit_tol)) [-] must be an integer in [0, 40]; received -1"),
+                            "fit_tol)) [-] must be an integer in [0, 60]; received -1"),
             ({"history_tol": 0.5}, "parameter history_tol (relative tolerance of the fast history) [-]")):
         s = Slave(fmus["admittance"], params=params, init=False)
         # never fmi2Fatal (pythonfmu's Fatal made hosts crash on free/re-instantiate):
