@@ -40,10 +40,8 @@ static void step_admittance(const ib_dof_data *d, ib_dof_state *s, double u, dou
         double out[IB_NZ_MAX + 2];
         s->z[n] = u;
         for (int i = 0; i < n + 2; ++i) {
-            const double *row = d->Mzoh + (size_t)i * (size_t)(n + 1);
             double a = 0.0;
-            if (i == n) { out[i] = 0.0; continue; }
-            for (int j = 0; j < n + 1; ++j) a += row[j] * s->z[j];
+            for (int k = d->ptr[i]; k < d->ptr[i + 1]; ++k) a += d->val[k] * s->z[d->col[k]];
             out[i] = a;
         }
         memcpy(s->z, out, (size_t)n * sizeof(double));
@@ -142,12 +140,20 @@ static int finite_all(const double *x, size_t n) {
     return 1;
 }
 
+/* the states within IB_STATE_BOUND (frac.h): the admittance port's w slot is recomputed from the modes at
+   every step, so a crafted value there would step finitely and still be nonsense */
+static int bounded_all(const double *x, size_t n) {
+    for (size_t i = 0; i < n; ++i)
+        if (!(fabs(x[i]) <= IB_STATE_BOUND)) return 0;
+    return 1;
+}
+
 int ib_state_valid(const ib_state *st) {
     if (!finite_all(st->in, 4) || !finite_all(st->out, 5) || !finite_all(st->prev_in, 4)) return 0;
     if (!isfinite(st->energy) || !isfinite(st->t0) || st->n_internal < 0) return 0;
     for (int k = 0; k < 2; ++k) {
         const ib_dof_state *s = &st->dof[k];
-        if (!finite_all(s->z, IB_NZ_MAX + 2) || !isfinite(s->u_prev) || !isfinite(s->wh0) || !isfinite(s->wh1))
+        if (!bounded_all(s->z, IB_NZ_MAX + 2) || !isfinite(s->u_prev) || !isfinite(s->wh0) || !isfinite(s->wh1))
             return 0;
         if (s->n_steps < 0 || !frac_valid(&s->F) || !held_valid(&s->held)) return 0;
     }

@@ -12,8 +12,12 @@ enum { IB_TIM_ADM = 1, IB_TIM_IMP = 2, IB_EB = 3 };
 /* one degree of freedom (force/w or moment/phi) of the port */
 typedef struct {
     int kind;            /* IB_TIM_ADM, IB_TIM_IMP or IB_EB */
-    int n;               /* states: Timoshenko admittance [w; x] (n), otherwise x (n) */
-    const double *Mzoh;  /* Timoshenko admittance: (n + 2) x (n + 1), [z; u] -> [z'; 0; c.z'] */
+    int n;               /* states: Timoshenko admittance [w; modes] (n), otherwise x (n) */
+    /* Timoshenko admittance: the held-input kernel (n + 2) x (n + 1), [z; u] -> [z'; 0; c.z'], its nonzeros
+       compressed (CSR: row r's are val[ptr[r] .. ptr[r + 1]) in columns col[]); the modal form makes it
+       ~5 n instead of n^2, and skipping exact zeros changes no sum */
+    const int *ptr, *col;
+    const double *val;
     const double *Phi, *G0, *G1, *C;  /* rational part: n x n, n, n, n */
     double d;            /* Timoshenko dashpot [N s/m] or [N m s/rad] */
     double spring;       /* support spring [N/m] or [N m/rad] */

@@ -10,7 +10,7 @@
 
 #include "model.h"
 
-#define IB_STATE_VERSION 2u  /* 2: the held-load correction's state */
+#define IB_STATE_VERSION 3u  /* 2: the held-load correction's state; 3: the Timoshenko admittance port in modal form */
 
 typedef struct {
     char magic[8];

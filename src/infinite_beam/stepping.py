@@ -22,7 +22,10 @@ import scipy.linalg
 from .checks import check_real
 from .exceptions import InputError
 
-__all__ = ["ExactDiscretization", "discretize", "StepKernel", "RationalPart", "backward_velocity"]
+__all__ = ["ExactDiscretization", "discretize", "real_modal_form", "StepKernel", "RationalPart", "backward_velocity"]
+
+#: the largest condition number of a modal basis that ``StepKernel(modal=True)`` uses (else it stays dense)
+MODAL_COND_MAX = 1e10
 
 
 @dataclass(frozen=True)
@@ -64,6 +67,37 @@ def discretize(A, B, h: float) -> ExactDiscretization:
     return ExactDiscretization(h=h, Phi=E[:n, :n], G0=E[:n, n:n + m], G1=E[:n, n + m:])
 
 
+def real_modal_form(A):
+    """(T, Am) with A = T Am T^-1, Am real block diagonal (a for a real eigenvalue, [[a, b], [-b, a]]
+    for a pair a +- ib) and the columns of T of unit norm (a pair's two together), or None when A is
+    not diagonalisable to within ``MODAL_COND_MAX``."""
+    A = np.atleast_2d(np.asarray(A, dtype=float))
+    lam, V = np.linalg.eig(A)
+    n = lam.size
+    T, Am, used, i = np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=bool), 0
+    for j in np.argsort(-np.abs(lam), kind="stable"):
+        if used[j]:
+            continue
+        if abs(lam[j].imag) <= 1e-13 * abs(lam[j]):
+            v = V[:, j].real
+            T[:, i], Am[i, i], used[j] = v / np.linalg.norm(v), lam[j].real, True
+            i += 1
+            continue
+        free = np.flatnonzero(~used & (np.arange(n) != j))
+        k = free[np.argmin(np.abs(lam[free] - np.conj(lam[j])))]
+        used[j] = used[k] = True
+        jj = j if lam[j].imag > 0 else k
+        v = V[:, jj]
+        v = v / np.linalg.norm(np.concatenate([v.real, v.imag]))
+        T[:, i], T[:, i + 1] = v.real, v.imag
+        a, b = lam[jj].real, lam[jj].imag
+        Am[i:i + 2, i:i + 2] = [[a, b], [-b, a]]
+        i += 2
+    if i != n or not np.isfinite(T).all() or np.linalg.cond(T) > MODAL_COND_MAX:
+        return None
+    return T, Am
+
+
 class StepKernel:
     """One exact step of z' = A z + B u (p inputs, linear over the step) with
     the output rows y = c z, as a single matrix-vector product.
@@ -77,20 +111,44 @@ class StepKernel:
     into the other buffer, which then holds the next step's z in place (the
     two zero row blocks keep the input slots), so a step allocates nothing.
     Every port that steps a linear system exactly composes this kernel (the
-    point Timoshenko port, p = 1; the Timoshenko end, p = 2)."""
+    point Timoshenko port, p = 1; the Timoshenko end, p = 2).
 
-    def __init__(self, A, B, c_out, h: float):
+    ``modal=True`` steps the same system in its real modal form
+    (``real_modal_form``: z = T eta, the modes decoupled): the state is then
+    [z_0; eta], the first physical state (the port displacement of an
+    admittance port) recomputed from the modes at every step, and Phi is
+    block diagonal, so the kernel has about 5 m nonzeros instead of m^2
+    (the native FMU skips the zeros: docs/fits.md, cost per step). The modes'
+    step weights come from the block-diagonal system itself, not from T^-1
+    Phi T. A matrix without a well-conditioned modal basis keeps the dense
+    kernel (``self.modal`` says which)."""
+
+    def __init__(self, A, B, c_out, h: float, *, modal: bool = False):
         A = np.atleast_2d(np.asarray(A, dtype=float))
         B = np.asarray(B, dtype=float)
         B = B[:, None] if B.ndim == 1 else B
         c_out = np.atleast_2d(np.asarray(c_out, dtype=float))
-        m, p = B.shape
-        K = np.zeros((m + 3 * p, m + 2 * p))
-        if m:
+        n, p = B.shape
+        form = real_modal_form(A) if modal and n else None
+        self.modal = form is not None
+        if form is None:
+            m, rows, first, c_state = n, np.eye(n), None, c_out
+        else:  # z = T eta; state [z_0; eta]
+            T, A = form
+            B = np.linalg.solve(T, B)
+            m, rows, first, c_state = n + 1, T, T[0], np.hstack([np.zeros((c_out.shape[0], 1)), c_out @ T])
+        K = np.zeros((m + 2 * p + c_out.shape[0], m + 2 * p))
+        if n:
             d = discretize(A, B, h)
-            K[:m, :m], K[:m, m:m + p], K[:m, m + p:m + 2 * p] = d.Phi, d.G0, d.G1
-            K[m + 2 * p:, :] = c_out @ K[:m, :]
+            Phi = d.Phi if form is None else np.where((A != 0) | np.eye(n, dtype=bool), d.Phi, 0.0)
+            core = np.hstack([Phi, d.G0, d.G1])  # the modes (or z): new = core [state; u0; du]
+            o = m - n  # 1 with the recomputed z_0 in front
+            K[o:m, o:] = core
+            if first is not None:
+                K[0, o:] = first @ core
+            K[m + 2 * p:, o:] = (c_out @ rows) @ core
         self.matrix, self.m, self.p, self.h = K, m, p, float(h)
+        self.c_state = c_state  # the output rows on the kernel's state: y = c_state z
         # the input slots: an index for one input (scalar stores are cheapest), a slice for more
         self._iu0 = m if p == 1 else slice(m, m + p)
         self._idu = m + 1 if p == 1 else slice(m + p, m + 2 * p)

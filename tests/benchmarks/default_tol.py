@@ -7,8 +7,9 @@ For each case: the order M of the default fit at each tolerance, microseconds pe
 library's port (``TimoshenkoBoundary``/``EulerBernoulliBoundary.step``, one DOF, fastest of 5
 blocks of N/10 steps) and of the native point FMU of the case's system in a C host process
 without Python (setReal(F) + doStep of one internal step + getReal(w); the FMU steps both DOFs,
-the force fit for k and the moment fit for k_phi = 0; fastest of 5 interleaved runs of N steps). The goal
-(issue: the default 1e-4) is a native cost at most 1.5 times the 5e-4 cost.
+the force fit for k and the moment fit for k_phi = 0; fastest of 5 interleaved runs of 10 N steps). The goal
+(issue: the default 1e-4) is a native cost at most 1.5 times the 5e-4 cost. Both columns use
+the modal kernel of the admittance port (``stepping.StepKernel(modal=True)``).
 """
 from __future__ import annotations
 
@@ -71,7 +72,7 @@ def main(n=200000):
         native = {k: [] for k in fmus}
         for _ in range(REPEATS):  # interleaved: every FMU once per round
             for k, path in fmus.items():
-                native[k].append(host_us(host, path, n, clean))
+                native[k].append(host_us(host, path, 10 * n, clean))
         lib = {(name, tol): library_us(TARGETS[name], tol, n // 10) for name in TARGETS for tol in (OLD_TOL, NEW_TOL)}
     print(f"the default fit at tol = {OLD_TOL:g} and {NEW_TOL:g} (both errors bounded; the former default bounded the "
           f"impulse error only and chose the same orders but M = 8 for Fig. 5): order M and us per step of the "

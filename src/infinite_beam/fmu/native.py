@@ -84,6 +84,18 @@ def _arr(name, values) -> str:
     return f"static const double {name}[{v.size}] = {{\n  {body}}};\n"
 
 
+def _csr(prefix, rows) -> str:
+    """C arrays prefix_ptr, prefix_col, prefix_val of the nonzeros of a matrix's rows (compressed
+    sparse rows, row-major order)."""
+    rows = np.asarray(rows, dtype=float)
+    ptr, col = [0], []
+    for row in rows:
+        nz = np.flatnonzero(row)
+        col += nz.tolist()
+        ptr.append(ptr[-1] + nz.size)
+    return _ints(prefix + "_ptr", ptr) + _ints(prefix + "_col", col) + _arr(prefix + "_val", rows[rows != 0])
+
+
 def _init(fields: dict) -> str:
     """A C99 designated initialiser of the fields (name -> C text); the others are zero."""
     return "{" + ", ".join(f".{k} = {v}" for k, v in fields.items()) + "}"
@@ -119,8 +131,8 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
     if e["model"] == "timoshenko":
         f = {"n": n, "d": repr(e["d"]), "spring": repr(e["spring"]), "h": repr(e["h"])}
         if e["causality"] == "admittance":
-            return _arr(name + "_Mzoh", e["held_input_kernel"]), _init(
-                {"kind": "IB_TIM_ADM", **f, "Mzoh": name + "_Mzoh"}), n, 1
+            return _csr(name, e["held_input_kernel"]), _init(
+                {"kind": "IB_TIM_ADM", **f, **{k: f"{name}_{k}" for k in ("ptr", "col", "val")}}), n, 1
         text = "".join(_arr(name + "_" + k, e[k]) for k in ("Phi", "G0", "G1", "C"))
         return text, _init({"kind": "IB_TIM_IMP", **f, **{k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")}}), n, 1
     text = ""
@@ -228,15 +240,8 @@ def _tim_end_data(e: dict) -> tuple:
     history force's product, the 2 x 2 matrices."""
     m = e["m"]
     rows = e["K"][np.r_[0:m, m + 4:m + 6]]  # z' and y (the four rows between are zero)
-    ptr, col = [0], []
-    for row in rows:
-        nz = np.flatnonzero(row)
-        col += nz.tolist()
-        ptr.append(ptr[-1] + nz.size)
-    val = rows[rows != 0]  # (row-major: the same order as ptr, col)
     lag = rows[m:, :m] @ rows[:m]  # the trial commit and the history force's y rows in one product
-    arrays = (_ints("ib_end_ptr", ptr) + _ints("ib_end_col", col) + _arr("ib_end_val", val)
-              + _arr("ib_end_lag", lag.ravel()))
+    arrays = _csr("ib_end", rows) + _arr("ib_end_lag", lag.ravel())
     init = _init({"model": "IB_END_TIM", "m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val",
                   "lag": "ib_end_lag", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})

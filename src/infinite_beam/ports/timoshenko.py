@@ -25,7 +25,10 @@ internal variables with w linear from the previous step's w.
 One step kernel does every step (``step``, ``run``): ``stepping.StepKernel``,
 a single matrix-vector product [z_new; 0; 0; c . z_new] = K [z; u0; u1 - u0]
 with c the output row (admittance: c . z = k w + C x, so v = (u1 - c . z) / d;
-impedance: C x). ``kernel`` exposes it (the native FMU exports it).
+impedance: C x). ``kernel`` exposes it (the native FMU exports it). The
+admittance port steps its system in the real modal form (state [w; modes],
+``StepKernel(modal=True)``): the same response to rounding, with a kernel of
+about 5 n nonzeros instead of n^2.
 """
 from __future__ import annotations
 
@@ -129,7 +132,8 @@ class TimoshenkoBoundary:
         return fit.state_space()
 
     def _set_discretization(self, h):
-        self._kernel = StepKernel(self._A, self._B, self._c_out, h)
+        # the admittance port in its modal form (state [w; modes]: a sparse kernel, docs/fits.md)
+        self._kernel = StepKernel(self._A, self._B, self._c_out, h, modal=self._admittance)
         self._advance_kernel = self._kernel.advance
         self._K = self._kernel.matrix
         self._n = self._kernel.m
@@ -149,9 +153,9 @@ class TimoshenkoBoundary:
 
     @property
     def matrices(self) -> tuple:
-        """(Phi, G0, G1, C) of the exact discretisation and the output row."""
+        """(Phi, G0, G1, C) of the exact discretisation of the kernel's state and its output row."""
         e = self._kernel.export()
-        return e["Phi"], e["G0"][:, 0], e["G1"][:, 0], self._c_out.copy()
+        return e["Phi"], e["G0"][:, 0], e["G1"][:, 0], self._kernel.c_state[0].copy()
 
     def export(self) -> dict:
         """What the C export needs (``fmu.native``), by name: the causality, the
