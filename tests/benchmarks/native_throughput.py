@@ -1,6 +1,6 @@
 """Benchmark: microseconds per step of the native FMU and of the pythonfmu FMU,
 side by side in one run, (a) in a C host process and (b) through fmpy, and of
-a hand-written C loop doing the same update.
+a hand-written dense C loop of the M = 8 update (the kernel before the modal form), for scale.
 
     python tests/benchmarks/native_throughput.py [N]
 
@@ -132,7 +132,7 @@ def main(n=200000):
     print(f"native FMU {md.coSimulation.modelIdentifier} (Fig. 5, M = 8) vs the pythonfmu FMU; "
           f"fastest of {REPEATS} interleaved runs, us per set + doStep + get")
     print(f"{'how':<44} {'native':>10} {'pythonfmu':>10} {'ratio':>8}  goal")
-    print(f"{'hand-written C loop (the same update)':<44} {best['loop']:>10.4f} {'':>10} {'':>8}")
+    print(f"{'hand-written dense C loop (M = 8, for scale)':<44} {best['loop']:>10.4f} {'':>10} {'':>8}")
     print(f"{'C host process (fmu/native/fmu_host.c)':<44} {best['nat_host']:>10.4f} {best['py_host']:>10.2f} "
           f"{best['py_host'] / best['nat_host']:>7.0f}x  native <= 0.2 us, >= 100x")
     print(f"{'fmpy (FMU2Slave, ctypes)':<44} {best['nat_fmpy']:>10.2f} {best['py_fmpy']:>10.2f} "
