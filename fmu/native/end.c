@@ -315,7 +315,8 @@ static int bounded_all(const double *x, size_t n) {
 }
 
 /* the Euler-Bernoulli end's states within IB_STATE_BOUND (frac.h): its steps are affine in them with
-   coefficients far below 1e150, so what passes stays finite (the Timoshenko end: ib_steps_finitely) */
+   coefficients far below 1e150, so what passes stays finite (the Timoshenko end: ib_steps_finitely, and
+   its kernel state bounded too: the admittance end's [w, phi] slots are recomputed from the modes) */
 static int eb_state_valid(const ib_end_state *s) {
     if (ib_end.model != IB_END_EB) return 1;
     if (!bounded_all(s->z, IB_NZ_MAX) || !bounded_all(s->q, 2) || !bounded_all(s->v, 2) || !bounded_all(s->q_prev, 2)
@@ -329,7 +330,7 @@ static int eb_state_valid(const ib_end_state *s) {
 int ib_state_valid(const ib_state *st) {
     const ib_end_state *s = &st->e;
     return finite_all(st->in, IB_N_IN) && finite_all(st->out, IB_N_OUT) && finite_all(st->prev_in, IB_N_IN) &&
-           isfinite(st->energy) && isfinite(st->t0) && st->n_internal >= 0 && finite_all(s->z, IB_NZ_MAX) &&
+           isfinite(st->energy) && isfinite(st->t0) && st->n_internal >= 0 && bounded_all(s->z, IB_NZ_MAX) &&
            finite_all(s->q, 2) && finite_all(s->v, 2) && finite_all(s->q_prev, 2) && s->n_steps >= 0 && eb_state_valid(s);
 }
 

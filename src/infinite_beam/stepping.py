@@ -115,9 +115,9 @@ class StepKernel:
 
     ``modal=True`` steps the same system in its real modal form
     (``real_modal_form``: z = T eta, the modes decoupled): the state is then
-    [z_0; eta], the first physical state (the port displacement of an
-    admittance port) recomputed from the modes at every step, and Phi is
-    block diagonal, so the kernel has about 5 m nonzeros instead of m^2
+    [z_0 .. z_{p-1}; eta], the first p physical states (an admittance port's
+    displacements, z = [q; x]) recomputed from the modes at every step, and Phi
+    is block diagonal, so the kernel has about (3 + 2 p) m nonzeros instead of m^2
     (the native FMU skips the zeros: docs/fits.md, cost per step). The modes'
     step weights come from the block-diagonal system itself, not from T^-1
     Phi T. A matrix without a well-conditioned modal basis keeps the dense
@@ -133,19 +133,19 @@ class StepKernel:
         self.modal = form is not None
         if form is None:
             m, rows, first, c_state = n, np.eye(n), None, c_out
-        else:  # z = T eta; state [z_0; eta]
+        else:  # z = T eta; state [z_0 .. z_{p-1}; eta]
             T, A = form
             B = np.linalg.solve(T, B)
-            m, rows, first, c_state = n + 1, T, T[0], np.hstack([np.zeros((c_out.shape[0], 1)), c_out @ T])
+            m, rows, first, c_state = n + p, T, T[:p], np.hstack([np.zeros((c_out.shape[0], p)), c_out @ T])
         K = np.zeros((m + 2 * p + c_out.shape[0], m + 2 * p))
         if n:
             d = discretize(A, B, h)
             Phi = d.Phi if form is None else np.where((A != 0) | np.eye(n, dtype=bool), d.Phi, 0.0)
             core = np.hstack([Phi, d.G0, d.G1])  # the modes (or z): new = core [state; u0; du]
-            o = m - n  # 1 with the recomputed z_0 in front
+            o = m - n  # p with the recomputed leading states in front
             K[o:m, o:] = core
             if first is not None:
-                K[0, o:] = first @ core
+                K[:o, o:] = first @ core
             K[m + 2 * p:, o:] = (c_out @ rows) @ core
         self.matrix, self.m, self.p, self.h = K, m, p, float(h)
         self.c_state = c_state  # the output rows on the kernel's state: y = c_state z

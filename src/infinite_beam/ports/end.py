@@ -270,7 +270,8 @@ class TimoshenkoEnd(EndBoundary):
             c_out = np.hstack([EK, C_x])  # (E + K) q + C x
         else:  # z = x, driven by q linear over the step
             A, B, c_out = A_x, B_x, C_x
-        self._kernel = StepKernel(A, B, c_out, self.h)
+        # the admittance end in its modal form (state [w, phi; modes]: a sparse kernel, as the point port)
+        self._kernel = StepKernel(A, B, c_out, self.h, modal=self.causality == "admittance")
         self._Dinv, self._EK = Dinv, EK
         # super-element (impedance form, trapezoidal velocity): the x-system's G1
         G1 = discretize(A_x, B_x, self.h).G1 if n else np.zeros((0, 2))
