@@ -4,6 +4,7 @@ import scipy.signal
 from numpy.testing import assert_allclose
 
 from infinite_beam import InputError, discretize
+from infinite_beam.stepping import StepKernel, real_modal_form
 
 
 def test_zoh_matches_scipy_cont2discrete(rng):
@@ -40,3 +41,39 @@ def test_badly_scaled_system_is_accurate():
 def test_bad_step(h):
     with pytest.raises(InputError, match=r"time step h \[s\]"):
         discretize([[-1.0]], [1.0], h)
+
+
+def test_real_modal_form_reconstructs_the_matrix(rng):
+    # real and complex eigenvalues: A = T Am T^-1 with Am real block diagonal
+    A = rng.normal(size=(7, 7)) - 2 * np.eye(7)
+    T, Am = real_modal_form(A)
+    assert_allclose(T @ Am @ np.linalg.inv(T), A, atol=1e-12 * np.abs(A).max())
+    off = Am.copy()
+    i = 0
+    while i < 7:  # strip the 1 x 1 and 2 x 2 blocks: nothing may be left
+        k = 2 if i + 1 < 7 and Am[i, i + 1] != 0 else 1
+        off[i:i + k, i:i + k] = 0
+        i += k
+    assert np.all(off == 0)
+    # a Jordan block has no modal basis: None, and the kernel stays dense
+    J = np.array([[-1.0, 1.0], [0.0, -1.0]])
+    assert real_modal_form(J) is None
+    assert not StepKernel(J, [0.0, 1.0], [1.0, 0.0], 0.1, modal=True).modal
+
+
+def test_modal_kernel_steps_the_dense_kernel(rng):
+    # the same system through both kernels under a random ramped input: the first p states and the
+    # outputs agree to rounding (measured <= 1.0e-13 of the peak over five random systems; the port fits:
+    # 3.6e-14 .. 1.0e-11)
+    n, p = 9, 2
+    A = rng.normal(size=(n, n)) - 3 * np.eye(n)
+    B, c = rng.normal(size=(n, p)), rng.normal(size=(p, n))
+    dense, modal = StepKernel(A, B, c, 0.05), StepKernel(A, B, c, 0.05, modal=True)
+    assert modal.modal and modal.m == n + p
+    nnz = np.count_nonzero(modal.matrix[:modal.m, :modal.m])
+    assert nnz <= 2 * n + p * (n + p)  # blocks of <= 2 per mode, p dense rows for the kept states
+    for _ in range(200):
+        u0, du = rng.normal(size=p), rng.normal(size=p)
+        bd, bm = dense.advance(u0, du), modal.advance(u0, du)
+        assert_allclose(bm[:p], bd[:p], rtol=0, atol=1e-11 * np.abs(bd[:p]).max())
+        assert_allclose(bm[-p:], bd[-p:], rtol=0, atol=1e-11 * np.abs(bd[-p:]).max())
