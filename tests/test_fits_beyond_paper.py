@@ -47,7 +47,7 @@ def test_targets_against_yardstick(case):
     assert row["time_error"] < 1e-4
     assert row["passive"] and row["tol_met"]
     assert row["impulse_error"] <= 1e-4 and row["step_error"] <= 1e-4
-    # tol bounds the larger of the two; the measured pulse errors are 0.8-1.1 times it
+    # tol bounds the larger of the two; the measured pulse errors are 0.63-1.03 times it
     bound = max(row["impulse_error"], row["step_error"])
     assert 0.3 * bound < row["time_error"] < 2.0 * bound
     if case.startswith("Fig. 5"):

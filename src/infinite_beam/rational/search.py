@@ -175,7 +175,7 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
         errors of the port's exp(-t/horizon)-weighted impulse and step responses
         (``impulse_error``, ``step_error``; together they bound every pulse whose
         spectrum lies between the two, docs/fits.md); the stepped error against the
-        yardstick came out at 0.8-1.1 times the larger.
+        yardstick came out at 0.6-1.0 times the larger on the target cases.
     spring : float >= 0
         Support spring at the port [N/m] or [N m/rad] the fit is weighted for;
         a boundary built from the fit uses this spring.
