@@ -65,7 +65,7 @@ static double step_impedance(const ib_dof_data *d, ib_dof_state *s, double w1, d
         double x[IB_NZ_MAX + 1], cx = 0.0;
         for (int i = 0; i < n; ++i) {
             double a = 0.0;
-            for (int j = 0; j < n; ++j) a += d->Phi[i * n + j] * s->z[j];
+            for (int k = d->ptr[i]; k < d->ptr[i + 1]; ++k) a += d->val[k] * s->z[d->col[k]];
             x[i] = a + d->G0[i] * s->u_prev + d->G1[i] * (w1 - s->u_prev);
         }
         for (int i = 0; i < n; ++i) cx += d->C[i] * x[i];

@@ -15,10 +15,12 @@ typedef struct {
     int n;               /* states: Timoshenko admittance [w; modes] (n), otherwise x (n) */
     /* Timoshenko admittance: the held-input kernel (n + 2) x (n + 1), [z; u] -> [z'; 0; c.z'], its nonzeros
        compressed (CSR: row r's are val[ptr[r] .. ptr[r + 1]) in columns col[]); the modal form makes it
-       ~5 n instead of n^2, and skipping exact zeros changes no sum */
+       ~5 n instead of n^2, and skipping exact zeros changes no sum. Timoshenko impedance: Phi (n x n, block
+       diagonal) the same way */
     const int *ptr, *col;
     const double *val;
-    const double *Phi, *G0, *G1, *C;  /* rational part: n x n, n, n, n */
+    const double *Phi, *G0, *G1, *C;  /* rational part: n x n, n, n, n (Phi: Euler-Bernoulli; Timoshenko
+                                         impedance: ptr, col, val) */
     double d;            /* Timoshenko dashpot [N s/m] or [N m s/rad] */
     double spring;       /* support spring [N/m] or [N m/rad] */
     double c, cg1;       /* Euler-Bernoulli: c (s + a)^nu, C . G1 */

@@ -93,6 +93,7 @@ def main(n=200000):
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         native = build_native_fmu("admittance", tmp / "native.fmu", params=FIG5)
+        native_imp = build_native_fmu("impedance", tmp / "native_imp.fmu", params=FIG5)
         end = build_native_fmu("admittance", tmp / "end.fmu", kind="end")  # the default end (order auto)
         end_imp = build_native_fmu("impedance", tmp / "end_imp.fmu", kind="end")
         eb_imp = build_native_fmu("impedance", tmp / "eb_imp.fmu", kind="end", params={"model": 2})
@@ -115,13 +116,14 @@ def main(n=200000):
         pyenv = c_host_environment()
         # the pythonfmu FMU in the C host runs with its defaults (start values are
         # not set by the host): Timoshenko, b = 4.375e6, order auto (M = 15, shipped fit)
-        res = {k: [] for k in ("loop", "nat_host", "py_host", "nat_fmpy", "py_fmpy", "end_host", "end_imp_host",
-                                 "eb_imp_host")}
+        res = {k: [] for k in ("loop", "nat_host", "nat_imp_host", "py_host", "nat_fmpy", "py_fmpy", "end_host",
+                                 "end_imp_host", "eb_imp_host")}
         n_py = max(n // 20, 2000)
         for _ in range(REPEATS):
             r = subprocess.run([str(tmp / "loop"), str(n_states), str(10 * n)], capture_output=True, text=True)
             res["loop"].append(float(r.stdout.split()[0]))
             res["nat_host"].append(host_us(host, native, 10 * n, clean))
+            res["nat_imp_host"].append(host_us(host, native_imp, 10 * n, clean, io=("w", "F")))
             res["py_host"].append(host_us(host, pyfmu, n_py, pyenv))
             res["nat_fmpy"].append(fmpy_us(native, n))
             res["py_fmpy"].append(fmpy_us(pyfmu, n_py, {**FIG5}))
@@ -135,6 +137,7 @@ def main(n=200000):
     print(f"{'hand-written dense C loop (M = 8, for scale)':<44} {best['loop']:>10.4f} {'':>10} {'':>8}")
     print(f"{'C host process (fmu/native/fmu_host.c)':<44} {best['nat_host']:>10.4f} {best['py_host']:>10.2f} "
           f"{best['py_host'] / best['nat_host']:>7.0f}x  native <= 0.2 us, >= 100x")
+    print(f"{'native impedance FMU (Fig. 5, M = 8), C host':<44} {best['nat_imp_host']:>10.4f} {'':>10} {'':>8}")
     print(f"{'fmpy (FMU2Slave, ctypes)':<44} {best['nat_fmpy']:>10.2f} {best['py_fmpy']:>10.2f} "
           f"{best['py_fmpy'] / best['nat_fmpy']:>7.2f}x  >= 1.8x")
     print(f"{'native end InfiniteBeamEndNative, C host':<44} {best['end_host']:>10.4f} {'':>10} {'':>8}  "

@@ -133,8 +133,9 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
         if e["causality"] == "admittance":
             return _csr(name, e["held_input_kernel"]), _init(
                 {"kind": "IB_TIM_ADM", **f, **{k: f"{name}_{k}" for k in ("ptr", "col", "val")}}), n, 1
-        text = "".join(_arr(name + "_" + k, e[k]) for k in ("Phi", "G0", "G1", "C"))
-        return text, _init({"kind": "IB_TIM_IMP", **f, **{k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")}}), n, 1
+        # Phi of the modal rational part is block diagonal: compressed, as the admittance kernel
+        text = _csr(name, e["Phi"]) + "".join(_arr(name + "_" + k, e[k]) for k in ("G0", "G1", "C"))
+        return text, _init({"kind": "IB_TIM_IMP", **f, **{k: f"{name}_{k}" for k in ("ptr", "col", "val", "G0", "G1", "C")}}), n, 1
     text = ""
     f = {"kind": "IB_EB", "n": n, "spring": repr(e["spring"]), "c": repr(e["c"]),
          "cg1": repr(e["cg1"]), "bdf2": int(e["bdf2"]), "h": repr(e["h"])}
