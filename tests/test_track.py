@@ -8,7 +8,8 @@ import pytest
 from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
 from infinite_beam.rational.matrix_fit import fit_end_stiffness
 from infinite_beam.track.reflection import reflection_coefficient
-from infinite_beam.track.section import TrackSection, element_matrices
+from infinite_beam.track.element import element_matrices
+from infinite_beam.track.section import TrackSection
 
 H = 1e-6
 

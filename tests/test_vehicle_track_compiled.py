@@ -43,8 +43,12 @@ def _assert_equal(out, bound=1e-10):
     for name in ("u", "v"):  # the section is left in the same state
         assert _rel(sa[name], sb[name]) <= bound, name
     # the accelerations are second differences of u (4/h^2 times the step's change), which
-    # amplify the rounding of u: measured 1.6e-10 (continuous bed, absorbing ends)
-    assert _rel(sa["a"], sb["a"]) <= 10 * bound
+    # amplify the rounding of u: bounded by 4/h^2 times the bound on u (the scale the rounding of u
+    # gives them, not their own size: on a continuous bed the load kernel took the mesh's noise out
+    # of them, max |a| 1149 -> 5.1 m/s^2, while their difference stayed 1.3e-7 -> 1.4e-7 m/s^2,
+    # 6e-14 of that scale; measured with a bogie at 30 m/s, free ends)
+    scale = 4.0 / H**2 * np.max(np.abs(sb["u"]))
+    assert np.max(np.abs(sa["a"] - sb["a"])) <= bound * scale
     # and the next step from there (the ends' state included) is the same
     assert _rel(sa["next"], sb["next"]) <= bound
 

@@ -338,7 +338,6 @@ class TrackModel(_Component):
         if self._positions(0).min() < 0 or self._positions(0).max() > self.section.length:
             raise ParameterError(f"a wheel starts outside the section [0, {self.section.length:g}] m: "
                                  f"x = {self._positions(0)} m")
-        self.l, self.Phi = self.section.element_size, self.section.shear_parameter
         self.k_H = np.full(self.n_c, p["k_H"])
         self.F = np.zeros(self.n_c)
         self.K_ends = None  # the end stiffnesses in the step matrix (a cache of the inputs)
@@ -370,7 +369,7 @@ class TrackModel(_Component):
                 f[dofs] -= KL @ sec.u[dofs] + np.array([i[f"{side}_F_lag"], i[f"{side}_M_lag"]])
             else:  # explicit: the end loads last received
                 f[dofs] -= np.array([i[f"{side}_F"], i[f"{side}_M"]])
-        rail = rail_response(sec, xc, f, self.l, self.Phi)
+        rail = rail_response(sec, xc, f)
         r = np.zeros(self.n_c) if self.r is None else np.asarray(self.r(xc), dtype=float)
         if contact_implicit:
             z00 = np.array([i[f"z00_{k + 1}"] for k in range(self.n_c)])

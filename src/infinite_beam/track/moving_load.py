@@ -20,7 +20,6 @@ import numpy as np
 from ..beam import Beam
 from ..checks import check_model, check_real
 from ..exceptions import ParameterError
-from .element import local_deflection, shape_functions, shear_parameter
 
 __all__ = ["critical_speed", "steady_deflection", "moving_load_response"]
 
@@ -76,10 +75,9 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
                          t_end: float) -> tuple:
     """A constant load P [N] moving at v [m/s] from x0 [m] (section coordinates,
     0 <= x <= L) over ``section`` (a ``TrackSection``), switched on by a
-    raised-cosine ramp over ``ramp`` [s]; consistent nodal loads from the
-    element's shape functions (``shape_functions``), which also interpolate w
-    under the load, plus the element's local deflection under the load (exact
-    statically; without it, Timoshenko elements of 5 cm miss 1.7e-3 of w). Returns (t, x, w): w [m] the rail displacement under the
+    raised-cosine ramp over ``ramp`` [s]; the load enters the mesh, and w under it
+    is read, by the section's ``contact`` kernel plus its local compliance (exact statically;
+    ``load_kernel``). Returns (t, x, w): w [m] the rail displacement under the
     load at t [s] and x [m]."""
     P = check_real("load P", load, "N")
     v = check_real("speed v", speed, "m/s")
@@ -91,16 +89,13 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
         raise ParameterError(f"the load leaves the section: x(t) in [{x.min():g}, {x.max():g}] m, the section "
                              f"is [0, {section.length:g}] m; shorten t_end [s] or lengthen the section")
     amp = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * t / max(ramp, 1e-300))), 1.0) * P
-    l, beam = section.element_size, section.beam
-    Phi = shear_parameter(beam, l, section.model)
     w = np.zeros(n + 1)
     section.reset()
     f = np.zeros(section.n_dof)
     for k in range(1, n + 1):
-        e, xi = section.element_at(x[k])
-        N = shape_functions(xi, l, Phi)
+        first, N, local = section.contact.at(x[k])
         f[:] = 0.0
-        f[2 * e:2 * e + 4] = amp[k] * N
+        f[first:first + N.size] = amp[k] * N
         u = section.step(f)
-        w[k] = float(N @ u[2 * e:2 * e + 4]) + amp[k] * local_deflection(beam, section.model, xi, l)
+        w[k] = float(N @ u[first:first + N.size]) + amp[k] * local
     return t, x, w

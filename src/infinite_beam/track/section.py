@@ -40,7 +40,8 @@ from ..end_stiffness import end_asymptote
 from ..exceptions import ParameterError
 from ..ports.end import EndBoundary
 from ..rational.cache import cached_fit
-from .element import element_matrices, shear_parameter
+from .element import BeamElement, shear_parameter
+from .load_kernel import LoadKernel, kernel_local_compliance
 from .supports import DiscreteSupports
 
 __all__ = ["ENDS", "END_TRACKS", "TrackSection", "BandedCholesky", "factorize", "periodic_end_fit_args",
@@ -166,11 +167,16 @@ class TrackSection:
     end_track : {"equivalent-bed", "periodic"}
         With ``supports``: what the absorbing ends continue (``END_TRACKS``); "periodic" rounds
         the length up to whole bays and fits the ends to the sleepered rail (Timoshenko).
+    contact_width : float, optional
+        sigma [m] of the kernel that spreads a wheel's force over the mesh and reads the rail
+        under it (``load_kernel.LoadKernel``; default: the element size, which keeps a wheel on a
+        smooth rail from feeling the mesh); 0: a point force on the element's shape functions.
     """
 
     def __init__(self, beam: Beam, *, length: float, element_size: float, h: float, ends: str = "absorbing",
                  springs=None, masses=None, model: str = "timoshenko", end_fit=None, end_options=None,
-                 supports: DiscreteSupports | None = None, end_track: str = "equivalent-bed"):
+                 supports: DiscreteSupports | None = None, end_track: str = "equivalent-bed",
+                 contact_width: float | None = None):
         self.beam = beam
         self.model = check_model(model)
         self.length = check_real("section length L", length, "m", low=0.0, low_open=True)
@@ -202,7 +208,11 @@ class TrackSection:
         self.n_rail = 2 * (n_el + 1)
         self.sleepers = self._support_nodes(supports)
         self.n_dof = self.n_rail + len(self.sleepers)
-        Ke, Me, Kb = element_matrices(beam, self.element_size, self.model)
+        self.element = BeamElement(beam, self.element_size, self.model)  # exact statically, also on a bed
+        width = self.element_size if contact_width is None else check_real("contact width", contact_width, "m",
+                                                                            low=0.0)
+        self.contact = LoadKernel(self.element, n_el, width, kernel_local_compliance(
+            beam, self.model, self.element_size, width) if width > 0 else 0.0)
         rows = (2 * np.arange(n_el)[:, None, None] + np.arange(4)[None, :, None]) * np.ones((1, 1, 4), dtype=int)
         cols = np.swapaxes(rows, 1, 2)
 
@@ -217,11 +227,11 @@ class TrackSection:
         point = [(2 * self.node(xs), 2 * self.node(xs), check_real("point spring", k, "N/m", low=0.0))
                  for xs, k in (springs or {}).items()]
         pads_k, pads_c, sleeper_m = self._support_entries(supports)
-        K = assemble(Ke + Kb, point + pads_k)
+        K = assemble(self.element.K, point + pads_k)
         lumped = [(2 * self.node(xs), 2 * self.node(xs), check_real("point mass", m, "kg", low=0.0))
                   for xs, m in (masses or {}).items()]
-        M = assemble(Me, lumped + sleeper_m)
-        C_bed = assemble(element_matrices(beam.with_(b=1.0), self.element_size, self.model)[2] * beam.c, pads_c)
+        M = assemble(self.element.M, lumped + sleeper_m)
+        C_bed = assemble(self.element.bed_pattern * beam.c, pads_c)
         self._left, self._right = slice(0, 2), slice(self.n_rail - 2, self.n_rail)
         ends_extra = []
         self._bounds = []
@@ -257,7 +267,7 @@ class TrackSection:
             A[sl, sl] = A[sl, sl].toarray() + Ke
         self._lu = factorize(A.tocsc()[self._free][:, self._free], order=self._node_order())
         self._K_eff = K_eff
-        self._units = OrderedDict()  # element -> its unit responses (they depend on the factorisation)
+        self._units = OrderedDict()  # DOF -> its unit response (they depend on the factorisation)
 
     def _node_order(self) -> np.ndarray:
         """The free DOFs (positions in ``_free``) in node order: per node its sleeper, w, phi."""
@@ -383,24 +393,26 @@ class TrackSection:
         u[self._free] = self._lu.solve(np.asarray(f, dtype=float)[self._free])
         return u
 
-    def unit_responses(self, e: int) -> np.ndarray:
-        """(n_dof, 4): the next step's displacements under unit nodal loads at the four DOFs
-        of element e (``solve_load`` of each; kept for the last few elements until the step
-        matrix changes): a load N F on the element moves the section by ``unit_responses(e) @ N F``."""
+    def unit_responses(self, first: int, count: int = 4) -> np.ndarray:
+        """(n_dof, count): the next step's displacements under unit nodal loads at the DOFs
+        first .. first + count - 1 (``solve_load`` of each; each DOF's kept until the step matrix
+        changes, for the last few hundred DOFs asked for): a load f F on those DOFs (a wheel's
+        ``contact`` vector) moves the section by ``unit_responses(first, f.size) @ f F``."""
         self._factorize()
-        G = self._units.get(e)
-        if G is None:
-            rows = np.arange(2 * e, 2 * e + 4)
-            E = np.zeros((self.n_dof, 4))
-            E[rows, np.arange(4)] = 1.0
-            G = np.zeros((self.n_dof, 4))
+        dofs = range(first, first + count)
+        new = [d for d in dofs if d not in self._units]
+        if new:
+            E = np.zeros((self.n_dof, len(new)))
+            E[new, np.arange(len(new))] = 1.0
+            G = np.zeros((self.n_dof, len(new)))
             G[self._free] = self._lu.solve(E[self._free])
-            self._units[e] = G
-            while len(self._units) > 8:  # the elements under the wheels now and just before
-                self._units.popitem(last=False)
-        else:
-            self._units.move_to_end(e)
-        return G
+            for j, d in enumerate(new):
+                self._units[d] = G[:, j]
+        for d in dofs:
+            self._units.move_to_end(d)
+        while len(self._units) > 16 * max(count, 4):  # the DOFs under the wheels now and just before
+            self._units.popitem(last=False)
+        return np.column_stack([self._units[d] for d in dofs])
 
     def trial(self, f) -> np.ndarray:
         """The displacements the next step would give under the nodal loads f

@@ -4,15 +4,15 @@ The same step as ``solver`` (the NumPy path, which stays the reference): per ste
 the rail's trial under the ends' history forces (the product with M by its band rows,
 the damping's few entries, one banded back-substitution of the factor ``TrackSection``
 made), the contact
-compliance from the unit responses of the elements under the wheels (four
-back-substitutions when a wheel enters an element), the vehicle's prediction, the
+compliance from the unit responses of the DOFs under the wheels' load kernels (one
+back-substitution per DOF when a wheel's window moves on), the vehicle's prediction, the
 Hertz contact forces (one monotone scalar equation per wheel, Newton's method with a
 backtracking line search for several, as ``solver.hertz_forces``), then the step
-taken: u = u0 + sum g_i F_i, the ends' state s <- P s + Q q_end
+taken: u = u0 + A^-1 sum f_i F_i (one more back-substitution), the ends' state s <- P s + Q q_end
 (``EndBoundary.linear_super_element``), Newmark's velocities and accelerations.
-Every per-step quantity that does not depend on the solution (each wheel's element,
-shape functions, local deflection, irregularity, the ramp) is computed a chunk of steps
-ahead by the NumPy functions of ``track.element`` and ``TrackSection.element_at``.
+Every per-step quantity that does not depend on the solution (each wheel's load vector and
+local compliance, the irregularity, the ramp) is computed a chunk of steps ahead by
+``LoadKernel.at_many`` of the section's ``contact``.
 
 The whole loop runs in one compiled function (``cache=True``: compiled once per
 machine, then loaded from Numba's cache); the results equal the NumPy path to
@@ -92,7 +92,6 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     section's DOFs in the factor's order; a held DOF maps to a slot that stays 0). ``progress(k)``:
     k more steps done; ``note(text)``: a status line (the progress bar's), told when the loop is
     about to be loaded or compiled."""
-    from ..track.element import local_deflection, shape_functions
     from .solver import CHUNK, ContactSolveError
 
     d = section.linear_description()
@@ -106,7 +105,6 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
     C_v = Cb[ci, ct]
-    l, Phi = section.element_size, section.shear_parameter
     n_c = drive.offsets.size
     ends = d["ends"]
     n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
@@ -128,7 +126,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     q[:, 0] = qv[0]
     snap_k = np.asarray(snap_k, dtype=np.int64)
     snaps = np.zeros((snap_k.size, section.x.size))
-    Gc = np.zeros((n_c, 4, nb + 1))  # the unit responses of the elements under the wheels
+    Gc = np.zeros((n_c, section.contact.window, nb + 1))  # the unit responses of the DOFs under the wheels
     ec = np.full(n_c, -1, dtype=np.int64)
     Fp = np.zeros(n_c)  # the last step's contact forces (the Newton's start)
     if note is not None and not _steps.signatures:  # first use in this process
@@ -136,9 +134,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     for k0 in range(1, n + 1, CHUNK):
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
-        e, xi = section.element_at(xc)
-        N = np.ascontiguousarray(np.moveaxis(shape_functions(xi, l, Phi), 0, -1))  # (n_c, chunk, 4)
-        loc = np.asarray(local_deflection(section.beam, section.model, xi, l), dtype=float).reshape(xc.shape)
+        e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
         bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
@@ -190,11 +186,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, y)
 
     @njit(cache=True)
-    def _unit_responses(L, R, dinv, cols, G):
-        """G[d] = A^-1 e_cols[d] for the four unknowns cols (zeros for the held slot); each
-        forward sweep starts at its unit load (``_forward``, ``_backward``)."""
+    def _unit_responses(L, R, dinv, cols, G, keep):
+        """G[d] = A^-1 e_cols[d] for the unknowns cols (zeros for the held slot), but the first
+        ``keep`` rows of G, which the caller moved there; each forward sweep starts at its unit
+        load (``_forward``, ``_backward``)."""
         nb = dinv.size
-        for d in range(4):
+        for d in range(keep, cols.size):
             G[d, :] = 0.0
             if cols[d] < nb:
                 G[d, cols[d]] = 1.0
@@ -323,28 +320,36 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, u0)
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0):
+    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
-        wheel's element DOFs cp (the unit responses Gc of its element computed when it enters
-        it), the compliance Cm and -(w0 + r) in d0."""
-        nb, n_c = dinv.size, elem.shape[0]
+        wheel's window of DOFs cp from first[i, k] (the unit responses Gc of its DOFs, computed
+        when the window moves on; the ones it keeps are moved, not recomputed), the compliance
+        Cm and -(w0 + r) in d0."""
+        n_c, W = first.shape[0], N.shape[2]
         for i in range(n_c):
-            el = elem[i, k]
-            for dof in range(4):
-                cp[i, dof] = pos[2 * el + dof]
-            if ec[i] != el:
-                _unit_responses(L, R, dinv, cp[i], Gc[i])
-                ec[i] = el
+            f0 = first[i, k]
+            if ec[i] != f0:
+                shift = f0 - ec[i]
+                keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
+                for d in range(keep):
+                    Gc[i, d, :] = Gc[i, d + shift, :]
+                for dof in range(W):
+                    cp[i, dof] = pos[f0 + dof]
+                _unit_responses(L, R, dinv, cp[i], Gc[i], keep)
+                ec[i] = f0
+            else:
+                for dof in range(W):
+                    cp[i, dof] = pos[f0 + dof]
         for i in range(n_c):
             w0 = 0.0
-            for dof in range(4):
+            for dof in range(W):
                 w0 += N[i, k, dof] * u0[cp[i, dof]]
             d0[i] = -w0 - r[i, k]
             for j in range(n_c):
                 s = 0.0
-                for dof in range(4):
+                for dof in range(W):
                     gj = 0.0
-                    for m in range(4):
+                    for m in range(W):
                         gj += Gc[j, m, cp[i, dof]] * N[j, k, m]
                     s += N[i, k, dof] * gj
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
@@ -366,17 +371,25 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
-        """Take step k with the contact forces F: the rail u = u0 + sum_i Gc_i N_i F_i (u0
-        overwritten; ``TrackSection.commit``) and the next step's x1, its ends, the vehicle
-        (``VehicleIntegrator.commit``)."""
+    def _commit(h, k, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
+        """Take step k with the contact forces F: the rail u = u0 + A^-1 sum_i f_i F_i (one
+        back-substitution from the first loaded unknown; u0 overwritten; ``TrackSection.commit``)
+        and the next step's x1, its ends, the vehicle (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
-        for i in range(n_c):  # u0 += G_i N_i F_i, a pass per wheel (independent rows)
-            f0, f1, f2, f3 = N[i, k, 0] * F[i], N[i, k, 1] * F[i], N[i, k, 2] * F[i], N[i, k, 3] * F[i]
-            G0, G1, G2, G3 = Gc[i, 0], Gc[i, 1], Gc[i, 2], Gc[i, 3]
+        fc[:] = 0.0
+        start = nb
+        for i in range(n_c):
+            for dof in range(cp.shape[1]):
+                c = cp[i, dof]
+                if c < nb:
+                    fc[c] += N[i, k, dof] * F[i]
+                    start = min(start, c)
+        if start < nb:
+            _forward(L, dinv, fc, gc, start)
+            _backward(R, dinv, gc)
             for j in range(nb):
-                u0[j] += G0[j] * f0 + G1[j] * f1 + G2[j] * f2 + G3[j] * f3
+                u0[j] += gc[j]
         for j in range(nb):
             un, uj, vj, aj = u0[j], u[j], v[j], a[j]
             an = c4 * (un - uj) - c4h * vj - aj
@@ -400,16 +413,17 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True)
-    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, elem, N, loc,
+    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, first, N, loc,
                r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, Fp, F_out, w_out,
                q_out):
-        """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (elem, N, loc, r, ramp_f) of the
+        """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
         forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
         snapshot steps snap_k. Returns 0, or the step whose contact forces did not converge."""
-        nb, n_c, n_q = dinv.size, elem.shape[0], qv.shape[1]
+        nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
         x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
-        cp = np.empty((n_c, 4), dtype=np.int64)
+        cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
+        fc, gc = np.zeros(nb), np.zeros(nb)
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
@@ -420,7 +434,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for k in range(k0, k1):
             c = k - k0
             _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
-            _contacts(c, L, R, dinv, pos, elem, N, loc, r, u0, Gc, ec, cp, Cm, d0)
+            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -430,14 +444,14 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, c, F, N, u0, Gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, c, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
             if k % every == 0:
                 o = k // every
                 for i in range(n_c):
                     wi = loc[i, c] * F[i]
-                    for dof in range(4):
+                    for dof in range(N.shape[2]):
                         wi += N[i, c, dof] * u[cp[i, dof]]
                     w_out[i, o] = wi
                     F_out[i, o] = F[i]

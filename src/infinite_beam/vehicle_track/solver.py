@@ -33,7 +33,6 @@ from tqdm.auto import tqdm
 
 from ..checks import check_choice, check_real
 from ..exceptions import InfiniteBeamError, ParameterError
-from ..track.element import local_deflection, shape_functions
 
 __all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response",
            "RailResponse", "VehicleIntegrator", "rolling_wheel_response"]
@@ -303,11 +302,10 @@ class _Stepper:
     def __init__(self, section, sysv, h):
         self.sec, self.vehicle = section, VehicleIntegrator(sysv, h)
         self.k_H = np.asarray(sysv.k_H, dtype=float)
-        self.l, self.Phi = section.element_size, section.shear_parameter
 
     def step(self, xc, r, f_ext, F_prev):
         veh, sec = self.vehicle, self.sec
-        rail = rail_response(sec, xc, np.zeros(sec.n_dof), self.l, self.Phi)
+        rail = rail_response(sec, xc, np.zeros(sec.n_dof))
         q0 = veh.predict(f_ext)
         F = hertz_forces(veh.B.T @ q0 - rail.w0 - r, rail.C + veh.B.T @ veh.G, self.k_H, F_prev)
         w = rail.commit(F)
@@ -318,7 +316,7 @@ class _Stepper:
 class RailResponse:
     """The rail's next step as an affine function of the contact forces F [N]
     (``rail_response``): w = w0 + C F under the contacts [m]; ``commit(F)``
-    takes the step and returns w."""
+    takes the step (u = u0 + A^-1 sum N_i F_i: one solve) and returns w."""
 
     section: object
     u0: np.ndarray
@@ -330,26 +328,27 @@ class RailResponse:
     C: np.ndarray
 
     def commit(self, F) -> np.ndarray:
-        u = self.u0 + sum(g * f for g, f in zip(self.g, F))
+        load = np.zeros(self.u0.size)  # the contact forces on their windows: one more solve
+        for N, d, f in zip(self.N, self.dofs, F):
+            load[d] += N * f
+        u = self.u0 + self.section.solve_load(load)
         self.section.commit(u)
         return np.array([N @ u[d] for N, d in zip(self.N, self.dofs)]) + self.loc * F
 
 
-def rail_response(section, xc, f, l, Phi) -> RailResponse:
+def rail_response(section, xc, f) -> RailResponse:
     """The section's next step under the nodal loads f plus unit contact forces at
-    xc [m] (consistent loads from the element's shape functions, plus the local
-    deflection inside the element): one solve with its factorised matrix, and the
-    unit responses of the elements under the contacts (``TrackSection.unit_responses``:
-    four solves when a contact enters an element, none while it stays there)."""
+    xc [m] (each spread over the mesh and read by the section's ``contact`` kernel, plus its
+    local compliance): one solve with its factorised matrix, and the unit responses of the DOFs
+    under the contacts (``TrackSection.unit_responses``: new solves only for DOFs a contact
+    reaches for the first time)."""
     u0 = section.trial(f)
     dofs, Ns, gs, loc = [], [], [], np.zeros(len(xc))
     for i, x in enumerate(xc):
-        e, xi = section.element_at(x)
-        N = shape_functions(xi, l, Phi)
-        dofs.append(slice(2 * e, 2 * e + 4))
+        first, N, loc[i] = section.contact.at(x)
+        dofs.append(slice(first, first + N.size))
         Ns.append(N)
-        gs.append(section.unit_responses(e) @ N)
-        loc[i] = local_deflection(section.beam, section.model, xi, l)
+        gs.append(section.unit_responses(first, N.size) @ N)
     n_c = len(xc)
     C = np.array([[Ns[i] @ gs[j][dofs[i]] for j in range(n_c)] for i in range(n_c)]) + np.diag(loc)
     w0 = np.array([Ns[i] @ u0[dofs[i]] for i in range(n_c)])
