@@ -136,13 +136,13 @@ OCTAVES = (31.5, 63.0, 125.0, 250.0, 500.0, 1000.0, 2000.0)
 
 
 def roughness_comparison(speed, h=H, T=0.5):
-    """The contact-force change under a small roughness (0.77 um RMS, equal energy per octave,
-    wavelengths 8 mm - 3 m, faded in after the load ramp) from ``simulate`` (the rough run minus the
+    """The contact-force change under a small roughness (equal energy per octave, wavelengths from
+    speed / 3 kHz to 3 m: 0.77 um RMS at 30 m/s, faded in after the load ramp) from ``simulate`` (the rough run minus the
     smooth run) and from the exact linear model; per octave band: (centre [Hz], RMS simulated [N],
     RMS linear [N], RMS of the difference [N]) over the T [s] after the fade."""
     ramp, t_on, t_fade = 0.2, 0.22, 0.05
     t_end, x0 = t_on + t_fade + T, 6.0
-    profile = random_roughness(lambda Om: 1e-13 / Om, seed=3, wavelengths=(0.008, 3.0), n=3000)
+    profile = random_roughness(lambda Om: 1e-13 / Om, seed=3, wavelengths=(speed / 3000.0, 3.0), n=3000)
     xs = x0 + speed * t_on
 
     def r(x):
@@ -168,11 +168,12 @@ def roughness_comparison(speed, h=H, T=0.5):
     return rows
 
 
-def test_small_roughness_is_the_linear_moving_irregularity_model():
+@pytest.mark.parametrize("speed", [10.0, 30.0])
+def test_small_roughness_is_the_linear_moving_irregularity_model(speed):
     # issue 22: the contact force from a small roughness equals the linear model (exact moving
     # receptances) within 1 % RMS in every octave band to 2 kHz at the default element and step
-    # (measured at 30 m/s: 0.04-0.56 %; the waveforms differ by 0.5-2.2 % of the band RMS, Newmark's
-    # phase error ~ (omega h)^2 / 12 at 2 kHz)
-    for fc, sim, lin, diff in roughness_comparison(30.0):
+    # (measured 0.01-0.62 % at 10 and 30 m/s; the waveforms differ by 0.4-2.2 % of the band RMS,
+    # most at 2 kHz: Newmark's phase error ~ (omega h)^2 / 12 there, 0.8 % with h = 2.5e-5)
+    for fc, sim, lin, diff in roughness_comparison(speed):
         assert abs(sim / lin - 1.0) <= 0.01, fc
         assert diff <= 0.03 * lin, fc

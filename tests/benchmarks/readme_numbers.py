@@ -158,6 +158,7 @@ BLOCKS = {
     "truncation": lambda: _printed("truncation.py"),
     "moving_load": lambda: _printed("moving_load.py"),
     "smooth_rail": block_smooth_rail,
+    "mesh_ripple": lambda: _printed("mesh_ripple.py", markdown=True),
     "dipped_joint": lambda: _printed("dipped_joint.py", markdown=True),
     "vehicle_speed": lambda: _printed("vehicle_track_speed.py", markdown=True),
     "cosim_couplings": lambda: _printed("cosim.py", markdown=True),
