@@ -40,6 +40,9 @@ __all__ = ["LoadKernel", "KERNEL_RADIUS", "kernel_local_compliance"]
 
 #: the kernel is cut at |z| = KERNEL_RADIUS sigma (|chi| < 3e-10 chi(0) beyond)
 KERNEL_RADIUS = 7.0
+#: the Chebyshev degree of the load vector in the position within an element (tested: equal to the
+#: quadrature to 1e-10 of its largest entry, measured 3.5e-11: the cut at KERNEL_RADIUS)
+_TABLE_DEGREE = 24
 _GAUSS = np.polynomial.legendre.leggauss(10)
 
 
@@ -67,15 +70,36 @@ class LoadKernel:
         g, wg = _GAUSS
         self._xi = 0.5 * l * (g + 1.0)  # Gauss points in an element
         self._Nw = element.shape_functions(self._xi).T * (0.5 * l * wg)[:, None]  # (10, 4)
+        self._z0 = np.arange(self.n_window)[:, None] * l + self._xi  # the Gauss points from the window's start
+        if self.width > 0.0:  # the load vector as a function of the position in its element (uniform mesh)
+            u = 0.5 * (np.polynomial.chebyshev.chebpts1(_TABLE_DEGREE + 1) + 1.0)
+            f = np.array([self._direct(KERNEL_RADIUS * self.width + ui * l, 0) for ui in u])
+            self._table = np.polynomial.chebyshev.chebfit(2.0 * u - 1.0, f, _TABLE_DEGREE)
 
     def at(self, x: float) -> tuple:
-        """(first DOF, f (window,), local compliance [m/N]) of a unit force at x [m]."""
-        first, f, c = self.at_many(np.array([float(x)]))
-        return int(first[0]), f[0], float(c[0])
+        """(first DOF, f (window,), local compliance [m/N]) of a unit force at x [m] (``at_many``'s
+        values; a scalar path, since the NumPy step loop asks for one position at a time)."""
+        x = float(x)
+        if self.width == 0.0:
+            first, f, c = self.at_many(np.array([x]))
+            return int(first[0]), f[0], float(c[0])
+        q = (x - KERNEL_RADIUS * self.width) / self.element.l
+        e0 = int(np.floor(q))
+        if not 0 <= e0 <= self.n_el - self.n_window:
+            e0 = min(max(e0, 0), self.n_el - self.n_window)
+            return 2 * e0, self._direct(x, e0), self.local_compliance
+        t = 2.0 * (q - e0) - 1.0
+        V = np.empty(_TABLE_DEGREE + 1)  # the Chebyshev polynomials at t (chebvander's recurrence)
+        V[0], V[1] = 1.0, t
+        for k in range(2, _TABLE_DEGREE + 1):
+            V[k] = 2.0 * t * V[k - 1] - V[k - 2]
+        return 2 * e0, V @ self._table, self.local_compliance
 
     def at_many(self, x) -> tuple:
         """``at`` for an array of positions x [m]: (first (x.shape), f (x.shape + (window,)),
-        local compliance (x.shape))."""
+        local compliance (x.shape)). Away from the section's ends f is the Chebyshev series in the
+        position within its element (``_TABLE_DEGREE``; equal to the quadrature to 3.5e-11), near
+        them the quadrature with the cut kernel rescaled to the unit force."""
         x = np.asarray(x, dtype=float)
         el, l = self.element, self.element.l
         if self.width == 0.0:
@@ -83,19 +107,30 @@ class LoadKernel:
             xi = x - e * l
             f = np.moveaxis(np.asarray(el.shape_functions(xi), dtype=float), 0, -1)
             return 2 * e, np.ascontiguousarray(f), np.asarray(el.local_deflection(xi), dtype=float).reshape(x.shape)
-        s, nw = self.width, self.n_window
-        e0 = np.floor_divide(x - KERNEL_RADIUS * s, l).astype(np.int64)
-        e0 = np.clip(e0, 0, self.n_el - nw)
-        pos = (e0[..., None] + np.arange(nw)) * l  # (..., nw) element starts
-        z = pos[..., None] + self._xi - x[..., None, None]  # (..., nw, 10)
+        q = (x - KERNEL_RADIUS * self.width) / l
+        e0 = np.floor(q).astype(np.int64)
+        V = np.polynomial.chebyshev.chebvander(2.0 * (q - e0) - 1.0, _TABLE_DEGREE)
+        f = (V.reshape(-1, _TABLE_DEGREE + 1) @ self._table).reshape(x.shape + (self.window,))  # (one BLAS call)
+        edge = (e0 < 0) | (e0 > self.n_el - self.n_window)
+        if np.any(edge):
+            e0 = np.clip(e0, 0, self.n_el - self.n_window)
+            f = np.array(f)
+            for idx in zip(*np.nonzero(edge)):
+                f[idx] = self._direct(x[idx], e0[idx])
+        return 2 * e0, np.ascontiguousarray(f), np.full(x.shape, self.local_compliance)
+
+    def _direct(self, x, e0):
+        """The load vector of a unit force at x [m] on the window from element e0: the kernel's
+        consistent loads by Gauss-Legendre, rescaled to the unit force (the kernel cut at the
+        section's ends, or at KERNEL_RADIUS sigma)."""
+        s, l, nw = self.width, self.element.l, self.n_window
+        z = (e0 * l - x) + self._z0  # (nw, 10)
         chi = np.where(np.abs(z) <= KERNEL_RADIUS * s, _chi(z, s), 0.0)
-        parts = chi @ self._Nw  # (..., nw, 4): each element's consistent loads
-        f = np.zeros(x.shape + (self.window,))
-        for j in range(nw):
-            f[..., 2 * j:2 * j + 4] += parts[..., j, :]
-        total = f[..., 0::2].sum(axis=-1)  # the force the mesh holds (1 but near the section's ends)
-        f /= total[..., None]
-        return 2 * e0, f, np.full(x.shape, self.local_compliance)
+        parts = chi @ self._Nw
+        f = np.zeros(self.window)
+        f[:2 * nw] = parts[:, :2].ravel()
+        f[2:] += parts[:, 2:].ravel()
+        return f / f[0::2].sum()
 
 
 @functools.lru_cache(maxsize=32)

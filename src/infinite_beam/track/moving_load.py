@@ -92,10 +92,11 @@ def moving_load_response(section, *, load: float, speed: float, x0: float, ramp:
     w = np.zeros(n + 1)
     section.reset()
     f = np.zeros(section.n_dof)
+    firsts, Ns, locals_ = section.contact.at_many(x)
     for k in range(1, n + 1):
-        first, N, local = section.contact.at(x[k])
+        first, N = firsts[k], Ns[k]
         f[:] = 0.0
         f[first:first + N.size] = amp[k] * N
         u = section.step(f)
-        w[k] = float(N @ u[first:first + N.size]) + amp[k] * local
+        w[k] = float(N @ u[first:first + N.size]) + amp[k] * locals_[k]
     return t, x, w

@@ -320,26 +320,33 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, u0)
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, Cm, d0):
+    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, B, fresh, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
         wheel's window of DOFs cp from first[i, k] (the unit responses Gc of its DOFs, computed
-        when the window moves on; the ones it keeps are moved, not recomputed), the compliance
-        Cm and -(w0 + r) in d0."""
+        when the window moves on; the ones it keeps are moved, not recomputed; B[i, j] the block of
+        the inverse between the windows i and j, gathered from them then and when ``fresh``: the
+        first step of a call), the compliance Cm and -(w0 + r) in d0."""
         n_c, W = first.shape[0], N.shape[2]
+        moved = fresh
         for i in range(n_c):
             f0 = first[i, k]
+            for dof in range(W):
+                cp[i, dof] = pos[f0 + dof]
             if ec[i] != f0:
                 shift = f0 - ec[i]
                 keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
                 for d in range(keep):
                     Gc[i, d, :] = Gc[i, d + shift, :]
-                for dof in range(W):
-                    cp[i, dof] = pos[f0 + dof]
                 _unit_responses(L, R, dinv, cp[i], Gc[i], keep)
                 ec[i] = f0
-            else:
-                for dof in range(W):
-                    cp[i, dof] = pos[f0 + dof]
+                moved = True
+        if moved:
+            for i in range(n_c):
+                for j in range(n_c):
+                    for dof in range(W):
+                        c = cp[i, dof]
+                        for m in range(W):
+                            B[i, j, dof, m] = Gc[j, m, c]
         for i in range(n_c):
             w0 = 0.0
             for dof in range(W):
@@ -350,7 +357,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 for dof in range(W):
                     gj = 0.0
                     for m in range(W):
-                        gj += Gc[j, m, cp[i, dof]] * N[j, k, m]
+                        gj += B[i, j, dof, m] * N[j, k, m]
                     s += N[i, k, dof] * gj
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
@@ -423,6 +430,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
         x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
+        B = np.empty((n_c, n_c, N.shape[2], N.shape[2]))
         fc, gc = np.zeros(nb), np.zeros(nb)
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
@@ -434,7 +442,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for k in range(k0, k1):
             c = k - k0
             _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
-            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, Cm, d0)
+            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
