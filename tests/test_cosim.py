@@ -15,7 +15,7 @@ from infinite_beam.cosim.models import TrackModel, VehicleModel
 from infinite_beam.cosim.system import (component_parameters, cosimulate, run_in_process, structure_texts)
 from infinite_beam.exceptions import InputError, ParameterError
 from infinite_beam.ports.end import EndBoundary
-from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.rational.cache import cached_fit
 from infinite_beam.vehicle_track.solver import simulate
 from infinite_beam.vehicle_track.case import check_config, load_config, with_overrides
 
@@ -40,7 +40,7 @@ def quick():
 def test_lagged_super_element_predicts_the_history_force(model):
     # after commit(q), history_force() = K_lag q + f_lag, for any q (linearity; rounding only)
     beam, h = uic60(b=4e7, c=1e5), 1e-4
-    bd = EndBoundary(fit_end_stiffness(beam, model=model, h=h), h=h, causality="impedance")
+    bd = EndBoundary(cached_fit(beam, kind="end", model=model, side="right", h=h), h=h, causality="impedance")
     rng = np.random.default_rng(1)
     for q in rng.normal(size=(30, 2)) * 1e-4:
         K_lag, f_lag = bd.lagged_super_element()

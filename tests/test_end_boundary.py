@@ -9,7 +9,7 @@ from infinite_beam import (InputError, ParameterError, raised_cosine_pulse, rect
                            uic60)
 from infinite_beam.ports.end import EndBoundary
 from infinite_beam.ports.response import held_samples
-from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.rational.cache import cached_fit
 from infinite_beam.reference.end_yardstick import end_response
 from infinite_beam.reference.loads import sampled_load
 
@@ -27,7 +27,7 @@ pytestmark = pytest.mark.xdist_group("end_fits")
 
 @pytest.fixture(scope="module")
 def fits():
-    return {key: fit_end_stiffness(uic60(b=key[1]), model=key[0], springs=sp, h=H) for key, sp in CASES.items()}
+    return {key: cached_fit(uic60(b=key[1]), kind="end", model=key[0], side="right", springs=sp, h=H) for key, sp in CASES.items()}
 
 
 def _errors(fit, load, which, held, start=0):

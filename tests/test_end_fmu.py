@@ -89,13 +89,13 @@ def test_track_truncated_by_two_end_fmus_in_fmpy(end_fmus):
     H, K_CENTRE, L, run_with_end_fmus = ex.H, ex.K_CENTRE, ex.L, ex.run_with_end_fmus
 
     from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
-    from infinite_beam.rational.matrix_fit import fit_end_stiffness
+    from infinite_beam.rational.cache import cached_fit
     from infinite_beam.track.section import TrackSection
 
     load = raised_cosine_pulse(1.0, 2e-4, H)
     t, w = run_with_end_fmus({1: end_fmus["end-impedance"], 2: end_fmus["end-impedance"]}, load, 2e-3)
     lib = TrackSection(uic60(), length=L, element_size=0.01, h=H, springs={L / 2: K_CENTRE},
-                       end_fit=fit_end_stiffness(uic60(), h=H, order=30))
+                       end_fit=cached_fit(uic60(), kind="end", model="timoshenko", side="right", h=H, order=30))
     _, w_lib = lib.point_response(load, x=L / 2, t_end=2e-3)
     assert np.max(np.abs(w - w_lib)) <= 1e-6 * np.max(np.abs(w_lib))
     ref = exact_response(uic60(), load, spring=K_CENTRE, t_end=2e-3, dt=H)

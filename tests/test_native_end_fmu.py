@@ -69,14 +69,14 @@ def test_track_truncated_by_two_native_end_fmus(tmp_path):
     # with absorbing ends (measured 2.2e-8, as with the pythonfmu end FMUs) and the exact infinite beam
     # over 2 ms (measured 6.4e-5)
     from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
-    from infinite_beam.rational.matrix_fit import fit_end_stiffness
+    from infinite_beam.rational.cache import cached_fit
     from infinite_beam.track.section import TrackSection
 
     ex = example("track_with_end_fmus")
     load = raised_cosine_pulse(1.0, 2e-4, ex.H)
     t, w = ex.run_with_end_fmus(ex.build_end_fmus(tmp_path, native=True), load, 2e-3)
     lib = TrackSection(uic60(), length=ex.L, element_size=ex.DX, h=ex.H, springs={ex.L / 2: ex.K_CENTRE},
-                       end_fit=fit_end_stiffness(uic60(), h=ex.H, order=30))
+                       end_fit=cached_fit(uic60(), kind="end", model="timoshenko", side="right", h=ex.H, order=30))
     _, w_lib = lib.point_response(load, x=ex.L / 2, t_end=2e-3)
     assert np.max(np.abs(w - w_lib)) <= 1e-6 * np.max(np.abs(w_lib))
     ref = exact_response(uic60(), load, spring=ex.K_CENTRE, t_end=2e-3, dt=ex.H)

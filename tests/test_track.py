@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from infinite_beam import exact_response, raised_cosine_pulse, relative_l2_error, uic60
-from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.rational.cache import cached_fit
 from infinite_beam.track.reflection import reflection_coefficient
 from infinite_beam.track.element import element_matrices
 from infinite_beam.track.section import TrackSection
@@ -20,7 +20,7 @@ pytestmark = pytest.mark.xdist_group("end_fits")
 @pytest.fixture(scope="module")
 def end_fits():
     beam = uic60()
-    return {m: fit_end_stiffness(beam, model=m, h=H) for m in ("timoshenko", "euler-bernoulli")}
+    return {m: cached_fit(beam, kind="end", model=m, side="right", h=H) for m in ("timoshenko", "euler-bernoulli")}
 
 
 @pytest.mark.parametrize("model", ["timoshenko", "euler-bernoulli"])

@@ -13,7 +13,7 @@ from infinite_beam import ParameterError, uic60
 from infinite_beam.cli import main
 from infinite_beam.vehicle_track.impact import equivalent_track, jenkins_p2, track_receptance
 from infinite_beam.track.moving_load import steady_deflection
-from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.rational.cache import cached_fit
 from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.track.section import TrackSection
 from infinite_beam.vehicle_track.vehicles import GRAVITY, Bogie
@@ -57,7 +57,7 @@ def test_bogie_on_a_smooth_rail_is_two_moving_loads():
     # and w under each wheel 2.6e-4 from the two superposed steady-state moving loads, 0.4-0.5 s
     beam, H, V, T = uic60(b=4e7, c=1e5), 5e-5, 50.0, 0.5
     bogie = Bogie()
-    sec = TrackSection(beam, length=V * T + 12.0, element_size=0.05, h=H, end_fit=fit_end_stiffness(beam, h=H))
+    sec = TrackSection(beam, length=V * T + 12.0, element_size=0.05, h=H, end_fit=cached_fit(beam, kind="end", model="timoshenko", side="right", h=H))
     res = simulate(sec, bogie, speed=V, x0=6.0, t_end=T, ramp=0.2, snapshots=(0.25, 0.5))
     after = res.t >= 0.4
     W = bogie.static_wheel_loads

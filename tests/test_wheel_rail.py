@@ -6,7 +6,7 @@ import pytest
 
 from infinite_beam import uic60
 from infinite_beam.track.moving_load import steady_deflection
-from infinite_beam.rational.matrix_fit import fit_end_stiffness
+from infinite_beam.rational.cache import cached_fit
 from infinite_beam.track.section import TrackSection
 from infinite_beam.vehicle_track import Wheel, dipped_joint, rolling_wheel_response, wheel_flat
 
@@ -17,7 +17,7 @@ H, RAMP, SETTLE, V = 5e-5, 0.12, 0.06, 50.0
 def section():
     beam = uic60(b=4e7, c=1e5)
     return TrackSection(beam, length=V * (RAMP + SETTLE) + 16.0, element_size=0.05, h=H,
-                        end_fit=fit_end_stiffness(beam, h=H))
+                        end_fit=cached_fit(beam, kind="end", model="timoshenko", side="right", h=H))
 
 
 def test_smooth_rail_is_the_moving_load_with_hertz_compression(section):

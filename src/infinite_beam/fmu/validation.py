@@ -14,14 +14,13 @@ import numpy as np
 
 from ..beam import uic60
 from ..exceptions import InputError
-from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary, port_response
+from ..ports import port_response
 from ..ports.end import EndBoundary
 from ..rational.cache import cached_fit
 from ..reference.end_yardstick import end_response
 from .end_port import EndPortModel
 from .parameters import END_PARAMETERS, end_fit_options
 from .parameters import validated as check_params
-from ..rational import fit_stiffness
 from ..cases import FIG5, FIG6, IMPEDANCE_FIG5
 from ..reference.loads import raised_cosine_pulse, rectangular_pulse
 from ..reference.yardstick import exact_response, relative_l2_error
@@ -129,13 +128,18 @@ def simulate(path, start_values: dict, *, t_end: float, dt: float = H, inputs=No
                         step_size=dt, input=inputs, output=outputs, validate=False)
 
 
-def _library_admittance(case):
-    beam = case.beam()
-    if case.model == "timoshenko":
-        bd = TimoshenkoBoundary(fit_stiffness(beam, spring=case.spring), h=case.h, spring=case.spring)
-    else:
-        bd = EulerBernoulliBoundary(beam, h=case.h, spring=case.spring, history="fast")
-    return port_response(bd, case.load(), t_end=case.t_end).w
+def _library_boundary(start: dict, causality: str):
+    """The library's force-DOF boundary of the FMU started with ``start``, built as the FMU builds it
+    (``fmu.parameters.build_boundaries``, its fits through the same cache): a fit computed afresh on
+    another machine is equal only to rounding, so it is not what the FMU steps."""
+    from .parameters import PARAMETERS, build_boundaries
+
+    p = check_params({**{n: spec[1] for n, spec in PARAMETERS.items()}, **start})
+    return build_boundaries(p, causality)["force"]
+
+
+def _library_admittance(case, start):
+    return port_response(_library_boundary(start, "admittance"), case.load(), t_end=case.t_end).w
 
 
 def _validate_admittance(path, fixed, progress, problems, rows) -> None:
@@ -147,13 +151,14 @@ def _validate_admittance(path, fixed, progress, problems, rows) -> None:
         t_end = case.t_end
         if not _applies(fixed, sv):
             continue
+        sv_lib = sv
         if fixed is not None:
             sv = {}  # a native FMU has them built in
         progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
         res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
         w = np.asarray(res["w"])
         ref = case.exact()
-        lib = _library_admittance(case)
+        lib = _library_admittance(case, sv_lib)
         n = min(w.size, ref.w.size)
         err = relative_l2_error(w[:n], ref.w[:n])
         diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))
@@ -184,7 +189,7 @@ def _validate_impedance(path, fixed, progress, problems, rows) -> None:
     res = simulate(path, {} if fixed is not None else start, t_end=t_end, inputs=sig,
                    outputs=["F", "energy"])
     F = np.asarray(res["F"])
-    bd = TimoshenkoBoundary(fit_stiffness(beam, spring=case.spring), h=case.h, causality="impedance")
+    bd = _library_boundary(start, "impedance")
     # fmpy applies the input sampled at the start of each step; the FMU takes it as the value at
     # the step end (see fmu.port): the port force lags the load by one step
     lib = np.array([0.0] + [bd.step(ref.w[i], v[i]) for i in range(0, ref.t.size - 1)])
