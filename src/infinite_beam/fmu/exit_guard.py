@@ -27,8 +27,8 @@ clears scipy's ``_uarray`` functions; with ``scipy.signal`` imported when
 the FMU loads (``reference.loads`` does) the C host exits cleanly (0 of 52
 runs when the guard was made, 8 of 8 clean on 2026-12-17), but with it
 imported where it is used the same host crashed in that collection (SIGSEGV
-in ``free`` under ``_uarray Function::clear``, 4 of 6 runs). So ``reference.loads`` imports
-it at module level; an exit that does not depend on the modules loaded
+in ``free`` under ``_uarray Function::clear``, 4 of 6 runs). So ``fmu.slave`` imports it at
+module level (the library imports it where used, ``reference.loads``); an exit that does not depend on the modules loaded
 (skipping the finalisation in a C host) is still to be found. Measured the
 same day with the C host of tests/test_fmu.py, 2000 steps, fresh processes:
 0 of 30 crashes at exit with the interpreter the tests ran in, but 3 of 30

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import warnings
 
+import scipy.signal  # noqa: F401  imported when the FMU loads: fmu/exit_guard.py, "Module order"
 from pythonfmu import DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Integer, Real
 from pythonfmu.enums import Fmi2Status
 

@@ -12,8 +12,11 @@ stored as JSON under a key that hashes all three:
   ``$XDG_CACHE_HOME/infinite-beam/fits`` (default ``~/.cache/...``), filled on
   first use of any other parameter set.
 
-A cached fit is bit-identical to a fresh one (floats are stored by their
-shortest round-trip repr), and the warnings the fit raised are raised again
+A cached fit is bit-identical to a fresh one computed on the same machine
+(floats are stored by their shortest round-trip repr); a fit computed on
+another machine (another CPU or BLAS) is equal to rounding, ~1e-11 relative in
+the response, so a comparison of an FMU with the library builds the library's
+boundary through the same cache (``fmu.validation``). The warnings the fit raised are raised again
 when it is loaded. Any change of the fitting code changes the key, so a stale
 entry is never used. A cache that cannot be written is skipped.
 """

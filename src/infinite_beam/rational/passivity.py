@@ -28,7 +28,6 @@ import dataclasses
 
 import numpy as np
 import scipy.linalg
-import scipy.optimize
 
 from .basis import real_basis
 from .vector_fitting import weighted_system
@@ -250,6 +249,8 @@ def _lsi(svd, b, G, h):
     Em = np.vstack([Gh.T, hh[None, :]])
     f = np.zeros(Em.shape[0])
     f[-1] = 1.0
+    import scipy.optimize  # (where used: a run from cached fits never needs it)
+
     u, _ = scipy.optimize.nnls(Em, f, maxiter=50 * Em.shape[1])
     r = Em @ u - f
     if abs(r[-1]) < 1e-12:

@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal  # at import (not where used): see fmu/exit_guard.py, "Module order"
 from scipy.special import erfcx, gamma, gammainc
 
 from ..checks import check_finite_array, check_real
@@ -119,7 +118,9 @@ class Load:
                 i0 = int(np.rint(t[0] / g))
                 if i0 != 0:
                     raise ParameterError("response times must start at 0 for grid loads")
-                out += scipy.signal.fftconvolve(seq, ker)[:n]
+                from scipy.signal import fftconvolve  # (0.3 s to import: where used)
+
+                out += fftconvolve(seq, ker)[:n]
             else:
                 for tm, a in zip(times, amps):
                     tau = t - tm

@@ -28,7 +28,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import scipy.optimize
 from tqdm.auto import tqdm
 
 from ..checks import check_choice, check_real
@@ -87,7 +86,9 @@ def hertz_forces(delta0, Cm, k_H, F_start):
         if d0 <= 0:
             return np.zeros(1)
         F0 = d0 / c
-        return np.array([scipy.optimize.brentq(lambda f: f - k * max(d0 - f * c, 0.0) ** 1.5, 0.0, F0,
+        from scipy.optimize import brentq  # (where used: the compiled loop has its own Newton)
+
+        return np.array([brentq(lambda f: f - k * max(d0 - f * c, 0.0) ** 1.5, 0.0, F0,
                                                xtol=1e-14 * max(F0, 1.0), rtol=1e-14)])
     F = np.maximum(F_start, 0.0)
 
