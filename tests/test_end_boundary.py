@@ -49,7 +49,8 @@ def test_timoshenko_end_against_the_yardstick(fits, b, which):
     load = rectangular_pulse(1.0, 1e-6, unit="N" if which == "F" else "N m")
     ew, ephi = _errors(fit, load, which, held=True)
     # issue target 1e-4 from t = 0 at the default tolerance; measured (M = 33 for b = 0 with the
-    # springs, M = 39 for b > 0) 2.0e-5 .. 3.5e-5 and 7.7e-5 .. 9.4e-5
+    # springs, M = 45 for b > 0 on the machine that recorded tests/fits, 39 on another: the impulse error
+    # at M = 39 is 9.97e-5 there, at the threshold) 2.0e-5 .. 3.5e-5 and 7.7e-5 .. 9.1e-5
     assert ew <= 1e-4 and ephi <= 1e-4
 
 
@@ -61,17 +62,17 @@ def test_euler_bernoulli_end_against_the_yardstick(fits, b, which):
     unit = "N" if which == "F" else "N m"
     # a band-limited pulse (1 N s over 20 us, raised cosine) as the port is driven, held over each
     # step, against the yardstick of that held load (the port's own error): measured 4.1e-7 .. 5.2e-6
-    # for b = 0, 7.2e-5 .. 8.8e-5 for b > 0 (M = 28; issue target 1e-4)
+    # for b = 0, 3.1e-5 .. 3.6e-5 for b > 0 (M = 32; issue target 1e-4)
     smooth = raised_cosine_pulse(1.0, 2e-5, H, unit=unit)
     held = sampled_load(held_samples(smooth, H, 201), H, hold="zoh", unit=unit)
     ew, ephi = _errors(fit, held, which, held=True)
     assert ew <= 1e-4 and ephi <= 1e-4
     # the 1 us rectangular pulse from t = 0: the held-load correction makes the t^(1/2) start exact
     # for the asymptote (ports.held_load; without it 2e-2 in phi under the moment); measured 7.7e-7 ..
-    # 2.9e-5 for b = 0; for b > 0 7.2e-5 .. 8.8e-5 but phi under the moment 1.10e-4, 1.15 times the
-    # fit's bound (9.6e-5): the issue's 1e-4 is missed by a tenth in that one response
+    # 2.9e-5 for b = 0; for b > 0 3.1e-5 .. 8.0e-5 (phi under the moment 8.0e-5: 1.10e-4 while the fit
+    # grid ended at 10 omega~2, before the tempered asymptote's tail was fitted, rational.grids.asymptote_tail)
     ew, ephi = _errors(fit, rectangular_pulse(1.0, 1e-6, unit=unit), which, held=True)
-    assert ew <= 1e-4 and ephi <= (1.2e-4 if b > 0 and which == "M" else 1e-4)
+    assert ew <= 1e-4 and ephi <= 1e-4
 
 
 def test_super_element_is_the_impedance_port(fits):

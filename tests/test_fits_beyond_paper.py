@@ -41,8 +41,9 @@ def test_targets_against_yardstick(case):
     # issue targets: rel. L2 error <= 1e-4 against the yardstick from t = 0, 0-4.5 ms,
     # with the default fit (passive, order auto, tol 1e-4). Measured (README table):
     # Fig. 5 6.1e-5 (M = 12), b > 0 k = 0 8.8e-5 (M = 18), b > 0 k = 5e8 4.5e-5 (M = 16),
-    # moment b = 0 6.3e-5 (M = 34), moment b > 0 7.1e-5 (M = 47), EB b > 0 k = 0 7.8e-5 (M = 16),
-    # EB b > 0 k = 5e8 4.6e-5 (M = 9), EB moment b > 0 6.1e-5 (M = 21)
+    # moment b = 0 6.3e-5 (M = 34), moment b > 0 7.1e-5 (M = 47), EB b > 0 k = 0 6.7e-5 (M = 16),
+    # EB b > 0 k = 5e8 2.7e-5 (M = 11), EB moment b > 0 4.3e-5 (M = 22) (the EB rows with the grid's
+    # tail of the tempered asymptote, rational.grids.asymptote_tail; 7.8e-5, 4.6e-5, 6.1e-5 without)
     (row,) = target_errors([case])
     assert row["time_error"] < 1e-4
     assert row["passive"] and row["tol_met"]
@@ -211,7 +212,7 @@ def test_bad_fit_options(beam_b, kw, match):
 def test_euler_bernoulli_rational_part(beam_b, beam0):
     # EB with b > 0: the rational part of Eq. (72) fits K - c s^(3/2) with a
     # passive total; for b = 0 there is no rational part (Eq. 76)
-    # (measured: M = 9, tempered asymptote, impulse error 5.4e-5 <= tol; at tol 5e-4 M = 7 had max
+    # (measured: M = 11 with the asymptote's tail in the grid, 9 without; at tol 5e-4 M = 7 had max
     # relative error of k + K on 10..1e5 rad/s 2.5e-3, at the cut-off
     # omega~1 = 269 rad/s where K has its branch point, 1.4e-3 away from it)
     fit = fit_stiffness(beam_b, model="euler-bernoulli", spring=5e8)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from infinite_beam import ParameterError, asymptotic_stiffness, dynamic_stiffness, fit_paper
+from infinite_beam import ParameterError, asymptotic_stiffness, dynamic_stiffness, fit_paper, uic60
 from infinite_beam.rational import levy
 from infinite_beam.reproduction.paper import TABLE1_PAPER
 
@@ -55,3 +55,25 @@ def test_fit_reports_error_and_poles(beam_b):
 def test_bad_fit_input(beam_b, kw, match):
     with pytest.raises(ParameterError, match=match):
         fit_paper(beam_b, **kw)
+
+
+def test_asymptote_tail_covers_the_tempered_asymptotes_error():
+    # the Euler-Bernoulli fits' asymptote c (s + a)^alpha errs by ~alpha a / w relative at high frequency
+    # (measured from the exact end compliance, b = 4.375e6, a = omega~1: 4.0e-4 at 1e6 rad/s for alpha =
+    # 3/2, i.e. 1.49 a / w); the grid reaches where that is below tol, capped at pi / h
+    from infinite_beam.end_stiffness import end_stiffness_laplace
+    from infinite_beam.rational.grids import asymptote_tail, default_grid
+    from infinite_beam.rational.matrix_fit import end_data
+
+    beam = uic60(b=4.375e6)
+    base = default_grid(beam, model="euler-bernoulli", h=1e-7)
+    a = beam.omega1
+    tail = asymptote_tail(base, a, 1e-4, h=1e-7)
+    assert np.all(np.isin(base, tail)) and tail.max() == pytest.approx(1.5 * a / 1e-4)
+    assert asymptote_tail(base, a, 1e-4, h=1e-6).max() == pytest.approx(np.pi / 1e-6)
+    assert np.array_equal(asymptote_tail(base, 0.0, 1e-4, h=1e-7), base)  # no tempering, no tail
+    d = end_data(beam, "euler-bernoulli", "right", a)
+    for w, inside in ((base.max(), False), (tail.max(), True)):
+        s = 1j * np.array([w])
+        Y, Yi = np.linalg.inv(end_stiffness_laplace(beam, s, model="euler-bernoulli")), np.linalg.inv(d.s_inf(s))
+        assert (np.max(np.abs(Y - Yi) / np.abs(Y)) <= 1e-4) == inside

@@ -8,7 +8,10 @@ from ..checks import check_model
 from ..exceptions import ParameterError
 from ..fit_options import FIT_DEFAULTS
 
-__all__ = ["frequency_grid", "default_grid", "line_quadrature"]
+__all__ = ["frequency_grid", "default_grid", "asymptote_tail", "line_quadrature"]
+
+#: points per decade of the tempered asymptote's tail (``asymptote_tail``: the stiffness is smooth there)
+TAIL_POINTS_PER_DECADE = 20
 
 
 def frequency_grid(omega_end: float, omega_step: float) -> np.ndarray:
@@ -53,6 +56,31 @@ def default_grid(beam: Beam, *, model: str = "timoshenko", h: float | None = Non
         pts += [wc * (1 - offs), wc * (1 + offs)]
     w = np.unique(np.concatenate(pts))
     return w[(w >= w_lo) & (w <= w_hi)]
+
+
+def asymptote_tail(omega, shift: float, tol: float, h: float | None = None) -> np.ndarray:
+    """The grid ``omega`` [rad/s] extended over the tail of a tempered asymptote c (s + a)^alpha.
+
+    The Euler-Bernoulli fits (b > 0) split off c (s + a)^alpha with a = omega~1, which is regular at
+    s = 0 but differs from the exact stiffness by a relative alpha a / w at high frequency (the
+    exact one goes as s^alpha (1 + alpha gamma / 2s), gamma = c / rho A): 1e-3 at the top of the
+    default grid (10 omega~2, a Timoshenko frequency) for b = 4.375e6. The rational part must take
+    that up wherever it exceeds the tolerance, i.e. up to w = 1.5 a / tol (alpha <= 3/2), capped at
+    pi / h: the tail adds points there (``TAIL_POINTS_PER_DECADE``). Measured (Euler-Bernoulli end,
+    b = 4.375e6, h = 1e-7, 1 us pulses, tol 1e-4): phi under the moment 1.10e-4 with the grid ending
+    at 4.6e5 rad/s, 8.5e-5 with the tail to 4.0e6 rad/s (M 28 -> 33); a smaller a moves the
+    difficulty to low frequency (a = omega~1 / 10: 1.0e-3, no fit within tol up to M = 60)."""
+    omega = np.asarray(omega, dtype=float)
+    if shift <= 0:
+        return omega
+    top = 1.5 * shift / tol
+    if h is not None:
+        top = min(top, np.pi / h)
+    w_max = float(omega.max())
+    if top <= w_max * (1.0 + 1e-9):
+        return omega
+    n = max(int(round(TAIL_POINTS_PER_DECADE * np.log10(top / w_max))), 2)
+    return np.unique(np.concatenate([omega, np.logspace(np.log10(w_max), np.log10(top), n + 1)]))
 
 
 def line_quadrature(omega):

@@ -37,12 +37,12 @@ from ..exceptions import FitError, ParameterError
 from ..fit_options import END_FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from .basis import expand, n_coefficients, real_basis
-from .grids import default_grid, line_quadrature
+from .grids import asymptote_tail, default_grid, line_quadrature
 from .metrics import line_errors
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
 from .problem import FitProblemBase
-from .search import _line_and_step, _one_blas_thread, _search
+from .search import _asymptote_shift, _line_and_step, _one_blas_thread, _search
 from .vector_fitting import weighted_system
 
 __all__ = ["EndFit", "fit_end_stiffness", "fit_matrix_stiffness", "MatrixStiffness", "ENTRIES"]
@@ -380,8 +380,8 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
                     static=static, stability_margin=stability_margin, passivity_margin=passivity_margin,
                     n_iter=n_iter).checked()
     _, h, h_cut = _line_and_step(beam, horizon, h, None)
-    omega = default_grid(beam, model=model, h=h, horizon=horizon)
-    shift = beam.omega1 if model == "euler-bernoulli" and beam.b > 0 else 0.0
+    shift = _asymptote_shift(beam, model, None)
+    omega = asymptote_tail(default_grid(beam, model=model, h=h, horizon=horizon), shift, st.tol, h)
     if model == "euler-bernoulli" and beam.b == 0:
         asym = end_asymptote(beam, model=model, side=side)
         empty = PoleResidue.of(np.zeros(0), np.zeros((0, 2, 2)))

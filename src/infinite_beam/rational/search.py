@@ -14,7 +14,7 @@ from ..exceptions import FitError, ParameterError
 from ..fit_options import FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
-from .grids import default_grid
+from .grids import asymptote_tail, default_grid
 from .levy import fit_paper
 from .metrics import WEIGHTS
 from .model import RationalFit
@@ -130,10 +130,11 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
                     passive=passive, static=static, stability_margin=stability_margin,
                     passivity_margin=passivity_margin, n_iter=n_iter).checked()
     sigma, h, h_cut = _line_and_step(beam, horizon, h, omega)
-    omega = _grid(beam, model, h, horizon, omega)
+    shift = _asymptote_shift(beam, model, shift)
+    omega = _grid(beam, model, h, horizon, omega) if omega is not None else \
+        asymptote_tail(_grid(beam, model, h, horizon, None), shift, st.tol, h)
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
     alpha = asymptotic_exponent(model, dof)
-    shift = _asymptote_shift(beam, model, shift)
     if model == "euler-bernoulli" and beam.b == 0 and shift == 0:
         # the asymptote is exact (docs/theory.md), there is no rational part
         empty = np.zeros(0, dtype=complex)
