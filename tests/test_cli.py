@@ -145,6 +145,38 @@ def test_track_response_csv(tmp_path, beam_b):
     assert relative_l2_error(d[:, 1], ref.w) <= 2e-3  # absorbing ends by default
 
 
+def test_track_response_on_sleepers_has_periodic_ends(tmp_path, capsys):
+    # --support discrete: the rail on the default sleepers; its absorbing ends are the periodic end (the
+    # issue's measure: a 6 m section under a 1 ms Hann pulse against a 90 m one over 20 ms, which nothing
+    # returns to; measured 1.05e-3, the equivalent-bed ends 2.09e-2, free ends 0.13), and the command
+    # is the library's TrackSection with those ends
+    from infinite_beam import raised_cosine_pulse, relative_l2_error, uic60
+    from infinite_beam.track import DiscreteSupports, TrackSection
+
+    args = ["track-response", "--support", "discrete", "--element-size", "0.05", "--impulse", "1",
+            "--duration", "1e-3", "--dt", "2e-5", "--t-end", "2e-2"]
+    w = {}
+    for name, extra in (("periodic", ["--length", "6"]), ("equivalent", ["--length", "6", "--ends", "equivalent-bed"]),
+                        ("long", ["--length", "90"])):
+        assert main(args + extra + ["--out", str(tmp_path / f"{name}.csv")]) == 0
+        w[name] = np.loadtxt(tmp_path / f"{name}.csv", delimiter=",", skiprows=1)[:, 1]
+    assert relative_l2_error(w["periodic"], w["long"]) <= 2e-3
+    assert relative_l2_error(w["equivalent"], w["long"]) >= 1e-2
+    sec = TrackSection(uic60(b=0.0, c=0.0), length=6.0, element_size=0.05, h=2e-5, supports=DiscreteSupports(),
+                       end_track="periodic")
+    _, w_lib = sec.point_response(raised_cosine_pulse(1.0, 1e-3, 2e-5), x=3.0, t_end=2e-2)
+    assert np.array_equal(w_lib, w["periodic"])
+    capsys.readouterr()
+    for bad, says in ((["--model", "euler-bernoulli"], "the periodic end is for the Timoshenko rail"),
+                      (["--b", "1e7"], "the rail has no bed of its own"),
+                      (["--cut-offset", "0.7"], "cut offset [m] must be finite and in [0, 0.6]; received 0.7")):
+        assert main(args + ["--length", "6", "--out", str(tmp_path / "x.csv")] + bad) == 2
+        assert says in capsys.readouterr().err
+    assert main(["track-response", "--length", "6", "--element-size", "0.05", "--ends", "equivalent-bed",
+                 "--out", str(tmp_path / "x.csv")]) == 2
+    assert "give --support discrete" in capsys.readouterr().err
+
+
 def test_moving_load_csv(tmp_path):
     from infinite_beam import uic60
     from infinite_beam.track.moving_load import steady_deflection

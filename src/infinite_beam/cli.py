@@ -55,7 +55,13 @@ cached) or, with --exact, the yardstick"""
 
 EPILOG_TRACK = """examples:
   infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --out track.csv
-  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv"""
+  infinite-beam track-response --length 2 --element-size 0.01 --spring 5e8 --impulse 1 --duration 2e-4 --pulse hann --dt 1e-6 --t-end 1e-2 --ends free --out free.csv
+  infinite-beam track-response --support discrete --length 6 --element-size 0.05 --impulse 1 --duration 1e-3 --dt 2e-5 --t-end 2e-2 --out sleepers.csv
+
+--support discrete: the rail (no bed of its own) on pads, sleepers and ballast; the absorbing ends are then
+the sleepered track's periodic end (fitted once, ~20-60 s, then cached), --ends equivalent-bed the uniform
+end on the supports' equivalent bed. The section is rounded to whole elements between supports and, with
+periodic ends, to whole bays; the load acts at its centre."""
 
 EPILOG_MOVING = """examples:
   infinite-beam moving-load --b 4e7 --speed 500 --load 1e5 --length 100 --element-size 0.05 --dt 5e-5 \\
@@ -317,11 +323,31 @@ def cmd_track_response(a):
 
     load = (raised_cosine_pulse(a.impulse, a.duration, a.dt) if a.pulse == "hann"
             else rectangular_pulse(a.impulse, a.duration))
-    sec = TrackSection(_beam(a), length=a.length, element_size=a.element_size, h=a.dt, ends=a.ends,
-                       model=a.model, springs={a.length / 2: a.spring})
-    t, w = sec.point_response(load, x=a.length / 2, t_end=a.t_end)
+    sec = TrackSection(**_track_section_args(a))
+    if abs(sec.length - a.length) > 1e-9 * a.length:  # discrete supports: whole elements between supports (and whole bays)
+        print(f"note: the section is {sec.length:g} m long (--length {a.length:g} rounded so that the supports "
+              "fall on nodes and, with periodic ends, to whole bays); the load acts at its centre", file=sys.stderr)
+    t, w = sec.point_response(load, x=sec.length / 2, t_end=a.t_end)
     _write_csv(a.out, ["t", "w"], [t, w])
     return 0
+
+
+def _track_section_args(a) -> dict:
+    """``TrackSection`` arguments of track-response: the bed --b, --c, or (--support discrete) the rail on
+    discrete supports whose absorbing ends continue the sleepered track (the periodic end) or, with --ends
+    equivalent-bed, its equivalent continuous bed; the centre spring at L/2."""
+    kw = dict(length=a.length, element_size=a.element_size, h=a.dt, model=a.model,
+              ends="absorbing" if a.ends == "equivalent-bed" else a.ends)
+    if a.support == "discrete":
+        sup = _supports(a)
+        if a.cut_offset is not None:
+            sup = sup.with_(offset=a.cut_offset)
+        kw.update(supports=sup, end_track="equivalent-bed" if a.ends == "equivalent-bed" else "periodic")
+        beam = _beam(a).with_(b=0.0, c=0.0)
+    else:
+        beam = _beam(a)
+    kw["springs"] = {a.length / 2: a.spring}
+    return dict(beam=beam, **kw)
 
 
 def cmd_moving_load(a):
@@ -564,6 +590,14 @@ def _check_section(a, n_steps, *, even=False):
 
 def check_track_response(a):
     _beam(a)
+    if a.support == "discrete":
+        _check_supports(a)  # (the cut offset too)
+        if a.model != "timoshenko" and a.ends == "absorbing":
+            raise ParameterError("--support discrete: the periodic end is for the Timoshenko rail; received --model "
+                                 f"{a.model} (--ends equivalent-bed gives Euler-Bernoulli ends on the equivalent bed)")
+    elif a.ends == "equivalent-bed":
+        raise ParameterError("--ends equivalent-bed: the ends on the equivalent continuous bed of discrete supports; "
+                             "give --support discrete (a continuous bed's absorbing ends are --ends absorbing)")
     n = chk.check_time_grid(a.dt, a.t_end)
     _check_pulse(a, ("--impulse",))
     chk.check_flag("--spring", a.spring, "N/m", low=0.0)
@@ -775,8 +809,11 @@ def _add_track_response(sub):
     r.add_argument("--pulse", choices=("hann", "rect"), default="hann",
                    help="hann: F = (J/T)(1 - cos 2 pi t/T) on [0, T] (band-limited; default); rect: constant J/T")
     _floats(r, (("--dt", 1e-6, "time step [s]"), ("--t-end", 1e-2, "end time [s]")))
-    r.add_argument("--ends", choices=("absorbing", "free", "clamped", "dashpot"), default="absorbing",
-                   help="end conditions (default absorbing: the semi-infinite beam beyond, as a super-element)")
+    r.add_argument("--ends", choices=("absorbing", "equivalent-bed", "free", "clamped", "dashpot"), default="absorbing",
+                   help="end conditions (default absorbing: the semi-infinite track beyond, as a super-element; with "
+                        "--support discrete the sleepered track, the periodic end; equivalent-bed: absorbing ends "
+                        "on the discrete supports' equivalent continuous bed)")
+    _support_args(r)
     _out_args(r, help="CSV file (default: stdout)")
     r.set_defaults(execute=cmd_track_response, check=check_track_response)
 
