@@ -44,3 +44,25 @@ def test_load_must_stay_on_the_section():
     sec = TrackSection(uic60(), length=2.0, element_size=0.1, h=1e-4, ends="free")
     with pytest.raises(ParameterError, match="the load leaves the section"):
         moving_load_response(sec, load=1.0, speed=100.0, x0=1.0, t_end=0.1)
+
+
+def test_moving_load_on_sleepers_with_periodic_ends_is_the_long_section():
+    # issue target: a moving load at 40 m/s on the periodic track, the section with periodic ends equal
+    # to a long section to <= 1e-4 over the steady window. The default sleepered track (its periodic
+    # end ships with the package at h = 5e-5), 100 kN ramped in over 50 ms, w under the load over
+    # 70-120 ms; the long section has 50 bays each side of the load's path. Measured: 2 bays with
+    # periodic ends 7.2e-7 (4 bays 1.6e-8, 8 bays 5.0e-9), with ends on the equivalent bed 4.8e-4
+    from infinite_beam import relative_l2_error
+    from infinite_beam.track import DiscreteSupports
+
+    rail, sup, v, T, ramp = uic60(b=0.0, c=0.0), DiscreteSupports(), 40.0, 0.12, 0.05
+
+    def run(bays, end_track):
+        m = bays * sup.spacing
+        sec = TrackSection(rail, length=2 * m + v * T, element_size=0.05, h=5e-5, supports=sup, end_track=end_track)
+        return moving_load_response(sec, load=1e5, speed=v, x0=m, ramp=ramp, t_end=T)
+
+    t, _, w_long = run(50, "periodic")
+    steady = t >= ramp + 0.02
+    assert relative_l2_error(run(2, "periodic")[2][steady], w_long[steady]) <= 1e-4
+    assert relative_l2_error(run(2, "equivalent-bed")[2][steady], w_long[steady]) >= 1e-4
