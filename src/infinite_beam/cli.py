@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 import re
 import shutil
@@ -284,7 +285,7 @@ def cmd_response(a):
 def cmd_end_response(a):
     from .ports import held_samples
     from .ports.end import EndBoundary
-    from .rational.matrix_fit import fit_end_stiffness
+    from .rational.cache import cached_fit
     from .reference.end_yardstick import end_response
     from .reference.loads import rectangular_pulse
 
@@ -299,16 +300,15 @@ def cmd_end_response(a):
                          dt=a.dt, supports=sup, cut_offset=a.cut_offset if discrete else None)
         _write_csv(a.out, ["t", "w", "phi"], [r.t, r.w, r.phi])
         return 0
+    opts = {} if a.order == "auto" else {"order": a.order}
     if discrete:  # the periodic end: a right-side fit with a TrackSection's arguments (one cache entry), mirrored
-        from .rational.cache import cached_fit
         from .track.section import periodic_end_fit_kwargs
 
-        opts = {} if a.order == "auto" else {"order": a.order}
         fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end",
                          **periodic_end_fit_kwargs(sup, a.dt, a.cut_offset), **opts)
         fit = fit.mirrored() if a.side == "left" else fit
-    else:
-        fit = fit_end_stiffness(beam, model=a.model, side=a.side, springs=springs, h=a.dt, order=a.order)
+    else:  # through the fit cache too: a second run with the same flags does not fit again
+        fit = cached_fit(beam, kind="end", model=a.model, side=a.side, springs=springs, h=a.dt, **opts)
     n = int(round(a.t_end / a.dt))
     t = a.dt * np.arange(n + 1)
     w, phi = EndBoundary(fit, h=a.dt).run(held_samples(F, a.dt, n) if F else np.zeros(n),
@@ -562,6 +562,8 @@ def check_end_response(a):
         if (a.k or a.k_phi) and not a.exact:
             raise ParameterError("--support discrete: the periodic end is fitted without end springs; leave --k and "
                                  "--k-phi out (the --exact yardstick takes them)")
+    chk.check_flag("--k", a.k, "N/m", low=0.0)
+    chk.check_flag("--k-phi", a.k_phi, "N m/rad", low=0.0)
     n = chk.check_time_grid(a.dt, a.t_end)
     _check_pulse(a, ("--force-impulse", "--moment-impulse"))
     if a.force_impulse == 0 and a.moment_impulse == 0:
@@ -993,7 +995,22 @@ def _join_negative_values(argv):
     return out
 
 
+class _Notes(logging.Handler):
+    """The library's INFO messages (a fit that is not cached yet) as "note:" lines on the current stderr."""
+
+    def emit(self, record):
+        print(f"note: {record.getMessage()}", file=sys.stderr)
+
+
+def _show_notes() -> None:
+    log = logging.getLogger("infinite_beam")
+    if not any(isinstance(h, _Notes) for h in log.handlers):
+        log.addHandler(_Notes())
+    log.setLevel(logging.INFO)
+
+
 def main(argv=None) -> int:
+    _show_notes()
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
     try:

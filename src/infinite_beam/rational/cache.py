@@ -25,8 +25,10 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import logging
 import os
 import tempfile
+import time
 import warnings
 from pathlib import Path
 
@@ -41,6 +43,10 @@ __all__ = ["cached_fit", "export_fit", "user_cache_dir", "bundled_cache_dir", "s
            "end_fit_file"]
 
 _MEMO: dict = {}
+#: a fit that is not in the cache is announced here (INFO; the CLI shows it on stderr): it takes from a
+#: fraction of a second (a point fit) to about a minute (a periodic end), once
+LOG = logging.getLogger("infinite_beam.fits")
+_WHAT = {"point": "the point stiffness", "end": "the end stiffness", "periodic-end": "the sleepered track's periodic end"}
 
 
 def _sources() -> list:
@@ -231,15 +237,19 @@ def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **
             warnings.warn(m, RuntimeWarning, stacklevel=2)
         _MEMO[key] = record
         return fit
+    store = Path(write_dir) if write_dir is not None else user_cache_dir()
+    LOG.info("fitting %s (not in the fit cache yet: up to a minute, once; stored in %s)", _WHAT[kind], store)
+    t0 = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         fit = fit_fn(beam, **_plain_kwargs(kwargs))
+    LOG.info("fitted %s in %.1f s (M = %d)", _WHAT[kind], time.perf_counter() - t0, fit.order)
     messages = [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)]
     for w in caught:  # raise them for this caller as well
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     record = to_json(fit, messages)
     _MEMO[key] = record
-    _store(Path(write_dir) if write_dir is not None else user_cache_dir(), key, record)
+    _store(store, key, record)
     return fit
 
 
