@@ -95,7 +95,7 @@ def test_truncated_discrete_section_against_a_long_one():
     load = raised_cosine_pulse(10.0, 1e-3, 2e-5)
 
     def run(L, ends):
-        sec = TrackSection(RAIL, length=L, element_size=0.05, h=2e-5, ends=ends, supports=sup)
+        sec = TrackSection(RAIL, length=L, element_size=0.05, h=2e-5, ends=ends, supports=sup, end_track="equivalent-bed")
         return sec.point_response(load, x=L / 2, t_end=0.02)[1]
 
     ref = run(90.0, "free")
@@ -107,3 +107,22 @@ def test_truncated_discrete_section_against_a_long_one():
     assert sec.length == pytest.approx(6.0, rel=1e-12)  # whole bays: the cuts at mid-span
     periodic = relative_l2_error(sec.point_response(load, x=3.0, t_end=0.02)[1], ref)
     assert periodic <= 2e-3 and periodic < absorbing / 10
+
+
+def test_a_sleepered_section_continues_the_sleepered_track_by_default():
+    # TrackSection(supports=...) takes the periodic end (the default supports' fit ships at h = 5e-5), the
+    # equivalent bed when asked, when its end fit is a uniform-bed one, or for the Euler-Bernoulli rail,
+    # whose periodic end is not built (and asking for it says so)
+    from infinite_beam.rational.cache import cached_fit
+
+    sup = DiscreteSupports()
+    kw = dict(length=6.0, element_size=0.05, h=5e-5, supports=sup)
+    sec = TrackSection(RAIL, **kw)
+    assert sec.end_track == "periodic" and sec.end_fit.supports is not None
+    assert TrackSection(RAIL, **kw, end_track="equivalent-bed").end_fit.supports is None
+    b, c = sup.equivalent_bed()
+    uniform = cached_fit(RAIL.with_(b=b, c=c), kind="end", model="timoshenko", side="right", h=5e-5)
+    assert TrackSection(RAIL, **kw, end_fit=uniform).end_track == "equivalent-bed"
+    assert TrackSection(RAIL, **kw, model="euler-bernoulli").end_track == "equivalent-bed"
+    with pytest.raises(ParameterError, match="the periodic end is built for the Timoshenko rail"):
+        TrackSection(RAIL, **kw, model="euler-bernoulli", end_track="periodic")

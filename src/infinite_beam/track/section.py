@@ -140,6 +140,16 @@ def factorize(A, order=None):
     return _SuperLU(A)
 
 
+def _end_track(end_track, supports, model: str, end_fit) -> str:
+    """The end track of a section (``TrackSection``'s ``end_track``): as given, else what ``end_fit``
+    continues, else the periodic end for a Timoshenko rail on discrete supports."""
+    if end_track is not None:
+        return end_track
+    if end_fit is not None:
+        return "periodic" if getattr(end_fit, "supports", None) is not None else "equivalent-bed"
+    return "periodic" if supports is not None and model == "timoshenko" else "equivalent-bed"
+
+
 class TrackSection:
     """A finite section 0 <= x <= L stepped with step h (module docstring).
 
@@ -164,9 +174,12 @@ class TrackSection:
         Discrete supports instead of the beam's continuous bed (``beam`` must
         then have b = c = 0); the element size is rounded so that the supports
         fall on nodes, the length to whole elements (``length`` holds it).
-    end_track : {"equivalent-bed", "periodic"}
+    end_track : {"equivalent-bed", "periodic"}, optional
         With ``supports``: what the absorbing ends continue (``END_TRACKS``); "periodic" rounds
-        the length up to whole bays and fits the ends to the sleepered rail (Timoshenko).
+        the length up to whole bays and fits the ends to the sleepered rail (Timoshenko; fitted once
+        for each support set and step, 20-60 s, then cached). Default: "periodic" for the Timoshenko
+        rail, "equivalent-bed" for the Euler-Bernoulli one (its periodic end is not built) or when
+        ``end_fit`` is a uniform-bed fit.
     contact_width : float, optional
         sigma [m] of the kernel that spreads a wheel's force over the mesh and reads the rail
         under it (``load_kernel.LoadKernel``; default: the element size, which keeps a wheel on a
@@ -175,7 +188,7 @@ class TrackSection:
 
     def __init__(self, beam: Beam, *, length: float, element_size: float, h: float, ends: str = "absorbing",
                  springs=None, masses=None, model: str = "timoshenko", end_fit=None, end_options=None,
-                 supports: DiscreteSupports | None = None, end_track: str = "equivalent-bed",
+                 supports: DiscreteSupports | None = None, end_track: str | None = None,
                  contact_width: float | None = None):
         self.beam = beam
         self.model = check_model(model)
@@ -183,7 +196,11 @@ class TrackSection:
         dx = check_real("element size", element_size, "m", low=0.0, low_open=True)
         self.h = check_real("time step h", h, "s", low=0.0, low_open=True)
         self.ends = check_choice("ends", ends, ENDS)
-        self.end_track = check_choice("end_track", end_track, END_TRACKS)
+        self.end_track = check_choice("end_track", _end_track(end_track, supports, self.model, end_fit), END_TRACKS)
+        if self.end_track == "periodic" and supports is not None and self.model != "timoshenko":
+            raise ParameterError("end_track 'periodic': the periodic end is built for the Timoshenko rail; received "
+                                 f"model {self.model!r} (end_track='equivalent-bed' gives its ends on the "
+                                 "equivalent bed)")
         self.supports = supports
         self.end_beam = beam  # what the absorbing ends continue
         if supports is not None:
