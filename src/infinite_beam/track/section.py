@@ -144,6 +144,9 @@ def _end_track(end_track, supports, model: str, end_fit) -> str:
     """The end track of a section (``TrackSection``'s ``end_track``): as given, else what ``end_fit``
     continues, else the periodic end for a Timoshenko rail on discrete supports."""
     if end_track is not None:
+        if end_track == "periodic" and supports is not None and model != "timoshenko":
+            raise ParameterError("end_track 'periodic': the periodic end is built for the Timoshenko rail; received "
+                                 f"model {model!r} (end_track='equivalent-bed' gives its ends on the equivalent bed)")
         return end_track
     if end_fit is not None:
         return "periodic" if getattr(end_fit, "supports", None) is not None else "equivalent-bed"
@@ -197,10 +200,6 @@ class TrackSection:
         self.h = check_real("time step h", h, "s", low=0.0, low_open=True)
         self.ends = check_choice("ends", ends, ENDS)
         self.end_track = check_choice("end_track", _end_track(end_track, supports, self.model, end_fit), END_TRACKS)
-        if self.end_track == "periodic" and supports is not None and self.model != "timoshenko":
-            raise ParameterError("end_track 'periodic': the periodic end is built for the Timoshenko rail; received "
-                                 f"model {self.model!r} (end_track='equivalent-bed' gives its ends on the "
-                                 "equivalent bed)")
         self.supports = supports
         self.end_beam = beam  # what the absorbing ends continue
         if supports is not None:
