@@ -43,8 +43,8 @@ __all__ = ["cached_fit", "export_fit", "user_cache_dir", "bundled_cache_dir", "s
            "end_fit_file"]
 
 _MEMO: dict = {}
-#: a fit that is not in the cache is announced here (INFO; the CLI shows it on stderr): it takes from a
-#: fraction of a second (a point fit) to about a minute (a periodic end), once
+#: a fit that is not in the cache is announced here (the CLI shows INFO on stderr): an end fit at INFO (10 s
+#: to about a minute for a periodic end, once), a point fit (0.1-3 s) at DEBUG
 LOG = logging.getLogger("infinite_beam.fits")
 _WHAT = {"point": "the point stiffness", "end": "the end stiffness", "periodic-end": "the sleepered track's periodic end"}
 
@@ -238,12 +238,13 @@ def cached_fit(beam: Beam, *, kind: str = "point", dirs=None, write_dir=None, **
         _MEMO[key] = record
         return fit
     store = Path(write_dir) if write_dir is not None else user_cache_dir()
-    LOG.info("fitting %s (not in the fit cache yet: up to a minute, once; stored in %s)", _WHAT[kind], store)
+    level = logging.DEBUG if kind == "point" else logging.INFO
+    LOG.log(level, "fitting %s (not in the fit cache yet: up to a minute, once; stored in %s)", _WHAT[kind], store)
     t0 = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         fit = fit_fn(beam, **_plain_kwargs(kwargs))
-    LOG.info("fitted %s in %.1f s (M = %d)", _WHAT[kind], time.perf_counter() - t0, fit.order)
+    LOG.log(level, "fitted %s in %.1f s (M = %d)", _WHAT[kind], time.perf_counter() - t0, fit.order)
     messages = [str(w.message) for w in caught if issubclass(w.category, RuntimeWarning)]
     for w in caught:  # raise them for this caller as well
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
