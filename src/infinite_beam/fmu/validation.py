@@ -151,14 +151,11 @@ def _validate_admittance(path, fixed, progress, problems, rows) -> None:
         t_end = case.t_end
         if not _applies(fixed, sv):
             continue
-        sv_lib = sv
-        if fixed is not None:
-            sv = {}  # a native FMU has them built in
         progress(f"simulating {name} through the FMU with fmpy ({int(round(t_end / H))} steps)")
-        res = simulate(path, sv, t_end=t_end, outputs=["w", "energy"])
+        res = simulate(path, {} if fixed is not None else sv, t_end=t_end, outputs=["w", "energy"])  # (native: built in)
         w = np.asarray(res["w"])
         ref = case.exact()
-        lib = _library_admittance(case, sv_lib)
+        lib = _library_admittance(case, sv)
         n = min(w.size, ref.w.size)
         err = relative_l2_error(w[:n], ref.w[:n])
         diff = float(np.max(np.abs(w[:n] - lib[:n])) / np.max(np.abs(lib[:n])))

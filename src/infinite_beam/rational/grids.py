@@ -8,7 +8,7 @@ from ..checks import check_model
 from ..exceptions import ParameterError
 from ..fit_options import FIT_DEFAULTS
 
-__all__ = ["frequency_grid", "default_grid", "asymptote_tail", "line_quadrature"]
+__all__ = ["frequency_grid", "default_grid", "asymptote_tail", "fit_grid", "line_quadrature"]
 
 #: points per decade of the tempered asymptote's tail (``asymptote_tail``: the stiffness is smooth there)
 TAIL_POINTS_PER_DECADE = 20
@@ -68,7 +68,7 @@ def asymptote_tail(omega, shift: float, tol: float, h: float | None = None) -> n
     that up wherever it exceeds the tolerance, i.e. up to w = 1.5 a / tol (alpha <= 3/2), capped at
     pi / h: the tail adds points there (``TAIL_POINTS_PER_DECADE``). Measured (Euler-Bernoulli end,
     b = 4.375e6, h = 1e-7, 1 us pulses, tol 1e-4): phi under the moment 1.10e-4 with the grid ending
-    at 4.6e5 rad/s, 8.5e-5 with the tail to 4.0e6 rad/s (M 28 -> 33); a smaller a moves the
+    at 4.6e5 rad/s, 8.0e-5 with the tail to 4.0e6 rad/s (M 28 -> 32); a smaller a moves the
     difficulty to low frequency (a = omega~1 / 10: 1.0e-3, no fit within tol up to M = 60)."""
     omega = np.asarray(omega, dtype=float)
     if shift <= 0:
@@ -81,6 +81,11 @@ def asymptote_tail(omega, shift: float, tol: float, h: float | None = None) -> n
         return omega
     n = max(int(round(TAIL_POINTS_PER_DECADE * np.log10(top / w_max))), 2)
     return np.unique(np.concatenate([omega, np.logspace(np.log10(w_max), np.log10(top), n + 1)]))
+
+
+def fit_grid(beam: Beam, *, model: str, h: float | None, horizon: float, shift: float, tol: float) -> np.ndarray:
+    """The grid of a fit [rad/s]: ``default_grid`` and the tempered asymptote's tail (``asymptote_tail``)."""
+    return asymptote_tail(default_grid(beam, model=model, h=h, horizon=horizon), shift, tol, h)
 
 
 def line_quadrature(omega):

@@ -37,7 +37,7 @@ from ..exceptions import FitError, ParameterError
 from ..fit_options import END_FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from .basis import expand, n_coefficients, real_basis
-from .grids import asymptote_tail, default_grid, line_quadrature
+from .grids import fit_grid, line_quadrature
 from .metrics import line_errors
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
@@ -381,7 +381,7 @@ def fit_end_stiffness(beam: Beam, *, model: str = "timoshenko", side: str = "rig
                     n_iter=n_iter).checked()
     _, h, h_cut = _line_and_step(beam, horizon, h, None)
     shift = _asymptote_shift(beam, model, None)
-    omega = asymptote_tail(default_grid(beam, model=model, h=h, horizon=horizon), shift, st.tol, h)
+    omega = fit_grid(beam, model=model, h=h, horizon=horizon, shift=shift, tol=st.tol)
     if model == "euler-bernoulli" and beam.b == 0:
         asym = end_asymptote(beam, model=model, side=side)
         empty = PoleResidue.of(np.zeros(0), np.zeros((0, 2, 2)))

@@ -14,7 +14,7 @@ from ..exceptions import FitError, ParameterError
 from ..fit_options import FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
-from .grids import asymptote_tail, default_grid
+from .grids import fit_grid
 from .levy import fit_paper
 from .metrics import WEIGHTS
 from .model import RationalFit
@@ -47,9 +47,9 @@ def _one_blas_thread():
     return threadpool_limits(limits=1, user_api="blas")
 
 
-def _grid(beam, model, h, horizon, omega):
+def _grid(beam, model, h, horizon, omega, shift, tol):
     if omega is None:
-        return default_grid(beam, model=model, h=h, horizon=horizon)
+        return fit_grid(beam, model=model, h=h, horizon=horizon, shift=shift, tol=tol)
     omega = np.asarray(omega, dtype=float)
     if omega.ndim != 1 or omega.size < 4 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
         raise ParameterError("fit grid omega [rad/s] must be a 1-D array of >= 4 positive values")
@@ -131,8 +131,7 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
                     passivity_margin=passivity_margin, n_iter=n_iter).checked()
     sigma, h, h_cut = _line_and_step(beam, horizon, h, omega)
     shift = _asymptote_shift(beam, model, shift)
-    omega = _grid(beam, model, h, horizon, omega) if omega is not None else \
-        asymptote_tail(_grid(beam, model, h, horizon, None), shift, st.tol, h)
+    omega = _grid(beam, model, h, horizon, omega, shift, st.tol)
     c_inf = asymptotic_coefficient(beam, model=model, dof=dof)
     alpha = asymptotic_exponent(model, dof)
     if model == "euler-bernoulli" and beam.b == 0 and shift == 0:
@@ -188,7 +187,7 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
         Time step [s]; the grid ends at pi/h if that is below 10 omega~2. A
         boundary built from the fit uses this step.
     omega : ndarray, optional
-        Fit grid [rad/s] (default ``default_grid``).
+        Fit grid [rad/s] (default ``grids.fit_grid``: ``default_grid`` and the tempered asymptote's tail).
     static, passive : bool
         Impose K_fit(0) = K(0); enforce Im K_fit(i w) >= passivity_margin |K|
         w / (w + w_min) by the smallest residue change (both default True).
