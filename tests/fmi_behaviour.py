@@ -64,9 +64,9 @@ def kinds():
     from infinite_beam.cosim.system import component_parameters
     from infinite_beam.fmu.build import build_fmu
     from infinite_beam.fmu.native import build_native_fmu
-    from infinite_beam.vehicle_track.case import check_config, with_overrides
+    from infinite_beam.vehicle_track.case import Case
 
-    quick = component_parameters(with_overrides(check_config({}), {
+    quick = component_parameters(Case({}).with_({
         "support.kind": "continuous", "irregularity.kind": "none", "run.dt": 1e-4, "run.ramp": 0.05,
         "run.t_end": 0.06, "section.element_size": 0.1, "run.snapshots": 0}))
     force = {"F": 1e3, "M": 10.0}

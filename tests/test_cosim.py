@@ -17,7 +17,7 @@ from infinite_beam.exceptions import InputError, ParameterError
 from infinite_beam.ports.end import EndBoundary
 from infinite_beam.rational.cache import cached_fit
 from infinite_beam.vehicle_track.solver import simulate
-from infinite_beam.vehicle_track.case import check_config, load_config, with_overrides
+from infinite_beam.vehicle_track.case import Case
 
 ROOT = Path(__file__).resolve().parents[1]
 # a short case: continuous Kelvin bed, bogie at 40 m/s over a 1 mm cosine dip, step 1e-4 s (0.26 s)
@@ -28,11 +28,11 @@ QUICK = {"support.kind": "continuous", "support.b": 4e7, "support.c": 1e5, "irre
 
 @pytest.fixture(scope="module")
 def quick():
-    cfg = with_overrides(check_config({}), QUICK)
+    cfg = Case({}).with_(QUICK)
     params = component_parameters(cfg)
-    case = params.case
-    ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
-                   ramp=case["ramp"], irregularity=case["irregularity"])
+    built = params.case
+    ref = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
+                   ramp=built.ramp, irregularity=built.irregularity)
     return cfg, params, ref
 
 
@@ -79,7 +79,7 @@ def test_fmus_in_fmpy_and_libcosim(quick, tmp_path):
 
 
 def test_shipped_structures_are_the_example_case():
-    texts = structure_texts(component_parameters(load_config(ROOT / "examples" / "vehicle_track.toml")))
+    texts = structure_texts(component_parameters(Case.load(ROOT / "examples" / "vehicle_track.toml")))
     for name, text in texts.items():
         assert (ROOT / "examples" / "cosim" / name).read_text() == text, name
 
@@ -173,12 +173,11 @@ def test_track_and_vehicle_fmus_as_masters_drive_them(quick, tmp_path):
 def test_implicit_coupling_with_one_wheel_and_both_rail_models(model):
     # a single wheel (one contact, no suspension) on both rail models: the same steps as the monolithic
     # solver (measured 3.5e-13 Timoshenko, 5.9e-13 Euler-Bernoulli ends and elements)
-    cfg = with_overrides(check_config({}), {**QUICK, "rail.model": model, "vehicle.kind": "wheel",
-                                            "vehicle.W": 6e4})
+    cfg = Case({}).with_({**QUICK, "rail.model": model, "vehicle.kind": "wheel", "vehicle.W": 6e4})
     params = component_parameters(cfg)
-    case = params.case
-    ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
-                   ramp=case["ramp"], irregularity=case["irregularity"])
+    built = params.case
+    ref = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
+                   ramp=built.ramp, irregularity=built.irregularity)
     out = run_in_process(params, params.t_end)
     assert np.max(np.abs(out["F_1"] - ref.F[0])) <= 1e-9 * np.max(np.abs(ref.F[0]))
     assert np.all(out["F_2"] == 0.0)  # the unused second contact slot

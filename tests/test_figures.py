@@ -10,7 +10,7 @@ pytest.importorskip("matplotlib")
 
 from infinite_beam.vehicle_track.impact import low_passed  # noqa: E402
 from infinite_beam.sweep import moving_load_figure, vehicle_track_figure  # noqa: E402
-from infinite_beam.vehicle_track.case import case_metrics, run_case, with_overrides  # noqa: E402
+from infinite_beam.vehicle_track.case import Case  # noqa: E402
 from infinite_beam.vehicle_track.plots import contact_force_figure, displacement_figure, snapshot_figure  # noqa: E402
 
 UNIT = re.compile(r"\[[^\]]+\]")
@@ -28,11 +28,11 @@ def _axes_with_units(axs, twins=()):
 @pytest.fixture(scope="module")
 def joint_run():
     # the bogie over a dipped joint on a short continuously supported section, coarse step
-    cfg = with_overrides({}, {"support.kind": "continuous", "run.dt": 1e-4, "run.ramp": 0.05, "run.settle": 0.02,
-                              "section.element_size": 0.1, "section.margin": 3.0, "run.snapshots": 2})
-    case, res = run_case(cfg)
-    summary = case_metrics(cfg, case, res)
-    summary["t_irregularity"] = case["t_irregularity"]
+    cfg = Case({}).with_({"support.kind": "continuous", "run.dt": 1e-4, "run.ramp": 0.05, "run.settle": 0.02,
+                          "section.element_size": 0.1, "section.margin": 3.0, "run.snapshots": 2})
+    built, res = cfg.run()
+    summary = cfg.metrics(built, res)
+    summary["t_irregularity"] = built.t_irregularity
     return res, summary
 
 

@@ -133,7 +133,7 @@ def test_the_default_cases_end_fits_ship_with_the_package(tmp_path, monkeypatch)
     # is the current code's (the key hashes the fitting code). If this fails after a change of the
     # fitting code: python tests/ship_fits.py
     from infinite_beam.rational import cache
-    from infinite_beam.vehicle_track.case import SHIPPED_END_FITS, build_case, check_config, shipped_end_fits
+    from infinite_beam.vehicle_track.case import SHIPPED_END_FITS, Case, shipped_end_fits
 
     missing = [o for b, o in shipped_end_fits() if not cache.end_fit_file(b, cache.shipped_cache_dir(), **o).is_file()]
     assert not missing, f"stale or missing shipped end fits {missing}: run python tests/ship_fits.py"
@@ -146,5 +146,4 @@ def test_the_default_cases_end_fits_ship_with_the_package(tmp_path, monkeypatch)
     for kind in ("end", "periodic-end"):
         monkeypatch.setitem(cache._KINDS, kind, (no_fit, *cache._KINDS[kind][1:]))
     for changes in SHIPPED_END_FITS:
-        case = build_case(check_config(changes))
-        assert case["section"].end_fit.order > 0
+        assert Case(changes).build().section.end_fit.order > 0

@@ -5,6 +5,7 @@ superposed) and the bogie's static wheel loads (statics by hand); the scalar
 Hertz root (bracketing) for uncoupled contacts; Jenkins' P2 formula as a
 plausibility check at a dipped joint."""
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,7 +19,7 @@ from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.track.section import TrackSection
 from infinite_beam.vehicle_track.vehicles import GRAVITY, Bogie
 from infinite_beam.vehicle_track.solver import hertz_forces, simulate
-from infinite_beam.vehicle_track.case import case_metrics, check_config, run_case, with_overrides
+from infinite_beam.vehicle_track.case import Case
 
 
 def testhertz_forces_solve_the_contact_equations():
@@ -97,12 +98,12 @@ def test_equivalent_track_and_jenkins():
 def test_dipped_joint_p1_p2_against_jenkins_and_converged():
     # the example case (examples/vehicle_track.toml) at 20 m/s: measured P1 98.3 kN, P2 90.5 kN,
     # Jenkins 92.6 kN (0.98); dt halved: P1 98.1, P2 90.5 (tests/benchmarks/dipped_joint.py)
-    cfg = with_overrides(check_config({}), {"vehicle.speed": 20.0, "run.snapshots": 0})
+    cfg = Case({}).with_({"vehicle.speed": 20.0, "run.snapshots": 0})
     rows = []
     for dt in (5e-5, 2.5e-5):
-        c = with_overrides(cfg, {"run.dt": dt})
-        case, res = run_case(c)
-        rows.append(case_metrics(c, case, res))
+        c = cfg.with_({"run.dt": dt})
+        built, res = c.run()
+        rows.append(c.metrics(built, res))
     m = rows[0]
     assert m["P1"] > m["P2"] > m["P0"] and m["contact_lost"] == 0.0
     assert 0.8 < m["P2"] / m["P2_jenkins"] < 1.2
@@ -128,4 +129,49 @@ def test_vehicle_track_cli(tmp_path):
     cfg.write_text('[vehicle]\nkind = "bogie"\nspeeed = 3.0\n')
     assert main(["vehicle-track", "--config", str(cfg), "--out", str(out)]) == 2
     with pytest.raises(ParameterError, match=r"unknown key\(s\) \['speeed'\] in \[vehicle\]"):
-        check_config({"vehicle": {"speeed": 3.0}})
+        Case({"vehicle": {"speeed": 3.0}})
+
+
+def test_the_docs_list_every_case_setting_as_the_library_defines_it():
+    # docs/vehicle-track.md carries the table of vehicle_track.settings.SETTINGS, regenerated with
+    # settings.markdown_table() when a setting changes
+    from infinite_beam.vehicle_track.settings import markdown_table
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "vehicle-track.md").read_text()
+    block = text.split("<!-- settings -->\n", 1)[1].split("\n<!-- /settings -->", 1)[0]
+    assert block == markdown_table()
+
+
+def test_a_case_refuses_a_missing_required_setting_and_a_value_out_of_range():
+    with pytest.raises(ParameterError, match=r"kind = 'cosine-dip' needs length \[m\]"):
+        Case({"irregularity": {"kind": "cosine-dip", "depth": 1e-3}})
+    with pytest.raises(ParameterError, match=r"\[support\] k_p \[N/m\] must be finite and in \(0, inf\); received -1"):
+        Case({}).with_({"support.k_p": -1.0})
+    with pytest.raises(ParameterError, match=r"\[irregularity\] seed \[-\] must be an integer >= 0; received -3"):
+        Case({"irregularity": {"kind": "roughness", "seed": -3}})
+    case = Case({})
+    assert case.with_({"vehicle.speed": 60.0})["vehicle"]["speed"] == 60.0 and case["vehicle"]["speed"] == 40.0
+    with pytest.raises(TypeError):
+        case["vehicle"]["speed"] = 1.0  # read-only: a changed case is a new one
+
+
+def test_the_cosimulation_fmus_take_the_case_settings():
+    # one source: each FMU parameter that is a case setting has its unit, range and (but for the
+    # FMU's own defaults of the track FMU's irregularity) its default
+    from infinite_beam.cosim.models import TRACK_PARAMETERS, VEHICLE_PARAMETERS
+    from infinite_beam.vehicle_track.settings import FMU_CODES, SETTINGS
+
+    names = {"vehicle": {**{n: f"vehicle.{n}" for n in ("m_w", "M_b", "J_b", "k_1", "c_1", "W_c", "m", "W")},
+                         "kind": "vehicle.kind", "ramp": "run.ramp", "h": "run.dt"},
+             "track": {**{n: f"rail.{n}" for n in ("E", "nu", "I", "A", "rhoA", "kappa")}, "model": "rail.model",
+                       **{n: f"support.{n}" for n in ("b", "c", "spacing", "k_p", "c_p", "m_s", "k_b", "c_b")},
+                       "support": "support.kind", "element_size": "section.element_size", "k_H": "vehicle.k_H",
+                       "angle": "irregularity.angle", "ramp_length": "irregularity.ramp_length"}}
+    for table, fmu in (("vehicle", VEHICLE_PARAMETERS), ("track", TRACK_PARAMETERS)):
+        for name, key in names[table].items():
+            p, s = fmu[name], SETTINGS[key]
+            assert p.unit == s.unit, name
+            if s.type == "String":
+                assert p.default == FMU_CODES[key][s.default] and set(p.range) == set(FMU_CODES[key].values())
+            else:
+                assert (p.default, p.range) == (s.default, s.range), name

@@ -11,7 +11,7 @@ from infinite_beam.rational.cache import cached_fit
 from infinite_beam.track.section import TrackSection
 from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.vehicle_track import compiled
-from infinite_beam.vehicle_track.case import build_case, case_metrics, load_config, with_overrides
+from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.irregularities import wheel_flat
 from infinite_beam.vehicle_track.solver import simulate
 from infinite_beam.vehicle_track.vehicles import Bogie, Wheel
@@ -57,12 +57,11 @@ def test_the_example_equals_the_numpy_path(example_config):
     # the bogie over the dipped joint on sleepers (examples/vehicle_track.toml): P1, P2 and the histories
     rows = {}
     for engine in ("compiled", "numpy"):
-        cfg = with_overrides(example_config, {"run.engine": engine})
-        case = build_case(cfg)
-        res = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
-                       ramp=case["ramp"], irregularity=case["irregularity"], snapshots=case["snapshots"],
-                       engine=engine)
-        rows[engine] = (res, case_metrics(cfg, case, res))
+        cfg = example_config.with_({"run.engine": engine})
+        built = cfg.build()
+        res = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
+                       ramp=built.ramp, irregularity=built.irregularity, snapshots=built.snapshots, engine=engine)
+        rows[engine] = (res, cfg.metrics(built, res))
     (a, ma), (b, mb) = rows["compiled"], rows["numpy"]
     for name in ("F", "w", "q", "snapshots"):
         assert _rel(getattr(a, name), getattr(b, name)) <= 1e-10, name
@@ -112,14 +111,14 @@ def test_auto_takes_numpy_where_the_loop_cannot_run(monkeypatch):
 def test_the_case_file_chooses_the_engine(example_config):
     assert example_config["run"]["engine"] == "auto"
     with pytest.raises(ParameterError, match=r"\[run\] engine"):
-        with_overrides(example_config, {"run.engine": "gpu"})
+        example_config.with_({"run.engine": "gpu"})
 
 
 @pytest.fixture
 def example_config():
     from pathlib import Path
 
-    return load_config(Path(__file__).resolve().parents[1] / "examples" / "vehicle_track.toml")
+    return Case.load(Path(__file__).resolve().parents[1] / "examples" / "vehicle_track.toml")
 
 
 @pytest.mark.parametrize("engine", ["compiled", "numpy"])

@@ -374,11 +374,9 @@ def _override(text):
 
 
 def cmd_vehicle_track(a):
-    from .vehicle_track.case import run_case, write_case
-
-    cfg = a.case  # checked by check_vehicle_track
-    case, res = run_case(cfg, progress=not a.quiet)
-    summary = write_case(cfg, case, res, a.out, plot=not a.no_plots)
+    case = a.case  # checked by check_vehicle_track
+    built, res = case.run(progress=not a.quiet)
+    summary = case.write(built, res, a.out, plot=not a.no_plots)
     keys = ("P0", "F_max", "F_min", "F_rms", "P1", "P2", "P2_jenkins", "contact_lost")
     print("  ".join(f"{k} = {summary[k]:.5g}" for k in keys if np.isfinite(summary[k])))
     print(f"written to {a.out}")
@@ -625,14 +623,14 @@ def check_moving_load(a):
 
 
 def _case(a):
-    from .vehicle_track.case import case_geometry, load_config, with_overrides
+    from .vehicle_track.case import Case
 
-    cfg = with_overrides(load_config(a.config), dict(a.set or ()))
-    g = case_geometry(cfg)
-    _mem(a, 2 * g["n_elements"] * chk.BYTES["dof"] + g["n_steps"] * chk.BYTES["step"] * 4,
-         f"the case ({g['n_elements']} elements, {g['n_steps']} steps)",
+    case = Case.load(a.config).with_(dict(a.set or ()))
+    g = case.geometry()
+    _mem(a, 2 * g.n_elements * chk.BYTES["dof"] + g.n_steps * chk.BYTES["step"] * 4,
+         f"the case ({g.n_elements} elements, {g.n_steps} steps)",
          "use a larger [run] dt or [section] element_size")
-    return cfg
+    return case
 
 
 def _check_plots(a):

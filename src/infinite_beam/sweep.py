@@ -59,11 +59,10 @@ def load_study(path) -> dict:
     names = {**study.get("grid", {}), **{k: v for k, v in study.get("sample", {}).items() if k not in ("n", "seed")}}
     if kind == "vehicle-track":
         config = study["study"].get("config")
-        base = vtc.load_config(Path(path).parent / config) if config else vtc.check_config({})
-        study["_base"] = vtc.with_overrides(base, {f"{t}.{k}": v for t, kv in study.get("base", {}).items()
-                                                   for k, v in kv.items()})
+        base = vtc.Case.load(Path(path).parent / config) if config else vtc.Case({})
+        study["_base"] = base.with_({f"{t}.{k}": v for t, kv in study.get("base", {}).items() for k, v in kv.items()})
         for name in names:
-            vtc.with_overrides(study["_base"], {name: names[name][0]})  # refuses unknown TABLE.KEY by name
+            study["_base"].with_({name: names[name][0]})  # refuses unknown TABLE.KEY by name
             if "." not in name:
                 raise ParameterError(f"a vehicle-track parameter is TABLE.KEY (e.g. vehicle.speed); "
                                      f"received {name!r}")
@@ -107,7 +106,7 @@ def check_cases(study: dict) -> int:
     cases = study_cases(study)
     for case in cases:
         if _kind(study) == "vehicle-track":
-            vtc.case_geometry(vtc.with_overrides(study["_base"], case))
+            study["_base"].with_(case).geometry()
             continue
         run = {**_RUN_DEFAULTS, **study.get("run", {})}
         for name, value in case.items():
@@ -142,7 +141,7 @@ def _kind(study):
 def fit_key(study: dict, case: dict) -> tuple:
     """(beam, model, h) of a case: what its end fit depends on."""
     if _kind(study) == "vehicle-track":
-        return vtc.end_fit_key(vtc.with_overrides(study["_base"], case))
+        return study["_base"].with_(case).end_fit_key()
     run = {**_RUN_DEFAULTS, **study.get("run", {})}
     beam_args = {**study.get("beam", {}), **{k: v for k, v in case.items() if k in ("b", "c")}}
     beam = uic60(b=beam_args.pop("b", 4.375e6), c=beam_args.pop("c", 0.0))
@@ -165,13 +164,13 @@ def run_case(study: dict, case: dict, fit=None) -> dict:
     vehicle-track case (the row: its parameters and ``vehicle_track.case.METRICS``); ``fit``
     the end fit of its ``fit_key`` (default: made or found in this process)."""
     if _kind(study) == "vehicle-track":
-        cfg = vtc.with_overrides(study["_base"], case)
-        if cfg["section"]["end_track"] == "periodic" and cfg["support"]["kind"] == "discrete":
+        vt = study["_base"].with_(case)
+        if vt["section"]["end_track"] == "periodic" and vt["support"]["kind"] == "discrete":
             fit = None  # the section fits (or finds in the cache) its periodic ends
         else:
             fit = fit if fit is not None else end_fit(fit_key(study, case))
-        c, res = vtc.run_case(cfg, end_fit=fit)
-        metrics = vtc.case_metrics(cfg, c, res)
+        built, res = vt.run(end_fit=fit)
+        metrics = vt.metrics(built, res)
         return {**case, **{k: metrics[k] for k in vtc.METRICS}}
     run = {**_RUN_DEFAULTS, **study.get("run", {})}
     key = fit_key(study, case)

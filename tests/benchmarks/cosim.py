@@ -15,7 +15,7 @@ import numpy as np
 
 from infinite_beam.cosim.system import COUPLINGS, component_parameters, cosimulate, run_in_process
 from infinite_beam.vehicle_track.solver import simulate
-from infinite_beam.vehicle_track.case import load_config, with_overrides
+from infinite_beam.vehicle_track.case import Case
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 PROBE = 0.02  # [s]: an explicit coupling must stay bounded this long, and over 2000 steps, to count as stable
@@ -23,11 +23,11 @@ PROBE = 0.02  # [s]: an explicit coupling must stay bounded this long, and over 
 
 def error(cfg, coupling, t_end=None):
     params = component_parameters(cfg, coupling=COUPLINGS[coupling])
-    case = params.case
+    built = params.case
     h = cfg["run"]["dt"]
-    t_end = case["t_end"] if t_end is None else min(max(t_end, 2000 * h), case["t_end"])
-    ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=t_end,
-                   ramp=case["ramp"], irregularity=case["irregularity"])
+    t_end = built.t_end if t_end is None else min(max(t_end, 2000 * h), built.t_end)
+    ref = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=t_end,
+                   ramp=built.ramp, irregularity=built.irregularity)
     try:
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -42,14 +42,14 @@ def main():
     p = argparse.ArgumentParser(allow_abbrev=False)
     p.add_argument("--quick", action="store_true", help="fewer steps")
     a = p.parse_args()
-    base = load_config(CONFIG)
+    base = Case.load(CONFIG)
     steps = (1e-3, 1e-4, 2e-5) if a.quick else (1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5)
     print("Contact force of wheel 1, largest |co-simulation - monolithic| / max |F| (in-process Jacobi master;")
     print(f"'diverged': blown up (beyond 100 %); explicit ends probed over max({PROBE} s, 2000 steps))")
     print("| step h [s] | implicit | explicit contact, implicit ends | explicit ends | explicit |")
     print("|---|---|---|---|---|")
     for h in steps:
-        cfg = with_overrides(base, {"run.dt": h})
+        cfg = base.with_({"run.dt": h})
         row = [error(cfg, "implicit"), error(cfg, "explicit-contact"), error(cfg, "explicit-ends", PROBE),
                error(cfg, "explicit", PROBE)]
         print(f"| {h:g} | " + " | ".join("diverged" if not np.isfinite(e) else f"{e:.2g}" for e in row) + " |",
@@ -57,7 +57,7 @@ def main():
     print()
     print("Plain exchange of the end forces at smaller steps (stable: finite over the first 5 ms):")
     for h in (5e-6, 2e-6):
-        e = error(with_overrides(base, {"run.dt": h}), "explicit-ends", 0.005)
+        e = error(base.with_({"run.dt": h}), "explicit-ends", 0.005)
         print(f"  h = {h:g} s: {'diverged' if not np.isfinite(e) else 'stable'}", flush=True)
     print()
     print("The example case (examples/vehicle_track.toml, step 5e-5 s) as four pythonfmu FMUs:")

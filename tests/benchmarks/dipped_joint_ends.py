@@ -9,17 +9,17 @@ import argparse
 import time
 from pathlib import Path
 
-from infinite_beam.vehicle_track.case import case_metrics, load_config, run_case, with_overrides
+from infinite_beam.vehicle_track.case import Case
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 
 
 def _run(base, v, end_track, margin):
-    cfg = with_overrides(base, {"vehicle.speed": v, "section.end_track": end_track, "section.margin": margin})
+    cfg = base.with_({"vehicle.speed": v, "section.end_track": end_track, "section.margin": margin})
     t0 = time.perf_counter()
-    case, res = run_case(cfg)
-    m = case_metrics(cfg, case, res)
-    return m["P1"], m["P2"], case["section"].length, time.perf_counter() - t0
+    built, res = cfg.run()
+    m = cfg.metrics(built, res)
+    return m["P1"], m["P2"], built.section.length, time.perf_counter() - t0
 
 
 def main():
@@ -28,7 +28,7 @@ def main():
     p.add_argument("--short", type=float, default=1.2, help="margin of the short sections [m] (default 1.2)")
     p.add_argument("--long", type=float, default=60.0, help="margin of the long section [m] (default 60)")
     a = p.parse_args()
-    base = load_config(CONFIG)
+    base = Case.load(CONFIG)
     print(f"| V [m/s] | ends (margin) | section [m] | P1 [kN] | P2 [kN] | P1 vs long | P2 vs long | run [s] |")
     print("|---|---|---|---|---|---|---|---|")
     for v in a.speeds:

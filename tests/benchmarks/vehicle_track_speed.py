@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from infinite_beam.vehicle_track import compiled
-from infinite_beam.vehicle_track.case import build_case, load_config, with_overrides
+from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.solver import simulate
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
@@ -26,12 +26,12 @@ CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
 _STARTUP = """
 import json, sys, time
 t0 = time.perf_counter()
-from infinite_beam.vehicle_track.case import build_case, load_config
+from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.solver import simulate
 t1 = time.perf_counter()
-case = build_case(load_config(sys.argv[1]))
+built = Case.load(sys.argv[1]).build()
 t2 = time.perf_counter()
-simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["section"].h)
+simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.section.h)
 t3 = time.perf_counter()
 print(json.dumps({"import": t1 - t0, "build": t2 - t1, "first_step": t3 - t2}))
 """
@@ -69,16 +69,16 @@ def _backsub_times(section, repeat=2000) -> tuple:
 def _run(case, engine, t_end=None):
     """(wall time of the run [s], set-up time of a run [s], result): the set-up (the precomputed
     positions, the section's arrays) is the wall time of a one-step run."""
-    t_end = case["t_end"] if t_end is None else t_end
-    kw = dict(speed=case["speed"], x0=case["x0"], ramp=case["ramp"], irregularity=case["irregularity"])
-    simulate(case["section"], case["vehicle"], t_end=case["section"].h, engine=engine, **kw)  # loads the loop
+    t_end = case.t_end if t_end is None else t_end
+    kw = dict(speed=case.speed, x0=case.x0, ramp=case.ramp, irregularity=case.irregularity)
+    simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)  # loads the loop
     setup = np.inf
     for _ in range(3):
         t0 = time.perf_counter()
-        simulate(case["section"], case["vehicle"], t_end=case["section"].h, engine=engine, **kw)
+        simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)
         setup = min(setup, time.perf_counter() - t0)
     t0 = time.perf_counter()
-    res = simulate(case["section"], case["vehicle"], t_end=t_end, engine=engine, **kw)
+    res = simulate(case.section, case.vehicle, t_end=t_end, engine=engine, **kw)
     return time.perf_counter() - t0, setup, res
 
 
@@ -88,9 +88,9 @@ def main(argv=None):
     a = p.parse_args(argv)
     if not compiled.available():
         sys.exit("the compiled loop needs Numba: pip install -e '.[fast]'")
-    cfg = load_config(CONFIG)
-    case = build_case(cfg)
-    fit = case["section"].end_fit
+    cfg = Case.load(CONFIG)
+    case = cfg.build()
+    fit = case.section.end_fit
     rows = []
     wall_c, setup_c, res_c = _run(case, "compiled")
     rows.append(("example, compiled loop", case, wall_c, setup_c, res_c))
@@ -99,22 +99,22 @@ def main(argv=None):
     h = cfg["run"]["dt"]
     per_dof = []
     for margin in (1.0, 20.0, 95.0):  # sections of about 10, 50 and 200 m
-        long_cfg = with_overrides(cfg, {"irregularity.kind": "none", "section.margin": margin, "run.t_end": 0.2})
-        long_case = build_case(long_cfg, end_fit=fit)
-        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case["t_end"]))
-        rows.append((f"bogie on a {long_case['section'].length:.0f} m section, compiled", long_case, wall, setup, res))
-        per_dof.append((long_case["section"].n_dof, (wall - setup) / (res.t.size - 2)))
+        long_cfg = cfg.with_({"irregularity.kind": "none", "section.margin": margin, "run.t_end": 0.2})
+        long_case = long_cfg.build(end_fit=fit)
+        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end))
+        rows.append((f"bogie on a {long_case.section.length:.0f} m section, compiled", long_case, wall, setup, res))
+        per_dof.append((long_case.section.n_dof, (wall - setup) / (res.t.size - 2)))
     print("| run | DOFs | steps | wall [s] | set-up [s] | steps/s | real-time factor | µs/step (set-up excluded) | "
           "step / back-substitution |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, c, w_s, setup, r in rows:
         n = r.t.size - 1
         step = (w_s - setup) / (n - 1)
-        sub_c, sub_l = _backsub_times(c["section"])
-        print(f"| {name} | {c['section'].n_dof} | {n} | {w_s:.2f} | {setup:.3f} | {n / w_s:.0f} | "
+        sub_c, sub_l = _backsub_times(c.section)
+        print(f"| {name} | {c.section.n_dof} | {n} | {w_s:.2f} | {setup:.3f} | {n / w_s:.0f} | "
               f"{(r.t[-1] - r.t[0]) / w_s:.2f} | {step * 1e6:.1f} | {step / sub_c:.1f} (one back-substitution "
               f"{sub_c * 1e6:.1f} µs compiled, {sub_l * 1e6:.1f} µs LAPACK pbtrs through scipy; bandwidth "
-              f"{c['section']._lu.bandwidth}) |")
+              f"{c.section._lu.bandwidth}) |")
     diff = float(np.max(np.abs(res_c.F - res_n.F)) / np.max(np.abs(res_n.F)))
     (n_a, s_a), (n_b, s_b) = per_dof[0], per_dof[-1]
     out = subprocess.run([sys.executable, "-c", _STARTUP, str(CONFIG)], capture_output=True, text=True, check=True)

@@ -41,33 +41,25 @@ from ..track.section import TrackSection
 from ..vehicle_track.vehicles import Bogie, Wheel
 from ..vehicle_track.solver import VehicleIntegrator, hertz_forces, rail_response
 from ..vehicle_track.irregularities import dipped_joint, dipped_joint_angle
+from ..vehicle_track.settings import IRREGULARITIES, fmu_choice, fmu_parameter
 
 __all__ = ["VehicleModel", "TrackModel", "END_OUTPUTS"]
 
-_R = uic60(b=0.0)
-_B = Bogie()
 _POS = dict(low=0.0, low_open=True)
 _NONNEG = dict(low=0.0)
-
-_STEP = Parameter("Real", 5e-5, "s", "internal step h = the communication step", _POS)
+_S = fmu_parameter
+_STEP = _S("run.dt", description="internal step h = the communication step")
 _COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit (lag-compensated predictors), 2 explicit (plain)", (1, 2))
 _TRACK_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit, 2 explicit, 3 explicit contact and implicit ends, "
                                       "4 implicit contact and explicit ends", (1, 2, 3, 4))
 #: track coupling -> (contact implicit, ends implicit); the vehicle's coupling is 1 iff the contact is implicit
 TRACK_COUPLINGS = {1: (True, True), 2: (False, False), 3: (False, True), 4: (True, False)}
 
+#: the vehicle FMU's parameters: the case's settings (``vehicle_track.settings``) and the coupling's
 VEHICLE_PARAMETERS = {
-    "kind": Parameter("Integer", 1, "-", "vehicle: 1 two-axle bogie, 2 single wheel", (1, 2)),
-    "m_w": Parameter("Real", _B.m_w, "kg", "bogie: wheel mass (unsprung, per rail)", _POS),
-    "M_b": Parameter("Real", _B.M_b, "kg", "bogie: frame mass per rail", _POS),
-    "J_b": Parameter("Real", _B.J_b, "kg m^2", "bogie: frame pitch inertia per rail", _POS),
-    "half_wheelbase": Parameter("Real", _B.half_wheelbase, "m", "bogie: half wheelbase", _POS),
-    "k_1": Parameter("Real", _B.k_1, "N/m", "bogie: primary stiffness per wheel", _POS),
-    "c_1": Parameter("Real", _B.c_1, "N s/m", "bogie: primary damping per wheel", _NONNEG),
-    "W_c": Parameter("Real", _B.W_c, "N", "bogie: car-body load on the frame per rail", _NONNEG),
-    "m": Parameter("Real", Wheel().m, "kg", "wheel: mass", _POS),
-    "W": Parameter("Real", Wheel().W, "N", "wheel: static load", _NONNEG),
-    "ramp": Parameter("Real", 0.2, "s", "the static loads ramp in over this time (raised cosine)", _NONNEG),
+    "kind": _S("vehicle.kind"),
+    **{n: _S(f"vehicle.{n}") for n in ("m_w", "M_b", "J_b", "half_wheelbase", "k_1", "c_1", "W_c", "m", "W")},
+    "ramp": _S("run.ramp"),
     "h": _STEP,
     "coupling": _COUPLING,
 }
@@ -84,34 +76,28 @@ VEHICLE_OUTPUTS = {
 }
 _SIDES = ("left", "right")
 END_OUTPUTS = ("K11", "K12", "K21", "K22", "KL11", "KL12", "KL21", "KL22", "F_lag", "M_lag", "F", "M")
+#: the track FMU's parameters: the case's settings (``vehicle_track.settings``), the section's
+#: placement (length, x0, the wheels) and the coupling's
 TRACK_PARAMETERS = {
-    "model": Parameter("Integer", 1, "-", "rail elements: 1 Timoshenko, 2 Euler-Bernoulli", (1, 2)),
-    **{n: Parameter("Real", getattr(_R, n), u, d, r) for n, u, d, r in (
-        ("E", "Pa", "rail Young's modulus", _POS), ("nu", "-", "rail Poisson's ratio", dict(low=-1.0, high=0.5)),
-        ("I", "m^4", "rail second moment of area", _POS), ("A", "m^2", "rail cross-section area", _POS),
-        ("rhoA", "kg/m", "rail mass per unit length", _POS), ("kappa", "-", "rail shear coefficient", _POS))},
-    "support": Parameter("Integer", 2, "-", "support: 1 continuous Kelvin bed, 2 discrete (pad, sleeper, ballast)", (1, 2)),
-    "b": Parameter("Real", 4e7, "N/m^2", "continuous bed stiffness", _NONNEG),
-    "c": Parameter("Real", 1e5, "N s/m^2", "continuous bed damping", _NONNEG),
-    **{n: Parameter("Real", getattr(DiscreteSupports(), n), u, d, r) for n, u, d, r in (
-        ("spacing", "m", "support spacing", _POS), ("k_p", "N/m", "rail pad stiffness", _POS),
-        ("c_p", "N s/m", "rail pad damping", _NONNEG), ("m_s", "kg", "sleeper mass per rail", _NONNEG),
-        ("k_b", "N/m", "ballast stiffness", _POS), ("c_b", "N s/m", "ballast damping", _NONNEG))},
+    "model": _S("rail.model"),
+    **{n: _S(f"rail.{n}") for n in ("E", "nu", "I", "A", "rhoA", "kappa")},
+    "support": _S("support.kind"),
+    **{n: _S(f"support.{n}") for n in ("b", "c", "spacing", "k_p", "c_p", "m_s", "k_b", "c_b")},
     "length": Parameter("Real", 30.0, "m", "section length", _POS),
-    "element_size": Parameter("Real", 0.05, "m", "element size", _POS),
+    "element_size": _S("section.element_size"),
     "h": _STEP,
-    "speed": Parameter("Real", 40.0, "m/s", "vehicle speed", _NONNEG),
+    "speed": _S("vehicle.speed", range=_NONNEG),  # (a vehicle at rest too)
     "x0": Parameter("Real", 7.25, "m", "the vehicle's reference point at the start time", _NONNEG),
     "n_contacts": Parameter("Integer", 2, "-", "number of wheels", (1, 2)),
-    "offset_1": Parameter("Real", _B.half_wheelbase, "m", "wheel 1 ahead of the reference point", dict()),
-    "offset_2": Parameter("Real", -_B.half_wheelbase, "m", "wheel 2 ahead of the reference point", dict()),
-    "k_H": Parameter("Real", _B.k_H, "N/m^1.5", "Hertz constant", _POS),
-    "irregularity": Parameter("Integer", 0, "-", "rail irregularity: 0 none, 1 dipped joint (angle), 2 cosine dip", (0, 1, 2)),
+    "offset_1": Parameter("Real", Bogie().half_wheelbase, "m", "wheel 1 ahead of the reference point", dict()),
+    "offset_2": Parameter("Real", -Bogie().half_wheelbase, "m", "wheel 2 ahead of the reference point", dict()),
+    "k_H": _S("vehicle.k_H"),
+    "irregularity": _S("irregularity.kind", choices=IRREGULARITIES[:3], default=0),
     "x_irregularity": Parameter("Real", 20.0, "m", "position of the joint / the dip's centre", _NONNEG),
-    "angle": Parameter("Real", 0.01, "rad", "dipped joint: total angle 2 alpha", _NONNEG),
-    "ramp_length": Parameter("Real", 1.0, "m", "dipped joint: ramp length each side", _POS),
-    "depth": Parameter("Real", 1e-3, "m", "cosine dip: depth", dict()),
-    "dip_length": Parameter("Real", 0.5, "m", "cosine dip: length", _POS),
+    "angle": _S("irregularity.angle"),
+    "ramp_length": _S("irregularity.ramp_length"),
+    "depth": _S("irregularity.depth", description="cosine dip: depth", default=1e-3),
+    "dip_length": _S("irregularity.length", description="cosine dip: length", default=0.5),
     "coupling": _TRACK_COUPLING,
 }
 TRACK_INPUTS = {
@@ -232,7 +218,8 @@ class VehicleModel(_Component):
     def _build(self):
         p = self.p
         names = ("m_w", "M_b", "J_b", "half_wheelbase", "k_1", "c_1", "W_c")
-        self.vehicle = Bogie(**{k: p[k] for k in names}) if p["kind"] == 1 else Wheel(m=p["m"], W=p["W"])
+        bogie = fmu_choice("vehicle.kind", p["kind"]) == "bogie"
+        self.vehicle = Bogie(**{k: p[k] for k in names}) if bogie else Wheel(m=p["m"], W=p["W"])
         self.sys = self.vehicle.system()
         self.integ = VehicleIntegrator(self.sys, self.h)
         self.hold = self.integ.start_static()
@@ -319,9 +306,9 @@ class TrackModel(_Component):
 
     def _build(self):
         p = self.p
-        rail = _R.with_(**{k: p[k] for k in ("E", "nu", "I", "A", "rhoA", "kappa")})
-        model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
-        if p["support"] == 1:
+        rail = uic60(b=0.0).with_(**{k: p[k] for k in ("E", "nu", "I", "A", "rhoA", "kappa")})
+        model = fmu_choice("rail.model", p["model"])
+        if fmu_choice("support.kind", p["support"]) == "continuous":
             rail, supports = rail.with_(b=p["b"], c=p["c"]), None
         else:
             supports = DiscreteSupports(**{k: p[k] for k in ("spacing", "k_p", "c_p", "m_s", "k_b", "c_b")})
@@ -329,9 +316,10 @@ class TrackModel(_Component):
                                     ends="free", model=model, supports=supports)
         self.n_c = p["n_contacts"]
         self.offsets = np.array([p["offset_1"], p["offset_2"]][:self.n_c])
-        if p["irregularity"] == 1:
+        irregularity = fmu_choice("irregularity.kind", p["irregularity"])
+        if irregularity == "dipped-joint":
             self.r = dipped_joint_angle(p["x_irregularity"], p["angle"], p["ramp_length"])
-        elif p["irregularity"] == 2:
+        elif irregularity == "cosine-dip":
             self.r = dipped_joint(p["x_irregularity"] - 0.5 * p["dip_length"], p["depth"], p["dip_length"])
         else:
             self.r = None

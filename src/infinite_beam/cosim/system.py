@@ -22,8 +22,10 @@ import numpy as np
 
 from ..exceptions import ParameterError
 from ..fmu.end_port import EndPortModel
-from ..vehicle_track.case import build_case
-from .models import END_OUTPUTS, TRACK_COUPLINGS, TrackModel, VehicleModel
+from ..checks import check_model
+from ..vehicle_track.case import Case
+from ..vehicle_track.settings import IRREGULARITIES, WHEN, fmu_code
+from .models import END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, VEHICLE_PARAMETERS, TrackModel, VehicleModel
 
 __all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
            "write_ssp", "run_ssp", "write_osp", "run_osp", "fmu_names", "build_system_fmus", "write_structures",
@@ -44,56 +46,58 @@ def fmu_names() -> dict:
 @dataclass(frozen=True)
 class SystemParameters:
     """The start values of the four components of a case (``params["track"]``: by component name),
-    the case's end time ``t_end`` [s] and the built case (``vehicle_track.case.build_case``)."""
+    the case's end time ``t_end`` [s] and the built case (``vehicle_track.case.BuiltCase``)."""
 
     components: dict
     t_end: float
-    case: dict
+    case: object
 
     def __getitem__(self, name: str) -> dict:
         return self.components[name]
 
 
-def component_parameters(cfg: dict, *, coupling: int = 1) -> SystemParameters:
-    """Start values of the four components for a checked vehicle-track configuration
-    (``models.TRACK_COUPLINGS``: 1 implicit, 2 explicit, 3 explicit contact, 4 explicit ends):
-    the components "vehicle", "track", "left", "right" with the case's end time and the case."""
-    case = build_case(cfg)
-    sec, veh, rail, sup = case["section"], case["vehicle"], case["rail"], case["supports"]
+def component_parameters(case: Case, *, coupling: int = 1) -> SystemParameters:
+    """Start values of the four components for a vehicle-track case (``vehicle_track.case.Case``;
+    ``models.TRACK_COUPLINGS``: 1 implicit, 2 explicit, 3 explicit contact, 4 explicit ends):
+    the components "vehicle", "track", "left", "right" with the case's end time and the built case.
+    The values are the case's settings under their FMU names (``vehicle_track.settings``)."""
+    built = case.build()
+    sec, veh, rail, sup = built.section, built.vehicle, built.rail, built.supports
     h = sec.h
-    irr = cfg["irregularity"]
-    kinds = {"none": 0, "dipped-joint": 1, "cosine-dip": 2}
-    if irr["kind"] not in kinds:
-        raise ParameterError(f"the co-simulation's track FMU models the irregularities {tuple(kinds)}; "
-                             f"received {irr['kind']!r}")
+    kind = case["irregularity"]["kind"]
+    modelled = TRACK_PARAMETERS["irregularity"].range
+    if fmu_code("irregularity.kind", kind) not in modelled:
+        raise ParameterError(f"the co-simulation's track FMU models the irregularities "
+                             f"{tuple(k for k in IRREGULARITIES if fmu_code('irregularity.kind', k) in modelled)}; "
+                             f"received {kind!r}")
     offsets = list(veh.system().offsets)
-    bogie = type(veh).__name__ == "Bogie"
-    vehicle = {"kind": 1 if bogie else 2, "ramp": float(case["ramp"]), "h": h,
+    vehicle = {"kind": fmu_code("vehicle.kind", case["vehicle"]["kind"]), "ramp": float(built.ramp), "h": h,
                "coupling": 1 if TRACK_COUPLINGS[coupling][0] else 2}
-    vehicle.update({k: float(getattr(veh, k)) for k in (("m_w", "M_b", "J_b", "half_wheelbase", "k_1", "c_1", "W_c")
-                                                        if bogie else ("m", "W"))})
-    model = 1 if cfg["rail"]["model"] == "timoshenko" else 2
+    vehicle.update({k: float(getattr(veh, k)) for k in VEHICLE_PARAMETERS
+                    if case["vehicle"]["kind"] in WHEN.get(f"vehicle.{k}", ())})
+    model = fmu_code("rail.model", check_model(case["rail"]["model"]))
     track = {"model": model, **{k: float(getattr(rail, k)) for k in ("E", "nu", "I", "A", "rhoA", "kappa")},
              "length": float(sec.length), "element_size": float(sec.element_size), "h": h,
-             "speed": float(case["speed"]), "x0": float(case["x0"]), "n_contacts": len(offsets),
+             "speed": float(built.speed), "x0": float(built.x0), "n_contacts": len(offsets),
              "offset_1": float(offsets[0]), "offset_2": float(offsets[1] if len(offsets) > 1 else 0.0),
-             "k_H": float(veh.system().k_H[0]), "irregularity": kinds[irr["kind"]], "coupling": coupling}
+             "k_H": float(veh.system().k_H[0]), "irregularity": fmu_code("irregularity.kind", kind),
+             "coupling": coupling, "support": fmu_code("support.kind", case["support"]["kind"])}
     if sup is None:
-        track.update(support=1, b=float(rail.b), c=float(rail.c))
+        track.update(b=float(rail.b), c=float(rail.c))
         end_beam = rail
     else:
-        track.update(support=2, **{k: float(getattr(sup, k)) for k in ("spacing", "k_p", "c_p", "m_s", "k_b", "c_b")})
+        track.update({k: float(getattr(sup, k)) for k in ("spacing", "k_p", "c_p", "m_s", "k_b", "c_b")})
         end_beam = sec.end_beam
-    if irr["kind"] == "dipped-joint":
-        track.update(x_irregularity=float(case["x_irregularity"]), angle=float(irr["angle"]),
-                     ramp_length=float(irr["ramp_length"]))
-    elif irr["kind"] == "cosine-dip":
-        track.update(x_irregularity=float(case["x_irregularity"]), depth=float(irr["depth"]),
-                     dip_length=float(irr["length"]))
+    if kind == "dipped-joint":
+        track.update(x_irregularity=float(built.x_irregularity), angle=float(case.setting("irregularity.angle")),
+                     ramp_length=float(case.setting("irregularity.ramp_length")))
+    elif kind == "cosine-dip":
+        track.update(x_irregularity=float(built.x_irregularity), depth=float(case.setting("irregularity.depth")),
+                     dip_length=float(case.setting("irregularity.length")))
     end = {"model": model, **{k: float(getattr(end_beam, k)) for k in ("E", "nu", "I", "A", "rhoA", "kappa", "b", "c")},
            "h": h}
     return SystemParameters({"vehicle": vehicle, "track": track, "left": {**end, "side": 2},
-                             "right": {**end, "side": 1}}, float(case["t_end"]), case)
+                             "right": {**end, "side": 1}}, float(built.t_end), built)
 
 
 def connections(n_contacts: int = 2) -> list:
@@ -324,9 +328,9 @@ def check_masters(masters) -> list:
     return masters
 
 
-def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: str = "implicit",
+def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: str = "implicit",
                progress=print) -> dict:
-    """Build the FMUs, write the SSP and OSP structures of the case ``cfg``, run
+    """Build the FMUs, write the SSP and OSP structures of the case, run
     them in ``masters`` and the monolithic solver; returns {"t", "monolithic": F,
     master: F or the error text, "errors": master -> largest |F - F_mono| / max |F_mono|}
     and writes cosim.csv (and cosim.png with matplotlib) in out_dir."""
@@ -338,11 +342,11 @@ def cosimulate(cfg: dict, out_dir, *, masters=("fmpy", "libcosim"), coupling: st
     progress = progress or (lambda *_: None)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    params = component_parameters(cfg, coupling=COUPLINGS[coupling])
-    case = params.case
+    params = component_parameters(case, coupling=COUPLINGS[coupling])
+    built = params.case
     progress("monolithic solver ...")
-    ref = simulate(case["section"], case["vehicle"], speed=case["speed"], x0=case["x0"], t_end=case["t_end"],
-                   ramp=case["ramp"], irregularity=case["irregularity"])
+    ref = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
+                   ramp=built.ramp, irregularity=built.irregularity)
     result = {"t": ref.t, "monolithic": ref.F[0], "errors": {}}
     files = {}
     if {"fmpy", "libcosim"} & set(masters):

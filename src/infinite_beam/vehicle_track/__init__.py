@@ -2,7 +2,7 @@
 bogie: linear systems with their contacts) and ``irregularities`` (dipped
 joints, wheel flats, random roughness) -> ``solver`` (the monolithic step:
 vehicle + Hertz contacts + a ``track.section``) -> ``case`` (a case from TOML:
-build, run, metrics, files) -> ``impact`` (P1/P2 and the equivalent track) and
+build, run, metrics, files; its settings, one record each, in ``settings``) -> ``impact`` (P1/P2 and the equivalent track) and
 ``plots``. The co-simulation of the same system is ``cosim``, studies of
 many cases ``sweep``.
 
@@ -14,8 +14,8 @@ _EXPORTS = {
     "irregularities": ("dipped_joint", "dipped_joint_angle", "wheel_flat", "fra_psd", "random_roughness"),
     "solver": ("VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response",
                "RailResponse", "VehicleIntegrator", "rolling_wheel_response"),
-    "case": ("DEFAULTS", "load_config", "with_overrides", "case_geometry", "build_case", "run_case", "case_metrics",
-             "write_case"),
+    "case": ("Case", "BuiltCase", "Geometry", "DEFAULTS"),
+    "settings": ("SETTINGS",),
     "impact": ("track_receptance", "equivalent_track", "jenkins_p2", "low_passed", "impact_forces", "P2_CUTOFF"),
     "plots": ("plot_case", "contact_force_figure", "displacement_figure", "snapshot_figure"),
 }
