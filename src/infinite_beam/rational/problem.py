@@ -25,7 +25,7 @@ from .passivity import crossing_frequencies, enforce, violation_intervals
 from .sk import sk_fit
 from .vector_fitting import fit_coefficients, relaxed_vector_fit
 
-__all__ = ["Candidate", "FitProblemBase", "FitProblem"]
+__all__ = ["Candidate", "FitProblemBase", "FitProblem", "BeamStiffness"]
 
 
 @dataclass(frozen=True)
@@ -117,19 +117,39 @@ class FitProblemBase:
         return dataclasses.replace(cand, impulse_error=impulse, step_error=step)
 
 
-class FitProblem(FitProblemBase):
-    """Data, weights and scaling of one fit; builds candidates of any order."""
+class BeamStiffness:
+    """The infinite beam's exact point stiffness as a fit's data: K on the axis (``axis``), off it
+    (``laplace``) and at s = 0 (``K0``); ``point_stiffness.PointStiffness`` has the same protocol."""
 
-    def __init__(self, beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift=0.0):
-        self.beam, self.model, self.dof, self.omega = beam, model, dof, omega
-        self.c_inf, self.alpha, self.shift = c_inf, alpha, shift
-        K = dynamic_stiffness(beam, omega, model=model, dof=dof)
-        H = K - c_inf * (1j * omega + shift) ** alpha
+    on_axis = False  # K is known off the frequency axis too
+
+    def __init__(self, beam, model, dof):
+        self.beam, self.model, self.dof = beam, model, dof
         self.K0 = float(dynamic_stiffness(beam, [0.0], model=model, dof=dof)[0].real)
+
+    def axis(self, omega):
+        return dynamic_stiffness(self.beam, omega, model=self.model, dof=self.dof)
+
+    def laplace(self, s):
+        return stiffness_laplace(self.beam, s, model=self.model, dof=self.dof)
+
+
+class FitProblem(FitProblemBase):
+    """Data, weights and scaling of one fit; builds candidates of any order. ``source``: the
+    stiffness (``BeamStiffness`` or a ``point_stiffness.PointStiffness``). A source known on the
+    frequency axis only (``on_axis``, a table) has its weights and its impulse and step errors
+    measured on the axis (sigma = 0) over the grid, without the point w = 0."""
+
+    def __init__(self, source, omega, spring, weight, sigma, c_inf, alpha, shift=0.0):
+        self.source, self.model, self.dof, self.omega = source, source.model, source.dof, omega
+        self.c_inf, self.alpha, self.shift = c_inf, alpha, shift
+        K = source.axis(omega)
+        H = K - c_inf * (1j * omega + shift) ** alpha
+        self.K0 = source.K0
         self.K0_rational = self.K0 - c_inf * shift**alpha  # what the rational part must give at s = 0
         # weights from the port stiffness on s = sigma + i w (smooths the
         # square-root zeros of K), times sqrt(grid interval) (Parseval)
-        Z = np.abs(spring + stiffness_laplace(beam, sigma + 1j * omega, model=model, dof=dof))
+        Z = np.abs(spring + (K if source.on_axis else source.laplace(sigma + 1j * omega)))
         wts = weights(weight, Z, 0.0) * np.sqrt(np.gradient(omega))
         # scaled variables
         self.ws = float(omega.max()) / 10 if alpha == 1.0 else float(np.sqrt(omega.min() * omega.max()))
@@ -142,8 +162,10 @@ class FitProblem(FitProblemBase):
         # impulse and step errors: port compliance on s = sigma + i w, trapezoidal rule from w = 0
         self.spring = spring
         wl, self.q_line = line_quadrature(omega)
+        if source.on_axis:  # (the step error's 1/|s| is infinite at s = 0)
+            wl, self.q_line, sigma = wl[1:], self.q_line[1:], 0.0
         self.s_line = sigma + 1j * wl
-        self.Y_line = 1.0 / (spring + stiffness_laplace(beam, self.s_line, model=model, dof=dof))
+        self.Y_line = 1.0 / (spring + (source.axis(wl) if source.on_axis else source.laplace(self.s_line)))
         self.Kinf_line = c_inf * (self.s_line + shift) ** alpha
         self.dt_scaled = c_inf * self.ws / self.Hs if alpha == 1.0 else 0.0
 
@@ -204,7 +226,7 @@ class FitProblem(FitProblemBase):
     def targets(self, w_scaled, margin):
         """Lower bound of Im(Phi c) at scaled w: margin |K| w/(w + w_min)
         - Im K_inf (scaled); the margin vanishes like Im K as w -> 0."""
-        Kex = dynamic_stiffness(self.beam, w_scaled * self.ws, model=self.model, dof=self.dof)
+        Kex = self.source.axis(w_scaled * self.ws)
         Kinf = self.c_inf * (1j * w_scaled * self.ws + self.shift) ** self.alpha
         w_min = float(self.omega.min()) / self.ws
         return (margin * np.abs(Kex) * w_scaled / (w_scaled + w_min) - Kinf.imag) / self.Hs

@@ -18,7 +18,8 @@ from .grids import fit_grid
 from .levy import fit_paper
 from .metrics import WEIGHTS
 from .model import RationalFit
-from .problem import Candidate, FitProblem
+from ..point_stiffness import PointStiffness
+from .problem import BeamStiffness, Candidate, FitProblem
 
 __all__ = ["fit_stiffness", "FIT_METHODS"]
 
@@ -122,13 +123,19 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
                    passivity_margin: float = _D.passivity_margin, n_iter: int = _D.n_iter, shift=None) -> RationalFit:
     model, dof = check_model(model), check_dof(dof)
     check_choice("method", method, FIT_METHODS)
+    source = beam if isinstance(beam, PointStiffness) else None
     if method == "paper":
+        if source is not None:
+            raise ParameterError("the paper's fit (method 'paper') is for the beam only; use 'vf' or 'sk'")
         return fit_paper(beam, model=model, dof=dof, order=order)
     check_choice("weight", weight, WEIGHTS)
-    spring = check_real("support spring k", spring, dof_quantities(dof).stiffness_unit, low=0.0)
+    spring = check_real("support spring k", spring, dof_quantities(dof if source is None else source.dof)
+                        .stiffness_unit, low=0.0)
     st = FitOptions(method=method, order=order, tol=tol, max_order=max_order, horizon=horizon, weight=weight,
                     passive=passive, static=static, stability_margin=stability_margin,
                     passivity_margin=passivity_margin, n_iter=n_iter).checked()
+    if source is not None:
+        return _fit_source(source, st, spring=spring, h=h, omega=omega)
     sigma, h, h_cut = _line_and_step(beam, horizon, h, omega)
     shift = _asymptote_shift(beam, model, shift)
     omega = _grid(beam, model, h, horizon, omega, shift, st.tol)
@@ -141,20 +148,42 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
                            omega=omega, fit_error=0.0, condition_number=1.0, method=method,
                            pole_residue=(empty, empty),
                            report={"note": "b = 0: K = K_inf exactly", "impulse_error": 0.0, "step_error": 0.0, "spring": spring})
-    problem = FitProblem(beam, model, dof, omega, spring, weight, sigma, c_inf, alpha, shift)
+    problem = FitProblem(BeamStiffness(beam, model, dof), omega, spring, weight, sigma, c_inf, alpha, shift)
+    return _searched(problem, st, spring, h_cut)
+
+
+def _fit_source(source: PointStiffness, st: FitOptions, *, spring, h, omega) -> RationalFit:
+    """The fit of a ``PointStiffness`` (a function or a table): its grid (cut at pi/h if that is
+    below its top: the fit is then for h), its dashpot asymptote, the beam's search."""
+    sigma = 1.0 / check_fit_horizon(st.horizon)
+    omega = source.omega if omega is None else _grid(None, None, None, None, omega, 0.0, None)
+    h_cut = None
+    if h is not None:
+        h = check_real("time step h", h, "s", low=0.0, low_open=True)
+        if np.pi / h < omega.max():
+            omega, h_cut = omega[omega <= np.pi / h], h
+            if omega.size < 8:
+                raise ParameterError(f"time step h [s] leaves fewer than 8 grid points below pi/h = "
+                                     f"{np.pi / h:g} rad/s; received {h!r}")
+    problem = FitProblem(source, omega, spring, st.weight, sigma, source.c_inf, 1.0)
+    return _searched(problem, st, spring, h_cut)
+
+
+def _searched(problem, st: FitOptions, spring, h_cut) -> RationalFit:
+    """The order search's fit of ``problem`` with its warnings."""
     best = _search(problem, st)
     if best is None:
         raise FitError("no fit could be built: the poles collapsed at every order; give `order` explicitly")
-    if order == "auto" and best.response_error > st.tol:
+    if st.order == "auto" and best.response_error > st.tol:
         warnings.warn(
             f"impulse/step error {best.impulse_error:.3g}/{best.step_error:.3g} does not meet tol = {st.tol:g} "
             f"up to order {st.max_order} "
             f"(best: M = {best.M}); returning that fit. Raise max_order, or use a coarser tol",
-            RuntimeWarning, stacklevel=3)
-    if passive and best.violations_left:
+            RuntimeWarning, stacklevel=4)
+    if st.passive and best.violations_left:
         warnings.warn(f"passivity could not be enforced: {best.violations_left} violating "
-                      "interval(s) remain", RuntimeWarning, stacklevel=3)
-    return problem.result(best, method, weight, spring, horizon, st.stability_margin, h=h_cut)
+                      "interval(s) remain", RuntimeWarning, stacklevel=4)
+    return problem.result(best, st.method, st.weight, spring, st.horizon, st.stability_margin, h=h_cut)
 
 
 def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:

@@ -1,0 +1,244 @@
+"""A point dynamic stiffness from outside the project: a function K(s) or a measured table
+(docs/user-stiffness.md).
+
+The project's own point stiffness is the exact one of the infinite beam on a Winkler bed
+(``stiffness``). Any other structure a rail port may face, a rail on a layered ground, a
+stiffness computed by an FE or BE code, a measured track receptance, enters the same
+pipeline (passive fit, port, FMU) as a ``PointStiffness``:
+
+* ``PointStiffness.from_function(K, c_inf=...)``: K(s) [N/m] for complex s with Re s >= 0
+  (vectorised); the fit's errors are measured on s = 1/horizon + i w as for the beam, and
+  ``exact_response`` is its exact yardstick (``reference.inverse_response``).
+* ``PointStiffness.from_csv(path)``: K(i w) tabulated on the frequency axis (columns
+  ``omega,re,im``, w [rad/s]; a row at w = 0 gives the static stiffness). Data on the axis
+  say nothing about K off it, so the fit's impulse and step errors are measured on the axis
+  itself, over the data's band (``on_axis``); see docs/user-stiffness.md for what that means.
+* ``PointStiffness.from_beam(beam)``: the built-in stiffness as one of these (its fit is the
+  beam's fit, bit for bit).
+
+Every stiffness here has the dashpot asymptote of a rail port, K ~ c_inf s at high
+frequency (the Timoshenko rail's; ``c_inf`` [N s/m] given, or estimated from the top of a
+table with a warning), and the fit's port is the Timoshenko port (``ports.timoshenko``).
+"""
+from __future__ import annotations
+
+import csv
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from .beam import Beam
+from .checks import check_dof, check_real
+from .exceptions import ParameterError
+
+__all__ = ["PointStiffness", "write_stiffness_csv", "CSV_COLUMNS"]
+
+#: the columns of a point-stiffness table
+CSV_COLUMNS = ("omega", "re", "im")
+
+
+@dataclass(frozen=True, eq=False)
+class PointStiffness:
+    """A point stiffness (module docstring). ``omega`` [rad/s]: the fit grid (a table's
+    frequencies, w > 0); ``K0`` [N/m] the static stiffness; ``c_inf`` [N s/m] the dashpot
+    asymptote; ``notes``: what was estimated rather than given."""
+
+    name: str
+    omega: np.ndarray
+    K0: float
+    c_inf: float
+    function: Callable | None = None
+    values: np.ndarray | None = None
+    dof: str = "force"
+    notes: tuple = ()
+    beam: Beam | None = field(default=None, repr=False)
+
+    #: the fit's port and asymptote: the Timoshenko port's dashpot (``rational``)
+    model = "timoshenko"
+
+    # ------------------------------------------------------------ builders
+    @classmethod
+    def from_function(cls, K: Callable, *, c_inf: float, omega=None, band=None, K0: float | None = None,
+                      name: str = "K(s)", dof: str = "force") -> "PointStiffness":
+        """K(s) [N/m] (vectorised over complex s, Re s >= 0); ``c_inf`` [N s/m]: K ~ c_inf s at high
+        frequency; the fit grid ``omega`` [rad/s], or ``band`` = (w_lo, w_hi) [rad/s] (where K differs
+        from c_inf s: a log grid of 100 points per decade); ``K0`` [N/m]: default Re K(0)."""
+        c_inf = check_real("asymptote c_inf", c_inf, "N s/m", low=0.0, low_open=True)
+        if omega is None:
+            if band is None:
+                raise ParameterError("give the fit grid omega [rad/s] or its band (w_lo, w_hi) [rad/s]")
+            lo, hi = (check_real(f"band {n}", v, "rad/s", low=0.0, low_open=True) for n, v in zip(("w_lo", "w_hi"), band))
+            if hi <= lo:
+                raise ParameterError(f"band (w_lo, w_hi) [rad/s] must have w_lo < w_hi; received {band!r}")
+            omega = np.logspace(np.log10(lo), np.log10(hi), max(int(round(100 * np.log10(hi / lo))), 10))
+        omega = _grid(omega)
+        probe = np.asarray(K(np.concatenate([[0.0], 1j * omega[[0, -1]], [1.0 + 1j * omega[0]]])), dtype=complex)
+        if probe.shape != (4,) or not np.all(np.isfinite(probe)):
+            raise ParameterError(f"K(s) must return finite values of the shape of s; received {probe!r}")
+        K0 = float(probe[0].real) if K0 is None else check_real("static stiffness K0", K0, "N/m")
+        return cls(name=name, omega=omega, K0=K0, c_inf=c_inf, function=K, dof=check_dof(dof))
+
+    @classmethod
+    def from_beam(cls, beam: Beam, *, model: str = "timoshenko", dof: str = "force", omega=None, h=None,
+                  tol: float | None = None) -> "PointStiffness":
+        """The infinite Timoshenko beam's exact stiffness as a ``PointStiffness`` on the fit grid of
+        ``rational.grids.fit_grid`` (or ``omega``)."""
+        from .fit_options import FIT_DEFAULTS
+        from .rational.grids import fit_grid
+        from .stiffness import asymptotic_coefficient, stiffness_laplace
+
+        if model != "timoshenko":
+            raise ParameterError(f"a PointStiffness has the dashpot asymptote of the Timoshenko beam; "
+                                 f"received model {model!r}")
+        dof = check_dof(dof)
+        if omega is None:
+            omega = fit_grid(beam, model=model, h=h, horizon=FIT_DEFAULTS.horizon, shift=0.0,
+                             tol=FIT_DEFAULTS.tol if tol is None else tol)
+        K0 = float(stiffness_laplace(beam, np.array([0j]), model=model, dof=dof)[0].real)
+        return cls(name="infinite Timoshenko beam", omega=_grid(omega), K0=K0,
+                   c_inf=asymptotic_coefficient(beam, model=model, dof=dof),
+                   function=lambda s: stiffness_laplace(beam, s, model=model, dof=dof), dof=dof, beam=beam)
+
+    @classmethod
+    def from_csv(cls, path, *, c_inf: float | None = None, K0: float | None = None,
+                 dof: str = "force") -> "PointStiffness":
+        """A table K(i w) (``CSV_COLUMNS``; w [rad/s] >= 0, K [N/m]). The static stiffness is the row at
+        w = 0, else ``K0``, else extrapolated from the two lowest frequencies (a warning); ``c_inf``
+        [N s/m] is given or estimated from the top tenth of the band (a warning). Refused: missing or
+        non-numeric columns, non-finite values, repeated or negative frequencies, fewer than 8 rows,
+        and a stiffness that is not passive (Im K < 0 beyond the data's noise)."""
+        w, K = _read_table(path)
+        notes = []
+        if w[0] == 0.0:
+            K0_data, w, K = float(K[0].real), w[1:], K[1:]
+            if K0 is not None and not np.isclose(K0, K0_data, rtol=1e-9):
+                raise ParameterError(f"static stiffness K0 [N/m] given as {K0!r} but the table's row at "
+                                     f"omega = 0 says {K0_data!r}")
+            K0 = K0_data
+        elif K0 is None:
+            K0 = float((K[0].real * w[1] ** 2 - K[1].real * w[0] ** 2) / (w[1] ** 2 - w[0] ** 2))
+            notes.append(f"static stiffness K0 = {K0:.6g} N/m extrapolated from the two lowest frequencies "
+                         f"({w[0]:g}, {w[1]:g} rad/s; give a row at omega = 0 or K0)")
+        else:
+            K0 = check_real("static stiffness K0", K0, "N/m")
+        _check_passive(w, K, path)
+        if c_inf is None:
+            top = w >= w[-1] * 10 ** (-0.1 * np.log10(w[-1] / w[0]))
+            c_inf = float(np.median(K[top].imag / w[top]))
+            spread = float(np.ptp(K[top].imag / w[top]) / abs(c_inf)) if c_inf else np.inf
+            if not c_inf > 0:
+                raise ParameterError(f"the table's top frequencies give no dashpot asymptote (Im K / omega "
+                                     f"= {c_inf:g} N s/m); give c_inf [N s/m]")
+            notes.append(f"asymptote c_inf = {c_inf:.6g} N s/m estimated from Im K / omega over the top "
+                         f"tenth of the band ({spread:.2g} spread; give c_inf if it is known)")
+        else:
+            c_inf = check_real("asymptote c_inf", c_inf, "N s/m", low=0.0, low_open=True)
+        for note in notes:
+            warnings.warn(note, UserWarning, stacklevel=2)
+        return cls(name=Path(path).name, omega=w, K0=K0, c_inf=c_inf, values=K, dof=check_dof(dof),
+                   notes=tuple(notes))
+
+    # ------------------------------------------------------------- values
+    @property
+    def on_axis(self) -> bool:
+        """True for a table: K is known on the frequency axis only (the fit measures its errors there)."""
+        return self.function is None
+
+    def laplace(self, s) -> np.ndarray:
+        """K(s) [N/m]; a table only at s = 0 and s = i w of its rows."""
+        s = np.asarray(s, dtype=complex)
+        if self.function is not None:
+            return np.asarray(self.function(s), dtype=complex)
+        if np.any(s.real != 0):
+            raise ParameterError(f"{self.name}: a table gives K on the frequency axis only (Re s = 0)")
+        return self.axis(s.imag)
+
+    def axis(self, omega) -> np.ndarray:
+        """K(i w) [N/m]; a table interpolated (linear in log w; K0 at w = 0 and c_inf i w plus the top
+        row's remainder above the table)."""
+        omega = np.asarray(omega, dtype=float)
+        if self.function is not None:
+            return self.laplace(1j * omega)
+        w, K = self.omega, self.values
+        if omega.size and np.isin(omega, w).all():
+            return K[np.searchsorted(w, omega)]
+        rest = K - 1j * self.c_inf * w
+        lw = np.log(np.maximum(omega, w[0] * 1e-12))
+        out = 1j * self.c_inf * omega + np.interp(lw, np.log(w), rest.real) + 1j * np.interp(lw, np.log(w), rest.imag)
+        low = omega < w[0]
+        if np.any(low):  # from K0 to the first row, in w^2 (K is even in w for real-valued data)
+            x = (omega[low] / w[0]) ** 2
+            out[low] = self.K0 + x * (K[0] - self.K0)
+        return out
+
+    def exact_response(self, load, *, spring: float = 0.0, t_end: float, dt: float, **options):
+        """The exact port response to ``load`` (``reference.inverse_response``): a function only."""
+        from .reference.yardstick import inverse_response
+
+        if self.function is None:
+            raise ParameterError(f"{self.name}: a table has no exact yardstick (its K off the frequency axis "
+                                 "is unknown); compare with the FFT of the table instead (docs/user-stiffness.md)")
+        options.setdefault("omega_tail", 40.0 * float(self.omega.max()))
+        return inverse_response(self.laplace, load, t_end=t_end, dt=dt, spring=spring, c_inf=self.c_inf,
+                                alpha=1.0, **options)
+
+    def to_csv(self, path, omega=None) -> Path:
+        """The stiffness tabulated at ``omega`` (default: its grid, with the static row)."""
+        w = np.concatenate([[0.0], self.omega]) if omega is None else np.asarray(omega, dtype=float)
+        return write_stiffness_csv(path, w, self.axis(w))
+
+
+def write_stiffness_csv(path, omega, K) -> Path:
+    """A point-stiffness table (``CSV_COLUMNS``) at w [rad/s] of K [N/m], full precision."""
+    path = Path(path)
+    K = np.asarray(K, dtype=complex)
+    np.savetxt(path, np.column_stack([omega, K.real, K.imag]), delimiter=",", fmt="%.17g",
+               header=",".join(CSV_COLUMNS), comments="")
+    return path
+
+
+def _grid(omega) -> np.ndarray:
+    omega = np.asarray(omega, dtype=float)
+    if omega.ndim != 1 or omega.size < 8 or not np.all(np.isfinite(omega)) or np.any(omega <= 0) \
+            or np.any(np.diff(omega) <= 0):
+        raise ParameterError("fit grid omega [rad/s] must be increasing, positive and finite, with >= 8 points")
+    return omega
+
+
+def _read_table(path):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as exc:
+        raise ParameterError(f"cannot read the stiffness table {path}: {exc}") from None
+    if not rows or [c.strip() for c in rows[0]] != list(CSV_COLUMNS):
+        raise ParameterError(f"{path}: the first row must be the header {','.join(CSV_COLUMNS)} "
+                             f"(omega [rad/s], Re K and Im K [N/m]); received {rows[0] if rows else 'nothing'}")
+    try:
+        data = np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    except ValueError as exc:
+        raise ParameterError(f"{path}: every value must be a number: {exc}") from None
+    if data.ndim != 2 or data.shape[1] != 3 or data.shape[0] < 8:
+        raise ParameterError(f"{path}: needs >= 8 rows of 3 numbers (omega, re, im); received shape {data.shape}")
+    if not np.all(np.isfinite(data)):
+        raise ParameterError(f"{path}: every value must be finite (row {int(np.argmin(np.isfinite(data).all(1))) + 2})")
+    order = np.argsort(data[:, 0], kind="stable")
+    data = data[order]
+    w = data[:, 0]
+    if w[0] < 0 or np.any(np.diff(w) <= 0):
+        raise ParameterError(f"{path}: omega [rad/s] must be >= 0 and each value must occur once")
+    return w, data[:, 1] + 1j * data[:, 2]
+
+
+def _check_passive(w, K, path):
+    """Im K(i w) >= 0 (a passive port takes energy, e^{i w t} convention), within the data's scatter:
+    refused if Im K < -1e-3 |K| anywhere."""
+    bad = K.imag < -1e-3 * np.abs(K)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ParameterError(f"{path}: the stiffness is not passive: Im K = {K.imag[i]:.4g} N/m < 0 at omega = "
+                             f"{w[i]:g} rad/s ({int(bad.sum())} rows); a passive port has Im K >= 0 (check the "
+                             "sign convention: K = F / w with e^{+i omega t})")
