@@ -125,6 +125,50 @@ def _beam(a) -> Beam:
     return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b, c=a.c)
 
 
+def _data_args(p):
+    g = p.add_argument_group("a stiffness of your own (instead of the beam; docs/user-stiffness.md)")
+    g.add_argument("--data", default=None, metavar="FILE.csv",
+                   help="point stiffness table: columns omega,re,im (omega [rad/s] >= 0, K [N/m]; a row at omega = 0 "
+                        "gives the static stiffness); the beam flags do not apply")
+    g.add_argument("--c-inf", type=float, default=None,
+                   help="its dashpot asymptote K ~ c_inf s [N s/m] (default: estimated from the table's top tenth)")
+    g.add_argument("--k0", type=float, default=None,
+                   help="its static stiffness [N/m] (default: the row at omega = 0, else extrapolated)")
+
+
+def _stiffness(a):
+    """The beam, or with --data the table (``PointStiffness``; its notes on stderr), checked once."""
+    if getattr(a, "data", None) is None:
+        for flag in ("c_inf", "k0"):
+            if getattr(a, flag, None) is not None:
+                raise ParameterError(f"--{flag.replace('_', '-')} belongs to --data")
+        return _beam(a)
+    if getattr(a, "source", None) is not None:
+        return a.source
+    given = [f"--{k}" for k in ("E", "nu", "I", "A", "rhoA", "kappa", "b", "c") if getattr(a, k) != getattr(_D, k)]
+    if given or a.model != "timoshenko":
+        raise ParameterError(f"--data: the stiffness is the table's (with the Timoshenko port's dashpot asymptote); "
+                             f"leave out {', '.join(given) or '--model'}")
+    if a.method == "paper" or any(getattr(a, k, None) is not None for k in ("omega_end", "omega_step", "p0_zero")):
+        raise ParameterError("--data: the paper's fit (--method paper) is for the beam only; use vf or sk")
+    a.source = _data_source(a)
+    return a.source
+
+
+def _data_source(a):
+    """The table of --data (``PointStiffness.from_csv``), its notes on stderr."""
+    import warnings
+
+    from .point_stiffness import PointStiffness
+
+    with warnings.catch_warnings(record=True) as notes:
+        warnings.simplefilter("always")
+        source = PointStiffness.from_csv(a.data, c_inf=a.c_inf, K0=a.k0, dof=getattr(a, "dof", "force"))
+    for note in notes:
+        print(f"note: {note.message}", file=sys.stderr)
+    return source
+
+
 def _model_dof(p, models=MODELS):
     p.add_argument("--model", choices=models, default="timoshenko")
     p.add_argument("--dof", choices=("force", "moment"), default="force",
@@ -227,7 +271,7 @@ def cmd_end_stiffness(a):
 def cmd_fit(a):
     from .realization import split_continued_fraction
 
-    beam = _beam(a)
+    beam = _stiffness(a)
     fit = _make_fit(a, beam, spring=a.spring, h=a.h)
     d = fit.as_dict()
     try:
@@ -257,12 +301,13 @@ def cmd_response(a):
     from .reference.loads import rectangular_pulse
     from .reference.yardstick import exact_response
 
-    beam = _beam(a)
+    beam = _stiffness(a)
     unit = "N" if a.dof == "force" else "N m"
     load = rectangular_pulse(a.impulse, a.duration, unit=unit)
     col = "w" if a.dof == "force" else "phi"
     if a.exact:
-        r = exact_response(beam, load, model=a.model, dof=a.dof, spring=a.spring, t_end=a.t_end, dt=a.dt)
+        r = exact_response(beam, load, model=a.model, dof=a.dof, spring=a.spring, t_end=a.t_end, dt=a.dt) \
+            if isinstance(beam, Beam) else beam.exact_response(load, spring=a.spring, t_end=a.t_end, dt=a.dt)
         _write_csv(a.out, ["t", col], [r.t, r.w])
         return 0
     if a.model == "euler-bernoulli":
@@ -439,7 +484,8 @@ def cmd_build_fmu(a):
 
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
-            path = build_native_fmu(a.causality, a.out, params=params, kind="end" if a.end else "point", fmi=a.fmi)
+            path = build_native_fmu(a.causality, a.out, params=params, kind="end" if a.end else "point", fmi=a.fmi,
+                                    stiffness=a.source)
         for w in caught:
             print(f"warning: {w.message}", file=sys.stderr)
     else:
@@ -520,7 +566,7 @@ def _check_fit_flags(a):
 
 
 def check_fit(a):
-    _beam(a)
+    _stiffness(a)
     _check_fit_flags(a)
     if a.h is not None:
         chk.check_flag("--h", a.h, "s", low=0.0, low_open=True)
@@ -541,7 +587,9 @@ def _check_series(a, n, *, exact, what="the run"):
 def check_response(a):
     from .checks import check_history_tol
 
-    _beam(a)
+    if _stiffness(a) is getattr(a, "source", None) and a.exact:
+        raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency axis "
+                             "is unknown; docs/user-stiffness.md)")
     _check_fit_flags(a)
     check_history_tol(a.history_tol)
     n = chk.check_time_grid(a.dt, a.t_end)
@@ -667,6 +715,14 @@ def check_sweep(a):
 def check_build_fmu(a):
     if a.component is not None and (a.native or a.end):
         raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without --native or --end")
+    a.source = None
+    if a.data is not None:
+        if not a.native or a.end:
+            raise ParameterError("--data builds a --native point FMU (the force port from the table; the pythonfmu "
+                                 "FMUs and the end take the beam's stiffness)")
+        a.source = _data_source(a)
+    elif a.c_inf is not None or a.k0 is not None:
+        raise ParameterError("--c-inf and --k0 belong to --data")
     if a.native:
         from .fmu.native import native_parameters
 
@@ -879,6 +935,7 @@ def _add_fit(sub):
                          "and its continued-fraction splitting", EPILOG_FIT)
     _model_dof(f)
     _beam_args(f)
+    _data_args(f)
     _fit_args(f)
     f.add_argument("--spring", type=float, default=0.0,
                    help="support spring the fit is weighted for [N/m] (or [N m/rad]; default 0)")
@@ -893,6 +950,7 @@ def _add_response(sub):
     r = _sub(sub, "response", "port response to a rectangular pulse, CSV t,w", EPILOG_RESPONSE)
     _model_dof(r)
     _beam_args(r)
+    _data_args(r)
     _fit_args(r)
     r.add_argument("--spring", type=float, default=0.0,
                    help="support spring at the port [N/m] (rotational [N m/rad] for --dof moment)")
@@ -932,6 +990,7 @@ def _add_build_fmu(sub):
                     help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
                          "docs/end.md) instead of the point port")
     _out_args(bf, help="FMU file or existing folder (default fmu/dist/<model identifier>.fmu)")
+    _data_args(bf)
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)

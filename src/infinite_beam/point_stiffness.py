@@ -99,7 +99,7 @@ class PointStiffness:
                              tol=FIT_DEFAULTS.tol if tol is None else tol)
         K0 = float(stiffness_laplace(beam, np.array([0j]), model=model, dof=dof)[0].real)
         return cls(name="infinite Timoshenko beam", omega=_grid(omega), K0=K0,
-                   c_inf=asymptotic_coefficient(beam, model=model, dof=dof),
+                   c_inf=float(asymptotic_coefficient(beam, model=model, dof=dof)),
                    function=lambda s: stiffness_laplace(beam, s, model=model, dof=dof), dof=dof, beam=beam)
 
     @classmethod

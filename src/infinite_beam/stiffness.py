@@ -73,17 +73,20 @@ def _as_s(s):
     return s
 
 
-def decaying_roots(beam: Beam, s, model: str, c: float | None = None):
+def decaying_roots(beam: Beam, s, model: str, c: float | None = None, bed=None):
     """M_Tb = b + c s + rhoA s^2 and the two roots mu1, mu2 of the decaying
     modes e^{-mu x} at s (Re s >= 0), by the branch rule (docs/theory.md).
 
     Euler-Bernoulli: the roots of mu^4 = -M_Tb / EI with Re mu > 0.
     Timoshenko: mu_j = sqrt(lambda_j) of the quadratic in lambda (larger root
     first, numerically stable), the sign on the axis from d lambda / d sigma.
-    ``c`` [N s/m^2] is the damping of a Kelvin bed (default: the beam's ``c``)."""
+    ``c`` [N s/m^2] is the damping of a Kelvin bed (default: the beam's ``c``);
+    ``bed`` a frequency-dependent bed instead, (k(s), dk/ds) [N/m^2, N s/m^2] for
+    complex s (``ground.LayeredGround.bed``)."""
     c = beam.c if c is None else c
     on_axis = s.real == 0
-    M_Tb = beam.b + c * s + beam.rhoA * s * s  # = b - rhoA omega^2 on the axis (c = 0)
+    k_bed, dk_bed = (beam.b + c * s, c) if bed is None else bed(s)
+    M_Tb = k_bed + beam.rhoA * s * s  # = b - rhoA omega^2 on the axis (c = 0)
     if model == "euler-bernoulli":
         root = np.sqrt(-M_Tb / beam.EI)  # mu^2
         return M_Tb, _branch_sqrt(root, on_axis), _branch_sqrt(-root, on_axis)
@@ -99,7 +102,7 @@ def decaying_roots(beam: Beam, s, model: str, c: float | None = None):
     with np.errstate(divide="ignore", invalid="ignore"):
         small = np.where(big != 0, cq / (a * np.where(big != 0, big, 1.0)), 0.0)
     # d lambda / ds = -(df/ds) / (df/dlambda) for f = a lam^2 - bq lam + cq
-    dM_Tb = c + 2.0 * beam.rhoA * s
+    dM_Tb = dk_bed + 2.0 * beam.rhoA * s
     dbq = 2.0 * s * kGA * beam.rhoI + EI * dM_Tb
     dcq = dM_Tb * (M_R + kGA) + 2.0 * beam.rhoI * s * M_Tb
 
@@ -110,13 +113,16 @@ def decaying_roots(beam: Beam, s, model: str, c: float | None = None):
     return M_Tb, _branch_sqrt(big, on_axis, direction(big)), _branch_sqrt(small, on_axis, direction(small))
 
 
-def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "force"):
+def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "force", bed=None):
     """Exact point stiffness K(s) of the infinite beam for complex s, Re s >= 0.
 
     Parameters
     ----------
     beam : Beam
         Beam and Winkler bed.
+    bed : callable, optional
+        A frequency-dependent bed in place of the beam's b + c s: s -> (k(s), dk/ds)
+        [N/m^2, N s/m^2] (``ground.LayeredGround.bed``).
     s : complex or ndarray, shape (n,)
         Laplace variable [1/s]; s = i omega on the frequency axis.
     model : {"timoshenko", "euler-bernoulli"}
@@ -130,7 +136,7 @@ def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "f
     model = check_model(model)
     dof = check_dof(dof)
     s = _as_s(s)
-    M_Tb, mu1, mu2 = decaying_roots(beam, s, model)
+    M_Tb, mu1, mu2 = decaying_roots(beam, s, model, bed=bed)
     if model == "euler-bernoulli":
         if dof == "force":
             return 2.0 * beam.EI * mu1 * mu2 * (mu1 + mu2)

@@ -82,22 +82,26 @@ def _typed(parent, typ, unit, **attrs):
     return ET.SubElement(parent, typ, a)
 
 
+def _description(what, causality, note) -> str:
+    return (f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); native C, parameters fixed at "
+            f"build" + (f"; {note}" if note else ""))
+
+
 def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop,
-                      kind: str = "point", fmi: int = 2) -> str:
+                      kind: str = "point", fmi: int = 2, note: str = "") -> str:
     """The native FMU's modelDescription.xml (parameters fixed at the values ``p``; ``kind`` "point"
-    or "end"; ``fmi`` 2 or 3, the FMI version)."""
+    or "end"; ``fmi`` 2 or 3, the FMI version; ``note`` appended to its description)."""
     from .. import __version__
 
     if fmi == 3:
         return _model_description_3(causality, p, identifier=identifier, token=guid, parameters=parameters,
-                                    vr_in=vr_in, vr_out=vr_out, step=step, stop=stop, kind=kind)
+                                    vr_in=vr_in, vr_out=vr_out, step=step, stop=stop, kind=kind, note=note)
 
     table, variables = _tables(kind)
     ins, outs = variables[causality]
     what = "port" if kind == "point" else "end of a semi-infinite beam"
     root = ET.Element("fmiModelDescription", fmiVersion="2.0", modelName=identifier, guid=guid,
-                      description=f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); "
-                                  "native C, parameters fixed at build",
+                      description=_description(what, causality, note),
                       generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat",
                       numberOfEventIndicators="0")
     cs = ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
@@ -146,7 +150,7 @@ def _units_logs_experiment(root, table, parameters, ins, outs, step, stop) -> No
     ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
 
 
-def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, vr_out, step, stop, kind):
+def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, vr_out, step, stop, kind, note):
     """FMI 3.0: the same variables, units, ranges and (no) dependencies as the FMI 2.0 description;
     Float64 and Int32 variables, the internal step as ``fixedInternalStepSize``, no event mode."""
     from .. import __version__
@@ -155,8 +159,7 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
     ins, outs = variables[causality]
     what = "port" if kind == "point" else "end of a semi-infinite beam"
     root = ET.Element("fmiModelDescription", fmiVersion="3.0", modelName=identifier, instantiationToken=token,
-                      description=f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); "
-                                  "native C, parameters fixed at build",
+                      description=_description(what, causality, note),
                       generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat")
     ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
                   canBeInstantiatedOnlyOncePerProcess="false", canGetAndSetFMUState="true",

@@ -354,7 +354,7 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
 
 
 def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None,
-                     kind: str = "point", platforms=None, fmi: int = 2) -> Path:
+                     kind: str = "point", platforms=None, fmi: int = 2, stiffness=None) -> Path:
     """Build a native FMU (no Python at run time) for fixed parameters.
 
     Parameters
@@ -377,6 +377,9 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         The FMI version: 2.0 (default) or 3.0 co-simulation (the same model and numbers; FMI 3.0
         declares the internal step as ``fixedInternalStepSize``; binaries in ``binaries/<platform
         tuple>``, the sources listed in ``sources/buildDescription.xml``).
+    stiffness : point_stiffness.PointStiffness, optional
+        The point FMU's force port from this stiffness (a function or a table; docs/user-stiffness.md)
+        instead of the beam's, fitted now with the FMU's fit parameters; the moment port stays the beam's.
 
     Returns
     -------
@@ -390,7 +393,11 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     p = native_parameters(kind, causality, params)
     targets = binary_platforms(platforms)
     names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
-    bds = build_boundaries(p, causality) if kind == "point" else build_end_boundary(p, causality)
+    if stiffness is not None and kind != "point":
+        raise ParameterError("a stiffness of your own is for the point FMU (kind 'point'); the end takes the beam's")
+    bds = build_boundaries(p, causality, force=stiffness) if kind == "point" else build_end_boundary(p, causality)
+    note = "" if stiffness is None else (f"force port: the point stiffness {stiffness.name} (fit M = "
+                                         f"{bds['force'].fit.order}), moment port: the beam's")
     ident = names[causality]
     config, data = model_config(p, causality, bds, kind)
     digest = hashlib.sha256((config + data).encode()).hexdigest()
@@ -414,7 +421,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
                            cc=WIN64_CC if cross else "cc", target=target, fmi=fmi)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
-                                step=float(p["h"]), stop=STOP_TIME, kind=kind, fmi=fmi)
+                                step=float(p["h"]), stop=STOP_TIME, kind=kind, fmi=fmi, note=note)
         if fmi == 3:
             (src / "buildDescription.xml").write_text(build_description(ident, C_FILES[kind, fmi]))
         (root / "modelDescription.xml").write_text(xml)

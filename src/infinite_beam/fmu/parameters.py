@@ -187,10 +187,12 @@ def validated(params: dict, table: dict = PARAMETERS) -> dict:
     return out
 
 
-def build_boundaries(p: dict, causality: str) -> dict:
+def build_boundaries(p: dict, causality: str, force=None) -> dict:
     """The two port boundaries ("force", "moment") of validated parameters
     ``p``: the one place where FMU parameters become library objects (the
-    pythonfmu FMU steps them, the native FMU exports their matrices)."""
+    pythonfmu FMU steps them, the native FMU exports their matrices). ``force``: a
+    ``point_stiffness.PointStiffness`` for the force port instead of the beam's (Timoshenko,
+    fitted with the FMU's fit parameters; the moment port stays the beam's)."""
     from ..ports import EulerBernoulliBoundary, TimoshenkoBoundary
     from ..rational import fit_stiffness
     from ..rational.cache import cached_fit
@@ -198,8 +200,13 @@ def build_boundaries(p: dict, causality: str) -> dict:
     beam = beam_from(p)
     model = "timoshenko" if p["model"] == 1 else "euler-bernoulli"
     out = {}
+    if force is not None and model != "timoshenko":
+        raise ParameterError("parameter model [-]: a stiffness of your own has the Timoshenko port (model = 1); "
+                             f"received {p['model']}")
     for dof, spring in (("force", p["k"]), ("moment", p["k_phi"])):
-        if model == "euler-bernoulli" and beam.b == 0:
+        if dof == "force" and force is not None:
+            fit = fit_stiffness(force, **{k: v for k, v in fit_options(p, dof).items() if k not in ("model", "dof")})
+        elif model == "euler-bernoulli" and beam.b == 0:
             fit = None
         else:  # the paper's fit is fast and never cached
             opts = fit_options(p, dof)
