@@ -89,13 +89,22 @@ def test_a_table_warns_what_it_estimates(table):
     ("omega,re,im\n" + "".join(f"{i % 4},1,1\n" for i in range(9)), r"each value must occur once"),
     ("omega,re,im\n" + "".join(f"{i - 1},1,1\n" for i in range(9)), r"must be >= 0"),
     ("omega,re,im\n" + "".join(f"{i},1,nan\n" for i in range(9)), r"must be finite"),
-    ("omega,re,im\n" + "".join(f"{i},1e6,{-1e5 if i == 5 else 1e5}\n" for i in range(9)), r"not passive.*omega = 5"),
+    ("omega,re,im\n" + "".join(f"{i},1e6,{1e5 if i == 5 else -1e5}\n" for i in range(9)), r"not passive.*omega = 1 "
+     r"rad/s \(7 of 8 rows\).*sign convention"),
 ])
 def test_a_bad_table_is_refused_by_name(tmp_path, text, match):
     path = tmp_path / "bad.csv"
     path.write_text(text)
     with pytest.raises(ParameterError, match=match), warnings.catch_warnings():
         warnings.simplefilter("ignore")
+        PointStiffness.from_csv(path, c_inf=1.0)
+
+
+def test_a_table_active_at_a_few_frequencies_is_taken_with_a_warning(tmp_path):
+    # noise where Im K is small: noted, and the fit enforces passivity
+    path = tmp_path / "noisy.csv"
+    path.write_text("omega,re,im\n" + "".join(f"{i},1e6,{-1e5 if i == 5 else 1e5 * i}\n" for i in range(9)))
+    with pytest.warns(UserWarning, match=r"not passive everywhere: Im K = -1e\+05 N/m < 0 at omega = 5 rad/s"):
         PointStiffness.from_csv(path, c_inf=1.0)
 
 
@@ -161,3 +170,20 @@ def test_a_native_fmu_of_a_table_runs_in_fmpy_within_the_tolerance_of_the_exact_
     assert "force port: the point stiffness track.csv" in fmpy.read_model_description(str(fmu)).description
     r = fmpy.simulate_fmu(str(fmu), stop_time=T_END, output_interval=H, output=["w"])
     assert _rel(r["w"], exact.w) <= 1e-4
+
+
+def test_the_example_shows_the_response_error_below_the_noise_of_a_measurement():
+    # examples/user_stiffness.py: the ground model measured with 0.1, 1 and 5 % noise on the receptance;
+    # measured response errors 2.1e-4, 1.6e-3, 8.4e-3 (a fifth of the noise), 2.8e-5 without noise
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "user_stiffness.py"
+    spec = importlib.util.spec_from_file_location("user_stiffness", path)
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    rows = example.main([])
+    errors = {name: err for name, _, _, err in rows}
+    assert errors["the ground model K(s) (exact)"] <= 1e-4 and errors["measured, noise 0 %"] <= 1e-4
+    for noise in (0.1, 1, 5):
+        assert errors[f"measured, noise {noise:g} %"] <= 0.5 * noise / 100

@@ -109,7 +109,8 @@ class PointStiffness:
         w = 0, else ``K0``, else extrapolated from the two lowest frequencies (a warning); ``c_inf``
         [N s/m] is given or estimated from the top tenth of the band (a warning). Refused: missing or
         non-numeric columns, non-finite values, repeated or negative frequencies, fewer than 8 rows,
-        and a stiffness that is not passive (Im K < 0 beyond the data's noise)."""
+        and a stiffness whose Im K is negative at most frequencies (the other sign convention; at a
+        few, as noise does, a warning)."""
         w, K = _read_table(path)
         notes = []
         if w[0] == 0.0:
@@ -124,7 +125,9 @@ class PointStiffness:
                          f"({w[0]:g}, {w[1]:g} rad/s; give a row at omega = 0 or K0)")
         else:
             K0 = check_real("static stiffness K0", K0, "N/m")
-        _check_passive(w, K, path)
+        active = _check_passive(w, K, path)
+        if active:
+            notes.append(active)
         if c_inf is None:
             top = w >= w[-1] * 10 ** (-0.1 * np.log10(w[-1] / w[0]))
             c_inf = float(np.median(K[top].imag / w[top]))
@@ -233,12 +236,18 @@ def _read_table(path):
     return w, data[:, 1] + 1j * data[:, 2]
 
 
-def _check_passive(w, K, path):
-    """Im K(i w) >= 0 (a passive port takes energy, e^{i w t} convention), within the data's scatter:
-    refused if Im K < -1e-3 |K| anywhere."""
-    bad = K.imag < -1e-3 * np.abs(K)
-    if np.any(bad):
-        i = int(np.argmax(bad))
-        raise ParameterError(f"{path}: the stiffness is not passive: Im K = {K.imag[i]:.4g} N/m < 0 at omega = "
-                             f"{w[i]:g} rad/s ({int(bad.sum())} rows); a passive port has Im K >= 0 (check the "
-                             "sign convention: K = F / w with e^{+i omega t})")
+def _check_passive(w, K, path) -> str | None:
+    """Im K(i w) >= 0: a passive port takes energy (e^{i w t} convention). Refused when most rows
+    with a clear sign (|Im K| > 1e-3 |K|) are negative (the other sign convention); a note (for the
+    warning) when some are, as noise does where Im K is small."""
+    clear = np.abs(K.imag) > 1e-3 * np.abs(K)
+    bad = clear & (K.imag < 0)
+    if not np.any(bad):
+        return None
+    i = int(np.argmax(bad))
+    where = f"Im K = {K.imag[i]:.4g} N/m < 0 at omega = {w[i]:g} rad/s ({int(bad.sum())} of {w.size} rows)"
+    if bad.sum() > 0.5 * clear.sum():
+        raise ParameterError(f"{path}: the stiffness is not passive: {where}; a passive port has Im K >= 0 (check "
+                             "the sign convention: K = F / w with e^{+i omega t})")
+    return (f"the table is not passive everywhere: {where}, as noise does where Im K is small; the fit is made "
+            "passive")

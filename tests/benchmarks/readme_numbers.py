@@ -151,6 +151,14 @@ def block_smooth_rail() -> str:
             f"superposed closed-form moving loads.")
 
 
+def block_user_stiffness() -> str:
+    """examples/user_stiffness.py: the rail on a layered ground, exact and measured with noise."""
+    load = _load()
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "user_stiffness.py")], capture_output=True, text=True,
+                       check=True, cwd=ROOT)
+    return f"`python examples/user_stiffness.py` ({load} at the start):\n\n{r.stdout.strip()}"
+
+
 BLOCKS = {
     "results": block_results, "demo": block_demo,
     "throughput": lambda: _printed("native_throughput.py"),
@@ -163,6 +171,7 @@ BLOCKS = {
     "vehicle_speed": lambda: _printed("vehicle_track_speed.py", markdown=True),
     "cosim_couplings": lambda: _printed("cosim.py", markdown=True),
     "timings": block_timings,
+    "user_stiffness": block_user_stiffness,
 }
 
 
