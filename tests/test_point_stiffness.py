@@ -156,7 +156,7 @@ def test_the_command_line_fits_and_steps_a_table_as_the_library(table, tmp_path,
                         (["response", "--data", str(table), "--exact", "--out", str(tmp_path / "x.csv")],
                          "no exact yardstick"),
                         (["fit", "--c-inf", "1"], "belongs to --data"),
-                        (["build-fmu", "--data", str(table)], "--native point FMU")):
+                        (["build-fmu", "--data", str(table)], "--data builds a --native FMU")):
         assert main(argv) == 2
         assert match in capsys.readouterr().err
 
@@ -187,3 +187,107 @@ def test_the_example_shows_the_response_error_below_the_noise_of_a_measurement()
     assert errors["the ground model K(s) (exact)"] <= 1e-4 and errors["measured, noise 0 %"] <= 1e-4
     for noise in (0.1, 1, 5):
         assert errors[f"measured, noise {noise:g} %"] <= 0.5 * noise / 100
+
+
+# ---------------------------------------------------------------- an end of your own (2 x 2 tables)
+END_H, END_T = 1e-7, 1e-3
+END_PULSE = rectangular_pulse(1.0, 1e-6)
+
+
+@pytest.fixture(scope="module")
+def end_table(tmp_path_factory):
+    # the end of the damped track (TRACK) on the end fit's own grid, with the static row
+    from infinite_beam.end_stiffness import end_stiffness
+    from infinite_beam.end_table import write_end_table
+    from infinite_beam.rational.grids import fit_grid
+
+    w = np.concatenate([[0.0], fit_grid(TRACK, model="timoshenko", h=END_H, horizon=0.01, shift=0.0, tol=1e-4)])
+    path = tmp_path_factory.mktemp("end") / "end.csv"
+    write_end_table(path, w, end_stiffness(TRACK, w))
+    return path
+
+
+@pytest.fixture(scope="module")
+def end_exact():
+    from infinite_beam.reference.end_yardstick import end_response
+
+    return end_response(TRACK, force=END_PULSE, t_end=END_T, dt=END_H)
+
+
+def test_an_end_table_fit_steps_within_the_tolerance_of_the_exact_end(end_table, end_exact):
+    # the table of the built-in end, its asymptote the rail's (end_stiffness.end_asymptote); measured over
+    # 4.5 ms: M = 27, w 6.2e-6, phi 2.2e-5 (the end's own fit: M = 25, 6.6e-6, 2.9e-5)
+    from infinite_beam.end_table import fit_end_table
+    from infinite_beam.ports import held_samples
+    from infinite_beam.ports.end import EndBoundary
+
+    fit = fit_end_table(end_table, uic60(), h=END_H)
+    assert fit.check()["passive"] and fit.report["impulse_error"] <= 1e-4
+    n = int(round(END_T / END_H))
+    w, phi = EndBoundary(fit, h=END_H).run(held_samples(END_PULSE, END_H, n), np.zeros(n))
+    assert _rel(np.concatenate([[0.0], w]), end_exact.w) <= 1e-4
+    assert _rel(np.concatenate([[0.0], phi]), end_exact.phi) <= 1e-4
+
+
+def test_a_bad_end_table_is_refused_by_name(end_table, tmp_path):
+    from infinite_beam.end_table import read_end_table, write_end_table
+
+    w, S, S0, notes = read_end_table(end_table)
+    assert notes == () and np.array_equal(S0, S0.real)
+    bad = tmp_path / "minus.csv"
+    write_end_table(bad, w, S.conj())  # the other sign convention
+    with pytest.raises(ParameterError, match=r"not passive.*sign convention"):
+        read_end_table(bad)
+    (tmp_path / "point.csv").write_text(end_table.read_text().replace("s11_re", "re", 1))
+    with pytest.raises(ParameterError, match=r"header omega,s11_re,s11_im"):
+        read_end_table(tmp_path / "point.csv")
+    write_end_table(tmp_path / "nozero.csv", w, S)
+    assert "extrapolated" in read_end_table(tmp_path / "nozero.csv")[3][0]
+
+
+def test_the_command_line_steps_an_end_table_as_the_library_and_refuses_what_does_not_apply(end_table, tmp_path,
+                                                                                            capsys):
+    from infinite_beam.end_table import fit_end_table
+    from infinite_beam.ports import held_samples
+    from infinite_beam.ports.end import EndBoundary
+
+    out = tmp_path / "end.csv"
+    argv = ["end-response", "--data", str(end_table), "--force-impulse", "1", "--dt", "1e-7", "--t-end", "2e-4"]
+    assert main([*argv, "--out", str(out)]) == 0
+    n = 2000
+    w, _ = EndBoundary(fit_end_table(end_table, uic60(), h=1e-7), h=1e-7).run(held_samples(END_PULSE, 1e-7, n),
+                                                                               np.zeros(n))
+    assert np.array_equal(np.loadtxt(out, delimiter=",", skiprows=1)[1:, 1], w)
+    for extra, match in ((["--exact"], "no exact yardstick"), (["--b", "0"], "leave out --b"),
+                         (["--support", "discrete"], "leave out --support discrete")):
+        assert main([*argv, *extra, "--out", str(tmp_path / "x.csv")]) == 2
+        assert match in capsys.readouterr().err
+
+
+def test_a_native_end_fmu_of_an_end_table_runs_in_fmpy_within_the_tolerance_of_the_exact_end(end_table, end_exact,
+                                                                                            tmp_path):
+    fmpy = pytest.importorskip("fmpy")
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = tmp_path / "end.fmu"
+    assert main(["build-fmu", "--end", "--native", "--data", str(end_table), "--h", "1e-7", "--out", str(fmu)]) == 0
+    md = fmpy.read_model_description(str(fmu))
+    assert "the end stiffness of the table end.csv" in md.description
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    d = fmpy.extract(str(fmu), unzipdir=str(tmp_path / "x"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="end")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    n = int(round(END_T / END_H))
+    F = PULSE(END_H * np.arange(n) + 0.5 * END_H)
+    w, phi = np.zeros(n + 1), np.zeros(n + 1)
+    for k in range(n):
+        s.setReal([vr["F"]], [F[k]])
+        s.doStep(k * END_H, END_H)
+        w[k + 1], phi[k + 1] = s.getReal([vr["w"], vr["phi"]])
+    s.terminate()
+    s.freeInstance()
+    assert _rel(w, end_exact.w) <= 1e-4 and _rel(phi, end_exact.phi) <= 1e-4

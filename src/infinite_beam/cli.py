@@ -125,11 +125,16 @@ def _beam(a) -> Beam:
     return Beam(E=a.E, nu=a.nu, I=a.I, A=a.A, rhoA=a.rhoA, kappa=a.kappa, b=a.b, c=a.c)
 
 
-def _data_args(p):
+def _data_args(p, *, end=False, both=False):
     g = p.add_argument_group("a stiffness of your own (instead of the beam; docs/user-stiffness.md)")
+    point = ("point stiffness table (without --end): columns omega,re,im (omega [rad/s] >= 0, K [N/m]); "
+             if not end else "")
+    ends = ("end stiffness table" + (" (--end)" if both else "") + ": the columns of end-stiffness "
+            "(omega,s11_re,...,s22_im), its asymptote the rail's (the beam flags but --b, --c); " if end or both else "")
     g.add_argument("--data", default=None, metavar="FILE.csv",
-                   help="point stiffness table: columns omega,re,im (omega [rad/s] >= 0, K [N/m]; a row at omega = 0 "
-                        "gives the static stiffness); the beam flags do not apply")
+                   help=point + ends + "a row at omega = 0 gives the static stiffness")
+    if end:
+        return
     g.add_argument("--c-inf", type=float, default=None,
                    help="its dashpot asymptote K ~ c_inf s [N s/m] (default: estimated from the table's top tenth)")
     g.add_argument("--k0", type=float, default=None,
@@ -153,6 +158,27 @@ def _stiffness(a):
         raise ParameterError("--data: the paper's fit (--method paper) is for the beam only; use vf or sk")
     a.source = _data_source(a)
     return a.source
+
+
+def _end_table(a):
+    """The end table of --data, read and checked (its notes on stderr): its path. The rail's flags give the
+    asymptote; --b, --c, --support discrete and --model euler-bernoulli do not apply."""
+    import warnings
+
+    from .end_table import end_table_data
+
+    given = [f"--{k}" for k in ("b", "c") if getattr(a, k) is not None and getattr(a, k) != getattr(_D, k)]
+    given += ["--support discrete"] if getattr(a, "support", None) == "discrete" else []
+    given += ["--model euler-bernoulli"] if getattr(a, "model", None) == "euler-bernoulli" else []
+    if given:
+        raise ParameterError(f"--data: the end stiffness is the table's, its asymptote the Timoshenko rail's; leave "
+                             f"out {', '.join(given)}")
+    with warnings.catch_warnings(record=True) as notes:
+        warnings.simplefilter("always")
+        end_table_data(a.data, uic60(), side=a.side or "right")  # (the reader's checks; the rail's asymptote later)
+    for note in notes:
+        print(f"note: {note.message}", file=sys.stderr)
+    return Path(a.data)
 
 
 def _data_source(a):
@@ -346,7 +372,11 @@ def cmd_end_response(a):
         _write_csv(a.out, ["t", "w", "phi"], [r.t, r.w, r.phi])
         return 0
     opts = {} if a.order == "auto" else {"order": a.order}
-    if discrete:  # the periodic end: a right-side fit with a TrackSection's arguments (one cache entry), mirrored
+    if a.data is not None:  # a table: fitted now (seconds), never cached
+        from .end_table import fit_end_table
+
+        fit = fit_end_table(a.data, beam, side=a.side, springs=springs, h=a.dt, **opts)
+    elif discrete:  # the periodic end: a right-side fit with a TrackSection's arguments (one cache entry), mirrored
         from .track.section import periodic_end_fit_kwargs
 
         fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end",
@@ -600,6 +630,11 @@ def check_response(a):
 
 def check_end_response(a):
     _beam(a)
+    if a.data is not None:
+        a.source = _end_table(a)
+        if a.exact:
+            raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency "
+                                 "axis is unknown; docs/user-stiffness.md)")
     if a.support == "discrete":
         if a.model != "timoshenko":
             raise ParameterError("--support discrete: the periodic end (its fit and its yardstick) is for the "
@@ -717,10 +752,12 @@ def check_build_fmu(a):
         raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without --native or --end")
     a.source = None
     if a.data is not None:
-        if not a.native or a.end:
-            raise ParameterError("--data builds a --native point FMU (the force port from the table; the pythonfmu "
-                                 "FMUs and the end take the beam's stiffness)")
-        a.source = _data_source(a)
+        if not a.native:
+            raise ParameterError("--data builds a --native FMU: the point FMU (its force port from a point table) or, "
+                                 "with --end, the end FMU (from an end table); the pythonfmu FMUs take the beam's")
+        if a.end and (a.c_inf is not None or a.k0 is not None):
+            raise ParameterError("--c-inf and --k0 belong to a point table; an end table's asymptote is the rail's")
+        a.source = _end_table(a) if a.end else _data_source(a)
     elif a.c_inf is not None or a.k0 is not None:
         raise ParameterError("--c-inf and --k0 belong to --data")
     if a.native:
@@ -841,6 +878,7 @@ def _add_end_response(sub):
              EPILOG_END_RESPONSE)
     _end_args(r)
     _support_args(r)
+    _data_args(r, end=True)
     _floats(r, (("--k", 0.0, "end spring on w [N/m]"), ("--k-phi", 0.0, "end spring on phi [N m/rad]"),
                 ("--force-impulse", 0.0, "end force pulse: impulse [N s]"),
                 ("--moment-impulse", 0.0, "end moment pulse: impulse [N m s]"),
@@ -990,7 +1028,7 @@ def _add_build_fmu(sub):
                     help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
                          "docs/end.md) instead of the point port")
     _out_args(bf, help="FMU file or existing folder (default fmu/dist/<model identifier>.fmu)")
-    _data_args(bf)
+    _data_args(bf, both=True)
     g = bf.add_argument_group("parameters of a --native build (defaults: the FMU defaults, 60E1 rail "
                               "on its bed)")
     g.add_argument("--model", choices=MODELS, default=None)

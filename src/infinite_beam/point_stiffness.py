@@ -34,7 +34,7 @@ from .beam import Beam
 from .checks import check_dof, check_real
 from .exceptions import ParameterError
 
-__all__ = ["PointStiffness", "write_stiffness_csv", "CSV_COLUMNS"]
+__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "CSV_COLUMNS"]
 
 #: the columns of a point-stiffness table
 CSV_COLUMNS = ("omega", "re", "im")
@@ -111,7 +111,8 @@ class PointStiffness:
         non-numeric columns, non-finite values, repeated or negative frequencies, fewer than 8 rows,
         and a stiffness whose Im K is negative at most frequencies (the other sign convention; at a
         few, as noise does, a warning)."""
-        w, K = _read_table(path)
+        w, cols = read_table(path)
+        K = cols[:, 0] + 1j * cols[:, 1]
         notes = []
         if w[0] == 0.0:
             K0_data, w, K = float(K[0].real), w[1:], K[1:]
@@ -120,7 +121,7 @@ class PointStiffness:
                                      f"omega = 0 says {K0_data!r}")
             K0 = K0_data
         elif K0 is None:
-            K0 = float((K[0].real * w[1] ** 2 - K[1].real * w[0] ** 2) / (w[1] ** 2 - w[0] ** 2))
+            K0 = float(extrapolated_static(w, K.real))
             notes.append(f"static stiffness K0 = {K0:.6g} N/m extrapolated from the two lowest frequencies "
                          f"({w[0]:g}, {w[1]:g} rad/s; give a row at omega = 0 or K0)")
         else:
@@ -211,29 +212,38 @@ def _grid(omega) -> np.ndarray:
     return omega
 
 
-def _read_table(path):
+def read_table(path, columns=CSV_COLUMNS):
+    """(w [rad/s], values (n, k)) of a stiffness table with the header ``columns`` (the first is omega),
+    sorted by w; ParameterError naming what is wrong (header, numbers, finiteness, at least 8 rows,
+    w >= 0 each once)."""
     try:
         with open(path, newline="") as f:
             rows = list(csv.reader(f))
     except OSError as exc:
         raise ParameterError(f"cannot read the stiffness table {path}: {exc}") from None
-    if not rows or [c.strip() for c in rows[0]] != list(CSV_COLUMNS):
-        raise ParameterError(f"{path}: the first row must be the header {','.join(CSV_COLUMNS)} "
-                             f"(omega [rad/s], Re K and Im K [N/m]); received {rows[0] if rows else 'nothing'}")
+    if not rows or [c.strip() for c in rows[0]] != list(columns):
+        raise ParameterError(f"{path}: the first row must be the header {','.join(columns)} (omega [rad/s], then "
+                             f"real and imaginary parts); received {rows[0] if rows else 'nothing'}")
     try:
         data = np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
     except ValueError as exc:
         raise ParameterError(f"{path}: every value must be a number: {exc}") from None
-    if data.ndim != 2 or data.shape[1] != 3 or data.shape[0] < 8:
-        raise ParameterError(f"{path}: needs >= 8 rows of 3 numbers (omega, re, im); received shape {data.shape}")
+    n = len(columns)
+    if data.ndim != 2 or data.shape[1] != n or data.shape[0] < 8:
+        raise ParameterError(f"{path}: needs >= 8 rows of {n} numbers ({','.join(columns)}); received shape "
+                             f"{data.shape}")
     if not np.all(np.isfinite(data)):
         raise ParameterError(f"{path}: every value must be finite (row {int(np.argmin(np.isfinite(data).all(1))) + 2})")
-    order = np.argsort(data[:, 0], kind="stable")
-    data = data[order]
+    data = data[np.argsort(data[:, 0], kind="stable")]
     w = data[:, 0]
     if w[0] < 0 or np.any(np.diff(w) <= 0):
         raise ParameterError(f"{path}: omega [rad/s] must be >= 0 and each value must occur once")
-    return w, data[:, 1] + 1j * data[:, 2]
+    return w, data[:, 1:]
+
+
+def extrapolated_static(w, values):
+    """The static value from the two lowest rows, in w^2 (a stiffness is even in w for real data)."""
+    return (values[0] * w[1] ** 2 - values[1] * w[0] ** 2) / (w[1] ** 2 - w[0] ** 2)
 
 
 def _check_passive(w, K, path) -> str | None:

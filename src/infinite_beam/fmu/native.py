@@ -353,6 +353,17 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
     return p
 
 
+def _boundaries(p, causality, kind, stiffness) -> tuple:
+    """(the boundaries to export, the note on a stiffness of the user's own for the description)."""
+    if kind == "point":
+        bds = build_boundaries(p, causality, force=stiffness)
+        return bds, "" if stiffness is None else (f"force port: the point stiffness {stiffness.name} (fit M = "
+                                                  f"{bds['force'].fit.order}), moment port: the beam's")
+    bds = build_end_boundary(p, causality, table=stiffness)
+    return bds, "" if stiffness is None else (f"the end stiffness of the table {Path(stiffness).name} (fit M = "
+                                              f"{bds['end'].fit.order}; its asymptote the rail's)")
+
+
 def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | None = None,
                      kind: str = "point", platforms=None, fmi: int = 2, stiffness=None) -> Path:
     """Build a native FMU (no Python at run time) for fixed parameters.
@@ -377,9 +388,10 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         The FMI version: 2.0 (default) or 3.0 co-simulation (the same model and numbers; FMI 3.0
         declares the internal step as ``fixedInternalStepSize``; binaries in ``binaries/<platform
         tuple>``, the sources listed in ``sources/buildDescription.xml``).
-    stiffness : point_stiffness.PointStiffness, optional
+    stiffness : point_stiffness.PointStiffness or path, optional
         The point FMU's force port from this stiffness (a function or a table; docs/user-stiffness.md)
-        instead of the beam's, fitted now with the FMU's fit parameters; the moment port stays the beam's.
+        instead of the beam's, fitted now with the FMU's fit parameters (the moment port stays the
+        beam's); for the end, the path of an end-stiffness table (``end_table``).
 
     Returns
     -------
@@ -393,11 +405,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
     p = native_parameters(kind, causality, params)
     targets = binary_platforms(platforms)
     names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
-    if stiffness is not None and kind != "point":
-        raise ParameterError("a stiffness of your own is for the point FMU (kind 'point'); the end takes the beam's")
-    bds = build_boundaries(p, causality, force=stiffness) if kind == "point" else build_end_boundary(p, causality)
-    note = "" if stiffness is None else (f"force port: the point stiffness {stiffness.name} (fit M = "
-                                         f"{bds['force'].fit.order}), moment port: the beam's")
+    bds, note = _boundaries(p, causality, kind, stiffness)
     ident = names[causality]
     config, data = model_config(p, causality, bds, kind)
     digest = hashlib.sha256((config + data).encode()).hexdigest()

@@ -242,15 +242,26 @@ def end_supports(p: dict):
     return sup, (None if cut == 0.0 else cut)
 
 
-def build_end_boundary(p: dict, causality: str) -> dict:
+def build_end_boundary(p: dict, causality: str, table=None) -> dict:
     """The end boundary ("end") of validated end parameters ``p``: the fit for
     the end springs and h (``fit_end_stiffness``; with support = 2 the periodic
-    end, ``track.periodic.fit_periodic_end``, right side, mirrored for the left),
-    then ``EndBoundary``."""
+    end, ``track.periodic.fit_periodic_end``, right side, mirrored for the left;
+    with ``table``, the end-stiffness table of that path, ``end_table.fit_end_table``,
+    its asymptote the rail's), then ``EndBoundary``."""
     from ..ports.end import EndBoundary
     from ..rational.cache import cached_fit
 
     history = "fast" if p["history"] == 1 else "full"
+    if table is not None:
+        from ..end_table import fit_end_table
+
+        if p["model"] != 1 or p["support"] != 1:
+            raise ParameterError("an end table is the Timoshenko rail's end (model = 1, support = 1: the table is the "
+                                 f"support); received model = {p['model']}, support = {p['support']}")
+        opts = {} if p["order"] == 0 else {"order": p["order"]}
+        fit = fit_end_table(table, beam_from(p), side="right" if p["side"] == 1 else "left", springs=(p["k"], p["k_phi"]),
+                            h=p["h"], tol=p["fit_tol"], horizon=p["fit_horizon"], **opts)
+        return {"end": EndBoundary(fit, h=p["h"], causality=causality, history=history)}
     if p["support"] == 2:
         from ..track.section import periodic_end_fit_kwargs
 

@@ -147,7 +147,9 @@ class MatrixStiffness:
     "euler-bernoulli": c o (s + shift)^alpha entrywise) and the cut-off ``cutoff``
     [rad/s] below which it does not radiate (the fit's grid crowds there; None:
     none). ``end_data`` gives the semi-infinite beam's end; any other computed or
-    measured stiffness with the same kind of asymptote fits the same way."""
+    measured stiffness with the same kind of asymptote fits the same way. ``on_axis``: known on
+    the frequency axis only (a table, ``end_table``): ``laplace`` takes s = i w, and the fit is
+    weighted and measures its impulse and step errors on the axis (sigma = 0, without w = 0)."""
 
     laplace: object
     model: str
@@ -157,6 +159,7 @@ class MatrixStiffness:
     alpha: np.ndarray
     shift: float = 0.0
     cutoff: float | None = None
+    on_axis: bool = False
 
     def s_inf(self, s) -> np.ndarray:
         s = np.asarray(s, dtype=complex)
@@ -193,7 +196,8 @@ class _EndFitProblem(FitProblemBase):
         self.Ht = H / self.Hs
         self.H0t = self.H0 / self.Hs
         # weights: the effect of each entry on the end compliance, sqrt(grid interval) (Parseval)
-        Y = np.linalg.inv(data.laplace(sigma + 1j * omega) + self.Ks)
+        sigma = 0.0 if data.on_axis else sigma
+        Y = np.linalg.inv((S if data.on_axis else data.laplace(sigma + 1j * omega)) + self.Ks)
         col = np.linalg.norm(Y, axis=1)  # |Y e_i|
         wts = np.stack([col[:, i] * col[:, j] for i, j in ENTRIES], axis=1) * self.Hs
         wts[:, 1] *= np.sqrt(2.0)  # the off-diagonal entry appears twice
@@ -201,6 +205,8 @@ class _EndFitProblem(FitProblemBase):
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(H) / self.Hs))
         wl, self.q_line = line_quadrature(omega)
+        if data.on_axis:  # (the step error's 1/|s| is infinite at s = 0)
+            wl, self.q_line = wl[1:], self.q_line[1:]
         self.s_line = sigma + 1j * wl
         self.Y_line = np.linalg.inv(data.laplace(self.s_line) + self.Ks)
         self.Sinf_line = self.s_inf(self.s_line)
