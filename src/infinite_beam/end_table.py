@@ -121,19 +121,13 @@ def fit_end_table(path, rail: Beam, *, side: str = "right", springs=(0.0, 0.0), 
     ``fit_end_stiffness`` (the grid is the table's, cut at pi/h if that is below its top), ``options``
     the fit options (``fit_options.END_FIT_DEFAULTS``)."""
     from .fit_options import END_FIT_DEFAULTS, FitOptions
+    from .rational.grids import cut_at_step
     from .rational.matrix_fit import fit_matrix_stiffness
 
     data, w = end_table_data(path, rail, side=side, S0=S0)
     springs = (check_real("end spring k", springs[0], "N/m", low=0.0),
                check_real("end spring k_phi", springs[1], "N m/rad", low=0.0))
     st = FitOptions(**{**END_FIT_DEFAULTS.__dict__, **options}).checked()
-    h_cut = None
-    if h is not None:
-        h = check_real("time step h", h, "s", low=0.0, low_open=True)
-        if np.pi / h < w.max():
-            w, h_cut = w[w <= np.pi / h], h
-            if w.size < 8:
-                raise ParameterError(f"time step h [s] leaves fewer than 8 table rows below pi/h = {np.pi / h:g} "
-                                     f"rad/s; received {h!r}")
+    w, h_cut = cut_at_step(w, h)
     return fit_matrix_stiffness(data, w, st, beam=rail.with_(b=0.0, c=0.0), side=side, springs=springs, h=h_cut,
                                 what=f"end fit of {path}", report_extra={"table": str(path)})

@@ -8,7 +8,7 @@ from ..checks import check_model
 from ..exceptions import ParameterError
 from ..fit_options import FIT_DEFAULTS
 
-__all__ = ["frequency_grid", "default_grid", "asymptote_tail", "fit_grid", "line_quadrature"]
+__all__ = ["frequency_grid", "default_grid", "asymptote_tail", "fit_grid", "cut_at_step", "line_quadrature"]
 
 #: points per decade of the tempered asymptote's tail (``asymptote_tail``: the stiffness is smooth there)
 TAIL_POINTS_PER_DECADE = 20
@@ -86,6 +86,25 @@ def asymptote_tail(omega, shift: float, tol: float, h: float | None = None) -> n
 def fit_grid(beam: Beam, *, model: str, h: float | None, horizon: float, shift: float, tol: float) -> np.ndarray:
     """The grid of a fit [rad/s]: ``default_grid`` and the tempered asymptote's tail (``asymptote_tail``)."""
     return asymptote_tail(default_grid(beam, model=model, h=h, horizon=horizon), shift, tol, h)
+
+
+def cut_at_step(omega, h: float | None) -> tuple:
+    """(the grid [rad/s] up to pi/h, the h it was cut for or None): a given grid (a table's, a
+    stiffness's own) cut where the step h [s] cannot resolve it; ParameterError if fewer than 8
+    points remain."""
+    omega = np.asarray(omega, dtype=float)
+    if h is None:
+        return omega, None
+    from ..checks import check_real
+
+    h = check_real("time step h", h, "s", low=0.0, low_open=True)
+    if np.pi / h >= omega.max():
+        return omega, None
+    omega = omega[omega <= np.pi / h]
+    if omega.size < 8:
+        raise ParameterError(f"time step h [s] leaves fewer than 8 grid points below pi/h = {np.pi / h:g} rad/s; "
+                             f"received {h!r}")
+    return omega, h
 
 
 def line_quadrature(omega):

@@ -14,7 +14,7 @@ from ..exceptions import FitError, ParameterError
 from ..fit_options import FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
 from ..stiffness import asymptotic_coefficient, asymptotic_exponent
-from .grids import fit_grid
+from .grids import cut_at_step, fit_grid
 from .levy import fit_paper
 from .metrics import WEIGHTS
 from .model import RationalFit
@@ -156,15 +156,7 @@ def _fit_source(source: PointStiffness, st: FitOptions, *, spring, h, omega) -> 
     """The fit of a ``PointStiffness`` (a function or a table): its grid (cut at pi/h if that is
     below its top: the fit is then for h), its dashpot asymptote, the beam's search."""
     sigma = 1.0 / check_fit_horizon(st.horizon)
-    omega = source.omega if omega is None else _grid(None, None, None, None, omega, 0.0, None)
-    h_cut = None
-    if h is not None:
-        h = check_real("time step h", h, "s", low=0.0, low_open=True)
-        if np.pi / h < omega.max():
-            omega, h_cut = omega[omega <= np.pi / h], h
-            if omega.size < 8:
-                raise ParameterError(f"time step h [s] leaves fewer than 8 grid points below pi/h = "
-                                     f"{np.pi / h:g} rad/s; received {h!r}")
+    omega, h_cut = cut_at_step(source.omega if omega is None else _grid(None, None, None, None, omega, 0.0, None), h)
     problem = FitProblem(source, omega, spring, st.weight, sigma, source.c_inf, 1.0)
     return _searched(problem, st, spring, h_cut)
 
