@@ -162,8 +162,6 @@ def test_every_command_refuses_a_bad_output_path_before_it_works(tmp_path):
       "--t-end", "0.1"], r"--load \[N\] must be finite"),
     (["response", "--spring", "-5e8", "--t-end", "1e-5"], r"support spring k \[N/m\].*received -500000000.0"),
     (["sweep", "--config", "x.toml", "--workers", "-3", "--out", "o"], r"--workers \[-\] must be an integer >= 1"),
-    (["build-fmu", "--native", "--end", "--support", "discrete", "--model", "euler-bernoulli"],
-     r"support \[-\] = 2 \(discrete supports, the periodic end\) is for the Timoshenko rail"),
     (["bogus-command"], r"invalid choice"),
     (["response", "--bogus", "1"], r"unrecognized arguments"),
 ])

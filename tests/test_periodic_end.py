@@ -153,8 +153,6 @@ def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
 def test_fit_periodic_end_refuses_what_it_cannot_fit():
     from infinite_beam.track.periodic import fit_periodic_end
 
-    with pytest.raises(ParameterError, match="Timoshenko rail only"):
-        fit_periodic_end(RAIL, SUP, model="euler-bernoulli", h=5e-5)
     with pytest.raises(ParameterError, match=r"rational order M \[-\] must be an integer in \[1, 120\]"):
         fit_periodic_end(RAIL, SUP, h=5e-5, order=121)
     with pytest.raises(ParameterError, match="cut offset"):
@@ -201,8 +199,6 @@ def test_the_periodic_yardstick_is_converged(yardsticks):
     b = end_response(RAIL, moment=load, supports=SUP, t_end=T_P, dt=H_P, sigma_T=40.0)
     assert max(relative_l2_error(ref["M"].w, b.w), relative_l2_error(ref["M"].phi, b.phi)) <= 5e-9
     assert np.max(np.abs(ref["M"].w)) > 0 and np.max(np.abs(ref["F"].phi)) > 0
-    with pytest.raises(ParameterError, match="Timoshenko rail"):
-        end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=0.01, dt=H_P)
 
 
 @pytest.mark.parametrize("which", ["F", "M"])
@@ -262,14 +258,12 @@ def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
 
 
 def test_end_fmu_parameters_of_the_periodic_end():
-    from infinite_beam.fmu.parameters import END_PARAMETERS, build_end_boundary, end_supports, validated
+    from infinite_beam.fmu.parameters import END_PARAMETERS, end_supports, validated
 
     base = {n: q.default for n, q in END_PARAMETERS.items()}
     p = validated({**base, "support": 2, "cut_offset": 0.1}, END_PARAMETERS)
     assert end_supports(p) == (SUP, 0.1)
     assert end_supports(validated({**base, "support": 2}, END_PARAMETERS))[1] is None  # 0 = mid-span
-    with pytest.raises(ParameterError, match="Timoshenko rail"):
-        build_end_boundary(validated({**base, "support": 2, "model": 2}, END_PARAMETERS), "admittance")
     with pytest.raises(ParameterError, match=r"cut_offset .*\[m\] must lie strictly between 0 and the spacing"):
         end_supports(validated({**base, "support": 2, "cut_offset": 0.6}, END_PARAMETERS))
     with pytest.raises(ParameterError, match=r"parameter k_p .*\[N/m\]"):
@@ -287,10 +281,6 @@ def test_cli_builds_the_periodic_end_fmu(periodic_fit, tmp_path, capsys):
     v = {x.name: x for x in read_model_description(str(out)).modelVariables}
     assert v["support"].start == "2" and float(v["spacing"].start) == SUP.spacing and v["k_p"].unit == "N/m"
     capsys.readouterr()
-    # the periodic end is the Timoshenko rail's: refused before any work, naming the parameter
-    assert main(["build-fmu", "--end", "--native", "--support", "discrete", "--model", "euler-bernoulli",
-                 "--out", str(tmp_path / "x.fmu")]) == 2
-    assert "support [-] = 2" in capsys.readouterr().err
 
 
 def test_cli_end_response_of_the_periodic_end(periodic_fit, tmp_path, capsys):
@@ -306,8 +296,79 @@ def test_cli_end_response_of_the_periodic_end(periodic_fit, tmp_path, capsys):
     s, e = (np.loadtxt(tmp_path / f, delimiter=",", skiprows=1) for f in ("s.csv", "e.csv"))
     assert relative_l2_error(s[:, 1], e[:, 1]) <= 1e-4 and relative_l2_error(s[:, 2], e[:, 2]) <= 4e-4
     capsys.readouterr()
-    for extra, match in ((["--model", "euler-bernoulli"], "for the Timoshenko rail"),
-                         (["--k", "1e7"], "fitted without end springs"), (["--b", "1e7"], "no bed of its own"),
+    for extra, match in ((["--k", "1e7"], "fitted without end springs"), (["--b", "1e7"], "no bed of its own"),
                          (["--cut-offset", "0.6"], r"cut offset \[m\] must lie strictly between 0 and the spacing")):
         assert main(base + extra + ["--out", str(tmp_path / "x.csv")]) == 2
         assert re.search(match, capsys.readouterr().err), extra
+
+
+def test_the_euler_bernoulli_periodic_end_holds_at_any_frequency():
+    # The Euler-Bernoulli rail's evanescent wave grows as e^{|mu| a} over a bay, so the Bloch waves'
+    # transfer matrix loses every digit above about 1e6 rad/s (measured: S off by 5e7 relative at 3e6).
+    # Its end is taken by doubling (periodic.doubled_end_stiffness) with the pieces in a bounded basis:
+    # equal to the Bloch construction where that holds, and finite, symmetric and passive at any
+    # frequency, tending to the free rail's end (the supports fade: 1.3e-4 of S at 1e9 rad/s, measured)
+    from infinite_beam.track.periodic import bay_stiffness, bloch_waves
+
+    w = np.geomspace(2 * np.pi * 10.0, 1e5, 40)
+    _, V = bloch_waves(bay_stiffness(RAIL, SUP, 1j * w, model="euler-bernoulli"))
+    bloch = V[..., 2:, :2] @ np.linalg.inv(V[..., :2, :2])
+    S = periodic_end_stiffness(RAIL, SUP, w, model="euler-bernoulli")
+    assert np.max(np.abs(S - bloch) / np.abs(bloch).max(axis=(1, 2))[:, None, None]) <= 1e-10
+    high = np.geomspace(1e5, 1e9, 30)
+    S = periodic_end_stiffness(RAIL, SUP, high, model="euler-bernoulli")
+    free = end_stiffness_laplace(RAIL, 1j * high, model="euler-bernoulli")
+    assert np.all(np.isfinite(S)) and np.allclose(S, np.swapaxes(S, 1, 2), rtol=1e-12, atol=0)
+    scale = np.linalg.norm(S, axis=(1, 2), ord=2)
+    assert np.all(np.linalg.eigvalsh(S.imag)[:, 0] >= -1e-12 * scale)
+    rel = np.abs(S - free).max(axis=(1, 2)) / np.abs(free).max(axis=(1, 2))
+    assert rel[-1] <= 1e-3 and rel[-1] < rel[0]
+
+
+def test_the_euler_bernoulli_periodic_end_against_its_exact_yardstick():
+    # the Euler-Bernoulli rail on the default sleepers, its periodic end fitted (tempered fractional
+    # asymptote, a = omega~1 of the equivalent bed; M = 30, impulse error 1.8e-3 against the periodic
+    # fits' tolerance 2e-3) and stepped under a 1 ms force pulse, h = 2e-5 s, 0-20 ms: measured 1.35e-3 (w),
+    # 1.72e-3 (phi) from the exact end (the uniform Euler-Bernoulli end on the equivalent bed steps within
+    # 7.9e-4 / 9.7e-4 at this step: the fractional quadrature's share)
+    from infinite_beam import relative_l2_error
+    from infinite_beam.ports import held_samples
+    from infinite_beam.ports.end import EndBoundary
+    from infinite_beam.rational.cache import cached_fit
+    from infinite_beam.reference.end_yardstick import end_response
+    from infinite_beam.reference.loads import rectangular_pulse
+    from infinite_beam.track.section import periodic_end_fit_kwargs
+
+    h, t_end = 2e-5, 2e-2
+    fit = cached_fit(RAIL, kind="periodic-end", **periodic_end_fit_kwargs(SUP, h, model="euler-bernoulli"))
+    assert fit.model == "euler-bernoulli" and fit.check()["passive"] and fit.report["impulse_error"] <= 2e-3
+    load = rectangular_pulse(1.0, 1e-3)
+    ex = end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=t_end, dt=h)
+    n = int(round(t_end / h))
+    w, phi = EndBoundary(fit, h=h).run(held_samples(load, h, n), np.zeros(n))
+    assert relative_l2_error(np.concatenate([[0.0], w]), ex.w) <= 2e-3
+    assert relative_l2_error(np.concatenate([[0.0], phi]), ex.phi) <= 2e-3
+
+
+@pytest.mark.parametrize("caus", ["admittance", "impedance"])
+def test_the_native_euler_bernoulli_periodic_end_equals_the_library(caus, tmp_path):
+    # the end FMU's support = 2 with model = 2: the Euler-Bernoulli periodic end as C (fractional
+    # histories with the shift a, the rational part): measured 0 in every output over 1200 steps
+    import shutil
+
+    if shutil.which("cc") is None:
+        pytest.skip("no C compiler: the native FMU is compiled at build time")
+    pytest.importorskip("fmpy")
+    from fmu_helpers import drive_with_library
+    from infinite_beam.fmu.end_port import EndPortModel
+    from infinite_beam.fmu.native import build_native_fmu
+
+    params = {"model": 2, "support": 2, "h": 2e-5, "b": 0.0, "c": 0.0}
+    path = build_native_fmu(caus, tmp_path / f"{caus}.fmu", kind="end", params=params, platforms=("linux64",))
+    port = EndPortModel(caus)
+    for k, v in params.items():
+        port.set_parameter(k, v)
+    amp = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
+    outs, A, B = drive_with_library(path, port, amp.get, n=1200, t0=0.3)
+    assert np.all(np.max(np.abs(B), axis=0) > 0)
+    assert np.max(np.abs(A - B) / np.max(np.abs(B), axis=0)) <= 1e-12

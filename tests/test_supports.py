@@ -110,9 +110,8 @@ def test_truncated_discrete_section_against_a_long_one():
 
 
 def test_a_sleepered_section_continues_the_sleepered_track_by_default():
-    # TrackSection(supports=...) takes the periodic end (the default supports' fit ships at h = 5e-5), the
-    # equivalent bed when asked, when its end fit is a uniform-bed one, or for the Euler-Bernoulli rail,
-    # whose periodic end is not built (and asking for it says so)
+    # TrackSection(supports=...) takes the periodic end (the default supports' fit ships at h = 5e-5), for
+    # either rail model, and the equivalent bed when asked or when its end fit is a uniform-bed one
     from infinite_beam.rational.cache import cached_fit
 
     sup = DiscreteSupports()
@@ -123,6 +122,5 @@ def test_a_sleepered_section_continues_the_sleepered_track_by_default():
     b, c = sup.equivalent_bed()
     uniform = cached_fit(RAIL.with_(b=b, c=c), kind="end", model="timoshenko", side="right", h=5e-5)
     assert TrackSection(RAIL, **kw, end_fit=uniform).end_track == "equivalent-bed"
-    assert TrackSection(RAIL, **kw, model="euler-bernoulli").end_track == "equivalent-bed"
-    with pytest.raises(ParameterError, match="the periodic end is built for the Timoshenko rail"):
-        TrackSection(RAIL, **kw, model="euler-bernoulli", end_track="periodic")
+    eb = TrackSection(RAIL, **kw, model="euler-bernoulli")
+    assert eb.end_track == "periodic" and eb.end_fit.supports is not None and eb.end_fit.model == "euler-bernoulli"

@@ -380,7 +380,7 @@ def cmd_end_response(a):
         from .track.section import periodic_end_fit_kwargs
 
         fit = cached_fit(beam.with_(b=0.0, c=0.0), kind="periodic-end",
-                         **periodic_end_fit_kwargs(sup, a.dt, a.cut_offset), **opts)
+                         **periodic_end_fit_kwargs(sup, a.dt, a.cut_offset, a.model), **opts)
         fit = fit.mirrored() if a.side == "left" else fit
     else:  # through the fit cache too: a second run with the same flags does not fit again
         fit = cached_fit(beam, kind="end", model=a.model, side=a.side, springs=springs, h=a.dt, **opts)
@@ -636,9 +636,6 @@ def check_end_response(a):
             raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency "
                                  "axis is unknown; docs/user-stiffness.md)")
     if a.support == "discrete":
-        if a.model != "timoshenko":
-            raise ParameterError("--support discrete: the periodic end (its fit and its yardstick) is for the "
-                                 f"Timoshenko rail; received --model {a.model}")
         _check_supports(a)
         if (a.k or a.k_phi) and not a.exact:
             raise ParameterError("--support discrete: the periodic end is fitted without end springs; leave --k and "
@@ -675,9 +672,6 @@ def check_track_response(a):
     _beam(a)
     if a.support == "discrete":
         _check_supports(a)  # (the cut offset too)
-        if a.model != "timoshenko" and a.ends == "absorbing":
-            raise ParameterError("--support discrete: the periodic end is for the Timoshenko rail; received --model "
-                                 f"{a.model} (--ends equivalent-bed gives Euler-Bernoulli ends on the equivalent bed)")
     elif a.ends == "equivalent-bed":
         raise ParameterError("--ends equivalent-bed: the ends on the equivalent continuous bed of discrete supports; "
                              "give --support discrete (a continuous bed's absorbing ends are --ends absorbing)")

@@ -231,9 +231,6 @@ def end_fit_options(p: dict) -> dict:
 def end_supports(p: dict):
     """(DiscreteSupports, cut offset [m] or None for mid-span) of validated end parameters with
     support = 2; ParameterError naming what the periodic end cannot take."""
-    if p["model"] != 1:
-        raise ParameterError("parameter support [-] = 2 (discrete supports, the periodic end) is for the Timoshenko "
-                             f"rail (model = 1); received model = {p['model']}")
     sup = DiscreteSupports(spacing=p["spacing"], k_p=p["k_p"], c_p=p["c_p"], m_s=p["m_s"], k_b=p["k_b"], c_b=p["c_b"])
     cut = p["cut_offset"]
     if cut != 0.0 and not cut < sup.spacing:
@@ -271,7 +268,8 @@ def build_end_boundary(p: dict, causality: str, table=None) -> dict:
         if p["fit_horizon"] != PERIODIC_END_FIT_DEFAULTS.horizon:
             opts["horizon"] = p["fit_horizon"]
         fit = cached_fit(beam_from(p).with_(b=0.0, c=0.0), kind="periodic-end",
-                         **periodic_end_fit_kwargs(sup, p["h"], cut), **opts)
+                         **periodic_end_fit_kwargs(sup, p["h"], cut, "timoshenko" if p["model"] == 1 else
+                                                   "euler-bernoulli"), **opts)
         if p["side"] == 2:
             fit = fit.mirrored()
         springs = (p["k"], p["k_phi"])

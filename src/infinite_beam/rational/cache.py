@@ -50,8 +50,7 @@ _WHAT = {"point": "the point stiffness", "end": "the end stiffness", "periodic-e
 
 
 def _sources() -> list:
-    """Every source a fit depends on: the beam, the point and end stiffnesses (and
-    a point stiffness of the user's own, which the fit takes in place of the beam),
+    """Every source a fit depends on: the beam, the point and end stiffnesses,
     the checks, the fit defaults (an option left at its default is not in the
     key's options), the splitting and the whole ``rational`` package (a new
     module there counts; tests/test_fit_cache.py checks the list against the
@@ -59,7 +58,7 @@ def _sources() -> list:
     here = Path(__file__).resolve().parent
     top = here.parent
     return [top / f for f in ("beam.py", "stiffness.py", "end_stiffness.py", "checks.py", "fit_options.py",
-                              "realization.py", "track/periodic.py", "track/supports.py", "point_stiffness.py")] + \
+                              "realization.py", "track/periodic.py", "track/supports.py")] + \
         sorted(here.glob("*.py"))
 
 

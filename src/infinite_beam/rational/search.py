@@ -18,7 +18,6 @@ from .grids import cut_at_step, fit_grid
 from .levy import fit_paper
 from .metrics import WEIGHTS
 from .model import RationalFit
-from ..point_stiffness import PointStiffness
 from .problem import BeamStiffness, Candidate, FitProblem
 
 __all__ = ["fit_stiffness", "FIT_METHODS"]
@@ -123,7 +122,7 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
                    passivity_margin: float = _D.passivity_margin, n_iter: int = _D.n_iter, shift=None) -> RationalFit:
     model, dof = check_model(model), check_dof(dof)
     check_choice("method", method, FIT_METHODS)
-    source = beam if isinstance(beam, PointStiffness) else None
+    source = None if isinstance(beam, Beam) else beam  # a point_stiffness.PointStiffness (its protocol)
     if method == "paper":
         if source is not None:
             raise ParameterError("the paper's fit (method 'paper') is for the beam only; use 'vf' or 'sk'")
@@ -152,7 +151,7 @@ def _fit_stiffness(beam: Beam, *, model: str = "timoshenko", dof: str = "force",
     return _searched(problem, st, spring, h_cut)
 
 
-def _fit_source(source: PointStiffness, st: FitOptions, *, spring, h, omega) -> RationalFit:
+def _fit_source(source, st: FitOptions, *, spring, h, omega) -> RationalFit:
     """The fit of a ``PointStiffness`` (a function or a table): its grid (cut at pi/h if that is
     below its top: the fit is then for h), its dashpot asymptote, the beam's search."""
     sigma = 1.0 / check_fit_horizon(st.horizon)
@@ -180,6 +179,10 @@ def _searched(problem, st: FitOptions, spring, h_cut) -> RationalFit:
 
 def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
     """Accurate, stable and passive rational fit K ~ K_inf + P/Q (docs/fits.md).
+
+    ``beam``: the beam, or a stiffness of the user's own (``point_stiffness.PointStiffness``: a
+    function K(s) or a table; its dashpot asymptote, its grid, its DOF; ``model`` and ``dof`` then
+    do not apply, and a table's errors are measured on the frequency axis: docs/user-stiffness.md).
 
     Parameters (keyword only; SI units)
     -----------------------------------

@@ -78,11 +78,15 @@ def _timoshenko_reference(beam, side, Ks):
     return laplace, terms
 
 
-def _euler_bernoulli_reference(beam, side, Ks):
-    """R(s) = S_inf(s + a)^{-1} entrywise: coef (s + a)^-beta."""
+def _euler_bernoulli_reference(beam, side, Ks, supports=None):
+    """R(s) = S_inf(s + a)^{-1} entrywise: coef (s + a)^-beta; a = omega~1 of the bed (of the supports'
+    equivalent bed for the periodic end), so that R is bounded where S(0) is."""
     asym = end_asymptote(beam, model="euler-bernoulli", side=side)
     c = asym["c"]
     C = beam.rhoA / beam.EI
+    if supports is not None:
+        b, cb = supports.equivalent_bed()
+        beam = beam.with_(b=b, c=cb)
     a = beam.omega1 if beam.b > 0 or np.any(Ks > 0) else 0.0
     if a == 0 and np.any(Ks > 0):
         a = 1.0  # a bounded reference; any a > 0 keeps the remainder regular
@@ -123,18 +127,20 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
     ``supports`` (a ``track.DiscreteSupports``): the end of the discretely
     supported rail instead (the periodic end, ``track.periodic``), cut
     ``cut_offset`` [m] before its first support (default mid-span); ``beam`` is
-    the rail (its bed b, c are not used) and the model Timoshenko. The
-    reference term is that of the rail's own end (the supports act at
-    cut_offset and beyond), so the remainder decays as for the uniform end.
+    the rail (its bed b, c are not used), of either model. The reference term
+    is that of the rail's own end (the supports act at cut_offset and beyond),
+    so the remainder decays as for the uniform end (Euler-Bernoulli: tempered
+    with omega~1 of the supports' equivalent bed).
 
     ``oversample``: the internal grid is ``oversample`` times finer than dt
     (default: fine enough that its Nyquist frequency is at least 40 omega~2
     for the Timoshenko beam; 1 for Euler-Bernoulli, whose reference leaves a
-    remainder that is zero for b = 0 without springs)."""
+    remainder that is zero for b = 0 without springs; 4 for the Euler-Bernoulli
+    periodic end, whose supports fade slowly with frequency, 6e-4 of S at 1e8
+    rad/s: measured, the default track, 1 ms pulse, dt = 2e-5 s, 1 -> 4 moves
+    phi by 3.1e-5, 4 -> 16 by 2e-8)."""
     model, side = check_model(model), check_side(side)
     if supports is not None:
-        if model != "timoshenko":
-            raise ParameterError(f"the periodic end's yardstick is for the Timoshenko rail; received model {model!r}")
         beam = beam.with_(b=0.0, c=0.0)
     t_end = check_real("end time t_end", t_end, "s", low=0.0, low_open=True)
     dt = check_real("time step dt", dt, "s", low=0.0, low_open=True)
@@ -149,6 +155,8 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
     if oversample is None:
         w_tail = 40.0 * beam.omega2 if model == "timoshenko" else 0.0
         oversample = max(1, int(np.ceil(dt * w_tail / np.pi)))
+        if model == "euler-bernoulli" and supports is not None:
+            oversample = 4
     n_out = int(round(t_end / dt)) + 1
     dt_f = dt / oversample
     grids = {L.grid for L in (force, moment) if L.grid is not None}
@@ -158,8 +166,8 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
     T = n_fft * dt_f
     sigma = sigma_T / T
     s = sigma + 2j * np.pi * np.arange(n_fft // 2 + 1) / T
-    ref_laplace, terms = (_timoshenko_reference if model == "timoshenko" else _euler_bernoulli_reference)(
-        beam, side, Ks)
+    ref_laplace, terms = (_timoshenko_reference(beam, side, Ks) if model == "timoshenko" else
+                          _euler_bernoulli_reference(beam, side, Ks, supports))
     U = np.stack([force.laplace(s, period=T), moment.laplace(s, period=T)], axis=-1)
     S = _end_stiffness(beam, s, model, side, supports, cut_offset) + Ks
     W = np.linalg.solve(S, U[..., None])[..., 0] - (ref_laplace(s) @ U[..., None])[..., 0]

@@ -83,6 +83,8 @@ def element_dynamic_stiffness(beam: Beam, length: float, s, *, model: str = "tim
     model = check_model(model)
     l = check_real("piece length", length, "m", low=0.0, low_open=True)
     s = _as_s(s)
+    if model == "euler-bernoulli":
+        return _euler_bernoulli_piece(beam, l, s)
     T = scipy.linalg.expm(_first_order(beam, s, model) * l)
     T11, T12, T21, T22 = T[..., :2, :2], T[..., :2, 2:], T[..., 2:, :2], T[..., 2:, 2:]
     X = np.linalg.inv(T12)
@@ -102,6 +104,38 @@ def element_dynamic_stiffness(beam: Beam, length: float, s, *, model: str = "tim
     K[..., 1, :] = -beam.EI * d0[..., 1, :]
     K[..., 2, :] = beam.kGA * (d1[..., 0, :] - q[3])
     K[..., 3, :] = beam.EI * d1[..., 1, :]
+    return K
+
+
+def _euler_bernoulli_piece(beam: Beam, l: float, s) -> np.ndarray:
+    """``element_dynamic_stiffness`` of an Euler-Bernoulli piece. Where the decaying roots mu1, mu2
+    (``stiffness.decaying_roots``) give |mu| l > 1, from the bounded basis e^{-mu x}, e^{-mu (l - x)}
+    (every entry at most 1: well conditioned at any frequency, where e^{A l} holds e^{|mu| l} and its
+    T12 loses every digit above about 1e6 rad/s for a 0.3 m piece of the 60E1 rail); below, from
+    e^{A l} (exact at s = 0, where the roots vanish)."""
+    from ..stiffness import decaying_roots
+
+    K = np.empty(s.shape + (4, 4), dtype=complex)
+    _, mu1, mu2 = decaying_roots(beam, s, "euler-bernoulli")
+    big = np.minimum(np.abs(mu1), np.abs(mu2)) * l > 1.0
+    if not np.all(big):
+        T = scipy.linalg.expm(_first_order(beam, s[~big], "euler-bernoulli") * l)
+        X = np.linalg.inv(T[..., :2, 2:])
+        d0 = np.concatenate([-X @ T[..., :2, :2], X], axis=-1)
+        d1 = np.concatenate([T[..., 2:, :2], np.zeros_like(T[..., 2:, :2])], axis=-1) + T[..., 2:, 2:] @ d0
+        K[~big] = beam.EI * np.stack([d0[..., 1, :], -d0[..., 0, :], -d1[..., 1, :], d1[..., 0, :]], axis=-2)
+    if np.any(big):
+        mu = np.stack([mu1[big], mu2[big]], axis=-1)  # (n, 2)
+        E = np.exp(-mu * l)
+        one = np.ones_like(mu)
+        # columns: A_j (e^{-mu_j x}) then B_j (e^{-mu_j (l - x)}); rows w0, phi0 = w'0, w1, phi1
+        disp = np.concatenate([np.stack([one, -mu, E, -mu * E], axis=-2), np.stack([E, mu * E, one, mu], axis=-2)],
+                              axis=-1)
+        # F0 = EI w3(0), M0 = -EI w2(0), F1 = -EI w3(l), M1 = EI w2(l) (w2, w3: the 2nd, 3rd derivatives)
+        m2, m3 = mu**2, mu**3
+        force = beam.EI * np.concatenate([np.stack([-m3, -m2, m3 * E, m2 * E], axis=-2),
+                                          np.stack([m3 * E, -m2 * E, -m3, m2], axis=-2)], axis=-1)
+        K[big] = force @ np.linalg.inv(disp)
     return K
 
 
@@ -163,12 +197,37 @@ def periodic_end_stiffness_laplace(beam: Beam, supports: DiscreteSupports, s, *,
     s = _as_s(s)
     lossless = supports.c_p == 0 and supports.c_b == 0 and beam.c == 0
     s_eval = s + 1e-9 * np.abs(s) if lossless else s  # the light-damping limit on the axis
-    _, V = bloch_waves(bay_stiffness(beam, supports, s_eval, model=model, offset=offset))
-    Pw, PF = V[..., :2, :2], V[..., 2:, :2]
-    S = PF @ np.linalg.inv(Pw)
+    Db = bay_stiffness(beam, supports, s_eval, model=model, offset=offset)
+    if model == "euler-bernoulli":
+        S = doubled_end_stiffness(Db)
+    else:
+        _, V = bloch_waves(Db)
+        Pw, PF = V[..., :2, :2], V[..., 2:, :2]
+        S = PF @ np.linalg.inv(Pw)
     if side == "left":
         S = S * np.array([[1.0, -1.0], [-1.0, 1.0]])
     return S
+
+
+def doubled_end_stiffness(Db, *, rtol: float = 1e-15, max_doublings: int = 64) -> np.ndarray:
+    """The end stiffness S of the semi-infinite chain of cells Db (4 x 4, [w, phi] at the left then
+    right boundary) by doubling: two cells condensed into one (their middle node free of load),
+    repeated until the block of 2^n cells no longer couples its ends (|LR| <= rtol |LL|); then
+    S = LL - LR (RR + S)^-1 RL holds with LR = 0, S = LL. Only sums and condensations: it stays exact
+    where the Bloch waves' transfer matrix is ill conditioned (the Euler-Bernoulli rail's evanescent
+    waves at high frequency, growing as e^{|mu| a} over a bay)."""
+    D = np.array(Db, dtype=complex)
+    LL, LR, RL, RR = D[..., :2, :2], D[..., :2, 2:], D[..., 2:, :2], D[..., 2:, 2:]
+    for _ in range(max_doublings):
+        if np.all(np.linalg.norm(LR, axis=(-2, -1)) <= rtol * np.linalg.norm(LL, axis=(-2, -1))):
+            break
+        Z_RL = np.linalg.solve(RR + LL, RL)
+        Z_LR = np.linalg.solve(RR + LL, LR)
+        LL, LR, RL, RR = LL - LR @ Z_RL, -LR @ Z_LR, -RL @ Z_RL, RR - RL @ Z_LR
+    else:
+        raise ParameterError(f"the end stiffness did not converge in {max_doublings} doublings: a wave that does not "
+                             "decay along the track (a lossless track exactly on the frequency axis)")
+    return LL
 
 
 def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwargs) -> np.ndarray:
@@ -182,16 +241,26 @@ def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwar
 PERIODIC_FIT_BAND = 2 * np.pi * 1e4
 
 
-def periodic_data(rail: Beam, supports: DiscreteSupports, *, side: str = "right", offset: float | None = None):
+def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
+                  offset: float | None = None):
     """The periodic end stiffness as fit data (``rational.matrix_fit.MatrixStiffness``): S(s) above
-    and the asymptote s D + E of the free rail's end (Timoshenko; at high frequency the waves leave
-    the cut before they meet a support, and what the supports add stays bounded)."""
+    and the asymptote of the free rail's end (at high frequency the waves leave the cut before they
+    meet a support, and what the supports add stays bounded): s D + E (Timoshenko), or the fractional
+    c o (s + a)^alpha (Euler-Bernoulli), tempered with a = omega~1 of the supports' equivalent bed so
+    that it is regular at s = 0, as the uniform end's (``rational.search._asymptote_shift``)."""
     from ..rational.matrix_fit import MatrixStiffness
 
-    asym = end_asymptote(rail.with_(b=0.0, c=0.0), model="timoshenko", side=side)
-    return MatrixStiffness(laplace=lambda s: periodic_end_stiffness_laplace(rail, supports, s, side=side,
-                                                                            offset=offset),
-                           model="timoshenko", D=asym["D"], E=asym["E"], c=np.zeros((2, 2)),
+    model = check_model(model)
+    asym = end_asymptote(rail.with_(b=0.0, c=0.0), model=model, side=side)
+
+    def laplace(s):
+        return periodic_end_stiffness_laplace(rail, supports, s, model=model, side=side, offset=offset)
+
+    if model == "euler-bernoulli":
+        b, c = supports.equivalent_bed()
+        return MatrixStiffness(laplace=laplace, model=model, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
+                               alpha=asym["alpha"], shift=rail.with_(b=b, c=c).omega1, cutoff=None)
+    return MatrixStiffness(laplace=laplace, model=model, D=asym["D"], E=asym["E"], c=np.zeros((2, 2)),
                            alpha=np.ones((2, 2)), cutoff=None)
 
 
@@ -206,14 +275,12 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is lower, plus
     3000 points from 20 Hz to its end (the stop bands). Options as ``fit_end_stiffness``; defaults
     ``fit_options.PERIODIC_END_FIT_DEFAULTS`` (tol 2e-3, orders to 80, at most PERIODIC_MAX_ORDER).
-    Timoshenko only (the Euler-Bernoulli rail's fractional asymptote is not carried through the
-    supports yet)."""
-    from ..rational.grids import default_grid
+    The Euler-Bernoulli rail's end takes the tempered fractional asymptote (``periodic_data``) and its
+    grid the asymptote's tail (``rational.grids.asymptote_tail``), as the uniform Euler-Bernoulli end."""
+    from ..rational.grids import asymptote_tail, default_grid
     from ..rational.matrix_fit import fit_matrix_stiffness
 
-    if check_model(model) != "timoshenko":
-        raise ParameterError("the periodic end is fitted for the Timoshenko rail only; received model "
-                             f"{model!r}")
+    model = check_model(model)
     if not isinstance(supports, DiscreteSupports):
         raise ParameterError(f"supports must be a DiscreteSupports; received {type(supports).__name__}")
     side = check_side(side)
@@ -222,10 +289,11 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     h = None if h is None else check_real("time step h", h, "s", low=0.0, low_open=True)
     rail0 = rail.with_(b=0.0, c=0.0)
     b, c = supports.equivalent_bed()
-    base = default_grid(rail0.with_(b=b, c=c), model="timoshenko", h=h, horizon=st.horizon)
+    base = default_grid(rail0.with_(b=b, c=c), model=model, h=h, horizon=st.horizon)
     base = base[base <= PERIODIC_FIT_BAND]
     omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]))
     bay_stiffness(rail0, supports, np.array([1j]), offset=offset)  # the offset checked before the fit
-    return fit_matrix_stiffness(periodic_data(rail0, supports, side=side, offset=offset), omega, st, beam=rail0,
-                                side=side, springs=(0.0, 0.0), h=h, what="periodic end fit", supports=supports,
-                                report_extra={"cut_offset": offset})
+    data = periodic_data(rail0, supports, model=model, side=side, offset=offset)
+    omega = asymptote_tail(omega, data.shift, st.tol, h)
+    return fit_matrix_stiffness(data, omega, st, beam=rail0, side=side, springs=(0.0, 0.0), h=h,
+                                what="periodic end fit", supports=supports, report_extra={"cut_offset": offset})

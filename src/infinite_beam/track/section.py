@@ -54,7 +54,8 @@ ENDS = ("absorbing", "free", "clamped", "dashpot")
 END_TRACKS = ("equivalent-bed", "periodic")
 
 
-def periodic_end_fit_kwargs(supports: DiscreteSupports, h: float, offset: float | None = None) -> dict:
+def periodic_end_fit_kwargs(supports: DiscreteSupports, h: float, offset: float | None = None,
+                            model: str = "timoshenko") -> dict:
     """The ``cached_fit(rail, kind="periodic-end", **kwargs)`` arguments of the right-side periodic end of
     the sleepered track ``supports``, cut ``offset`` [m] before its first support (None: mid-span), for
     the step h [s]: the one spelling of that end, so that a section's end, an end FMU and the CLI of the
@@ -62,10 +63,11 @@ def periodic_end_fit_kwargs(supports: DiscreteSupports, h: float, offset: float 
     not the track's)."""
     a = supports.spacing
     mid = offset is None or abs(offset - 0.5 * a) <= 1e-12 * a
-    return {"supports": supports.with_(offset=None), "side": "right", "h": h, "offset": None if mid else offset}
+    out = {"supports": supports.with_(offset=None), "side": "right", "h": h, "offset": None if mid else offset}
+    return out if model == "timoshenko" else {**out, "model": model}  # (the Timoshenko rail's: the default)
 
 
-def periodic_end_fit_args(supports: DiscreteSupports, h: float) -> dict:
+def periodic_end_fit_args(supports: DiscreteSupports, h: float, model: str = "timoshenko") -> dict:
     """The ``cached_fit`` arguments (``periodic_end_fit_kwargs``) of a section's two periodic ends,
     {"right": args, "left": args}: the sleepered rail beyond, cut where the section ends; the right
     end's first support beyond lies at the supports' offset past L (whole bays), the left one's at
@@ -73,7 +75,7 @@ def periodic_end_fit_args(supports: DiscreteSupports, h: float) -> dict:
     serves both."""
     a = supports.spacing
     cuts = {"right": supports.offset % a, "left": (a - supports.offset) % a}
-    return {k: periodic_end_fit_kwargs(supports, h, e) for k, e in cuts.items()}
+    return {k: periodic_end_fit_kwargs(supports, h, e, model) for k, e in cuts.items()}
 
 
 class BandedCholesky:
@@ -142,15 +144,12 @@ def factorize(A, order=None):
 
 def _end_track(end_track, supports, model: str, end_fit) -> str:
     """The end track of a section (``TrackSection``'s ``end_track``): as given, else what ``end_fit``
-    continues, else the periodic end for a Timoshenko rail on discrete supports."""
+    continues, else the periodic end for a rail on discrete supports."""
     if end_track is not None:
-        if end_track == "periodic" and supports is not None and model != "timoshenko":
-            raise ParameterError("end_track 'periodic': the periodic end is built for the Timoshenko rail; received "
-                                 f"model {model!r} (end_track='equivalent-bed' gives its ends on the equivalent bed)")
         return end_track
     if end_fit is not None:
         return "periodic" if getattr(end_fit, "supports", None) is not None else "equivalent-bed"
-    return "periodic" if supports is not None and model == "timoshenko" else "equivalent-bed"
+    return "periodic" if supports is not None else "equivalent-bed"
 
 
 class TrackSection:
@@ -179,10 +178,9 @@ class TrackSection:
         fall on nodes, the length to whole elements (``length`` holds it).
     end_track : {"equivalent-bed", "periodic"}, optional
         With ``supports``: what the absorbing ends continue (``END_TRACKS``); "periodic" rounds
-        the length up to whole bays and fits the ends to the sleepered rail (Timoshenko; fitted once
-        for each support set and step, 20-60 s, then cached). Default: "periodic" for the Timoshenko
-        rail, "equivalent-bed" for the Euler-Bernoulli one (its periodic end is not built) or when
-        ``end_fit`` is a uniform-bed fit.
+        the length up to whole bays and fits the ends to the sleepered rail (either model; fitted once
+        for each support set and step, 8-60 s, then cached). Default: "periodic", or "equivalent-bed"
+        when ``end_fit`` is a uniform-bed fit.
     contact_width : float, optional
         sigma [m] of the kernel that spreads a wheel's force over the mesh and reads the rail
         under it (``load_kernel.LoadKernel``; default: the element size, which keeps a wheel on a
@@ -329,7 +327,7 @@ class TrackSection:
             right = left = fit
         elif self.end_track == "periodic" and self.supports is not None:
             fits = {k: cached_fit(self.beam, kind="periodic-end", **kw, **options)
-                    for k, kw in periodic_end_fit_args(self.supports, self.h).items()}
+                    for k, kw in periodic_end_fit_args(self.supports, self.h, self.model).items()}
             right, left = fits["right"], fits["left"]
         else:
             # from the fit cache (rational.cache) when this end was fitted before: a second run never fits
