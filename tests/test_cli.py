@@ -166,9 +166,17 @@ def test_track_response_on_sleepers_has_periodic_ends(tmp_path, capsys):
                        end_track="periodic")
     _, w_lib = sec.point_response(raised_cosine_pulse(1.0, 1e-3, 2e-5), x=3.0, t_end=2e-2)
     assert np.array_equal(w_lib, w["periodic"])
+    # the Euler-Bernoulli rail on the same sleepers, its periodic end: measured 1.17e-3 from the 90 m
+    # section, the equivalent-bed ends 1.12e-2
+    eb = {}
+    for name, extra in (("periodic", ["--length", "6"]), ("equivalent", ["--length", "6", "--ends", "equivalent-bed"]),
+                        ("long", ["--length", "90"])):
+        assert main(args + extra + ["--model", "euler-bernoulli", "--out", str(tmp_path / f"eb-{name}.csv")]) == 0
+        eb[name] = np.loadtxt(tmp_path / f"eb-{name}.csv", delimiter=",", skiprows=1)[:, 1]
+    assert relative_l2_error(eb["periodic"], eb["long"]) <= 2e-3
+    assert relative_l2_error(eb["equivalent"], eb["long"]) >= 5 * relative_l2_error(eb["periodic"], eb["long"])
     capsys.readouterr()
-    for bad, says in ((["--model", "euler-bernoulli"], "the periodic end is for the Timoshenko rail"),
-                      (["--b", "1e7"], "the rail has no bed of its own"),
+    for bad, says in ((["--b", "1e7"], "the rail has no bed of its own"),
                       (["--cut-offset", "0.7"], "cut offset [m] must be finite and in [0, 0.6]; received 0.7")):
         assert main(args + ["--length", "6", "--out", str(tmp_path / "x.csv")] + bad) == 2
         assert says in capsys.readouterr().err
