@@ -291,3 +291,23 @@ def test_a_native_end_fmu_of_an_end_table_runs_in_fmpy_within_the_tolerance_of_t
     s.terminate()
     s.freeInstance()
     assert _rel(w, end_exact.w) <= 1e-4 and _rel(phi, end_exact.phi) <= 1e-4
+
+
+def test_a_track_section_truncated_by_an_end_table_is_truncated_as_by_the_library_end(tmp_path):
+    # the rail on b = 4e7, c = 1e5: its end as a table, fitted, as both ends of a 6 m section under a 1 ms
+    # raised-cosine pulse at the centre, 0-20 ms, against a 90 m section (nothing returns in that time):
+    # measured 1.197e-5 with the table's ends, 1.196e-5 with the library's own end fit
+    from infinite_beam import raised_cosine_pulse, relative_l2_error
+    from infinite_beam.end_stiffness import end_stiffness
+    from infinite_beam.end_table import fit_end_table, write_end_table
+    from infinite_beam.rational.grids import fit_grid
+    from infinite_beam.track import TrackSection
+
+    beam, h = uic60(b=4e7, c=1e5), 2e-5
+    w = np.concatenate([[0.0], fit_grid(beam, model="timoshenko", h=h, horizon=0.01, shift=0.0, tol=1e-4)])
+    path = write_end_table(tmp_path / "end.csv", w, end_stiffness(beam, w))
+    load = raised_cosine_pulse(1.0, 1e-3, h)
+    short = TrackSection(beam, length=6.0, element_size=0.05, h=h, end_fit=fit_end_table(path, beam, h=h))
+    _, w6 = short.point_response(load, x=3.0, t_end=2e-2)
+    _, w90 = TrackSection(beam, length=90.0, element_size=0.05, h=h).point_response(load, x=45.0, t_end=2e-2)
+    assert relative_l2_error(w6, w90) <= 5e-5
