@@ -97,7 +97,7 @@ END_PARAMETERS = {
     "b": Parameter("Real", _D.b, "N/m^2", "Winkler bed stiffness (support = 1)", dict(low=0.0)),
     "c": Parameter("Real", 0.0, "N s/m^2", "bed damping, a Kelvin bed b + c s (support = 1)", dict(low=0.0)),
     "support": Parameter("Integer", 1, "-", "the track beyond the end: 1 the continuous bed b, c; 2 discrete supports "
-                         "(rail pad, sleeper, ballast at the spacing; the periodic end, Timoshenko; b, c unused)",
+                         "(rail pad, sleeper, ballast at the spacing; the periodic end, either model; b, c unused)",
                          (1, 2)),
     "spacing": Parameter("Real", _SUP.spacing, "m", "support = 2: support spacing", dict(low=0.0, low_open=True)),
     "k_p": Parameter("Real", _SUP.k_p, "N/m", "support = 2: rail pad stiffness", dict(low=0.0, low_open=True)),
