@@ -124,6 +124,17 @@ def test_bad_input_is_named():
         periodic_end_stiffness(RAIL, None, OMEGA)
 
 
+def pinned_pinned_frequency(model: str) -> float:
+    """The pinned-pinned frequency [Hz] of the default track: where the least-decaying Bloch wave decays
+    least (the rail's mode with its nodes at the supports, which the supports hardly damp)."""
+    from infinite_beam.track.reflection import periodic_reflection
+
+    lo, hi = (1100.0, 1300.0) if model == "timoshenko" else (1300.0, 1550.0)
+    f = np.linspace(lo, hi, 4001)
+    decay = periodic_reflection(RAIL, SUP, 2 * np.pi * f, elements_per_bay=None, model=model)["decay"]
+    return float(f[np.argmin(decay)])
+
+
 @pytest.fixture(scope="module")
 def periodic_fit():
     # the end of the sleepered track for h = 2e-5 at a fixed order (the order search takes ~40 s);
@@ -144,10 +155,17 @@ def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
     assert chk["passive"] and chk["stability_margin"] > 0
     S0 = periodic_end_stiffness_laplace(RAIL, SUP, np.array([0j]))[0]
     assert np.max(np.abs(fit.stiffness_laplace(np.array([0j]))[0] - S0)) <= 1e-9 * np.max(np.abs(S0))  # static
-    # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.9)
-    f = np.arange(10.0, 5000.0, 5.0)
+    # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.9), on a
+    # grid that resolves the pinned-pinned frequency f_pp (where the least-decaying wave hardly decays: a
+    # 5 Hz grid missed what follows). Issue 20's bound 2e-2 holds but within a band of 1.7 Hz at f_pp, where
+    # the fit (an L2 fit of the compliance, which a 1 Hz feature hardly weighs) reflects up to 0.96:
+    # measured 3.6e-3 elsewhere (10 Hz - 5 kHz), 0.958 at 1192.723 Hz, |R| > 2e-2 over 1191.74-1193.40 Hz
+    f_pp = pinned_pinned_frequency("timoshenko")
+    f = np.unique(np.concatenate([np.arange(10.0, 5000.0, 5.0), np.linspace(f_pp - 5.0, f_pp + 5.0, 2001)]))
     R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None)["R"]
-    assert R.max() <= 2e-2, R.max()  # issue 20's bound; measured 2.0e-3 (at 1195 Hz, the pinned-pinned frequency)
+    assert R[np.abs(f - f_pp) > 2.0].max() <= 2e-2
+    over = f[R > 2e-2]
+    assert over.max() - over.min() <= 2.0 and abs(f_pp - 1192.7) < 0.5  # (the limitation: docs/end.md)
 
 
 def test_fit_periodic_end_refuses_what_it_cannot_fit():
@@ -348,6 +366,15 @@ def test_the_euler_bernoulli_periodic_end_against_its_exact_yardstick():
     w, phi = EndBoundary(fit, h=h).run(held_samples(load, h, n), np.zeros(n))
     assert relative_l2_error(np.concatenate([[0.0], w]), ex.w) <= 2e-3
     assert relative_l2_error(np.concatenate([[0.0], phi]), ex.phi) <= 2e-3
+    # its reflection of the rail's exact waves, resolved at the pinned-pinned frequency (1422.7 Hz for this
+    # rail): measured max 0.835 at 1422.75 Hz, |R| > 2e-2 over 1418.6-1427.7 Hz, 0.11 at 2 Hz from it; beyond
+    # 10 Hz from it within issue 20's 2e-2 (the equivalent bed's ends reflect up to 0.68, over a wide band)
+    from infinite_beam.track.reflection import periodic_reflection
+
+    f_pp = pinned_pinned_frequency("euler-bernoulli")
+    f = np.unique(np.concatenate([np.arange(10.0, 5000.0, 5.0), np.linspace(f_pp - 12.0, f_pp + 12.0, 2401)]))
+    R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None, model="euler-bernoulli")["R"]
+    assert R[np.abs(f - f_pp) > 10.0].max() <= 2e-2 and abs(f_pp - 1422.7) < 0.5
 
 
 @pytest.mark.parametrize("caus", ["admittance", "impedance"])

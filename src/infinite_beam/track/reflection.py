@@ -77,13 +77,13 @@ def reflection_coefficient(beam: Beam, omega, end: str, *, fit=None) -> np.ndarr
     return out
 
 
-def _cell(beam: Beam, supports, elements_per_bay: int, spacing: float | None = None):
+def _cell(beam: Beam, supports, elements_per_bay: int, spacing: float | None = None, model: str = "timoshenko"):
     """K, C, M of one bay of a discretely supported rail, mid-span to mid-span
     (the support in the middle), and the indices of its two boundary nodes' DOFs;
     with supports None, a length ``spacing`` [m] of the beam on its own bed."""
     from .section import TrackSection  # (track imports this module's siblings; no cycle at import time)
     a = supports.spacing if supports is not None else spacing
-    bay = TrackSection(beam, length=a, element_size=a / elements_per_bay, h=1.0, ends="free",
+    bay = TrackSection(beam, length=a, element_size=a / elements_per_bay, h=1.0, ends="free", model=model,
                        supports=None if supports is None else supports.with_(offset=0.5 * a))
     return bay.K.toarray(), bay.C.toarray(), bay.M.toarray(), [0, 1], [bay.n_rail - 2, bay.n_rail - 1]
 
@@ -94,7 +94,8 @@ def _bloch_waves(K, C, M, left, right, s):
     return bloch_waves(condense(K + s * C + s * s * M, left + right))
 
 
-def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_bay: int | None = 12) -> dict:
+def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_bay: int | None = 12,
+                        model: str = "timoshenko") -> dict:
     """How an end reflects the waves of a discretely supported rail cut at mid-span
     (docs/vehicle-track.md, docs/end.md): the rail in finite elements as in a ``TrackSection``
     (``elements_per_bay``; None: the exact rail, ``periodic.bay_stiffness``); the end condition
@@ -102,17 +103,18 @@ def periodic_reflection(beam: Beam, supports, omega, *, fit=None, elements_per_b
     (an end ``TrackSection`` uses: equivalent-bed or periodic). Per omega [rad/s]: "R", the
     amplitude of the reflected least-decaying Bloch wave per unit incident one (waves normalised
     to w = 1 at the cut), and "decay", the incident wave's attenuation per bay [Np] (large:
-    nothing propagates; R is then a near field)."""
+    nothing propagates; R is then a near field). ``model``: the rail's (the exact waves of the
+    Euler-Bernoulli rail by the Bloch construction hold to about 1e5 rad/s: ``periodic``)."""
     omega = check_finite_array("angular frequency omega", omega, "rad/s", error=ParameterError, low=0.0)
     s = 1j * omega.ravel()
     if elements_per_bay is None:
-        lam, V = bloch_waves(bay_stiffness(beam, supports, s))
+        lam, V = bloch_waves(bay_stiffness(beam, supports, s, model=model))
     else:
-        cell = _cell(beam, supports, elements_per_bay)
+        cell = _cell(beam, supports, elements_per_bay, model=model)
         lam, V = (np.array(x) for x in zip(*(_bloch_waves(*cell, sk) for sk in s)))
     b_eq, c_eq = supports.equivalent_bed()
     Z = fit.stiffness_laplace(s) if fit is not None else \
-        end_stiffness_laplace(beam.with_(b=b_eq, c=c_eq), s, side="right")
+        end_stiffness_laplace(beam.with_(b=b_eq, c=c_eq), s, model=model, side="right")
     plus, minus = V[..., :2], V[..., 2:]  # right-going (decaying to the right) and left-going
     Rm = -np.linalg.solve(minus[:, 2:] - Z @ minus[:, :2], plus[:, 2:] - Z @ plus[:, :2])
     # incident: the least decaying right-going wave; reflected: its partner
