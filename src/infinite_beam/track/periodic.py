@@ -236,8 +236,9 @@ def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwar
 
 
 #: the periodic end is fitted up to 10 kHz [rad/s] (or pi/h, if lower): above, the rail's stop bands
-#: only cost poles (measured, docs/end.md: with h = 2e-5 and the grid to pi/h = 25 kHz, M = 80 left
-#: |R| = 7.7e-2 at 3.6 kHz; to 10 kHz, 2.0e-3 at 1195 Hz), and the fit is held passive there
+#: only cost poles (measured on a 5 Hz grid, docs/end.md: with h = 2e-5 and the grid to pi/h = 25 kHz,
+#: M = 80 left |R| = 7.7e-2 at 3.6 kHz; to 10 kHz, 3.6e-3 beyond 2 Hz of the pinned-pinned frequency,
+#: where a band of 1.5 Hz reflects up to 0.96), and the fit is held passive there
 PERIODIC_FIT_BAND = 2 * np.pi * 1e4
 
 
