@@ -175,3 +175,20 @@ def test_the_cosimulation_fmus_take_the_case_settings():
                 assert p.default == FMU_CODES[key][s.default] and set(p.range) == set(FMU_CODES[key].values())
             else:
                 assert (p.default, p.range) == (s.default, s.range), name
+
+
+def test_the_results_file_is_written_in_chunks_with_the_same_text(tmp_path):
+    # VehicleTrackResult.write_csv formats chunk rows at a time (bounded memory for long runs): any chunk
+    # size gives the same file, byte for byte
+    from infinite_beam.vehicle_track.solver import VehicleTrackResult
+
+    rng = np.random.default_rng(1)
+    n = 103
+    res = VehicleTrackResult(t=np.arange(n) * 5e-5, x=rng.normal(size=n), F=rng.normal(size=(2, n)),
+                             w=rng.normal(size=(2, n)), r=rng.normal(size=(2, n)), q=rng.normal(size=(4, n)),
+                             names=("z_1", "z_2", "z_b", "theta_b"), snapshot_t=np.zeros(0),
+                             snapshots=np.zeros((0, 0)), section_x=np.zeros(0))
+    one = res.write_csv(tmp_path / "one.csv", chunk=n).read_bytes()
+    assert res.write_csv(tmp_path / "seven.csv", chunk=7).read_bytes() == one
+    assert res.write_csv(tmp_path / "default.csv").read_bytes() == one
+    assert one.count(b"\n") == n + 1

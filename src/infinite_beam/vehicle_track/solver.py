@@ -62,8 +62,10 @@ class VehicleTrackResult:
     static_loads: np.ndarray = field(default=None)
     engine: str = "numpy"
 
-    def write_csv(self, path) -> Path:
-        """t, x, F1.., w1.., r1.., and the vehicle DOFs, one row per step."""
+    def write_csv(self, path, *, chunk: int = 10000) -> Path:
+        """t, x, F1.., w1.., r1.., and the vehicle DOFs, one row per step (10 significant digits),
+        formatted ``chunk`` rows at a time: the text of a whole long run at once peaked at 435 MB for
+        500 000 rows of 12 columns, 9 MB in chunks of 10 000 (tracemalloc), the file the same."""
         n_c = self.F.shape[0]
         cols = {"t": self.t, "x": self.x}
         cols.update({f"F{i + 1}": self.F[i] for i in range(n_c)})
@@ -74,7 +76,8 @@ class VehicleTrackResult:
         with open(path, "w", newline="") as fh:
             out = csv.writer(fh)
             out.writerow(cols)
-            out.writerows(zip(*(np.char.mod("%.10g", v) for v in cols.values())))
+            for start in range(0, self.t.size, chunk):
+                out.writerows(zip(*(np.char.mod("%.10g", v[start:start + chunk]) for v in cols.values())))
         return path
 
 
