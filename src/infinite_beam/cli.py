@@ -160,11 +160,27 @@ def _stiffness(a):
     return a.source
 
 
+def _no_table_yardstick(a):
+    if a.data is not None and a.exact:
+        raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency axis "
+                             "is unknown; docs/user-stiffness.md)")
+
+
+def _noting(read, *args, **kwargs):
+    """``read(*args, **kwargs)`` with the warnings it gives (what a table's reader estimated) as notes on stderr."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as notes:
+        warnings.simplefilter("always")
+        out = read(*args, **kwargs)
+    for note in notes:
+        print(f"note: {note.message}", file=sys.stderr)
+    return out
+
+
 def _end_table(a):
     """The end table of --data, read and checked (its notes on stderr): its path. The rail's flags give the
     asymptote; --b, --c, --support discrete and --model euler-bernoulli do not apply."""
-    import warnings
-
     from .end_table import end_table_data
 
     given = [f"--{k}" for k in ("b", "c") if getattr(a, k) is not None and getattr(a, k) != getattr(_D, k)]
@@ -173,26 +189,15 @@ def _end_table(a):
     if given:
         raise ParameterError(f"--data: the end stiffness is the table's, its asymptote the Timoshenko rail's; leave "
                              f"out {', '.join(given)}")
-    with warnings.catch_warnings(record=True) as notes:
-        warnings.simplefilter("always")
-        end_table_data(a.data, uic60(), side=a.side or "right")  # (the reader's checks; the rail's asymptote later)
-    for note in notes:
-        print(f"note: {note.message}", file=sys.stderr)
+    _noting(end_table_data, a.data, uic60(), side=a.side or "right")  # (the reader's checks; the rail's asymptote later)
     return Path(a.data)
 
 
 def _data_source(a):
     """The table of --data (``PointStiffness.from_csv``), its notes on stderr."""
-    import warnings
-
     from .point_stiffness import PointStiffness
 
-    with warnings.catch_warnings(record=True) as notes:
-        warnings.simplefilter("always")
-        source = PointStiffness.from_csv(a.data, c_inf=a.c_inf, K0=a.k0, dof=getattr(a, "dof", "force"))
-    for note in notes:
-        print(f"note: {note.message}", file=sys.stderr)
-    return source
+    return _noting(PointStiffness.from_csv, a.data, c_inf=a.c_inf, K0=a.k0, dof=getattr(a, "dof", "force"))
 
 
 def _model_dof(p, models=MODELS):
@@ -617,9 +622,8 @@ def _check_series(a, n, *, exact, what="the run"):
 def check_response(a):
     from .checks import check_history_tol
 
-    if _stiffness(a) is getattr(a, "source", None) and a.exact:
-        raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency axis "
-                             "is unknown; docs/user-stiffness.md)")
+    _stiffness(a)
+    _no_table_yardstick(a)
     _check_fit_flags(a)
     check_history_tol(a.history_tol)
     n = chk.check_time_grid(a.dt, a.t_end)
@@ -632,9 +636,7 @@ def check_end_response(a):
     _beam(a)
     if a.data is not None:
         a.source = _end_table(a)
-        if a.exact:
-            raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency "
-                                 "axis is unknown; docs/user-stiffness.md)")
+        _no_table_yardstick(a)
     if a.support == "discrete":
         _check_supports(a)
         if (a.k or a.k_phi) and not a.exact:

@@ -20,7 +20,7 @@ from .beam import Beam
 from .checks import check_real
 from .end_stiffness import check_side, end_asymptote
 from .exceptions import ParameterError
-from .point_stiffness import extrapolated_static, read_table
+from .point_stiffness import extrapolated_static, interpolated_table, passivity_note, read_table
 
 __all__ = ["END_COLUMNS", "read_end_table", "end_table_data", "fit_end_table", "write_end_table"]
 
@@ -54,26 +54,18 @@ def read_end_table(path, *, S0=None) -> tuple:
                      "rad/s; give a row at omega = 0)")
     else:
         S0 = np.asarray(S0, dtype=float)
-    scale = np.linalg.norm(S, axis=(1, 2), ord=2)
-    low = np.linalg.eigvalsh(S.imag)[:, 0]
-    clear = np.abs(low) > 1e-3 * scale
-    bad = clear & (low < 0)
-    if np.any(bad):
-        i = int(np.argmax(bad))
-        where = (f"Im S has the eigenvalue {low[i]:.4g} < 0 at omega = {w[i]:g} rad/s ({int(bad.sum())} of {w.size} "
-                 "rows)")
-        if bad.sum() > 0.5 * clear.sum():
-            raise ParameterError(f"{path}: the end stiffness is not passive: {where}; a passive end has Im S positive "
-                                 "semidefinite (check the sign convention: e^{+i omega t}, F and M acting on the rail)")
-        notes.append(f"the table is not passive everywhere: {where}, as noise does; the fit is made passive")
+    active = passivity_note(w, np.linalg.eigvalsh(S.imag)[:, 0], np.linalg.norm(S, axis=(1, 2), ord=2), path,
+                            "the smallest eigenvalue of Im S", "the end stiffness")
+    if active:
+        notes.append(active)
     return w, S, np.asarray(S0, dtype=float), tuple(notes)
 
 
 def end_table_data(path, rail: Beam, *, side: str = "right", S0=None):
     """The table as fit data (``rational.matrix_fit.MatrixStiffness``, known on the axis only) with the
     asymptote of the Timoshenko ``rail`` (its bed ignored), and the table's grid [rad/s]. Between rows S
-    is interpolated linearly in log w as S - i w D; below the first row from S(0) in w^2; above the last
-    the last row's remainder is held. Notes as warnings (UserWarning)."""
+    is interpolated as a point table is (``point_stiffness.interpolated_table``, the dashpot D). Notes as
+    warnings (UserWarning)."""
     from .rational.matrix_fit import MatrixStiffness
 
     side = check_side(side)
@@ -83,32 +75,12 @@ def end_table_data(path, rail: Beam, *, side: str = "right", S0=None):
     bare = rail.with_(b=0.0, c=0.0)
     asym = end_asymptote(bare, model="timoshenko", side=side)
     D, E = asym["D"], asym["E"]
-    rest = S - 1j * w[:, None, None] * D
-    lw = np.log(w)
 
     def laplace(s):
         s = np.asarray(s, dtype=complex)
         if np.any(s.real != 0):
             raise ParameterError(f"{path}: a table gives S on the frequency axis only (Re s = 0)")
-        om = s.imag
-        flat = om.ravel()
-        out = np.empty(flat.shape + (2, 2), dtype=complex)
-        exact = np.isin(flat, w)
-        out[exact] = S[np.searchsorted(w, flat[exact])]
-        other = ~exact
-        if np.any(other):
-            x = np.log(np.maximum(flat[other], w[0] * 1e-12))
-            r = np.empty((x.size, 2, 2), dtype=complex)
-            for i in range(2):
-                for j in range(2):
-                    r[:, i, j] = np.interp(x, lw, rest[:, i, j].real) + 1j * np.interp(x, lw, rest[:, i, j].imag)
-            r = r + 1j * flat[other][:, None, None] * D
-            below = flat[other] < w[0]
-            t = (flat[other][below] / w[0])[:, None, None] ** 2
-            r[below] = S0 + t * (S[0] - S0)
-            r[flat[other] == 0] = S0
-            out[other] = r
-        return out.reshape(om.shape + (2, 2))
+        return interpolated_table(w, S, S0, D, s.imag)
 
     return MatrixStiffness(laplace=laplace, model="timoshenko", D=D, E=E, c=np.zeros((2, 2)), alpha=np.ones((2, 2)),
                            on_axis=True), w

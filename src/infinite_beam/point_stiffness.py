@@ -34,7 +34,8 @@ from .beam import Beam
 from .checks import check_dof, check_real
 from .exceptions import ParameterError
 
-__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "CSV_COLUMNS"]
+__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "interpolated_table", "passivity_note",
+           "CSV_COLUMNS"]
 
 #: the columns of a point-stiffness table
 CSV_COLUMNS = ("omega", "re", "im")
@@ -126,7 +127,7 @@ class PointStiffness:
                          f"({w[0]:g}, {w[1]:g} rad/s; give a row at omega = 0 or K0)")
         else:
             K0 = check_real("static stiffness K0", K0, "N/m")
-        active = _check_passive(w, K, path)
+        active = passivity_note(w, K.imag, np.abs(K), path, "Im K", "the stiffness", " N/m")
         if active:
             notes.append(active)
         if c_inf is None:
@@ -166,17 +167,7 @@ class PointStiffness:
         omega = np.asarray(omega, dtype=float)
         if self.function is not None:
             return self.laplace(1j * omega)
-        w, K = self.omega, self.values
-        if omega.size and np.isin(omega, w).all():
-            return K[np.searchsorted(w, omega)]
-        rest = K - 1j * self.c_inf * w
-        lw = np.log(np.maximum(omega, w[0] * 1e-12))
-        out = 1j * self.c_inf * omega + np.interp(lw, np.log(w), rest.real) + 1j * np.interp(lw, np.log(w), rest.imag)
-        low = omega < w[0]
-        if np.any(low):  # from K0 to the first row, in w^2 (K is even in w for real-valued data)
-            x = (omega[low] / w[0]) ** 2
-            out[low] = self.K0 + x * (K[0] - self.K0)
-        return out
+        return interpolated_table(self.omega, self.values, self.K0, self.c_inf, omega)
 
     def exact_response(self, load, *, spring: float = 0.0, t_end: float, dt: float, **options):
         """The exact port response to ``load`` (``reference.inverse_response``): a function only."""
@@ -241,23 +232,49 @@ def read_table(path, columns=CSV_COLUMNS):
     return w, data[:, 1:]
 
 
-def extrapolated_static(w, values):
-    """The static value from the two lowest rows, in w^2 (a stiffness is even in w for real data)."""
-    return (values[0] * w[1] ** 2 - values[1] * w[0] ** 2) / (w[1] ** 2 - w[0] ** 2)
+def interpolated_table(w, values, static, dashpot, omega) -> np.ndarray:
+    """A table's values (n rows at w [rad/s] > 0, any trailing shape: a point K or an end's 2 x 2 S) at
+    omega [rad/s] (any shape): the rows themselves where omega is one; between rows linear in log w as
+    values - i w dashpot (the asymptote's dashpot: c_inf, or the end's D); above the last row that
+    remainder held; below the first row from ``static`` (w = 0) in w^2 (a stiffness is even in w)."""
+    omega = np.asarray(omega, dtype=float)
+    flat = omega.ravel()
+    tail = values.shape[1:]
+    dashpot = np.asarray(dashpot)
+    out = np.empty(flat.shape + tail, dtype=complex)
+    exact = np.isin(flat, w)
+    out[exact] = values[np.searchsorted(w, flat[exact])]
+    other = ~exact
+    if np.any(other):
+        x = np.log(np.maximum(flat[other], w[0] * 1e-12))
+        rest = (values - 1j * w.reshape((-1,) + (1,) * len(tail)) * dashpot).reshape(w.size, -1)
+        r = np.stack([np.interp(x, np.log(w), col.real) + 1j * np.interp(x, np.log(w), col.imag)
+                      for col in rest.T], axis=-1).reshape((x.size,) + tail)
+        r = r + 1j * flat[other].reshape((-1,) + (1,) * len(tail)) * dashpot
+        below = flat[other] < w[0]
+        t = (flat[other][below] / w[0]).reshape((-1,) + (1,) * len(tail)) ** 2
+        r[below] = static + t * (values[0] - static)
+        out[other] = r
+    return out.reshape(omega.shape + tail)
 
 
-def _check_passive(w, K, path) -> str | None:
-    """Im K(i w) >= 0: a passive port takes energy (e^{i w t} convention). Refused when most rows
-    with a clear sign (|Im K| > 1e-3 |K|) are negative (the other sign convention); a note (for the
-    warning) when some are, as noise does where Im K is small."""
-    clear = np.abs(K.imag) > 1e-3 * np.abs(K)
-    bad = clear & (K.imag < 0)
+def passivity_note(w, im_low, scale, path, quantity, what, unit="") -> str | None:
+    """The passivity rule of a table: ``im_low`` the smallest eigenvalue of its Im part per row (Im K of
+    a point), ``scale`` its size; a passive port takes energy (e^{i w t}), im_low >= 0. Refused when most
+    rows with a clear sign (|im_low| > 1e-3 scale) are negative (the other sign convention); a note (for
+    the warning) when some are, as noise does where the Im part is small; None when none are."""
+    clear = np.abs(im_low) > 1e-3 * scale
+    bad = clear & (im_low < 0)
     if not np.any(bad):
         return None
     i = int(np.argmax(bad))
-    where = f"Im K = {K.imag[i]:.4g} N/m < 0 at omega = {w[i]:g} rad/s ({int(bad.sum())} of {w.size} rows)"
+    where = f"{quantity} = {im_low[i]:.4g}{unit} < 0 at omega = {w[i]:g} rad/s ({int(bad.sum())} of {w.size} rows)"
     if bad.sum() > 0.5 * clear.sum():
-        raise ParameterError(f"{path}: the stiffness is not passive: {where}; a passive port has Im K >= 0 (check "
-                             "the sign convention: K = F / w with e^{+i omega t})")
-    return (f"the table is not passive everywhere: {where}, as noise does where Im K is small; the fit is made "
-            "passive")
+        raise ParameterError(f"{path}: {what} is not passive: {where}; a passive port has {quantity} >= 0 (check "
+                             "the sign convention: e^{+i omega t}, the forces acting on the rail)")
+    return f"the table is not passive everywhere: {where}, as noise does where it is small; the fit is made passive"
+
+
+def extrapolated_static(w, values):
+    """The static value from the two lowest rows, in w^2 (a stiffness is even in w for real data)."""
+    return (values[0] * w[1] ** 2 - values[1] * w[0] ** 2) / (w[1] ** 2 - w[0] ** 2)

@@ -120,14 +120,14 @@ def stiffness_laplace(beam: Beam, s, *, model: str = "timoshenko", dof: str = "f
     ----------
     beam : Beam
         Beam and Winkler bed.
-    bed : callable, optional
-        A frequency-dependent bed in place of the beam's b + c s: s -> (k(s), dk/ds)
-        [N/m^2, N s/m^2] (``ground.LayeredGround.bed``).
     s : complex or ndarray, shape (n,)
         Laplace variable [1/s]; s = i omega on the frequency axis.
     model : {"timoshenko", "euler-bernoulli"}
     dof : {"force", "moment"}
         "force": K_F [N/m] (Eq. 32 / 40); "moment": K_M [N m/rad] (Eq. 33 / 41).
+    bed : callable, optional
+        A frequency-dependent bed in place of the beam's b + c s: s -> (k(s), dk/ds)
+        [N/m^2, N s/m^2] (``ground.LayeredGround.bed``).
 
     Returns
     -------

@@ -255,9 +255,7 @@ def build_end_boundary(p: dict, causality: str, table=None) -> dict:
         if p["model"] != 1 or p["support"] != 1:
             raise ParameterError("an end table is the Timoshenko rail's end (model = 1, support = 1: the table is the "
                                  f"support); received model = {p['model']}, support = {p['support']}")
-        opts = {} if p["order"] == 0 else {"order": p["order"]}
-        fit = fit_end_table(table, beam_from(p), side="right" if p["side"] == 1 else "left", springs=(p["k"], p["k_phi"]),
-                            h=p["h"], tol=p["fit_tol"], horizon=p["fit_horizon"], **opts)
+        fit = fit_end_table(table, beam_from(p), **{k: v for k, v in end_fit_options(p).items() if k != "model"})
         return {"end": EndBoundary(fit, h=p["h"], causality=causality, history=history)}
     if p["support"] == 2:
         from ..track.section import periodic_end_fit_kwargs

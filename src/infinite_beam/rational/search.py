@@ -50,6 +50,11 @@ def _one_blas_thread():
 def _grid(beam, model, h, horizon, omega, shift, tol):
     if omega is None:
         return fit_grid(beam, model=model, h=h, horizon=horizon, shift=shift, tol=tol)
+    return _user_grid(omega)
+
+
+def _user_grid(omega) -> np.ndarray:
+    """A fit grid given by the caller [rad/s], checked."""
     omega = np.asarray(omega, dtype=float)
     if omega.ndim != 1 or omega.size < 4 or np.any(~np.isfinite(omega)) or np.any(omega <= 0):
         raise ParameterError("fit grid omega [rad/s] must be a 1-D array of >= 4 positive values")
@@ -155,7 +160,7 @@ def _fit_source(source, st: FitOptions, *, spring, h, omega) -> RationalFit:
     """The fit of a ``PointStiffness`` (a function or a table): its grid (cut at pi/h if that is
     below its top: the fit is then for h), its dashpot asymptote, the beam's search."""
     sigma = 1.0 / check_fit_horizon(st.horizon)
-    omega, h_cut = cut_at_step(source.omega if omega is None else _grid(None, None, None, None, omega, 0.0, None), h)
+    omega, h_cut = cut_at_step(source.omega if omega is None else _user_grid(omega), h)
     problem = FitProblem(source, omega, spring, st.weight, sigma, source.c_inf, 1.0)
     return _searched(problem, st, spring, h_cut)
 

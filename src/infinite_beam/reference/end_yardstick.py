@@ -153,10 +153,10 @@ def end_response(beam: Beam, *, force: Load | None = None, moment: Load | None =
     force, moment = force or zero, moment or zero
     Ks = np.diag([k, k_phi])
     if oversample is None:
-        w_tail = 40.0 * beam.omega2 if model == "timoshenko" else 0.0
-        oversample = max(1, int(np.ceil(dt * w_tail / np.pi)))
-        if model == "euler-bernoulli" and supports is not None:
-            oversample = 4
+        if model == "timoshenko":
+            oversample = max(1, int(np.ceil(dt * 40.0 * beam.omega2 / np.pi)))
+        else:
+            oversample = 1 if supports is None else 4
     n_out = int(round(t_end / dt)) + 1
     dt_f = dt / oversample
     grids = {L.grid for L in (force, moment) if L.grid is not None}

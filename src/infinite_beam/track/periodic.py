@@ -83,8 +83,11 @@ def element_dynamic_stiffness(beam: Beam, length: float, s, *, model: str = "tim
     model = check_model(model)
     l = check_real("piece length", length, "m", low=0.0, low_open=True)
     s = _as_s(s)
-    if model == "euler-bernoulli":
-        return _euler_bernoulli_piece(beam, l, s)
+    return _euler_bernoulli_piece(beam, l, s) if model == "euler-bernoulli" else _transfer_piece(beam, l, s, model)
+
+
+def _transfer_piece(beam: Beam, l: float, s, model: str) -> np.ndarray:
+    """``element_dynamic_stiffness`` from the transfer matrix e^{A l} (module docstring)."""
     T = scipy.linalg.expm(_first_order(beam, s, model) * l)
     T11, T12, T21, T22 = T[..., :2, :2], T[..., :2, 2:], T[..., 2:, :2], T[..., 2:, 2:]
     X = np.linalg.inv(T12)
@@ -119,11 +122,7 @@ def _euler_bernoulli_piece(beam: Beam, l: float, s) -> np.ndarray:
     _, mu1, mu2 = decaying_roots(beam, s, "euler-bernoulli")
     big = np.minimum(np.abs(mu1), np.abs(mu2)) * l > 1.0
     if not np.all(big):
-        T = scipy.linalg.expm(_first_order(beam, s[~big], "euler-bernoulli") * l)
-        X = np.linalg.inv(T[..., :2, 2:])
-        d0 = np.concatenate([-X @ T[..., :2, :2], X], axis=-1)
-        d1 = np.concatenate([T[..., 2:, :2], np.zeros_like(T[..., 2:, :2])], axis=-1) + T[..., 2:, 2:] @ d0
-        K[~big] = beam.EI * np.stack([d0[..., 1, :], -d0[..., 0, :], -d1[..., 1, :], d1[..., 0, :]], axis=-2)
+        K[~big] = _transfer_piece(beam, l, s[~big], "euler-bernoulli")
     if np.any(big):
         mu = np.stack([mu1[big], mu2[big]], axis=-1)  # (n, 2)
         E = np.exp(-mu * l)

@@ -142,7 +142,7 @@ def factorize(A, order=None):
     return _SuperLU(A)
 
 
-def _end_track(end_track, supports, model: str, end_fit) -> str:
+def _end_track(end_track, supports, end_fit) -> str:
     """The end track of a section (``TrackSection``'s ``end_track``): as given, else what ``end_fit``
     continues, else the periodic end for a rail on discrete supports."""
     if end_track is not None:
@@ -197,7 +197,7 @@ class TrackSection:
         dx = check_real("element size", element_size, "m", low=0.0, low_open=True)
         self.h = check_real("time step h", h, "s", low=0.0, low_open=True)
         self.ends = check_choice("ends", ends, ENDS)
-        self.end_track = check_choice("end_track", _end_track(end_track, supports, self.model, end_fit), END_TRACKS)
+        self.end_track = check_choice("end_track", _end_track(end_track, supports, end_fit), END_TRACKS)
         self.supports = supports
         self.end_beam = beam  # what the absorbing ends continue
         if supports is not None:
