@@ -324,15 +324,24 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component comp, fmi2FMUstate state, fmi2Byt
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component comp, const fmi2Byte data[], size_t size, fmi2FMUstate *state) {
     ib_instance *c = (ib_instance *)comp;
-    ib_state tmp;
+    ib_state *tmp;
     const char *why;
+    fmi2Status status;
     if (!allowed(c, "fmi2DeSerializeFMUstate", M_ANY) || !state) return fmi2Error;
-    why = ib_deserialize((const unsigned char *)data, size, &tmp);
-    if (why) {
-        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: %lu bytes refused: %s", (unsigned long)size, why);
+    if (!(tmp = (ib_state *)calloc(1, sizeof *tmp))) { /* (on the heap: a component's state may be large) */
+        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: out of memory");
         return fmi2Error;
     }
-    return fmi2GetFMUstate(comp, state) == fmi2OK ? (*(ib_state *)*state = tmp, fmi2OK) : fmi2Error;
+    why = ib_deserialize((const unsigned char *)data, size, tmp);
+    if (why) {
+        logmsg(c, fmi2Error, "fmi2DeSerializeFMUstate: %lu bytes refused: %s", (unsigned long)size, why);
+        free(tmp);
+        return fmi2Error;
+    }
+    status = fmi2GetFMUstate(c, state);
+    if (status == fmi2OK) *(ib_state *)*state = *tmp;
+    free(tmp);
+    return status;
 }
 
 /* --------------------------------------------------------------- stepping */
@@ -349,7 +358,13 @@ fmi2Status fmi2DoStep(fmi2Component comp, fmi2Real t, fmi2Real dt, fmi2Boolean n
         logmsg(c, fmi2Discard, "%s", msg);
         return fmi2Discard;
     }
-    ib_port_step(&c->st, n_sub);
+    {
+        char msg[512];
+        if (ib_port_step(&c->st, n_sub, msg, sizeof msg) != 0) { /* a component's step refused, nothing changed */
+            logmsg(c, fmi2Discard, "doStep(t = %.17g s) rejected: %s (the state is unchanged)", t, msg);
+            return fmi2Discard;
+        }
+    }
     c->last_n_sub = n_sub;
     if (!ib_outputs_finite(&c->st)) { /* finite inputs so large that the step overflowed */
         logmsg(c, fmi2Error, "doStep(t = %.17g s): the outputs are no longer finite (an input too large); "
@@ -374,6 +389,11 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component comp, const fmi2ValueRefer
     ib_instance *c = (ib_instance *)comp;
     double J[IB_N_OUT][IB_N_IN];
     if (!allowed(c, "fmi2GetDirectionalDerivative", M_(MODE_INIT) | M_(MODE_STEP))) return fmi2Error;
+    if (!IB_HAS_JACOBIAN) { /* a co-simulation component: its step is not affine in its inputs */
+        logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: this FMU provides no directional derivatives "
+               "(providesDirectionalDerivative = false)");
+        return fmi2Error;
+    }
     for (size_t i = 0; i < nU; ++i)
         if (vU[i] < IB_VR_OUT || vU[i] >= IB_VR_OUT + IB_N_OUT) {
             logmsg(c, fmi2Error, "fmi2GetDirectionalDerivative: %u is not an output", (unsigned)vU[i]);

@@ -383,21 +383,35 @@ fmi3Status fmi3SerializeFMUState(fmi3Instance inst, fmi3FMUState state, fmi3Byte
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance inst, const fmi3Byte data[], size_t size, fmi3FMUState *state) {
     ib_instance *c = (ib_instance *)inst;
-    ib_state tmp;
+    ib_state *tmp;
     const char *why;
+    fmi3Status status;
     if (!allowed(c, "fmi3DeserializeFMUState", M_ANY) || !state) return fmi3Error;
-    why = ib_deserialize((const unsigned char *)data, size, &tmp);
-    if (why) {
-        logmsg(c, fmi3Error, "fmi3DeserializeFMUState: %lu bytes refused: %s", (unsigned long)size, why);
+    if (!(tmp = (ib_state *)calloc(1, sizeof *tmp))) { /* (on the heap: a component's state may be large) */
+        logmsg(c, fmi3Error, "fmi3DeserializeFMUState: out of memory");
         return fmi3Error;
     }
-    return fmi3GetFMUState(inst, state) == fmi3OK ? (*(ib_state *)*state = tmp, fmi3OK) : fmi3Error;
+    why = ib_deserialize((const unsigned char *)data, size, tmp);
+    if (why) {
+        logmsg(c, fmi3Error, "fmi3DeserializeFMUState: %lu bytes refused: %s", (unsigned long)size, why);
+        free(tmp);
+        return fmi3Error;
+    }
+    status = fmi3GetFMUState(c, state);
+    if (status == fmi3OK) *(ib_state *)*state = *tmp;
+    free(tmp);
+    return status;
 }
 
 /* ------------------------------------------------------------ derivatives */
 static fmi3Status step_jacobian(ib_instance *c, const char *fn, const fmi3ValueReference outs[], size_t nOut,
                                 const fmi3ValueReference ins[], size_t nIn, double J[IB_N_OUT][IB_N_IN]) {
     if (!allowed(c, fn, M_(MODE_INIT) | M_(MODE_STEP))) return fmi3Error;
+    if (!IB_HAS_JACOBIAN) { /* a co-simulation component: its step is not affine in its inputs */
+        logmsg(c, fmi3Error, "%s: this FMU provides no directional derivatives (providesDirectionalDerivatives = "
+               "false)", fn);
+        return fmi3Error;
+    }
     for (size_t i = 0; i < nOut; ++i)
         if (outs[i] < IB_VR_OUT || outs[i] >= IB_VR_OUT + IB_N_OUT) {
             logmsg(c, fmi3Error, "%s: %u is not an output", fn, (unsigned)outs[i]);
@@ -470,7 +484,13 @@ fmi3Status fmi3DoStep(fmi3Instance inst, fmi3Float64 t, fmi3Float64 dt, fmi3Bool
         logmsg(c, fmi3Discard, "%s", msg);
         return fmi3Discard;
     }
-    ib_port_step(&c->st, n_sub);
+    {
+        char msg[512];
+        if (ib_port_step(&c->st, n_sub, msg, sizeof msg) != 0) { /* a component's step refused, nothing changed */
+            logmsg(c, fmi3Discard, "doStep(t = %.17g s) rejected: %s (the state is unchanged)", t, msg);
+            return fmi3Discard;
+        }
+    }
     c->last_n_sub = n_sub;
     if (!ib_outputs_finite(&c->st)) { /* finite inputs so large that the step overflowed */
         logmsg(c, fmi3Error, "doStep(t = %.17g s): the outputs are no longer finite (an input too large); "

@@ -11,12 +11,17 @@
  *                                                reference 100), every 1000th repeated after a state
  *                                                rollback; every call fmi2OK, outputs finite, the repeat
  *                                                bit-identical; prints "ok N steps, t = ..."
- *   (H: the FMU's internal step [s], default 1e-7; every step of these commands is a multiple of it)
+ *   (H: the FMU's internal step [s], default 1e-7; every step of these commands is a multiple of it; a last
+ *    argument "one-step": the FMU takes dt = H only, so check and random step by H)
  *   fmu_host bench   DIR ID GUID N [DT VR_IN VR_OUT]
  *                                             -> us per setReal + doStep + getReal (one internal step);
  *                                                VR_IN, VR_OUT: the value references of the input set and
  *                                                the output read (default 100, 200: F and w of the native
  *                                                FMU; a pythonfmu FMU numbers its variables otherwise)
+ *
+ *   fmu_host system  FILE OUT                -> a system of FMUs under a Jacobi master (cmd_system: the
+ *                                                FMUs, start values, connections, what to record) into
+ *                                                the CSV OUT; prints the steps and seconds taken
  *
  * DIR is the unzipped FMU; ID its model identifier; GUID from its model description.
  * On Windows (built with MinGW-w64, -static) it loads binaries/win64/ID.dll. */
@@ -51,6 +56,7 @@ typedef struct {
     fmi2DoStepTYPE *doStep;
     fmi2GetRealTYPE *getReal;
     fmi2SetRealTYPE *setReal;
+    fmi2SetIntegerTYPE *setInteger;
     fmi2GetFMUstateTYPE *getState;
     fmi2SetFMUstateTYPE *setState;
     fmi2FreeFMUstateTYPE *freeState;
@@ -66,6 +72,7 @@ static api F;
 static char uri[4096];
 static const char *guid, *ident;
 static int n_logged;
+static int one_step;  /* a trailing argument "one-step": the FMU takes dt = h only (a co-simulation component) */
 static char last_log[2048];
 
 static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status st, fmi2String cat,
@@ -104,15 +111,17 @@ static void *sym(void *lib, const char *name) {
     return p;
 }
 
-static void load(const char *dir) {
+/* the FMU's functions into *a and its resource URI into res[n] */
+static void load_api(api *a, const char *dir, const char *id, char *res, size_t n) {
     char path[4096];
     void *lib;
-    snprintf(path, sizeof path, "%s/binaries/" IB_PLATFORM "/%s" IB_SUFFIX, dir, ident);
+    snprintf(path, sizeof path, "%s/binaries/" IB_PLATFORM "/%s" IB_SUFFIX, dir, id);
     lib = open_library(path);
     if (!lib) {
         fprintf(stderr, "loading %s failed: %s\n", path, library_error());
         exit(3);
     }
+#define F (*a)
     F.instantiate = sym(lib, "fmi2Instantiate");
     F.freeInstance = sym(lib, "fmi2FreeInstance");
     F.setupExperiment = sym(lib, "fmi2SetupExperiment");
@@ -121,6 +130,7 @@ static void load(const char *dir) {
     F.doStep = sym(lib, "fmi2DoStep");
     F.getReal = sym(lib, "fmi2GetReal");
     F.setReal = sym(lib, "fmi2SetReal");
+    F.setInteger = sym(lib, "fmi2SetInteger");
     F.getState = sym(lib, "fmi2GetFMUstate");
     F.setState = sym(lib, "fmi2SetFMUstate");
     F.freeState = sym(lib, "fmi2FreeFMUstate");
@@ -130,8 +140,11 @@ static void load(const char *dir) {
     F.reset = sym(lib, "fmi2Reset");
     F.terminate = sym(lib, "fmi2Terminate");
     F.dirDer = sym(lib, "fmi2GetDirectionalDerivative");
-    snprintf(uri, sizeof uri, "file://%s/resources", dir);
+#undef F
+    snprintf(res, n, "file://%s/resources", dir);
 }
+
+static void load(const char *dir) { load_api(&F, dir, ident, uri, sizeof uri); }
 
 static fmi2Component start(const char *name, double t0) {
     fmi2Component c = F.instantiate(name, fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
@@ -189,7 +202,7 @@ static int cmd_random(long n, double h, const char *amps) {
     c = start("random", 0.0);
     if (F.getReal(c, OUT, 5, y) != fmi2OK) n_out = 3; /* the end impedance has more outputs; 3 suffice */
     for (long i = 0; i < n; ++i) {
-        const int m = 1 + (int)((uniform() + 1.0) * 1.5) % 3;
+        const int draw = 1 + (int)((uniform() + 1.0) * 1.5) % 3, m = one_step ? 1 : draw;
         fmi2FMUstate st = NULL;
         for (int j = 0; j < n_in; ++j) u[j] = amp[j] * uniform();
         for (int j = 0; j < n_in; ++j)
@@ -224,7 +237,8 @@ static void expect(int ok, const char *what) {
 }
 
 static int cmd_check(double h) {
-    double y0[5], y1[5], y2[5], nan_in = NAN, u = 1e3;
+    const int m = one_step ? 1 : 2;  /* the internal steps of a communication step */
+    double y0[5], y1[5], y2[5], nan_in = NAN, u = one_step ? 1e-4 : 1e3;
     fmi2FMUstate s = NULL, s2 = NULL;
     size_t size;
     fmi2Byte *buf;
@@ -252,32 +266,35 @@ static int cmd_check(double h) {
     F.exitInit(c);
     expect(F.getState(c, &s) == fmi2OK, "get state before the first step");
     F.setReal(c, IN, 1, &u);
-    expect(F.doStep(c, 0.25, 2 * h, fmi2True) == fmi2OK, "step from start time 0.25 s");
+    expect(F.doStep(c, 0.25, m * h, fmi2True) == fmi2OK, "step from start time 0.25 s");
     F.getReal(c, OUT, 3, y0);
     expect(F.setState(c, s) == fmi2OK, "set state back to the start");
     F.setReal(c, IN, 1, &u); /* the state holds the inputs too */
-    expect(F.doStep(c, 0.25, 2 * h, fmi2True) == fmi2OK, "repeat the step");
+    expect(F.doStep(c, 0.25, m * h, fmi2True) == fmi2OK, "repeat the step");
     F.getReal(c, OUT, 3, y1);
     expect(memcmp(y0, y1, sizeof(double) * 3) == 0, "the repeated step is bit-identical");
     /* a non-finite input: fmi2Discard, state unchanged, instance usable */
     F.setReal(c, IN, 1, &u);
     F.getState(c, &s2);
     F.setReal(c, IN, 1, &nan_in);
-    expect(F.doStep(c, 0.25 + 2 * h, h, fmi2True) == fmi2Discard && strstr(last_log, "must be finite"),
+    expect(F.doStep(c, 0.25 + m * h, h, fmi2True) == fmi2Discard && strstr(last_log, "must be finite"),
            "NaN input is fmi2Discard with a message");
     F.setReal(c, IN, 1, &u);
-    expect(F.doStep(c, 0.25 + 2 * h, h, fmi2True) == fmi2OK, "the next valid step is accepted");
+    expect(F.doStep(c, 0.25 + m * h, h, fmi2True) == fmi2OK, "the next valid step is accepted");
     F.getReal(c, OUT, 3, y1);
     F.setState(c, s2);
     F.setReal(c, IN, 1, &u);
-    F.doStep(c, 0.25 + 2 * h, h, fmi2True);
+    F.doStep(c, 0.25 + m * h, h, fmi2True);
     F.getReal(c, OUT, 3, y2);
     expect(memcmp(y1, y2, sizeof(double) * 3) == 0, "and continues as if the bad step never happened");
     /* bad steps */
-    expect(F.doStep(c, 0.25 + 3 * h, 1.5 * h, fmi2True) == fmi2Discard, "dt = 1.5 h is fmi2Discard");
-    expect(F.doStep(c, 0.25 + 3 * h, 0.0, fmi2True) == fmi2Discard, "dt = 0 is fmi2Discard");
+    expect(F.doStep(c, 0.25 + (m + 1) * h, 1.5 * h, fmi2True) == fmi2Discard, "dt = 1.5 h is fmi2Discard");
+    expect(F.doStep(c, 0.25 + (m + 1) * h, 0.0, fmi2True) == fmi2Discard, "dt = 0 is fmi2Discard");
+    if (one_step)
+        expect(F.doStep(c, 0.25 + (m + 1) * h, 2 * h, fmi2True) == fmi2Discard && strstr(last_log, "must equal"),
+               "dt = 2 h is fmi2Discard naming h (the FMU exchanges once per step)");
     expect(F.doStep(c, 0.5, h, fmi2True) == fmi2Discard, "a communication point off the FMU's time is fmi2Discard");
-    expect(F.doStep(c, 0.25 + 3 * h, h * (1 + 1e-9), fmi2True) == fmi2OK, "dt = h (1 + 1e-9) is accepted");
+    expect(F.doStep(c, 0.25 + (m + 1) * h, h * (1 + 1e-9), fmi2True) == fmi2OK, "dt = h (1 + 1e-9) is accepted");
     /* serialise, restore into a second instance */
     F.serSize(c, s2, &size);
     buf = malloc(size);
@@ -287,7 +304,7 @@ static int cmd_check(double h) {
     s = NULL;
     expect(F.deserialize(d, buf, size, &s) == fmi2OK && F.setState(d, s) == fmi2OK, "deserialise into another instance");
     F.setReal(d, IN, 1, &u);
-    F.doStep(d, 0.25 + 2 * h, h, fmi2True);
+    F.doStep(d, 0.25 + m * h, h, fmi2True);
     F.getReal(d, OUT, 3, y0);
     expect(memcmp(y0, y2, sizeof(double) * 3) == 0, "the restored instance continues bit-identically");
     /* corrupt blobs are refused with fmi2Error, never a crash */
@@ -382,10 +399,125 @@ static int cmd_bench(long n, double dt, fmi2ValueReference vr_in, fmi2ValueRefer
     return 0;
 }
 
-int main(int argc, char **argv) {
-    if (argc < 5) {
-        fprintf(stderr, "usage: fmu_host run|check|threads|cycles|bench DIR ID GUID [args]\n");
+/* ------------------------------------------------------------ a system of FMUs (Jacobi) */
+#define SYS_FMUS 16
+#define SYS_ITEMS 1024
+typedef struct {
+    char name[64], dir[2048], id[256], guid[128], uri[4096];
+    api a;
+    fmi2Component c;
+} sys_fmu;
+typedef struct { int from, to; fmi2ValueReference out, in; double value; } sys_link;
+typedef struct { int fmu, is_int; fmi2ValueReference vr; double value; } sys_start;
+
+static int sys_index(sys_fmu *fmus, int n, const char *name) {
+    for (int k = 0; k < n; ++k)
+        if (!strcmp(fmus[k].name, name)) return k;
+    fprintf(stderr, "system: no FMU named %s (declare it with an fmu line first)\n", name);
+    exit(2);
+}
+
+/* the system file: one item per line ('#' comments), SI units:
+ *   step H | stop T | fmu NAME DIR ID GUID | real NAME VR VALUE | integer NAME VR VALUE
+ *   | connect FROM VR_OUT TO VR_IN | record NAME VR
+ * A Jacobi master as fmpy's SSP runner and libcosim's fixed-step algorithm: at each communication point
+ * every FMU steps over h, then every connection carries its output to its input; the recorded outputs
+ * go to OUT as CSV (t, values) after each step. Prints the steps and the seconds they took. */
+static int cmd_system(const char *file, const char *out_path) {
+    static sys_fmu fmus[SYS_FMUS];
+    static sys_link links[SYS_ITEMS], rec[SYS_ITEMS];
+    static sys_start starts[SYS_ITEMS];
+    int n_f = 0, n_l = 0, n_r = 0, n_s = 0;
+    double h = 0.0, stop = 0.0, t0;
+    char line[8192], a[2048], b[2048];
+    FILE *in = fopen(file, "r"), *out;
+    long n;
+    if (!in) return fprintf(stderr, "system: cannot read %s\n", file), 2;
+    while (fgets(line, sizeof line, in)) {
+        unsigned long u1, u2;
+        double v;
+        char key[32];
+        if (sscanf(line, "%31s", key) != 1 || key[0] == '#') continue;
+        if (!strcmp(key, "step") && sscanf(line, "%*s %lf", &h) == 1) continue;
+        if (!strcmp(key, "stop") && sscanf(line, "%*s %lf", &stop) == 1) continue;
+        if (!strcmp(key, "fmu") && n_f < SYS_FMUS &&
+            sscanf(line, "%*s %63s %2047s %255s %127s", fmus[n_f].name, fmus[n_f].dir, fmus[n_f].id, fmus[n_f].guid) == 4) {
+            ++n_f;
+            continue;
+        }
+        if ((!strcmp(key, "real") || !strcmp(key, "integer")) && n_s < SYS_ITEMS &&
+            sscanf(line, "%*s %2047s %lu %lf", a, &u1, &v) == 3) {
+            starts[n_s++] = (sys_start){sys_index(fmus, n_f, a), key[0] == 'i', (fmi2ValueReference)u1, v};
+            continue;
+        }
+        if (!strcmp(key, "connect") && n_l < SYS_ITEMS && sscanf(line, "%*s %2047s %lu %2047s %lu", a, &u1, b, &u2) == 4) {
+            links[n_l++] = (sys_link){sys_index(fmus, n_f, a), sys_index(fmus, n_f, b), (fmi2ValueReference)u1,
+                                      (fmi2ValueReference)u2, 0.0};
+            continue;
+        }
+        if (!strcmp(key, "record") && n_r < SYS_ITEMS && sscanf(line, "%*s %2047s %lu", a, &u1) == 2) {
+            rec[n_r++] = (sys_link){sys_index(fmus, n_f, a), 0, (fmi2ValueReference)u1, 0, 0.0};
+            continue;
+        }
+        fprintf(stderr, "system: cannot read the line: %s", line);
         return 2;
+    }
+    fclose(in);
+    if (!(h > 0.0) || !(stop > 0.0) || n_f == 0) return fprintf(stderr, "system: step, stop and an fmu are needed\n"), 2;
+    for (int k = 0; k < n_f; ++k) {
+        sys_fmu *m = &fmus[k];
+        load_api(&m->a, m->dir, m->id, m->uri, sizeof m->uri);
+        m->c = m->a.instantiate(m->name, fmi2CoSimulation, m->guid, m->uri, &cb, fmi2False, fmi2False);
+        if (!m->c || m->a.setupExperiment(m->c, fmi2False, 0.0, 0.0, fmi2False, 0.0) != fmi2OK ||
+            m->a.enterInit(m->c) != fmi2OK)
+            return fprintf(stderr, "system: %s: instantiation failed: %s\n", m->name, last_log), 4;
+    }
+    for (int k = 0; k < n_s; ++k) {
+        sys_fmu *m = &fmus[starts[k].fmu];
+        fmi2Integer iv = (fmi2Integer)starts[k].value;
+        if ((starts[k].is_int ? m->a.setInteger(m->c, &starts[k].vr, 1, &iv)
+                              : m->a.setReal(m->c, &starts[k].vr, 1, &starts[k].value)) != fmi2OK)
+            return fprintf(stderr, "system: %s: start value of %u refused: %s\n", m->name, (unsigned)starts[k].vr,
+                           last_log), 4;
+    }
+    for (int k = 0; k < n_f; ++k)
+        if (fmus[k].a.exitInit(fmus[k].c) != fmi2OK)
+            return fprintf(stderr, "system: %s: initialisation failed: %s\n", fmus[k].name, last_log), 4;
+    if (!(out = fopen(out_path, "w"))) return fprintf(stderr, "system: cannot write %s\n", out_path), 2;
+    n = (long)llround(stop / h);
+    t0 = now();
+    for (long i = 0; i < n; ++i) {
+        for (int k = 0; k < n_f; ++k)
+            if (fmus[k].a.doStep(fmus[k].c, (double)i * h, h, fmi2True) != fmi2OK)
+                return fprintf(stderr, "system: %s: doStep at t = %.17g s failed: %s\n", fmus[k].name, (double)i * h,
+                               last_log), 5;
+        for (int k = 0; k < n_l; ++k) fmus[links[k].from].a.getReal(fmus[links[k].from].c, &links[k].out, 1, &links[k].value);
+        for (int k = 0; k < n_l; ++k) fmus[links[k].to].a.setReal(fmus[links[k].to].c, &links[k].in, 1, &links[k].value);
+        fprintf(out, "%.17g", (double)(i + 1) * h);
+        for (int k = 0; k < n_r; ++k) {
+            fmus[rec[k].from].a.getReal(fmus[rec[k].from].c, &rec[k].out, 1, &rec[k].value);
+            fprintf(out, ",%.17g", rec[k].value);
+        }
+        fprintf(out, "\n");
+    }
+    printf("steps %ld seconds %.6f\n", n, now() - t0);
+    fclose(out);
+    for (int k = 0; k < n_f; ++k) {
+        fmus[k].a.terminate(fmus[k].c);
+        fmus[k].a.freeInstance(fmus[k].c);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv) {
+    if (argc == 4 && !strcmp(argv[1], "system")) return cmd_system(argv[2], argv[3]);
+    if (argc < 5) {
+        fprintf(stderr, "usage: fmu_host run|check|threads|cycles|bench DIR ID GUID [args] | system FILE OUT\n");
+        return 2;
+    }
+    if (!strcmp(argv[argc - 1], "one-step")) {
+        one_step = 1;
+        --argc;
     }
     ident = argv[3];
     guid = argv[4];

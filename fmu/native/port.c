@@ -160,9 +160,11 @@ int ib_state_valid(const ib_state *st) {
     return 1;
 }
 
-void ib_port_step(ib_state *st, int64_t n_sub) {
+int ib_port_step(ib_state *st, int64_t n_sub, char *why, size_t n_why) {
+    (void)why; (void)n_why;  /* (a port's step is always taken) */
     if (IB_CAUSALITY == 1) port_admittance(st, n_sub);
     else port_impedance(st, n_sub);
+    return 0;
 }
 
 int ib_outputs_finite(const ib_state *st) {
@@ -174,6 +176,6 @@ int ib_outputs_finite(const ib_state *st) {
 /* a state from which one internal step stays finite (a crafted state of huge finite numbers does not) */
 int ib_steps_finitely(const ib_state *st) {
     ib_state trial = *st;
-    ib_port_step(&trial, 1);
+    ib_port_step(&trial, 1, NULL, 0);
     return ib_outputs_finite(&trial);
 }

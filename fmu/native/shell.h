@@ -21,7 +21,7 @@ typedef struct {
 #define IB_SERIALIZED_SIZE (sizeof(ib_header) + sizeof(ib_state))
 
 /* how a communication step from t of length dt is taken */
-enum { IB_STEP_OK, IB_STEP_BAD_SIZE, IB_STEP_NOT_MULTIPLE, IB_STEP_WRONG_TIME, IB_STEP_BAD_INPUT };
+enum { IB_STEP_OK, IB_STEP_BAD_SIZE, IB_STEP_NOT_MULTIPLE, IB_STEP_NOT_ONE, IB_STEP_WRONG_TIME, IB_STEP_BAD_INPUT };
 
 /* IB_STEP_OK and *n_sub internal steps, or why not (the state is not touched); *bad_input is the index of
  * a non-finite input */
@@ -31,7 +31,8 @@ static int ib_check_step(const ib_state *st, double t, double dt, int64_t *n_sub
     n = (int64_t)llround(dt / IB_H);
     if (n < 1 || fabs(dt - (double)n * IB_H) >
                  IB_STEP_RTOL * dt + IB_STEP_ULPS * (nextafter(fabs(t) + dt, INFINITY) - (fabs(t) + dt)))
-        return IB_STEP_NOT_MULTIPLE;
+        return IB_ONE_STEP ? IB_STEP_NOT_ONE : IB_STEP_NOT_MULTIPLE;
+    if (IB_ONE_STEP && n != 1) return IB_STEP_NOT_ONE;
     if (!(fabs(t - ib_port_time(st)) <= IB_TIME_TOL * IB_H)) return IB_STEP_WRONG_TIME;
     for (int k = 0; k < IB_N_IN; ++k)
         if (!isfinite(st->in[k])) {
@@ -53,6 +54,11 @@ static void ib_step_message(int why, const ib_state *st, double t, double dt, in
         snprintf(buf, n, "doStep(t = %.17g s): communication step size dt [s] must be a positive multiple of the "
                  "internal step h = %.17g s; received %.17g (ratio %.9g; tolerance %g relative + %d ulp of t + dt)",
                  t, IB_H, dt, dt / IB_H, IB_STEP_RTOL, IB_STEP_ULPS);
+        break;
+    case IB_STEP_NOT_ONE:
+        snprintf(buf, n, "doStep(t = %.17g s): communication step size dt [s] must equal the internal step h = %.17g s "
+                 "(the coupling exchanges once per step; canHandleVariableCommunicationStepSize = false); received "
+                 "%.17g (ratio %.9g)", t, IB_H, dt, dt / IB_H);
         break;
     case IB_STEP_WRONG_TIME:
         snprintf(buf, n, "doStep: current communication point [s] must continue from %.17g; received %.17g",
@@ -82,7 +88,7 @@ static void ib_serialize(const ib_state *st, unsigned char *data) {
     memcpy(data + sizeof hd, st, sizeof(ib_state));
 }
 
-/* NULL and the state in *out, or the reason a blob is refused */
+/* NULL and the state in *out, or the reason a blob is refused (out: heap memory, as a state may be large) */
 static const char *ib_deserialize(const unsigned char *data, size_t size, ib_state *out) {
     ib_header hd;
     if (!data || size != IB_SERIALIZED_SIZE) return "the size is not that of a state of this FMU";
@@ -106,8 +112,8 @@ static void ib_jacobian(const ib_state *st, int64_t n_sub, double J[IB_N_OUT][IB
         const double d = fmax(1.0, fabs(st->in[k]));
         plus.in[k] += d;
         minus.in[k] -= d;
-        ib_port_step(&plus, n_sub);
-        ib_port_step(&minus, n_sub);
+        ib_port_step(&plus, n_sub, NULL, 0);
+        ib_port_step(&minus, n_sub, NULL, 0);
         for (int o = 0; o < IB_N_OUT; ++o) J[o][k] = (plus.out[o] - minus.out[o]) / (2.0 * d);
     }
 }

@@ -467,11 +467,12 @@ def cmd_cosim(a):
     from .cosim.system import cosimulate
 
     cfg = a.case  # checked by check_cosim
-    res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling)
+    res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling, native=a.native)
     print(f"contact force of wheel 1 against the monolithic solver ({a.coupling} coupling, "
-          f"step {cfg['run']['dt']:g} s), largest |difference| / max |F|:")
+          f"step {cfg['run']['dt']:g} s, {'native' if a.native else 'pythonfmu'} FMUs), largest |difference| / "
+          f"max |F| and run time:")
     for m, e in res["errors"].items():
-        print(f"  {m:9s} {e:.3g}" if np.isfinite(e) else f"  {m:9s} {res[m]}")
+        print(f"  {m:9s} {e:.3g}  {res['seconds'][m]:.3g} s" if np.isfinite(e) else f"  {m:9s} {res[m]}")
     print(f"written to {a.out}")
     return 0
 
@@ -726,7 +727,7 @@ def check_vehicle_track(a):
 def check_cosim(a):
     from .cosim.system import check_masters
 
-    a.masters = ",".join(check_masters(m.strip() for m in a.masters.split(",")))
+    a.masters = ",".join(check_masters((m.strip() for m in a.masters.split(",")), native=a.native))
     a.case = _case(a)
     chk.check_output_folder(a.out, force=a.force)
 
@@ -946,7 +947,10 @@ def _add_cosim(sub):
                             "libcosim (OSP), against the monolithic solver", EPILOG_COSIM)
     _case_args(r)
     r.add_argument("--masters", default="fmpy,libcosim", help="comma-separated: fmpy, libcosim, python "
-                   "(the components in process, no FMUs); default %(default)s")
+                   "(the components in process, no FMUs), c-host (the project's C master, --native); default "
+                   "%(default)s")
+    r.add_argument("--native", action="store_true",
+                   help="native C FMUs (no Python at run time; the case's parameters baked in) instead of pythonfmu")
     r.add_argument("--coupling", default="implicit", choices=("implicit", "explicit", "explicit-contact",
                                                               "explicit-ends"),
                    help="implicit: lag-compensated predictors (default); explicit: plain port variables")

@@ -282,6 +282,17 @@ class VehicleModel(_Component):
         self.n += 1
         self._outputs()
 
+    def export(self) -> dict:
+        """The vehicle as numbers, for its native FMU (fmu/native/vehicle.c; after ``initialize``): the
+        step's A^-1 = (K + 2/h C + 4/h^2 M)^-1, M, C, G = A^-1 B, the wheels' DOFs, the loads f, the
+        holding force and the rest state (``VehicleIntegrator.start_static``), the predictor's G0 and G1,
+        h, the ramp-in time and whether the coupling is implicit."""
+        sysv, integ = self.sys, self.integ
+        return {"n_q": len(sysv.names), "n_c": self.n_c, "A_inv": integ.A_inv, "M": sysv.M, "C": sysv.C,
+                "G": integ.G, "cdof": list(sysv.contact_dofs), "f": np.asarray(sysv.f, dtype=float),
+                "hold": np.asarray(self.hold, dtype=float), "q_static": integ.qv[0].copy(), "G0": self.G0,
+                "G1": self.G1, "h": self.h, "ramp": float(self.p["ramp"]), "implicit": self.p["coupling"] == 1}
+
     def _state(self) -> dict:
         return {"n": self.n, "lagging": self.lagging, "qv": [x.tolist() for x in self.integ.qv]}
 
@@ -381,6 +392,38 @@ class TrackModel(_Component):
             (o[f"{side}_w"], o[f"{side}_phi"]), (o[f"{side}_v"], o[f"{side}_phi_dot"]) = sec.u[dofs], sec.v[dofs]
         for k in o:
             o[k] = float(o[k])
+
+    def export(self) -> dict:
+        """The section's step as numbers, for the native track FMU (fmu/native/track.c; after
+        ``initialize``): the banded Cholesky factor of the step matrix with free ends
+        (``TrackSection.linear_description``) and M, C on the band's unknowns (``compiled.band_rows``),
+        Z = A0^-1 E for the four end DOFs (the end FMUs' stiffness enters by the Woodbury identity), the
+        load kernel (``LoadKernel.export``), the wheels, the irregularity and the coupling."""
+        from ..vehicle_track.compiled import KD, band_rows, factor_rows
+
+        sec, p = self.section, self.p
+        d = sec.linear_description()
+        rows = d["rows"]
+        if rows.size != sec.n_dof:
+            raise ParameterError("the track section holds DOFs (clamped ends): the native track FMU takes free ends")
+        pos = np.empty(sec.n_dof, dtype=np.int64)
+        pos[rows] = np.arange(rows.size)
+        L, R, dinv = factor_rows(d["U"], d["bandwidth"])
+        Cb = band_rows(sec.C, rows, pos)
+        ci, ct = np.nonzero(Cb)
+        ends = np.concatenate([np.arange(sl.start, sl.stop) for sl in self._end_dofs()])
+        Z = np.column_stack([sec.solve_load(np.eye(sec.n_dof)[k])[rows] for k in ends])
+        irregularity = fmu_choice("irregularity.kind", p["irregularity"])
+        start = {"dipped-joint": p["x_irregularity"], "cosine-dip": p["x_irregularity"] - 0.5 * p["dip_length"]}
+        contact_implicit, ends_implicit = TRACK_COUPLINGS[p["coupling"]]
+        return {"nb": rows.size, "KD": KD, "L": L, "R": R, "dinv": dinv, "Mb": band_rows(sec.M, rows, pos),
+                "C": (ci, ci + ct - KD, Cb[ci, ct]), "pos": pos, "end_pos": pos[ends], "Z": Z, "ZE": Z[pos[ends]],
+                "h": self.h, "length": float(sec.length), "kernel": sec.contact.export(), "n_c": self.n_c,
+                "x0": p["x0"], "speed": p["speed"], "offsets": self.offsets, "k_H": p["k_H"],
+                "irregularity": IRREGULARITIES.index(irregularity),  # (0 none, 1 dipped joint, 2 cosine dip)
+                "x_irr": start.get(irregularity, 0.0), "alpha": 0.5 * p["angle"], "ramp_length": p["ramp_length"],
+                "depth": p["depth"], "dip_length": p["dip_length"], "contact_implicit": contact_implicit,
+                "ends_implicit": ends_implicit}
 
     def _state(self) -> dict:
         sec = self.section

@@ -29,7 +29,7 @@ from .models import END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, VEHICLE_PARA
 
 __all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
            "write_ssp", "run_ssp", "write_osp", "run_osp", "fmu_names", "build_system_fmus", "write_structures",
-           "structure_texts", "cosimulate"]
+           "structure_texts", "write_c_system", "run_c_system", "cosimulate"]
 
 #: component -> FMU kind of ``fmu.build.build_fmu``
 COMPONENTS = {"vehicle": "vehicle", "track": "track", "left": "end-impedance", "right": "end-impedance"}
@@ -285,16 +285,75 @@ def run_osp(path, params: dict, t_end: float | None = None) -> dict:
     return out
 
 
-def build_system_fmus(directory) -> dict:
-    """Build the vehicle, track and end (impedance) FMUs into directory; component -> path."""
+def build_system_fmus(directory, params: SystemParameters | None = None, *, native: bool = False) -> dict:
+    """Build the vehicle, track and end (impedance) FMUs into directory; component -> path. ``native``:
+    native C FMUs (``fmu.native``) with the parameters ``params`` baked in, one end FMU per side
+    (``<identifier>_left.fmu``, ``_right.fmu``: the side is one of its parameters); else the pythonfmu
+    FMUs, which take ``params`` as start values."""
+    d = Path(directory)
+    if native:
+        from ..fmu.native import END_NATIVE_NAMES, build_native_fmu
+
+        if params is None:
+            raise ParameterError("native FMUs are built for the parameters of a case: pass params")
+        out = {c: build_native_fmu("component", d, params=params[c], kind=c) for c in ("vehicle", "track")}
+        for side in ("left", "right"):
+            out[side] = build_native_fmu("impedance", d / f"{END_NATIVE_NAMES['impedance']}_{side}.fmu",
+                                         params=params[side], kind="end")
+        return out
     from ..fmu.build import build_fmu
 
-    d = Path(directory)
     built = {k: build_fmu(k, d) for k in dict.fromkeys(COMPONENTS.values())}
     return {c: built[k] for c, k in COMPONENTS.items()}
 
 
-MASTERS = ("fmpy", "libcosim", "python")
+def write_c_system(params: SystemParameters, fmus: dict, directory) -> Path:
+    """The system for the project's C master (``fmu_host system``, a Jacobi master in C: fmu/native/fmu_host.c):
+    the native FMUs unpacked into directory/<component>/ and directory/system.txt (the FMUs, their
+    connections by value reference, the track's contact forces recorded; the native FMUs carry their
+    parameters)."""
+    from fmpy import read_model_description
+
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    lines = [f"step {params['track']['h']!r}", f"stop {params.t_end!r}"]
+    refs = {}
+    for c in COMPONENTS:
+        target = d / c
+        shutil.rmtree(target, ignore_errors=True)
+        with zipfile.ZipFile(fmus[c]) as z:
+            z.extractall(target)
+        md = read_model_description(str(target))
+        refs[c] = {v.name: v.valueReference for v in md.modelVariables}
+        lines.append(f"fmu {c} {target.resolve()} {md.coSimulation.modelIdentifier} {md.guid}")
+    lines += [f"connect {a} {refs[a][x]} {b} {refs[b][y]}" for a, x, b, y in connections()]
+    lines += [f"record track {refs['track'][f'F_{i}']}" for i in (1, 2)]
+    (d / "system.txt").write_text("\n".join(lines) + "\n")
+    return d / "system.txt"
+
+
+def run_c_system(path, *, host=None) -> dict:
+    """Run ``write_c_system``'s system in the project's C master, in a process without Python variables
+    (compiled beside the system file unless ``host`` is given); returns t, the contact forces F_1, F_2
+    and the seconds its steps took."""
+    import subprocess
+
+    from ..fmu.native import compile_c_host, host_command
+
+    path = Path(path)
+    host = compile_c_host(path.parent / "fmu_host") if host is None else Path(host)
+    prefix, env = host_command(host)
+    out = path.parent / "system.csv"
+    r = subprocess.run([*prefix, "system", str(path), str(out)], capture_output=True, text=True, env=env)
+    if r.returncode != 0:
+        raise ParameterError(f"the C master failed: {r.stderr[-500:]}")
+    rows = np.loadtxt(out, delimiter=",", ndmin=2)
+    seconds = float(r.stdout.split()[3])
+    return {"t": np.concatenate([[0.0], rows[:, 0]]), "F_1": np.concatenate([[0.0], rows[:, 1]]),
+            "F_2": np.concatenate([[0.0], rows[:, 2]]), "seconds": seconds}
+
+
+MASTERS = ("fmpy", "libcosim", "python", "c-host")
 COUPLINGS = {"implicit": 1, "explicit": 2, "explicit-contact": 3, "explicit-ends": 4}
 
 
@@ -312,33 +371,40 @@ def structure_texts(params: dict) -> dict:
     return {"SystemStructure.ssd": _ssd(params, names), "OspSystemStructure.xml": _osp(params, names)}
 
 
-def check_masters(masters) -> list:
+def check_masters(masters, *, native: bool = False) -> list:
     """The masters, each one of ``MASTERS`` with its optional packages installed (a
-    missing one is an error naming the extra that installs it, never a result)."""
+    missing one is an error naming the extra that installs it, never a result); c-host only with
+    ``native`` FMUs."""
     from ..cli_checks import require_extra
 
     masters = list(masters)
     for m in masters:
         if m not in MASTERS:
             raise ParameterError(f"master must be one of {MASTERS}; received {m!r}")
-    if {"fmpy", "libcosim"} & set(masters):
-        require_extra(("pythonfmu", "fmpy"), "fmu", "building and running the FMUs")
+    if {"fmpy", "libcosim", "c-host"} & set(masters):
+        require_extra("fmpy" if native else ("pythonfmu", "fmpy"), "fmu", "building and running the FMUs")
+    if "c-host" in masters and not native:
+        raise ParameterError("master c-host (the project's C master) runs native FMUs: add --native (a pythonfmu "
+                             "FMU needs Python in the host)")
     if "libcosim" in masters:
         require_extra("libcosimpy", "cosim", "the libcosim master")
     return masters
 
 
 def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: str = "implicit",
-               progress=print) -> dict:
-    """Build the FMUs, write the SSP and OSP structures of the case, run
-    them in ``masters`` and the monolithic solver; returns {"t", "monolithic": F,
-    master: F or the error text, "errors": master -> largest |F - F_mono| / max |F_mono|}
-    and writes cosim.csv (and cosim.png with matplotlib) in out_dir."""
+               native: bool = False, progress=print) -> dict:
+    """Build the FMUs (``native``: native C FMUs with the case's parameters baked in), write the SSP
+    and OSP structures of the case, run them in ``masters`` and the monolithic solver; returns {"t",
+    "monolithic": F, master: F or the error text, "errors": master -> largest |F - F_mono| / max
+    |F_mono|, "seconds": master -> its run time [s]} and writes cosim.csv (and cosim.png with
+    matplotlib) in out_dir. The master "c-host" (native only) is the project's C master."""
+    import time
+
     from ..vehicle_track.solver import simulate
 
     if coupling not in COUPLINGS:
         raise ParameterError(f"coupling must be one of {tuple(COUPLINGS)}; received {coupling!r}")
-    check_masters(masters)
+    check_masters(masters, native=native)
     progress = progress or (lambda *_: None)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -347,18 +413,24 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
     progress("monolithic solver ...")
     ref = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
                    ramp=built.ramp, irregularity=built.irregularity)
-    result = {"t": ref.t, "monolithic": ref.F[0], "errors": {}}
+    result = {"t": ref.t, "monolithic": ref.F[0], "errors": {}, "seconds": {}}
     files = {}
-    if {"fmpy", "libcosim"} & set(masters):
-        progress("building the FMUs ...")
-        files = write_structures(params, build_system_fmus(out / "fmus"), out)
+    if {"fmpy", "libcosim", "c-host"} & set(masters):
+        progress("building the " + ("native " if native else "") + "FMUs ...")
+        fmus = build_system_fmus(out / "fmus", params, native=native)
+        files = write_structures(params, fmus, out)
+        if "c-host" in masters:
+            files["c-host"] = write_c_system(params, fmus, out / "c-host")
     runners = {"fmpy": lambda: run_ssp(files["ssp"]), "libcosim": lambda: run_osp(files["osp"], params),
-               "python": lambda: run_in_process(params, params.t_end)}
+               "python": lambda: run_in_process(params, params.t_end), "c-host": lambda: run_c_system(files["c-host"])}
     for m in masters:
         progress(f"{m} ...")
         try:
             with np.errstate(all="ignore"):
-                F = runners[m]()["F_1"][:ref.t.size]
+                start = time.perf_counter()
+                run = runners[m]()
+                result["seconds"][m] = run.get("seconds", time.perf_counter() - start)
+                F = run["F_1"][:ref.t.size]
             err = float(np.max(np.abs(F - ref.F[0][:F.size])) / np.max(np.abs(ref.F[0])))
             if F.size < ref.t.size or not np.isfinite(err):
                 raise FloatingPointError("the run diverged")

@@ -82,9 +82,23 @@ def _typed(parent, typ, unit, **attrs):
     return ET.SubElement(parent, typ, a)
 
 
-def _description(what, causality, note) -> str:
+def _description(kind, causality, note) -> str:
+    if kind not in TABLES:  # a co-simulation component
+        return f"{component(kind).description}; native C, parameters fixed at build"
+    what = "port" if kind == "point" else "end of a semi-infinite beam"
     return (f"Infinite beam on a Winkler bed as an absorbing {what} ({causality}); native C, parameters fixed at "
             f"build" + (f"; {note}" if note else ""))
+
+
+def _capabilities(kind) -> dict:
+    """What a native FMU of this kind declares beyond the common: a port takes any multiple of its step
+    and has the step's derivatives; a co-simulation component exchanges once per step and its step is
+    not affine in its inputs (the Hertz contact), so it has neither; its outputs at the start are its
+    own (the vehicle at rest under its load), so they are calculated, not a start value."""
+    port = kind in TABLES
+    flag = "true" if port else "false"
+    return {"variable_step": flag, "derivatives": flag,
+            "output_start": {"initial": "exact", "start": "0.0"} if port else {"initial": "calculated"}}
 
 
 def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_out, step, stop,
@@ -99,17 +113,17 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
 
     table, variables = _tables(kind)
     ins, outs = variables[causality]
-    what = "port" if kind == "point" else "end of a semi-infinite beam"
+    cap = _capabilities(kind)
     root = ET.Element("fmiModelDescription", fmiVersion="2.0", modelName=identifier, guid=guid,
-                      description=_description(what, causality, note),
+                      description=_description(kind, causality, note),
                       generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat",
                       numberOfEventIndicators="0")
     cs = ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
-                       canHandleVariableCommunicationStepSize="true", canInterpolateInputs="false",
+                       canHandleVariableCommunicationStepSize=cap["variable_step"], canInterpolateInputs="false",
                        maxOutputDerivativeOrder="0", canRunAsynchronuously="false",
                        canBeInstantiatedOnlyOncePerProcess="false", canNotUseMemoryManagementFunctions="false",
                        canGetAndSetFMUstate="true", canSerializeFMUstate="true",
-                       providesDirectionalDerivative="true")
+                       providesDirectionalDerivative=cap["derivatives"])
     sf = ET.SubElement(cs, "SourceFiles")
     from .native import C_FILES
 
@@ -130,8 +144,9 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
         _typed(sv, "Real", unit, start="0.0")
     for k, (name, (unit, desc)) in enumerate(outs.items()):
         sv = ET.SubElement(mv, "ScalarVariable", name=name, valueReference=str(vr_out + k), causality="output",
-                           variability="continuous", initial="exact", description=f"{desc} [{unit}]")
-        _typed(sv, "Real", unit, start="0.0")
+                           variability="continuous", initial=cap["output_start"]["initial"],
+                           description=f"{desc} [{unit}]")
+        _typed(sv, "Real", unit, start=cap["output_start"].get("start"))
     for i, sv in enumerate(mv, start=1):
         index[sv.get("name")] = i
     ms = ET.SubElement(root, "ModelStructure")
@@ -157,14 +172,14 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
 
     table, variables = _tables(kind)
     ins, outs = variables[causality]
-    what = "port" if kind == "point" else "end of a semi-infinite beam"
+    cap = _capabilities(kind)
     root = ET.Element("fmiModelDescription", fmiVersion="3.0", modelName=identifier, instantiationToken=token,
-                      description=_description(what, causality, note),
+                      description=_description(kind, causality, note),
                       generationTool=f"infinite-beam {__version__}", variableNamingConvention="flat")
     ET.SubElement(root, "CoSimulation", modelIdentifier=identifier, needsExecutionTool="false",
                   canBeInstantiatedOnlyOncePerProcess="false", canGetAndSetFMUState="true",
-                  canSerializeFMUState="true", providesDirectionalDerivatives="true",
-                  providesAdjointDerivatives="true", canHandleVariableCommunicationStepSize="true",
+                  canSerializeFMUState="true", providesDirectionalDerivatives=cap["derivatives"],
+                  providesAdjointDerivatives=cap["derivatives"], canHandleVariableCommunicationStepSize=cap["variable_step"],
                   fixedInternalStepSize=repr(float(step)), maxOutputDerivativeOrder="0",
                   hasEventMode="false", canReturnEarlyAfterIntermediateUpdate="false")
     _units_logs_experiment(root, table, parameters, ins, outs, step, stop)
@@ -187,8 +202,8 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
                                           **({"unit": unit} if unit in UNITS else {})))
     for k, (name, (unit, desc)) in enumerate(outs.items()):
         ET.SubElement(mv, "Float64", dict(name=name, valueReference=str(vr_out + k), causality="output",
-                                          variability="continuous", initial="exact", description=f"{desc} [{unit}]",
-                                          start="0.0", **({"unit": unit} if unit in UNITS else {})))
+                                          variability="continuous", description=f"{desc} [{unit}]",
+                                          **cap["output_start"], **({"unit": unit} if unit in UNITS else {})))
     ms = ET.SubElement(root, "ModelStructure")
     vrs = {name: str(vr_out + k) for k, name in enumerate(outs)} | {name: str(vr_in + k) for k, name in enumerate(ins)}
     for name, deps in dependencies(causality, kind).items():

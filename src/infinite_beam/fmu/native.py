@@ -35,12 +35,14 @@ from .end_port import EndPortModel
 from .parameters import STEP_RTOL, STEP_ULPS, TIME_TOL, build_boundaries, build_end_boundary
 from .port import PortModel
 
-__all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir",
+__all__ = ["NATIVE_NAMES", "END_NATIVE_NAMES", "COMPONENT_NATIVE_NAMES", "native_parameters", "build_native_fmu", "native_sources_dir",
            "compile_native", "fmi2_headers_dir", "WIN64_CC", "binary_platforms", "build_description"]
 
 #: causality -> model identifier of the native FMU (point port, end)
 NATIVE_NAMES = {"admittance": "InfiniteBeamNative", "impedance": "InfiniteBeamImpedanceNative"}
 END_NATIVE_NAMES = {"admittance": "InfiniteBeamEndNative", "impedance": "InfiniteBeamEndImpedanceNative"}
+#: co-simulation component -> model identifier of its native FMU (docs/cosimulation.md; causality "component")
+COMPONENT_NATIVE_NAMES = {"track": "InfiniteBeamTrackNative", "vehicle": "InfiniteBeamVehicleNative"}
 #: value references: parameters 0.., inputs and outputs from these
 VR_IN, VR_OUT = 100, 200
 #: FMI 3.0: the independent variable time [s] (get only)
@@ -160,10 +162,13 @@ def _common_config(p, causality, kind, nz, nf) -> str:
     # the fast history's ring is always sized (a Timoshenko build never runs its loops, but a compiler
     # that sees them index beyond a shorter array warns of undefined behaviour)
     nf = max(nf, N_LOCAL + N_BATCH)
+    one_step = kind in COMPONENT_NATIVE_NAMES
     return (
-        f"#define IB_MODEL_TYPES \"{'port' if kind == 'point' else 'end'}_types.h\"\n"
+        f"#define IB_MODEL_TYPES \"{_MODELS[kind][0]}\"\n"
         f"#define IB_NZ_MAX {nz + 1}\n#define IB_FZ_MAX {nf}\n"
-        f"#define IB_CAUSALITY {1 if causality == 'admittance' else 2}\n"
+        f"#define IB_CAUSALITY {CAUSALITY_CODES[causality]}\n"
+        f"#define IB_ONE_STEP {int(one_step)}  /* 1: dt = h only (a co-simulation component's coupling) */\n"
+        f"#define IB_HAS_JACOBIAN {int(not one_step)}  /* directional derivatives of the step */\n"
         f"#define IB_H {float(p['h'])!r}\n"
         f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n#define IB_VR_TIME {VR_TIME}\n"
         f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n"
@@ -189,11 +194,14 @@ def _common_data(p, causality, kind) -> str:
             + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
 
 
-def model_config(p: dict, causality: str, bds: dict, kind: str = "point") -> tuple[str, str]:
+def model_config(p: dict, causality: str, bds, kind: str = "point") -> tuple[str, str]:
     """The generated ``config.h`` (sizes and constants; without its hash and GUID lines) and
-    ``model_data.c`` (the arrays) of a native FMU of this kind ("point" or "end")."""
+    ``model_data.c`` (the arrays) of a native FMU of this kind ("point", "end", or a co-simulation
+    component "track" or "vehicle": ``bds`` is then its initialised model)."""
     if kind == "end":
         return _end_config(p, causality, bds["end"])
+    if kind in COMPONENT_NATIVE_NAMES:
+        return _component_config(p, kind, bds)
     parts, inits, nz, nf = [], [], 1, 1
     for dof, bd in bds.items():
         text, init, n, f = _dof_data("ib_" + dof, bd)
@@ -278,9 +286,64 @@ def _eb_end_data(e: dict) -> tuple:
     return arrays, _init(fields), max(n, 1), nf, len(_EB_END_OPS)
 
 
+def _io_defines(kind, causality) -> str:
+    """IB_IN_<name> and IB_OUT_<name>: the index of every input and output (the component models
+    address them by name)."""
+    ins, outs = _tables(kind)[1][causality]
+    return "".join(f"#define IB_IN_{n} {k}\n" for k, n in enumerate(ins)) + \
+        "".join(f"#define IB_OUT_{n} {k}\n" for k, n in enumerate(outs))
+
+
+def _component_config(p, kind, model) -> tuple[str, str]:
+    """config.h and model_data.c of a co-simulation component (``cosim.models``: the track section or
+    the vehicle), from its public ``export()``."""
+    e = model.export()
+    config = _common_config(p, "component", kind, 0, 1) + _io_defines(kind, "component")
+    if kind == "vehicle":
+        n_q, n_c = e["n_q"], e["n_c"]
+        G, G0, G1 = (np.zeros((n_q, 2)), np.zeros((2, 2)), np.zeros((2, 2)))
+        G[:, :n_c], G0[:n_c, :n_c], G1[:n_c, :n_c] = e["G"], e["G0"], e["G1"]
+        cdof = list(e["cdof"]) + [0] * (2 - n_c)
+        fields = {"n_q": n_q, "n_c": n_c, **{k: _mat(e[k]) for k in ("A_inv", "M", "C", "f", "hold", "q_static")},
+                  "G": _mat(G), "cdof": "{" + ", ".join(str(int(c)) for c in cdof) + "}", "G0": _mat(G0),
+                  "G1": _mat(G1), "h": repr(float(e["h"])), "ramp": repr(float(e["ramp"])),
+                  "implicit": int(e["implicit"])}
+        data = '#include "model.h"\n\n' + f"const ib_vehicle_data ib_vehicle = {_init(fields)};\n"
+        return config, data + _common_data(p, "component", kind)
+    k = e["kernel"]
+    if k["window"] > 2 * 64 + 2 or k["degree"] >= 64:
+        raise ParameterError(f"the contact kernel's window ({k['window']} DOFs) is wider than the native track FMU "
+                             "takes (130): a contact width of at most about 9 elements")
+    ci, cj, cv = e["C"]
+    arrays = (_arr("ib_t_L", e["L"]) + _arr("ib_t_R", e["R"]) + _arr("ib_t_dinv", e["dinv"]) + _arr("ib_t_Mb", e["Mb"])
+              + _ints("ib_t_ci", ci) + _ints("ib_t_cj", cj) + _arr("ib_t_cv", cv) + _ints("ib_t_pos", e["pos"])
+              + _arr("ib_t_Z", e["Z"]) + _arr("ib_t_table", k["table"]) + _arr("ib_t_Nw", k["Nw"])
+              + _arr("ib_t_xi", k["xi"]))
+    fields = {"nb": e["nb"], "L": "ib_t_L", "R": "ib_t_R", "dinv": "ib_t_dinv", "Mb": "ib_t_Mb",
+              "n_c_entries": len(cv), "ci": "ib_t_ci", "cj": "ib_t_cj", "cv": "ib_t_cv", "pos": "ib_t_pos",
+              "end_pos": "{" + ", ".join(str(int(x)) for x in e["end_pos"]) + "}", "Z": "ib_t_Z", "ZE": _mat(e["ZE"]),
+              "h": repr(float(e["h"])), "length": repr(float(e["length"])),
+              **{n: int(k[n]) for n in ("n_el", "n_window", "window", "degree")},
+              **{n: repr(float(k[n])) for n in ("l", "width", "radius", "local_compliance")},
+              "table": "ib_t_table", "Nw": "ib_t_Nw", "xi": "ib_t_xi", "n_c": e["n_c"],
+              "x0": repr(float(e["x0"])), "speed": repr(float(e["speed"])),
+              "offset": _mat(list(e["offsets"]) + [0.0] * (2 - e["n_c"])), "k_H": repr(float(e["k_H"])),
+              "irregularity": e["irregularity"], **{n: repr(float(e[n])) for n in ("x_irr", "alpha", "ramp_length",
+                                                                                   "depth", "dip_length")},
+              "contact_implicit": int(e["contact_implicit"]), "ends_implicit": int(e["ends_implicit"])}
+    if e["KD"] != 4:
+        raise ParameterError(f"the track's band must be 4 (track_types.h IB_KD); received {e['KD']}")
+    config += f"#define IB_NB {e['nb']}\n#define IB_WINDOW {k['window']}\n"
+    data = '#include "model.h"\n\n' + arrays + f"\nconst ib_track_data ib_track = {_init(fields)};\n"
+    return config, data + _common_data(p, "component", kind)
+
+
+#: causality -> IB_CAUSALITY (config.h): the ports' two, and a co-simulation component's none
+CAUSALITY_CODES = {"admittance": 1, "impedance": 2, "component": 0}
 #: the FMI shell of each FMI version (the same models under both)
 SHELLS = {2: "fmi2.c", 3: "fmi3.c"}
-_MODELS = {"point": ("port_types.h", "port.c"), "end": ("end_types.h", "end.c")}
+_MODELS = {"point": ("port_types.h", "port.c"), "end": ("end_types.h", "end.c"),
+           "track": ("track_types.h", "track.c"), "vehicle": ("vehicle_types.h", "vehicle.c")}
 #: (kind, FMI version) -> the fixed C sources (``native_sources_dir``; config.h and model_data.c are
 #: generated), and the C files compiled, as the FMU lists them
 FIXED_SOURCES = {(kind, v): ("model.h", "shell.h", "frac.h", "held.h", *files, shell) for kind, files in _MODELS.items()
@@ -332,9 +395,12 @@ def binary_platforms(platforms=None) -> tuple[str, ...]:
 def native_parameters(kind: str, causality: str, params: dict | None = None) -> dict:
     """The validated parameters of a native FMU of this kind and causality (the pythonfmu FMU's checks,
     and what the native runtime implements); ParameterError naming the first it refuses."""
+    if kind in COMPONENT_NATIVE_NAMES:
+        return _component_parameters(kind, causality, params)
     names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES if kind == "end" else None
     if names is None:
-        raise ParameterError(f"native FMU kind must be 'point' or 'end'; received {kind!r}")
+        raise ParameterError(f"native FMU kind must be one of {('point', 'end', *COMPONENT_NATIVE_NAMES)}; "
+                             f"received {kind!r}")
     if causality not in names:
         raise ParameterError(f"causality must be one of {tuple(names)}; received {causality!r}")
     port = (PortModel if kind == "point" else EndPortModel)(causality)
@@ -353,8 +419,34 @@ def native_parameters(kind: str, causality: str, params: dict | None = None) -> 
     return p
 
 
+def _component_parameters(kind, causality, params) -> dict:
+    """The validated parameters of a co-simulation component's native FMU (causality "component")."""
+    from .component import component
+    from .parameters import validated
+
+    if causality != "component":
+        raise ParameterError(f"causality of the {kind} FMU must be 'component'; received {causality!r}")
+    m = component(kind)
+    for name, value in (params or {}).items():
+        if name not in m.PARAMETERS:
+            raise ParameterError(f"{name} is not a parameter of the {kind} FMU; its parameters: {', '.join(m.PARAMETERS)}")
+        m.set_parameter(name, value)
+    return validated(m.params, m.PARAMETERS)
+
+
 def _boundaries(p, causality, kind, stiffness) -> tuple:
-    """(the boundaries to export, the note on a stiffness of the user's own for the description)."""
+    """(the boundaries to export, the note on a stiffness of the user's own for the description); a
+    co-simulation component: its initialised model (which refuses what its FMU would refuse)."""
+    if kind in COMPONENT_NATIVE_NAMES:
+        if stiffness is not None:
+            raise ParameterError(f"the {kind} FMU takes no stiffness table")
+        from .component import component
+
+        m = component(kind)
+        for name, value in p.items():
+            m.set_parameter(name, value)
+        m.initialize(0.0)
+        return m, ""
     if kind == "point":
         bds = build_boundaries(p, causality, force=stiffness)
         return bds, "" if stiffness is None else (f"force port: the point stiffness {stiffness.name} (fit M = "
@@ -370,7 +462,8 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
 
     Parameters
     ----------
-    causality : {"admittance", "impedance"}
+    causality : {"admittance", "impedance", "component"}
+        The port's causality; "component" for the co-simulation's track and vehicle.
     out : path, optional
         Target file (``.fmu``) or folder; default ``fmu/dist/<identifier>.fmu``
         (``./<identifier>.fmu`` outside a source tree).
@@ -378,9 +471,11 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         Changes to the FMU parameters (names of ``fmu.parameters.PARAMETERS``, or of
         ``END_PARAMETERS`` for the end; SI units), validated as the pythonfmu FMU
         validates them.
-    kind : {"point", "end"}
-        The point port (both DOFs) or the semi-infinite beam end (the 2 x 2 port;
-        both beam models; the impedance end with its super-element outputs).
+    kind : {"point", "end", "track", "vehicle"}
+        The point port (both DOFs), the semi-infinite beam end (the 2 x 2 port;
+        both beam models; the impedance end with its super-element outputs), or a
+        co-simulation component (``cosim.models``: the track section, the vehicle;
+        causality "component"; docs/cosimulation.md).
     platforms : sequence of str, optional
         Binaries to build (``binary_platforms``): default this machine's, plus win64 where the
         MinGW-w64 cross compiler is installed.
@@ -404,9 +499,9 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
         raise ParameterError(f"FMI version must be one of {tuple(SHELLS)}; received {fmi!r}")
     p = native_parameters(kind, causality, params)
     targets = binary_platforms(platforms)
-    names = NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES
     bds, note = _boundaries(p, causality, kind, stiffness)
-    ident = names[causality]
+    ident = (NATIVE_NAMES if kind == "point" else END_NATIVE_NAMES if kind == "end" else COMPONENT_NATIVE_NAMES)[
+        causality if kind in ("point", "end") else kind]
     config, data = model_config(p, causality, bds, kind)
     digest = hashlib.sha256((config + data).encode()).hexdigest()
     guid = str(uuid.UUID(digest[:32]))

@@ -34,6 +34,7 @@ import functools
 import numpy as np
 
 from ..checks import check_real
+from ..exceptions import ParameterError
 from .element import BeamElement
 
 __all__ = ["LoadKernel", "KERNEL_RADIUS", "kernel_local_compliance"]
@@ -118,6 +119,20 @@ class LoadKernel:
             for idx in zip(*np.nonzero(edge)):
                 f[idx] = self._direct(x[idx], e0[idx])
         return 2 * e0, np.ascontiguousarray(f), np.full(x.shape, self.local_compliance)
+
+    def export(self) -> dict:
+        """The kernel as numbers, for a compiled reader (the native track FMU, fmu/native/track.c): the
+        mesh (n_el, element length l [m]), the window (n_window elements, ``window`` DOFs), width [m],
+        radius (KERNEL_RADIUS), local compliance [m/N], the Chebyshev ``table`` ((degree + 1) x window)
+        and, for the quadrature near the section's ends, the Gauss points ``xi`` [m] in an element and
+        ``Nw`` (10 x 4) the shape functions there times the weights."""
+        if self.width == 0.0:
+            raise ParameterError("contact width [m]: a compiled reader takes a smooth kernel (width > 0); "
+                                 "received 0 (the point force of the shape functions)")
+        return {"n_el": self.n_el, "n_window": self.n_window, "window": self.window, "degree": _TABLE_DEGREE,
+                "l": float(self.element.l), "width": self.width, "radius": KERNEL_RADIUS,
+                "local_compliance": self.local_compliance, "table": self._table.copy(), "Nw": self._Nw.copy(),
+                "xi": self._xi.copy()}
 
     def _direct(self, x, e0):
         """The load vector of a unit force at x [m] on the window from element e0: the kernel's

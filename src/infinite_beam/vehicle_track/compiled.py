@@ -30,7 +30,7 @@ try:
 except ImportError:  # the NumPy path (solver) runs instead
     njit = None
 
-__all__ = ["available", "unsupported", "run_compiled"]
+__all__ = ["available", "unsupported", "run_compiled", "band_rows", "factor_rows", "KD"]
 
 #: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
 #: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
@@ -55,7 +55,7 @@ def unsupported(section) -> str | None:
     return None
 
 
-def _band_rows(X, rows, pos):
+def band_rows(X, rows, pos):
     """The sparse matrix X on the band's unknowns as (n_band, 2 KD + 1) rows: B[i, t] = X[rows[i],
     rows[i + t - KD]] (entries outside the band refused)."""
     X = X.tocoo()
@@ -69,7 +69,7 @@ def _band_rows(X, rows, pos):
     return B
 
 
-def _factor_rows(U, kd):
+def factor_rows(U, kd):
     """(L, R, 1 / diag U) of the LAPACK factor (upper storage U[kd + i - j, j] = U_ij) padded to
     the band KD: L[j, t] = U_(j-KD+t, j), R[i, t] = U_(i, i+t), zero outside the matrix."""
     nb = U.shape[1]
@@ -99,9 +99,9 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     nb = rows.size
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
-    L, R, dinv = _factor_rows(d["U"], d["bandwidth"])
-    Mb = _band_rows(section.M, rows, pos)
-    Cb = _band_rows(section.C, rows, pos)
+    L, R, dinv = factor_rows(d["U"], d["bandwidth"])
+    Mb = band_rows(section.M, rows, pos)
+    Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
     C_v = Cb[ci, ct]
