@@ -56,6 +56,11 @@ class Kind:
         return self.name.startswith("native")
 
     @property
+    def component(self) -> bool:
+        """A co-simulation component (the vehicle, the track): dt = h only."""
+        return "vehicle" in self.name or "track" in self.name
+
+    @property
     def fmi3(self) -> bool:
         return self.name.endswith("FMI 3")
 
@@ -97,6 +102,13 @@ def kinds():
         Kind("native end-impedance", lambda d: build_native_fmu("impedance", Path(d) / "nei.fmu", kind="end",
                                                                 params=END_QUICK),
              inputs=motion, h=1e-6, bad=("E", 1.0)),
+        # the co-simulation's vehicle and track as native FMUs (their parameters baked in; dt = h only)
+        Kind("native vehicle", lambda d: build_native_fmu("component", Path(d) / "nv.fmu", kind="vehicle",
+                                                          params=quick["vehicle"]),
+             params=quick["vehicle"], inputs={"F_1": 6e4, "F_2": 6e4}, h=1e-4, bad=("m_w", -1.0)),
+        Kind("native track", lambda d: build_native_fmu("component", Path(d) / "nt.fmu", kind="track",
+                                                        params=quick["track"]),
+             params=quick["track"], inputs={"z00_1": 1e-4, "z00_2": 1e-4}, h=1e-4, bad=("k_p", -1.0)),
         # the FMI 3.0 variants (build-fmu --native --fmi 3): the same models under the FMI 3.0 shell
         Kind("native admittance FMI 3", lambda d: build_native_fmu("admittance", Path(d) / "na3.fmu", fmi=3,
                                                                    params={"b": 0.0, "k": 5e8}),
@@ -112,6 +124,9 @@ def kinds():
                                                                          kind="end", fmi=3,
                                                                          params={**END_QUICK, "model": 2}),
              inputs=motion, h=1e-6, bad=("E", 1.0)),
+        Kind("native track FMI 3", lambda d: build_native_fmu("component", Path(d) / "nt3.fmu", kind="track", fmi=3,
+                                                              params=quick["track"]),
+             params=quick["track"], inputs={"z00_1": 1e-4, "z00_2": 1e-4}, h=1e-4, bad=("k_p", -1.0)),
     ]
 
 
@@ -441,6 +456,14 @@ def row_directional_derivatives(kind):
     """d(outputs)/d(inputs) of the step taken against finite differences of real steps (native)."""
     if not kind.native:
         return "n/a", "pythonfmu has none"
+    if kind.component:
+        from fmpy import read_model_description
+
+        cs = read_model_description(str(kind.path)).coSimulation
+        declared = getattr(cs, "providesDirectionalDerivative", None) or getattr(cs, "providesDirectionalDerivatives",
+                                                                                 None)
+        return ("n/a", "none declared: the Hertz contact makes the step nonlinear") if not declared else \
+            ("NO", "a component declares directional derivatives")
     s = _open(kind, "dd")
     t = 0.0
     for i in range(10):
@@ -627,7 +650,7 @@ def row_random(kind):
     import subprocess
 
     if kind.native and not kind.fmi3:
-        n = RANDOM_STEPS["C host"]
+        n = RANDOM_STEPS["component" if kind.component else "C host"]  # (the wheels cross the section)
         exe = _c_host()
         if exe is None:
             return "NO", "no C compiler to build the host"
@@ -635,12 +658,12 @@ def row_random(kind):
 
         d, ident, guid = unpack(kind.path, _HOST["dir"])
         amps = ",".join(repr(a) for a in kind.inputs.values())
-        r = subprocess.run([str(exe), "random", str(d), ident, guid, str(n), repr(kind.h), amps], capture_output=True,
+        r = subprocess.run([str(exe), "random", str(d), ident, guid, str(n), repr(kind.h), amps,
+                            *(["one-step"] if kind.component else [])], capture_output=True,
                            text=True, env=no_python_env(), timeout=300)
         ok = r.returncode == 0 and r.stdout.startswith(f"ok {n} steps")
         return ("yes", f"{n:,} steps, C host") if ok else ("NO", (r.stdout + r.stderr)[-200:])
-    n = RANDOM_STEPS["native" if kind.native else "component" if kind.name.endswith(("vehicle", "track"))
-                     else "pythonfmu"]
+    n = RANDOM_STEPS["component" if kind.component else "native" if kind.native else "pythonfmu"]
     rng = np.random.default_rng(7)
     s = _open(kind, "random")
     outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
@@ -696,7 +719,8 @@ def row_c_host(kind):
     if _c_host() is None:
         return "NO", "no C compiler to build the host"
     d, ident, guid = unpack(kind.path, _HOST["dir"])
-    r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid, repr(kind.h)], capture_output=True, text=True,
+    r = subprocess.run([str(_HOST["exe"]), "check", str(d), ident, guid, repr(kind.h),
+                        *(["one-step"] if kind.component else [])], capture_output=True, text=True,
                        env=no_python_env(), timeout=120)
     ok = r.returncode == 0 and "FAIL" not in r.stdout and r.stdout.count("ok ") >= 20
     return ("yes", f"{r.stdout.count('ok ')} checks") if ok else ("NO", (r.stdout + r.stderr)[-200:])

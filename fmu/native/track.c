@@ -401,9 +401,7 @@ static int bounded_all(const double *x, size_t n) {
 /* the section's step is affine in its state with coefficients far below 1e150 (4 / h^2 M), and the
    contact forces are bounded by the predictor: a state within IB_STATE_BOUND steps finitely */
 int ib_state_valid(const ib_state *st) {
-    for (int k = 0; k < IB_N_IN; ++k)
-        if (!isfinite(st->in[k])) return 0;
-    return bounded_all(st->out, IB_N_OUT) && isfinite(st->t0) && st->n_internal >= 0 && bounded_all(st->F, 2) &&
+    return bounded_all(st->in, IB_N_IN) && bounded_all(st->out, IB_N_OUT) && isfinite(st->t0) && st->n_internal >= 0 && bounded_all(st->F, 2) &&
            st->F[0] >= 0.0 && st->F[1] >= 0.0 && bounded_all(st->u, IB_NB) && bounded_all(st->v, IB_NB) &&
            bounded_all(st->a, IB_NB);
 }

@@ -111,9 +111,7 @@ static int bounded_all(const double *x, size_t n) {
 /* the vehicle's step is affine in its state with coefficients far below 1e150: a state within
    IB_STATE_BOUND steps finitely */
 int ib_state_valid(const ib_state *st) {
-    for (int k = 0; k < IB_N_IN; ++k)
-        if (!isfinite(st->in[k])) return 0;
-    return bounded_all(st->out, IB_N_OUT) && isfinite(st->t0) && st->n_internal >= 0 &&
+    return bounded_all(st->in, IB_N_IN) && bounded_all(st->out, IB_N_OUT) && isfinite(st->t0) && st->n_internal >= 0 &&
            (st->lagging == 0 || (st->lagging == 1 && st->n_internal >= 1)) && bounded_all(&st->q[0][0], sizeof st->q / sizeof(double));
 }
 

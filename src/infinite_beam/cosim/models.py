@@ -345,6 +345,13 @@ class TrackModel(_Component):
     def _positions(self, k):
         return self.p["x0"] + self.offsets + self.p["speed"] * k * self.h
 
+    def steps_on_section(self) -> int | None:
+        """The steps the wheels can take before one leaves the section (None: at rest, any number)."""
+        v = self.p["speed"]
+        if v == 0:
+            return None
+        return int(np.floor((self.section.length - float(self._positions(0).max())) / (v * self.h)))
+
     def _end_dofs(self):
         sec = self.section
         return (slice(0, 2), slice(sec.n_rail - 2, sec.n_rail))

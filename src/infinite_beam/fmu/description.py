@@ -151,6 +151,10 @@ def model_description(causality, p, *, identifier, guid, parameters, vr_in, vr_o
         index[sv.get("name")] = i
     ms = ET.SubElement(root, "ModelStructure")
     ms.append(_outputs(causality, index, kind))
+    if cap["output_start"]["initial"] == "calculated":  # (listed without dependencies: on every known)
+        iu = ET.SubElement(ms, "InitialUnknowns")
+        for name in outs:
+            ET.SubElement(iu, "Unknown", index=str(index[name]))
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
@@ -208,6 +212,9 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
     vrs = {name: str(vr_out + k) for k, name in enumerate(outs)} | {name: str(vr_in + k) for k, name in enumerate(ins)}
     for name, deps in dependencies(causality, kind).items():
         ET.SubElement(ms, "Output", valueReference=vrs[name], dependencies=" ".join(vrs[d] for d in deps))
+    if cap["output_start"]["initial"] == "calculated":  # (listed without dependencies: on every known)
+        for name in outs:
+            ET.SubElement(ms, "InitialUnknown", valueReference=vrs[name])
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 

@@ -524,7 +524,7 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
                            cc=WIN64_CC if cross else "cc", target=target, fmi=fmi)
         xml = model_description(causality, p, identifier=ident, guid="{" + guid + "}",
                                 parameters=parameter_list(causality, kind), vr_in=VR_IN, vr_out=VR_OUT,
-                                step=float(p["h"]), stop=STOP_TIME, kind=kind, fmi=fmi, note=note)
+                                step=float(p["h"]), stop=_stop_time(kind, bds), kind=kind, fmi=fmi, note=note)
         if fmi == 3:
             (src / "buildDescription.xml").write_text(build_description(ident, C_FILES[kind, fmi]))
         (root / "modelDescription.xml").write_text(xml)
@@ -534,6 +534,20 @@ def build_native_fmu(causality: str = "admittance", out=None, *, params: dict | 
                 if f.is_file():
                     z.write(f, f.relative_to(root).as_posix())
     return out
+
+
+#: a co-simulation component's DefaultExperiment: at most this many steps of h (fmpy's ``simulate_fmu``
+#: steps by h up to 1000 steps and by doubled intervals beyond, which a component, dt = h only, refuses)
+COMPONENT_STEPS = 1000
+
+
+def _stop_time(kind, model) -> float:
+    """The DefaultExperiment's stop time [s]: the port's 4.5 ms; a component's COMPONENT_STEPS steps,
+    for the track no more than it takes before a wheel would leave the section."""
+    if kind not in COMPONENT_NATIVE_NAMES:
+        return STOP_TIME
+    n = model.steps_on_section() if kind == "track" else None
+    return min(COMPONENT_STEPS, COMPONENT_STEPS if n is None else n) * model.h
 
 
 def build_description(ident: str, files) -> str:
