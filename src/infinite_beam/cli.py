@@ -515,6 +515,13 @@ def cmd_build_fmu(a):
     import warnings
 
     params = _fmu_params(a)
+    if a.native and a.component:
+        from .cosim.system import component_parameters
+        from .fmu.native import build_native_fmu
+
+        params = component_parameters(a.case)[a.component] if a.case is not None else {}
+        print(build_native_fmu("component", a.out, params=params, kind=a.component, fmi=a.fmi))
+        return 0
     if a.native:
         from .fmu.native import build_native_fmu
 
@@ -745,8 +752,24 @@ def check_sweep(a):
 
 
 def check_build_fmu(a):
-    if a.component is not None and (a.native or a.end):
-        raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without --native or --end")
+    a.case = None
+    if a.component is not None and (a.end or (a.native and a.component == "wheel")):
+        raise InfiniteBeamError(f"--component {a.component} is a pythonfmu FMU of its own: without "
+                                f"{'--end' if a.end else '--native'} (the vehicle and the track are also native)")
+    if a.config is not None or a.set:
+        if not (a.native and a.component in ("vehicle", "track")):
+            raise InfiniteBeamError("--config and --set give the case of a --native --component vehicle|track FMU "
+                                    "(a pythonfmu component takes its parameters as start values)")
+        a.case = _case(a)
+    if a.native and a.component is not None:
+        if _fmu_params(a) or a.data is not None:
+            raise InfiniteBeamError(f"the rail's parameter flags and --data are not those of the {a.component} FMU: "
+                                    "its parameters come from --config (the vehicle-track case)")
+        if shutil.which("cc") is None:
+            raise InfiniteBeamError("--native needs a C compiler on the PATH (cc); install gcc or clang")
+        if a.out is not None and not Path(a.out).is_dir():
+            chk.check_output_file(a.out, force=a.force)
+        return
     a.source = None
     if a.data is not None:
         if not a.native:
@@ -925,9 +948,9 @@ def _add_moving_load(sub):
     r.set_defaults(execute=cmd_moving_load, check=check_moving_load)
 
 
-def _case_args(r):
+def _case_args(r, required=True, help="the case (TOML; docs/vehicle-track.md)"):
     """--config and --set: a vehicle-track case (docs/vehicle-track.md)."""
-    r.add_argument("--config", required=True, help="the case (TOML; docs/vehicle-track.md)")
+    r.add_argument("--config", required=required, help=help)
     r.add_argument("--set", action="append", type=_override, metavar="TABLE.KEY=VALUE",
                    help="override one value of the configuration (repeatable)")
 
@@ -1021,9 +1044,11 @@ def _add_build_fmu(sub):
     bf.add_argument("--fmi", type=int, choices=(2, 3), default=2,
                     help="FMI version of a --native FMU: 2 (2.0, default) or 3 (3.0 co-simulation; the same model)")
     bf.add_argument("--component", choices=("wheel", "vehicle", "track"), default=None,
-                    help="a pythonfmu co-simulation component instead of the rail: the wheel on a contact spring "
-                         "(docs/fmu.md), the vehicle or the track of the vehicle-track co-simulation "
-                         "(docs/cosimulation.md)")
+                    help="a co-simulation component instead of the rail: the wheel on a contact spring "
+                         "(docs/fmu.md; pythonfmu), the vehicle or the track of the vehicle-track co-simulation "
+                         "(docs/cosimulation.md; pythonfmu, or with --native native C for the case of --config)")
+    _case_args(bf, required=False, help="--native --component vehicle|track: the vehicle-track case whose "
+                                        "component it is (TOML; docs/vehicle-track.md; default: the FMU's defaults)")
     bf.add_argument("--end", action="store_true",
                     help="the end of a semi-infinite beam (2 x 2 port; impedance with super-element outputs; "
                          "docs/end.md) instead of the point port")
