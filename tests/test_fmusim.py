@@ -69,3 +69,27 @@ def test_fmusim_fig5_against_the_exact_yardstick(fmusim, tmp_path):
     ref = exact_response(uic60(b=0.0), rectangular_pulse(1.0, 1e-6), spring=5e8, t_end=a["time"][-1] + 1e-7,
                          dt=1e-7)
     assert relative_l2_error(a["w"], np.interp(a["time"], ref.t, ref.w)) < 1e-3
+
+
+@pytest.mark.parametrize("component", ["vehicle", "track"])
+def test_fmusim_runs_the_co_simulation_components(component, fmusim, tmp_path):
+    # the native vehicle and track (FMI 2.0 and 3.0) over their DefaultExperiment (1000 steps of h, fmusim's
+    # and fmpy's interval h) with zero inputs: the vehicle settles under its ramped load, the track stays
+    # at rest without contact; both versions alike bit for bit, the two masters to fmusim's 16 printed digits
+    from infinite_beam.cosim.system import component_parameters
+    from infinite_beam.vehicle_track.case import Case
+
+    params = component_parameters(Case({}).with_({"support.kind": "continuous", "irregularity.kind": "none",
+                                                  "run.dt": 1e-4, "run.ramp": 0.05,
+                                                  "section.element_size": 0.1}))[component]
+    fmus = {v: build_native_fmu("component", tmp_path / f"v{v}.fmu", kind=component, fmi=v, params=params)
+            for v in (2, 3)}
+    runs = {v: _run(fmusim, p, tmp_path / f"v{v}.csv", params["h"]) for v, p in fmus.items()}
+    assert (tmp_path / "v2.csv").read_bytes() == (tmp_path / "v3.csv").read_bytes()  # FMI 3.0 == 2.0
+    ref = simulate_fmu(str(fmus[2]))  # fmpy's defaults
+    n = min(len(runs[2]), len(ref))
+    assert n >= 990 and np.allclose(runs[2]["time"][:n], ref["time"][:n], rtol=1e-15, atol=0)
+    for col in ref.dtype.names[1:]:
+        assert np.max(np.abs(runs[2][col][:n] - ref[col][:n])) <= 1e-15 * np.max(np.abs(ref[col][:n])), col
+    if component == "vehicle":
+        assert np.max(np.abs(ref["z_1"])) > 1e-4  # (it moved: the free wheels under the car body's load)

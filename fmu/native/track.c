@@ -30,12 +30,13 @@ static const int side_out[2] = {IB_OUT_left_w, IB_OUT_right_w};
 typedef char ib_check_window[(IB_WINDOW <= IB_W_MAX) ? 1 : -1];
 
 /* ------------------------------------------------------------------ the band */
-/* y = A0^-1 b (U^T U y = b; b may alias y) */
-static void band_solve(const double *b, double *y) {
+/* y = A0^-1 b (U^T U y = b; b may alias y) for a b that is zero before unknown start */
+static void band_solve(const double *b, double *y, int start) {
     const int nb = T.nb;
     const double *L = T.L, *R = T.R, *dinv = T.dinv;
     double y0 = 0.0, y1 = 0.0, y2 = 0.0, y3 = 0.0;
-    for (int j = 0; j < nb; ++j) {
+    for (int j = 0; j < start; ++j) y[j] = 0.0;
+    for (int j = start; j < nb; ++j) {
         const double *l = L + (size_t)j * (IB_KD + 1);
         double s = b[j] - l[0] * y0 - l[1] * y1 - l[2] * y2;
         double yn = (s - l[3] * y3) * dinv[j];
@@ -95,10 +96,10 @@ static int wood_factor(ib_wood *w, const double *in) {
     return 0;
 }
 
-/* y = A^-1 b, A = A0 + E K E^T: y = A0^-1 b - Z W^-1 K E^T A0^-1 b (b may alias y) */
-static void solve(const ib_wood *w, const double *b, double *y) {
+/* y = A^-1 b, A = A0 + E K E^T: y = A0^-1 b - Z W^-1 K E^T A0^-1 b (b may alias y; zero before start) */
+static void solve(const ib_wood *w, const double *b, double *y, int start) {
     double c[4], x[4];
-    band_solve(b, y);
+    band_solve(b, y, start);
     if (!w->active) return;
     for (int i = 0; i < 4; ++i) {
         double s = 0.0;
@@ -256,7 +257,7 @@ static int hertz(int n, const double *d0, double Cm[2][2], const double *F_prev,
 
 /* ------------------------------------------------------------------ the step */
 typedef struct {  /* the work of one step (allocated per call: instances share nothing) */
-    double rhs[IB_NB], g[2][IB_NB];
+    double rhs[IB_NB], g[2][IB_NB], x1[IB_NB + 2 * IB_KD];
 } ib_work;
 
 static void outputs(ib_state *st, const double *w) {
@@ -292,14 +293,13 @@ static int track_step(ib_state *st, ib_work *wk, char *why, size_t n_why) {
         if (why) snprintf(why, n_why, "the end stiffnesses K make the step matrix singular");
         return -1;
     }
-    /* the trial: M (4/h^2 u + 4/h v + a) + C (2/h u + v) - the ends' forces */
+    /* the trial: M (4/h^2 u + 4/h v + a) + C (2/h u + v) - the ends' forces (x1 padded by the band) */
+    for (int j = 0; j < IB_KD; ++j) wk->x1[j] = wk->x1[nb + IB_KD + j] = 0.0;
+    for (int j = 0; j < nb; ++j) wk->x1[j + IB_KD] = c4 * st->u[j] + c4h * st->v[j] + st->a[j];
     for (int i = 0; i < nb; ++i) {
-        const double *m = T.Mb + (size_t)i * (2 * IB_KD + 1);
+        const double *m = T.Mb + (size_t)i * (2 * IB_KD + 1), *x = wk->x1 + i;
         double s = 0.0;
-        for (int t = 0; t <= 2 * IB_KD; ++t) {
-            int j = i + t - IB_KD;
-            if (j >= 0 && j < nb && m[t] != 0.0) s += m[t] * (c4 * st->u[j] + c4h * st->v[j] + st->a[j]);
-        }
+        for (int t = 0; t <= 2 * IB_KD; ++t) s += m[t] * x[t];
         wk->rhs[i] = s;
     }
     for (int p = 0; p < T.n_c_entries; ++p) wk->rhs[T.ci[p]] += T.cv[p] * (c2 * st->u[T.cj[p]] + st->v[T.cj[p]]);
@@ -314,12 +314,14 @@ static int track_step(ib_state *st, ib_work *wk, char *why, size_t n_why) {
             wk->rhs[p1] -= in[b + E_M];
         }
     }
-    solve(&wood, wk->rhs, wk->rhs);  /* rhs = u0 */
-    for (int i = 0; i < n_c; ++i) {  /* the wheels' unit responses */
+    solve(&wood, wk->rhs, wk->rhs, 0);  /* rhs = u0 */
+    for (int i = 0; i < n_c; ++i) {  /* the wheels' unit responses (the forward sweep from the load's start) */
+        int start = T.nb;
         first[i] = kernel_at(xc[i], f[i]);
-        memset(wk->g[i], 0, sizeof wk->g[i]);
+        for (int d = 0; d < W; ++d) start = T.pos[first[i] + d] < start ? T.pos[first[i] + d] : start;
+        for (int j = start; j < T.nb; ++j) wk->g[i][j] = 0.0;
         for (int d = 0; d < W; ++d) wk->g[i][T.pos[first[i] + d]] += f[i][d];
-        solve(&wood, wk->g[i], wk->g[i]);
+        solve(&wood, wk->g[i], wk->g[i], start);
     }
     for (int i = 0; i < n_c; ++i) {
         double w0 = 0.0;

@@ -1,13 +1,13 @@
 """Co-simulation of vehicle, track and two ends (docs/cosimulation.md): the
 contact force of the leading wheel against the monolithic solver for the
-couplings, over communication steps; and the example case in fmpy and libcosim.
-One run; prints two tables.
+couplings, over communication steps; and the example case as four pythonfmu and
+four native FMUs in fmpy, libcosim and the project's C master, with their run
+times side by side. One run; prints the tables.
 
     python tests/benchmarks/cosim.py [--quick]
 """
 import argparse
 import tempfile
-import time
 import warnings
 from pathlib import Path
 
@@ -60,14 +60,20 @@ def main():
         e = error(base.with_({"run.dt": h}), "explicit-ends", 0.005)
         print(f"  h = {h:g} s: {'diverged' if not np.isfinite(e) else 'stable'}", flush=True)
     print()
-    print("The example case (examples/vehicle_track.toml, step 5e-5 s) as four pythonfmu FMUs:")
-    print("| master | largest difference / max | run [s] |")
-    print("|---|---|---|")
+    print("The example case (examples/vehicle_track.toml, step 5e-5 s, 8600 steps) as four FMUs; run: the")
+    print("master's run without the FMUs' build; speed-up: the pythonfmu FMUs' fmpy run over this run:")
+    print("| FMUs | master | largest difference / max | run [s] | speed-up |")
+    print("|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
-        for m in ("fmpy", "libcosim"):
-            t0 = time.perf_counter()
-            res = cosimulate(base, Path(tmp) / m, masters=(m,), progress=None)
-            print(f"| {m} | {res['errors'][m]:.2g} | {time.perf_counter() - t0:.1f} |", flush=True)
+        slow = None
+        for native, masters in ((False, ("fmpy", "libcosim")), (True, ("fmpy", "libcosim", "c-host"))):
+            res = cosimulate(base, Path(tmp) / str(native), masters=masters, native=native, progress=None)
+            for m in masters:
+                sec = res["seconds"][m]
+                slow = sec if slow is None else slow
+                label = {"c-host": "C master (fmu_host system)"}.get(m, m)
+                print(f"| {'native' if native else 'pythonfmu'} | {label} | {res['errors'][m]:.2g} | {sec:.3g} | "
+                      f"{slow / sec:.0f}x |", flush=True)
 
 
 if __name__ == "__main__":
