@@ -143,7 +143,7 @@ def _inputs(kind, i):
 
 
 def _outputs(s):
-    names = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    names = [v.name for v in s.md.modelVariables if v.causality == "output" and not v.dimensions]
     return s.get(*names)
 
 
@@ -471,7 +471,7 @@ def row_directional_derivatives(kind):
         s.s.doStep(t, 2 * kind.h)
         t += 2 * kind.h
     st = s.s.getFMUstate()
-    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output" and not v.dimensions]
     name, amp = next(iter(kind.inputs.items()))
     base = _inputs(kind, 99)
     got = []
@@ -547,7 +547,7 @@ def _external_master(kind, script, step_arg, dt):
 
     inputs = {k: 0.5 * a for k, a in kind.inputs.items()}
     s = _open(kind, "fmpy")
-    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output" and not v.dimensions]
     ref = []
     for i in range(20):
         s.set(**inputs)
@@ -666,7 +666,7 @@ def row_random(kind):
     n = RANDOM_STEPS["component" if kind.component else "native" if kind.native else "pythonfmu"]
     rng = np.random.default_rng(7)
     s = _open(kind, "random")
-    outs = [v.name for v in s.md.modelVariables if v.causality == "output"]
+    outs = [v.name for v in s.md.modelVariables if v.causality == "output" and not v.dimensions]
     variable = kind.internal_step and s.md.coSimulation.canHandleVariableCommunicationStepSize  # else steps of h
     t = 0.0
     for i in range(n):

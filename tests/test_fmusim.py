@@ -7,6 +7,7 @@ and for the Fig. 5 point port the exact yardstick (``exact_response``; measured 
 through fmpy; bound 1e-3)."""
 import shutil
 import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -35,6 +36,24 @@ def fmusim(tmp_path_factory):
     return build_fmusim(tmp_path_factory.mktemp("fmusim"))
 
 
+def _same_csv(v2, v3, fmu3):
+    """fmusim's FMI 3.0 output equals its FMI 2.0 output character for character: the scalar columns, and
+    the end's arrays (fmu.parameters.END_ARRAYS; fmusim writes an array as one column of its elements,
+    space-separated) equal to the scalars they view."""
+    import csv
+
+    from fmpy import read_model_description
+
+    views = {v.name: v.description.split("(the variables ")[1].split(")")[0].split(", ")
+             for v in read_model_description(str(fmu3)).modelVariables if v.dimensions}
+    a, b = (list(csv.DictReader(Path(p).read_text().splitlines())) for p in (v2, v3))
+    written = set(b[0]) - set(a[0])  # (fmusim writes the outputs: the output arrays)
+    assert len(a) == len(b) and set(a[0]) <= set(b[0]) and written <= set(views)
+    for ra, rb in zip(a, b):
+        assert all(rb[k] == ra[k] for k in ra)
+        assert all(rb[k].split(" ") == [ra[e] for e in views[k]] for k in written)
+
+
 def _run(fmusim, path, out, interval):
     r = subprocess.run([str(fmusim), "--interface-type", "cs", "--output-interval", repr(interval),
                         "--output-file", str(out), str(path)], capture_output=True, text=True, timeout=300)
@@ -47,7 +66,7 @@ def test_fmusim_runs_fmi2_and_fmi3_as_fmpy_does(name, fmusim, tmp_path):
     fmus = {v: build_native_fmu(out=tmp_path / f"v{v}.fmu", fmi=v, **KINDS[name]) for v in (2, 3)}
     h = 1e-6 if KINDS[name].get("kind") == "end" else 1e-7
     runs = {v: _run(fmusim, p, tmp_path / f"v{v}.csv", 2 * h) for v, p in fmus.items()}
-    assert (tmp_path / "v2.csv").read_bytes() == (tmp_path / "v3.csv").read_bytes()  # FMI 3.0 == 2.0
+    _same_csv(tmp_path / "v2.csv", tmp_path / "v3.csv", fmus[3])  # FMI 3.0 == 2.0
     ref = simulate_fmu(str(fmus[2]), output_interval=2 * h)
     # the two masters end differently near the stop time (fmusim: 5 points before fmpy here); compare
     # the common communication points
@@ -85,7 +104,7 @@ def test_fmusim_runs_the_co_simulation_components(component, fmusim, tmp_path):
     fmus = {v: build_native_fmu("component", tmp_path / f"v{v}.fmu", kind=component, fmi=v, params=params)
             for v in (2, 3)}
     runs = {v: _run(fmusim, p, tmp_path / f"v{v}.csv", params["h"]) for v, p in fmus.items()}
-    assert (tmp_path / "v2.csv").read_bytes() == (tmp_path / "v3.csv").read_bytes()  # FMI 3.0 == 2.0
+    _same_csv(tmp_path / "v2.csv", tmp_path / "v3.csv", fmus[3])  # FMI 3.0 == 2.0
     ref = simulate_fmu(str(fmus[2]))  # fmpy's defaults
     n = min(len(runs[2]), len(ref))
     assert n >= 990 and np.allclose(runs[2]["time"][:n], ref["time"][:n], rtol=1e-15, atol=0)

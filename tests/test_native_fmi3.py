@@ -64,7 +64,7 @@ def _slave(path, name="x", t0=0.0):
         s.enterInitializationMode()
     s.exitInitializationMode()
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    outs = [v.name for v in md.modelVariables if v.causality == "output"]
+    outs = [v.name for v in md.modelVariables if v.causality == "output" and not v.dimensions]
     return s, md, vr, outs
 
 
@@ -118,6 +118,38 @@ def test_fmi3_simulate_fmu_defaults_run_to_the_stop_time(built):
         r3 = simulate_fmu(str(built[name][3]))
         r2 = simulate_fmu(str(built[name][2]))
         assert r3["time"][-1] == pytest.approx(r2["time"][-1]) and np.array_equal(r3["time"], r2["time"])
+
+
+@pytest.mark.parametrize("name", ["end impedance", "EB end admittance"])
+def test_fmi3_end_ports_as_arrays(name, built):
+    # the 2 x 2 port quantities as FMI 3.0 arrays beside the scalars (fmu.parameters.END_ARRAYS): the arrays
+    # read what the scalars hold, setting an input array sets its scalars, and the derivatives over arrays are
+    # those over their elements (reference: the same FMU's scalar variables)
+    from infinite_beam.fmu.parameters import END_ARRAYS
+
+    causality = KINDS[name][0]["causality"]
+    s, md, vr, _ = _slave(built[name][3], name=f"arr-{name}")
+    dims = {v.name: [int(d.start) for d in v.dimensions] for v in md.modelVariables if v.dimensions}
+    assert dims == {k: list(d) for k, (_, d, _) in END_ARRAYS[causality].items()}
+    h = KINDS[name][1]
+    ins = [k for k, (el, _, _) in END_ARRAYS[causality].items() if el[0] in KINDS[name][2]]
+    for i in range(30):
+        values = [1e-3 * np.sin(0.2 * i + j) for j in range(2 * len(ins))]
+        s.setFloat64([vr[k] for k in ins], values)
+        assert s.getFloat64([vr[e] for k in ins for e in END_ARRAYS[causality][k][0]]) == values
+        s.doStep(i * h, h)
+    for k, (elements, _, _) in END_ARRAYS[causality].items():
+        assert s.getFloat64([vr[k]], len(elements)) == s.getFloat64([vr[e] for e in elements]), k
+    outs = [k for k in END_ARRAYS[causality] if k not in ins]
+    n_out = sum(len(END_ARRAYS[causality][k][0]) for k in outs)
+    scal_out = [e for k in outs for e in END_ARRAYS[causality][k][0]]
+    scal_in = [e for k in ins for e in END_ARRAYS[causality][k][0]]
+    seed = [1.0, -2.0] + [0.0] * (len(scal_in) - 2)
+    dd = s.getDirectionalDerivative([vr[k] for k in outs], [vr[k] for k in ins], seed, n_out)
+    assert dd == s.getDirectionalDerivative([vr[e] for e in scal_out], [vr[e] for e in scal_in], seed, n_out)
+    assert np.max(np.abs(dd)) > 0
+    with pytest.raises(FMICallException):  # 3 values for an array of 4
+        s.getFloat64([vr[outs[0]]], len(END_ARRAYS[causality][outs[0]][0]) + 1)
 
 
 def test_fmi3_semantics(built):

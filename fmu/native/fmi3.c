@@ -174,20 +174,40 @@ static const ib_param *param_of(fmi3ValueReference vr) { return vr < IB_N_PARAMS
 
 static fmi3Status scalar_count(ib_instance *c, const char *fn, size_t nvr, size_t nv) {
     if (nvr == nv) return fmi3OK;
-    logmsg(c, fmi3Error, "%s: %lu values for %lu value references (every variable is a scalar)", fn,
+    logmsg(c, fmi3Error, "%s: %lu values for %lu value references (every Int32 variable is a scalar)", fn,
            (unsigned long)nv, (unsigned long)nvr);
+    return fmi3Error;
+}
+
+/* the array variable of a value reference, or NULL */
+static const ib_array *array_of(fmi3ValueReference vr) {
+    return vr >= IB_VR_ARR && vr < IB_VR_ARR + IB_N_ARRAYS ? &ib_arrays[vr - IB_VR_ARR] : NULL;
+}
+
+/* the values a list of Float64 value references holds (an array its elements, a scalar one) must be nv */
+static fmi3Status float64_count(ib_instance *c, const char *fn, const fmi3ValueReference vr[], size_t nvr, size_t nv) {
+    size_t total = 0;
+    for (size_t k = 0; k < nvr; ++k) total += array_of(vr[k]) ? (size_t)array_of(vr[k])->n : 1;
+    if (total == nv) return fmi3OK;
+    logmsg(c, fmi3Error, "%s: %lu values for value references that hold %lu", fn, (unsigned long)nv,
+           (unsigned long)total);
     return fmi3Error;
 }
 
 fmi3Status fmi3GetFloat64(fmi3Instance inst, const fmi3ValueReference vr[], size_t nvr, fmi3Float64 v[], size_t nv) {
     ib_instance *c = (ib_instance *)inst;
-    if (!allowed(c, "fmi3GetFloat64", M_ANY) || scalar_count(c, "fmi3GetFloat64", nvr, nv) != fmi3OK) return fmi3Error;
+    size_t m = 0;
+    if (!allowed(c, "fmi3GetFloat64", M_ANY) || float64_count(c, "fmi3GetFloat64", vr, nvr, nv) != fmi3OK)
+        return fmi3Error;
     for (size_t k = 0; k < nvr; ++k) {
         const ib_param *p = param_of(vr[k]);
-        if (p && !p->is_integer) v[k] = p->value;
-        else if (vr[k] == IB_VR_TIME) v[k] = ib_port_time(&c->st);
-        else if (vr[k] >= IB_VR_IN && vr[k] < IB_VR_IN + IB_N_IN) v[k] = c->st.in[vr[k] - IB_VR_IN];
-        else if (vr[k] >= IB_VR_OUT && vr[k] < IB_VR_OUT + IB_N_OUT) v[k] = c->st.out[vr[k] - IB_VR_OUT];
+        const ib_array *a = array_of(vr[k]);
+        if (p && !p->is_integer) v[m++] = p->value;
+        else if (vr[k] == IB_VR_TIME) v[m++] = ib_port_time(&c->st);
+        else if (vr[k] >= IB_VR_IN && vr[k] < IB_VR_IN + IB_N_IN) v[m++] = c->st.in[vr[k] - IB_VR_IN];
+        else if (vr[k] >= IB_VR_OUT && vr[k] < IB_VR_OUT + IB_N_OUT) v[m++] = c->st.out[vr[k] - IB_VR_OUT];
+        else if (a)
+            for (int e = 0; e < a->n; ++e) v[m++] = a->is_output ? c->st.out[a->index[e]] : c->st.in[a->index[e]];
         else {
             logmsg(c, fmi3Error, "fmi3GetFloat64: no Float64 variable with value reference %u", (unsigned)vr[k]);
             return fmi3Error;
@@ -222,14 +242,18 @@ static fmi3Status set_param(ib_instance *c, const ib_param *p, double v) {
 fmi3Status fmi3SetFloat64(fmi3Instance inst, const fmi3ValueReference vr[], size_t nvr, const fmi3Float64 v[],
                           size_t nv) {
     ib_instance *c = (ib_instance *)inst;
-    if (!allowed(c, "fmi3SetFloat64", M_SETTABLE) || scalar_count(c, "fmi3SetFloat64", nvr, nv) != fmi3OK)
+    size_t m = 0;
+    if (!allowed(c, "fmi3SetFloat64", M_SETTABLE) || float64_count(c, "fmi3SetFloat64", vr, nvr, nv) != fmi3OK)
         return fmi3Error;
     for (size_t k = 0; k < nvr; ++k) {
         const ib_param *p = param_of(vr[k]);
+        const ib_array *a = array_of(vr[k]);
         if (p && !p->is_integer) {
-            if (set_param(c, p, v[k]) != fmi3OK) return fmi3Error;
+            if (set_param(c, p, v[m++]) != fmi3OK) return fmi3Error;
         } else if (vr[k] >= IB_VR_IN && vr[k] < IB_VR_IN + IB_N_IN) {
-            c->st.in[vr[k] - IB_VR_IN] = v[k]; /* checked at doStep: non-finite -> fmi3Discard */
+            c->st.in[vr[k] - IB_VR_IN] = v[m++]; /* checked at doStep: non-finite -> fmi3Discard */
+        } else if (a && !a->is_output) {
+            for (int e = 0; e < a->n; ++e) c->st.in[a->index[e]] = v[m++]; /* (a view of the scalar inputs) */
         } else {
             logmsg(c, fmi3Error, "fmi3SetFloat64: no settable Float64 variable with value reference %u",
                    (unsigned)vr[k]);
@@ -404,56 +428,79 @@ fmi3Status fmi3DeserializeFMUState(fmi3Instance inst, const fmi3Byte data[], siz
 }
 
 /* ------------------------------------------------------------ derivatives */
-static fmi3Status step_jacobian(ib_instance *c, const char *fn, const fmi3ValueReference outs[], size_t nOut,
-                                const fmi3ValueReference ins[], size_t nIn, double J[IB_N_OUT][IB_N_IN]) {
+/* the scalar slots of value references of one role (outputs, or inputs), arrays expanded: their count, or
+   -1 (logged) when one is not of that role or there are more than IB_N_OUT + IB_N_IN */
+static long expand(ib_instance *c, const char *fn, const fmi3ValueReference vr[], size_t n, int outputs,
+                   int slot[IB_N_OUT + IB_N_IN]) {
+    const fmi3ValueReference lo = outputs ? IB_VR_OUT : IB_VR_IN;
+    const int count = outputs ? IB_N_OUT : IB_N_IN;
+    long m = 0;
+    for (size_t k = 0; k < n; ++k) {
+        const ib_array *a = array_of(vr[k]);
+        const int size = a ? a->n : 1;
+        if (!((vr[k] >= lo && vr[k] < lo + (fmi3ValueReference)count) || (a && a->is_output == outputs)) ||
+            m + size > IB_N_OUT + IB_N_IN) {
+            logmsg(c, fmi3Error, "%s: %u is not an %s", fn, (unsigned)vr[k], outputs ? "output" : "input");
+            return -1;
+        }
+        for (int e = 0; e < size; ++e) slot[m++] = a ? a->index[e] : (int)(vr[k] - lo);
+    }
+    return m;
+}
+
+static fmi3Status step_jacobian(ib_instance *c, const char *fn, double J[IB_N_OUT][IB_N_IN]) {
     if (!allowed(c, fn, M_(MODE_INIT) | M_(MODE_STEP))) return fmi3Error;
     if (!IB_HAS_JACOBIAN) { /* a co-simulation component: its step is not affine in its inputs */
         logmsg(c, fmi3Error, "%s: this FMU provides no directional derivatives (providesDirectionalDerivatives = "
                "false)", fn);
         return fmi3Error;
     }
-    for (size_t i = 0; i < nOut; ++i)
-        if (outs[i] < IB_VR_OUT || outs[i] >= IB_VR_OUT + IB_N_OUT) {
-            logmsg(c, fmi3Error, "%s: %u is not an output", fn, (unsigned)outs[i]);
-            return fmi3Error;
-        }
-    for (size_t j = 0; j < nIn; ++j)
-        if (ins[j] < IB_VR_IN || ins[j] >= IB_VR_IN + IB_N_IN) {
-            logmsg(c, fmi3Error, "%s: %u is not an input", fn, (unsigned)ins[j]);
-            return fmi3Error;
-        }
     ib_jacobian(&c->st, c->last_n_sub, J); /* of a step as long as the last one (h before the first) */
+    return fmi3OK;
+}
+
+/* sensitivity = J seed (directional) or J^T seed (adjoint) over the expanded unknowns and knowns */
+static fmi3Status derivative(ib_instance *c, const char *fn, int adjoint, const fmi3ValueReference unknowns[],
+                             size_t nUnknowns, const fmi3ValueReference knowns[], size_t nKnowns,
+                             const fmi3Float64 seed[], size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
+    double J[IB_N_OUT][IB_N_IN];
+    int out[IB_N_OUT + IB_N_IN], in[IB_N_OUT + IB_N_IN];
+    long nu, nk;
+    if (!c) return fmi3Error;
+    nu = expand(c, fn, unknowns, nUnknowns, 1, out);
+    nk = expand(c, fn, knowns, nKnowns, 0, in);
+    if (nu < 0 || nk < 0) return fmi3Error;
+    if ((size_t)(adjoint ? nu : nk) != nSeed || (size_t)(adjoint ? nk : nu) != nSensitivity) {
+        logmsg(c, fmi3Error, "%s: %lu seed and %lu sensitivity values for %ld unknown and %ld known values", fn,
+               (unsigned long)nSeed, (unsigned long)nSensitivity, nu, nk);
+        return fmi3Error;
+    }
+    if (step_jacobian(c, fn, J) != fmi3OK) return fmi3Error;
+    if (!adjoint)
+        for (long i = 0; i < nu; ++i) {
+            sensitivity[i] = 0.0;
+            for (long j = 0; j < nk; ++j) sensitivity[i] += J[out[i]][in[j]] * seed[j];
+        }
+    else
+        for (long j = 0; j < nk; ++j) {
+            sensitivity[j] = 0.0;
+            for (long i = 0; i < nu; ++i) sensitivity[j] += J[out[i]][in[j]] * seed[i];
+        }
     return fmi3OK;
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance inst, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
-    ib_instance *c = (ib_instance *)inst;
-    double J[IB_N_OUT][IB_N_IN];
-    if (nSeed != nKnowns || nSensitivity != nUnknowns ||
-        step_jacobian(c, "fmi3GetDirectionalDerivative", unknowns, nUnknowns, knowns, nKnowns, J) != fmi3OK)
-        return fmi3Error;
-    for (size_t i = 0; i < nUnknowns; ++i) {
-        sensitivity[i] = 0.0;
-        for (size_t j = 0; j < nKnowns; ++j) sensitivity[i] += J[unknowns[i] - IB_VR_OUT][knowns[j] - IB_VR_IN] * seed[j];
-    }
-    return fmi3OK;
+    return derivative((ib_instance *)inst, "fmi3GetDirectionalDerivative", 0, unknowns, nUnknowns, knowns, nKnowns,
+                      seed, nSeed, sensitivity, nSensitivity);
 }
 
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance inst, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                     const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                     size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
-    ib_instance *c = (ib_instance *)inst;
-    double J[IB_N_OUT][IB_N_IN];
-    if (nSeed != nUnknowns || nSensitivity != nKnowns ||
-        step_jacobian(c, "fmi3GetAdjointDerivative", unknowns, nUnknowns, knowns, nKnowns, J) != fmi3OK)
-        return fmi3Error;
-    for (size_t j = 0; j < nKnowns; ++j) {
-        sensitivity[j] = 0.0;
-        for (size_t i = 0; i < nUnknowns; ++i) sensitivity[j] += J[unknowns[i] - IB_VR_OUT][knowns[j] - IB_VR_IN] * seed[i];
-    }
-    return fmi3OK;
+    return derivative((ib_instance *)inst, "fmi3GetAdjointDerivative", 1, unknowns, nUnknowns, knowns, nKnowns,
+                      seed, nSeed, sensitivity, nSensitivity);
 }
 
 fmi3Status fmi3GetOutputDerivatives(fmi3Instance inst, const fmi3ValueReference vr[], size_t nvr,

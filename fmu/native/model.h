@@ -25,8 +25,16 @@ typedef struct {
 
 #include IB_MODEL_TYPES  /* config.h: port_types.h, end_types.h, track_types.h or vehicle_types.h */
 
+/* an FMI 3.0 array variable (value reference IB_VR_ARR + its index): a view of n scalar inputs or outputs,
+   their slots in in[] or out[] (row-major); the FMI 2.0 shell has none */
+typedef struct {
+    int n, is_output;
+    int index[4];
+} ib_array;
+
 /* the generated data (model_data.c) */
 extern const ib_param ib_params[IB_N_PARAMS];
+extern const ib_array ib_arrays[IB_N_ARRAYS > 0 ? IB_N_ARRAYS : 1];
 extern const char *const ib_in_names[IB_N_IN];
 extern const char *const ib_in_units[IB_N_IN];
 

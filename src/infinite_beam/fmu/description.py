@@ -12,9 +12,9 @@ import math
 import xml.etree.ElementTree as ET
 
 from .component import component
-from .parameters import END_PARAMETERS, END_VARIABLES, PARAMETERS, VARIABLES
+from .parameters import END_ARRAYS, END_PARAMETERS, END_VARIABLES, PARAMETERS, VARIABLES
 
-__all__ = ["UNITS", "model_description", "annotate", "dependencies"]
+__all__ = ["UNITS", "model_description", "annotate", "dependencies", "arrays"]
 
 #: unit -> SI base-unit exponents (kg, m, s, rad); "-" is dimensionless (no unit attribute)
 UNITS = {
@@ -169,6 +169,25 @@ def _units_logs_experiment(root, table, parameters, ins, outs, step, stop) -> No
     ET.SubElement(root, "DefaultExperiment", startTime="0.0", stopTime=repr(stop), stepSize=repr(step))
 
 
+def arrays(kind: str, causality: str) -> list:
+    """The FMI 3.0 array variables of a native FMU kind (``parameters.END_ARRAYS``: the end's 2 x 2 port
+    quantities; none for the others), in value-reference order from ``native.VR_ARR``: (name, value
+    reference, "input" or "output", the indices of its elements among the inputs or outputs, dimensions,
+    description with the elements' units)."""
+    from .native import VR_ARR
+
+    if kind != "end":
+        return []
+    ins, outs = _tables(kind)[1][causality]
+    rows = []
+    for k, (name, (elements, dims, desc)) in enumerate(END_ARRAYS[causality].items()):
+        table, role = (ins, "input") if elements[0] in ins else (outs, "output")
+        units = ", ".join(table[e][0] for e in elements)
+        rows.append((name, VR_ARR + k, role, [list(table).index(e) for e in elements], dims,
+                     f"{desc} (the variables {', '.join(elements)}) [{units}]"))
+    return rows
+
+
 def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, vr_out, step, stop, kind, note):
     """FMI 3.0: the same variables, units, ranges and (no) dependencies as the FMI 2.0 description;
     Float64 and Int32 variables, the internal step as ``fixedInternalStepSize``, no event mode."""
@@ -208,10 +227,21 @@ def _model_description_3(causality, p, *, identifier, token, parameters, vr_in, 
         ET.SubElement(mv, "Float64", dict(name=name, valueReference=str(vr_out + k), causality="output",
                                           variability="continuous", description=f"{desc} [{unit}]",
                                           **cap["output_start"], **({"unit": unit} if unit in UNITS else {})))
+    for name, vr, role, elements, dims, desc in arrays(kind, causality):  # views of the scalars above
+        attrs = dict(name=name, valueReference=str(vr), causality=role, variability="continuous",
+                     description=desc, start=" ".join(["0.0"] * len(elements)))
+        if role == "output":
+            attrs["initial"] = "exact"
+        var = ET.SubElement(mv, "Float64", attrs)
+        for d in dims:
+            ET.SubElement(var, "Dimension", start=str(d))
     ms = ET.SubElement(root, "ModelStructure")
     vrs = {name: str(vr_out + k) for k, name in enumerate(outs)} | {name: str(vr_in + k) for k, name in enumerate(ins)}
     for name, deps in dependencies(causality, kind).items():
         ET.SubElement(ms, "Output", valueReference=vrs[name], dependencies=" ".join(vrs[d] for d in deps))
+    for name, vr, role, *_ in arrays(kind, causality):
+        if role == "output":  # (no output depends on an input: dependencies)
+            ET.SubElement(ms, "Output", valueReference=str(vr), dependencies="")
     if cap["output_start"]["initial"] == "calculated":  # (listed without dependencies: on every known)
         for name in outs:
             ET.SubElement(ms, "InitialUnknown", valueReference=vrs[name])

@@ -43,8 +43,8 @@ NATIVE_NAMES = {"admittance": "InfiniteBeamNative", "impedance": "InfiniteBeamIm
 END_NATIVE_NAMES = {"admittance": "InfiniteBeamEndNative", "impedance": "InfiniteBeamEndImpedanceNative"}
 #: co-simulation component -> model identifier of its native FMU (docs/cosimulation.md; causality "component")
 COMPONENT_NATIVE_NAMES = {"track": "InfiniteBeamTrackNative", "vehicle": "InfiniteBeamVehicleNative"}
-#: value references: parameters 0.., inputs and outputs from these
-VR_IN, VR_OUT = 100, 200
+#: value references: parameters 0.., inputs and outputs from these; FMI 3.0 arrays (the end's) from VR_ARR
+VR_IN, VR_OUT, VR_ARR = 100, 200, 300
 #: FMI 3.0: the independent variable time [s] (get only)
 VR_TIME = 99
 STOP_TIME = 4.5e-3
@@ -157,6 +157,7 @@ def _common_config(p, causality, kind, nz, nf) -> str:
     own tolerances and fast-history sizes (one source of truth)."""
     from ..fractional import N_BATCH, N_LOCAL
     from ..ports.held_load import N_HELD
+    from .description import arrays
 
     ins, outs = _tables(kind)[1][causality]
     # the fast history's ring is always sized (a Timoshenko build never runs its loops, but a compiler
@@ -171,6 +172,7 @@ def _common_config(p, causality, kind, nz, nf) -> str:
         f"#define IB_HAS_JACOBIAN {int(not one_step)}  /* directional derivatives of the step */\n"
         f"#define IB_H {float(p['h'])!r}\n"
         f"#define IB_VR_IN {VR_IN}\n#define IB_VR_OUT {VR_OUT}\n#define IB_VR_TIME {VR_TIME}\n"
+        f"#define IB_VR_ARR {VR_ARR}\n#define IB_N_ARRAYS {len(arrays(kind, causality))}\n"
         f"#define IB_N_IN {len(ins)}\n#define IB_N_OUT {len(outs)}\n"
         f"#define IB_N_PARAMS {len(parameter_list(causality, kind))}\n"
         f"#define IB_N_LOCAL {N_LOCAL}  /* fractional.N_LOCAL: exact local window of the fast history */\n"
@@ -181,8 +183,18 @@ def _common_config(p, causality, kind, nz, nf) -> str:
         f"#define IB_TIME_TOL {TIME_TOL!r}  /* parameters.TIME_TOL: the communication point within this * h */\n")
 
 
+def _array_data(kind, causality) -> str:
+    """The FMI 3.0 array variables (``description.arrays``) as ib_arrays (model_data.c; the FMI 2.0 shell
+    ignores it)."""
+    from .description import arrays
+
+    rows = [f"{{{len(el)}, {int(role == 'output')}, {{{', '.join(str(i) for i in el)}}}}}"
+            for _, _, role, el, _, _ in arrays(kind, causality)]
+    return (f"const ib_array ib_arrays[IB_N_ARRAYS > 0 ? IB_N_ARRAYS : 1] = {{{', '.join(rows) or '{0, 0, {0}}'}}};\n")
+
+
 def _common_data(p, causality, kind) -> str:
-    """The parameter table and the input names and units (model_data.c)."""
+    """The parameter table, the input names and units and the FMI 3.0 arrays (model_data.c)."""
     table = _tables(kind)[0]
     names = parameter_list(causality, kind)
     prm = ",\n  ".join(
@@ -191,7 +203,8 @@ def _common_data(p, causality, kind) -> str:
     ins = _tables(kind)[1][causality][0]
     return (f"const ib_param ib_params[IB_N_PARAMS] = {{\n  {prm}}};\n"
             + "const char *const ib_in_names[IB_N_IN] = {" + ", ".join(f'"{n}"' for n in ins) + "};\n"
-            + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n")
+            + "const char *const ib_in_units[IB_N_IN] = {" + ", ".join(f'"{u}"' for u, _ in ins.values()) + "};\n"
+            + _array_data(kind, causality))
 
 
 def model_config(p: dict, causality: str, bds, kind: str = "point") -> tuple[str, str]:

@@ -18,7 +18,7 @@ from ..fit_options import FIT_DEFAULTS, PERIODIC_END_FIT_DEFAULTS, PERIODIC_MAX_
 from ..track.supports import DiscreteSupports
 from .component import Parameter
 
-__all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
+__all__ = ["PARAMETERS", "VARIABLES", "END_PARAMETERS", "END_VARIABLES", "END_ARRAYS", "DEFAULT_STEP", "STEP_RTOL", "STEP_ULPS",
            "TIME_TOL", "internal_steps",
            "beam_from", "fit_options", "validated", "build_boundaries", "build_end_boundary"]
 
@@ -146,6 +146,19 @@ _ENERGY_END = {"energy": ("J", "net work done on the end since the start, integr
 END_VARIABLES = {
     "admittance": (_IN_END, {**_OUT_END, **_ENERGY_END}),
     "impedance": (_OUT_END, {**_OUT_END_IMP, **_ENERGY_END, **_SUPER}),
+}
+#: the end FMUs' 2 x 2 port quantities as FMI 3.0 arrays, beside the scalars (views of them: setting an
+#: array input sets its scalars): causality -> name -> (its elements, row-major, dimensions, description)
+_Q = (("w", "phi"), (2,), "[w, phi] of the end")
+_QD = (("v", "phi_dot"), (2,), "[v, phi_dot] of the end")
+_FM = (("F", "M"), (2,))
+END_ARRAYS = {
+    "admittance": {"FM": (*_FM, "[F, M] on the end"), "q": _Q, "q_dot": _QD},
+    "impedance": {"q": _Q, "q_dot": _QD, "FM": (*_FM, "[F, M] the end exerts"),
+                  "K": (("K11", "K12", "K21", "K22"), (2, 2), "super-element: the step stiffness K_eff"),
+                  "f_hist": (("F_hist", "M_hist"), (2,), "super-element: the history force [F_hist, M_hist]"),
+                  "KL": (("KL11", "KL12", "KL21", "KL22"), (2, 2), "lagged super-element: K_L"),
+                  "f_lag": (("F_lag", "M_lag"), (2,), "lagged super-element: [F_lag, M_lag]")},
 }
 
 _METHODS = {1: "vf", 2: "sk", 3: "paper"}
