@@ -13,31 +13,40 @@
 /* outputs of the impedance end: F, M, energy, K11..K22, F_hist, M_hist, KL11..KL22, F_lag, M_lag */
 enum { O_F, O_M, O_E, O_K, O_FH = O_K + 4, O_KL = O_FH + 2, O_FL = O_KL + 4 };
 
+/* one row of the compressed kernel on [z; u]: its state columns (sorted, < m) on z, then its input
+   columns on u (the sums in column order) */
+static double kernel_row(int r, const double *z, const double u[4]) {
+    const int m = ib_end.m, end = ib_end.ptr[r + 1];
+    int k = ib_end.ptr[r];
+    double a = 0.0;
+    for (; k < end && ib_end.col[k] < m; ++k) a += ib_end.val[k] * z[ib_end.col[k]];
+    for (; k < end; ++k) a += ib_end.val[k] * u[ib_end.col[k] - m];
+    return a;
+}
+
 /* one kernel product: znew (m values) and y (2) for the input u0 at the start and u0 + du at the end */
 static void kernel(const ib_end_state *s, const double u0[2], const double du[2], double *znew, double y[2]) {
     const int m = ib_end.m;
-    double x[IB_NZ_MAX + 4];
-    memcpy(x, s->z, (size_t)m * sizeof(double));
-    x[m] = u0[0]; x[m + 1] = u0[1]; x[m + 2] = du[0]; x[m + 3] = du[1];
-    for (int r = 0; r < m + 2; ++r) {
-        double a = 0.0;
-        for (int k = ib_end.ptr[r]; k < ib_end.ptr[r + 1]; ++k) a += ib_end.val[k] * x[ib_end.col[k]];
-        if (r < m) znew[r] = a;
-        else y[r - m] = a;
+    const double u[4] = {u0[0], u0[1], du[0], du[1]};
+    for (int r = 0; r < m + 2; ++r) {  /* the dense rows ([w, phi], y; the pairs' rows are empty here) */
+        if (ib_end.ptr[r] == ib_end.ptr[r + 1]) continue;
+        if (r < m) znew[r] = kernel_row(r, s->z, u);
+        else y[r - m] = kernel_row(r, s->z, u);
+    }
+    for (int p = 0; p < ib_end.n_pair; ++p) {  /* the modes' rows */
+        const double *v = ib_end.pair_val + 6 * p, *zc = s->z + ib_end.pair_col[p];
+        double a = v[0] * zc[0] + v[1] * zc[1] + v[2] * u[0] + v[3] * u[1];
+        if (IB_CAUSALITY != 1) a += v[4] * u[2] + v[5] * u[3];  /* (the admittance end holds its load) */
+        znew[ib_end.pair_row[p]] = a;
     }
 }
 
 /* the kernel's two y rows only (the same sums as kernel's): y for the input u0 and u0 + du */
 static void kernel_y(const ib_end_state *s, const double u0[2], const double du[2], double y[2]) {
     const int m = ib_end.m;
-    double x[IB_NZ_MAX + 4];
-    memcpy(x, s->z, (size_t)m * sizeof(double));
-    x[m] = u0[0]; x[m + 1] = u0[1]; x[m + 2] = du[0]; x[m + 3] = du[1];
-    for (int r = m; r < m + 2; ++r) {
-        double a = 0.0;
-        for (int k = ib_end.ptr[r]; k < ib_end.ptr[r + 1]; ++k) a += ib_end.val[k] * x[ib_end.col[k]];
-        y[r - m] = a;
-    }
+    const double u[4] = {u0[0], u0[1], du[0], du[1]};
+    y[0] = kernel_row(m, s->z, u);
+    y[1] = kernel_row(m + 1, s->z, u);
 }
 
 static void mat2(const double A[4], const double x[2], double out[2]) {

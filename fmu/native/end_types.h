@@ -28,6 +28,12 @@ typedef struct {
        sparser than dense, and skipping exact zeros changes no sum */
     const int *ptr, *col;
     const double *val;
+    /* the modes' z' rows (their 2 x 2 or 1 x 1 block and the four input columns) apart from the compressed
+       rows, without column indices: row pair_row[p] = pair_val[6 p ..] . [z_c, z_c+1, u0, du] with c =
+       pair_col[p] (zero value where the block is 1 x 1, or du where the load is held) */
+    int n_pair;
+    const int *pair_row, *pair_col;
+    const double *pair_val;
     /* the lagged history force's kernel part in one product: lag = K_y[:, :m] K_z (2 x (m + 4), row-major),
        K_z and K_y the kernel's z' and y rows; applied to [z; q; -q] */
     const double *lag;

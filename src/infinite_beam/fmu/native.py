@@ -263,8 +263,23 @@ def _tim_end_data(e: dict) -> tuple:
     m = e["m"]
     rows = e["K"][np.r_[0:m, m + 4:m + 6]]  # z' and y (the four rows between are zero)
     lag = rows[m:, :m] @ rows[:m]  # the trial commit and the history force's y rows in one product
-    arrays = _csr("ib_end", rows) + _arr("ib_end_lag", lag.ravel())
+    rows = rows.copy()
+    if e["causality"] == "admittance":  # its load is held over the step (du = 0): those columns add exact zeros
+        rows[:, m + 2:m + 4] = 0.0
+    # the modes' rows (their 2 x 2 or 1 x 1 block and the four input columns) as pairs: no column indices
+    pair_row, pair_col, pair_val = [], [], []
+    for r in range(m):
+        state = np.flatnonzero(rows[r, :m])
+        if 1 <= state.size <= 2 and state[-1] - state[0] <= 1 and state[0] + 1 < m + 4:
+            c = int(state[0])
+            pair_row.append(r), pair_col.append(c)
+            pair_val.append([rows[r, c], rows[r, c + 1] if c + 1 < m else 0.0, *rows[r, m:m + 4]])
+            rows[r] = 0.0  # (the compressed rows keep the others: [w, phi] and y, dense)
+    arrays = (_csr("ib_end", rows) + _arr("ib_end_lag", lag.ravel()) + _ints("ib_end_pair_row", pair_row)
+              + _ints("ib_end_pair_col", pair_col) + _arr("ib_end_pair_val", pair_val))
     init = _init({"model": "IB_END_TIM", "m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val",
+                  "n_pair": len(pair_row), "pair_row": "ib_end_pair_row", "pair_col": "ib_end_pair_col",
+                  "pair_val": "ib_end_pair_val",
                   "lag": "ib_end_lag", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
     return arrays, init, m, 1, 1
