@@ -16,11 +16,10 @@ enum { O_F, O_M, O_E, O_K, O_FH = O_K + 4, O_KL = O_FH + 2, O_FL = O_KL + 4 };
 /* one row of the compressed kernel on [z; u]: its state columns (sorted, < m) on z, then its input
    columns on u (the sums in column order) */
 static double kernel_row(int r, const double *z, const double u[4]) {
-    const int m = ib_end.m, end = ib_end.ptr[r + 1];
-    int k = ib_end.ptr[r];
+    const int m = ib_end.m, split = ib_end.split[r], end = ib_end.ptr[r + 1];
     double a = 0.0;
-    for (; k < end && ib_end.col[k] < m; ++k) a += ib_end.val[k] * z[ib_end.col[k]];
-    for (; k < end; ++k) a += ib_end.val[k] * u[ib_end.col[k] - m];
+    for (int k = ib_end.ptr[r]; k < split; ++k) a += ib_end.val[k] * z[ib_end.col[k]];
+    for (int k = split; k < end; ++k) a += ib_end.val[k] * u[ib_end.col[k] - m];
     return a;
 }
 
@@ -34,10 +33,9 @@ static void kernel(const ib_end_state *s, const double u0[2], const double du[2]
         else y[r - m] = kernel_row(r, s->z, u);
     }
     for (int p = 0; p < ib_end.n_pair; ++p) {  /* the modes' rows */
-        const double *v = ib_end.pair_val + 6 * p, *zc = s->z + ib_end.pair_col[p];
-        double a = v[0] * zc[0] + v[1] * zc[1] + v[2] * u[0] + v[3] * u[1];
-        if (IB_CAUSALITY != 1) a += v[4] * u[2] + v[5] * u[3];  /* (the admittance end holds its load) */
-        znew[ib_end.pair_row[p]] = a;
+        const double *v = ib_end.pair_val + 4 * p;
+        const int *c = ib_end.pair_col + 2 * p, *i = ib_end.pair_in + 2 * p;
+        znew[ib_end.pair_row[p]] = v[0] * s->z[c[0]] + v[1] * s->z[c[1]] + v[2] * u[i[0]] + v[3] * u[i[1]];
     }
 }
 

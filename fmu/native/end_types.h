@@ -28,11 +28,13 @@ typedef struct {
        sparser than dense, and skipping exact zeros changes no sum */
     const int *ptr, *col;
     const double *val;
-    /* the modes' z' rows (their 2 x 2 or 1 x 1 block and the four input columns) apart from the compressed
-       rows, without column indices: row pair_row[p] = pair_val[6 p ..] . [z_c, z_c+1, u0, du] with c =
-       pair_col[p] (zero value where the block is 1 x 1, or du where the load is held) */
+    const int *split;      /* row r's entries in the state columns (< m) are ptr[r] .. split[r], then the inputs' */
+    /* the modes' z' rows (two state columns: a 2 x 2 or 1 x 1 block; two input columns: the admittance end's
+       held load, or the impedance end's u0 and du of the mode's channel) apart from the compressed rows:
+       row pair_row[p] = pair_val[4 p ..] . [z_c0, z_c1, u_i0, u_i1] with (c0, c1) = pair_col[2 p ..] and
+       (i0, i1) = pair_in[2 p ..] in u = [u0, du] (a zero value where a row has fewer entries) */
     int n_pair;
-    const int *pair_row, *pair_col;
+    const int *pair_row, *pair_col, *pair_in;
     const double *pair_val;
     /* the lagged history force's kernel part in one product: lag = K_y[:, :m] K_z (2 x (m + 4), row-major),
        K_z and K_y the kernel's z' and y rows; applied to [z; q; -q] */

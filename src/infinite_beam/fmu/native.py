@@ -266,20 +266,26 @@ def _tim_end_data(e: dict) -> tuple:
     rows = rows.copy()
     if e["causality"] == "admittance":  # its load is held over the step (du = 0): those columns add exact zeros
         rows[:, m + 2:m + 4] = 0.0
-    # the modes' rows (their 2 x 2 or 1 x 1 block and the four input columns) as pairs: no column indices
-    pair_row, pair_col, pair_val = [], [], []
+    # the modes' rows (two state columns: their 2 x 2 or 1 x 1 block; two input columns: the admittance end's
+    # load, or the impedance end's u0 and du of the mode's channel) as pairs, summed in column order as the
+    # compressed rows are (a zero column fills a row with fewer entries: it adds an exact zero)
+    pair_row, pair_col, pair_in, pair_val = [], [], [], []
     for r in range(m):
-        state = np.flatnonzero(rows[r, :m])
-        if 1 <= state.size <= 2 and state[-1] - state[0] <= 1 and state[0] + 1 < m + 4:
-            c = int(state[0])
-            pair_row.append(r), pair_col.append(c)
-            pair_val.append([rows[r, c], rows[r, c + 1] if c + 1 < m else 0.0, *rows[r, m:m + 4]])
+        state, inputs = np.flatnonzero(rows[r, :m]), np.flatnonzero(rows[r, m:])
+        if 1 <= state.size <= 2 and inputs.size <= 2:
+            st = [int(c) for c in state] + [int(c) for c in range(m) if c not in state][:2 - state.size]
+            ins = [int(i) for i in inputs] + [j for j in range(4) if j not in inputs][:2 - inputs.size]
+            st.sort(), ins.sort()
+            pair_row.append(r), pair_col.append(st), pair_in.append(ins)
+            pair_val.append([rows[r, st[0]], rows[r, st[1]], rows[r, m + ins[0]], rows[r, m + ins[1]]])
             rows[r] = 0.0  # (the compressed rows keep the others: [w, phi] and y, dense)
-    arrays = (_csr("ib_end", rows) + _arr("ib_end_lag", lag.ravel()) + _ints("ib_end_pair_row", pair_row)
-              + _ints("ib_end_pair_col", pair_col) + _arr("ib_end_pair_val", pair_val))
+    split = np.cumsum([0] + [np.count_nonzero(r) for r in rows[:-1]]) + [np.count_nonzero(r[:m]) for r in rows]
+    arrays = (_csr("ib_end", rows) + _ints("ib_end_split", split) + _arr("ib_end_lag", lag.ravel())
+              + _ints("ib_end_pair_row", pair_row) + _ints("ib_end_pair_col", np.ravel(pair_col))
+              + _ints("ib_end_pair_in", np.ravel(pair_in)) + _arr("ib_end_pair_val", pair_val))
     init = _init({"model": "IB_END_TIM", "m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val",
-                  "n_pair": len(pair_row), "pair_row": "ib_end_pair_row", "pair_col": "ib_end_pair_col",
-                  "pair_val": "ib_end_pair_val",
+                  "split": "ib_end_split", "n_pair": len(pair_row), "pair_row": "ib_end_pair_row",
+                  "pair_col": "ib_end_pair_col", "pair_in": "ib_end_pair_in", "pair_val": "ib_end_pair_val",
                   "lag": "ib_end_lag", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
     return arrays, init, m, 1, 1
