@@ -39,14 +39,6 @@ static void kernel(const ib_end_state *s, const double u0[2], const double du[2]
     }
 }
 
-/* the kernel's two y rows only (the same sums as kernel's): y for the input u0 and u0 + du */
-static void kernel_y(const ib_end_state *s, const double u0[2], const double du[2], double y[2]) {
-    const int m = ib_end.m;
-    const double u[4] = {u0[0], u0[1], du[0], du[1]};
-    y[0] = kernel_row(m, s->z, u);
-    y[1] = kernel_row(m + 1, s->z, u);
-}
-
 static void mat2(const double A[4], const double x[2], double out[2]) {
     out[0] = A[0] * x[0] + A[1] * x[1];
     out[1] = A[2] * x[0] + A[3] * x[1];
@@ -79,15 +71,33 @@ static void tim_impedance(ib_end_state *s, const double q[2], const double v[2],
     s->n_steps++;
 }
 
-/* f_hist of the next step: [F, M]_n = K_eff q_n + f_hist (the step with q_n = 0) */
-static void tim_history_force(const ib_end_state *s, double f[2]) {
-    double y[2], mq[2] = {-s->q[0], -s->q[1]}, w[2], a[2];
-    kernel_y(s, s->q, mq, y);
+/* the super-element's two products on the committed state in one pass over z: the history force's y rows
+   (f_hist of the next step: [F, M]_n = K_eff q_n + f_hist, the step with q_n = 0) and the lagged history
+   force's precomputed rows (ib_end.lag); each sum in the compressed rows' order (zero entries add exact
+   zeros) */
+static void tim_super_products(const ib_end_state *s, double f[2], double yl[2]) {
+    const int m = ib_end.m;
+    const double *P = ib_end.post, *L0 = ib_end.lag, *L1 = ib_end.lag + (m + 4);
+    const double u[4] = {s->q[0], s->q[1], -s->q[0], -s->q[1]};
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, w[2], d[2];
+    for (int k = 0; k < m; ++k) {
+        const double z = s->z[k];
+        a0 += P[4 * k] * z;
+        a1 += P[4 * k + 1] * z;
+        a2 += P[4 * k + 2] * z;
+        a3 += P[4 * k + 3] * z;
+    }
+    for (int j = 0; j < 4; ++j) {
+        a0 += ib_end.post_in[j] * u[j];
+        a1 += ib_end.post_in[4 + j] * u[j];
+    }
     w[0] = 2.0 * s->q[0] / ib_end.h + s->v[0];
     w[1] = 2.0 * s->q[1] / ib_end.h + s->v[1];
-    mat2(ib_end.D, w, a);
-    f[0] = -a[0] + y[0];
-    f[1] = -a[1] + y[1];
+    mat2(ib_end.D, w, d);
+    f[0] = -d[0] + a0;
+    f[1] = -d[1] + a1;
+    yl[0] = a2 + (L0[m] * s->q[0] + L0[m + 1] * s->q[1] - L0[m + 2] * s->q[0] - L0[m + 3] * s->q[1]);
+    yl[1] = a3 + (L1[m] * s->q[0] + L1[m + 1] * s->q[1] - L1[m + 2] * s->q[0] - L1[m + 3] * s->q[1]);
 }
 
 /* ------------------------------------------------------------ Euler-Bernoulli */
@@ -216,7 +226,6 @@ static void eb_lagged(const ib_end_state *s, const double f[2], const double *xp
 /* the super-element outputs after a step (and at rest) */
 static void super_outputs(ib_state *st) {
     const ib_end_state *s = &st->e;
-    const int m = ib_end.m;
     double f[2], vt[2], a[2], y[2] = {0.0, 0.0};
     if (ib_end.model == IB_END_EB) {
         double K[4], KL[4], fl[2], xp[IB_NZ_MAX];
@@ -235,19 +244,12 @@ static void super_outputs(ib_state *st) {
         st->out[O_K + k] = ib_end.Keff[k];
         st->out[O_KL + k] = ib_end.Klag[k];
     }
-    tim_history_force(s, f);
-    st->out[O_FH] = f[0];
-    st->out[O_FH + 1] = f[1];
     /* f_lag: the history force after a trial commit of q_next = 0 (trapezoidal velocity), as the library's
        lagged_super_element. The trial's kernel states are K_z [z; q; -q], and the history force reads them
        through the y rows only, so both products are one precomputed 2 x (m + 4) matrix (ib_end.lag) */
-    for (int r = 0; r < 2; ++r) {
-        const double *L = ib_end.lag + r * (m + 4);
-        double acc = 0.0;
-        for (int k = 0; k < m; ++k) acc += L[k] * s->z[k];
-        acc += L[m] * s->q[0] + L[m + 1] * s->q[1] - L[m + 2] * s->q[0] - L[m + 3] * s->q[1];
-        y[r] = acc;
-    }
+    tim_super_products(s, f, y);
+    st->out[O_FH] = f[0];
+    st->out[O_FH + 1] = f[1];
     vt[0] = 2.0 * (0.0 - s->q[0]) / ib_end.h - s->v[0];  /* the trial's velocity; its q is 0 */
     vt[1] = 2.0 * (0.0 - s->q[1]) / ib_end.h - s->v[1];
     mat2(ib_end.D, vt, a);

@@ -39,6 +39,9 @@ typedef struct {
     /* the lagged history force's kernel part in one product: lag = K_y[:, :m] K_z (2 x (m + 4), row-major),
        K_z and K_y the kernel's z' and y rows; applied to [z; q; -q] */
     const double *lag;
+    /* the history force's y rows on the committed state, for one pass with lag's: post[4 k + r] is row r's
+       state column k (r = 0, 1: the y rows; 2, 3: lag's), post_in the y rows' four input columns (2 x 4) */
+    const double *post, *post_in;
     double Dinv[4], D[4];  /* the end dashpots D [N s/m ...] and their inverse, row-major 2 x 2 */
     double EK[4];          /* E + K_s: the constant coupling and the end springs */
     double Keff[4];        /* super-element: [F, M]_n = K_eff q_n + f_hist (trapezoidal velocity) */
