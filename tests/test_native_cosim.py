@@ -15,10 +15,8 @@ import pytest
 
 from fmu_helpers import Slave, no_python_env, unpack
 from infinite_beam.cli import main
-from infinite_beam.cosim.models import TrackModel, VehicleModel
-from infinite_beam.cosim.system import (component_parameters, connections, cosimulate, run_c_system,
-                                        write_c_system, build_system_fmus)
-from infinite_beam.fmu.end_port import EndPortModel
+from infinite_beam.cosim.system import (build_system_fmus, component_parameters, connections, cosimulate,
+                                        library_components, run_c_system, write_c_system)
 from infinite_beam.fmu.native import WIN64_CC, build_native_fmu, compile_c_host
 from infinite_beam.vehicle_track.case import Case
 
@@ -40,23 +38,13 @@ def system(example, tmp_path_factory):
     return d, build_system_fmus(d / "fmus", example, native=True)
 
 
-def _library(params):
-    comps = {"vehicle": VehicleModel(), "track": TrackModel(), "left": EndPortModel("impedance"),
-             "right": EndPortModel("impedance")}
-    for name, comp in comps.items():
-        for k, v in params[name].items():
-            comp.set_parameter(k, v)
-        comp.initialize(0.0)
-    return comps
-
-
 def test_native_track_and_vehicle_equal_the_library_components(example, system):
     # two systems under the in-process Jacobi master (cosim.system.run_in_process): the library's four
     # components, and the same with the native track and vehicle in place of theirs (the ends the
     # library's in both). Driven open loop, with the library track's inputs, the native track would not
     # do: the lagged super-element feeds each end's force back through the track's own end motion.
     _, fmus = system
-    lib, mixed = _library(example), _library(example)
+    lib, mixed = library_components(example), library_components(example)
     native = {c: Slave(fmus[c], name=f"eq-{c}") for c in ("track", "vehicle")}
     h, n = example["track"]["h"], int(round(example.t_end / example["track"]["h"]))
     peak = {c: {o: 0.0 for o in lib[c].outputs} for c in native}

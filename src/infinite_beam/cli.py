@@ -90,6 +90,7 @@ peak and RMS contact force) and contact_forces.png, displacements.png, snapshots
 EPILOG_COSIM = """examples:
   infinite-beam cosim --config examples/vehicle_track.toml --out cosim_out
   infinite-beam cosim --config examples/vehicle_track.toml --masters python --coupling explicit-contact --out expl
+  infinite-beam cosim --config examples/vehicle_track.toml --native --masters fmpy,libcosim,c-host --out native
 
 the system structures written (vehicle_track.ssp, osp/OspSystemStructure.xml) are those of examples/cosim
 for the example case; docs/cosimulation.md
@@ -1037,7 +1038,8 @@ def _add_build_fmu(sub):
               "examples:\n  infinite-beam build-fmu\n  infinite-beam build-fmu --causality "
               "impedance --out /tmp/InfiniteBeamImpedance.fmu\n"
               "  infinite-beam build-fmu --native --b 0 --k 5e8 --pulse-impulse 1 "
-              "--pulse-duration 1e-6 --out Fig5.fmu\n  infinite-beam build-fmu --end --causality impedance")
+              "--pulse-duration 1e-6 --out Fig5.fmu\n  infinite-beam build-fmu --end --causality impedance\n"
+              "  infinite-beam build-fmu --native --component track --config examples/vehicle_track.toml")
     bf.add_argument("--causality", choices=CAUSALITIES, default="admittance")
     bf.add_argument("--native", action="store_true",
                     help="native C FMU: fitted and discretised now, parameters fixed, no Python at run time")

@@ -143,7 +143,7 @@ def main(n=200000):
     print(f"{'native end InfiniteBeamEndNative, C host':<44} {best['end_host']:>10.4f} {'':>10} {'':>8}  "
           f"<= 0.3 us (the default end, Timoshenko, M = {end_order})")
     print(f"{'native end, impedance (+ super-element), C host':<44} {best['end_imp_host']:>10.4f} {'':>10} {'':>8}  "
-          "<= 0.3 us (the same end; one kernel product per step, and 2-row products for f_hist, f_lag)")
+          "<= 0.3 us (the same end; one kernel product per step, and one pass over z for f_hist, f_lag)")
     print(f"{'native Euler-Bernoulli end, impedance, C host':<44} {best['eb_imp_host']:>10.4f} {'':>10} {'':>8}  "
           f"(the default EB end, M = {eb_order}: four fractional histories; f_lag by one trial commit)")
     if np.isnan(best["py_host"]):

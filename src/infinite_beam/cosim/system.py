@@ -27,7 +27,8 @@ from ..vehicle_track.case import Case
 from ..vehicle_track.settings import IRREGULARITIES, WHEN, fmu_code
 from .models import END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, VEHICLE_PARAMETERS, TrackModel, VehicleModel
 
-__all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "run_in_process",
+__all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "library_components",
+           "run_in_process",
            "write_ssp", "run_ssp", "write_osp", "run_osp", "fmu_names", "build_system_fmus", "write_structures",
            "structure_texts", "write_c_system", "run_c_system", "cosimulate"]
 
@@ -113,16 +114,23 @@ def connections(n_contacts: int = 2) -> list:
     return out
 
 
-def run_in_process(params: dict, t_end: float, *, initial_transfer: bool = False, record=("F_1", "F_2")) -> dict:
-    """The four components as library models under a Jacobi master (no FMUs):
-    returns t and the track's outputs ``record`` per communication point. Without
-    ``initial_transfer`` the first step sees zero inputs, as under fmpy's SSP runner."""
+def library_components(params) -> dict:
+    """The four components as library models (``models``, ``fmu.end_port``), given their start values
+    ``params`` (``component_parameters``) and initialised at t = 0: component -> model."""
     comps = {"vehicle": VehicleModel(), "track": TrackModel(), "left": EndPortModel("impedance"),
              "right": EndPortModel("impedance")}
     for name, comp in comps.items():
         for k, v in params[name].items():
             comp.set_parameter(k, v)
         comp.initialize(0.0)
+    return comps
+
+
+def run_in_process(params: dict, t_end: float, *, initial_transfer: bool = False, record=("F_1", "F_2")) -> dict:
+    """The four components as library models under a Jacobi master (no FMUs):
+    returns t and the track's outputs ``record`` per communication point. Without
+    ``initial_transfer`` the first step sees zero inputs, as under fmpy's SSP runner."""
+    comps = library_components(params)
     conns = connections()
     h = params["track"]["h"]
     n = int(round(t_end / h))
