@@ -84,6 +84,22 @@ def test_four_native_fmus_in_three_masters_equal_the_monolithic_solver(tmp_path)
                      "InfiniteBeamTrackNative.fmu", "InfiniteBeamVehicleNative.fmu"]
 
 
+# a short case: continuous Kelvin bed, 1 mm cosine dip, step 1e-4 s (tests/test_cosim.py's QUICK)
+QUICK = {"support.kind": "continuous", "support.b": 4e7, "support.c": 1e5, "irregularity.kind": "cosine-dip",
+         "irregularity.depth": 1e-3, "irregularity.length": 0.5, "run.dt": 1e-4, "run.ramp": 0.1,
+         "run.settle": 0.05, "run.after": 0.02, "section.element_size": 0.1, "run.snapshots": 0}
+
+
+@pytest.mark.parametrize("vehicle", ["wheel", "bogie"])
+def test_native_system_on_the_euler_bernoulli_rail(vehicle, tmp_path):
+    # the other rail model (its elements, and the native Euler-Bernoulli ends with their fractional
+    # histories), one wheel or a bogie, over a cosine dip: the C master against the monolithic solver;
+    # measured 5.8e-13 (wheel) and 5.3e-12 (bogie), as the library's own components in process
+    case = Case({}).with_({**QUICK, "rail.model": "euler-bernoulli", "vehicle.kind": vehicle})
+    res = cosimulate(case, tmp_path, masters=("c-host",), native=True, progress=None)
+    assert res["errors"]["c-host"] <= 1e-10
+
+
 def test_the_c_master_refuses_pythonfmu_and_needs_native():
     from infinite_beam.cosim.system import check_masters
     from infinite_beam.exceptions import ParameterError
