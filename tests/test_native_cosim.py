@@ -206,3 +206,26 @@ def test_build_fmu_cli_builds_the_case_components(tmp_path):
         assert s.s.getReal([s.vr[key]])[0] == component_parameters(Case.load(EXAMPLE))[c][key]
     assert main(["build-fmu", "--native", "--component", "wheel", "--out", str(tmp_path / "w.fmu")]) == 2
     assert main(["build-fmu", "--component", "track", "--config", str(EXAMPLE), "--out", str(tmp_path / "p.fmu")]) == 2
+
+
+def test_component_fmus_rebuild_from_their_sources(system, tmp_path):
+    # a master on another platform compiles the FMU from its sources/ (SourceFiles); fmpy does it with CMake,
+    # and the rebuilt binary gives the shipped one's numbers bit for bit (the track with a constant predictor
+    # of its wheels, 0.2 mm into the rail: in contact)
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake is needed to rebuild an FMU from its sources (apt-get install cmake)")
+    from fmpy import simulate_fmu
+    from fmpy.build import build_platform_binary
+
+    _, fmus = system
+    for c, inputs, out in (("vehicle", None, "z_1"), ("track", ("z00_1", "z00_2"), "F_1")):
+        d, _, _ = unpack(fmus[c], tmp_path)
+        shutil.rmtree(d / "binaries")
+        (tmp_path / f"build-{c}").mkdir()
+        build_platform_binary(d, build_dir=tmp_path / f"build-{c}")
+        kw = {}
+        if inputs:
+            kw["input"] = np.array([(0.0, 2e-4, 2e-4), (1.0, 2e-4, 2e-4)],
+                                   dtype=[("time", float)] + [(n, float) for n in inputs])
+        a, b = simulate_fmu(str(fmus[c]), output=[out], **kw), simulate_fmu(str(d), output=[out], **kw)
+        assert np.max(np.abs(a[out])) > 0 and np.array_equal(a[out], b[out]), c
