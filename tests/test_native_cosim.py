@@ -158,6 +158,31 @@ def test_native_track_refuses_what_it_cannot_step(tmp_path):
     assert any("parameter speed" in m and "is fixed at 40" in m for _, m in s.log)
 
 
+def test_a_compression_no_force_holds_is_refused(system):
+    # a finite predictor so large that the Hertz force overflows (1e300 m into the rail) used to "converge"
+    # to no force at all, in the library and in the native track alike; both refuse it now, and the
+    # native track keeps its state
+    from fmpy.fmi1 import FMICallException
+
+    from infinite_beam.vehicle_track.solver import ContactSolveError, hertz_forces
+
+    for d0 in ([1e300, 1e300], [1e300]):
+        with pytest.raises(ContactSolveError, match=r"contact compression \[m\] must be finite and its Hertz force"):
+            hertz_forces(np.array(d0), 1e-9 * np.eye(len(d0)), np.full(len(d0), 9.4e10), np.zeros(len(d0)))
+    _, fmus = system
+    s = Slave(fmus["track"], name="overflow")
+    s.set(z00_1=1e-4, z00_2=1e-4)
+    s.s.doStep(0.0, 5e-5)
+    before = s.get("F_1", "F_2", "left_w")
+    s.set(z00_1=1e300, z00_2=1e300)
+    with pytest.raises(FMICallException):
+        s.s.doStep(5e-5, 5e-5)
+    assert any("its Hertz force representable" in m and "(the state is unchanged)" in m for _, m in s.log)
+    assert s.get("F_1", "F_2", "left_w") == before and before[0] > 0
+    s.set(z00_1=1e-4, z00_2=1e-4)
+    s.s.doStep(5e-5, 5e-5)  # and steps on
+
+
 def _drive(path, inputs, n, h):
     s = Slave(path, name=f"drive-{Path(path).stem}")
     outs = [v.name for v in s.md.modelVariables if v.causality == "output"]

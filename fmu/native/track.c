@@ -192,10 +192,11 @@ static double residual(int n, const double *d0, double Cm[2][2], const double *F
 }
 
 /* F = k_H max(d0 - Cm F, 0)^1.5 (vehicle_track.solver.hertz_forces; the compiled loop's iterations):
-   0, or -1 when it does not converge */
+   0, -1 when it does not converge, -2 when the compression is beyond any finite force */
 static int hertz(int n, const double *d0, double Cm[2][2], const double *F_prev, double *F) {
     if (n == 1) {
         double c = Cm[0][0], F0, lo = 0.0, hi, f, tol;
+        if (!isfinite(d0[0]) || !isfinite(T.k_H * pow(fmax(d0[0], 0.0), 1.5))) return -2;  /* (no force holds it) */
         if (d0[0] <= 0.0) {
             F[0] = 0.0;
             return 0;
@@ -228,6 +229,7 @@ static int hertz(int n, const double *d0, double Cm[2][2], const double *F_prev,
             scale = fmax(scale, T.k_H * pow(fmax(d0[i], 0.0), 1.5));
             F[i] = fmax(F_prev[i], 0.0);
         }
+        if (!isfinite(scale) || !isfinite(d0[0]) || !isfinite(d0[1])) return -2;  /* (no force holds it) */
         norm = residual(2, d0, Cm, F, g);
         for (int it = 0; it < 100; ++it) {
             double J[2][2], dF[2], det, t = 1.0;
@@ -344,10 +346,19 @@ static int track_step(ib_state *st, ib_work *wk, char *why, size_t n_why) {
             d0[i] += in[IB_IN_z_1 + i];
         }
     }
-    if (hertz(n_c, d0, Cm, st->F, F) != 0 || !isfinite(F[0]) || !isfinite(F[1])) {
-        if (why) snprintf(why, n_why, "the contact forces did not converge (wheels at x = %.17g, %.17g m)", xc[0],
-                          n_c > 1 ? xc[1] : xc[0]);
-        return -1;
+    {
+        const int h_status = hertz(n_c, d0, Cm, st->F, F);
+        if (h_status == -2) {
+            if (why) snprintf(why, n_why, "the contact compression [m] must be finite and its Hertz force "
+                              "representable; received %g, %g m (the inputs: the wheels' predictor, the ends)", d0[0],
+                              n_c > 1 ? d0[1] : 0.0);
+            return -1;
+        }
+        if (h_status != 0 || !isfinite(F[0]) || !isfinite(F[1])) {
+            if (why) snprintf(why, n_why, "the contact forces did not converge (wheels at x = %.17g, %.17g m)", xc[0],
+                              n_c > 1 ? xc[1] : xc[0]);
+            return -1;
+        }
     }
     /* the step taken: u = u0 + sum g_i F_i, Newmark's velocities and accelerations */
     for (int j = 0; j < nb; ++j) {

@@ -241,6 +241,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         they did not converge."""
         n_c = d0.size
         if n_c == 1:
+            if not np.isfinite(d0[0]) or not np.isfinite(kH[0] * max(d0[0], 0.0) ** 1.5):
+                return False
             if d0[0] <= 0.0:
                 F[0] = 0.0
                 return True
@@ -271,6 +273,10 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for i in range(n_c):
             scale = max(scale, kH[i] * max(d0[i], 0.0) ** 1.5)
             F[i] = max(F_prev[i], 0.0)
+            if not np.isfinite(d0[i]):
+                return False
+        if not np.isfinite(scale):  # (a compression no contact force can hold: as solver.hertz_forces)
+            return False
         g, gt, dF, Ft = np.empty(n_c), np.empty(n_c), np.empty(n_c), np.empty(n_c)
         J = np.empty((n_c, n_c))
         norm = _residual(d0, Cm, kH, F, g)

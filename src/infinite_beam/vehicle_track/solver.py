@@ -83,7 +83,11 @@ class VehicleTrackResult:
 
 def hertz_forces(delta0, Cm, k_H, F_start):
     """The contact forces F = k_H max(delta0 - Cm F, 0)^1.5 (module docstring)."""
-    scale = max(1.0, float(np.max(k_H * np.maximum(delta0, 0.0) ** 1.5)))
+    with np.errstate(over="ignore", invalid="ignore"):
+        scale = max(1.0, float(np.max(k_H * np.maximum(delta0, 0.0) ** 1.5)))
+    if not np.isfinite(scale) or not np.all(np.isfinite(delta0)):  # (a compression no contact force can hold)
+        raise ContactSolveError(f"the contact compression [m] must be finite and its Hertz force representable; "
+                                f"received {delta0} m")
     if delta0.size == 1:
         d0, c, k = float(delta0[0]), float(Cm[0, 0]), float(k_H[0])
         if d0 <= 0:
