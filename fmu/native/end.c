@@ -13,8 +13,8 @@
 /* outputs of the impedance end: F, M, energy, K11..K22, F_hist, M_hist, KL11..KL22, F_lag, M_lag */
 enum { O_F, O_M, O_E, O_K, O_FH = O_K + 4, O_KL = O_FH + 2, O_FL = O_KL + 4 };
 
-/* one row of the compressed kernel on [z; u]: its state columns (sorted, < m) on z, then its input
-   columns on u (the sums in column order) */
+/* one compressed z' row on [z; u]: its state columns (sorted, < m) on z, then its input columns on u
+   (the sums in column order) */
 static double kernel_row(int r, const double *z, const double u[4]) {
     const int m = ib_end.m, split = ib_end.split[r], end = ib_end.ptr[r + 1];
     double a = 0.0;
@@ -23,20 +23,35 @@ static double kernel_row(int r, const double *z, const double u[4]) {
     return a;
 }
 
+/* the kernel's two y rows on [z; u] (post's first two; zero entries add exact zeros, so the sums are the
+   compressed rows' in column order) */
+static void y_rows(const double *z, const double u[4], double y[2]) {
+    const double *P = ib_end.post;
+    double a0 = 0.0, a1 = 0.0;
+    for (int k = 0; k < ib_end.m; ++k) {
+        a0 += P[4 * k] * z[k];
+        a1 += P[4 * k + 1] * z[k];
+    }
+    for (int j = 0; j < 4; ++j) {
+        a0 += ib_end.post_in[j] * u[j];
+        a1 += ib_end.post_in[4 + j] * u[j];
+    }
+    y[0] = a0;
+    y[1] = a1;
+}
+
 /* one kernel product: znew (m values) and y (2) for the input u0 at the start and u0 + du at the end */
 static void kernel(const ib_end_state *s, const double u0[2], const double du[2], double *znew, double y[2]) {
     const int m = ib_end.m;
     const double u[4] = {u0[0], u0[1], du[0], du[1]};
-    for (int r = 0; r < m + 2; ++r) {  /* the dense rows ([w, phi], y; the pairs' rows are empty here) */
-        if (ib_end.ptr[r] == ib_end.ptr[r + 1]) continue;
-        if (r < m) znew[r] = kernel_row(r, s->z, u);
-        else y[r - m] = kernel_row(r, s->z, u);
-    }
+    for (int r = 0; r < m; ++r)  /* the dense z' rows ([w, phi]; the pairs' rows are empty here) */
+        if (ib_end.ptr[r] != ib_end.ptr[r + 1]) znew[r] = kernel_row(r, s->z, u);
     for (int p = 0; p < ib_end.n_pair; ++p) {  /* the modes' rows */
         const double *v = ib_end.pair_val + 4 * p;
         const int *c = ib_end.pair_col + 2 * p, *i = ib_end.pair_in + 2 * p;
         znew[ib_end.pair_row[p]] = v[0] * s->z[c[0]] + v[1] * s->z[c[1]] + v[2] * u[i[0]] + v[3] * u[i[1]];
     }
+    y_rows(s->z, u, y);
 }
 
 static void mat2(const double A[4], const double x[2], double out[2]) {

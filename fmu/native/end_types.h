@@ -23,9 +23,9 @@ typedef struct {
     int model;             /* IB_END_TIM or IB_END_EB */
     /* ---- Timoshenko */
     int m;                 /* kernel states */
-    /* the kernel's m + 2 rows that are not zero (z' and y), compressed (CSR: the nonzeros of row r are
-       val[ptr[r] .. ptr[r + 1]) in columns col[]): the impedance end's block-diagonal Phi makes it ~10x
-       sparser than dense, and skipping exact zeros changes no sum */
+    /* the kernel's z' rows but the modes' (below: [w, phi] of the admittance end, dense), compressed (CSR:
+       the nonzeros of row r are val[ptr[r] .. ptr[r + 1]) in columns col[]); skipping exact zeros changes
+       no sum. Its y rows are post's first two (below) */
     const int *ptr, *col;
     const double *val;
     const int *split;      /* row r's entries in the state columns (< m) are ptr[r] .. split[r], then the inputs' */
@@ -39,8 +39,8 @@ typedef struct {
     /* the lagged history force's kernel part in one product: lag = K_y[:, :m] K_z (2 x (m + 4), row-major),
        K_z and K_y the kernel's z' and y rows; applied to [z; q; -q] */
     const double *lag;
-    /* the history force's y rows on the committed state, for one pass with lag's: post[4 k + r] is row r's
-       state column k (r = 0, 1: the y rows; 2, 3: lag's), post_in the y rows' four input columns (2 x 4) */
+    /* the kernel's y rows and lag's, interleaved for one pass over z: post[4 k + r] is row r's state column k
+       (r = 0, 1: the y rows; 2, 3: lag's), post_in the y rows' four input columns (2 x 4) */
     const double *post, *post_in;
     double Dinv[4], D[4];  /* the end dashpots D [N s/m ...] and their inverse, row-major 2 x 2 */
     double EK[4];          /* E + K_s: the constant coupling and the end springs */

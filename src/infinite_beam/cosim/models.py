@@ -419,7 +419,9 @@ class TrackModel(_Component):
         Cb = band_rows(sec.C, rows, pos)
         ci, ct = np.nonzero(Cb)
         ends = np.concatenate([np.arange(sl.start, sl.stop) for sl in self._end_dofs()])
-        Z = np.column_stack([sec.solve_load(np.eye(sec.n_dof)[k])[rows] for k in ends])
+        units = np.zeros((ends.size, sec.n_dof))
+        units[np.arange(ends.size), ends] = 1.0
+        Z = np.column_stack([sec.solve_load(e)[rows] for e in units])
         irregularity = fmu_choice("irregularity.kind", p["irregularity"])
         start = {"dipped-joint": p["x_irregularity"], "cosine-dip": p["x_irregularity"] - 0.5 * p["dip_length"]}
         contact_implicit, ends_implicit = TRACK_COUPLINGS[p["coupling"]]

@@ -258,8 +258,9 @@ def _end_config(p, causality, bd) -> tuple[str, str]:
 
 
 def _tim_end_data(e: dict) -> tuple:
-    """The Timoshenko end's arrays and ib_end_data initialiser: the kernel's nonzero rows (CSR), the lagged
-    history force's product, the 2 x 2 matrices."""
+    """The Timoshenko end's arrays and ib_end_data initialiser: the kernel's z' rows (the modes' as pairs,
+    the others compressed), its y rows with the lagged history force's product (``post``), the 2 x 2
+    matrices."""
     m = e["m"]
     rows = e["K"][np.r_[0:m, m + 4:m + 6]]  # z' and y (the four rows between are zero)
     lag = rows[m:, :m] @ rows[:m]  # the trial commit and the history force's y rows in one product
@@ -278,17 +279,21 @@ def _tim_end_data(e: dict) -> tuple:
             st.sort(), ins.sort()
             pair_row.append(r), pair_col.append(st), pair_in.append(ins)
             pair_val.append([rows[r, st[0]], rows[r, st[1]], rows[r, m + ins[0]], rows[r, m + ins[1]]])
-            rows[r] = 0.0  # (the compressed rows keep the others: [w, phi] and y, dense)
-    split = np.cumsum([0] + [np.count_nonzero(r) for r in rows[:-1]]) + [np.count_nonzero(r[:m]) for r in rows]
-    post = np.column_stack([rows[m, :m], rows[m + 1, :m], lag[0, :m], lag[1, :m]])  # (m, 4): one pass over z
-    arrays = (_csr("ib_end", rows) + _ints("ib_end_split", split) + _arr("ib_end_lag", lag.ravel())
+            rows[r] = 0.0  # (the compressed rows keep the others: [w, phi], dense)
+    z_rows = rows[:m]
+    split = np.cumsum([0] + [np.count_nonzero(r) for r in z_rows[:-1]]) + [np.count_nonzero(r[:m]) for r in z_rows]
+    # the y rows and the lagged history force's, interleaved (m, 4): each kernel product and super-element
+    # reads them in one pass over z
+    post = np.column_stack([rows[m, :m], rows[m + 1, :m], lag[0, :m], lag[1, :m]])
+    arrays = (_csr("ib_end", z_rows) + _ints("ib_end_split", split) + _arr("ib_end_lag", lag.ravel())
               + _arr("ib_end_post", post.ravel()) + _arr("ib_end_post_in", rows[m:, m:m + 4].ravel())
               + _ints("ib_end_pair_row", pair_row) + _ints("ib_end_pair_col", np.ravel(pair_col))
               + _ints("ib_end_pair_in", np.ravel(pair_in)) + _arr("ib_end_pair_val", pair_val))
     init = _init({"model": "IB_END_TIM", "m": m, "ptr": "ib_end_ptr", "col": "ib_end_col", "val": "ib_end_val",
                   "split": "ib_end_split", "n_pair": len(pair_row), "pair_row": "ib_end_pair_row",
                   "pair_col": "ib_end_pair_col", "pair_in": "ib_end_pair_in", "pair_val": "ib_end_pair_val",
-                  "lag": "ib_end_lag", "post": "ib_end_post", "post_in": "ib_end_post_in", "Dinv": _mat(e["Dinv"]), "D": _mat(e["D"]), "EK": _mat(e["EK"]),
+                  "lag": "ib_end_lag", "post": "ib_end_post", "post_in": "ib_end_post_in", "Dinv": _mat(e["Dinv"]),
+                  "D": _mat(e["D"]), "EK": _mat(e["EK"]),
                   "Keff": _mat(e["K_eff"]), "Klag": _mat(e["K_lag"]), "h": repr(float(e["h"]))})
     return arrays, init, m, 1, 1
 
