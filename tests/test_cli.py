@@ -166,8 +166,8 @@ def test_track_response_on_sleepers_has_periodic_ends(tmp_path, capsys):
                        end_track="periodic")
     _, w_lib = sec.point_response(raised_cosine_pulse(1.0, 1e-3, 2e-5), x=3.0, t_end=2e-2)
     assert np.array_equal(w_lib, w["periodic"])
-    # the Euler-Bernoulli rail on the same sleepers, its periodic end: measured 1.17e-3 from the 90 m
-    # section, the equivalent-bed ends 1.12e-2
+    # the Euler-Bernoulli rail on the same sleepers, its periodic end: measured 1.21e-3 from the 90 m
+    # section (1.17e-3 before its fit weighed the band edge), the equivalent-bed ends 1.12e-2
     eb = {}
     for name, extra in (("periodic", ["--length", "6"]), ("equivalent", ["--length", "6", "--ends", "equivalent-bed"]),
                         ("long", ["--length", "90"])):

@@ -22,7 +22,7 @@ from infinite_beam.track.periodic import (element_dynamic_stiffness, periodic_en
                                           periodic_end_stiffness_laplace, support_stiffness)
 from infinite_beam.track.supports import DiscreteSupports
 
-pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 80), shared
+pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 120), shared
 
 RAIL = uic60(b=0.0)
 SUP = DiscreteSupports()
@@ -124,48 +124,118 @@ def test_bad_input_is_named():
         periodic_end_stiffness(RAIL, None, OMEGA)
 
 
-def pinned_pinned_frequency(model: str) -> float:
-    """The pinned-pinned frequency [Hz] of the default track: where the least-decaying Bloch wave decays
-    least (the rail's mode with its nodes at the supports, which the supports hardly damp)."""
-    from infinite_beam.track.reflection import periodic_reflection
+def _transfer_multipliers(beam, sup, s, model):
+    """The Bloch multipliers of a bay by the transfer construction (``_transfer_construction``)."""
+    kGA, EI = beam.kGA, beam.EI
+    M_Tb = beam.rhoA * s * s
+    if model == "timoshenko":
+        A = np.array([[0, 0, 1, 0], [0, 0, 0, 1], [M_Tb / kGA, 0, 0, 1],
+                      [0, (kGA + beam.rhoI * s * s) / EI, -kGA / EI, 0]], dtype=complex)
+        C = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, -kGA, kGA, 0], [0, 0, 0, EI]], dtype=complex)
+    else:
+        A = np.array([[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [-M_Tb / EI, 0, 0, 0]], dtype=complex)
+        C = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, -EI], [0, 0, EI, 0]], dtype=complex)
+    J = np.eye(4, dtype=complex)
+    J[2, 0] = support_stiffness(sup, np.array([s]))[0]
+    half = C @ scipy.linalg.expm(A * 0.5 * sup.spacing) @ np.linalg.inv(C)
+    return np.linalg.eigvals(half @ J @ half)
 
-    lo, hi = (1100.0, 1300.0) if model == "timoshenko" else (1300.0, 1550.0)
-    f = np.linspace(lo, hi, 4001)
-    decay = periodic_reflection(RAIL, SUP, 2 * np.pi * f, elements_per_bay=None, model=model)["decay"]
-    return float(f[np.argmin(decay)])
+
+def pinned_pinned_frequencies(model: str) -> np.ndarray:
+    """The default track's pinned-pinned frequencies below 5 kHz [Hz] (the library's closed form)."""
+    from infinite_beam.track.periodic import pinned_pinned_frequencies as pp
+
+    return pp(RAIL, SUP, 2 * np.pi * 5000.0, model=model) / (2 * np.pi)
+
+
+@pytest.mark.parametrize("model", ["timoshenko", "euler-bernoulli"])
+def test_the_pinned_pinned_frequencies_are_undamped_band_edges(model):
+    # at the closed-form pinned-pinned frequencies the transfer construction's Bloch multipliers include
+    # (-1)^n twice (a band edge; a double root, so the pair is found to ~ sqrt(rounding)), though the
+    # supports are damped: the mode has its nodes at the supports. 1 Hz away no multiplier has |lambda| = 1.
+    # Expected: 1192.7 and 3553.6 Hz (Timoshenko), (pi / a)^2 sqrt(EI / rhoA) / 2 pi = 1422.75 Hz (E-B)
+    f = pinned_pinned_frequencies(model)
+    if model == "timoshenko":
+        assert f.size == 2 and abs(f[0] - 1192.72) < 0.01 and abs(f[1] - 3553.62) < 0.01
+    else:
+        k = np.pi / SUP.spacing
+        assert f.size == 1 and f[0] == pytest.approx(k * k * np.sqrt(RAIL.EI / RAIL.rhoA) / (2 * np.pi), rel=1e-14)
+    for n, fn in enumerate(f, start=1):
+        lam = _transfer_multipliers(RAIL, SUP, 2j * np.pi * fn, model)
+        d = np.sort(np.abs(lam - (-1) ** n))
+        assert d[1] <= 1e-6, (fn, lam)
+        lam_off = _transfer_multipliers(RAIL, SUP, 2j * np.pi * (fn + 1.0), model)
+        assert np.min(np.abs(np.abs(lam_off) - 1.0)) > 1e-4
+
+
+def reflection_grid(f_edges) -> np.ndarray:
+    """10 Hz - 5 kHz every 0.5 Hz, 4001 points within 5 Hz of each band edge and 300 on each side at
+    relative distances 1e-9 .. 1e-2 (so that the test sees the band edge's neighbourhood) [Hz]."""
+    f = [np.arange(10.0, 5000.0, 0.5)]
+    for fe in f_edges:
+        d = np.logspace(-9, -2, 300)
+        f += [fe + np.linspace(-5.0, 5.0, 4001), fe * (1 + d), fe * (1 - d)]
+    return np.unique(np.concatenate(f))
 
 
 @pytest.fixture(scope="module")
 def periodic_fit():
-    # the end of the sleepered track for h = 2e-5 at a fixed order (the order search takes ~40 s);
-    # from the fit cache when it was made before
+    # the end of the sleepered track for h = 2e-5 at its default order (M = 120); from the fit cache when
+    # it was made before
     from infinite_beam.rational.cache import cached_fit
     from infinite_beam.track.section import periodic_end_fit_args
 
     # the arguments a TrackSection asks with (test_supports.py's section finds the same fit)
-    return cached_fit(RAIL, kind="periodic-end", **periodic_end_fit_args(SUP, 2e-5)["right"], order=80)
+    return cached_fit(RAIL, kind="periodic-end", **periodic_end_fit_args(SUP, 2e-5)["right"])
 
 
 def test_the_fitted_periodic_end_is_passive_and_absorbs(periodic_fit):
     from infinite_beam.track.reflection import periodic_reflection
 
     fit = periodic_fit
-    assert fit.order == 80 and fit.supports == SUP and fit.h == 2e-5
+    assert fit.order == 120 and fit.supports == SUP and fit.h == 2e-5
     chk = fit.check()
     assert chk["passive"] and chk["stability_margin"] > 0
     S0 = periodic_end_stiffness_laplace(RAIL, SUP, np.array([0j]))[0]
     assert np.max(np.abs(fit.stiffness_laplace(np.array([0j]))[0] - S0)) <= 1e-9 * np.max(np.abs(S0))  # static
-    # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.9), on a
-    # grid that resolves the pinned-pinned frequency f_pp (where the least-decaying wave hardly decays: a
-    # 5 Hz grid missed what follows). Issue 20's bound 2e-2 holds but within a band of 1.7 Hz at f_pp, where
-    # the fit (an L2 fit of the compliance, which a 1 Hz feature hardly weighs) reflects up to 0.96:
-    # measured 3.6e-3 elsewhere (10 Hz - 5 kHz), 0.958 at 1192.723 Hz, |R| > 2e-2 over 1191.74-1193.40 Hz
-    f_pp = pinned_pinned_frequency("timoshenko")
-    f = np.unique(np.concatenate([np.arange(10.0, 5000.0, 5.0), np.linspace(f_pp - 5.0, f_pp + 5.0, 2001)]))
+    # the reflection of the rail's exact Bloch waves at the fitted end (the equivalent bed's: up to 0.99), on a
+    # grid that closes in on the pinned-pinned band edges f_e (1192.7 and 3553.6 Hz: square-root branch points
+    # on the axis, where the incident and the reflected wave become one). Issue 20's bound 2e-2 at every
+    # frequency but within 1e-6 of f_e (1.2 and 3.6 mHz); measured: <= 6.3e-4 beyond 2 Hz of them, 1.41e-2 /
+    # 8.1e-3 beyond 1e-6 of them, above 2e-2 within -0.24..+0.65 mHz and -0.48..+0.13 mHz of them
+    # (M = 80 before the band-edge weights and poles: 0.96, above 2e-2 over 1191.7-1193.4 Hz)
+    f_e = pinned_pinned_frequencies("timoshenko")
+    f = reflection_grid(f_e)
     R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None)["R"]
-    assert R[np.abs(f - f_pp) > 2.0].max() <= 2e-2
-    over = f[R > 2e-2]
-    assert over.max() - over.min() <= 2.0 and abs(f_pp - 1192.7) < 0.5  # (the limitation: docs/end.md)
+    rel = np.min(np.abs(f[:, None] / f_e[None, :] - 1.0), axis=1)
+    assert R[rel >= 1e-6].max() <= 2e-2
+    assert R[np.min(np.abs(f[:, None] - f_e[None, :]), axis=1) > 2.0].max() <= 1e-3
+    assert np.all(rel[R > 2e-2] <= 1e-6)  # (the band edge itself: test_how_a_band_edge_amplifies_an_end_error)
+
+
+def test_how_a_band_edge_amplifies_an_end_error():
+    # why the bound above leaves 1e-6 around f_e. At the edge the incident and the reflected wave become the
+    # pinned-pinned mode (w = 1, phi = 0, no shear at mid-span), apart by ~ sqrt(|f / f_e - 1|): an error in
+    # the moment an end puts on that mode is divided by that. The exact end times (1 + 1e-2) reflects as
+    # 1e-2 / sqrt(distance) until it saturates (measured 0.966 at 1e-14, 0.199 at 1e-10, 2.39e-2 at 1e-8);
+    # an error of S11 alone (which vanishes at the edge: no shear) reflects eps / 2 at any distance.
+    from infinite_beam.track.reflection import periodic_reflection
+
+    class Perturbed:
+        def __init__(self, scale):
+            self.scale = scale
+
+        def stiffness_laplace(self, s):
+            return self.scale * periodic_end_stiffness_laplace(RAIL, SUP, s)
+
+    eps = 1e-2
+    f_e = pinned_pinned_frequencies("timoshenko")[0]
+    f = f_e * (1 + np.array([1e-14, 1e-10, 1e-8, 1e-4]))
+    R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=Perturbed(1 + eps), elements_per_bay=None)["R"]
+    assert R[0] > 0.9 and 5.0 < R[1] / R[2] < 15.0 and R[3] < 1e-3
+    R11 = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=Perturbed(np.array([[1 + eps, 1], [1, 1]])),
+                              elements_per_bay=None)["R"]
+    assert np.allclose(R11[:3], eps / 2, rtol=1e-2)
 
 
 def test_fit_periodic_end_refuses_what_it_cannot_fit():
@@ -221,9 +291,9 @@ def test_the_periodic_yardstick_is_converged(yardsticks):
 
 @pytest.mark.parametrize("which", ["F", "M"])
 def test_the_periodic_end_against_its_exact_yardstick(periodic_fit, yardsticks, which):
-    # the fitted periodic end (M = 80, h = 2e-5), both sides (the left one mirrored), under the 1 ms
+    # the fitted periodic end (M = 120, h = 2e-5), both sides (the left one mirrored), under the 1 ms
     # raised-cosine pulses held over each step at their midpoint values, 0-20 ms, against the inverse
-    # transform of the exact S_per. Measured (w, phi): force 1.1e-4, 2.1e-4; moment 2.1e-4, 7.1e-4
+    # transform of the exact S_per. Measured (w, phi): force 1.05e-4, 2.0e-4; moment 2.0e-4, 7.1e-4 (M = 80: alike)
     from infinite_beam.ports.end import EndBoundary
 
     bound = {"F": (2e-4, 3e-4), "M": (3e-4, 1e-3)}[which]
@@ -238,7 +308,7 @@ def test_the_periodic_end_against_its_exact_yardstick(periodic_fit, yardsticks, 
 def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     # the end FMUs with support = 2 (the track beyond the end on sleepers): the native ones equal the
     # library's end port (both causalities, the left side; the same operations, only the summation
-    # order of the M = 80 kernel's products differs: measured <= 1.1e-12), the native admittance end,
+    # order of the M = 120 kernel's products differs: measured 1.5e-15 / 7.9e-15), the native admittance end,
     # driven through fmpy by the 1 ms moment pulse, meets the exact yardstick as the library does (the
     # pythonfmu end FMU steps the EndPortModel these are compared with, its parameters as start values)
     from fmu_helpers import drive_with_library
@@ -246,7 +316,7 @@ def test_the_periodic_end_fmus(periodic_fit, yardsticks, tmp_path):
     from infinite_beam.fmu.native import build_native_fmu
     from infinite_beam.fmu.validation import open_slave
 
-    params = {"support": 2, "h": H_P, "order": 80, "side": 2}
+    params = {"support": 2, "h": H_P, "order": 0, "side": 2}
     amp = {"F": 1e4, "M": 1e3, "w": 1e-6, "v": 1e-3, "phi": 1e-6, "phi_dot": 1e-3}
     paths = {}
     for caus in ("admittance", "impedance"):
@@ -302,14 +372,14 @@ def test_cli_builds_the_periodic_end_fmu(periodic_fit, tmp_path, capsys):
 
 
 def test_cli_end_response_of_the_periodic_end(periodic_fit, tmp_path, capsys):
-    # end-response --support discrete: the stepped periodic end (its cached M = 80 fit) against --exact
-    # (its yardstick), a 1 ms rectangular force pulse, 0-20 ms: measured 4.8e-5 (w), 2.1e-4 (phi)
+    # end-response --support discrete: the stepped periodic end (its cached M = 120 fit) against --exact
+    # (its yardstick), a 1 ms rectangular force pulse, 0-20 ms: measured 4.3e-5 (w), 2.1e-4 (phi) (M = 80: 4.8e-5)
     from infinite_beam import relative_l2_error
     from infinite_beam.cli import main
 
     base = ["end-response", "--support", "discrete", "--force-impulse", "1", "--duration", "1e-3", "--dt", "2e-5",
             "--t-end", "2e-2"]
-    assert main(base + ["--order", "80", "--out", str(tmp_path / "s.csv")]) == 0
+    assert main(base + ["--out", str(tmp_path / "s.csv")]) == 0
     assert main(base + ["--exact", "--out", str(tmp_path / "e.csv")]) == 0
     s, e = (np.loadtxt(tmp_path / f, delimiter=",", skiprows=1) for f in ("s.csv", "e.csv"))
     assert relative_l2_error(s[:, 1], e[:, 1]) <= 1e-4 and relative_l2_error(s[:, 2], e[:, 2]) <= 4e-4
@@ -366,15 +436,18 @@ def test_the_euler_bernoulli_periodic_end_against_its_exact_yardstick():
     w, phi = EndBoundary(fit, h=h).run(held_samples(load, h, n), np.zeros(n))
     assert relative_l2_error(np.concatenate([[0.0], w]), ex.w) <= 2e-3
     assert relative_l2_error(np.concatenate([[0.0], phi]), ex.phi) <= 2e-3
-    # its reflection of the rail's exact waves, resolved at the pinned-pinned frequency (1422.7 Hz for this
-    # rail): measured max 0.835 at 1422.75 Hz, |R| > 2e-2 over 1418.6-1427.7 Hz, 0.11 at 2 Hz from it; beyond
-    # 10 Hz from it within issue 20's 2e-2 (the equivalent bed's ends reflect up to 0.68, over a wide band)
+    # its reflection of the rail's exact waves on a grid that closes in on the pinned-pinned band edge (1422.75
+    # Hz for this rail; the next, 5691 Hz, lies above 5 kHz): at its default order (the search: M = 34, too
+    # few poles to place toward the edge) measured 1.8e-2 beyond 10 Hz of it, above 2e-2 over about -3..+6 Hz
+    # (M = 80 with the band-edge poles: within 0.4 mHz, but its stepped response above 2.2e-3: fit_options)
     from infinite_beam.track.reflection import periodic_reflection
 
-    f_pp = pinned_pinned_frequency("euler-bernoulli")
-    f = np.unique(np.concatenate([np.arange(10.0, 5000.0, 5.0), np.linspace(f_pp - 12.0, f_pp + 12.0, 2401)]))
+    f_e = pinned_pinned_frequencies("euler-bernoulli")
+    f = reflection_grid(f_e)
+    f = np.unique(np.concatenate([f, np.arange(f_e[0] - 12.0, f_e[0] + 12.0, 0.01)]))
     R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None, model="euler-bernoulli")["R"]
-    assert R[np.abs(f - f_pp) > 10.0].max() <= 2e-2 and abs(f_pp - 1422.7) < 0.5
+    print(fit.order, R[np.abs(f - f_e[0]) > 10.0].max(), f[R > 2e-2].min() - f_e[0], f[R > 2e-2].max() - f_e[0])
+    assert R[np.abs(f - f_e[0]) > 10.0].max() <= 2e-2
 
 
 @pytest.mark.parametrize("caus", ["admittance", "impedance"])

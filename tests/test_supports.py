@@ -17,7 +17,7 @@ from infinite_beam.track.reflection import _bloch_waves, _cell, periodic_reflect
 from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.track.section import TrackSection
 
-pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 80), shared
+pytestmark = pytest.mark.xdist_group("periodic_fit")  # one fit of the periodic end (M = 120), shared
 
 RAIL = uic60(b=0.0)
 
@@ -101,9 +101,9 @@ def test_truncated_discrete_section_against_a_long_one():
     ref = run(90.0, "free")
     absorbing, free = relative_l2_error(run(6.0, "absorbing"), ref), relative_l2_error(run(12.0, "free"), ref)
     assert absorbing < 3e-2 and free > 2 * absorbing
-    # the periodic end (track.periodic, the sleepered rail beyond; M = 80): measured 1.05e-3 (issue 20: <= 2e-3)
-    sec = TrackSection(RAIL, length=6.0, element_size=0.05, h=2e-5, supports=sup, end_track="periodic",
-                       end_options={"order": 80})
+    # the periodic end (track.periodic, the sleepered rail beyond; its default M = 120): measured 1.05e-3, as with
+    # M = 80 (the section's own mesh and step set it; issue 20: <= 2e-3)
+    sec = TrackSection(RAIL, length=6.0, element_size=0.05, h=2e-5, supports=sup, end_track="periodic")
     assert sec.length == pytest.approx(6.0, rel=1e-12)  # whole bays: the cuts at mid-span
     periodic = relative_l2_error(sec.point_response(load, x=3.0, t_end=0.02)[1], ref)
     assert periodic <= 2e-3 and periodic < absorbing / 10

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 
 from .checks import MAX_ORDER, check_fit_horizon, check_fit_tol, check_order, check_real
 
-__all__ = ["FitOptions", "FIT_DEFAULTS", "END_FIT_DEFAULTS", "PERIODIC_END_FIT_DEFAULTS", "PERIODIC_MAX_ORDER"]
+__all__ = ["FitOptions", "FIT_DEFAULTS", "END_FIT_DEFAULTS", "PERIODIC_END_FIT_DEFAULTS",
+           "PERIODIC_EB_END_FIT_DEFAULTS", "PERIODIC_MAX_ORDER", "periodic_end_fit_defaults"]
 
 
 @dataclass(frozen=True)
@@ -62,8 +63,21 @@ FIT_DEFAULTS = FitOptions()
 #: passivity margin is extra loss in that direction (measured, docs/end.md: M = 40 could not meet
 #: tol = 5e-4 with 1e-6 on the Euler-Bernoulli end with b = 4.375e6; M = 20 meets it with 1e-8)
 END_FIT_DEFAULTS = dataclasses.replace(FIT_DEFAULTS, passivity_margin=1e-8)
-#: the periodic (sleepered) end's defaults (``track.periodic.fit_periodic_end``): its stop bands need
-#: many poles (measured, docs/end.md: impulse error 1.8e-3 at M = 60, 1.05e-3 at M = 80), so its bound
-#: is 2e-3 and its search goes to M = 80; orders up to PERIODIC_MAX_ORDER may be asked for
-PERIODIC_END_FIT_DEFAULTS = dataclasses.replace(END_FIT_DEFAULTS, tol=2e-3, max_order=80)
+#: the periodic (sleepered) end's defaults (``track.periodic.fit_periodic_end``): a fixed M = 120, the
+#: order that keeps its reflection of the rail's waves within 2e-2 up to about 1 mHz from the pinned-pinned
+#: band edges (measured, docs/end.md: M = 80 leaves 14 mHz, M = 100 8 mHz; the impulse error, 2.6e-4 at
+#: M = 120, would stop a search at a lower order); ``order="auto"`` searches to 120 for the bound 2e-3.
+#: Its poles may come within 1e-8 |p| of the axis (the stability margin): the pinned-pinned waves are not
+#: damped at all, and a fit that follows their band edges needs poles that close.
+PERIODIC_END_FIT_DEFAULTS = dataclasses.replace(END_FIT_DEFAULTS, order=120, tol=2e-3, max_order=120,
+                                                stability_margin=1e-8)
+#: the Euler-Bernoulli rail's periodic end searches its order (to M = 80) for the bound 2e-3: its stepped
+#: response is set by the fractional quadrature, and higher orders, which would narrow its band at the
+#: pinned-pinned edge, moved it from 1.4e-3 to 2.2e-3 (measured, docs/end.md)
+PERIODIC_EB_END_FIT_DEFAULTS = dataclasses.replace(PERIODIC_END_FIT_DEFAULTS, order="auto", max_order=80)
 PERIODIC_MAX_ORDER = 120
+
+
+def periodic_end_fit_defaults(model: str) -> FitOptions:
+    """The periodic end's fit defaults for the rail ``model``."""
+    return PERIODIC_EB_END_FIT_DEFAULTS if model == "euler-bernoulli" else PERIODIC_END_FIT_DEFAULTS

@@ -110,9 +110,11 @@ END_PARAMETERS = {
     "side": Parameter("Integer", 1, "-", "where the semi-infinite beam lies: 1 right (x >= 0), 2 left (x <= 0)", (1, 2)),
     "k": Parameter("Real", 0.0, "N/m", "end spring on w", dict(low=0.0)),
     "k_phi": Parameter("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
-    "order": Parameter("Integer", 0, "-", f"rational degree M of the fit; 0 = auto (the uniform end: M <= "
-                       f"{FIT_DEFAULTS.max_order}; the periodic end: M <= {PERIODIC_MAX_ORDER}, tolerance "
-                       f"{PERIODIC_END_FIT_DEFAULTS.tol:g})", tuple(range(0, PERIODIC_MAX_ORDER + 1))),
+    "order": Parameter("Integer", 0, "-", f"rational degree M of the fit; 0 = the default (the uniform end: "
+                       f"auto, M <= {FIT_DEFAULTS.max_order}; the periodic end: M = "
+                       f"{PERIODIC_END_FIT_DEFAULTS.order} for the Timoshenko rail, auto for the Euler-Bernoulli "
+                       f"rail; at most {PERIODIC_MAX_ORDER})",
+                       tuple(range(0, PERIODIC_MAX_ORDER + 1))),
     **{n: PARAMETERS[n] for n in ("h", "history")},
     "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse- and step-response errors; the "
                          "uniform end)", dict(low=0.0, high=1.0, low_open=True, high_open=True)),

@@ -45,10 +45,16 @@ from .problem import FitProblemBase
 from .search import _asymptote_shift, _line_and_step, _one_blas_thread, _search
 from .vector_fitting import weighted_system
 
-__all__ = ["EndFit", "fit_end_stiffness", "fit_matrix_stiffness", "MatrixStiffness", "ENTRIES"]
+__all__ = ["EndFit", "fit_end_stiffness", "fit_matrix_stiffness", "MatrixStiffness", "ENTRIES", "band_edge_weight",
+           "band_edge_poles"]
 
 #: the independent entries of a symmetric 2 x 2 stiffness, in the coefficient order
 ENTRIES = ((0, 0), (0, 1), (1, 1))
+
+#: a band edge's weight reaches this relative distance |w / w_e - 1| (``band_edge_weight``)
+BAND_EDGE_WIDTH = 1e-3
+#: starting pole pairs placed toward each band edge, at these relative distances (``band_edge_poles``)
+BAND_EDGE_POLE_DISTANCES = np.logspace(-6.5, -2.0, 6)
 
 
 #: Im S_fit counts as indefinite below -PASSIVITY_RTOL |S_fit|: the exact Im S is singular wherever one
@@ -149,7 +155,11 @@ class MatrixStiffness:
     none). ``end_data`` gives the semi-infinite beam's end; any other computed or
     measured stiffness with the same kind of asymptote fits the same way. ``on_axis``: known on
     the frequency axis only (a table, ``end_table``): ``laplace`` takes s = i w, and the fit is
-    weighted and measures its impulse and step errors on the axis (sigma = 0, without w = 0)."""
+    weighted and measures its impulse and step errors on the axis (sigma = 0, without w = 0).
+    ``band_edges`` [rad/s]: square-root branch points on the axis, where a lossless wave's band ends
+    (the sleepered track's pinned-pinned frequencies, ``track.periodic.pinned_pinned_frequencies``):
+    the fit weighs the data near each as the reflection of an end is sensitive to its error there
+    (``band_edge_weight``) and starts with poles placed toward it (``band_edge_poles``)."""
 
     laplace: object
     model: str
@@ -160,12 +170,40 @@ class MatrixStiffness:
     shift: float = 0.0
     cutoff: float | None = None
     on_axis: bool = False
+    band_edges: tuple = ()
 
     def s_inf(self, s) -> np.ndarray:
         s = np.asarray(s, dtype=complex)
         if self.model == "timoshenko":
             return s[..., None, None] * self.D + self.E
         return self.c * (s[..., None, None] + self.shift) ** self.alpha
+
+
+def band_edge_weight(omega, edges) -> np.ndarray:
+    """The factor on the fit's weights at omega [rad/s] near square-root branch points on the axis
+    ``edges`` [rad/s]: max(1, (BAND_EDGE_WIDTH / |w / w_e - 1|)^(1/2)). Near a band edge the incident
+    and the reflected wave approach each other as |w - w_e|^(1/2), so an end reflects its stiffness
+    error divided by that: the weight makes the fit's least squares the reflection's (docs/end.md)."""
+    omega = np.asarray(omega, dtype=float)
+    fac = np.ones_like(omega)
+    for we in edges:
+        d = np.maximum(np.abs(omega / we - 1.0), 1e-15)
+        fac = np.maximum(fac, np.sqrt(BAND_EDGE_WIDTH / d))
+    return fac
+
+
+def band_edge_poles(M: int, w_lo: float, w_hi: float, edges) -> np.ndarray:
+    """M starting poles (scaled): for each band edge w_e (scaled) the pairs w_e (i - d), d in
+    BAND_EDGE_POLE_DISTANCES — geometrically toward the branch point, as a rational approximation of a
+    square root needs them ("lightning" placement: relocation from log-spaced poles does not find
+    them) — and ``initial_poles`` for the rest; ``initial_poles`` alone if the edges would take more
+    than half of them."""
+    from .basis import initial_poles
+
+    seeds = [we * (1j - d) for we in edges for d in BAND_EDGE_POLE_DISTANCES]
+    if not seeds or 4 * len(seeds) > M:
+        return initial_poles(M, w_lo, w_hi)
+    return np.concatenate([initial_poles(M - 2 * len(seeds), w_lo, w_hi), np.array(seeds)])
 
 
 def end_data(beam: Beam, model: str, side: str, shift: float) -> MatrixStiffness:
@@ -201,7 +239,7 @@ class _EndFitProblem(FitProblemBase):
         col = np.linalg.norm(Y, axis=1)  # |Y e_i|
         wts = np.stack([col[:, i] * col[:, j] for i, j in ENTRIES], axis=1) * self.Hs
         wts[:, 1] *= np.sqrt(2.0)  # the off-diagonal entry appears twice
-        wts *= np.sqrt(np.gradient(omega))[:, None]
+        wts *= (np.sqrt(np.gradient(omega)) * band_edge_weight(omega, data.band_edges))[:, None]
         self.wt = wts / np.max(wts)
         self.ref_norm = float(np.linalg.norm(self.wt * np.abs(H) / self.Hs))
         wl, self.q_line = line_quadrature(omega)
@@ -295,11 +333,17 @@ class _EndFitProblem(FitProblemBase):
         b0 = real_basis(np.array([0j]), poles)[0].real
         return As, bb, scale, np.kron(np.eye(3), b0), self.H0 / self.Hs
 
+    def starting_poles(self, M):
+        """Log-spaced starting poles, and pairs placed toward each band edge (``band_edge_poles``)."""
+        return band_edge_poles(M, float(self.st.imag.min()), float(self.st.imag.max()),
+                               np.asarray(self.data.band_edges, dtype=float) / self.ws)
+
     def _base_points(self):
         pts = np.logspace(np.log10(self.st.imag.min()) - 3, np.log10(self.st.imag.max()) + 3, 600)
-        if self.data.cutoff is not None:  # the cut-off, where Im S = 0 below and poles crowd the branch point
-            offs = np.logspace(-7, np.log10(0.95), 150)
-            w1 = self.data.cutoff / self.ws
+        # the cut-off, where Im S = 0 below, and the band edges: poles crowd these branch points
+        edges = ([self.data.cutoff] if self.data.cutoff is not None else []) + list(self.data.band_edges)
+        offs = np.logspace(-7, np.log10(0.95), 150)
+        for w1 in np.asarray(edges, dtype=float) / self.ws:
             pts = np.unique(np.concatenate([pts, w1 * (1 - offs), w1 * (1 + offs)]))
         return pts
 

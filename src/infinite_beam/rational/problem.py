@@ -95,9 +95,11 @@ class FitProblemBase:
                 return np.inf
             return self.set_poles(Candidate(poles=p, static=static), p).err
 
-        st = self.st
-        return relaxed_vector_fit(st, self.Ht, self.wt, initial_poles(M, st.imag.min(), st.imag.max()),
-                                  n_iter=n_iter, score=score)
+        return relaxed_vector_fit(self.st, self.Ht, self.wt, self.starting_poles(M), n_iter=n_iter, score=score)
+
+    def starting_poles(self, M):
+        """The relocation's starting poles (scaled): ``initial_poles``, log-spaced over the grid."""
+        return initial_poles(M, self.st.imag.min(), self.st.imag.max())
 
     def candidate(self, poles, info, M, stability_margin, static) -> Candidate | None:
         """The candidate of ``poles`` clamped to Re p <= -margin |p|; None if a

@@ -39,12 +39,13 @@ from ..beam import Beam
 from ..checks import check_model, check_real
 from ..end_stiffness import check_side, end_asymptote
 from ..fit_options import PERIODIC_END_FIT_DEFAULTS as _D
-from ..fit_options import PERIODIC_MAX_ORDER
+from ..fit_options import PERIODIC_MAX_ORDER, periodic_end_fit_defaults
 from ..exceptions import ParameterError
 from ..stiffness import _as_s
 from .supports import DiscreteSupports
 
 __all__ = ["support_stiffness", "element_dynamic_stiffness", "bay_stiffness", "condense", "bloch_waves",
+           "pinned_pinned_frequencies",
            "periodic_end_stiffness_laplace", "periodic_end_stiffness", "periodic_data", "fit_periodic_end"]
 
 
@@ -239,6 +240,26 @@ def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwar
 #: M = 80 left |R| = 7.7e-2 at 3.6 kHz; to 10 kHz, 3.6e-3 beyond 2 Hz of the pinned-pinned frequency,
 #: where a band of 1.5 Hz reflects up to 0.96), and the fit is held passive there
 PERIODIC_FIT_BAND = 2 * np.pi * 1e4
+#: the fit grid's relative distances to each pinned-pinned frequency, on both sides (its branch point:
+#: ``pinned_pinned_frequencies``; measured, docs/end.md)
+BAND_EDGE_GRID = np.logspace(-9.0, np.log10(2e-2), 80)
+
+
+def pinned_pinned_frequencies(rail: Beam, supports: DiscreteSupports, omega_max: float, *,
+                              model: str = "timoshenko") -> np.ndarray:
+    """The pinned-pinned frequencies [rad/s] up to ``omega_max`` of the rail on ``supports``
+    (``DiscreteSupports.pinned_pinned_frequency``, n = 1, 2, ...; docs/end.md, "The pinned-pinned band
+    edges"): the rail's modes w = sin(n pi x / a), with their nodes at the supports, which the supports
+    (acting on w only) neither load nor damp. There the Bloch multiplier is (-1)^n (a band edge) and, with
+    no loss in the rail itself (its c = 0), the end stiffness has a square-root branch point on the
+    frequency axis."""
+    out = []
+    for n in range(1, 10000):
+        w = 2 * np.pi * supports.pinned_pinned_frequency(rail, model, n)
+        if w > omega_max:
+            break
+        out.append(w)
+    return np.array(out)
 
 
 def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
@@ -247,11 +268,13 @@ def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timos
     and the asymptote of the free rail's end (at high frequency the waves leave the cut before they
     meet a support, and what the supports add stays bounded): s D + E (Timoshenko), or the fractional
     c o (s + a)^alpha (Euler-Bernoulli), tempered with a = omega~1 of the supports' equivalent bed so
-    that it is regular at s = 0, as the uniform end's (``rational.search._asymptote_shift``)."""
+    that it is regular at s = 0, as the uniform end's (``rational.search._asymptote_shift``). Its band
+    edges: the pinned-pinned frequencies within ``PERIODIC_FIT_BAND``."""
     from ..rational.matrix_fit import MatrixStiffness
 
     model = check_model(model)
     asym = end_asymptote(rail.with_(b=0.0, c=0.0), model=model, side=side)
+    edges = tuple(pinned_pinned_frequencies(rail, supports, PERIODIC_FIT_BAND, model=model))
 
     def laplace(s):
         return periodic_end_stiffness_laplace(rail, supports, s, model=model, side=side, offset=offset)
@@ -259,22 +282,24 @@ def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timos
     if model == "euler-bernoulli":
         b, c = supports.equivalent_bed()
         return MatrixStiffness(laplace=laplace, model=model, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
-                               alpha=asym["alpha"], shift=rail.with_(b=b, c=c).omega1, cutoff=None)
+                               alpha=asym["alpha"], shift=rail.with_(b=b, c=c).omega1, cutoff=None, band_edges=edges)
     return MatrixStiffness(laplace=laplace, model=model, D=asym["D"], E=asym["E"], c=np.zeros((2, 2)),
-                           alpha=np.ones((2, 2)), cutoff=None)
+                           alpha=np.ones((2, 2)), cutoff=None, band_edges=edges)
 
 
 def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
-                     offset: float | None = None, h: float | None = None, order=_D.order, tol: float = _D.tol,
-                     max_order: int = _D.max_order, horizon: float = _D.horizon, passive: bool = _D.passive,
+                     offset: float | None = None, h: float | None = None, order=None, tol: float = _D.tol,
+                     max_order: int | None = None, horizon: float = _D.horizon, passive: bool = _D.passive,
                      n_iter: int = _D.n_iter):
     """Passive, statically exact rational fit of the periodic end stiffness (the engine of
     ``fit_end_stiffness``, common poles): an ``EndFit`` whose ``supports`` says what it fits, for
     ``EndBoundary``, ``TrackSection`` and the caches; ``offset`` [m] the cut's distance to the first
     support beyond it (default: mid-span). The grid: the end fits' default grid of the rail on the
     supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is lower, plus
-    3000 points from 20 Hz to its end (the stop bands). Options as ``fit_end_stiffness``; defaults
-    ``fit_options.PERIODIC_END_FIT_DEFAULTS`` (tol 2e-3, orders to 80, at most PERIODIC_MAX_ORDER).
+    3000 points from 20 Hz to its end (the stop bands), plus ``BAND_EDGE_GRID`` on both sides of each
+    pinned-pinned frequency (the band edges that no loss moves off the axis). Options as ``fit_end_stiffness``; defaults
+    ``fit_options.periodic_end_fit_defaults(model)`` (Timoshenko M = 120; Euler-Bernoulli the order search,
+    tol 2e-3, to M = 80; at most PERIODIC_MAX_ORDER).
     The Euler-Bernoulli rail's end takes the tempered fractional asymptote (``periodic_data``) and its
     grid the asymptote's tail (``rational.grids.asymptote_tail``), as the uniform Euler-Bernoulli end."""
     from ..rational.grids import asymptote_tail, default_grid
@@ -284,16 +309,21 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     if not isinstance(supports, DiscreteSupports):
         raise ParameterError(f"supports must be a DiscreteSupports; received {type(supports).__name__}")
     side = check_side(side)
-    st = dataclasses.replace(_D, order=order, tol=tol, max_order=max_order, horizon=horizon, passive=passive,
-                             n_iter=n_iter).checked(PERIODIC_MAX_ORDER)
+    d = periodic_end_fit_defaults(model)
+    st = dataclasses.replace(d, order=d.order if order is None else order, tol=tol,
+                             max_order=d.max_order if max_order is None else max_order, horizon=horizon,
+                             passive=passive, n_iter=n_iter).checked(PERIODIC_MAX_ORDER)
     h = None if h is None else check_real("time step h", h, "s", low=0.0, low_open=True)
     rail0 = rail.with_(b=0.0, c=0.0)
     b, c = supports.equivalent_bed()
     base = default_grid(rail0.with_(b=b, c=c), model=model, h=h, horizon=st.horizon)
     base = base[base <= PERIODIC_FIT_BAND]
-    omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]))
     bay_stiffness(rail0, supports, np.array([1j]), offset=offset)  # the offset checked before the fit
     data = periodic_data(rail0, supports, model=model, side=side, offset=offset)
+    data = dataclasses.replace(data, band_edges=tuple(we for we in data.band_edges if we < base.max()))
+    omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]
+                                     + [we * (1 + sign * BAND_EDGE_GRID) for we in data.band_edges
+                                        for sign in (-1, 1)]))
     omega = asymptote_tail(omega, data.shift, st.tol, h)
     return fit_matrix_stiffness(data, omega, st, beam=rail0, side=side, springs=(0.0, 0.0), h=h,
                                 what="periodic end fit", supports=supports, report_extra={"cut_offset": offset})

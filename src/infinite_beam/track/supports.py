@@ -72,18 +72,19 @@ class DiscreteSupports:
         """(b, c) [N/m^2, N s/m^2] of the equivalent continuous Kelvin bed."""
         return self.support_stiffness / self.spacing, self.support_damping / self.spacing
 
-    def pinned_pinned_frequency(self, beam, model: str = "timoshenko") -> float:
-        """f_pp [Hz]: the first mode of one span of the rail ``beam`` pinned at two
-        supports (w = 0, free rotation; the wave sin(pi x / a)). Euler-Bernoulli:
-        (pi / a)^2 sqrt(EI / rhoA) / (2 pi); Timoshenko: the lower root of
-        det [[kGA k^2 - rhoA w^2, kGA k], [kGA k, EI k^2 + kGA - rhoI w^2]] = 0, k = pi / a."""
-        k = math.pi / self.spacing
+    def pinned_pinned_frequency(self, beam, model: str = "timoshenko", n: int = 1) -> float:
+        """f_pp [Hz]: the n-th mode of one span of the rail ``beam`` pinned at two
+        supports (w = 0, free rotation; the wave sin(n pi x / a)), the beam's own bed b
+        included. Euler-Bernoulli: sqrt(EI k^4 + b) / rhoA) / (2 pi), k = n pi / a;
+        Timoshenko: the lower root of
+        det [[kGA k^2 + b - rhoA w^2, kGA k], [kGA k, EI k^2 + kGA - rhoI w^2]] = 0."""
+        k = n * math.pi / self.spacing
         if check_model(model) == "euler-bernoulli":
-            return k * k * math.sqrt(beam.EI / beam.rhoA) / (2.0 * math.pi)
-        A = beam.rhoA * beam.rhoI
-        B = beam.rhoA * (beam.EI * k * k + beam.kGA) + beam.rhoI * beam.kGA * k * k
-        C = beam.kGA * k**4 * beam.EI
-        w2 = (B - math.sqrt(B * B - 4.0 * A * C)) / (2.0 * A)
+            return math.sqrt((beam.EI * k**4 + beam.b) / beam.rhoA) / (2.0 * math.pi)
+        A = beam.rhoA * beam.rhoI  # A x^2 - B x + C = 0 in x = w^2
+        B = beam.rhoA * (beam.EI * k * k + beam.kGA) + beam.rhoI * (beam.kGA * k * k + beam.b)
+        C = (beam.kGA * k * k + beam.b) * (beam.EI * k * k + beam.kGA) - (beam.kGA * k) ** 2
+        w2 = 2.0 * C / (B + math.sqrt(B * B - 4.0 * A * C))  # the lower root, without cancellation
         return math.sqrt(w2) / (2.0 * math.pi)
 
     def positions(self, length: float) -> list:
