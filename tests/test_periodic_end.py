@@ -237,6 +237,18 @@ def test_how_a_band_edge_amplifies_an_end_error():
                               elements_per_bay=None)["R"]
     assert np.allclose(R11[:3], eps / 2, rtol=1e-2)
 
+    # and no end that is analytic at the edge does better there, not even one exact at the edge itself: the
+    # exact S has a square root there, S_out,in = S_e +- B sqrt(.), so (Z - S_out) / (Z - S_in) -> -1 for
+    # Z = S_e + O(.). The constant S(i w_e) reflects 0.99-1.0 from 1e-10 to 1e-6 of it (measured)
+    S_e = periodic_end_stiffness_laplace(RAIL, SUP, np.array([2j * np.pi * f_e]))[0]
+
+    class Constant:
+        def stiffness_laplace(self, s):
+            return np.broadcast_to(S_e, np.shape(s) + (2, 2))
+
+    f = f_e * (1 + np.array([1e-10, 1e-8, 1e-6, -1e-10, -1e-6]))
+    assert periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=Constant(), elements_per_bay=None)["R"].min() > 0.98
+
 
 def test_fit_periodic_end_refuses_what_it_cannot_fit():
     from infinite_beam.track.periodic import fit_periodic_end
