@@ -29,8 +29,8 @@ SUP = DiscreteSupports()
 OMEGA = 2 * np.pi * np.geomspace(10.0, 5000.0, 60)  # 10 Hz - 5 kHz, the pinned-pinned frequency inside
 
 
-def _transfer_construction(beam, sup, s, model, offset):
-    """S(s) from state transfer matrices (module docstring): the independent construction."""
+def _bay_transfer(beam, sup, s, model, offset):
+    """The state transfer matrix across a bay by the transfer construction (module docstring)."""
     kGA, EI = beam.kGA, beam.EI
     M_Tb = beam.rhoA * s * s
     if model == "timoshenko":  # y = [w, phi, w', phi'], z = [w, phi, Q, M]
@@ -47,8 +47,12 @@ def _transfer_construction(beam, sup, s, model, offset):
 
     J = np.eye(4, dtype=complex)
     J[2, 0] = support_stiffness(sup, np.array([s]))[0]  # Q+ = Q- + k_sup w
-    T = piece(sup.spacing - offset) @ J @ piece(offset)
-    lam, V = np.linalg.eig(T)
+    return piece(sup.spacing - offset) @ J @ piece(offset)
+
+
+def _transfer_construction(beam, sup, s, model, offset):
+    """S(s) from state transfer matrices (module docstring): the independent construction."""
+    lam, V = np.linalg.eig(_bay_transfer(beam, sup, s, model, offset))
     dec = np.argsort(np.abs(lam))[:2]
     Z = V[:, dec]
     return -Z[2:] @ np.linalg.inv(Z[:2])  # the force and moment on the cut end: -Q, -M
@@ -125,20 +129,8 @@ def test_bad_input_is_named():
 
 
 def _transfer_multipliers(beam, sup, s, model):
-    """The Bloch multipliers of a bay by the transfer construction (``_transfer_construction``)."""
-    kGA, EI = beam.kGA, beam.EI
-    M_Tb = beam.rhoA * s * s
-    if model == "timoshenko":
-        A = np.array([[0, 0, 1, 0], [0, 0, 0, 1], [M_Tb / kGA, 0, 0, 1],
-                      [0, (kGA + beam.rhoI * s * s) / EI, -kGA / EI, 0]], dtype=complex)
-        C = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, -kGA, kGA, 0], [0, 0, 0, EI]], dtype=complex)
-    else:
-        A = np.array([[0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1], [-M_Tb / EI, 0, 0, 0]], dtype=complex)
-        C = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, -EI], [0, 0, EI, 0]], dtype=complex)
-    J = np.eye(4, dtype=complex)
-    J[2, 0] = support_stiffness(sup, np.array([s]))[0]
-    half = C @ scipy.linalg.expm(A * 0.5 * sup.spacing) @ np.linalg.inv(C)
-    return np.linalg.eigvals(half @ J @ half)
+    """The Bloch multipliers of a bay by the transfer construction (``_bay_transfer``)."""
+    return np.linalg.eigvals(_bay_transfer(beam, sup, s, model, 0.5 * sup.spacing))
 
 
 def pinned_pinned_frequencies(model: str) -> np.ndarray:

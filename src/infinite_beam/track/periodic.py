@@ -238,7 +238,7 @@ def periodic_end_stiffness(beam: Beam, supports: DiscreteSupports, omega, **kwar
 #: the periodic end is fitted up to 10 kHz [rad/s] (or pi/h, if lower): above, the rail's stop bands
 #: only cost poles (measured on a 5 Hz grid, docs/end.md: with h = 2e-5 and the grid to pi/h = 25 kHz,
 #: M = 80 left |R| = 7.7e-2 at 3.6 kHz; to 10 kHz, 3.6e-3 beyond 2 Hz of the pinned-pinned frequency,
-#: where a band of 1.5 Hz reflects up to 0.96), and the fit is held passive there
+#: before the fit knew the band edges: docs/end.md), and the fit is held passive there
 PERIODIC_FIT_BAND = 2 * np.pi * 1e4
 #: the fit grid's relative distances to each pinned-pinned frequency, on both sides (its branch point:
 #: ``pinned_pinned_frequencies``; measured, docs/end.md)
@@ -282,7 +282,8 @@ def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timos
     if model == "euler-bernoulli":
         b, c = supports.equivalent_bed()
         return MatrixStiffness(laplace=laplace, model=model, D=np.zeros((2, 2)), E=np.zeros((2, 2)), c=asym["c"],
-                               alpha=asym["alpha"], shift=rail.with_(b=b, c=c).omega1, cutoff=None, band_edges=edges)
+                               alpha=asym["alpha"], shift=rail.with_(b=b, c=c).omega1, cutoff=None,
+                               band_edges=edges)
     return MatrixStiffness(laplace=laplace, model=model, D=asym["D"], E=asym["E"], c=np.zeros((2, 2)),
                            alpha=np.ones((2, 2)), cutoff=None, band_edges=edges)
 
@@ -297,9 +298,9 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     support beyond it (default: mid-span). The grid: the end fits' default grid of the rail on the
     supports' equivalent bed, to pi/h or ``PERIODIC_FIT_BAND`` (10 kHz), whichever is lower, plus
     3000 points from 20 Hz to its end (the stop bands), plus ``BAND_EDGE_GRID`` on both sides of each
-    pinned-pinned frequency (the band edges that no loss moves off the axis). Options as ``fit_end_stiffness``; defaults
-    ``fit_options.periodic_end_fit_defaults(model)`` (Timoshenko M = 120; Euler-Bernoulli the order search,
-    tol 2e-3, to M = 80; at most PERIODIC_MAX_ORDER).
+    pinned-pinned frequency (the band edges that no loss moves off the axis). Options as
+    ``fit_end_stiffness``; defaults ``fit_options.periodic_end_fit_defaults(model)`` (Timoshenko M = 120;
+    Euler-Bernoulli the order search, tol 2e-3, to M = 80; at most PERIODIC_MAX_ORDER).
     The Euler-Bernoulli rail's end takes the tempered fractional asymptote (``periodic_data``) and its
     grid the asymptote's tail (``rational.grids.asymptote_tail``), as the uniform Euler-Bernoulli end."""
     from ..rational.grids import asymptote_tail, default_grid

@@ -75,7 +75,7 @@ class DiscreteSupports:
     def pinned_pinned_frequency(self, beam, model: str = "timoshenko", n: int = 1) -> float:
         """f_pp [Hz]: the n-th mode of one span of the rail ``beam`` pinned at two
         supports (w = 0, free rotation; the wave sin(n pi x / a)), the beam's own bed b
-        included. Euler-Bernoulli: sqrt(EI k^4 + b) / rhoA) / (2 pi), k = n pi / a;
+        included. Euler-Bernoulli: sqrt((EI k^4 + b) / rhoA) / (2 pi), k = n pi / a;
         Timoshenko: the lower root of
         det [[kGA k^2 + b - rhoA w^2, kGA k], [kGA k, EI k^2 + kGA - rhoI w^2]] = 0."""
         k = n * math.pi / self.spacing
