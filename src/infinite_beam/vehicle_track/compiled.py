@@ -84,6 +84,23 @@ def factor_rows(U, kd):
     return L, R, 1.0 / L[:, KD]
 
 
+def _sparse_rows(P, n_s: int) -> tuple:
+    """The ends' state matrices P (each n_s x n_s, mostly zero: the modes' 2 x 2 blocks and a few dense
+    rows; the periodic end's M = 120 makes n_s about 250) by their nonzero entries, row by row in column
+    order: ptr (n_ends, n_s + 1) into col and val. A row's sum over them is its dense sum without the zero
+    terms, so the same value."""
+    ptr = np.zeros((len(P), n_s + 1), dtype=np.int64)
+    col, val = [], []
+    for e, Pe in enumerate(P):
+        for j in range(n_s):
+            nz = np.flatnonzero(Pe[j])
+            ptr[e, j] = len(col)
+            col.extend(nz)
+            val.extend(Pe[j, nz])
+        ptr[e, n_s] = len(col)
+    return ptr, np.array(col, dtype=np.int64), np.array(val, dtype=float)
+
+
 def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None):
     """Run the n steps of ``solver.simulate`` compiled; returns (F, w, q, snapshots) as the
     NumPy path fills them (every ``every``-th step; ``vehicle`` a ``VehicleIntegrator`` after
@@ -110,10 +127,12 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
     E_pos = np.array([[pos[o], pos[o + 1]] for o, *_ in ends], dtype=np.int64).reshape(len(ends), 2)
     E_H = np.zeros((len(ends), 2, n_s))
-    E_P = np.zeros((len(ends), n_s, n_s))
     E_Q = np.zeros((len(ends), n_s, 2))
+    E_P = []
     for j, (_, H, P, Q) in enumerate(ends):
-        E_H[j], E_P[j], E_Q[j] = H, P, Q
+        E_H[j], E_Q[j] = H, Q
+        E_P.append(np.pad(P, ((0, n_s - P.shape[0]), (0, n_s - P.shape[1]))))
+    P_ptr, P_col, P_val = _sparse_rows(E_P, n_s)
     st = section.step_state()
     u, v, a = (np.append(st[k][rows], 0.0) for k in ("u", "v", "a"))  # + the held slot
     E_s = np.array(st["ends"], dtype=float).reshape(len(ends), n_s)
@@ -135,7 +154,8 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
-        bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a,
+        bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q,
+                     E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
                      np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k,
@@ -384,7 +404,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv):
+    def _commit(h, k, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
+                qv):
         """Take step k with the contact forces F: the rail u = u0 + A^-1 sum_i f_i F_i (one
         back-substitution from the first loaded unknown; u0 overwritten; ``TrackSection.commit``)
         and the next step's x1, its ends, the vehicle (``VehicleIntegrator.commit``)."""
@@ -412,8 +433,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for e in range(E_pos.shape[0]):
             for j in range(n_s):
                 s = E_Q[e, j, 0] * u[E_pos[e, 0]] + E_Q[e, j, 1] * u[E_pos[e, 1]]
-                for m in range(n_s):
-                    s += E_P[e, j, m] * E_s[e, m]
+                for p in range(P_ptr[e, j], P_ptr[e, j + 1]):  # P's nonzero entries of row j
+                    s += P_val[p] * E_s[e, P_col[p]]
                 sn[j] = s
             E_s[e, :] = sn
         for i in range(qv.shape[1]):
@@ -426,9 +447,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True)
-    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, E_P, E_Q, E_s, u, v, a, first, N, loc,
-               r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, Fp, F_out, w_out,
-               q_out):
+    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
+               first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, Fp,
+               F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
         forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
@@ -458,7 +479,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, c, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, E_P, E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, c, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
+                    Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
             if k % every == 0:
