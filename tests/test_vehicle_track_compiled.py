@@ -79,6 +79,17 @@ def test_every_end_on_a_continuous_bed(ends):
     _assert_equal(out)
 
 
+def test_periodic_ends_on_sleepers():
+    # a sleepered section's default ends, the periodic end (the shipped M = 120 fit for h = 5e-5, about 250
+    # states per end, which the compiled loop steps by the nonzero entries of their state matrix)
+    sup = DiscreteSupports()
+    sec = TrackSection(uic60(b=0.0), length=6.0, element_size=0.05, h=H, supports=sup)
+    assert sec.end_track == "periodic" and sec.end_fit.order == 120
+    out = _both(lambda: TrackSection(uic60(b=0.0), length=6.0, element_size=0.05, h=H, supports=sup),
+                Bogie(), speed=30.0, x0=2.0, t_end=0.04, ramp=0.02, snapshots=(0.01, 0.04))
+    _assert_equal(out)
+
+
 def test_a_wheel_flat_lifts_the_wheel_off_the_sleepered_rail():
     # one contact (the scalar root), contact lost and regained
     sup = DiscreteSupports()
