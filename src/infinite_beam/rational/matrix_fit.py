@@ -36,7 +36,7 @@ from ..end_stiffness import check_side, end_asymptote, end_stiffness_laplace
 from ..exceptions import FitError, ParameterError
 from ..fit_options import END_FIT_DEFAULTS as _D
 from ..fit_options import FitOptions
-from .basis import expand, n_coefficients, real_basis
+from .basis import expand, initial_poles, n_coefficients, real_basis
 from .grids import fit_grid, line_quadrature
 from .metrics import line_errors
 from .model import PoleResidue
@@ -198,8 +198,6 @@ def band_edge_poles(M: int, w_lo: float, w_hi: float, edges) -> np.ndarray:
     square root needs them ("lightning" placement: relocation from log-spaced poles does not find
     them) — and ``initial_poles`` for the rest; ``initial_poles`` alone if the edges would take more
     than half of them."""
-    from .basis import initial_poles
-
     seeds = [we * (1j - d) for we in edges for d in BAND_EDGE_POLE_DISTANCES]
     if not seeds or 4 * len(seeds) > M:
         return initial_poles(M, w_lo, w_hi)

@@ -263,18 +263,18 @@ def pinned_pinned_frequencies(rail: Beam, supports: DiscreteSupports, omega_max:
 
 
 def periodic_data(rail: Beam, supports: DiscreteSupports, *, model: str = "timoshenko", side: str = "right",
-                  offset: float | None = None):
+                  offset: float | None = None, omega_max: float = PERIODIC_FIT_BAND):
     """The periodic end stiffness as fit data (``rational.matrix_fit.MatrixStiffness``): S(s) above
     and the asymptote of the free rail's end (at high frequency the waves leave the cut before they
     meet a support, and what the supports add stays bounded): s D + E (Timoshenko), or the fractional
     c o (s + a)^alpha (Euler-Bernoulli), tempered with a = omega~1 of the supports' equivalent bed so
     that it is regular at s = 0, as the uniform end's (``rational.search._asymptote_shift``). Its band
-    edges: the pinned-pinned frequencies within ``PERIODIC_FIT_BAND``."""
+    edges: the pinned-pinned frequencies below ``omega_max`` [rad/s] (the fit grid's end)."""
     from ..rational.matrix_fit import MatrixStiffness
 
     model = check_model(model)
     asym = end_asymptote(rail.with_(b=0.0, c=0.0), model=model, side=side)
-    edges = tuple(pinned_pinned_frequencies(rail, supports, PERIODIC_FIT_BAND, model=model))
+    edges = tuple(pinned_pinned_frequencies(rail, supports, omega_max, model=model))
 
     def laplace(s):
         return periodic_end_stiffness_laplace(rail, supports, s, model=model, side=side, offset=offset)
@@ -320,8 +320,7 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     base = default_grid(rail0.with_(b=b, c=c), model=model, h=h, horizon=st.horizon)
     base = base[base <= PERIODIC_FIT_BAND]
     bay_stiffness(rail0, supports, np.array([1j]), offset=offset)  # the offset checked before the fit
-    data = periodic_data(rail0, supports, model=model, side=side, offset=offset)
-    data = dataclasses.replace(data, band_edges=tuple(we for we in data.band_edges if we < base.max()))
+    data = periodic_data(rail0, supports, model=model, side=side, offset=offset, omega_max=float(base.max()))
     omega = np.unique(np.concatenate([base, np.linspace(2 * np.pi * 20.0, base.max(), 3000)]
                                      + [we * (1 + sign * BAND_EDGE_GRID) for we in data.band_edges
                                         for sign in (-1, 1)]))
