@@ -419,10 +419,10 @@ def test_the_euler_bernoulli_periodic_end_holds_at_any_frequency():
 
 def test_the_euler_bernoulli_periodic_end_against_its_exact_yardstick():
     # the Euler-Bernoulli rail on the default sleepers, its periodic end fitted (tempered fractional
-    # asymptote, a = omega~1 of the equivalent bed; M = 30, impulse error 1.8e-3 against the periodic
-    # fits' tolerance 2e-3) and stepped under a 1 ms force pulse, h = 2e-5 s, 0-20 ms: measured 1.35e-3 (w),
-    # 1.72e-3 (phi) from the exact end (the uniform Euler-Bernoulli end on the equivalent bed steps within
-    # 7.9e-4 / 9.7e-4 at this step: the fractional quadrature's share)
+    # asymptote, a = omega~1 of the equivalent bed; its default M = 80, impulse error 4.1e-5) and stepped
+    # (its rational part with q quadratic over the step) under a 1 ms force pulse, h = 2e-5 s, 0-20 ms:
+    # measured 7.6e-4 (w), 8.1e-4 (phi) from the exact end (with q linear over the step 2.2e-3 / 2.7e-3;
+    # the order search's M = 34 with the linear step 1.37e-3 / 1.76e-3)
     from infinite_beam import relative_l2_error
     from infinite_beam.ports import held_samples
     from infinite_beam.ports.end import EndBoundary
@@ -433,25 +433,27 @@ def test_the_euler_bernoulli_periodic_end_against_its_exact_yardstick():
 
     h, t_end = 2e-5, 2e-2
     fit = cached_fit(RAIL, kind="periodic-end", **periodic_end_fit_kwargs(SUP, h, model="euler-bernoulli"))
-    assert fit.model == "euler-bernoulli" and fit.check()["passive"] and fit.report["impulse_error"] <= 2e-3
+    assert fit.model == "euler-bernoulli" and fit.order == 80 and fit.check()["passive"]
+    assert fit.report["impulse_error"] <= 1e-4
     load = rectangular_pulse(1.0, 1e-3)
     ex = end_response(RAIL, force=load, supports=SUP, model="euler-bernoulli", t_end=t_end, dt=h)
     n = int(round(t_end / h))
     w, phi = EndBoundary(fit, h=h).run(held_samples(load, h, n), np.zeros(n))
-    assert relative_l2_error(np.concatenate([[0.0], w]), ex.w) <= 2e-3
-    assert relative_l2_error(np.concatenate([[0.0], phi]), ex.phi) <= 2e-3
+    assert relative_l2_error(np.concatenate([[0.0], w]), ex.w) <= 1e-3
+    assert relative_l2_error(np.concatenate([[0.0], phi]), ex.phi) <= 1e-3
     # its reflection of the rail's exact waves on a grid that closes in on the pinned-pinned band edge (1422.75
-    # Hz for this rail; the next, 5691 Hz, lies above 5 kHz): at its default order (the search: M = 34, too
-    # few poles to place toward the edge) measured 1.8e-2 beyond 10 Hz of it, above 2e-2 over about -3..+6 Hz
-    # (M = 80 with the band-edge poles: within 0.4 mHz, but its stepped response above 2.2e-3: fit_options)
+    # Hz for this rail; the next, 5691 Hz, lies above 5 kHz), the Timoshenko end's measure: issue 20's 2e-2 at
+    # every frequency but within 1e-6 of the edge (1.4 mHz); measured 1.0e-2 beyond 1e-6 of it, 2.5e-4 beyond
+    # 2 Hz, above 2e-2 within -0.39..+0.30 mHz (the order search's M = 34: above 2e-2 over about -3..+6 Hz)
     from infinite_beam.track.reflection import periodic_reflection
 
     f_e = pinned_pinned_frequencies("euler-bernoulli")
     f = reflection_grid(f_e)
-    f = np.unique(np.concatenate([f, np.arange(f_e[0] - 12.0, f_e[0] + 12.0, 0.01)]))
     R = periodic_reflection(RAIL, SUP, 2 * np.pi * f, fit=fit, elements_per_bay=None, model="euler-bernoulli")["R"]
-    print(fit.order, R[np.abs(f - f_e[0]) > 10.0].max(), f[R > 2e-2].min() - f_e[0], f[R > 2e-2].max() - f_e[0])
-    assert R[np.abs(f - f_e[0]) > 10.0].max() <= 2e-2
+    rel = np.min(np.abs(f[:, None] / f_e[None, :] - 1.0), axis=1)
+    assert R[rel >= 1e-6].max() <= 2e-2
+    assert R[np.abs(f - f_e[0]) > 2.0].max() <= 1e-3
+    assert np.all(rel[R > 2e-2] <= 1e-6)
 
 
 @pytest.mark.parametrize("caus", ["admittance", "impedance"])

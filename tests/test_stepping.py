@@ -26,6 +26,41 @@ def test_first_order_hold_is_exact_for_a_ramp():
     assert_allclose(d.G0[0, 0], (np.exp(a * h) - 1) / a, rtol=1e-14)
 
 
+def test_the_quadratic_rational_step_is_exact_for_a_parabola(rng):
+    # x' = A x + B q, y = C x with q(t) = 1 + 2 t - 3 t^2 / 2 on the steps t_n = n h (from x(0) = 0, with
+    # q(-h) given by the same parabola): the quadratic step (through q_{n-2}, q_{n-1}, q_n) is exact to
+    # rounding, the reference the exact solution by one matrix exponential of the system driven by its
+    # input's polynomial chain [q, q', q''] (an independent augmentation); the linear step is not
+    from types import SimpleNamespace
+
+    import scipy.linalg
+
+    from infinite_beam.stepping import RationalPart
+
+    n, h = 5, 0.07
+    A = rng.normal(size=(n, n)) - 3 * np.eye(n)
+    ss = SimpleNamespace(A=A, B=rng.normal(size=(n, 1)), C=rng.normal(size=(1, n)))
+    q = lambda t: 1.0 + 2.0 * t - 1.5 * t * t  # noqa: E731
+    big = np.zeros((n + 3, n + 3))
+    big[:n, :n], big[:n, n] = A, ss.B[:, 0]
+    big[n, n + 1] = big[n + 1, n + 2] = 1.0  # [q, q', q''] of the parabola
+    z0 = np.concatenate([np.zeros(n), [q(0.0), 2.0, -3.0]])
+    errs = {}
+    for quadratic in (True, False):
+        rp = RationalPart(ss, h, quadratic=quadratic)
+        qs = [q(-h), q(0.0)]
+        for k in range(1, 11):
+            xp, y = rp.predict(qs[-1], qs[-2])
+            qn = q(k * h)
+            y = y + rp.CG_new @ [qn]
+            rp.commit(xp, qn)
+            qs.append(qn)
+        exact = (scipy.linalg.expm(big * 10 * h) @ z0)[:n]
+        errs[quadratic] = np.abs(rp.x - exact).max() / np.abs(exact).max()
+        assert_allclose(y, ss.C @ rp.x, rtol=1e-12)
+    assert errs[True] <= 1e-12 and errs[False] >= 1e-6
+
+
 def test_badly_scaled_system_is_accurate():
     # balancing keeps expm accurate when rows differ by many decades
     A = np.array([[-1.0, 1e12], [-1e-12, -2.0]])

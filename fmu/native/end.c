@@ -127,7 +127,7 @@ static void eb_matrix(const ib_end_state *s, double A[4]) {
 }
 
 /* [F, M]_n minus the coefficient times q_n: the fractional histories and the rational prediction
-   (xp = Phi x + (G0 - G1) q_{n-1}, y = C xp, sums left to right as stepping.RationalPart) */
+   (xp = Phi x + G0 q_{n-1} + G2 q_{n-2}, y = C xp, sums left to right as stepping.RationalPart) */
 static void eb_history(const ib_end_state *s, double hist[2], double *xp) {
     const ib_frac_op *o = ib_end.ops;
     const int n = ib_end.n;
@@ -141,6 +141,8 @@ static void eb_history(const ib_end_state *s, double hist[2], double *xp) {
         for (int j = 0; j < n; ++j) a += ib_end.Phi[i * n + j] * s->z[j];
         a += ib_end.G0[2 * i] * s->q[0];
         a += ib_end.G0[2 * i + 1] * s->q[1];
+        a += ib_end.G2[2 * i] * s->q_prev[0];
+        a += ib_end.G2[2 * i + 1] * s->q_prev[1];
         xp[i] = a;
     }
     for (int r = 0; r < 2; ++r) {

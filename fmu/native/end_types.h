@@ -49,7 +49,9 @@ typedef struct {
     double h;              /* internal step [s] */
     /* ---- Euler-Bernoulli */
     int n;                 /* states of the rational part */
-    const double *Phi, *G0, *G1, *C;  /* n x n, n x 2 (G0 - G1: the predictor's columns), n x 2, 2 x n (row-major) */
+    /* the rational part, q quadratic over the step (stepping.RationalPart): xp = Phi x + G0 q_{n-1} + G2 q_{n-2},
+       x_n = xp + G1 q_n; Phi n x n, G0, G2, G1 n x 2, C 2 x n (row-major) */
+    const double *Phi, *G0, *G2, *G1, *C;
     double CG1[4], Ks[4];  /* C G1 and the end springs diag(k, k_phi), 2 x 2 */
     double c11, c12, c22;  /* the asymptote's coefficients */
     ib_frac_op ops[IB_END_OPS];
@@ -61,7 +63,8 @@ extern const ib_end_data ib_end;
 typedef struct {
     double z[IB_NZ_MAX];   /* Timoshenko: the kernel's states; Euler-Bernoulli: the rational part's x */
     double q[2], v[2];     /* [w, phi] and their rates at the last step */
-    double q_prev[2];      /* Euler-Bernoulli: [w, phi] one step before (the BDF2 velocity) */
+    double q_prev[2];      /* Euler-Bernoulli: [w, phi] one step before (q_{n-2} of the BDF2 velocity and the
+                              rational part's quadratic step) */
     ib_frac_state ops[IB_END_OPS];
     ib_held held;
     double qo[2], vo[2];   /* the admittance outputs: q, v (Timoshenko) or their held-load correction */

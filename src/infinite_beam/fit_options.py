@@ -71,10 +71,11 @@ END_FIT_DEFAULTS = dataclasses.replace(FIT_DEFAULTS, passivity_margin=1e-8)
 #: damped at all, and a fit that follows their band edges needs poles that close.
 PERIODIC_END_FIT_DEFAULTS = dataclasses.replace(END_FIT_DEFAULTS, order=120, tol=2e-3, max_order=120,
                                                 stability_margin=1e-8)
-#: the Euler-Bernoulli rail's periodic end searches its order (to M = 80) for the bound 2e-3: its stepped
-#: response is set by the fractional quadrature, and higher orders, which would narrow its band at the
-#: pinned-pinned edge, moved it from 1.4e-3 to 2.2e-3 (measured, docs/end.md)
-PERIODIC_EB_END_FIT_DEFAULTS = dataclasses.replace(PERIODIC_END_FIT_DEFAULTS, order="auto", max_order=80)
+#: the Euler-Bernoulli rail's periodic end at M = 80: poles enough to close in on its pinned-pinned band
+#: edge (|R| > 2e-2 within +-0.4 mHz of it, against -3..+6 Hz at the order search's M = 34), its rational
+#: part stepped with q quadratic over the step (stepping.RationalPart), so that the better fit also steps
+#: better (measured, docs/end.md)
+PERIODIC_EB_END_FIT_DEFAULTS = dataclasses.replace(PERIODIC_END_FIT_DEFAULTS, order=80, max_order=80)
 PERIODIC_MAX_ORDER = 120
 
 

@@ -39,32 +39,43 @@ class ExactDiscretization:
     Phi : ndarray, shape (n, n)
     G0, G1 : ndarray, shape (n, m)
         Responses to the held and to the ramp part of the input.
+    G2 : ndarray, shape (n, m), or None
+        (``discretize(..., quadratic=True)``) the response to the input's curvature: for u quadratic over
+        the step through u_{n-1}, u_n, u_{n+1} (the step from t_n to t_{n+1}),
+        u(t_n + tau) = u_n + (tau/h) du + (tau/h)(tau/h - 1) d2u / 2 with du = u_{n+1} - u_n and
+        d2u = u_{n+1} - 2 u_n + u_{n-1}, x_{n+1} = Phi x_n + G0 u_n + G1 du + G2 d2u.
     """
 
     h: float
     Phi: np.ndarray
     G0: np.ndarray
     G1: np.ndarray
+    G2: np.ndarray | None = None
 
 
-def discretize(A, B, h: float) -> ExactDiscretization:
-    """Exact (zero- and first-order hold) discretisation for step h [s] > 0."""
+def discretize(A, B, h: float, *, quadratic: bool = False) -> ExactDiscretization:
+    """Exact (zero- and first-order hold) discretisation for step h [s] > 0; with ``quadratic`` also
+    G2, the response to the input's curvature (``ExactDiscretization.G2``)."""
     h = check_real("time step h", h, "s", low=0.0, low_open=True, error=InputError)
     A = np.atleast_2d(np.asarray(A, dtype=float))
     B = np.asarray(B, dtype=float)
     if B.ndim == 1:
         B = B[:, None]
     n, m = B.shape
-    Aug = np.zeros((n + 2 * m, n + 2 * m))
+    k = 3 if quadratic else 2  # the input's polynomial chain: 1, t/h (, (t/h)^2 / 2)
+    Aug = np.zeros((n + k * m, n + k * m))
     Aug[:n, :n] = A * h
     Aug[:n, n:n + m] = B * h
-    Aug[n:n + m, n + m:] = np.eye(m)
+    for j in range(1, k):
+        Aug[n + (j - 1) * m:n + j * m, n + j * m:n + (j + 1) * m] = np.eye(m)
     # a diagonal similarity (balancing) keeps expm accurate for badly scaled
     # realisations such as high-order continued fractions
     _, (scale, _) = scipy.linalg.matrix_balance(Aug, permute=False, separate=True)
     E = scipy.linalg.expm(Aug * (1.0 / scale)[:, None] * scale[None, :])
     E = E * scale[:, None] * (1.0 / scale)[None, :]
-    return ExactDiscretization(h=h, Phi=E[:n, :n], G0=E[:n, n:n + m], G1=E[:n, n + m:])
+    G1 = E[:n, n + m:n + 2 * m]
+    G2 = E[:n, n + 2 * m:] - 0.5 * G1 if quadratic else None  # int e^{A(h-t)} (t/h)(t/h - 1)/2 dt B
+    return ExactDiscretization(h=h, Phi=E[:n, :n], G0=E[:n, n:n + m], G1=G1, G2=G2)
 
 
 def real_modal_form(A):
@@ -197,35 +208,53 @@ class StepKernel:
 
 class RationalPart:
     """The rational part x' = A x + B q, y = C x of an implicitly collocated
-    port, stepped exactly with q linear over the step from q_prev to the step
-    end's q, which is solved for only after the prediction:
+    port, stepped exactly for q polynomial over the step, ending at the step
+    end's q, which is solved for only after the prediction.
 
-        xp = Phi x + (G0 - G1) q_prev,   x_new = xp + G1 q,   y = C xp + (C G1) q.
+    Linear (the default) from q_{n-1} to q_n:
+
+        xp = Phi x + (G0 - G1) q_{n-1},   x_new = xp + G1 q_n,   y = C xp + (C G1) q_n;
+
+    ``quadratic``: through q_{n-2}, q_{n-1}, q_n (``discretize``'s G2; at rest before the start, so
+    q_{-1} = q_0 = 0):
+
+        xp = Phi x + (G0 - G1 - 2 G2) q_{n-1} + G2 q_{n-2},   x_new = xp + (G1 + G2) q_n.
+
+    The Euler-Bernoulli end steps its rational part quadratically: with a fit exact to 1e-5 its
+    stepped response converges as h^2 instead of about h^1.5 (docs/end.md, "Stepping the rational
+    part"); the point port keeps the linear step, which measured closer to its yardstick.
 
     ``predict`` gives (xp, C xp) with its sums taken left to right, as the
     native FMU's C loops take them (so both agree bit for bit with any BLAS);
     ``commit`` stores x_new. Composed by the Euler-Bernoulli point port (p = 1)
     and end (p = 2)."""
 
-    def __init__(self, ss, h: float):
-        d = discretize(ss.A, ss.B, h)
-        self.n, self.p = ss.A.shape[0], ss.B.shape[1]
-        self.Phi, self.G0, self.G1 = d.Phi, d.G0, d.G1
-        self.C = np.atleast_2d(ss.C)
-        self.CG1 = self.C @ d.G1  # p x p
-        self.K = np.hstack([d.Phi, d.G0 - d.G1])  # xp = K [x; q_prev]
+    def __init__(self, ss, h: float, *, quadratic: bool = False):
+        d = discretize(ss.A, ss.B, h, quadratic=quadratic)
+        self.n, self.p, self.quadratic = ss.A.shape[0], ss.B.shape[1], bool(quadratic)
+        self.Phi, self.C = d.Phi, np.atleast_2d(ss.C)
+        if quadratic:
+            self.G_prev, self.G_prev2, self.G_new = d.G0 - d.G1 - 2.0 * d.G2, d.G2, d.G1 + d.G2
+        else:
+            self.G_prev, self.G_prev2, self.G_new = d.G0 - d.G1, np.zeros_like(d.G1), d.G1
+        self.CG_new = self.C @ self.G_new  # p x p: the step end's q in y
+        # xp = K [x; q_{n-1}(; q_{n-2})]
+        self.K = np.hstack([d.Phi, self.G_prev, self.G_prev2] if quadratic else [d.Phi, self.G_prev])
         self._kbuf, self._cbuf = np.empty_like(self.K), np.empty_like(self.C)
-        self._xq = np.zeros(self.n + self.p)
+        self._xq = np.zeros(self.K.shape[1])
         self.reset()
 
     def reset(self) -> None:
         self.x = np.zeros(self.n)
 
-    def predict(self, q_prev):
-        """(xp, C xp) for the step from q_prev (a float or p values)."""
-        xq = self._xq
-        xq[:self.n] = self.x
-        xq[self.n:] = q_prev
+    def predict(self, q_prev, q_prev2=0.0):
+        """(xp, C xp) for the step from q_{n-1} = ``q_prev`` (a float or p values); ``q_prev2`` =
+        q_{n-2} (used by the quadratic step only)."""
+        xq, n, p = self._xq, self.n, self.p
+        xq[:n] = self.x
+        xq[n:n + p] = q_prev
+        if self.quadratic:
+            xq[n + p:] = q_prev2
         kb, cb = self._kbuf, self._cbuf  # scratch: no allocation per step but the returned xp
         np.add.accumulate(np.multiply(self.K, xq, out=kb), axis=1, out=kb)
         xp = kb[:, -1].copy()
@@ -233,18 +262,21 @@ class RationalPart:
         return xp, y
 
     def commit(self, xp, q) -> None:
-        """Store x_new = xp + G1 q (xp is taken over; G1 q summed left to right, as the native FMU's C)."""
+        """Store x_new = xp + G_new q (xp is taken over; G_new q summed left to right, as the native
+        FMU's C)."""
         if self.p == 1:
-            xp += self.G1[:, 0] * q
+            xp += self.G_new[:, 0] * q
         else:
             q = np.atleast_1d(q)
-            xp += np.add.accumulate(self.G1 * q, axis=1)[:, -1]
+            xp += np.add.accumulate(self.G_new * q, axis=1)[:, -1]
         self.x = xp
 
     def export(self) -> dict:
-        """Phi, G0 - G1, G1, C and C G1 for the C export."""
-        return {"Phi": self.Phi.copy(), "G0mG1": self.G0 - self.G1, "G1": self.G1.copy(), "C": self.C.copy(),
-                "CG1": self.CG1.copy()}
+        """For the C export: Phi, the columns of q_{n-1} (G_prev), q_{n-2} (G_prev2; zeros for the
+        linear step) and q_n (G_new), C and C G_new."""
+        return {"Phi": self.Phi.copy(), "G_prev": self.G_prev.copy(), "G_prev2": self.G_prev2.copy(),
+                "G_new": self.G_new.copy(), "C": self.C.copy(), "CG_new": self.CG_new.copy(),
+                "quadratic": self.quadratic}
 
 
 def backward_velocity(q, q1, q2, h: float, n_steps: int, bdf2: bool = True):

@@ -141,7 +141,7 @@ def _dof_data(name, bd) -> tuple[str, str, int, int]:
     text = ""
     f = {"kind": "IB_EB", "n": n, "spring": repr(e["spring"]), "c": repr(e["c"]),
          "cg1": repr(e["cg1"]), "bdf2": int(e["bdf2"]), "h": repr(e["h"])}
-    if n:  # the G0 slot holds G0 - G1 (the predictor's column, stepping.RationalPart)
+    if n:  # the G0 slot holds G0 - G1, the G1 slot G1 (the linear step's columns, stepping.RationalPart)
         text = "".join(_arr(f"{name}_{k}", a) for k, a in zip(("Phi", "G0", "G1", "C"), e["rational"]))
         f.update({k: f"{name}_{k}" for k in ("Phi", "G0", "G1", "C")})
     t, f["F"], nf = _frac_op(name, e["fractional"], e["nu"], e["h"])
@@ -314,14 +314,14 @@ def _eb_end_data(e: dict) -> tuple:
         nf = max(nf, f)
     fields = {"model": "IB_END_EB", "h": repr(float(e["h"])), "n": n, "Ks": _mat(e["Ks"]), "Klag": _mat(e["K_lag"]),
               "c11": repr(float(c[0, 0])), "c12": repr(float(c[0, 1])), "c22": repr(float(c[1, 1])),
-              "CG1": _mat(e["rational"]["CG1"] if n else np.zeros((2, 2))),
+              "CG1": _mat(e["rational"]["CG_new"] if n else np.zeros((2, 2))),
               "ops": "{" + ", ".join(ops) + "}"}
     if e["held"] is not None:  # (the admittance end)
         arrays += _arr("ib_end_Hm", e["held"]["Dm"])
         fields["H"] = _init({"p": 2, "Dm": "ib_end_Hm"})
-    if n:  # the G0 slot holds G0 - G1 (the predictor's columns, stepping.RationalPart)
+    if n:  # the columns of q_{n-1}, q_{n-2} and q_n (G0, G2, G1 slots; stepping.RationalPart, quadratic)
         r = e["rational"]
-        for k, a in (("Phi", r["Phi"]), ("G0", r["G0mG1"]), ("G1", r["G1"]), ("C", r["C"])):
+        for k, a in (("Phi", r["Phi"]), ("G0", r["G_prev"]), ("G2", r["G_prev2"]), ("G1", r["G_new"]), ("C", r["C"])):
             arrays += _arr(f"ib_end_{k}", a)
             fields[k] = f"ib_end_{k}"
     return arrays, _init(fields), max(n, 1), nf, len(_EB_END_OPS)

@@ -24,8 +24,9 @@ C (sI - A)^-1 B, stepped exactly by the point port's kernel
 (``stepping.StepKernel``, two inputs). Euler-Bernoulli
 (``EulerBernoulliEnd``): the tempered fractional asymptote, one convolution
 quadrature per entry and DOF (orders 3/2, 1, 1/2), plus the rational part
-(``stepping.RationalPart``, as the point port); the 2 x 2 port equation is
-collocated at the step end and solved each step (implicit, stable for any h).
+(``stepping.RationalPart`` with q quadratic over the step, through q_{n-2},
+q_{n-1}, q_n); the 2 x 2 port equation is collocated at the step end and
+solved each step (implicit).
 """
 from __future__ import annotations
 
@@ -345,8 +346,9 @@ class EulerBernoulliEnd(EndBoundary):
 
         # F = c11 D^(3/2) w + c12 D^1 phi ;  M = c12 D^1 w + c22 D^(1/2) phi  (+ rational + springs)
         self._ops = {"w15": frac(1.5), "p1": frac(1.0), "w1": frac(1.0), "p05": frac(0.5)}
-        self._rat = RationalPart(self._ss, h) if self._ss is not None else None
-        self._CG1 = self._rat.CG1 if self._rat is not None else np.zeros((2, 2))
+        # q quadratic over the step (stepping.RationalPart; docs/end.md, "Stepping the rational part")
+        self._rat = RationalPart(self._ss, h, quadratic=True) if self._ss is not None else None
+        self._CG1 = self._rat.CG_new if self._rat is not None else np.zeros((2, 2))
         # the admittance end's outputs are those of the held loads (ports.held_load)
         self._held = HeldLoadCorrection(end_delta(self.fit.c, a, h), h) if self.causality == "admittance" else None
 
@@ -392,7 +394,7 @@ class EulerBernoulliEnd(EndBoundary):
                          c[0, 1] * o["w1"].history_term() + c[1, 1] * o["p05"].history_term()])
         xp = None
         if self._rat is not None:
-            xp, y = self._rat.predict(self._q)
+            xp, y = self._rat.predict(self._q, self._q_prev)  # q_{n-1}, q_{n-2}
             hist = hist + y
         return hist, xp
 

@@ -130,7 +130,7 @@ class EulerBernoulliBoundary:
 
     def _discretize(self):
         self._rat = None if self.internal is None else RationalPart(self.internal, self.h)
-        self._cg1 = 0.0 if self._rat is None else float(self._rat.CG1[0, 0])
+        self._cg1 = 0.0 if self._rat is None else float(self._rat.CG_new[0, 0])
         self._held = (HeldLoadCorrection(point_delta(self.c, self.nu, self.shift, self.h, self.scheme), self.h)
                       if self.held_correction else None)
 
@@ -140,7 +140,7 @@ class EulerBernoulliBoundary:
         if self._rat is None:
             return None
         e = self._rat.export()
-        return e["Phi"], e["G0mG1"][:, 0], e["G1"][:, 0], e["C"][0]
+        return e["Phi"], e["G_prev"][:, 0], e["G_new"][:, 0], e["C"][0]
 
     def export(self) -> dict:
         """What the C export needs (``fmu.native``), by name: n, spring, c, nu,

@@ -300,7 +300,7 @@ def fit_periodic_end(rail: Beam, supports: DiscreteSupports, *, model: str = "ti
     3000 points from 20 Hz to its end (the stop bands), plus ``BAND_EDGE_GRID`` on both sides of each
     pinned-pinned frequency (the band edges that no loss moves off the axis). Options as
     ``fit_end_stiffness``; defaults ``fit_options.periodic_end_fit_defaults(model)`` (Timoshenko M = 120;
-    Euler-Bernoulli the order search, tol 2e-3, to M = 80; at most PERIODIC_MAX_ORDER).
+    Euler-Bernoulli M = 80; at most PERIODIC_MAX_ORDER).
     The Euler-Bernoulli rail's end takes the tempered fractional asymptote (``periodic_data``) and its
     grid the asymptote's tail (``rational.grids.asymptote_tail``), as the uniform Euler-Bernoulli end."""
     from ..rational.grids import asymptote_tail, default_grid
