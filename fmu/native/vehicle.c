@@ -9,7 +9,7 @@
 #define V ib_vehicle
 typedef char ib_check_io[(IB_IN_F_2 == IB_IN_F_1 + 1 && IB_OUT_z00_2 == IB_OUT_z00_1 + 1 &&
                           IB_OUT_G0_22 == IB_OUT_G0_11 + 3 && IB_OUT_G1_22 == IB_OUT_G1_11 + 3 &&
-                          IB_OUT_z_2 == IB_OUT_z_1 + 1) ? 1 : -1];
+                          IB_OUT_z_2 == IB_OUT_z_1 + 1 && IB_OUT_v_2 == IB_OUT_v_1 + 1) ? 1 : -1];
 
 static double ramp(double t) {
     return t >= V.ramp ? 1.0 : 0.5 * (1.0 - cos(3.14159265358979323846 * t / V.ramp));
@@ -63,6 +63,7 @@ static void outputs(ib_state *st) {
     for (int i = 0; i < 2; ++i) {
         st->out[IB_OUT_z00_1 + i] = z00[i];
         st->out[IB_OUT_z_1 + i] = i < V.n_c ? st->q[0][i] : 0.0;
+        st->out[IB_OUT_v_1 + i] = i < V.n_c ? st->q[1][i] : 0.0;  /* the wheels' velocities */
         for (int j = 0; j < 2; ++j) {
             st->out[IB_OUT_G0_11 + 2 * i + j] = V.G0[2 * i + j];
             st->out[IB_OUT_G1_11 + 2 * i + j] = st->lagging ? V.G1[2 * i + j] : 0.0;

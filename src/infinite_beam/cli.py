@@ -91,6 +91,7 @@ EPILOG_COSIM = """examples:
   infinite-beam cosim --config examples/vehicle_track.toml --out cosim_out
   infinite-beam cosim --config examples/vehicle_track.toml --masters python --coupling explicit-contact --out expl
   infinite-beam cosim --config examples/vehicle_track.toml --native --masters fmpy,libcosim,c-host --out native
+  infinite-beam cosim --config examples/vehicle_track.toml --masters libcosim,ecco --out ecco
 
 the system structures written (vehicle_track.ssp, osp/OspSystemStructure.xml) are those of examples/cosim
 for the example case; docs/cosimulation.md
@@ -473,7 +474,8 @@ def cmd_cosim(a):
           f"step {cfg['run']['dt']:g} s, {'native' if a.native else 'pythonfmu'} FMUs), largest |difference| / "
           f"max |F| and run time:")
     for m, e in res["errors"].items():
-        print(f"  {m:9s} {e:.3g}  {res['seconds'][m]:.3g} s" if np.isfinite(e) else f"  {m:9s} {res[m]}")
+        steps = f"  ({res['steps'][m]} variable steps: the power bonds)" if m in res.get("steps", {}) else ""
+        print(f"  {m:9s} {e:.3g}  {res['seconds'][m]:.3g} s{steps}" if np.isfinite(e) else f"  {m:9s} {res[m]}")
     print(f"written to {a.out}")
     return 0
 
@@ -971,8 +973,9 @@ def _add_cosim(sub):
                             "libcosim (OSP), against the monolithic solver", EPILOG_COSIM)
     _case_args(r)
     r.add_argument("--masters", default="fmpy,libcosim", help="comma-separated: fmpy, libcosim, python "
-                   "(the components in process, no FMUs), c-host (the project's C master, --native); default "
-                   "%(default)s")
+                   "(the components in process, no FMUs), c-host (the project's C master, --native), ecco "
+                   "(libcosim's variable-step ECCO on the vehicle and the track with its ends inside, the "
+                   "contacts as power bonds; pythonfmu FMUs); default %(default)s")
     r.add_argument("--native", action="store_true",
                    help="native C FMUs (no Python at run time; the case's parameters baked in) instead of pythonfmu")
     r.add_argument("--coupling", default="implicit", choices=("implicit", "explicit", "explicit-contact",

@@ -26,6 +26,16 @@ the delay is not compensated: that is the classical explicit coupling the
 implicit one is compared with (the track's 3 and 4 make one of its two
 interfaces explicit). Either way the communication step must equal
 the internal step h.
+
+The power-bond coupling (vehicle ``coupling = 3``, track ``coupling = 5``;
+``cosim.ecco``) is for a variable-step master, libcosim's ECCO: the contacts
+are force-velocity power bonds (the vehicle sends its wheels' displacements and
+velocities, the track its contact forces), the absorbing ends are inside the
+track (an explicit end interface diverges at every step above 2e-6 s:
+docs/cosimulation.md), and any communication step is taken: the vehicle steps
+by it (its Newmark matrices made for each step size), the track on its own
+grid of h with the wheels extrapolated by their velocities from the
+communication point.
 """
 from __future__ import annotations
 
@@ -49,11 +59,17 @@ _POS = dict(low=0.0, low_open=True)
 _NONNEG = dict(low=0.0)
 _S = fmu_parameter
 _STEP = _S("run.dt", description="internal step h = the communication step")
-_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit (lag-compensated predictors), 2 explicit (plain)", (1, 2))
+_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit (lag-compensated predictors), 2 explicit (plain), "
+                                          "3 power bonds (any communication step: ECCO)", (1, 2, 3))
 _TRACK_COUPLING = Parameter("Integer", 1, "-", "coupling: 1 implicit, 2 explicit, 3 explicit contact and implicit ends, "
-                                      "4 implicit contact and explicit ends", (1, 2, 3, 4))
+                                      "4 implicit contact and explicit ends, 5 power bonds (the contacts, any "
+                                      "communication step: ECCO; the absorbing ends inside)", (1, 2, 3, 4, 5))
 #: track coupling -> (contact implicit, ends implicit); the vehicle's coupling is 1 iff the contact is implicit
-TRACK_COUPLINGS = {1: (True, True), 2: (False, False), 3: (False, True), 4: (True, False)}
+TRACK_COUPLINGS = {1: (True, True), 2: (False, False), 3: (False, True), 4: (True, False), 5: (False, True)}
+#: the couplings of the power bonds (cosim.ecco): any communication step, the ends inside the track
+VEHICLE_POWER_BOND, TRACK_POWER_BOND = 3, 5
+#: the most step sizes a power-bond vehicle keeps the Newmark matrices of
+_STEP_CACHE = 64
 
 #: the vehicle FMU's parameters: the case's settings (``vehicle_track.settings``) and the coupling's
 VEHICLE_PARAMETERS = {
@@ -73,6 +89,8 @@ VEHICLE_OUTPUTS = {
     "z_2": ("m", "wheel 2 displacement"),
     "z_b": ("m", "bogie frame bounce"),
     "theta_b": ("rad", "bogie frame pitch (front down positive)"),
+    "v_1": ("m/s", "wheel 1 velocity (the power bond's flow)"),
+    "v_2": ("m/s", "wheel 2 velocity"),
 }
 _SIDES = ("left", "right")
 END_OUTPUTS = ("K11", "K12", "K21", "K22", "KL11", "KL12", "KL21", "KL22", "F_lag", "M_lag", "F", "M")
@@ -107,6 +125,7 @@ TRACK_INPUTS = {
     "z_1": ("m", "wheel 1 displacement (explicit coupling)"), "z_2": ("m", "wheel 2 displacement (explicit)"),
     **{f"{s}_{n}": (u, f"{s} end FMU's {n}") for s in _SIDES for n, u in zip(
         END_OUTPUTS, ("N/m", "N/rad", "N", "N m/rad", "N/m", "N/rad", "N", "N m/rad", "N", "N m", "N", "N m"))},
+    "v_1": ("m/s", "wheel 1 velocity (power-bond coupling)"), "v_2": ("m/s", "wheel 2 velocity (power-bond coupling)"),
 }
 TRACK_OUTPUTS = {
     "F_1": ("N", "contact force, wheel 1"), "F_2": ("N", "contact force, wheel 2"),
@@ -127,6 +146,8 @@ class _Component:
     #: the FMU's default experiment (start, stop, step [s]) and description
     EXPERIMENT = (0.0, 0.5, 5e-5)
     description = ""
+    #: the coupling value of the power bonds (any communication step; module docstring)
+    POWER_BOND: int | None = None
 
     def parameter_table(self) -> dict:
         return self.PARAMETERS
@@ -157,18 +178,28 @@ class _Component:
         self.p = validated(self.params, self.PARAMETERS)
         self.h = self.p["h"]
         self.t0, self.n = check_real("start time", start_time, "s"), 0
+        self.t_comm = self.t0  # the communication point the next step starts from
         self._build()
         self.ready = True
+
+    @property
+    def power_bond(self) -> bool:
+        """True when coupled by power bonds (any communication step)."""
+        return self.POWER_BOND is not None and self.p["coupling"] == self.POWER_BOND
 
     def _checked_step(self, t, dt):
         if not self.ready:
             raise InputError("the component is not initialised (parameters were rejected)")
         dt = check_real("communication step size dt", dt, "s", low=0.0, low_open=True, error=InputError)
-        if internal_steps(t, dt, self.h) != 1:
+        if self.power_bond:
+            if abs(t - self.t_comm) > TIME_TOL * self.h:
+                raise InputError(f"current communication point [s] must continue from {self.t_comm!r}; "
+                                 f"received {t!r}")
+        elif internal_steps(t, dt, self.h) != 1:
             raise InputError(f"communication step size dt [s] must equal the internal step h = {self.h!r} s "
                              f"(the coupling exchanges once per step); received {dt!r} (the FMU declares "
                              f"canHandleVariableCommunicationStepSize = false)")
-        if abs(t - (self.t0 + self.n * self.h)) > TIME_TOL * self.h:
+        elif abs(t - (self.t0 + self.n * self.h)) > TIME_TOL * self.h:
             raise InputError(f"current communication point [s] must continue from "
                              f"{self.t0 + self.n * self.h!r}; received {t!r}")
         for name, value in self.inputs.items():
@@ -212,6 +243,7 @@ class VehicleModel(_Component):
     """The vehicle of the co-simulation (module docstring)."""
 
     PARAMETERS, INPUTS, OUTPUTS = VEHICLE_PARAMETERS, VEHICLE_INPUTS, VEHICLE_OUTPUTS
+    POWER_BOND = VEHICLE_POWER_BOND
     description = ("Vehicle (two-axle bogie or wheel, per rail) for vehicle-track co-simulation: contact forces in, "
                    "wheel predictors out (docs/cosimulation.md)")
 
@@ -235,11 +267,29 @@ class VehicleModel(_Component):
             cols.append(-(zero.B.T @ zero.predict(np.zeros(len(self.sys.names)))))
         self.G1 = np.column_stack(cols)
         self.lagging = False  # implicit coupling: behind by one step after the first
+        self._steps = {}  # the power bonds' integrators by step size (their Newmark matrices)
         self._outputs()
 
     def f_ext(self, k: int) -> np.ndarray:
         """The external load at internal step k (the holding force ramps out)."""
-        return self.sys.f + (1.0 - self.ramp(k * self.h)) * self.hold
+        return self.f_at(k * self.h)
+
+    def f_at(self, t: float) -> np.ndarray:
+        """The external load at the time t [s] from the start."""
+        return self.sys.f + (1.0 - self.ramp(t)) * self.hold
+
+    def _integrator(self, dt: float) -> VehicleIntegrator:
+        """The vehicle's Newmark step for the step size dt [s] (the power bonds' any step), its state
+        that of ``self.integ``."""
+        if dt == self.h:
+            return self.integ
+        integ = self._steps.get(dt)
+        if integ is None:
+            if len(self._steps) >= _STEP_CACHE:
+                self._steps.clear()
+            integ = self._steps[dt] = VehicleIntegrator(self.sys, dt)
+        integ.qv = self.integ.qv
+        return integ
 
     def _predict(self):
         """z00: the wheels two steps ahead (one, before the first step) without contact forces."""
@@ -270,16 +320,23 @@ class VehicleModel(_Component):
                 o[f"G1_{i + 1}{j + 1}"] = float(G1[i, j]) if inside else 0.0
         q = self.integ.qv[0]
         o["z_b"], o["theta_b"] = (float(q[2]), float(q[3])) if len(q) == 4 else (0.0, 0.0)
+        for i in range(2):
+            o[f"v_{i + 1}"] = float(self.integ.qv[1][i]) if i < self.n_c else 0.0
 
     def do_step(self, t, dt):
         self._checked_step(t, dt)
         F = np.array([self.inputs[f"F_{i + 1}"] for i in range(self.n_c)])
-        if self.p["coupling"] == 2:  # explicit: the forces just received, held over the step
+        if self.power_bond:  # the forces just received, held over the step dt (any)
+            integ = self._integrator(dt)
+            integ.commit(integ.predict(self.f_at(t + dt - self.t0)), F)
+            self.integ.qv = integ.qv
+        elif self.p["coupling"] == 2:  # explicit: the forces just received, held over the step
             self.integ.commit(self.integ.predict(self.f_ext(self.n + 1)), F)
         elif self.lagging:  # implicit: the step to t_n with the forces F_n of that time
             self.integ.commit(self.integ.predict(self.f_ext(self.n)), F)
         self.lagging = self.p["coupling"] == 1
         self.n += 1
+        self.t_comm = t + dt
         self._outputs()
 
     def export(self) -> dict:
@@ -287,6 +344,9 @@ class VehicleModel(_Component):
         step's A^-1 = (K + 2/h C + 4/h^2 M)^-1, M, C, G = A^-1 B, the wheels' DOFs, the loads f, the
         holding force and the rest state (``VehicleIntegrator.start_static``), the predictor's G0 and G1,
         h, the ramp-in time and whether the coupling is implicit."""
+        if self.power_bond:
+            raise ParameterError("the power-bond coupling (coupling = 3, any communication step) is the pythonfmu "
+                                 "vehicle FMU's; the native one takes coupling = 1 or 2")
         sysv, integ = self.sys, self.integ
         return {"n_q": len(sysv.names), "n_c": self.n_c, "A_inv": integ.A_inv, "M": sysv.M, "C": sysv.C,
                 "G": integ.G, "cdof": list(sysv.contact_dofs), "f": np.asarray(sysv.f, dtype=float),
@@ -294,24 +354,26 @@ class VehicleModel(_Component):
                 "G1": self.G1, "h": self.h, "ramp": float(self.p["ramp"]), "implicit": self.p["coupling"] == 1}
 
     def _state(self) -> dict:
-        return {"n": self.n, "lagging": self.lagging, "qv": [x.tolist() for x in self.integ.qv]}
+        return {"n": self.n, "lagging": self.lagging, "qv": [x.tolist() for x in self.integ.qv], "t_comm": self.t_comm}
 
     def _restore(self, st: dict) -> None:
         try:
             qv = [np.array(x, dtype=float) for x in st["qv"]]
-            n, lagging = st["n"], st["lagging"]
+            n, lagging, t_comm = st["n"], st["lagging"], float(st["t_comm"])
         except (KeyError, TypeError, ValueError):
             raise InputError("not a state of this vehicle") from None
         if len(qv) != 3 or any(x.shape != self.integ.qv[0].shape or not np.all(np.isfinite(x)) for x in qv) \
-                or not isinstance(n, int) or isinstance(n, bool) or n < 0 or not isinstance(lagging, bool):
+                or not isinstance(n, int) or isinstance(n, bool) or n < 0 or not isinstance(lagging, bool) \
+                or not np.isfinite(t_comm):
             raise InputError("not a state of this vehicle")
-        self.n, self.lagging, self.integ.qv = n, lagging, qv
+        self.n, self.lagging, self.integ.qv, self.t_comm = n, lagging, qv, t_comm
 
 
 class TrackModel(_Component):
     """The track section of the co-simulation (module docstring)."""
 
     PARAMETERS, INPUTS, OUTPUTS = TRACK_PARAMETERS, TRACK_INPUTS, TRACK_OUTPUTS
+    POWER_BOND = TRACK_POWER_BOND
     description = ("Track section (rail elements, continuous or discrete supports, Hertz contacts, rail "
                    "irregularity) coupled to end FMUs and a vehicle FMU (docs/cosimulation.md)")
 
@@ -323,8 +385,15 @@ class TrackModel(_Component):
             rail, supports = rail.with_(b=p["b"], c=p["c"]), None
         else:
             supports = DiscreteSupports(**{k: p[k] for k in ("spacing", "k_p", "c_p", "m_s", "k_b", "c_b")})
+        # the power bonds' track carries its absorbing ends (those of the end FMUs: the equivalent bed of
+        # discrete supports); the others are coupled to the end FMUs
+        ends = {"ends": "absorbing", "end_track": None if supports is None else "equivalent-bed"} \
+            if self.power_bond else {"ends": "free"}
+        if self.power_bond and model != "timoshenko":
+            raise ParameterError("the power-bond track (coupling = 5) carries its absorbing ends, whose state it "
+                                 "saves as vectors: it takes the Timoshenko rail (model = 1); received model = 2")
         self.section = TrackSection(rail, length=p["length"], element_size=p["element_size"], h=self.h,
-                                    ends="free", model=model, supports=supports)
+                                    model=model, supports=supports, **ends)
         self.n_c = p["n_contacts"]
         self.offsets = np.array([p["offset_1"], p["offset_2"]][:self.n_c])
         irregularity = fmu_choice("irregularity.kind", p["irregularity"])
@@ -339,6 +408,7 @@ class TrackModel(_Component):
                                  f"x = {self._positions(0)} m")
         self.k_H = np.full(self.n_c, p["k_H"])
         self.F = np.zeros(self.n_c)
+        self.F_prev = np.zeros(self.n_c)
         self.K_ends = None  # the end stiffnesses in the step matrix (a cache of the inputs)
         self._outputs(np.zeros(self.n_c))
 
@@ -358,6 +428,9 @@ class TrackModel(_Component):
 
     def do_step(self, t, dt):
         self._checked_step(t, dt)
+        if self.power_bond:
+            self._power_bond_step(t, dt)
+            return
         i, sec, p = self.inputs, self.section, self.p
         xc = self._positions(self.n + 1)
         if xc.max() > sec.length or xc.min() < 0:
@@ -388,7 +461,44 @@ class TrackModel(_Component):
         w = rail.commit(F)
         self.F = F
         self.n += 1
+        self.t_comm = t + dt
         self._outputs(w)
+
+    def _power_bond_step(self, t, dt):
+        """The power bonds' step to t + dt (any dt): the section's steps of h up to it (none when dt < h is
+        not yet one), the contacts explicit, each wheel at z + v (t_k - t) from the communication point's
+        z and v; the outputs those of the last step taken. A refused step leaves the state as it was."""
+        sec, i, h = self.section, self.inputs, self.h
+        k_end = int(np.floor((t + dt - self.t0) / h + TIME_TOL))  # the last step of h at or before t + dt
+        if k_end > self.n:
+            xc = self._positions(k_end)
+            if xc.max() > sec.length or xc.min() < 0:
+                raise InputError(f"a wheel leaves the section: x = {xc} m, the section is [0, {sec.length:g}] m")
+        z0 = np.array([i[f"z_{k + 1}"] for k in range(self.n_c)])
+        v = np.array([i[f"v_{k + 1}"] for k in range(self.n_c)])
+        saved, w = self._state(), None
+        try:
+            for k in range(self.n + 1, k_end + 1):
+                xc = self._positions(k)
+                rail = rail_response(sec, xc, np.zeros(sec.n_dof))
+                r = np.zeros(self.n_c) if self.r is None else np.asarray(self.r(xc), dtype=float)
+                z = z0 + v * (self.t0 + k * h - t)
+                self.F_prev = self.F
+                self.F = hertz_forces(z - rail.w0 - r, rail.C, self.k_H, self.F)
+                w = rail.commit(self.F)
+                self.n = k
+        except Exception:
+            self._restore(saved)
+            raise
+        self.t_comm = t + dt
+        if w is not None:
+            self._outputs(w)
+        # the contact forces sent: extrapolated from the last two steps to the communication point, which
+        # lies up to h beyond the last step (measured on the example at a step of 1.37 h: 7.9e-2 from the
+        # monolithic solver without, 2.2e-2 with); a force does not pull (>= 0)
+        lag = (t + dt - (self.t0 + self.n * h)) / h
+        for k in range(self.n_c):
+            self.outputs[f"F_{k + 1}"] = float(max(self.F[k] + (self.F[k] - self.F_prev[k]) * lag, 0.0))
 
     def _outputs(self, w):
         o, sec = self.outputs, self.section
@@ -408,6 +518,9 @@ class TrackModel(_Component):
         load kernel (``LoadKernel.export``), the wheels, the irregularity and the coupling."""
         from ..vehicle_track.compiled import KD, band_rows, factor_rows
 
+        if self.power_bond:
+            raise ParameterError("the power-bond coupling (coupling = 5, any communication step) is the pythonfmu "
+                                 "track FMU's; the native one takes coupling = 1 to 4")
         sec, p = self.section, self.p
         d = sec.linear_description()
         rows = d["rows"]
@@ -435,22 +548,27 @@ class TrackModel(_Component):
                 "ends_implicit": ends_implicit}
 
     def _state(self) -> dict:
-        sec = self.section
-        return {"n": self.n, "F": self.F.tolist(), "u": sec.u.tolist(), "v": sec.v.tolist(), "a": sec.a.tolist(),
-                "n_steps": sec.n_steps}
+        st = self.section.step_state()  # (with the power bonds, the absorbing ends' states too)
+        return {"n": self.n, "F": self.F.tolist(), "F_prev": self.F_prev.tolist(), "t_comm": self.t_comm,
+                "n_steps": st["n_steps"],
+                **{k: st[k].tolist() for k in ("u", "v", "a")}, "ends": [e.tolist() for e in st["ends"]]}
 
     def _restore(self, st: dict) -> None:
         sec = self.section
+        mine = sec.step_state()
         try:
             arrays = [np.array(st[k], dtype=float) for k in ("u", "v", "a")]
-            F = np.array(st["F"], dtype=float)
-            n, n_steps = st["n"], st["n_steps"]
+            ends = [np.array(e, dtype=float) for e in st["ends"]]
+            F, F_prev = np.array(st["F"], dtype=float), np.array(st["F_prev"], dtype=float)
+            n, n_steps, t_comm = st["n"], st["n_steps"], float(st["t_comm"])
         except (KeyError, TypeError, ValueError):
             raise InputError("not a state of this track section") from None
         ints = all(isinstance(k, int) and not isinstance(k, bool) and k >= 0 for k in (n, n_steps))
-        if any(a.shape != (sec.n_dof,) or not np.all(np.isfinite(a)) for a in arrays) or F.shape != self.F.shape \
-                or not np.all(np.isfinite(F)) or not ints:
+        if any(a.shape != (sec.n_dof,) or not np.all(np.isfinite(a)) for a in arrays) \
+                or any(x.shape != self.F.shape or not np.all(np.isfinite(x)) for x in (F, F_prev)) \
+                or not ints or not np.isfinite(t_comm) or len(ends) != len(mine["ends"]) \
+                or any(e.shape != m.shape or not np.all(np.isfinite(e)) for e, m in zip(ends, mine["ends"])):
             raise InputError("not a state of this track section")
-        sec.u, sec.v, sec.a = arrays
-        sec.n_steps, self.n, self.F = n_steps, n, F
+        sec.set_step_state({"u": arrays[0], "v": arrays[1], "a": arrays[2], "n_steps": n_steps, "ends": ends})
+        self.n, self.F, self.F_prev, self.t_comm = n, F, F_prev, t_comm
         self.K_ends = None  # the next step puts the ends' stiffness (an input) into the step matrix again

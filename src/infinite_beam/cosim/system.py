@@ -25,7 +25,8 @@ from ..fmu.end_port import EndPortModel
 from ..checks import check_model
 from ..vehicle_track.case import Case
 from ..vehicle_track.settings import IRREGULARITIES, WHEN, fmu_code
-from .models import END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, VEHICLE_PARAMETERS, TrackModel, VehicleModel
+from .models import (END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, TRACK_POWER_BOND, VEHICLE_PARAMETERS,
+                     VEHICLE_POWER_BOND, TrackModel, VehicleModel)
 
 __all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "library_components",
            "run_in_process",
@@ -73,7 +74,7 @@ def component_parameters(case: Case, *, coupling: int = 1) -> SystemParameters:
                              f"received {kind!r}")
     offsets = list(veh.system().offsets)
     vehicle = {"kind": fmu_code("vehicle.kind", case["vehicle"]["kind"]), "ramp": float(built.ramp), "h": h,
-               "coupling": 1 if TRACK_COUPLINGS[coupling][0] else 2}
+               "coupling": 1 if TRACK_COUPLINGS[coupling][0] else VEHICLE_POWER_BOND if coupling == TRACK_POWER_BOND else 2}
     vehicle.update({k: float(getattr(veh, k)) for k in VEHICLE_PARAMETERS
                     if case["vehicle"]["kind"] in WHEN.get(f"vehicle.{k}", ())})
     model = fmu_code("rail.model", check_model(case["rail"]["model"]))
@@ -361,7 +362,9 @@ def run_c_system(path, *, host=None) -> dict:
             "F_2": np.concatenate([[0.0], rows[:, 2]]), "seconds": seconds}
 
 
-MASTERS = ("fmpy", "libcosim", "python", "c-host")
+#: "ecco": libcosim's variable-step ECCO on the power-bond system (``cosim.ecco``: vehicle and track, the ends
+#: inside the track; the pythonfmu FMUs, whatever the coupling)
+MASTERS = ("fmpy", "libcosim", "python", "c-host", "ecco")
 COUPLINGS = {"implicit": 1, "explicit": 2, "explicit-contact": 3, "explicit-ends": 4}
 
 
@@ -394,6 +397,11 @@ def check_masters(masters, *, native: bool = False) -> list:
     if "c-host" in masters and not native:
         raise ParameterError("master c-host (the project's C master) runs native FMUs: add --native (a pythonfmu "
                              "FMU needs Python in the host)")
+    if "ecco" in masters and native:
+        raise ParameterError("master ecco runs the power-bond system, whose vehicle and track are pythonfmu FMUs "
+                             "(the native ones keep a fixed step): leave out --native")
+    if "ecco" in masters:
+        require_extra(("pythonfmu", "libcosimpy"), "fmu,cosim", "running the power-bond system in libcosim's ECCO")
     if "libcosim" in masters:
         require_extra("libcosimpy", "cosim", "the libcosim master")
     return masters
@@ -405,7 +413,10 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
     and OSP structures of the case, run them in ``masters`` and the monolithic solver; returns {"t",
     "monolithic": F, master: F or the error text, "errors": master -> largest |F - F_mono| / max
     |F_mono|, "seconds": master -> its run time [s]} and writes cosim.csv (and cosim.png with
-    matplotlib) in out_dir. The master "c-host" (native only) is the project's C master."""
+    matplotlib) in out_dir. The master "c-host" (native only) is the project's C master; "ecco" runs the
+    power-bond system (``cosim.ecco``, whatever ``coupling``) in libcosim's ECCO with its default settings:
+    its F is interpolated onto the monolithic grid, its error taken at the points it chose, and "steps":
+    master -> the steps it took."""
     import time
 
     from ..vehicle_track.solver import simulate
@@ -429,8 +440,21 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
         files = write_structures(params, fmus, out)
         if "c-host" in masters:
             files["c-host"] = write_c_system(params, fmus, out / "c-host")
+    if "ecco" in masters:
+        from . import ecco
+
+        pb = component_parameters(case, coupling=TRACK_POWER_BOND)
+        if files:  # (the pythonfmu FMUs of the other masters)
+            pb_fmus = fmus
+        else:
+            from ..fmu.build import build_fmu
+
+            progress("building the FMUs ...")
+            pb_fmus = {c: build_fmu(c, out / "fmus") for c in ("vehicle", "track")}
+        files["ecco"] = ecco.write_osp(pb, pb_fmus, out / "ecco")
     runners = {"fmpy": lambda: run_ssp(files["ssp"]), "libcosim": lambda: run_osp(files["osp"], params),
-               "python": lambda: run_in_process(params, params.t_end), "c-host": lambda: run_c_system(files["c-host"])}
+               "python": lambda: run_in_process(params, params.t_end), "c-host": lambda: run_c_system(files["c-host"]),
+               "ecco": lambda: _on_grid(ecco.run_osp(files["ecco"], params.t_end), ref)}
     for m in masters:
         progress(f"{m} ...")
         try:
@@ -446,8 +470,20 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
             result[m], result["errors"][m] = f"diverged ({type(exc).__name__}: {exc})"[:200], float("inf")
             continue
         result[m], result["errors"][m] = F, err
+        if "steps" in run:  # (ecco: its error at the points it chose, and how many)
+            result["errors"][m] = run["error"]
+            result.setdefault("steps", {})[m] = run["steps"]
     _write(result, masters, out)
     return result
+
+
+def _on_grid(run: dict, ref) -> dict:
+    """A variable-step run's F on the monolithic solver's grid (linear interpolation, for the table and the
+    plot), its error at its own communication points against the monolithic F there, and its step count."""
+    scale = np.max(np.abs(ref.F[0]))
+    err = float(np.max(np.abs(run["F_1"] - np.interp(run["t"], ref.t, ref.F[0]))) / scale)
+    return {"F_1": np.interp(ref.t, run["t"], run["F_1"]), "F_2": np.interp(ref.t, run["t"], run["F_2"]),
+            "error": err, "steps": int(run["t"].size - 1)}
 
 
 def _write(result, masters, out):
