@@ -156,6 +156,14 @@ def test_ecco_in_libcosim(quick, tmp_path):
     assert _error(run, ref) <= 5e-2 and steps.size < round(params.t_end / h)
 
 
+def test_the_shipped_ecco_structure_is_the_example_case():
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    params = component_parameters(Case.load(root / "examples" / "vehicle_track.toml"), coupling=5)
+    assert (root / "examples" / "cosim" / "ecco" / "OspSystemStructure.xml").read_text() == ecco.structure_text(params)
+
+
 def test_cosim_cli_runs_ecco(tmp_path, capsys):
     pytest.importorskip("pythonfmu")
     pytest.importorskip("libcosimpy")

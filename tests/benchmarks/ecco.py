@@ -50,11 +50,11 @@ def main():
             path = ecco.write_osp(params, fmus, Path(tmp) / label.split(",")[1].strip().replace(" ", "_"), settings)
             t0 = time.perf_counter()
             run = ecco.run_osp(path, b.t_end)
+            sec = time.perf_counter() - t0
             st = run["steps"] / h
             same = ecco.run_in_process(params, run["steps"], run["t"][-1])
             rows.append((f"{label} (steps {st.min():.2f}-{st.max():.2f} h; = in process to "
-                         f"{np.max(np.abs(same['F_1'] - run['F_1'])) / scale:.1e})", st.size, err(run),
-                         time.perf_counter() - t0))
+                         f"{np.max(np.abs(same['F_1'] - run['F_1'])) / scale:.1e})", st.size, err(run), sec))
         res = cosimulate(case, Path(tmp) / "implicit", masters=("libcosim",), progress=None)
         rows.append(("implicit predictors, four FMUs, libcosim fixed step h", ref.t.size - 1,
                      res["errors"]["libcosim"], res["seconds"]["libcosim"]))

@@ -28,7 +28,7 @@ from ..checks import check_real
 from ..exceptions import ParameterError
 from .models import TRACK_POWER_BOND, TrackModel, VehicleModel
 
-__all__ = ["EccoSettings", "BONDS", "connections", "power_bond_parameters", "write_osp", "read_osp", "run_osp",
+__all__ = ["EccoSettings", "BONDS", "connections", "power_bond_parameters", "write_osp", "structure_text", "read_osp", "run_osp",
            "run_in_process"]
 
 #: the bonds: name -> (vehicle output, track input, track output, vehicle input)
@@ -145,6 +145,14 @@ def write_osp(params, fmus: dict, directory, settings: EccoSettings = EccoSettin
             shutil.copy(f, d / f.name)
     (d / "OspSystemStructure.xml").write_text(_osp(p, {c: Path(fmus[c]).stem for c in p}, settings))
     return d / "OspSystemStructure.xml"
+
+
+def structure_text(params, settings: EccoSettings = EccoSettings()) -> str:
+    """The OSP structure's text for the pythonfmu FMUs' names (what ``examples/cosim/ecco`` ships)."""
+    from .system import fmu_names
+
+    p = power_bond_parameters(params)
+    return _osp(p, {c: fmu_names()[c] for c in p}, settings.resolved(p["track"]["h"]))
 
 
 def read_osp(path) -> dict:
