@@ -15,10 +15,7 @@ from infinite_beam.exceptions import InputError, ParameterError
 from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.solver import simulate
 
-# the short case of test_cosim.py: continuous Kelvin bed, bogie at 40 m/s over a 1 mm cosine dip, 1e-4 s
-QUICK = {"support.kind": "continuous", "support.b": 4e7, "support.c": 1e5, "irregularity.kind": "cosine-dip",
-         "irregularity.depth": 1e-3, "irregularity.length": 0.5, "run.dt": 1e-4, "run.ramp": 0.1,
-         "run.settle": 0.05, "run.after": 0.02, "section.element_size": 0.1, "run.snapshots": 0}
+from test_cosim import QUICK  # the short case of test_cosim.py (continuous bed, cosine dip, 1e-4 s)
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ are tested against.
 from __future__ import annotations
 
 import shutil
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from xml.etree import ElementTree
 
@@ -66,8 +66,7 @@ class EccoSettings:
         for name in ("safety_factor", "min_change_rate", "max_change_rate", "abs_tolerance", "rel_tolerance",
                      "p_gain", "i_gain"):
             check_real(f"ECCO's {name}", getattr(self, name), "-", low=0.0, low_open=True, error=ParameterError)
-        return EccoSettings(**{**{f.name: getattr(self, f.name) for f in fields(self)},
-                               "step_size": step, "min_step_size": lo, "max_step_size": hi})
+        return replace(self, step_size=step, min_step_size=lo, max_step_size=hi)
 
 
 #: OSP's element names of the settings
