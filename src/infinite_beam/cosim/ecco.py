@@ -39,7 +39,7 @@ BONDS = {f"contact_{i}": (f"v_{i}", f"v_{i}", f"F_{i}", f"F_{i}") for i in (1, 2
 class EccoSettings:
     """ECCO's settings (libcosim's names; steps in s). The defaults: the first and smallest step the
     components' internal step h (0 = h), the largest 2 h (0 = 2 h; on the example 5 h and 20 h took
-    3-4 % fewer steps and were 7-9 times further from the monolithic solver: docs/cosimulation.md); the
+    4-5 % fewer steps and were 7-9 times further from the monolithic solver: docs/cosimulation.md); the
     tolerances on the bonds' energy residual (relative, and absolute in J) and the controller's gains
     those of libcosimpy's example."""
 

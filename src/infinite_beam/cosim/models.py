@@ -467,7 +467,8 @@ class TrackModel(_Component):
     def _power_bond_step(self, t, dt):
         """The power bonds' step to t + dt (any dt): the section's steps of h up to it (none when dt < h is
         not yet one), the contacts explicit, each wheel at z + v (t_k - t) from the communication point's
-        z and v; the outputs those of the last step taken. A refused step leaves the state as it was."""
+        z and v; the outputs those of the last step taken, the contact forces extrapolated to t + dt. A
+        refused step leaves the state as it was."""
         sec, i, h = self.section, self.inputs, self.h
         k_end = int(np.floor((t + dt - self.t0) / h + TIME_TOL))  # the last step of h at or before t + dt
         if k_end > self.n:
