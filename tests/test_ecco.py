@@ -115,6 +115,54 @@ def test_the_power_bond_components_roll_back_and_refuse_without_loss(quick):
         eb.initialize(0.0)
 
 
+def test_the_power_bond_fmus_as_a_variable_step_master_drives_them(quick, tmp_path):
+    # the pythonfmu FMUs through fmpy from a start time of 3.7 s, with steps of 1 h to 3 h: they equal the
+    # in-process components under the same steps (the FMUs run the same Python: bit for bit here); get/set
+    # state rolls back exactly; a step that would carry a wheel off the section is fmi2Discard with the
+    # reason, and the instance steps on from where it was
+    pytest.importorskip("pythonfmu")
+    from fmpy.fmi1 import FMICallException
+
+    from fmu_helpers import Slave
+    from infinite_beam.fmu.build import build_fmu
+
+    _, params, _ = quick
+    h, t0 = params["track"]["h"], 3.7
+    fmus = {c: build_fmu(c, tmp_path) for c in ("vehicle", "track")}
+    sl = {c: Slave(fmus[c], c, params=params[c], start_time=t0) for c in fmus}
+    lib = {c: comp for c, comp in _components(params).items()}
+    for c in lib.values():
+        c.initialize(t0)
+    steps = h * np.random.default_rng(5).uniform(1.0, 3.0, 60)
+
+    def run(dts, t):
+        for dt in dts:
+            for a, x, b, y, _ in ecco.connections(2):
+                sl[b].set(**{y: sl[a].get(x)[0]})
+                lib[b].inputs[y] = lib[a].outputs[x]
+            for c in sl:
+                sl[c].s.doStep(t, dt)
+                lib[c].do_step(t, dt)
+            t += dt
+        return t
+
+    t = run(steps[:30], t0)
+    saved = {c: sl[c].s.getFMUstate() for c in sl}
+    lib_saved = {c: lib[c].get_state() for c in lib}
+    t_end = run(steps[30:], t)
+    after = list(sl["track"].get("F_1", "F_2", "w_1"))
+    assert after == [lib["track"].outputs[k] for k in ("F_1", "F_2", "w_1")] and after[0] > 0
+    for c in sl:
+        sl[c].s.setFMUstate(saved[c])
+        lib[c].set_state(lib_saved[c])
+    run(steps[30:], t)
+    assert list(sl["track"].get("F_1", "F_2", "w_1")) == after
+    with pytest.raises(FMICallException) as exc:
+        sl["track"].s.doStep(t_end, 10.0)
+    assert exc.value.status == 2 and any("a wheel leaves the section" in m for _, m in sl["track"].log)
+    sl["track"].s.doStep(t_end, h)  # (steps on)
+
+
 def test_ecco_settings_are_checked():
     h = 5e-5
     s = ecco.EccoSettings().resolved(h)

@@ -14,7 +14,7 @@ import numpy as np
 from ..beam import Beam, uic60
 from ..checks import check_real
 from ..exceptions import ParameterError
-from ..fit_options import FIT_DEFAULTS, PERIODIC_END_FIT_DEFAULTS, PERIODIC_MAX_ORDER
+from ..fit_options import FIT_DEFAULTS, PERIODIC_EB_END_FIT_DEFAULTS, PERIODIC_END_FIT_DEFAULTS, PERIODIC_MAX_ORDER
 from ..track.supports import DiscreteSupports
 from .component import Parameter
 
@@ -112,8 +112,8 @@ END_PARAMETERS = {
     "k_phi": Parameter("Real", 0.0, "N m/rad", "end spring on phi", dict(low=0.0)),
     "order": Parameter("Integer", 0, "-", f"rational degree M of the fit; 0 = the default (the uniform end: "
                        f"auto, M <= {FIT_DEFAULTS.max_order}; the periodic end: M = "
-                       f"{PERIODIC_END_FIT_DEFAULTS.order} for the Timoshenko rail, auto for the Euler-Bernoulli "
-                       f"rail; at most {PERIODIC_MAX_ORDER})",
+                       f"{PERIODIC_END_FIT_DEFAULTS.order} for the Timoshenko rail, "
+                       f"{PERIODIC_EB_END_FIT_DEFAULTS.order} for the Euler-Bernoulli rail; at most {PERIODIC_MAX_ORDER})",
                        tuple(range(0, PERIODIC_MAX_ORDER + 1))),
     **{n: PARAMETERS[n] for n in ("h", "history")},
     "fit_tol": Parameter("Real", FIT_DEFAULTS.tol, "-", "fit tolerance for order = 0 (impulse- and step-response errors; the "
