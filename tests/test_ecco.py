@@ -217,7 +217,7 @@ def test_cosim_cli_runs_ecco(tmp_path, capsys):
                    't_end = 0.03\nsnapshots = 0\n[section]\nelement_size = 0.1\n')
     assert main(["cosim", "--config", str(cfg), "--masters", "ecco", "--out", str(tmp_path / "o")]) == 0
     out = capsys.readouterr().out
-    assert "ecco" in out and "variable steps: the power bonds" in out
-    assert (tmp_path / "o" / "ecco" / "OspSystemStructure.xml").is_file()
+    assert "ecco" in out and "(the power bonds: " in out and "variable steps)" in out
+    assert (tmp_path / "o" / "ecco" / "OspSystemStructure.xml").is_file() and (tmp_path / "o" / "cosim.png").stat().st_size > 0
     assert main(["cosim", "--config", str(cfg), "--masters", "ecco", "--native", "--out", str(tmp_path / "n")]) == 2
     assert "master ecco runs the power-bond system" in capsys.readouterr().err

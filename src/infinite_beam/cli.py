@@ -470,11 +470,11 @@ def cmd_cosim(a):
 
     cfg = a.case  # checked by check_cosim
     res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling, native=a.native)
-    print(f"contact force of wheel 1 against the monolithic solver ({a.coupling} coupling, "
+    print(f"contact force of wheel 1 against the monolithic solver ({a.coupling} coupling of the four FMUs, "
           f"step {cfg['run']['dt']:g} s, {'native' if a.native else 'pythonfmu'} FMUs), largest |difference| / "
           f"max |F| and run time:")
     for m, e in res["errors"].items():
-        steps = f"  ({res['steps'][m]} variable steps: the power bonds)" if m in res.get("steps", {}) else ""
+        steps = f"  (the power bonds: {res['steps'][m]} variable steps)" if m in res.get("steps", {}) else ""
         print(f"  {m:9s} {e:.3g}  {res['seconds'][m]:.3g} s{steps}" if np.isfinite(e) else f"  {m:9s} {res[m]}")
     print(f"written to {a.out}")
     return 0

@@ -415,8 +415,8 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
     |F_mono|, "seconds": master -> its run time [s]} and writes cosim.csv (and cosim.png with
     matplotlib) in out_dir. The master "c-host" (native only) is the project's C master; "ecco" runs the
     power-bond system (``cosim.ecco``, whatever ``coupling``) in libcosim's ECCO with its default settings:
-    its F is interpolated onto the monolithic grid, its error taken at the points it chose, and "steps":
-    master -> the steps it took."""
+    its F is interpolated onto the monolithic grid, its error taken at the points it chose, "steps":
+    master -> the steps it took and "step_sizes": master -> (t, dt) of them (cosim.png's third panel)."""
     import time
 
     from ..vehicle_track.solver import simulate
@@ -470,9 +470,10 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
             result[m], result["errors"][m] = f"diverged ({type(exc).__name__}: {exc})"[:200], float("inf")
             continue
         result[m], result["errors"][m] = F, err
-        if "steps" in run:  # (ecco: its error at the points it chose, and how many)
+        if "steps" in run:  # (ecco: its error at the points it chose, how many, and their sizes)
             result["errors"][m] = run["error"]
             result.setdefault("steps", {})[m] = run["steps"]
+            result.setdefault("step_sizes", {})[m] = run["step_sizes"]
     _write(result, masters, out)
     return result
 
@@ -483,7 +484,7 @@ def _on_grid(run: dict, ref) -> dict:
     scale = np.max(np.abs(ref.F[0]))
     err = float(np.max(np.abs(run["F_1"] - np.interp(run["t"], ref.t, ref.F[0]))) / scale)
     return {"F_1": np.interp(ref.t, run["t"], run["F_1"]), "F_2": np.interp(ref.t, run["t"], run["F_2"]),
-            "error": err, "steps": int(run["t"].size - 1)}
+            "error": err, "steps": int(run["t"].size - 1), "step_sizes": (run["t"][1:], run["steps"])}
 
 
 def _write(result, masters, out):
@@ -499,12 +500,16 @@ def _write(result, masters, out):
 
     from ..plotting import finish
 
-    fig, axs = plt.subplots(1, 2, figsize=(12, 4.2))
+    variable = result.get("step_sizes", {})  # (ecco: the steps it chose)
+    fig, axs = plt.subplots(1, 3 if variable else 2, figsize=(18 if variable else 12, 4.2))
     axs[0].plot(result["t"], result["monolithic"] / 1e3, "k", lw=1.5, label="monolithic")
     for m in cols[2:]:
         axs[0].plot(result["t"], result[m] / 1e3, "--", lw=0.9, label=m)
         axs[1].semilogy(result["t"], np.abs(result[m] - result["monolithic"]) / np.max(np.abs(result["monolithic"]))
                         + 1e-17, lw=0.8, label=m)
+    for m, (t, dt) in variable.items():
+        axs[2].plot(t, dt / result["t"][1], lw=0.8, label=m)
+        axs[2].set_ylabel("communication step / h [-]")
     axs[0].set_ylabel("contact force, wheel 1 [kN]")
     axs[1].set_ylabel("|co-simulation - monolithic| / max [-]")
     for ax in axs:
