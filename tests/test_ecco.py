@@ -219,5 +219,18 @@ def test_cosim_cli_runs_ecco(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "ecco" in out and "(the power bonds: " in out and "variable steps)" in out
     assert (tmp_path / "o" / "ecco" / "OspSystemStructure.xml").is_file() and (tmp_path / "o" / "cosim.png").stat().st_size > 0
+    text = (tmp_path / "o" / "ecco" / "OspSystemStructure.xml").read_text()
+    assert "<MaximumStepSize>0.0002</MaximumStepSize>" in text  # (the default 2 h)
+    assert main(["cosim", "--config", str(cfg), "--masters", "ecco", "--ecco-max-step", "5e-4", "--ecco-tolerance",
+                 "1e-3", "--out", str(tmp_path / "p")]) == 0
+    text = (tmp_path / "p" / "ecco" / "OspSystemStructure.xml").read_text()
+    assert "<MaximumStepSize>0.0005</MaximumStepSize>" in text and "<RelativeTolerance>0.001</RelativeTolerance>" in text
+    capsys.readouterr()
     assert main(["cosim", "--config", str(cfg), "--masters", "ecco", "--native", "--out", str(tmp_path / "n")]) == 2
     assert "master ecco runs the power-bond system" in capsys.readouterr().err
+    assert main(["cosim", "--config", str(cfg), "--masters", "ecco", "--ecco-max-step", "5e-5", "--out",
+                 str(tmp_path / "q")]) == 2
+    assert "ECCO's largest step max_step_size [s] must be" in capsys.readouterr().err
+    assert main(["cosim", "--config", str(cfg), "--masters", "python", "--ecco-tolerance", "1e-3", "--out",
+                 str(tmp_path / "r")]) == 2
+    assert "add ecco to --masters" in capsys.readouterr().err

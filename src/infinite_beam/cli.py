@@ -469,7 +469,7 @@ def cmd_cosim(a):
     from .cosim.system import cosimulate
 
     cfg = a.case  # checked by check_cosim
-    res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling, native=a.native)
+    res = cosimulate(cfg, a.out, masters=a.masters.split(","), coupling=a.coupling, native=a.native, ecco_settings=a.ecco)
     print(f"contact force of wheel 1 against the monolithic solver ({a.coupling} coupling of the four FMUs, "
           f"step {cfg['run']['dt']:g} s, {'native' if a.native else 'pythonfmu'} FMUs), largest |difference| / "
           f"max |F| and run time:")
@@ -739,6 +739,15 @@ def check_cosim(a):
 
     a.masters = ",".join(check_masters((m.strip() for m in a.masters.split(",")), native=a.native))
     a.case = _case(a)
+    a.ecco = None
+    if a.ecco_max_step is not None or a.ecco_tolerance is not None:
+        from .cosim.ecco import EccoSettings
+
+        if "ecco" not in a.masters.split(","):
+            raise InfiniteBeamError("--ecco-max-step and --ecco-tolerance set the ecco master: add ecco to --masters")
+        tol = {} if a.ecco_tolerance is None else {"abs_tolerance": a.ecco_tolerance, "rel_tolerance": a.ecco_tolerance}
+        a.ecco = EccoSettings(max_step_size=a.ecco_max_step or 0.0, **tol)
+        a.ecco.resolved(a.case["run"]["dt"])  # (checked now: the step is the case's)
     chk.check_output_folder(a.out, force=a.force)
 
 
@@ -978,6 +987,11 @@ def _add_cosim(sub):
                    "contacts as power bonds; pythonfmu FMUs); default %(default)s")
     r.add_argument("--native", action="store_true",
                    help="native C FMUs (no Python at run time; the case's parameters baked in) instead of pythonfmu")
+    r.add_argument("--ecco-max-step", type=float, default=None, metavar="S",
+                   help="the ecco master's largest step [s] (default: 2 h, h the case's step)")
+    r.add_argument("--ecco-tolerance", type=float, default=None, metavar="TOL",
+                   help="the ecco master's relative and absolute tolerance on the bonds' energy residual "
+                        "(default 1e-4)")
     r.add_argument("--coupling", default="implicit", choices=("implicit", "explicit", "explicit-contact",
                                                               "explicit-ends"),
                    help="implicit: lag-compensated predictors (default); explicit: plain port variables")

@@ -408,13 +408,14 @@ def check_masters(masters, *, native: bool = False) -> list:
 
 
 def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: str = "implicit",
-               native: bool = False, progress=print) -> dict:
+               native: bool = False, progress=print, ecco_settings=None) -> dict:
     """Build the FMUs (``native``: native C FMUs with the case's parameters baked in), write the SSP
     and OSP structures of the case, run them in ``masters`` and the monolithic solver; returns {"t",
     "monolithic": F, master: F or the error text, "errors": master -> largest |F - F_mono| / max
     |F_mono|, "seconds": master -> its run time [s]} and writes cosim.csv (and cosim.png with
     matplotlib) in out_dir. The master "c-host" (native only) is the project's C master; "ecco" runs the
-    power-bond system (``cosim.ecco``, whatever ``coupling``) in libcosim's ECCO with its default settings:
+    power-bond system (``cosim.ecco``, whatever ``coupling``) in libcosim's ECCO with ``ecco_settings``
+    (``cosim.ecco.EccoSettings``; None: the defaults):
     its F is interpolated onto the monolithic grid, its error taken at the points it chose, "steps":
     master -> the steps it took and "step_sizes": master -> (t, dt) of them (cosim.png's third panel)."""
     import time
@@ -451,7 +452,8 @@ def cosimulate(case: Case, out_dir, *, masters=("fmpy", "libcosim"), coupling: s
 
             progress("building the FMUs ...")
             pb_fmus = {c: build_fmu(c, out / "fmus") for c in ("vehicle", "track")}
-        files["ecco"] = ecco.write_osp(pb, pb_fmus, out / "ecco")
+        files["ecco"] = ecco.write_osp(pb, pb_fmus, out / "ecco", ecco_settings if ecco_settings is not None
+                                       else ecco.EccoSettings())
     runners = {"fmpy": lambda: run_ssp(files["ssp"]), "libcosim": lambda: run_osp(files["osp"], params),
                "python": lambda: run_in_process(params, params.t_end), "c-host": lambda: run_c_system(files["c-host"]),
                "ecco": lambda: _on_grid(ecco.run_osp(files["ecco"], params.t_end), ref)}
