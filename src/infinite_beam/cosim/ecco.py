@@ -96,13 +96,9 @@ def connections(n_contacts: int = 2) -> list:
 
 
 def _osp(params, names: dict, settings: EccoSettings) -> str:
-    sims = []
-    for c in ("vehicle", "track"):
-        vals = "\n".join(
-            f'        <InitialValue variable="{k}"><{"Integer" if isinstance(v, int) else "Real"} value="{v!r}"/>'
-            f'</InitialValue>' for k, v in params[c].items())
-        sims.append(f'    <Simulator name="{c}" source="{names[c]}.fmu">\n'
-                    f'      <InitialValues>\n{vals}\n      </InitialValues>\n    </Simulator>')
+    from .system import osp_simulator
+
+    sims = [osp_simulator(c, f"{names[c]}.fmu", params[c]) for c in ("vehicle", "track")]
     conns = []
     for a, x, b, y, bond in connections(params["track"]["n_contacts"]):
         if bond is None:
@@ -158,23 +154,19 @@ def read_osp(path) -> dict:
     """The power-bond system of an OSP structure (``write_osp``): {"simulators": name -> (FMU path,
     {variable: value}), "connections": [(a, x, b, y, bond or None)], "settings": EccoSettings}."""
     root = ElementTree.parse(path).getroot()
-    ns = {"o": root.tag[1:].split("}")[0]} if root.tag.startswith("{") else {"o": ""}
-    q = (lambda tag: f"o:{tag}") if ns["o"] else (lambda tag: tag)
     sims = {}
-    for sim in root.iter(root.tag.replace("OspSystemStructure", "Simulator")):
+    for sim in root.iterfind(".//{*}Simulator"):
         values = {}
-        for iv in sim.iter(root.tag.replace("OspSystemStructure", "InitialValue")):
+        for iv in sim.iterfind(".//{*}InitialValue"):
             (el,) = list(iv)
-            kind = el.tag.split("}")[-1]
-            values[iv.get("variable")] = int(el.get("value")) if kind == "Integer" else float(el.get("value"))
+            values[iv.get("variable")] = int(el.get("value")) if el.tag.endswith("Integer") else float(el.get("value"))
         sims[sim.get("name")] = (Path(path).parent / sim.get("source"), values)
     conns = []
-    for vc in root.iter(root.tag.replace("OspSystemStructure", "VariableConnection")):
+    for vc in root.iterfind(".//{*}VariableConnection"):
         a, b = list(vc)
         conns.append((a.get("simulator"), a.get("name"), b.get("simulator"), b.get("name"), vc.get("powerBond")))
-    conf = root.find(q("EccoConfiguration"), ns)
     names = {v: k for k, v in _OSP_NAMES.items()}
-    settings = EccoSettings(**{names[el.tag.split("}")[-1]]: float(el.text) for el in conf})
+    settings = EccoSettings(**{names[el.tag.split("}")[-1]]: float(el.text) for el in root.find("{*}EccoConfiguration")})
     return {"simulators": sims, "connections": conns, "settings": settings}
 
 

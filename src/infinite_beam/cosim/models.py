@@ -477,7 +477,7 @@ class TrackModel(_Component):
                 raise InputError(f"a wheel leaves the section: x = {xc} m, the section is [0, {sec.length:g}] m")
         z0 = np.array([i[f"z_{k + 1}"] for k in range(self.n_c)])
         v = np.array([i[f"v_{k + 1}"] for k in range(self.n_c)])
-        saved, w = self._state(), None
+        saved, w = (sec.step_state(), self.n, self.F, self.F_prev), None  # (the loop rebinds F, F_prev)
         try:
             for k in range(self.n + 1, k_end + 1):
                 xc = self._positions(k)
@@ -489,7 +489,8 @@ class TrackModel(_Component):
                 w = rail.commit(self.F)
                 self.n = k
         except Exception:
-            self._restore(saved)
+            sec.set_step_state(saved[0])
+            self.n, self.F, self.F_prev = saved[1:]
             raise
         self.t_comm = t + dt
         if w is not None:

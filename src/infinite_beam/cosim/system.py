@@ -29,7 +29,7 @@ from .models import (END_OUTPUTS, TRACK_COUPLINGS, TRACK_PARAMETERS, TRACK_POWER
                      VEHICLE_POWER_BOND, TrackModel, VehicleModel)
 
 __all__ = ["SystemParameters", "COMPONENTS", "MASTERS", "COUPLINGS", "component_parameters", "connections", "library_components",
-           "run_in_process",
+           "run_in_process", "osp_simulator",
            "write_ssp", "run_ssp", "write_osp", "run_osp", "fmu_names", "build_system_fmus", "write_structures",
            "structure_texts", "write_c_system", "run_c_system", "cosimulate"]
 
@@ -233,14 +233,19 @@ def run_ssp(path, t_end: float | None = None) -> dict:
     return {"t": t, **{f"F_{i}": np.concatenate([[0.0], res[f"track.F_{i}"]]) for i in (1, 2)}}
 
 
+def osp_simulator(name: str, source: str, values: dict, step_size: float | None = None) -> str:
+    """One <Simulator> element of an OSP system structure: its FMU file and start values (an int is an
+    Integer, else a Real)."""
+    vals = "\n".join(
+        f'        <InitialValue variable="{k}"><{"Integer" if isinstance(v, int) else "Real"} value="{v!r}"/>'
+        f'</InitialValue>' for k, v in values.items())
+    step = "" if step_size is None else f' stepSize="{step_size!r}"'
+    return (f'    <Simulator name="{name}" source="{source}"{step}>\n'
+            f'      <InitialValues>\n{vals}\n      </InitialValues>\n    </Simulator>')
+
+
 def _osp(params: dict, names: dict) -> str:
-    sims = []
-    for c in COMPONENTS:
-        vals = "\n".join(
-            f'        <InitialValue variable="{k}"><{"Integer" if isinstance(v, int) else "Real"} value="{v!r}"/>'
-            f'</InitialValue>' for k, v in params[c].items())
-        sims.append(f'    <Simulator name="{c}" source="{names[c]}.fmu" stepSize="{params["track"]["h"]!r}">\n'
-                    f'      <InitialValues>\n{vals}\n      </InitialValues>\n    </Simulator>')
+    sims = [osp_simulator(c, f"{names[c]}.fmu", params[c], params["track"]["h"]) for c in COMPONENTS]
     conns = "\n".join(f'    <VariableConnection><Variable simulator="{a}" name="{x}"/>'
                       f'<Variable simulator="{b}" name="{y}"/></VariableConnection>' for a, x, b, y in connections())
     return f"""<?xml version="1.0" encoding="UTF-8"?>

@@ -87,18 +87,16 @@ def factor_rows(U, kd):
 def _sparse_rows(P, n_s: int) -> tuple:
     """The ends' state matrices P (each n_s x n_s, mostly zero: the modes' 2 x 2 blocks and a few dense
     rows; the periodic end's M = 120 makes n_s about 250) by their nonzero entries, row by row in column
-    order: ptr (n_ends, n_s + 1) into col and val. A row's sum over them is its dense sum without the zero
-    terms, so the same value."""
-    ptr = np.zeros((len(P), n_s + 1), dtype=np.int64)
-    col, val = [], []
-    for e, Pe in enumerate(P):
-        for j in range(n_s):
-            nz = np.flatnonzero(Pe[j])
-            ptr[e, j] = len(col)
-            col.extend(nz)
-            val.extend(Pe[j, nz])
-        ptr[e, n_s] = len(col)
-    return ptr, np.array(col, dtype=np.int64), np.array(val, dtype=float)
+    order (scipy.sparse's CSR of each, one after the other): ptr (n_ends, n_s + 1) into col and val. A
+    row's sum over them is its dense sum without the zero terms, so the same value."""
+    import scipy.sparse
+
+    mats = [scipy.sparse.csr_matrix(Pe) for Pe in P]
+    offsets = np.cumsum([0] + [m.nnz for m in mats])
+    ptr = np.array([m.indptr + o for m, o in zip(mats, offsets)], dtype=np.int64).reshape(len(mats), n_s + 1)
+    col = np.concatenate([m.indices for m in mats] or [np.zeros(0)]).astype(np.int64)
+    val = np.concatenate([m.data for m in mats] or [np.zeros(0)]).astype(float)
+    return ptr, col, val
 
 
 def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None):
