@@ -1,6 +1,7 @@
 """A stiffness of the user's own (docs/user-stiffness.md): a function K(s), a table from CSV, the
 layered ground; through the fit, the port, the command line and the native FMU, each against an
 exact yardstick."""
+import json
 import warnings
 
 import numpy as np
@@ -55,6 +56,73 @@ def test_a_table_read_back_is_the_stiffness_written(table):
     assert tab.on_axis and tab.K0 == src.K0
     assert np.array_equal(tab.omega, src.omega)
     assert np.array_equal(tab.axis(tab.omega), src.axis(src.omega))  # %.17g: exact round trip
+
+
+@pytest.mark.parametrize("h", [None, 1e-7, 2e-5])
+def test_a_table_written_with_the_fit_line_gives_the_beam_fit_and_response_bit_for_bit(tmp_path, h):
+    # the issue's round trip (the built-in K written to CSV and read back: the same fit and response,
+    # <= 1e-9): an axis table cannot give it (the beam's fit weighs and measures on s = 1/horizon + i w,
+    # the test below), the table with that line does, exactly
+    src = PointStiffness.from_beam(TRACK, h=h)
+    path = src.to_csv(tmp_path / "line.csv", sigma=1.0 / 0.01)  # FIT_DEFAULTS.horizon = 0.01 s
+    tab = PointStiffness.from_csv(path, c_inf=src.c_inf)
+    assert not tab.on_axis and tab.K0 == src.K0
+    a, b = fit_stiffness(TRACK, spring=SPRING, h=h), fit_stiffness(tab, spring=SPRING, h=h)
+    assert a.order == b.order
+    for x, y in zip(a.pole_residue, b.pole_residue):
+        assert np.array_equal(x, y)
+    step = h or H
+    ra, rb = (port_response(TimoshenkoBoundary(f, h=step), PULSE, t_end=1e-3) for f in (a, b))
+    assert np.array_equal(ra.w, rb.w)
+    axis = fit_stiffness(PointStiffness.from_csv(src.to_csv(tmp_path / "axis.csv"), c_inf=src.c_inf),
+                         spring=SPRING, h=h)
+    assert not all(np.array_equal(x, y) for x, y in zip(a.pole_residue, axis.pole_residue))
+
+
+def test_a_table_line_is_used_on_its_line_only_and_refused_by_name(tmp_path):
+    src = PointStiffness.from_beam(TRACK)
+    path = src.to_csv(tmp_path / "line.csv", sigma=100.0)
+    tab = PointStiffness.from_csv(path, c_inf=src.c_inf)
+    s = 100.0 + 1j * src.omega[:5]
+    assert np.array_equal(tab.laplace(s), src.laplace(s))
+    with pytest.raises(ParameterError, match=r"line Re s = sigma = 100 1/s.*horizon = 0.01 s"):
+        fit_stiffness(tab, spring=SPRING, horizon=0.02)
+    with pytest.raises(ParameterError, match="at its rows only"):
+        tab.laplace(100.0 + 1j * (src.omega[:2] + 1.0))
+    with pytest.raises(ParameterError, match="no exact yardstick"):
+        tab.exact_response(PULSE, t_end=1e-3, dt=H)
+    text = path.read_text().splitlines()
+    header, rows = text[0], text[1:]
+    n = len(rows) // 2
+    for body, match in ((rows[:n] + rows[n + 1:], "missing omega = 0 rad/s"),
+                        (rows + [rows[-1].rsplit(",", 1)[0] + ",50"], "one value > 0"),
+                        (rows[:n] + [r.rsplit(",", 1)[0] + ",-1" for r in rows[n:]], "one value > 0"),
+                        (rows + ["1e9," + rows[-1].split(",", 1)[1]],
+                         "is not an axis row")):
+        bad = tmp_path / "bad.csv"
+        bad.write_text("\n".join([header, *body]) + "\n")
+        with pytest.raises(ParameterError, match=match):
+            PointStiffness.from_csv(bad, c_inf=1.0)
+    bad.write_text("omega,re,im,s\n" + "\n".join(r for r in rows) + "\n")
+    with pytest.raises(ParameterError, match="or omega,re,im,sigma"):
+        PointStiffness.from_csv(bad, c_inf=1.0)
+
+
+def test_the_command_line_writes_a_line_table_whose_fit_is_the_function_fit(tmp_path, capsys):
+    path = tmp_path / "k.csv"
+    assert main(["stiffness", "--b", "4.375e6", "--c", "1e4", "--omega-max", "4.6e4", "--omega-step", "500",
+                 "--sigma", "100", "--out", str(path)]) == 0
+    c_inf = PointStiffness.from_beam(TRACK).c_inf
+    assert main(["fit", "--data", str(path), "--c-inf", repr(c_inf), "--spring", "5e8", "--order", "12",
+                 "--json"]) == 0
+    cli = json.loads(capsys.readouterr().out)
+    grid = 500.0 * np.arange(1, 93)  # the table's rows above omega = 0
+    ref = fit_stiffness(PointStiffness.from_function(lambda s: stiffness_laplace(TRACK, s), c_inf=c_inf,
+                                                     omega=grid), spring=SPRING, order=12)
+    assert cli["impulse_error"] == ref.report["impulse_error"]
+    assert np.array_equal(cli["P"], ref.P) and np.array_equal(cli["Q"], ref.Q)
+    assert main(["stiffness", "--omega-max", "10", "--omega-step", "1", "--sigma", "-1"]) == 2
+    assert "--sigma (the line Re s) [1/s] must be finite and in (0, inf); received -1.0" in capsys.readouterr().err
 
 
 def test_a_table_fit_steps_within_the_tolerance_of_the_exact_response(table, exact):

@@ -31,6 +31,8 @@ _D = uic60()
 EPILOG_STIFFNESS = """examples:
   infinite-beam stiffness --omega-max 80000 --omega-step 100 --out kf.csv
   infinite-beam stiffness --model euler-bernoulli --dof moment --b 0 --omega-max 1e4 --omega-step 10
+  # also on the line s = 100 + i omega (column sigma): a table whose fit is the function's (horizon 0.01 s)
+  infinite-beam stiffness --c 1e4 --omega-max 4.6e5 --omega-step 50 --sigma 100 --out k.csv
 """
 EPILOG_FIT = """examples:
   # Table 1 of the paper (b = 0, M = 5, P0 = 0): the paper's Levy fit
@@ -265,8 +267,17 @@ def cmd_stiffness(a):
     from .stiffness import dynamic_stiffness
 
     w = _omega_grid(a)
+    from .point_stiffness import CSV_COLUMNS, LINE_COLUMNS
+    from .stiffness import stiffness_laplace
+
     K = dynamic_stiffness(_beam(a), w, model=a.model, dof=a.dof)
-    _write_csv(a.out, ["omega", "re", "im"], [w, K.real, K.imag])
+    if a.sigma is None:
+        _write_csv(a.out, CSV_COLUMNS, [w, K.real, K.imag])
+        return 0
+    L = stiffness_laplace(_beam(a), a.sigma + 1j * w, model=a.model, dof=a.dof)
+    _write_csv(a.out, LINE_COLUMNS, [np.concatenate([w, w]), np.concatenate([K.real, L.real]),
+                                     np.concatenate([K.imag, L.imag]),
+                                     np.concatenate([np.zeros(w.size), np.full(w.size, a.sigma)])])
     return 0
 
 
@@ -597,10 +608,14 @@ def _check_supports(a):
 
 
 def check_stiffness(a):
+    from .checks import check_real
+
     _beam(a)
+    if getattr(a, "sigma", None) is not None:
+        check_real("--sigma (the line Re s)", a.sigma, "1/s", low=0.0, low_open=True)
     if getattr(a, "support", "continuous") == "discrete":
         _check_supports(a)
-    n = _omega_count(a) + 1
+    n = (_omega_count(a) + 1) * (2 if getattr(a, "sigma", None) is not None else 1)
     _mem(a, n * chk.BYTES["frequency"], f"{n:.3g} frequencies", "use a larger --omega-step or a smaller --omega-max")
     chk.check_output_file(a.out, force=a.force)
 
@@ -842,6 +857,9 @@ def _add_stiffness(sub):
     _beam_args(s)
     s.add_argument("--omega-max", type=float, required=True, help="largest frequency [rad/s]")
     s.add_argument("--omega-step", type=float, required=True, help="frequency step [rad/s]")
+    s.add_argument("--sigma", type=float, default=None,
+                   help="also tabulate K(sigma + i omega) on this line [1/s] > 0, with a column sigma (0 on the "
+                        "axis): a table whose fit with --horizon 1/sigma is the stiffness's own (docs/user-stiffness.md)")
     _out_args(s, help="CSV file (default: stdout)")
     s.set_defaults(execute=cmd_stiffness, check=check_stiffness)
 

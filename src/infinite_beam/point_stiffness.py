@@ -13,8 +13,12 @@ pipeline (passive fit, port, FMU) as a ``PointStiffness``:
   ``omega,re,im``, w [rad/s]; a row at w = 0 gives the static stiffness). Data on the axis
   say nothing about K off it, so the fit's impulse and step errors are measured on the axis
   itself, over the data's band (``on_axis``); see docs/user-stiffness.md for what that means.
+  A table may also give K on one line s = sigma + i w off the axis (a fourth column
+  ``sigma`` [1/s]: 0 for the axis rows, one sigma > 0 for the line's, which have the axis rows'
+  frequencies and w = 0), as a code that evaluates K at complex frequency can: its fit is then
+  weighted and measured on that line as a function's (``to_csv(path, sigma=)`` writes one).
 * ``PointStiffness.from_beam(beam)``: the built-in stiffness as one of these (its fit is the
-  beam's fit, bit for bit).
+  beam's fit, bit for bit, and so is the fit of its table written with the fit's line).
 
 Every stiffness here has the dashpot asymptote of a rail port, K ~ c_inf s at high
 frequency (the Timoshenko rail's; ``c_inf`` [N s/m] given, or estimated from the top of a
@@ -34,18 +38,21 @@ from .beam import Beam
 from .checks import check_dof, check_real
 from .exceptions import ParameterError
 
-__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "interpolated_table", "passivity_note",
-           "CSV_COLUMNS"]
+__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "read_point_table", "interpolated_table",
+           "passivity_note", "CSV_COLUMNS", "LINE_COLUMNS"]
 
 #: the columns of a point-stiffness table
 CSV_COLUMNS = ("omega", "re", "im")
+#: the columns of a table that also gives K on a line s = sigma + i w (sigma [1/s]; 0: the axis)
+LINE_COLUMNS = CSV_COLUMNS + ("sigma",)
 
 
 @dataclass(frozen=True, eq=False)
 class PointStiffness:
     """A point stiffness (module docstring). ``omega`` [rad/s]: the fit grid (a table's
     frequencies, w > 0); ``K0`` [N/m] the static stiffness; ``c_inf`` [N s/m] the dashpot
-    asymptote; ``notes``: what was estimated rather than given."""
+    asymptote; ``notes``: what was estimated rather than given; ``line``: a table's values off the
+    axis, (sigma [1/s], w [rad/s] with 0, K(sigma + i w) [N/m]), or None."""
 
     name: str
     omega: np.ndarray
@@ -56,6 +63,7 @@ class PointStiffness:
     dof: str = "force"
     notes: tuple = ()
     beam: Beam | None = field(default=None, repr=False)
+    line: tuple | None = field(default=None, repr=False)
 
     #: the fit's port and asymptote: the Timoshenko port's dashpot (``rational``)
     model = "timoshenko"
@@ -111,8 +119,9 @@ class PointStiffness:
         [N s/m] is given or estimated from the top tenth of the band (a warning). Refused: missing or
         non-numeric columns, non-finite values, repeated or negative frequencies, fewer than 8 rows,
         and a stiffness whose Im K is negative at most frequencies (the other sign convention; at a
-        few, as noise does, a warning)."""
-        w, cols = read_table(path)
+        few, as noise does, a warning). A table with the column ``sigma`` (``LINE_COLUMNS``) gives K on
+        the line s = sigma + i w too (module docstring); its line is checked as its axis is."""
+        w, cols, line = read_point_table(path)
         K = cols[:, 0] + 1j * cols[:, 1]
         notes = []
         if w[0] == 0.0:
@@ -144,22 +153,32 @@ class PointStiffness:
         for note in notes:
             warnings.warn(note, UserWarning, stacklevel=2)
         return cls(name=Path(path).name, omega=w, K0=K0, c_inf=c_inf, values=K, dof=check_dof(dof),
-                   notes=tuple(notes))
+                   notes=tuple(notes), line=line)
 
     # ------------------------------------------------------------- values
     @property
     def on_axis(self) -> bool:
-        """True for a table: K is known on the frequency axis only (the fit measures its errors there)."""
-        return self.function is None
+        """True for a table of the axis only: K is known on the frequency axis alone (the fit measures its
+        errors there); False for a function and for a table with a line."""
+        return self.function is None and self.line is None
 
     def laplace(self, s) -> np.ndarray:
-        """K(s) [N/m]; a table only at s = 0 and s = i w of its rows."""
+        """K(s) [N/m]; a table only on the axis (interpolated) and at its line's rows s = sigma + i w."""
         s = np.asarray(s, dtype=complex)
         if self.function is not None:
             return np.asarray(self.function(s), dtype=complex)
-        if np.any(s.real != 0):
+        if np.all(s.real == 0):
+            return self.axis(s.imag)
+        if self.line is None:
             raise ParameterError(f"{self.name}: a table gives K on the frequency axis only (Re s = 0)")
-        return self.axis(s.imag)
+        sigma, w, values = self.line
+        rows = np.searchsorted(w, s.imag.ravel()).clip(0, w.size - 1)
+        if not (np.allclose(s.real, sigma, rtol=1e-12, atol=0.0) and np.array_equal(w[rows], s.imag.ravel())):
+            raise ParameterError(
+                f"{self.name}: the table gives K off the axis on its line Re s = sigma = {sigma:g} 1/s at its rows "
+                f"only; asked for Re s in [{s.real.min():g}, {s.real.max():g}] 1/s (a fit measures on Re s = "
+                f"1/horizon: fit with horizon = {1.0 / sigma:g} s)")
+        return values[rows].reshape(s.shape)
 
     def axis(self, omega) -> np.ndarray:
         """K(i w) [N/m]; a table interpolated (linear in log w; K0 at w = 0 and c_inf i w plus the top
@@ -180,18 +199,30 @@ class PointStiffness:
         return inverse_response(self.laplace, load, t_end=t_end, dt=dt, spring=spring, c_inf=self.c_inf,
                                 alpha=1.0, **options)
 
-    def to_csv(self, path, omega=None) -> Path:
-        """The stiffness tabulated at ``omega`` (default: its grid, with the static row)."""
+    def to_csv(self, path, omega=None, sigma: float | None = None) -> Path:
+        """The stiffness tabulated at ``omega`` [rad/s] (default: its grid, with the static row); with
+        ``sigma`` [1/s] > 0 also on the line s = sigma + i w at the same w (``LINE_COLUMNS``): the fit of
+        ``from_csv`` of that table, with the same ``c_inf`` and horizon 1/sigma, is this one's."""
         w = np.concatenate([[0.0], self.omega]) if omega is None else np.asarray(omega, dtype=float)
-        return write_stiffness_csv(path, w, self.axis(w))
+        if sigma is None:
+            return write_stiffness_csv(path, w, self.axis(w))
+        sigma = check_real("line sigma", sigma, "1/s", low=0.0, low_open=True)
+        return write_stiffness_csv(path, w, self.axis(w), sigma=sigma, K_line=self.laplace(sigma + 1j * w))
 
 
-def write_stiffness_csv(path, omega, K) -> Path:
-    """A point-stiffness table (``CSV_COLUMNS``) at w [rad/s] of K [N/m], full precision."""
+def write_stiffness_csv(path, omega, K, *, sigma: float | None = None, K_line=None) -> Path:
+    """A point-stiffness table (``CSV_COLUMNS``) at w [rad/s] of K [N/m], full precision; with ``sigma``
+    [1/s] and ``K_line`` = K(sigma + i w) the table of ``LINE_COLUMNS`` (the axis rows, then the line's)."""
     path = Path(path)
     K = np.asarray(K, dtype=complex)
-    np.savetxt(path, np.column_stack([omega, K.real, K.imag]), delimiter=",", fmt="%.17g",
-               header=",".join(CSV_COLUMNS), comments="")
+    rows = np.column_stack([omega, K.real, K.imag])
+    columns = CSV_COLUMNS
+    if sigma is not None:
+        K_line = np.asarray(K_line, dtype=complex)
+        rows = np.vstack([np.column_stack([rows, np.zeros(len(omega))]),
+                          np.column_stack([omega, K_line.real, K_line.imag, np.full(len(omega), sigma)])])
+        columns = LINE_COLUMNS
+    np.savetxt(path, rows, delimiter=",", fmt="%.17g", header=",".join(columns), comments="")
     return path
 
 
@@ -203,18 +234,58 @@ def _grid(omega) -> np.ndarray:
     return omega
 
 
-def read_table(path, columns=CSV_COLUMNS):
-    """(w [rad/s], values (n, k)) of a stiffness table with the header ``columns`` (the first is omega),
-    sorted by w; ParameterError naming what is wrong (header, numbers, finiteness, at least 8 rows,
-    w >= 0 each once)."""
+def _rows(path) -> list:
     try:
         with open(path, newline="") as f:
-            rows = list(csv.reader(f))
+            return list(csv.reader(f))
     except OSError as exc:
         raise ParameterError(f"cannot read the stiffness table {path}: {exc}") from None
+
+
+def read_point_table(path):
+    """(w [rad/s], values (n, 2): re, im, line) of a point table, ``CSV_COLUMNS`` or ``LINE_COLUMNS``:
+    ``line`` None, or (sigma [1/s], w with 0, K(sigma + i w)) from the rows with sigma > 0, refused
+    unless they are at one sigma and at the axis rows' frequencies and w = 0."""
+    rows = _rows(path)
+    header = [c.strip() for c in rows[0]] if rows else None
+    if header == list(CSV_COLUMNS):
+        w, cols = read_table(path, rows=rows)
+        return w, cols, None
+    if header != list(LINE_COLUMNS):
+        raise ParameterError(f"{path}: the first row must be the header {','.join(CSV_COLUMNS)} (omega [rad/s], then "
+                             f"real and imaginary parts of K(i omega) [N/m]) or {','.join(LINE_COLUMNS)} (K at "
+                             f"sigma + i omega, sigma [1/s]); received {rows[0] if rows else 'nothing'}")
+    data = _numbers(path, rows, LINE_COLUMNS)
+    sig = data[:, 3]
+    if np.any(sig < 0) or np.unique(sig[sig > 0]).size > 1:
+        raise ParameterError(f"{path}: sigma [1/s] must be 0 (the axis rows) or one value > 0 (the line's rows); "
+                             f"received {np.unique(sig)[:6].tolist()}")
+    w, cols = _sorted(path, data[sig == 0][:, :3])
+    if not np.any(sig > 0):
+        return w, cols, None
+    wl, line = _sorted(path, data[sig > 0][:, :3], least=1)
+    want = np.union1d([0.0], w)
+    if not np.array_equal(wl, want):
+        missing = np.setdiff1d(want, wl)
+        raise ParameterError(f"{path}: the line's rows (sigma = {sig.max():g} 1/s) must be at omega = 0 and at the "
+                             f"axis rows' frequencies, each once; "
+                             + (f"missing omega = {missing[0]:g} rad/s" if missing.size else
+                                f"omega = {np.setdiff1d(wl, want)[0]:g} rad/s is not an axis row"))
+    return w, cols, (float(sig.max()), wl, line[:, 0] + 1j * line[:, 1])
+
+
+def read_table(path, columns=CSV_COLUMNS, rows=None):
+    """(w [rad/s], values (n, k)) of a stiffness table with the header ``columns`` (the first is omega),
+    sorted by w; ParameterError naming what is wrong (header, numbers, finiteness, at least 8 rows,
+    w >= 0 each once). ``rows``: the file's rows if already read."""
+    rows = _rows(path) if rows is None else rows
     if not rows or [c.strip() for c in rows[0]] != list(columns):
         raise ParameterError(f"{path}: the first row must be the header {','.join(columns)} (omega [rad/s], then "
                              f"real and imaginary parts); received {rows[0] if rows else 'nothing'}")
+    return _sorted(path, _numbers(path, rows, columns))
+
+
+def _numbers(path, rows, columns) -> np.ndarray:
     try:
         data = np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
     except ValueError as exc:
@@ -225,6 +296,13 @@ def read_table(path, columns=CSV_COLUMNS):
                              f"{data.shape}")
     if not np.all(np.isfinite(data)):
         raise ParameterError(f"{path}: every value must be finite (row {int(np.argmin(np.isfinite(data).all(1))) + 2})")
+    return data
+
+
+def _sorted(path, data, least=8):
+    """(w, the other columns) of rows sorted by w, at least ``least`` of them, w >= 0 each once."""
+    if data.shape[0] < least:
+        raise ParameterError(f"{path}: needs >= {least} rows on the frequency axis; received {data.shape[0]}")
     data = data[np.argsort(data[:, 0], kind="stable")]
     w = data[:, 0]
     if w[0] < 0 or np.any(np.diff(w) <= 0):
