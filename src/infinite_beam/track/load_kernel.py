@@ -116,8 +116,7 @@ class LoadKernel:
         if np.any(edge):
             e0 = np.clip(e0, 0, self.n_el - self.n_window)
             f = np.array(f)
-            for idx in zip(*np.nonzero(edge)):
-                f[idx] = self._direct(x[idx], e0[idx])
+            f[edge] = self._direct(x[edge], e0[edge])  # (all of them in one evaluation)
         return 2 * e0, np.ascontiguousarray(f), np.full(x.shape, self.local_compliance)
 
     def export(self) -> dict:
@@ -137,15 +136,17 @@ class LoadKernel:
     def _direct(self, x, e0):
         """The load vector of a unit force at x [m] on the window from element e0: the kernel's
         consistent loads by Gauss-Legendre, rescaled to the unit force (the kernel cut at the
-        section's ends, or at KERNEL_RADIUS sigma)."""
+        section's ends, or at KERNEL_RADIUS sigma). x and e0 of one shape (scalars: one position),
+        f of that shape + (window,)."""
         s, l, nw = self.width, self.element.l, self.n_window
-        z = (e0 * l - x) + self._z0  # (nw, 10)
+        d = np.asarray(e0 * l - x, dtype=float)
+        z = d[..., None, None] + self._z0  # (..., nw, 10)
         chi = np.where(np.abs(z) <= KERNEL_RADIUS * s, _chi(z, s), 0.0)
-        parts = chi @ self._Nw
-        f = np.zeros(self.window)
-        f[:2 * nw] = parts[:, :2].ravel()
-        f[2:] += parts[:, 2:].ravel()
-        return f / f[0::2].sum()
+        parts = chi @ self._Nw  # (..., nw, 4)
+        f = np.zeros(d.shape + (self.window,))
+        f[..., :2 * nw] = parts[..., :2].reshape(d.shape + (2 * nw,))
+        f[..., 2:] += parts[..., 2:].reshape(d.shape + (2 * nw,))
+        return f / f[..., 0::2].sum(axis=-1, keepdims=True)
 
 
 @functools.lru_cache(maxsize=32)

@@ -115,7 +115,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
     L, R, dinv = factor_rows(d["U"], d["bandwidth"])
-    Mb = band_rows(section.M, rows, pos)
+    MT = np.ascontiguousarray(band_rows(section.M, rows, pos).T)  # M by its diagonals
     Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
@@ -145,6 +145,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     snaps = np.zeros((snap_k.size, section.x.size))
     Gc = np.zeros((n_c, section.contact.window, nb + 1))  # the unit responses of the DOFs under the wheels
     ec = np.full(n_c, -1, dtype=np.int64)
+    gb = np.zeros(n_c, dtype=np.int64)  # the ring's first slot per wheel
     Fp = np.zeros(n_c)  # the last step's contact forces (the Newton's start)
     if note is not None and not _steps.signatures:  # first use in this process
         note("loading the compiled loop (the first run on a machine compiles it: about 20 s)")
@@ -152,11 +153,11 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
-        bad = _steps(k0, k1, every, section.h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q,
+        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q,
                      E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
-                     np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, snap_k,
+                     np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, gb, snap_k,
                      snaps, Fp, F, w, q)
         if bad:
             raise ContactSolveError(f"the contact forces did not converge at step {bad} (t = {bad * section.h:g} s)")
@@ -204,17 +205,18 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, y)
 
     @njit(cache=True)
-    def _unit_responses(L, R, dinv, cols, G, keep):
-        """G[d] = A^-1 e_cols[d] for the unknowns cols (zeros for the held slot), but the first
-        ``keep`` rows of G, which the caller moved there; each forward sweep starts at its unit
-        load (``_forward``, ``_backward``)."""
-        nb = dinv.size
-        for d in range(keep, cols.size):
-            G[d, :] = 0.0
+    def _unit_responses(L, R, dinv, cols, G, base, keep):
+        """G[(base + d) % W] = A^-1 e_cols[d] for the unknowns cols (W of them; zeros for the held slot)
+        but d < ``keep``, which G holds already (a ring: the window's d-th unknown at slot (base + d) %
+        W); each forward sweep starts at its unit load (``_forward``, ``_backward``)."""
+        nb, W = dinv.size, cols.size
+        for d in range(keep, W):
+            g = (base + d) % W
+            G[g, :] = 0.0
             if cols[d] < nb:
-                G[d, cols[d]] = 1.0
-                _forward(L, dinv, G[d], G[d], cols[d])
-                _backward(R, dinv, G[d])
+                G[g, cols[d]] = 1.0
+                _forward(L, dinv, G[g], G[g], cols[d])
+                _backward(R, dinv, G[g])
 
     @njit(cache=True)
     def _residual(d0, Cm, kH, F, out):
@@ -324,32 +326,43 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0):
-        """u0: the rail's next step without contact forces (``TrackSection.trial``), x1 = 4/h^2 u
-        + 4/h v + a padded by the band (``_commit`` leaves it for the next step)."""
-        for i in range(dinv.size):  # M x1 by its band rows, three partial sums a row
-            p0 = Mb[i, 0] * x1[i] + Mb[i, 1] * x1[i + 1] + Mb[i, 2] * x1[i + 2]
-            p1 = Mb[i, 3] * x1[i + 3] + Mb[i, 4] * x1[i + 4] + Mb[i, 5] * x1[i + 5]
-            rhs[i] = (p0 + p1) + (Mb[i, 6] * x1[i + 6] + Mb[i, 7] * x1[i + 7] + Mb[i, 8] * x1[i + 8])
+    def _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo):
+        """The rail's next step without contact forces (``TrackSection.trial``): yt = U^-T b of its
+        right-hand side b, and u0 = U^-1 yt on the unknowns lo .. nb - 1 only (those of the wheels'
+        windows and all after them: the contact equations need no more; ``_commit`` sweeps the
+        whole band once the forces are known). x1 = 4/h^2 u + 4/h v + a padded by the band
+        (``_commit`` leaves it for the next step). The right-hand side is gathered in ``extra`` (the
+        damping's and the ends' few terms, then the product with M by its diagonals, a loop that
+        vectorises; taken inside the sweep's recursion it measured 1.4 times slower), left zero."""
         for p in range(C_v.size):
             j = C_ij[p, 1]
-            rhs[C_ij[p, 0]] += C_v[p] * (2.0 / h * u[j] + v[j])
+            extra[C_ij[p, 0]] += C_v[p] * (2.0 / h * u[j] + v[j])
         for e in range(E_pos.shape[0]):
             for c in range(2):
                 s = 0.0
                 for j in range(E_s.shape[1]):
                     s += E_H[e, c, j] * E_s[e, j]
-                rhs[E_pos[e, c]] -= s
-        _forward(L, dinv, rhs, u0)
-        _backward(R, dinv, u0)
+                extra[E_pos[e, c]] -= s
+        for i in range(dinv.size):  # M x1 by its band diagonals (MT[t, i] = M_(i, i+t-KD): vectorised over i)
+            extra[i] += MT[0, i] * x1[i] + MT[1, i] * x1[i + 1] + MT[2, i] * x1[i + 2] + MT[3, i] * x1[i + 3] \
+                + MT[4, i] * x1[i + 4] + MT[5, i] * x1[i + 5] + MT[6, i] * x1[i + 6] + MT[7, i] * x1[i + 7] \
+                + MT[8, i] * x1[i + 8]
+        _forward(L, dinv, extra, yt)
+        extra[:] = 0.0
+        y0 = y1 = y2 = y3 = 0.0
+        for i in range(dinv.size - 1, lo - 1, -1):
+            s = yt[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2
+            yn = (s - R[i, 1] * y3) * dinv[i]
+            u0[i] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, B, fresh, Cm, d0):
+    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
         wheel's window of DOFs cp from first[i, k] (the unit responses Gc of its DOFs, computed
-        when the window moves on; the ones it keeps are moved, not recomputed; B[i, j] the block of
-        the inverse between the windows i and j, gathered from them then and when ``fresh``: the
-        first step of a call), the compliance Cm and -(w0 + r) in d0."""
+        when the window moves on, in a ring from slot gb[i]: the ones it keeps stay where they are;
+        B[i, j] the block of the inverse between the windows i and j, gathered from them then and
+        when ``fresh``: the first step of a call), the compliance Cm and -(w0 + r) in d0."""
         n_c, W = first.shape[0], N.shape[2]
         moved = fresh
         for i in range(n_c):
@@ -359,18 +372,17 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             if ec[i] != f0:
                 shift = f0 - ec[i]
                 keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
-                for d in range(keep):
-                    Gc[i, d, :] = Gc[i, d + shift, :]
-                _unit_responses(L, R, dinv, cp[i], Gc[i], keep)
+                gb[i] = (gb[i] + shift) % W if keep > 0 else 0
+                _unit_responses(L, R, dinv, cp[i], Gc[i], gb[i], keep)
                 ec[i] = f0
                 moved = True
-        if moved:
+        if moved:  # B[i, j, dof, m] = (A^-1)[cp[j, m], cp[i, dof]]: along the column of window i's DOF
             for i in range(n_c):
-                for j in range(n_c):
-                    for dof in range(W):
-                        c = cp[i, dof]
+                for dof in range(W):
+                    g = (gb[i] + dof) % W
+                    for j in range(n_c):
                         for m in range(W):
-                            B[i, j, dof, m] = Gc[j, m, c]
+                            B[i, j, dof, m] = Gc[i, g, cp[j, m]]
         for i in range(n_c):
             w0 = 0.0
             for dof in range(W):
@@ -402,14 +414,13 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
+    def _commit(h, k, F, N, cp, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
                 qv):
-        """Take step k with the contact forces F: the rail u = u0 + A^-1 sum_i f_i F_i (one
-        back-substitution from the first loaded unknown; u0 overwritten; ``TrackSection.commit``)
+        """Take step k with the contact forces F: the rail u = U^-1 (yt + U^-T sum_i f_i F_i) (the forward
+        sweep from the first loaded unknown, then one backward sweep of the whole band; ``TrackSection.commit``)
         and the next step's x1, its ends, the vehicle (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
-        fc[:] = 0.0
         start = nb
         for i in range(n_c):
             for dof in range(cp.shape[1]):
@@ -417,13 +428,23 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 if c < nb:
                     fc[c] += N[i, k, dof] * F[i]
                     start = min(start, c)
-        if start < nb:
+        if start < nb:  # U^-T fc, from its first loaded unknown
             _forward(L, dinv, fc, gc, start)
-            _backward(R, dinv, gc)
-            for j in range(nb):
-                u0[j] += gc[j]
+            for i in range(n_c):  # (fc is zero again for the next step)
+                for dof in range(cp.shape[1]):
+                    if cp[i, dof] < nb:
+                        fc[cp[i, dof]] = 0.0
+        else:
+            gc[:] = 0.0
+        # u = U^-1 (yt + U^-T fc) over the whole band (into gc), then Newmark's update (a loop of its own
+        # vectorises: inside the sweep's recursion it measured 1.6 times slower)
+        y0 = y1 = y2 = y3 = 0.0
+        for j in range(nb - 1, -1, -1):
+            un = ((yt[j] + gc[j]) - R[j, 4] * y0 - R[j, 3] * y1 - R[j, 2] * y2 - R[j, 1] * y3) * dinv[j]
+            y0, y1, y2, y3 = y1, y2, y3, un
+            gc[j] = un
         for j in range(nb):
-            un, uj, vj, aj = u0[j], u[j], v[j], a[j]
+            un, uj, vj, aj = gc[j], u[j], v[j], a[j]
             an = c4 * (un - uj) - c4h * vj - aj
             vn = c2 * (un - uj) - vj
             a[j], v[j], u[j] = an, vn, un
@@ -445,15 +466,16 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True)
-    def _steps(k0, k1, every, h, Mb, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
-               first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, snap_k, snaps, Fp,
+    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
+               first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp,
                F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
         forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
         snapshot steps snap_k. Returns 0, or the step whose contact forces did not converge."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
-        x1, rhs, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
+        x1, extra, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
+        yt = np.zeros(nb)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
         B = np.empty((n_c, n_c, N.shape[2], N.shape[2]))
         fc, gc = np.zeros(nb), np.zeros(nb)
@@ -466,8 +488,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             m += 1
         for k in range(k0, k1):
             c = k - k0
-            _rail_trial(h, Mb, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, rhs, u0)
-            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, cp, B, k == k0, Cm, d0)
+            lo = nb  # the first unknown of the wheels' windows
+            for i in range(n_c):
+                for dof in range(N.shape[2]):
+                    lo = min(lo, pos[first[i, c] + dof])
+            _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo)
+            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -477,7 +503,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, c, F, N, cp, L, R, dinv, u0, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
+            _commit(h, c, F, N, cp, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
                     Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
