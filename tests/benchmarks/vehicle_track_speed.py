@@ -66,9 +66,10 @@ def _backsub_times(section, repeat=2000) -> tuple:
     return best_c, best_l
 
 
-def _run(case, engine, t_end=None):
+def _run(case, engine, t_end=None, repeat=1):
     """(wall time of the run [s], set-up time of a run [s], result): the set-up (the precomputed
-    positions, the section's arrays) is the wall time of a one-step run."""
+    positions, the section's arrays) is the wall time of a one-step run; the run's wall time the
+    best of ``repeat`` runs (as the back-substitution's: the machine is shared)."""
     t_end = case.t_end if t_end is None else t_end
     kw = dict(speed=case.speed, x0=case.x0, ramp=case.ramp, irregularity=case.irregularity)
     simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)  # loads the loop
@@ -77,9 +78,12 @@ def _run(case, engine, t_end=None):
         t0 = time.perf_counter()
         simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)
         setup = min(setup, time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    res = simulate(case.section, case.vehicle, t_end=t_end, engine=engine, **kw)
-    return time.perf_counter() - t0, setup, res
+    wall = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = simulate(case.section, case.vehicle, t_end=t_end, engine=engine, **kw)
+        wall = min(wall, time.perf_counter() - t0)
+    return wall, setup, res
 
 
 def main(argv=None):
@@ -92,7 +96,7 @@ def main(argv=None):
     case = cfg.build()
     fit = case.section.end_fit
     rows = []
-    wall_c, setup_c, res_c = _run(case, "compiled")
+    wall_c, setup_c, res_c = _run(case, "compiled", repeat=3)
     rows.append(("example, compiled loop", case, wall_c, setup_c, res_c))
     wall_n, setup_n, res_n = _run(case, "numpy")
     rows.append(("example, NumPy path (the reference)", case, wall_n, setup_n, res_n))
@@ -101,7 +105,7 @@ def main(argv=None):
     for margin in (1.0, 20.0, 95.0):  # sections of about 10, 50 and 200 m
         long_cfg = cfg.with_({"irregularity.kind": "none", "section.margin": margin, "run.t_end": 0.2})
         long_case = long_cfg.build(end_fit=fit)
-        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end))
+        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end), repeat=3)
         rows.append((f"bogie on a {long_case.section.length:.0f} m section, compiled", long_case, wall, setup, res))
         per_dof.append((long_case.section.n_dof, (wall - setup) / (res.t.size - 2)))
     print("| run | DOFs | steps | wall [s] | set-up [s] | steps/s | real-time factor | µs/step (set-up excluded) | "
