@@ -1,15 +1,16 @@
 """The vehicle-track step loop compiled with Numba (docs/vehicle-track.md, "Speed").
 
 The same step as ``solver`` (the NumPy path, which stays the reference): per step
-the rail's trial under the ends' history forces (the product with M by its band rows,
-the damping's few entries, one banded back-substitution of the factor ``TrackSection``
-made), the contact
-compliance from the unit responses of the DOFs under the wheels' load kernels (one
-back-substitution per DOF when a wheel's window moves on), the vehicle's prediction, the
-Hertz contact forces (one monotone scalar equation per wheel, Newton's method with a
-backtracking line search for several, as ``solver.hertz_forces``), then the step
-taken: u = u0 + A^-1 sum f_i F_i (one more back-substitution), the ends' state s <- P s + Q q_end
-(``EndBoundary.linear_super_element``), Newmark's velocities and accelerations.
+the rail's trial under the ends' history forces (the product with M by its band diagonals,
+the damping's few entries, the forward sweep of the factor ``TrackSection`` made and the
+backward sweep down to the wheels' windows only), the contact compliance from the unit
+responses of the DOFs under the wheels' load kernels (one back-substitution per DOF when a
+wheel's window moves on, kept in a ring), the vehicle's prediction, the Hertz contact forces
+(one monotone scalar equation per wheel, Newton's method with a backtracking line search
+for several, as ``solver.hertz_forces``), then the step taken: u = U^-1 (yt + U^-T sum f_i F_i)
+(the forward sweep from the first loaded unknown, one backward sweep of the whole band), the
+ends' state s <- P s + Q q_end (``EndBoundary.linear_super_element``), Newmark's velocities
+and accelerations.
 Every per-step quantity that does not depend on the solution (each wheel's load vector and
 local compliance, the irregularity, the ramp) is computed a chunk of steps ahead by
 ``LoadKernel.at_many`` of the section's ``contact``.
