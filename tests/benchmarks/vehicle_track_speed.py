@@ -43,7 +43,7 @@ def _backsub_times(section, repeat=2000) -> tuple:
 
     d = section.linear_description()
     nb = d["rows"].size
-    L, R, dinv = compiled.factor_rows(d["U"], d["bandwidth"])
+    L, R, dinv = compiled.sweep_rows(d["U"], d["bandwidth"])
     b = np.random.default_rng(0).normal(size=nb)
     y = np.zeros(nb)
 

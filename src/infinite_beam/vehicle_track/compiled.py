@@ -31,7 +31,7 @@ try:
 except ImportError:  # the NumPy path (solver) runs instead
     njit = None
 
-__all__ = ["available", "unsupported", "run_compiled", "band_rows", "factor_rows", "KD"]
+__all__ = ["available", "unsupported", "run_compiled", "band_rows", "factor_rows", "sweep_rows", "KD"]
 
 #: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
 #: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
@@ -85,6 +85,13 @@ def factor_rows(U, kd):
     return L, R, 1.0 / L[:, KD]
 
 
+def sweep_rows(U, kd):
+    """``factor_rows`` in the form the compiled sweeps take: each row of L and R divided by its diagonal
+    entry (so that a sweep's recursion is one multiply-add long), and 1 / diag U."""
+    L, R, dinv = factor_rows(U, kd)
+    return L * dinv[:, None], R * dinv[:, None], dinv
+
+
 def _sparse_rows(P, n_s: int) -> tuple:
     """The ends' state matrices P (each n_s x n_s, mostly zero: the modes' 2 x 2 blocks and a few dense
     rows; the periodic end's M = 120 makes n_s about 250) by their nonzero entries, row by row in column
@@ -115,7 +122,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     nb = rows.size
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
-    L, R, dinv = factor_rows(d["U"], d["bandwidth"])
+    L, R, dinv = sweep_rows(d["U"], d["bandwidth"])
     MT = np.ascontiguousarray(band_rows(section.M, rows, pos).T)  # M by its diagonals
     Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
@@ -177,25 +184,24 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
 if njit is not None:  # the compiled functions (module level, so that Numba can cache them)
     @njit(cache=True)
     def _forward(L, dinv, b, y, start=0):
-        """y = U^-T b for the band (L[j, t] = U_(j-4+t, j), zero outside the matrix; dinv = 1 /
-        diag U), for a b that is zero before ``start``. The last four unknowns stay in
-        registers and the newest is added last (the recursion's latency is one multiply-add
-        and one multiply per unknown)."""
+        """y = U^-T b for the band in the sweeps' form (``sweep_rows``: L[j, t] = U_(j-4+t, j) / U_jj,
+        zero outside the matrix; dinv = 1 / diag U), for a b that is zero before ``start``. The last
+        four unknowns stay in registers and the newest is taken last: the recursion's latency is one
+        multiply-add per unknown (with the division by the diagonal inside it, two: 1.5 times slower)."""
         y0 = y1 = y2 = y3 = 0.0
         y[:start] = 0.0
         for j in range(start, dinv.size):
-            s = b[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2
-            yn = (s - L[j, 3] * y3) * dinv[j]
+            yn = b[j] * dinv[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2 - L[j, 3] * y3
             y[j] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
 
     @njit(cache=True)
-    def _backward(R, dinv, y):
-        """y = U^-1 y (R[i, t] = U_(i, i+t), zero outside the matrix), as ``_forward``."""
+    def _backward(R, dinv, b, y, stop=0):
+        """y = U^-1 b (``sweep_rows``: R[i, t] = U_(i, i+t) / U_ii, zero outside the matrix) on the
+        unknowns stop .. n - 1 only (the sweep's first ones; b may be y), as ``_forward``."""
         y0 = y1 = y2 = y3 = 0.0
-        for i in range(dinv.size - 1, -1, -1):
-            s = y[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2
-            yn = (s - R[i, 1] * y3) * dinv[i]
+        for i in range(dinv.size - 1, stop - 1, -1):
+            yn = b[i] * dinv[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2 - R[i, 1] * y3
             y[i] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
 
@@ -203,7 +209,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
     def _band_solve(L, R, dinv, b, y):
         """y = A^-1 b, A = U^T U of bandwidth KD = 4 (``_forward``, ``_backward``)."""
         _forward(L, dinv, b, y)
-        _backward(R, dinv, y)
+        _backward(R, dinv, y, y)
 
     @njit(cache=True)
     def _unit_responses(L, R, dinv, cols, G, base, keep):
@@ -217,7 +223,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             if cols[d] < nb:
                 G[g, cols[d]] = 1.0
                 _forward(L, dinv, G[g], G[g], cols[d])
-                _backward(R, dinv, G[g])
+                _backward(R, dinv, G[g], G[g])
 
     @njit(cache=True)
     def _residual(d0, Cm, kH, F, out):
@@ -350,12 +356,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 + MT[8, i] * x1[i + 8]
         _forward(L, dinv, extra, yt)
         extra[:] = 0.0
-        y0 = y1 = y2 = y3 = 0.0
-        for i in range(dinv.size - 1, lo - 1, -1):
-            s = yt[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2
-            yn = (s - R[i, 1] * y3) * dinv[i]
-            u0[i] = yn
-            y0, y1, y2, y3 = y1, y2, y3, yn
+        _backward(R, dinv, yt, u0, lo)
 
     @njit(cache=True)
     def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, t, fresh, Cm, d0):
@@ -441,11 +442,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             gc[:] = 0.0
         # u = U^-1 (yt + U^-T fc) over the whole band (into gc), then Newmark's update (a loop of its own
         # vectorises: inside the sweep's recursion it measured 1.6 times slower)
-        y0 = y1 = y2 = y3 = 0.0
-        for j in range(nb - 1, -1, -1):
-            un = ((yt[j] + gc[j]) - R[j, 4] * y0 - R[j, 3] * y1 - R[j, 2] * y2 - R[j, 1] * y3) * dinv[j]
-            y0, y1, y2, y3 = y1, y2, y3, un
-            gc[j] = un
+        for j in range(nb):
+            gc[j] += yt[j]
+        _backward(R, dinv, gc, gc)
         for j in range(nb):
             un, uj, vj, aj = gc[j], u[j], v[j], a[j]
             an = c4 * (un - uj) - c4h * vj - aj
