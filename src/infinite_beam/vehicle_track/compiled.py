@@ -359,7 +359,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, yt, u0, lo)
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, t, fresh, Cm, d0):
+    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
         wheel's window of DOFs cp from first[i, k] (the unit responses Gc of its DOFs, computed
         when the window moves on, in a ring from slot gb[i]: the ones it keeps stay where they are;
@@ -378,27 +378,27 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 _unit_responses(L, R, dinv, cp[i], Gc[i], gb[i], keep)
                 ec[i] = f0
                 moved = True
-        if moved:  # B[i, j, m, dof] = (A^-1)[cp[i, dof], cp[j, m]]: along the column of window j's m-th DOF
-            for j in range(n_c):
-                for m in range(W):
-                    g = (gb[j] + m) % W
-                    for i in range(n_c):
-                        for dof in range(W):
-                            B[i, j, m, dof] = Gc[j, g, cp[i, dof]]
+        if moved:  # B[i, j, dof, m] = (A^-1)[cp[j, m], cp[i, dof]]: along the column of window i's DOF
+            for i in range(n_c):
+                for dof in range(W):
+                    g = (gb[i] + dof) % W
+                    for j in range(i, n_c):
+                        for m in range(W):
+                            B[i, j, dof, m] = Gc[i, g, cp[j, m]]
         for i in range(n_c):
             w0 = 0.0
             for dof in range(W):
                 w0 += N[i, k, dof] * u0[cp[i, dof]]
             d0[i] = -w0 - r[i, k]
-            for j in range(n_c):  # N_i . (B_ij N_j), the product as W independent sums (a loop that vectorises)
-                t[:] = 0.0
-                for m in range(W):
-                    nm = N[j, k, m]
-                    for dof in range(W):
-                        t[dof] += B[i, j, m, dof] * nm
+        for i in range(n_c):
+            for j in range(i, n_c):  # (Cm is symmetric: B_ji = B_ij^T)
                 s = 0.0
                 for dof in range(W):
-                    s += N[i, k, dof] * t[dof]
+                    gj = 0.0
+                    for m in range(W):
+                        gj += B[i, j, dof, m] * N[j, k, m]
+                    s += N[i, k, dof] * gj
+                Cm[j, i] = s
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
     @njit(cache=True)
@@ -479,7 +479,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         x1, extra, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
         yt = np.zeros(nb)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
-        B, t = np.empty((n_c, n_c, N.shape[2], N.shape[2])), np.empty(N.shape[2])
+        B = np.empty((n_c, n_c, N.shape[2], N.shape[2]))
         fc, gc = np.zeros(nb), np.zeros(nb)
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
@@ -495,7 +495,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 for dof in range(N.shape[2]):
                     lo = min(lo, pos[first[i, c] + dof])
             _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo)
-            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, t, k == k0, Cm, d0)
+            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
