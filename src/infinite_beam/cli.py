@@ -166,8 +166,8 @@ def _stiffness(a):
 
 def _no_table_yardstick(a):
     if a.data is not None and a.exact:
-        raise ParameterError("--data --exact: a table has no exact yardstick (its stiffness off the frequency axis "
-                             "is unknown; docs/user-stiffness.md)")
+        raise ParameterError("--data --exact: a table has no exact yardstick (it gives the stiffness at its rows "
+                             "only, the yardstick needs it everywhere off the frequency axis; docs/user-stiffness.md)")
 
 
 def _noting(read, *args, **kwargs):

@@ -193,8 +193,9 @@ class PointStiffness:
         from .reference.yardstick import inverse_response
 
         if self.function is None:
-            raise ParameterError(f"{self.name}: a table has no exact yardstick (its K off the frequency axis "
-                                 "is unknown); compare with the FFT of the table instead (docs/user-stiffness.md)")
+            raise ParameterError(f"{self.name}: a table has no exact yardstick (it gives K at its rows only, and the "
+                                 "yardstick needs K everywhere off the frequency axis); compare with the FFT of the "
+                                 "table instead (docs/user-stiffness.md)")
         options.setdefault("omega_tail", 40.0 * float(self.omega.max()))
         return inverse_response(self.laplace, load, t_end=t_end, dt=dt, spring=spring, c_inf=self.c_inf,
                                 alpha=1.0, **options)
