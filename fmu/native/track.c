@@ -30,7 +30,8 @@ static const int side_out[2] = {IB_OUT_left_w, IB_OUT_right_w};
 typedef char ib_check_window[(IB_WINDOW <= IB_W_MAX) ? 1 : -1];
 
 /* ------------------------------------------------------------------ the band */
-/* y = A0^-1 b (U^T U y = b; b may alias y) for a b that is zero before unknown start */
+/* y = A0^-1 b (U^T U y = b; b may alias y) for a b that is zero before unknown start; the rows divided by
+ * their diagonal, so that each recursion is one multiply-add long (vehicle_track.compiled.sweep_rows) */
 static void band_solve(const double *b, double *y, int start) {
     const int nb = T.nb;
     const double *L = T.L, *R = T.R, *dinv = T.dinv;
@@ -38,16 +39,14 @@ static void band_solve(const double *b, double *y, int start) {
     for (int j = 0; j < start; ++j) y[j] = 0.0;
     for (int j = start; j < nb; ++j) {
         const double *l = L + (size_t)j * (IB_KD + 1);
-        double s = b[j] - l[0] * y0 - l[1] * y1 - l[2] * y2;
-        double yn = (s - l[3] * y3) * dinv[j];
+        double yn = b[j] * dinv[j] - l[0] * y0 - l[1] * y1 - l[2] * y2 - l[3] * y3;
         y[j] = yn;
         y0 = y1; y1 = y2; y2 = y3; y3 = yn;
     }
     y0 = y1 = y2 = y3 = 0.0;
     for (int i = nb - 1; i >= 0; --i) {
         const double *r = R + (size_t)i * (IB_KD + 1);
-        double s = y[i] - r[4] * y0 - r[3] * y1 - r[2] * y2;
-        double yn = (s - r[1] * y3) * dinv[i];
+        double yn = y[i] * dinv[i] - r[4] * y0 - r[3] * y1 - r[2] * y2 - r[1] * y3;
         y[i] = yn;
         y0 = y1; y1 = y2; y2 = y3; y3 = yn;
     }

@@ -18,7 +18,8 @@
 
 typedef struct {
     int nb;                    /* band unknowns (= the section's DOFs) */
-    const double *L, *R;       /* the factor's band rows, nb x (IB_KD + 1): L[j][t] = U(j-KD+t, j), R[i][t] = U(i, i+t) */
+    const double *L, *R;       /* the factor's band rows divided by their diagonal, nb x (IB_KD + 1):
+                                  L[j][t] = U(j-KD+t, j) / U(j, j), R[i][t] = U(i, i+t) / U(i, i) */
     const double *dinv;        /* 1 / diag U */
     const double *Mb;          /* M's band rows, nb x (2 IB_KD + 1): Mb[i][t] = M(i, i+t-KD) */
     int n_c_entries;           /* C's nonzeros: row ci, column cj, value cv */

@@ -515,10 +515,11 @@ class TrackModel(_Component):
     def export(self) -> dict:
         """The section's step as numbers, for the native track FMU (fmu/native/track.c; after
         ``initialize``): the banded Cholesky factor of the step matrix with free ends
-        (``TrackSection.linear_description``) and M, C on the band's unknowns (``compiled.band_rows``),
+        (``TrackSection.linear_description``) in the sweeps' form (``compiled.sweep_rows``: rows divided
+        by their diagonal) and M, C on the band's unknowns (``compiled.band_rows``),
         Z = A0^-1 E for the four end DOFs (the end FMUs' stiffness enters by the Woodbury identity), the
         load kernel (``LoadKernel.export``), the wheels, the irregularity and the coupling."""
-        from ..vehicle_track.compiled import KD, band_rows, factor_rows
+        from ..vehicle_track.compiled import KD, band_rows, sweep_rows
 
         if self.power_bond:
             raise ParameterError("the power-bond coupling (coupling = 5, any communication step) is the pythonfmu "
@@ -530,7 +531,7 @@ class TrackModel(_Component):
             raise ParameterError("the track section holds DOFs (clamped ends): the native track FMU takes free ends")
         pos = np.empty(sec.n_dof, dtype=np.int64)
         pos[rows] = np.arange(rows.size)
-        L, R, dinv = factor_rows(d["U"], d["bandwidth"])
+        L, R, dinv = sweep_rows(d["U"], d["bandwidth"])
         Cb = band_rows(sec.C, rows, pos)
         ci, ct = np.nonzero(Cb)
         ends = np.concatenate([np.arange(sl.start, sl.stop) for sl in self._end_dofs()])
