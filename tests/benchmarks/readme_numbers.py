@@ -88,7 +88,7 @@ def block_timings() -> str:
             f"{vt_np / vt_c:.1f}× the compiled command |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases |\n"
             f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× the one-worker time (two worker "
-            f"processes to start; a case takes about 0.4 s); tables {'identical' if same else 'DIFFERENT'} |")
+            f"processes to start for six short cases); tables {'identical' if same else 'DIFFERENT'} |")
 
 
 def _sim_time(folder) -> float:

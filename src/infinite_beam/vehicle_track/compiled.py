@@ -359,9 +359,21 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, yt, u0, lo)
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
+    def _windows(k, pos, first, cp):
+        """The wheels' windows of step k on the band's unknowns into cp (a held DOF: the slot nb); returns
+        their first unknown (nb if every one is held)."""
+        lo = pos[first[0, k]]
+        for i in range(cp.shape[0]):
+            for dof in range(cp.shape[1]):
+                p = pos[first[i, k] + dof]
+                cp[i, dof] = p
+                lo = min(lo, p)
+        return lo
+
+    @njit(cache=True)
+    def _contacts(k, L, R, dinv, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
-        wheel's window of DOFs cp from first[i, k] (the unit responses Gc of its DOFs, computed
+        wheel's window of unknowns cp (``_windows``) from first[i, k] (the unit responses Gc of its DOFs, computed
         when the window moves on, in a ring from slot gb[i]: the ones it keeps stay where they are;
         B[i, j] the block of the inverse between the windows i and j, gathered from them then and
         when ``fresh``: the first step of a call), the compliance Cm and -(w0 + r) in d0."""
@@ -369,8 +381,6 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         moved = fresh
         for i in range(n_c):
             f0 = first[i, k]
-            for dof in range(W):
-                cp[i, dof] = pos[f0 + dof]
             if ec[i] != f0:
                 shift = f0 - ec[i]
                 keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
@@ -418,22 +428,20 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
+    def _commit(h, k, F, N, cp, lo, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
                 qv):
         """Take step k with the contact forces F: the rail u = U^-1 (yt + U^-T sum_i f_i F_i) (the forward
         sweep from the first loaded unknown, then one backward sweep of the whole band; ``TrackSection.commit``)
         and the next step's x1, its ends, the vehicle (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
-        start = nb
         for i in range(n_c):
             for dof in range(cp.shape[1]):
                 c = cp[i, dof]
                 if c < nb:
                     fc[c] += N[i, k, dof] * F[i]
-                    start = min(start, c)
-        if start < nb:  # U^-T fc, from its first loaded unknown
-            _forward(L, dinv, fc, gc, start)
+        if lo < nb:  # U^-T fc, from its first loaded unknown (the windows' first, ``_windows``)
+            _forward(L, dinv, fc, gc, lo)
             for i in range(n_c):  # (fc is zero again for the next step)
                 for dof in range(cp.shape[1]):
                     if cp[i, dof] < nb:
@@ -490,12 +498,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             m += 1
         for k in range(k0, k1):
             c = k - k0
-            lo = nb  # the first unknown of the wheels' windows
-            for i in range(n_c):
-                for dof in range(N.shape[2]):
-                    lo = min(lo, pos[first[i, c] + dof])
+            lo = _windows(c, pos, first, cp)
             _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo)
-            _contacts(c, L, R, dinv, pos, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
+            _contacts(c, L, R, dinv, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -505,7 +510,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, c, F, N, cp, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
+            _commit(h, c, F, N, cp, lo, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
                     Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
