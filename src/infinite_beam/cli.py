@@ -264,20 +264,14 @@ def _write_csv(path, header, cols):
 
 
 def cmd_stiffness(a):
-    from .stiffness import dynamic_stiffness
+    from .point_stiffness import stiffness_rows
+    from .stiffness import dynamic_stiffness, stiffness_laplace
 
     w = _omega_grid(a)
-    from .point_stiffness import CSV_COLUMNS, LINE_COLUMNS
-    from .stiffness import stiffness_laplace
-
     K = dynamic_stiffness(_beam(a), w, model=a.model, dof=a.dof)
-    if a.sigma is None:
-        _write_csv(a.out, CSV_COLUMNS, [w, K.real, K.imag])
-        return 0
-    L = stiffness_laplace(_beam(a), a.sigma + 1j * w, model=a.model, dof=a.dof)
-    _write_csv(a.out, LINE_COLUMNS, [np.concatenate([w, w]), np.concatenate([K.real, L.real]),
-                                     np.concatenate([K.imag, L.imag]),
-                                     np.concatenate([np.zeros(w.size), np.full(w.size, a.sigma)])])
+    line = None if a.sigma is None else stiffness_laplace(_beam(a), a.sigma + 1j * w, model=a.model, dof=a.dof)
+    columns, rows = stiffness_rows(w, K, sigma=a.sigma, K_line=line)
+    _write_csv(a.out, columns, rows.T)
     return 0
 
 

@@ -38,7 +38,7 @@ from .beam import Beam
 from .checks import check_dof, check_real
 from .exceptions import ParameterError
 
-__all__ = ["PointStiffness", "write_stiffness_csv", "read_table", "read_point_table", "interpolated_table",
+__all__ = ["PointStiffness", "stiffness_rows", "write_stiffness_csv", "read_table", "read_point_table", "interpolated_table",
            "passivity_note", "CSV_COLUMNS", "LINE_COLUMNS"]
 
 #: the columns of a point-stiffness table
@@ -211,18 +211,22 @@ class PointStiffness:
         return write_stiffness_csv(path, w, self.axis(w), sigma=sigma, K_line=self.laplace(sigma + 1j * w))
 
 
-def write_stiffness_csv(path, omega, K, *, sigma: float | None = None, K_line=None) -> Path:
-    """A point-stiffness table (``CSV_COLUMNS``) at w [rad/s] of K [N/m], full precision; with ``sigma``
-    [1/s] and ``K_line`` = K(sigma + i w) the table of ``LINE_COLUMNS`` (the axis rows, then the line's)."""
-    path = Path(path)
+def stiffness_rows(omega, K, *, sigma: float | None = None, K_line=None) -> tuple:
+    """(columns, rows) of a point-stiffness table at w [rad/s] of K [N/m]: ``CSV_COLUMNS``, or with
+    ``sigma`` [1/s] and ``K_line`` = K(sigma + i w) ``LINE_COLUMNS`` (the axis rows, then the line's)."""
     K = np.asarray(K, dtype=complex)
     rows = np.column_stack([omega, K.real, K.imag])
-    columns = CSV_COLUMNS
-    if sigma is not None:
-        K_line = np.asarray(K_line, dtype=complex)
-        rows = np.vstack([np.column_stack([rows, np.zeros(len(omega))]),
-                          np.column_stack([omega, K_line.real, K_line.imag, np.full(len(omega), sigma)])])
-        columns = LINE_COLUMNS
+    if sigma is None:
+        return CSV_COLUMNS, rows
+    K_line = np.asarray(K_line, dtype=complex)
+    return LINE_COLUMNS, np.vstack([np.column_stack([rows, np.zeros(len(omega))]),
+                                    np.column_stack([omega, K_line.real, K_line.imag, np.full(len(omega), sigma)])])
+
+
+def write_stiffness_csv(path, omega, K, *, sigma: float | None = None, K_line=None) -> Path:
+    """The table of ``stiffness_rows`` written to path, full precision."""
+    path = Path(path)
+    columns, rows = stiffness_rows(omega, K, sigma=sigma, K_line=K_line)
     np.savetxt(path, rows, delimiter=",", fmt="%.17g", header=",".join(columns), comments="")
     return path
 
