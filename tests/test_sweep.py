@@ -10,7 +10,8 @@ pytest.importorskip("distributed")
 
 from infinite_beam import ParameterError  # noqa: E402
 from infinite_beam.cli import main  # noqa: E402
-from infinite_beam.sweep import load_study, run_sweep, study_cases  # noqa: E402
+from infinite_beam.sweep import load_study, local_workers, run_sweep, study_cases  # noqa: E402
+from infinite_beam.vehicle_track import compiled  # noqa: E402
 
 STUDY = """
 [study]
@@ -87,14 +88,22 @@ element_size = 0.1
 """
 
 
+def _same_rows(one, two):
+    """Every value bit for bit (NaN where the other is NaN), rows in the same order."""
+    return len(one) == len(two) and all(a.keys() == b.keys() for a, b in zip(one, two)) and all(
+        (np.isnan(a[k]) and np.isnan(b[k])) if isinstance(a[k], float) and np.isnan(a[k]) else a[k] == b[k]
+        for a, b in zip(one, two) for k in a)
+
+
 def test_vehicle_track_sweep_is_the_same_with_one_and_two_workers(tmp_path):
     path = tmp_path / "vt.toml"
     path.write_text(VT_STUDY)
     study = load_study(path)
     one = run_sweep(study, workers=1, progress=None)
     two = run_sweep(study, workers=2, progress=None)
-    assert one == two or all(np.isnan(a[k]) and np.isnan(b[k]) or a[k] == b[k]
-                             for a, b in zip(one, two) for k in a)
+    assert _same_rows(one, two)
+    if not local_workers(study)[0]:  # the default ran worker threads: worker processes give the same table
+        assert _same_rows(one, run_sweep(study, workers=2, processes=True, progress=None))
     assert [(r["irregularity.seed"], r["vehicle.speed"]) for r in one] == [(1, 30.0), (1, 50.0), (2, 30.0), (2, 50.0)]
     for r in one:  # roughness on a smooth-ish rail: the force varies about the static load
         assert r["F_min"] < r["P0"] < r["F_max"] and r["F_rms"] > 0 and np.isnan(r["P1"])
@@ -102,3 +111,19 @@ def test_vehicle_track_sweep_is_the_same_with_one_and_two_workers(tmp_path):
     path.write_text(VT_STUDY.replace('"vehicle.speed"', '"vehicle.sped"'))
     with pytest.raises(ParameterError, match=r"unknown key\(s\) \['sped'\] in \[vehicle\]"):
         load_study(path)
+
+
+def test_the_local_cluster_runs_threads_only_for_the_compiled_loop(tmp_path):
+    """Threads where the cases' work releases the GIL (the compiled vehicle-track loop), processes where
+    the NumPy path holds it (docs/sweep.md, "Threads or processes"); --processes with --scheduler refused."""
+    path = tmp_path / "vt.toml"
+    path.write_text(VT_STUDY)
+    vt = load_study(path)
+    assert local_workers(vt)[0] is (not compiled.available())
+    path.write_text(VT_STUDY.replace("snapshots = 0", 'snapshots = 0\nengine = "numpy"'))
+    assert local_workers(load_study(path)) == (True, "run.engine = numpy: the NumPy path holds the GIL")
+    ml = tmp_path / "ml.toml"
+    ml.write_text(STUDY)
+    assert local_workers(load_study(ml)) == (True, "the NumPy path holds the GIL")
+    assert main(["sweep", "--config", str(ml), "--processes", "--scheduler", "tcp://127.0.0.1:9",
+                 "--out", str(tmp_path / "o")]) == 2

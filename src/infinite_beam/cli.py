@@ -486,12 +486,15 @@ def cmd_cosim(a):
 
 
 def cmd_sweep(a):
-    from .sweep import run_sweep, study_cases, write_results
+    from .sweep import local_workers, run_sweep, study_cases, write_results
 
     study = a.study  # checked by check_sweep
+    processes, why = (True, "--processes") if a.processes else local_workers(study)
+    n = a.workers or 1
+    kind = ("worker process" + "es" * (n > 1)) if processes else ("worker thread" + "s" * (n > 1)) + " of this process"
     print(f"{len(study_cases(study))} cases on "
-          + (f"the scheduler {a.scheduler}" if a.scheduler else f"a local cluster of {a.workers or 1} worker(s)"))
-    rows = run_sweep(study, scheduler=a.scheduler, workers=a.workers)
+          + (f"the scheduler {a.scheduler}" if a.scheduler else f"a local cluster of {n} {kind} ({why})"))
+    rows = run_sweep(study, scheduler=a.scheduler, workers=a.workers, processes=processes)
     print(write_results(rows, a.out, plot=not a.no_plots))
     return 0
 
@@ -768,6 +771,9 @@ def check_sweep(a):
     chk.check_workers(a.workers)
     a.study = load_study(a.config)
     check_cases(a.study)  # every case's values, without running one
+    if a.scheduler is not None and a.processes:
+        raise InfiniteBeamError("--processes sets the workers of the local cluster: not with --scheduler (its workers are "
+                         "its own)")
     chk.check_scheduler(a.scheduler)
     chk.check_output_folder(a.out, force=a.force)
 
@@ -1015,7 +1021,11 @@ def _add_sweep(sub):
     r = _sub(sub, "sweep", "run a study of many cases (TOML) on Dask: results.csv and summary.png", EPILOG_SWEEP)
     r.add_argument("--config", required=True, help="the study (TOML; docs/sweep.md)")
     r.add_argument("--scheduler", default=None, help="address of a running dask scheduler (default: a local cluster)")
-    r.add_argument("--workers", type=int, default=None, help="worker processes of the local cluster (default 1)")
+    r.add_argument("--workers", type=int, default=None,
+                   help="workers of the local cluster (default 1): threads of this process for a vehicle-track study on "
+                        "the compiled step loop, else processes")
+    r.add_argument("--processes", action="store_true",
+                   help="the local cluster's workers as processes in every case (each imports the libraries itself)")
     _out_args(r, required=True, help="output folder")
     r.add_argument("--no-plots", action="store_true", help="CSV only")
     r.set_defaults(execute=cmd_sweep, check=check_sweep)

@@ -11,14 +11,16 @@ parameters speed, b, c, load. Vehicle-track: ``[study] config`` (a
 defaults) and ``[base.TABLE]`` overrides of it; parameters "TABLE.KEY" (e.g.
 "vehicle.speed", "support.k_p", "irregularity.seed"); each row holds the
 case's ``vehicle_track.case.METRICS`` (peak and RMS contact force, P1, P2). Every case runs in a Dask
-worker process (``dask.distributed``: a LocalCluster by default, or an
-existing scheduler). The end fit of each distinct beam is a task of its own,
+worker (``dask.distributed``: a LocalCluster by default, or an existing scheduler); the local
+cluster's workers are threads of this process where the cases' work releases the GIL (a
+vehicle-track study on the compiled step loop) and processes otherwise (``local_workers``). The end fit of each distinct beam is a task of its own,
 made once and passed to the cases that need it. The results are one row per case, in case order,
 written as CSV with a summary plot; they do not depend on the number of
 workers or the order in which cases finish.
 """
 from __future__ import annotations
 
+import contextlib
 import csv
 import itertools
 import time
@@ -35,7 +37,8 @@ from .rational.cache import cached_fit
 from .track.section import TrackSection
 from .vehicle_track import case as vtc
 
-__all__ = ["load_study", "check_cases", "study_cases", "fit_key", "end_fit", "run_case", "run_sweep", "write_results", "COLUMNS"]
+__all__ = ["load_study", "check_cases", "study_cases", "fit_key", "end_fit", "run_case", "local_workers", "run_sweep",
+           "write_results", "COLUMNS"]
 
 KINDS = ("moving-load", "vehicle-track")
 #: the parameters a case may vary, with their units
@@ -188,27 +191,54 @@ def run_case(study: dict, case: dict, fit=None) -> dict:
             "error": float(np.max(np.abs(w[after] - ws)) / abs(ws)), "w_max": float(np.max(np.abs(w)))}
 
 
-def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None = None, progress=print) -> list:
-    """Every case of ``study`` on dask.distributed (a LocalCluster of ``workers``
-    processes, one thread each, unless ``scheduler`` is the address of one);
-    returns the rows in case order."""
+def local_workers(study: dict) -> tuple:
+    """(processes, why) for the local cluster of ``study``: worker threads of this process (processes
+    False) when every case runs the compiled vehicle-track step loop, which releases the GIL, so that
+    no worker process is started and none imports the libraries or loads the loop again; worker
+    processes (True) otherwise, since the NumPy path holds the GIL for much of a step (measured,
+    docs/sweep.md: the moving-load example study with two threads took 2.0 times as long as with two
+    processes; the vehicle-track example 0.8 times)."""
+    if _kind(study) == "vehicle-track":
+        from .vehicle_track import compiled
+
+        if not compiled.available():
+            return True, "Numba is not installed: the cases take the NumPy path"
+        if all(study["_base"].with_(case)["run"]["engine"] != "numpy" for case in study_cases(study)):
+            return False, "the compiled step loop releases the GIL"
+        return True, "run.engine = numpy: the NumPy path holds the GIL"
+    return True, "the NumPy path holds the GIL"
+
+
+def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None = None,
+              processes: bool | None = None, progress=print) -> list:
+    """Every case of ``study`` on dask.distributed (a LocalCluster of ``workers``, default 1, unless
+    ``scheduler`` is the address of one; the workers threads of this process or processes of one
+    thread each as ``processes`` says, default ``local_workers``); returns the rows in case order,
+    the same with any number and kind of workers (worker threads run with one BLAS thread, as Dask's
+    worker processes do)."""
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError:  # pragma: no cover - depends on the environment
         raise ParameterError("sweeps need dask.distributed: pip install 'infinite-beam[dask]'") from None
+    from threadpoolctl import threadpool_limits
+
     progress = progress or (lambda *_: None)
     cases = study_cases(study)
-    cluster = None
-    if scheduler is None:
-        n = workers or 1
-        # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
-        # a second study on the same machine warned "Port 8787 is already in use"
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0")
-        client = Client(cluster)
-    else:
-        client = Client(scheduler)
-    t0 = time.perf_counter()
-    try:
+    with contextlib.ExitStack() as stack:
+        if scheduler is None:
+            n = workers or 1
+            if processes is None:
+                processes = local_workers(study)[0]
+            if not processes:  # (one BLAS thread, as in Dask's worker processes: the same table bit for bit)
+                stack.enter_context(threadpool_limits(1))
+            # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
+            # a second study on the same machine warned "Port 8787 is already in use"
+            cluster = stack.enter_context(LocalCluster(n_workers=n if processes else 1, threads_per_worker=1 if processes
+                                                       else n, processes=processes, dashboard_address=":0"))
+            client = stack.enter_context(Client(cluster))
+        else:
+            client = stack.enter_context(Client(scheduler))
+        t0 = time.perf_counter()
         keys = [fit_key(study, case) for case in cases]
         fits = {k: client.submit(end_fit, k, pure=False) for k in dict.fromkeys(keys)}  # each beam once
         futures = {client.submit(run_case, study, case, fits[k], pure=False): i
@@ -217,10 +247,6 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
         for done, fut in enumerate(as_completed(futures), start=1):
             rows[futures[fut]] = fut.result()
             progress(f"  {done}/{len(cases)} cases done ({time.perf_counter() - t0:.1f} s)")
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     return rows
 
 

@@ -475,7 +475,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[1, i] = 2.0 / h * dq - qv[1, i]
             qv[0, i] = s
 
-    @njit(cache=True)
+    @njit(cache=True, nogil=True)
     def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
                first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp,
                F_out, w_out, q_out):
