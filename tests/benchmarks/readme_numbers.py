@@ -78,7 +78,9 @@ def block_timings() -> str:
                                "--no-plots", "--out", f"{d}/s1"])
         sweep2 = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "2",
                                "--no-plots", "--out", f"{d}/s2"])
-        same = Path(f"{d}/s1/results.csv").read_text() == Path(f"{d}/s2/results.csv").read_text()
+        sweep_p = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "2",
+                                "--processes", "--no-plots", "--out", f"{d}/s3"])
+        same = len({Path(f"{d}/{o}/results.csv").read_text() for o in ("s1", "s2", "s3")}) == 1
     return (f"Measured by `python tests/benchmarks/readme_numbers.py timings` ({load} at the start):\n\n"
             "| command | wall time [s] | note |\n|---|---|---|\n"
             f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated; the whole "
@@ -86,9 +88,12 @@ def block_timings() -> str:
             f"| `vehicle-track ... --no-plots` | {vt_c:.1f} | the compiled step loop (Numba) |\n"
             f"| `vehicle-track ... --no-plots --set run.engine=numpy` | {vt_np:.1f} | the NumPy path: "
             f"{vt_np / vt_c:.1f}× the compiled command |\n"
-            f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases |\n"
-            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× the one-worker time (two worker "
-            f"processes to start for six short cases); tables {'identical' if same else 'DIFFERENT'} |")
+            f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases on a worker "
+            "thread of the command's process (the compiled loop releases the GIL) |\n"
+            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× the one-worker time (six short cases: "
+            "most of the time is the imports) |\n"
+            f"| `sweep ... --workers 2 --processes` | {sweep_p:.1f} | {sweep_p / sweep2:.2f}× the two threads' time "
+            f"(two processes to start); the three tables {'identical' if same else 'DIFFERENT'} |")
 
 
 def _sim_time(folder) -> float:

@@ -16,7 +16,8 @@ local compliance, the irregularity, the ramp) is computed a chunk of steps ahead
 ``LoadKernel.at_many`` of the section's ``contact``.
 
 The whole loop runs in one compiled function (``cache=True``: compiled once per
-machine, then loaded from Numba's cache); the results equal the NumPy path to
+machine, then loaded from Numba's cache; ``nogil``: a study's worker threads step cases side by
+side, ``sweep.local_workers``); the results equal the NumPy path to
 rounding (tests/test_vehicle_track_compiled.py). Numba is an optional dependency
 (``pip install infinite-beam[fast]``); without it ``simulate`` takes the NumPy path.
 """
