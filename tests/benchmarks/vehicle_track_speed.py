@@ -2,7 +2,8 @@
 steps per second, the real-time factor (simulated / wall time) and the cost of a step in
 units of one banded back-substitution of the same section (the floor of an implicit FE step),
 measured in the same run: the compiled loop (vehicle_track/compiled.py) and the NumPy path
-on the example, the compiled loop for a bogie on sections of 10 m to 200 m (the cost per DOF),
+on the example, the compiled loop for a bogie on sections of 10 m to 200 m (the cost per DOF) and
+for a case of the example study (examples/vehicle_track_study.toml: its last, 60 m/s on stiff pads),
 and the start-up of a second run in a fresh process (fit from the cache, the compiled loop
 from Numba's cache). The end fit is made (or read from the cache) before timing.
 
@@ -17,11 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
+from infinite_beam.sweep import load_study, study_cases
 from infinite_beam.vehicle_track import compiled
 from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.solver import simulate
 
 CONFIG = Path(__file__).resolve().parents[2] / "examples" / "vehicle_track.toml"
+STUDY = CONFIG.with_name("vehicle_track_study.toml")
 
 _STARTUP = """
 import json, sys, time
@@ -108,6 +111,12 @@ def main(argv=None):
         wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end), repeat=3)
         rows.append((f"bogie on a {long_case.section.length:.0f} m section, compiled", long_case, wall, setup, res))
         per_dof.append((long_case.section.n_dof, (wall - setup) / (res.t.size - 2)))
+    study = load_study(STUDY)
+    last = study_cases(study)[-1]
+    sweep_case = study["_base"].with_(last).build()
+    wall, setup, res = _run(sweep_case, "compiled", repeat=3)
+    what = ", ".join(f"{k} = {v:g}" for k, v in last.items())
+    rows.append((f"a case of the study ({what}), compiled", sweep_case, wall, setup, res))
     print("| run | DOFs | steps | wall [s] | set-up [s] | steps/s | real-time factor | µs/step (set-up excluded) | "
           "step / back-substitution |")
     print("|---|---|---|---|---|---|---|---|---|")
@@ -121,13 +130,18 @@ def main(argv=None):
               f"{c.section._lu.bandwidth}) |")
     diff = float(np.max(np.abs(res_c.F - res_n.F)) / np.max(np.abs(res_n.F)))
     (n_a, s_a), (n_b, s_b) = per_dof[0], per_dof[-1]
-    out = subprocess.run([sys.executable, "-c", _STARTUP, str(CONFIG)], capture_output=True, text=True, check=True)
-    st = json.loads(out.stdout.strip().splitlines()[-1])
+    starts = []  # three fresh processes (the machine is shared: their best and their range)
+    for _ in range(3):
+        out = subprocess.run([sys.executable, "-c", _STARTUP, str(CONFIG)], capture_output=True, text=True, check=True)
+        starts.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    total = [sum(x.values()) for x in starts]
+    st = starts[int(np.argmin(total))]
     print(f"\ncompiled vs NumPy: contact forces agree to {diff:.2e} (max |difference| / max |F|); "
           f"speed-up {wall_n / wall_c:.1f}x. Cost per DOF and step: {s_a / n_a * 1e9:.1f} ns ({n_a} DOFs), "
-          f"{s_b / n_b * 1e9:.1f} ns ({n_b} DOFs). Second run in a fresh process: imports {st['import']:.2f} s, "
-          f"case built (end fit from the cache) {st['build']:.2f} s, first step (the compiled loop from "
-          f"Numba's cache) {st['first_step']:.2f} s.")
+          f"{s_b / n_b * 1e9:.1f} ns ({n_b} DOFs). Second run in a fresh process (the best of three): imports "
+          f"{st['import']:.2f} s, case built (end fit from the cache) {st['build']:.2f} s, first step (the compiled "
+          f"loop from Numba's cache) {st['first_step']:.2f} s: {min(total):.2f} s to the first step "
+          f"({min(total):.2f}–{max(total):.2f} s in the three).")
 
 
 if __name__ == "__main__":
