@@ -28,6 +28,18 @@ def test_stiffness_to_stdout_moment_eb(capsys):
     assert lines[0] == "omega,re,im" and len(lines) == 4
 
 
+def test_ctrl_c_ends_a_command_with_status_130_and_no_traceback(capsys, monkeypatch):
+    import infinite_beam.cli as cli
+
+    def interrupted(_):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli, "cmd_stiffness", interrupted)
+    assert main(["stiffness", "--omega-max", "10", "--omega-step", "5"]) == 130
+    err = capsys.readouterr().err
+    assert err.strip() == "infinite-beam stiffness: interrupted" and "Traceback" not in err
+
+
 def test_fit_json_reproduces_table1(capsys):
     # Table 1 of the paper
     assert main(["fit", "--b", "0", "--order", "5", "--omega-end", "80000", "--omega-step", "100",

@@ -1182,6 +1182,9 @@ def main(argv=None) -> int:
     except InfiniteBeamError as exc:
         print(f"infinite-beam {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # (Ctrl-C: the shell's status for SIGINT, no traceback)
+        print(f"infinite-beam {args.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover
