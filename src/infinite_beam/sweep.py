@@ -13,10 +13,10 @@ defaults) and ``[base.TABLE]`` overrides of it; parameters "TABLE.KEY" (e.g.
 case's ``vehicle_track.case.METRICS`` (peak and RMS contact force, P1, P2). Every case runs in a Dask
 worker (``dask.distributed``: a LocalCluster by default, or an existing scheduler); the local
 cluster's workers are threads of this process where the cases' work releases the GIL (a
-vehicle-track study on the compiled step loop) and processes otherwise (``local_workers``). The end fit of each distinct beam is a task of its own,
-made once and passed to the cases that need it. The results are one row per case, in case order,
-written as CSV with a summary plot; they do not depend on the number of
-workers or the order in which cases finish.
+vehicle-track study on the compiled step loop) and processes otherwise (``local_workers``).
+The end fit of each distinct beam is a task of its own, made once and passed to the cases that
+need it. The results are one row per case, in case order, written as CSV with a summary plot; they
+do not depend on the number or kind of workers or the order in which cases finish.
 """
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ CASE_PARAMETERS = {"speed": "m/s", "b": "N/m^2", "c": "N s/m^2", "load": "N"}
 COLUMNS = ("w_steady", "w_fe", "error", "w_max")
 _RUN_DEFAULTS = dict(model="timoshenko", load=1e5, element_size=0.05, dt=5e-5, ramp=0.12, settle=0.06,
                      margin=8.0)
-_FITS: dict = {}  # per worker process: (beam, model, h) -> the right end fit
+_FITS: dict = {}  # per process (its worker threads share it): (beam, model, h) -> the right end fit
 
 
 def load_study(path) -> dict:
@@ -196,8 +196,8 @@ def local_workers(study: dict) -> tuple:
     False) when every case runs the compiled vehicle-track step loop, which releases the GIL, so that
     no worker process is started and none imports the libraries or loads the loop again; worker
     processes (True) otherwise, since the NumPy path holds the GIL for much of a step (measured,
-    docs/sweep.md: the moving-load example study with two threads took 2.0 times as long as with two
-    processes; the vehicle-track example 0.8 times)."""
+    docs/sweep.md: the moving-load example study with two threads took 2.1 times as long as with two
+    processes; the vehicle-track example 0.6-0.8 times)."""
     if _kind(study) == "vehicle-track":
         from .vehicle_track import compiled
 
@@ -233,8 +233,8 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
                 stack.enter_context(threadpool_limits(1))
             # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
             # a second study on the same machine warned "Port 8787 is already in use"
-            cluster = stack.enter_context(LocalCluster(n_workers=n if processes else 1, threads_per_worker=1 if processes
-                                                       else n, processes=processes, dashboard_address=":0"))
+            layout = dict(n_workers=n, threads_per_worker=1) if processes else dict(n_workers=1, threads_per_worker=n)
+            cluster = stack.enter_context(LocalCluster(**layout, processes=processes, dashboard_address=":0"))
             client = stack.enter_context(Client(cluster))
         else:
             client = stack.enter_context(Client(scheduler))
