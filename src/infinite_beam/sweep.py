@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from .beam import uic60
+from .blas_threads import one_blas_thread
 from .checks import check_choice, check_real
 from .exceptions import ParameterError
 from .track.moving_load import moving_load_response, steady_deflection
@@ -220,8 +221,6 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
         from distributed import Client, LocalCluster, as_completed
     except ImportError:  # pragma: no cover - depends on the environment
         raise ParameterError("sweeps need dask.distributed: pip install 'infinite-beam[dask]'") from None
-    from threadpoolctl import threadpool_limits
-
     progress = progress or (lambda *_: None)
     cases = study_cases(study)
     with contextlib.ExitStack() as stack:
@@ -230,7 +229,7 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
             if processes is None:
                 processes = local_workers(study)[0]
             if not processes:  # (one BLAS thread, as in Dask's worker processes: the same table bit for bit)
-                stack.enter_context(threadpool_limits(1))
+                stack.enter_context(one_blas_thread())
             # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
             # a second study on the same machine warned "Port 8787 is already in use"
             layout = dict(n_workers=n, threads_per_worker=1) if processes else dict(n_workers=1, threads_per_worker=n)

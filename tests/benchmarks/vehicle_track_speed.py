@@ -11,6 +11,7 @@ from Numba's cache). The end fit is made (or read from the cache) before timing.
 """
 import argparse
 import json
+import os
 import subprocess
 import sys
 import time
@@ -38,6 +39,32 @@ simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=bui
 t3 = time.perf_counter()
 print(json.dumps({"import": t1 - t0, "build": t2 - t1, "first_step": t3 - t2}))
 """
+
+#: the example's compiled run in a process of its own: the best µs/step of three runs (set-up excluded)
+_SIDE_BY_SIDE = """
+import sys, time
+from infinite_beam.vehicle_track.case import Case
+from infinite_beam.vehicle_track.solver import simulate
+c = Case.load(sys.argv[1]).build()
+kw = dict(speed=c.speed, x0=c.x0, ramp=c.ramp, irregularity=c.irregularity)
+simulate(c.section, c.vehicle, t_end=c.section.h, engine="compiled", **kw)
+best = setup = float("inf")
+for _ in range(3):
+    t0 = time.perf_counter()
+    simulate(c.section, c.vehicle, t_end=c.section.h, engine="compiled", **kw)
+    setup = min(setup, time.perf_counter() - t0)
+    t0 = time.perf_counter()
+    r = simulate(c.section, c.vehicle, t_end=c.t_end, engine="compiled", **kw)
+    best = min(best, time.perf_counter() - t0)
+print((best - setup) / (r.t.size - 2) * 1e6)
+"""
+
+
+def _side_by_side(n=2) -> list:
+    """µs/step of the example in n processes started together (each its best of three)."""
+    procs = [subprocess.Popen([sys.executable, "-c", _SIDE_BY_SIDE, str(CONFIG)], stdout=subprocess.PIPE, text=True)
+             for _ in range(n)]
+    return [float(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
 
 
 def _backsub_times(section, repeat=2000) -> tuple:
@@ -130,6 +157,7 @@ def main(argv=None):
               f"{c.section._lu.bandwidth}) |")
     diff = float(np.max(np.abs(res_c.F - res_n.F)) / np.max(np.abs(res_n.F)))
     (n_a, s_a), (n_b, s_b) = per_dof[0], per_dof[-1]
+    pair = _side_by_side()
     starts = []  # three fresh processes (the machine is shared: their best and their range)
     for _ in range(3):
         out = subprocess.run([sys.executable, "-c", _STARTUP, str(CONFIG)], capture_output=True, text=True, check=True)
@@ -141,7 +169,8 @@ def main(argv=None):
           f"{s_b / n_b * 1e9:.1f} ns ({n_b} DOFs). Second run in a fresh process (the best of three): imports "
           f"{st['import']:.2f} s, case built (end fit from the cache) {st['build']:.2f} s, first step (the compiled "
           f"loop from Numba's cache) {st['first_step']:.2f} s: {min(total):.2f} s to the first step "
-          f"({min(total):.2f}–{max(total):.2f} s in the three).")
+          f"({min(total):.2f}–{max(total):.2f} s in the three). Two runs of the example side by side (two "
+          f"processes on the machine's {os.cpu_count()} cores): {pair[0]:.1f} and {pair[1]:.1f} µs/step.")
 
 
 if __name__ == "__main__":

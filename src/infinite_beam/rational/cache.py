@@ -58,7 +58,7 @@ def _sources() -> list:
     here = Path(__file__).resolve().parent
     top = here.parent
     return [top / f for f in ("beam.py", "stiffness.py", "end_stiffness.py", "checks.py", "fit_options.py",
-                              "realization.py", "track/periodic.py", "track/supports.py")] + \
+                              "realization.py", "track/periodic.py", "track/supports.py", "blas_threads.py")] + \
         sorted(here.glob("*.py"))
 
 

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..beam import Beam
+from ..blas_threads import one_blas_thread
 from ..checks import check_model, check_real
 from ..end_stiffness import check_side, end_asymptote, end_stiffness_laplace
 from ..exceptions import FitError, ParameterError
@@ -42,7 +43,7 @@ from .metrics import line_errors
 from .model import PoleResidue
 from .passivity import constrained_lsq, crossing_frequencies, hermitian_imag_min, violation_intervals
 from .problem import FitProblemBase
-from .search import _asymptote_shift, _line_and_step, _one_blas_thread, _search
+from .search import _asymptote_shift, _line_and_step, _search
 from .vector_fitting import weighted_system
 
 __all__ = ["EndFit", "fit_end_stiffness", "fit_matrix_stiffness", "MatrixStiffness", "ENTRIES", "band_edge_weight",
@@ -447,7 +448,7 @@ def fit_matrix_stiffness(data: MatrixStiffness, omega, st: FitOptions, *, beam: 
     sleepered rail), weighted on the line s = 1/horizon + i omega: the order search, the warnings (named
     by ``what``) and the ``EndFit`` (``beam``, ``side``, ``springs``, ``h``, further ``fields`` and
     ``report_extra`` entries recorded on it)."""
-    with _one_blas_thread():
+    with one_blas_thread():
         problem = _EndFitProblem(data, omega, springs, 1.0 / st.horizon)
         best = _search(problem, st)
     if best is None:

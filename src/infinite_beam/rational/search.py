@@ -3,12 +3,12 @@ for a bound on the impulse- and step-response errors (docs/fits.md has the why a
 measurements behind every default)."""
 from __future__ import annotations
 
-import contextlib
 import inspect
 import warnings
 import numpy as np
 
 from ..beam import Beam
+from ..blas_threads import one_blas_thread
 from ..checks import check_choice, check_dof, check_fit_horizon, check_model, check_real, dof_quantities
 from ..exceptions import FitError, ParameterError
 from ..fit_options import FIT_DEFAULTS as _D
@@ -33,18 +33,6 @@ def _line_and_step(beam, horizon, h, omega):
         h = check_real("time step h", h, "s", low=0.0, low_open=True)
     h_cut = h if omega is None and h is not None and np.pi / h < 10.0 * beam.omega2 else None
     return sigma, h, h_cut
-
-
-def _one_blas_thread():
-    """Limit BLAS to one thread while fitting: the least-squares matrices are
-    small (~1300 x 65), and on a 2-core machine threaded BLAS made the fits
-    4-6 times slower (measured: moment DOF, order auto, 2.5-3.7 s against
-    0.63 s). Needs threadpoolctl (a dependency); without it, nothing changes."""
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # e.g. an FMU host with numpy and scipy only: same result, slower
-        return contextlib.nullcontext()
-    return threadpool_limits(limits=1, user_api="blas")
 
 
 def _grid(beam, model, h, horizon, omega, shift, tol):
@@ -243,7 +231,7 @@ def fit_stiffness(beam: Beam, **kwargs) -> RationalFit:
         If ``order="auto"`` cannot meet ``tol`` up to ``max_order`` (the best
         fit is returned), or if passivity cannot be enforced.
     """
-    with _one_blas_thread():
+    with one_blas_thread():
         return _fit_stiffness(beam, **kwargs)
 
 

@@ -32,6 +32,7 @@ from tqdm.auto import tqdm
 
 from ..checks import check_choice, check_real
 from ..exceptions import InfiniteBeamError, ParameterError
+from ..blas_threads import one_blas_thread
 
 __all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response",
            "RailResponse", "VehicleIntegrator", "rolling_wheel_response"]
@@ -179,7 +180,8 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     hold = stepper.vehicle.start_static()
     section.reset()
     kept = np.arange(0, n + 1, m)
-    with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar:
+    with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar, \
+            one_blas_thread():  # (a step's BLAS work is small: blas_threads)
         if engine == "compiled":
             from .compiled import run_compiled
 
