@@ -66,3 +66,16 @@ def test_concurrent_threads_share_one_limit(monkeypatch):
         t.join(20)
     assert seen["b after a left"] == ["set"]  # one limit, still held
     assert log == ["set", "restored"] and blas_threads._depth == 0
+
+
+def test_without_threadpoolctl_nothing_changes(monkeypatch):
+    # e.g. an FMU's host with numpy and scipy only: the context does nothing (the same results, slower)
+    import sys
+
+    from infinite_beam import blas_threads
+
+    monkeypatch.setitem(sys.modules, "threadpoolctl", None)  # (import threadpoolctl raises ImportError)
+    assert blas_threads._limit() is None
+    with one_blas_thread():
+        assert blas_threads._depth == 1
+    assert blas_threads._depth == 0
