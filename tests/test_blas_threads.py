@@ -17,7 +17,8 @@ def _blas_threads():
 def test_one_thread_inside_and_the_limits_restored_by_the_last_to_leave():
     with threadpoolctl.threadpool_limits(limits=2, user_api="blas"):  # (a known start, on any machine)
         before = _blas_threads()
-        assert before and max(before) == 2
+        if max(before, default=0) != 2:  # (a BLAS built for one thread, or none that threadpoolctl sees)
+            pytest.skip(f"BLAS reports {before} threads after a limit of 2")
         with one_blas_thread():
             assert _blas_threads() == [1]
             with one_blas_thread():  # nested: the same limit
