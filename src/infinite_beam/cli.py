@@ -489,11 +489,15 @@ def cmd_sweep(a):
     from .sweep import local_workers, run_sweep, study_cases, write_results
 
     study = a.study  # checked by check_sweep
-    processes, why = (True, "--processes") if a.processes else local_workers(study)
-    n = a.workers or 1
-    kind = ("worker process" + "es" * (n > 1)) if processes else ("worker thread" + "s" * (n > 1)) + " of this process"
-    print(f"{len(study_cases(study))} cases on "
-          + (f"the scheduler {a.scheduler}" if a.scheduler else f"a local cluster of {n} {kind} ({why})"))
+    processes = None
+    if a.scheduler:
+        where = f"the scheduler {a.scheduler}"
+    else:
+        processes, why = (True, "--processes") if a.processes else local_workers(study)
+        n = a.workers or 1
+        kind = "worker process" + "es" * (n > 1) if processes else "worker thread" + "s" * (n > 1) + " of this process"
+        where = f"a local cluster of {n} {kind} ({why})"
+    print(f"{len(study_cases(study))} cases on {where}")
     rows = run_sweep(study, scheduler=a.scheduler, workers=a.workers, processes=processes)
     print(write_results(rows, a.out, plot=not a.no_plots))
     return 0
@@ -772,8 +776,8 @@ def check_sweep(a):
     a.study = load_study(a.config)
     check_cases(a.study)  # every case's values, without running one
     if a.scheduler is not None and a.processes:
-        raise InfiniteBeamError("--processes sets the workers of the local cluster: not with --scheduler (its workers are "
-                         "its own)")
+        raise InfiniteBeamError("--processes sets the workers of the local cluster: not with --scheduler "
+                                "(its workers are its own)")
     chk.check_scheduler(a.scheduler)
     chk.check_output_folder(a.out, force=a.force)
 

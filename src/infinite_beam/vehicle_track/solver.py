@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 from tqdm.auto import tqdm
 
+from ..blas_threads import one_blas_thread
 from ..checks import check_choice, check_real
 from ..exceptions import InfiniteBeamError, ParameterError
-from ..blas_threads import one_blas_thread
 
 __all__ = ["ENGINES", "VehicleTrackResult", "simulate", "ContactSolveError", "hertz_forces", "rail_response",
            "RailResponse", "VehicleIntegrator", "rolling_wheel_response"]
