@@ -121,7 +121,7 @@ def check_memory(n_bytes: float, limit_gib, *, what: str, hint: str) -> None:
 
 
 def check_workers(workers) -> int | None:
-    """Worker processes of a local cluster: an integer >= 1 (None: the default)."""
+    """Workers of a local cluster (threads or processes): an integer >= 1 (None: the default)."""
     if workers is None:
         return None
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
