@@ -127,3 +127,22 @@ def test_the_local_cluster_runs_threads_only_for_the_compiled_loop(tmp_path):
     assert local_workers(load_study(ml)) == (True, "the NumPy path holds the GIL")
     assert main(["sweep", "--config", str(ml), "--processes", "--scheduler", "tcp://127.0.0.1:9",
                  "--out", str(tmp_path / "o")]) == 2
+
+
+@pytest.mark.skipif(not compiled.available(), reason="the vehicle-track study runs on worker threads with Numba only")
+def test_a_failing_case_is_named(tmp_path, monkeypatch):
+    # the study stops with the case's own error, prefixed by which case it was (worker threads: the
+    # patched case function is the one the workers call)
+    from infinite_beam import sweep
+
+    path = tmp_path / "vt.toml"
+    path.write_text(VT_STUDY)
+    study = load_study(path)
+
+    def failing(study, case, fit=None):
+        raise ParameterError("contact: a failure of this test")
+
+    monkeypatch.setattr(sweep, "run_case", failing)
+    with pytest.raises(ParameterError, match=r"^case \d of 4 \(irregularity.seed = [12], vehicle.speed = [35]0.0\): "
+                                             r"contact: a failure of this test$"):
+        run_sweep(study, workers=1, progress=None)

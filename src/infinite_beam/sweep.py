@@ -32,7 +32,7 @@ import numpy as np
 from .beam import uic60
 from .blas_threads import one_blas_thread
 from .checks import check_choice, check_real
-from .exceptions import ParameterError
+from .exceptions import InfiniteBeamError, ParameterError
 from .track.moving_load import moving_load_response, steady_deflection
 from .rational.cache import cached_fit
 from .track.section import TrackSection
@@ -244,7 +244,12 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
                    for i, (case, k) in enumerate(zip(cases, keys))}
         rows = [None] * len(cases)
         for done, fut in enumerate(as_completed(futures), start=1):
-            rows[futures[fut]] = fut.result()
+            i = futures[fut]
+            try:
+                rows[i] = fut.result()
+            except InfiniteBeamError as exc:  # (which case, of a study of hundreds)
+                shown = ", ".join(f"{k} = {v!r}" for k, v in cases[i].items())
+                raise type(exc)(f"case {i + 1} of {len(cases)} ({shown}): {exc}") from exc
             progress(f"  {done}/{len(cases)} cases done ({time.perf_counter() - t0:.1f} s)")
     return rows
 
