@@ -91,7 +91,7 @@ element_size = 0.1
 def _same_rows(one, two):
     """Every value bit for bit (NaN where the other is NaN), rows in the same order."""
     return len(one) == len(two) and all(a.keys() == b.keys() for a, b in zip(one, two)) and all(
-        (np.isnan(a[k]) and np.isnan(b[k])) if isinstance(a[k], float) and np.isnan(a[k]) else a[k] == b[k]
+        a[k] == b[k] or (isinstance(a[k], float) and np.isnan(a[k]) and np.isnan(b[k]))
         for a, b in zip(one, two) for k in a)
 
 

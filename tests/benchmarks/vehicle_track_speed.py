@@ -40,29 +40,21 @@ t3 = time.perf_counter()
 print(json.dumps({"import": t1 - t0, "build": t2 - t1, "first_step": t3 - t2}))
 """
 
-#: the example's compiled run in a process of its own: the best µs/step of three runs (set-up excluded)
+#: the example's compiled row (``_run``) in a process of its own: µs/step, set-up excluded
 _SIDE_BY_SIDE = """
-import sys, time
+import sys
+sys.path.insert(0, sys.argv[1])
+from vehicle_track_speed import CONFIG, _run
 from infinite_beam.vehicle_track.case import Case
-from infinite_beam.vehicle_track.solver import simulate
-c = Case.load(sys.argv[1]).build()
-kw = dict(speed=c.speed, x0=c.x0, ramp=c.ramp, irregularity=c.irregularity)
-simulate(c.section, c.vehicle, t_end=c.section.h, engine="compiled", **kw)
-best = setup = float("inf")
-for _ in range(3):
-    t0 = time.perf_counter()
-    simulate(c.section, c.vehicle, t_end=c.section.h, engine="compiled", **kw)
-    setup = min(setup, time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    r = simulate(c.section, c.vehicle, t_end=c.t_end, engine="compiled", **kw)
-    best = min(best, time.perf_counter() - t0)
-print((best - setup) / (r.t.size - 2) * 1e6)
+wall, setup, res = _run(Case.load(CONFIG).build(), "compiled", repeat=3)
+print((wall - setup) / (res.t.size - 2) * 1e6)
 """
 
 
 def _side_by_side(n=2) -> list:
     """µs/step of the example in n processes started together (each its best of three)."""
-    procs = [subprocess.Popen([sys.executable, "-c", _SIDE_BY_SIDE, str(CONFIG)], stdout=subprocess.PIPE, text=True)
+    here = str(Path(__file__).resolve().parent)
+    procs = [subprocess.Popen([sys.executable, "-c", _SIDE_BY_SIDE, here], stdout=subprocess.PIPE, text=True)
              for _ in range(n)]
     return [float(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
 
