@@ -113,6 +113,23 @@ def test_console_script_help():
     assert "--spring" in out and "examples:" in out
 
 
+def test_console_exits_with_the_status_and_all_its_output(tmp_path, capsys):
+    # the command's process (cli.console: gc.freeze before the exit) writes what main writes in process, to
+    # the last line on stdout and in its --out file, and exits with main's status
+    argv = ["stiffness", "--omega-max", "20000", "--omega-step", "1"]
+    assert main(argv) == 0
+    expected = capsys.readouterr().out
+    run = subprocess.run([sys.executable, "-m", "infinite_beam.cli", *argv], capture_output=True, text=True)
+    assert run.returncode == 0 and run.stdout == expected and len(expected.splitlines()) == 20002
+    out = tmp_path / "s.csv"
+    run = subprocess.run([sys.executable, "-m", "infinite_beam.cli", *argv, "--out", str(out)], capture_output=True,
+                         text=True)
+    assert run.returncode == 0 and out.read_text() == expected
+    bad = subprocess.run([sys.executable, "-m", "infinite_beam.cli", "stiffness", "--omega-max", "-5",
+                          "--omega-step", "1"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--omega-max" in bad.stderr and "Traceback" not in bad.stderr
+
+
 def test_end_stiffness_csv(tmp_path):
     from infinite_beam import uic60
     from infinite_beam.end_stiffness import end_stiffness

@@ -7,6 +7,7 @@ defaults are the paper's 60E1 rail (Eq. 77), b = 4.375e6 N/m^2.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import logging
 import math
@@ -1191,5 +1192,17 @@ def main(argv=None) -> int:
         return 130
 
 
+def console() -> None:
+    """The ``infinite-beam`` command (and ``python -m infinite_beam.cli``): ``main``, then the process
+    exits with its status. What the run made stays frozen for the collector (``gc.freeze``): the
+    interpreter's exit otherwise collects it all again, object by object, in reference cycles that
+    hold nothing left to write (every file the commands write is closed when they return); measured
+    0.4-0.7 s of a run's 2.5-3.9 s (the vehicle-track example and its study, docs/sweep.md)."""
+    status = main()
+    sys.stdout.flush()
+    gc.freeze()
+    sys.exit(status)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    console()
