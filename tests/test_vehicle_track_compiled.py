@@ -161,3 +161,68 @@ def test_output_every_keeps_every_mth_step_of_the_same_run(engine):
     assert np.array_equal(dec.snapshots, full.snapshots)
     with pytest.raises(ParameterError, match=r"output_every \[-\] must be an integer >= 1; received 0"):
         simulate(sec, Wheel(), output_every=0, **kw)
+
+
+@pytest.mark.parametrize("p, q", [(0, 60), (100, 180), (180, None), (0, None)])
+def test_the_middle_block_solve_is_the_step_matrix_solve(p, q):
+    # the step's solve (compiled._rail_trial, _commit; docs/vehicle-track.md, "What a step sweeps"): the
+    # unknowns before the block through the factor, those after it through the reversed band's factor, the
+    # block through its Schur complement S; with no M, damping, ends or wheels it is x = A^-1 b for any
+    # block [p, q) (touching the band's first or last unknown too), against numpy's dense solve of A = U^T U
+    sec = TrackSection(uic60(b=0.0), length=6.0, element_size=0.05, h=H, supports=DiscreteSupports())
+    d = sec.linear_description()
+    nb, kd = d["rows"].size, d["bandwidth"]
+    q = nb if q is None else q
+    L, R, dinv = compiled.sweep_rows(d["U"], kd)
+    R0, Ab, Lr, Rr, dinvr, Rr0 = compiled.twisted_rows(d["U"], kd)
+    U = np.zeros((nb, nb))
+    for t in range(kd + 1):  # LAPACK's upper band storage: U[kd + i - j, j] = U_ij
+        U[np.arange(nb - t), np.arange(t, nb)] = d["U"][kd - t, t:]
+    b = np.random.default_rng(1).normal(size=nb)
+    x = np.linalg.solve(U.T @ U, b)
+    KD = compiled.KD
+    S = [np.zeros((nb, KD + 1)) for _ in range(4)]
+    Sdinv = np.zeros(nb)
+    assert compiled._middle(Ab, R0, Rr0, p, q, S[0], S[1], S[2], S[3], Sdinv)
+    SL, SR = S[2], S[3]
+    z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
+    yt, wM, u0, gc, u = z(nb), z(nb), z(nb + 1), z(nb), z(nb + 1)
+    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, Lr, dinvr, Rr0, SL, SR,
+                         Sdinv, p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1),
+                         z(nb + 2 * KD), b.copy(), yt, wM, u0)
+    assert _rel(u0[p:q], x[p:q]) <= 1e-13  # the trial's block, which the contact equations read
+    compiled._commit(H, 0, z(0), z(0, 1, 1), z(0, 1, dtype=np.int64), p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt,
+                     wM, gc, u, z(nb + 1), z(nb + 1), z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 1, dtype=np.int64),
+                     z(0, dtype=np.int64), z(0), z(0, 0, 2), z(0, 0), z(0), z(0), z(0, 0), z(3, 0))
+    assert _rel(u[:nb], x) <= 1e-13  # the whole step, out of the block through both factors
+    G = z(1, nb + 1)  # a unit response of the block: A^-1 e_c on [p, q)
+    c = (p + q) // 2
+    compiled._unit_responses(SL, SR, Sdinv, p, q, np.array([c]), G, 0, 0)
+    e = np.zeros(nb)
+    e[c] = 1.0
+    assert _rel(G[0, p:q], np.linalg.solve(U.T @ U, e)[p:q]) <= 1e-13
+
+
+def test_a_bogie_whose_windows_reach_both_ends_of_the_band():
+    # the middle block at the band's first and its last unknown (no sweep before or after it), made again
+    # as the wheels (2.5 m apart) run from 0.15 m to 5.65 m of a 6 m section at 120 m/s
+    beam = uic60(b=4e7, c=1e5)
+    seen = []
+    steps = compiled._steps
+
+    def recording(*args):  # (the middle block each chunk of steps ends with)
+        out = steps(*args)
+        seen.append(tuple(args[21]))
+        return out
+
+    recording.signatures = steps.signatures
+    compiled._steps = recording
+    make = lambda: TrackSection(beam, length=6.0, element_size=0.05, h=H, ends="clamped")  # noqa: E731
+    nb = make().linear_description()["rows"].size
+    try:
+        for t_end, (p, q) in ((0.001, (0, None)), (0.025, (None, nb))):
+            out = _both(make, Bogie(), speed=120.0, x0=1.4, t_end=t_end, ramp=0.002, snapshots=(t_end,))
+            assert (p is None or seen[-1][0] == p) and (q is None or seen[-1][1] == q), seen
+            _assert_equal(out)
+    finally:
+        compiled._steps = steps

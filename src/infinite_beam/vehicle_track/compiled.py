@@ -2,15 +2,16 @@
 
 The same step as ``solver`` (the NumPy path, which stays the reference): per step
 the rail's trial under the ends' history forces (the product with M by its band diagonals,
-the damping's few entries, the forward sweep of the factor ``TrackSection`` made and the
-backward sweep down to the wheels' windows only), the contact compliance from the unit
-responses of the DOFs under the wheels' load kernels (one back-substitution per DOF when a
-wheel's window moves on, kept in a ring), the vehicle's prediction, the Hertz contact forces
-(one monotone scalar equation per wheel, Newton's method with a backtracking line search
-for several, as ``solver.hertz_forces``), then the step taken: u = U^-1 (yt + U^-T sum f_i F_i)
-(the forward sweep from the first loaded unknown, one backward sweep of the whole band), the
-ends' state s <- P s + Q q_end (``EndBoundary.linear_super_element``), Newmark's velocities
-and accelerations.
+the damping's few entries; then the solve on a middle block of the band's unknowns that holds the
+wheels' windows: the unknowns before it go forward through the factor ``TrackSection`` made, those
+after it through the factor of the band reversed, and the block through its Schur complement, made
+again when a window leaves it, ``_middle``), the contact compliance from the unit responses of the
+DOFs under the wheels' load kernels (one solve of the block per DOF when a wheel's window moves on,
+kept in a ring), the vehicle's prediction, the Hertz contact forces (one monotone scalar equation per
+wheel, Newton's method with a backtracking line search for several, as ``solver.hertz_forces``),
+then the step taken: the block solved again with the contact forces and the sweeps taken back out of
+it through both factors, the ends' state s <- P s + Q q_end (``EndBoundary.linear_super_element``),
+Newmark's velocities and accelerations.
 Every per-step quantity that does not depend on the solution (each wheel's load vector and
 local compliance, the irregularity, the ramp) is computed a chunk of steps ahead by
 ``LoadKernel.at_many`` of the section's ``contact``.
@@ -33,6 +34,10 @@ except ImportError:  # the NumPy path (solver) runs instead
     njit = None
 
 __all__ = ["available", "unsupported", "run_compiled", "band_rows", "factor_rows", "sweep_rows", "KD"]
+
+#: the middle block's unknowns behind the wheels' windows and ahead of them when it is made (``_steps``):
+#: made again when a window leaves it, about every MIDDLE_AHEAD / 0.08 steps at 40 m/s and 5e-5 s
+MIDDLE_BEHIND, MIDDLE_AHEAD = 8, 40
 
 #: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
 #: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
@@ -93,6 +98,30 @@ def sweep_rows(U, kd):
     return L * dinv[:, None], R * dinv[:, None], dinv
 
 
+def twisted_rows(U, kd):
+    """What the step's solve with a middle block needs besides ``sweep_rows`` (docs/vehicle-track.md,
+    "What a step sweeps"): R0, the factor's rows undivided (R0[i, t] = U_(i, i+t)); Ab, the band of
+    A = U^T U (Ab[i, t] = A_(i, i+t)); and the factor of the band reversed (A = V^T V, V lower
+    triangular: V_(i, j) = U'_(n-1-i, n-1-j), U' the factor of A's rows and columns in reverse order)
+    in the sweeps' form (Lr, Rr, 1 / diag) and undivided (Rr0)."""
+    import scipy.linalg
+
+    nb = U.shape[1]
+    R0 = factor_rows(U, kd)[1]
+    Ab = np.zeros((nb, KD + 1))
+    for t in range(KD + 1):
+        for s in range(KD + 1 - t):  # A_(i, i+t) = sum over r = i - s of U_(r, i) U_(r, i+t)
+            i = np.arange(s, nb - t)
+            Ab[i, t] += R0[i - s, s] * R0[i - s, s + t]
+    ab = np.zeros((KD + 1, nb))  # A reversed in LAPACK's upper band storage: ab[KD + i - j, j] = A'_(i, j)
+    for t in range(KD + 1):
+        i = np.arange(nb - t)
+        ab[KD - t, i + t] = Ab[nb - 1 - i - t, t]
+    Ur = scipy.linalg.cholesky_banded(ab, lower=False)
+    Lr, Rr, dinvr = sweep_rows(Ur, KD)
+    return R0, Ab, Lr, Rr, dinvr, factor_rows(Ur, KD)[1]
+
+
 def _sparse_rows(P, n_s: int) -> tuple:
     """The ends' state matrices P (each n_s x n_s, mostly zero: the modes' 2 x 2 blocks and a few dense
     rows; the periodic end's M = 120 makes n_s about 250) by their nonzero entries, row by row in column
@@ -124,6 +153,10 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
     L, R, dinv = sweep_rows(d["U"], d["bandwidth"])
+    R0, Ab, Lr, Rr, dinvr, Rr0 = twisted_rows(d["U"], d["bandwidth"])
+    S_L, S_R, S_dinv, S_U, S_b = (np.zeros((nb, KD + 1)), np.zeros((nb, KD + 1)), np.zeros(nb), np.zeros((nb, KD + 1)),
+                                  np.zeros((nb, KD + 1)))  # the middle block's factor (``_middle``)
+    seg = np.array([-1, -1], dtype=np.int64)  # the middle block [p, q) of the band's unknowns (-1: none yet)
     MT = np.ascontiguousarray(band_rows(section.M, rows, pos).T)  # M by its diagonals
     Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
@@ -162,12 +195,15 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
-        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q,
-                     E_s, u, v, a,
+        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, R0, Ab, Lr, Rr, dinvr, Rr0, S_L, S_R, S_dinv,
+                     S_U, S_b, seg, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
                      np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, gb, snap_k,
                      snaps, Fp, F, w, q)
+        if bad < 0:  # (the Schur complement of a positive definite matrix is one: only rounding could do this)
+            raise ParameterError(f"the step matrix's block under the wheels lost positive definiteness at step {-bad} "
+                                 f"(t = {-bad * section.h:g} s)")
         if bad:
             raise ContactSolveError(f"the contact forces did not converge at step {bad} (t = {bad * section.h:g} s)")
         if note is not None and k0 == 1:
@@ -213,18 +249,104 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         _backward(R, dinv, y, y)
 
     @njit(cache=True)
-    def _unit_responses(L, R, dinv, cols, G, base, keep):
-        """G[(base + d) % W] = A^-1 e_cols[d] for the unknowns cols (W of them; zeros for the held slot)
-        but d < ``keep``, which G holds already (a ring: the window's d-th unknown at slot (base + d) %
-        W); each forward sweep starts at its unit load (``_forward``, ``_backward``)."""
-        nb, W = dinv.size, cols.size
+    def _sweep_down(L, dinv, b, y, i0, i1):
+        """y_i = (U^-T b)_i for i0 <= i < i1 of a b that is zero before i0 (``_forward`` on a range)."""
+        y0 = y1 = y2 = y3 = 0.0
+        for j in range(i0, i1):
+            yn = b[j] * dinv[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2 - L[j, 3] * y3
+            y[j] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
+
+    @njit(cache=True)
+    def _sweep_up(R, dinv, b, y, i1, i0, r1, r2, r3, r4):
+        """y_i = b_i / U_ii - sum_t U_(i, i+t) y_(i+t) / U_ii for i = i1 - 1 down to i0, with y_(i1 - 1 + t) =
+        r_t the values after the range (``_backward`` on a range)."""
+        y0, y1, y2, y3 = r4, r3, r2, r1
+        for i in range(i1 - 1, i0 - 1, -1):
+            yn = b[i] * dinv[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2 - R[i, 1] * y3
+            y[i] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
+
+    @njit(cache=True)
+    def _sweep_down_rev(Lr, dinvr, b, z, q):
+        """z_i = (V^-T b)_i for i = n - 1 down to q (A = V^T V, V lower triangular: the reversed band's
+        factor, ``twisted_rows``; its row n - 1 - i is the unknown i)."""
+        n = dinvr.size
+        z0 = z1 = z2 = z3 = 0.0
+        for j in range(n - q):
+            i = n - 1 - j
+            zn = b[i] * dinvr[j] - Lr[j, 0] * z0 - Lr[j, 1] * z1 - Lr[j, 2] * z2 - Lr[j, 3] * z3
+            z[i] = zn
+            z0, z1, z2, z3 = z1, z2, z3, zn
+
+    @njit(cache=True)
+    def _sweep_up_rev(Rr, dinvr, z, u, q):
+        """u_i = (V^-1 z)_i for i = q .. n - 1, with u_(q-1) .. u_(q-4) known (at least four unknowns
+        before q)."""
+        n = dinvr.size
+        y0, y1, y2, y3 = u[q - 4], u[q - 3], u[q - 2], u[q - 1]
+        for i in range(q, n):
+            j = n - 1 - i
+            yn = z[i] * dinvr[j] - Rr[j, 4] * y0 - Rr[j, 3] * y1 - Rr[j, 2] * y2 - Rr[j, 1] * y3
+            u[i] = yn
+            y0, y1, y2, y3 = y1, y2, y3, yn
+
+    @njit(cache=True)
+    def _middle(Ab, R0, Rr0, p, q, Sb, SU, SL, SR, Sdinv):
+        """The Schur complement S of the unknowns outside [p, q) (S = A_MM - U_TM^T U_TM - V_BM^T V_BM: T
+        before p, B from q, which A does not couple) and its banded Cholesky factor in the sweeps' form
+        (SL, SR, Sdinv on the rows p .. q - 1; zero outside the block). False if S is not positive definite."""
+        n = Ab.shape[0]
+        for i in range(p, q):
+            for t in range(KD + 1):
+                Sb[i, t] = Ab[i, t] if i + t < q else 0.0
+        for r in range(max(0, p - KD), p):  # the rows of U before p reach the block's first columns
+            for c1 in range(p, min(r + KD + 1, q)):
+                for c2 in range(c1, min(r + KD + 1, q)):
+                    Sb[c1, c2 - c1] -= R0[r, c1 - r] * R0[r, c2 - r]
+        for r in range(q, min(n, q + KD)):  # the rows of V from q reach its last columns: V_(r, c) = Rr0[n-1-r, r-c]
+            for c1 in range(max(p, r - KD), q):
+                for c2 in range(c1, q):
+                    Sb[c1, c2 - c1] -= Rr0[n - 1 - r, r - c1] * Rr0[n - 1 - r, r - c2]
+        for j in range(p, q):  # S = SU^T SU, SU[j, t] = SU_(j, j+t)
+            d = Sb[j, 0]
+            for r in range(max(p, j - KD), j):
+                d -= SU[r, j - r] * SU[r, j - r]
+            if not d > 0.0:
+                return False
+            d = np.sqrt(d)
+            SU[j, 0] = d
+            for t in range(1, KD + 1):
+                c = j + t
+                e = 0.0
+                if c < q:
+                    e = Sb[j, t]
+                    for r in range(max(p, c - KD), j):
+                        e -= SU[r, j - r] * SU[r, c - r]
+                    e /= d
+                SU[j, t] = e
+        for j in range(p, q):  # the sweeps' form (``sweep_rows``)
+            Sdinv[j] = 1.0 / SU[j, 0]
+            for t in range(KD + 1):
+                SR[j, t] = SU[j, t] * Sdinv[j]
+                r = j - KD + t
+                SL[j, t] = SU[r, KD - t] * Sdinv[j] if r >= p else 0.0
+        return True
+
+    @njit(cache=True)
+    def _unit_responses(SL, SR, Sdinv, p, q, cols, G, base, keep):
+        """G[(base + d) % W] = A^-1 e_cols[d] on the middle block's unknowns p .. q - 1 (the block of S^-1,
+        ``_middle``; the rest of the slot is not read) for the unknowns cols (W of them, in the block; zeros
+        for the held slot) but d < ``keep``, which G holds already (a ring: the window's d-th unknown at slot
+        (base + d) % W); each forward sweep starts at its unit load."""
+        nb, W = Sdinv.size, cols.size
         for d in range(keep, W):
             g = (base + d) % W
-            G[g, :] = 0.0
+            G[g, p:q] = 0.0
             if cols[d] < nb:
                 G[g, cols[d]] = 1.0
-                _forward(L, dinv, G[g], G[g], cols[d])
-                _backward(R, dinv, G[g], G[g])
+                _sweep_down(SL, Sdinv, G[g], G[g], cols[d], q)
+                _sweep_up(SR, Sdinv, G[g], G[g], q, p, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
     def _residual(d0, Cm, kH, F, out):
@@ -334,45 +456,61 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo):
-        """The rail's next step without contact forces (``TrackSection.trial``): yt = U^-T b of its
-        right-hand side b, and u0 = U^-1 yt on the unknowns lo .. nb - 1 only (those of the wheels'
-        windows and all after them: the contact equations need no more; ``_commit`` sweeps the
-        whole band once the forces are known). x1 = 4/h^2 u + 4/h v + a padded by the band
-        (``_commit`` leaves it for the next step). The right-hand side is gathered in ``extra`` (the
-        damping's and the ends' few terms, then the product with M by its diagonals, a loop that
-        vectorises; taken inside the sweep's recursion it measured 1.4 times slower), left zero."""
-        for p in range(C_v.size):
-            j = C_ij[p, 1]
-            extra[C_ij[p, 0]] += C_v[p] * (2.0 / h * u[j] + v[j])
+    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, Lr, dinvr, Rr0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
+                    extra, yt, wM, u0):
+        """The rail's next step without contact forces (``TrackSection.trial``) on the middle block [p, q)
+        of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
+        right-hand side b, gathered in ``extra`` (the damping's and the ends' few terms, then the product
+        with M by its diagonals, a loop that vectorises; taken inside the sweep's recursion it measured
+        1.4 times slower; left zero), goes forward through the unknowns before the block (yt = U^-T b
+        there) and, in the reversed factor, through those after it (yt = V^-T b there); the block's
+        right-hand side wM = b_M - U_TM^T yt_T - V_BM^T yt_B; u0 = S^-1 wM on the block (``_middle``).
+        ``_commit`` takes the sweeps back out. x1 = 4/h^2 u + 4/h v + a padded by the band (``_commit``
+        leaves it for the next step)."""
+        n = dinv.size
+        for c in range(C_v.size):
+            j = C_ij[c, 1]
+            extra[C_ij[c, 0]] += C_v[c] * (2.0 / h * u[j] + v[j])
         for e in range(E_pos.shape[0]):
             for c in range(2):
                 s = 0.0
                 for j in range(E_s.shape[1]):
                     s += E_H[e, c, j] * E_s[e, j]
                 extra[E_pos[e, c]] -= s
-        for i in range(dinv.size):  # M x1 by its band diagonals (MT[t, i] = M_(i, i+t-KD): vectorised over i)
+        for i in range(n):  # M x1 by its band diagonals (MT[t, i] = M_(i, i+t-KD): vectorised over i)
             extra[i] += MT[0, i] * x1[i] + MT[1, i] * x1[i + 1] + MT[2, i] * x1[i + 2] + MT[3, i] * x1[i + 3] \
                 + MT[4, i] * x1[i + 4] + MT[5, i] * x1[i + 5] + MT[6, i] * x1[i + 6] + MT[7, i] * x1[i + 7] \
                 + MT[8, i] * x1[i + 8]
-        _forward(L, dinv, extra, yt)
+        _sweep_down(L, dinv, extra, yt, 0, p)
+        _sweep_down_rev(Lr, dinvr, extra, yt, q)
+        for i in range(p, q):
+            wM[i] = extra[i]
+        for r in range(max(0, p - KD), p):
+            for c in range(p, min(r + KD + 1, q)):
+                wM[c] -= R0[r, c - r] * yt[r]
+        for r in range(q, min(n, q + KD)):
+            for c in range(max(p, r - KD), q):
+                wM[c] -= Rr0[n - 1 - r, r - c] * yt[r]
         extra[:] = 0.0
-        _backward(R, dinv, yt, u0, lo)
+        _sweep_down(SL, Sdinv, wM, u0, p, q)
+        _sweep_up(SR, Sdinv, u0, u0, q, p, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
-    def _windows(k, pos, first, cp):
-        """The wheels' windows of step k on the band's unknowns into cp (a held DOF: the slot nb); returns
-        their first unknown (nb if every one is held)."""
-        lo = pos[first[0, k]]
+    def _windows(k, pos, first, cp, nb):
+        """The wheels' windows of step k on the band's nb unknowns into cp (a held DOF: the slot nb);
+        returns their first and last unknown (nb and -1 if every one is held)."""
+        lo, hi = nb, -1
         for i in range(cp.shape[0]):
             for dof in range(cp.shape[1]):
                 p = pos[first[i, k] + dof]
                 cp[i, dof] = p
-                lo = min(lo, p)
-        return lo
+                if p < nb:
+                    lo = min(lo, p)
+                    hi = max(hi, p)
+        return lo, hi
 
     @njit(cache=True)
-    def _contacts(k, L, R, dinv, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
+    def _contacts(k, SL, SR, Sdinv, p, q, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``): each
         wheel's window of unknowns cp (``_windows``) from first[i, k] (the unit responses Gc of its DOFs, computed
         when the window moves on, in a ring from slot gb[i]: the ones it keeps stay where they are;
@@ -386,7 +524,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 shift = f0 - ec[i]
                 keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
                 gb[i] = (gb[i] + shift) % W if keep > 0 else 0
-                _unit_responses(L, R, dinv, cp[i], Gc[i], gb[i], keep)
+                _unit_responses(SL, SR, Sdinv, p, q, cp[i], Gc[i], gb[i], keep)
                 ec[i] = f0
                 moved = True
         if moved:  # B[i, j, dof, m] = (A^-1)[cp[j, m], cp[i, dof]]: along the column of window i's DOF
@@ -429,31 +567,27 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, lo, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0, Gv,
-                qv):
-        """Take step k with the contact forces F: the rail u = U^-1 (yt + U^-T sum_i f_i F_i) (the forward
-        sweep from the first loaded unknown, then one backward sweep of the whole band; ``TrackSection.commit``)
-        and the next step's x1, its ends, the vehicle (``VehicleIntegrator.commit``)."""
+    def _commit(h, k, F, N, cp, p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
+                P_val, E_Q, E_s, sn, q0, Gv, qv):
+        """Take step k with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
+        (``_rail_trial``), then out of it through the sweeps the trial took in (the factor's backward sweep
+        before the block, the reversed factor's after it; ``TrackSection.commit``), and the next step's x1,
+        its ends, the vehicle (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
         for i in range(n_c):
             for dof in range(cp.shape[1]):
                 c = cp[i, dof]
                 if c < nb:
-                    fc[c] += N[i, k, dof] * F[i]
-        if lo < nb:  # U^-T fc, from its first loaded unknown (the windows' first, ``_windows``)
-            _forward(L, dinv, fc, gc, lo)
-            for i in range(n_c):  # (fc is zero again for the next step)
-                for dof in range(cp.shape[1]):
-                    if cp[i, dof] < nb:
-                        fc[cp[i, dof]] = 0.0
-        else:
-            gc[:] = 0.0
-        # u = U^-1 (yt + U^-T fc) over the whole band (into gc), then Newmark's update (a loop of its own
-        # vectorises: inside the sweep's recursion it measured 1.6 times slower)
-        for j in range(nb):
-            gc[j] += yt[j]
-        _backward(R, dinv, gc, gc)
+                    wM[c] += N[i, k, dof] * F[i]
+        _sweep_down(SL, Sdinv, wM, gc, p, q)
+        _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
+        if p > 0:
+            _sweep_up(R, dinv, yt, gc, p, 0, gc[p], gc[p + 1], gc[p + 2], gc[p + 3])
+        if q < nb:
+            _sweep_up_rev(Rr, dinvr, yt, gc, q)
+        # Newmark's update (a loop of its own vectorises: inside the sweep's recursion it measured 1.6 times
+        # slower)
         for j in range(nb):
             un, uj, vj, aj = gc[j], u[j], v[j], a[j]
             an = c4 * (un - uj) - c4h * vj - aj
@@ -477,19 +611,22 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True, nogil=True)
-    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
-               first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs, f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp,
-               F_out, w_out, q_out):
+    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, Lr, Rr, dinvr, Rr0, SL, SR, Sdinv, SU, Sb, seg,
+               pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
+               f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
         forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
-        snapshot steps snap_k. Returns 0, or the step whose contact forces did not converge."""
+        snapshot steps snap_k; seg the middle block [p, q) and SL, SR, Sdinv its factor (``_middle``,
+        made again when a window leaves it). Returns 0, the step whose contact forces did not converge,
+        or minus the step whose middle block was not positive definite."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
         x1, extra, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
-        yt = np.zeros(nb)
+        yt, wM = np.zeros(nb), np.zeros(nb)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
         B = np.empty((n_c, n_c, N.shape[2], N.shape[2]))
-        fc, gc = np.zeros(nb), np.zeros(nb)
+        gc = np.zeros(nb)
+        p, q = seg[0], seg[1]
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
@@ -499,9 +636,18 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             m += 1
         for k in range(k0, k1):
             c = k - k0
-            lo = _windows(c, pos, first, cp)
-            _rail_trial(h, MT, C_ij, C_v, L, R, dinv, E_pos, E_H, E_s, u, v, x1, extra, yt, u0, lo)
-            _contacts(c, L, R, dinv, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
+            lo, hi = _windows(c, pos, first, cp, nb)
+            if hi < 0:  # (every DOF under the wheels held: any block will do)
+                lo, hi = 0, min(nb, 2 * KD) - 1
+            if p < 0 or lo < p or hi >= q:  # a window leaves the block: a new one, ahead in the direction of travel
+                p, q = max(0, lo - MIDDLE_BEHIND), min(nb, hi + 1 + MIDDLE_AHEAD)
+                if not _middle(Ab, R0, Rr0, p, q, Sb, SU, SL, SR, Sdinv):
+                    return -k
+                seg[0], seg[1] = p, q
+                ec[:] = -1  # (the unit responses are the block's: all made again)
+            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, Lr, dinvr, Rr0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
+                        extra, yt, wM, u0)
+            _contacts(c, SL, SR, Sdinv, p, q, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -511,8 +657,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F):
                 return k
-            _commit(h, c, F, N, cp, lo, L, R, dinv, yt, fc, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val, E_Q, E_s, sn, q0,
-                    Gv, qv)
+            _commit(h, c, F, N, cp, p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
+                    P_val, E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
             if k % every == 0:
