@@ -35,8 +35,9 @@ except ImportError:  # the NumPy path (solver) runs instead
 
 __all__ = ["available", "unsupported", "run_compiled", "band_rows", "factor_rows", "sweep_rows", "KD"]
 
-#: the middle block's unknowns behind the wheels' windows and ahead of them when it is made (``_steps``):
-#: made again when a window leaves it, about every MIDDLE_AHEAD / 0.08 steps at 40 m/s and 5e-5 s
+#: the middle block's unknowns behind the wheels' windows and ahead of them (in the direction they left the
+#: last block by) when it is made (``_steps``): made again when a window leaves it, about every
+#: MIDDLE_AHEAD / 0.08 steps at 40 m/s and 5e-5 s
 MIDDLE_BEHIND, MIDDLE_AHEAD = 8, 40
 
 #: the band of the compiled loop: the section's step matrix in node order has bandwidth 4 (per node
@@ -640,7 +641,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             if hi < 0:  # (every DOF under the wheels held: any block will do)
                 lo, hi = 0, min(nb, 2 * KD) - 1
             if p < 0 or lo < p or hi >= q:  # a window leaves the block: a new one, ahead in the direction of travel
-                p, q = max(0, lo - MIDDLE_BEHIND), min(nb, hi + 1 + MIDDLE_AHEAD)
+                back = p >= 0 and lo < p  # (a vehicle running back: towards the band's first unknown)
+                p = max(0, lo - (MIDDLE_AHEAD if back else MIDDLE_BEHIND))
+                q = min(nb, hi + 1 + (MIDDLE_BEHIND if back else MIDDLE_AHEAD))
                 if not _middle(Ab, R0, Rr0, p, q, Sb, SU, SL, SR, Sdinv):
                     return -k
                 seg[0], seg[1] = p, q
