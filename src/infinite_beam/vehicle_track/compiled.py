@@ -385,11 +385,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             x[i] = s / J[i, i]
 
     @njit(cache=True)
-    def _hertz(d0, Cm, kH, F_prev, F):
+    def _hertz(d0, Cm, kH, F_prev, F, work, J):
         """The contact forces F = k_H max(d0 - Cm F, 0)^1.5 into F (``solver.hertz_forces``: one
         contact by a bracketed Newton iteration to 1e-14 of d0 / Cm, several by Newton's method
         with a backtracking line search to a residual of 1e-12 of the largest force); False if
-        they did not converge."""
+        they did not converge; work (4, n_c) and J (n_c, n_c) its scratch, made once per chunk (made per
+        call, they took 0.04-0.06 us of its 0.6 us at two contacts, measured)."""
         n_c = d0.size
         if n_c == 1:
             if not np.isfinite(d0[0]) or not np.isfinite(kH[0] * max(d0[0], 0.0) ** 1.5):
@@ -428,8 +429,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 return False
         if not np.isfinite(scale):  # (a compression no contact force can hold: as solver.hertz_forces)
             return False
-        g, gt, dF, Ft = np.empty(n_c), np.empty(n_c), np.empty(n_c), np.empty(n_c)
-        J = np.empty((n_c, n_c))
+        g, gt, dF, Ft = work[0], work[1], work[2], work[3]
         norm = _residual(d0, Cm, kH, F, g)
         for _ in range(100):
             if np.max(np.abs(g)) <= 1e-12 * scale:
@@ -631,6 +631,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
+        work, J = np.empty((4, n_c)), np.empty((n_c, n_c))  # (the Hertz Newton's scratch)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
         m = 0
         while m < snap_k.size and snap_k[m] < k0:
@@ -658,7 +659,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 d0[i] += q0[cdofs[i]]
                 for j in range(n_c):
                     Cm[i, j] += Gv[cdofs[i], j]
-            if not _hertz(d0, Cm, kH, Fp, F):
+            if not _hertz(d0, Cm, kH, Fp, F, work, J):
                 return k
             _commit(h, c, F, N, cp, p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
                     P_val, E_Q, E_s, sn, q0, Gv, qv)
