@@ -146,3 +146,16 @@ def test_a_failing_case_is_named(tmp_path, monkeypatch):
     with pytest.raises(ParameterError, match=r"^case \d of 4 \(irregularity.seed = [12], vehicle.speed = [35]0.0\): "
                                              r"contact: a failure of this test$"):
         run_sweep(study, workers=1, progress=None)
+
+
+@pytest.mark.parametrize("name, n", [("moving_load_study.toml", 10), ("vehicle_track_study.toml", 6),
+                                     ("vehicle_track_grid.toml", 24)])
+def test_the_example_studies_load_with_their_cases(name, n):
+    # the studies docs/sweep.md measures (examples/): each loads, its cases pass the checks, and it has the
+    # number of cases the docs give
+    from pathlib import Path
+
+    from infinite_beam.sweep import check_cases
+
+    study = load_study(Path(__file__).resolve().parents[1] / "examples" / name)
+    assert check_cases(study) == n and len(study_cases(study)) == n
