@@ -149,7 +149,7 @@ def test_a_failing_case_is_named(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("name, n", [("moving_load_study.toml", 10), ("vehicle_track_study.toml", 6),
-                                     ("vehicle_track_grid.toml", 24)])
+                                     ("vehicle_track_grid_study.toml", 24)])
 def test_the_example_studies_load_with_their_cases(name, n):
     # the studies docs/sweep.md measures (examples/): each loads, its cases pass the checks, and it has the
     # number of cases the docs give
