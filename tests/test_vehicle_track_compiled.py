@@ -174,7 +174,7 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q):
     nb, kd = d["rows"].size, d["bandwidth"]
     q = nb if q is None else q
     L, R, dinv = compiled.sweep_rows(d["U"], kd)
-    R0, Ab, Lr, Rr, dinvr, Rr0 = compiled.twisted_rows(d["U"], kd)
+    R0, Ab, VL, VR, Vdinv, V0 = compiled.twisted_rows(d["U"], kd)
     U = np.zeros((nb, nb))
     for t in range(kd + 1):  # LAPACK's upper band storage: U[kd + i - j, j] = U_ij
         U[np.arange(nb - t), np.arange(t, nb)] = d["U"][kd - t, t:]
@@ -183,15 +183,15 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q):
     KD = compiled.KD
     S = [np.zeros((nb, KD + 1)) for _ in range(4)]
     Sdinv = np.zeros(nb)
-    assert compiled._middle(Ab, R0, Rr0, p, q, S[0], S[1], S[2], S[3], Sdinv)
+    assert compiled._middle(Ab, R0, V0, p, q, S[0], S[1], S[2], S[3], Sdinv)
     SL, SR = S[2], S[3]
     z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
     yt, wM, u0, gc, u = z(nb), z(nb), z(nb + 1), z(nb), z(nb + 1)
-    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, Lr, dinvr, Rr0, SL, SR,
+    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, SL, SR,
                          Sdinv, p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1),
                          z(nb + 2 * KD), b.copy(), yt, wM, u0)
     assert _rel(u0[p:q], x[p:q]) <= 1e-13  # the trial's block, which the contact equations read
-    compiled._commit(H, 0, z(0), z(0, 1, 1), z(0, 1, dtype=np.int64), p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt,
+    compiled._commit(H, 0, z(0), z(0, 1, 1), z(0, 1, dtype=np.int64), p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt,
                      wM, gc, u, z(nb + 1), z(nb + 1), z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 1, dtype=np.int64),
                      z(0, dtype=np.int64), z(0), z(0, 0, 2), z(0, 0), z(0), z(0), z(0, 0), z(3, 0))
     assert _rel(u[:nb], x) <= 1e-13  # the whole step, out of the block through both factors

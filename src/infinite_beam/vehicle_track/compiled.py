@@ -102,9 +102,10 @@ def sweep_rows(U, kd):
 def twisted_rows(U, kd):
     """What the step's solve with a middle block needs besides ``sweep_rows`` (docs/vehicle-track.md,
     "What a step sweeps"): R0, the factor's rows undivided (R0[i, t] = U_(i, i+t)); Ab, the band of
-    A = U^T U (Ab[i, t] = A_(i, i+t)); and the factor of the band reversed (A = V^T V, V lower
-    triangular: V_(i, j) = U'_(n-1-i, n-1-j), U' the factor of A's rows and columns in reverse order)
-    in the sweeps' form (Lr, Rr, 1 / diag) and undivided (Rr0)."""
+    A = U^T U (Ab[i, t] = A_(i, i+t)); and the factor V of the band reversed (A = V^T V, V lower
+    triangular), its rows in the unknowns' order: in the sweeps' form (VL, VR, Vdinv) for
+    ``_sweep_up`` (V^-T b, from the band's last unknown) and ``_sweep_down`` (V^-1 z) as U's, and
+    undivided (V0[i, s] = V_(i, i-s))."""
     import scipy.linalg
 
     nb = U.shape[1]
@@ -118,9 +119,13 @@ def twisted_rows(U, kd):
     for t in range(KD + 1):
         i = np.arange(nb - t)
         ab[KD - t, i + t] = Ab[nb - 1 - i - t, t]
-    Ur = scipy.linalg.cholesky_banded(ab, lower=False)
+    Ur = scipy.linalg.cholesky_banded(ab, lower=False)  # V_(i, j) = Ur_(n-1-i, n-1-j)
     Lr, Rr, dinvr = sweep_rows(Ur, KD)
-    return R0, Ab, Lr, Rr, dinvr, factor_rows(Ur, KD)[1]
+    # reversed back to the unknowns' order, V's forward sweep (from the band's end) takes the form of U's
+    # backward one and the other way round: row i of VR is row n-1-i of Lr, its terms in reverse order
+    flip = lambda X: np.ascontiguousarray(X[::-1, ::-1])  # noqa: E731
+    return R0, Ab, flip(Rr), flip(Lr), np.ascontiguousarray(dinvr[::-1]), \
+        np.ascontiguousarray(factor_rows(Ur, KD)[1][::-1])
 
 
 def _sparse_rows(P, n_s: int) -> tuple:
@@ -154,7 +159,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     pos = np.full(section.n_dof, nb, dtype=np.int64)
     pos[rows] = np.arange(nb)
     L, R, dinv = sweep_rows(d["U"], d["bandwidth"])
-    R0, Ab, Lr, Rr, dinvr, Rr0 = twisted_rows(d["U"], d["bandwidth"])
+    R0, Ab, VL, VR, Vdinv, V0 = twisted_rows(d["U"], d["bandwidth"])
     S_L, S_R, S_dinv, S_U, S_b = (np.zeros((nb, KD + 1)), np.zeros((nb, KD + 1)), np.zeros(nb), np.zeros((nb, KD + 1)),
                                   np.zeros((nb, KD + 1)))  # the middle block's factor (``_middle``)
     seg = np.array([-1, -1], dtype=np.int64)  # the middle block [p, q) of the band's unknowns (-1: none yet)
@@ -196,7 +201,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
-        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, R0, Ab, Lr, Rr, dinvr, Rr0, S_L, S_R, S_dinv,
+        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, S_L, S_R, S_dinv,
                      S_U, S_b, seg, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
@@ -221,38 +226,13 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
 
 if njit is not None:  # the compiled functions (module level, so that Numba can cache them)
     @njit(cache=True)
-    def _forward(L, dinv, b, y, start=0):
-        """y = U^-T b for the band in the sweeps' form (``sweep_rows``: L[j, t] = U_(j-4+t, j) / U_jj,
-        zero outside the matrix; dinv = 1 / diag U), for a b that is zero before ``start``. The last
-        four unknowns stay in registers and the newest is taken last: the recursion's latency is one
-        multiply-add per unknown (with the division by the diagonal inside it, two: 1.5 times slower)."""
-        y0 = y1 = y2 = y3 = 0.0
-        y[:start] = 0.0
-        for j in range(start, dinv.size):
-            yn = b[j] * dinv[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2 - L[j, 3] * y3
-            y[j] = yn
-            y0, y1, y2, y3 = y1, y2, y3, yn
-
-    @njit(cache=True)
-    def _backward(R, dinv, b, y, stop=0):
-        """y = U^-1 b (``sweep_rows``: R[i, t] = U_(i, i+t) / U_ii, zero outside the matrix) on the
-        unknowns stop .. n - 1 only (the sweep's first ones; b may be y), as ``_forward``."""
-        y0 = y1 = y2 = y3 = 0.0
-        for i in range(dinv.size - 1, stop - 1, -1):
-            yn = b[i] * dinv[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2 - R[i, 1] * y3
-            y[i] = yn
-            y0, y1, y2, y3 = y1, y2, y3, yn
-
-    @njit(cache=True)
-    def _band_solve(L, R, dinv, b, y):
-        """y = A^-1 b, A = U^T U of bandwidth KD = 4 (``_forward``, ``_backward``)."""
-        _forward(L, dinv, b, y)
-        _backward(R, dinv, y, y)
-
-    @njit(cache=True)
-    def _sweep_down(L, dinv, b, y, i0, i1):
-        """y_i = (U^-T b)_i for i0 <= i < i1 of a b that is zero before i0 (``_forward`` on a range)."""
-        y0 = y1 = y2 = y3 = 0.0
+    def _sweep_down(L, dinv, b, y, i0, i1, r1, r2, r3, r4):
+        """y_i = b_i / U_ii - sum_t U_(i-t, i) y_(i-t) / U_ii for i = i0 .. i1 - 1 (y = U^-T b; ``sweep_rows``:
+        L[j, t] = U_(j-4+t, j) / U_jj, zero outside the matrix; dinv = 1 / diag U), with y_(i0 - t) = r_t
+        the values before the range (zero: a b that is zero before i0; b may be y). The last four unknowns
+        stay in registers and the newest is taken last: the recursion's latency is one multiply-add per
+        unknown (with the division by the diagonal inside it, two: 1.5 times slower)."""
+        y0, y1, y2, y3 = r4, r3, r2, r1
         for j in range(i0, i1):
             yn = b[j] * dinv[j] - L[j, 0] * y0 - L[j, 1] * y1 - L[j, 2] * y2 - L[j, 3] * y3
             y[j] = yn
@@ -260,8 +240,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
 
     @njit(cache=True)
     def _sweep_up(R, dinv, b, y, i1, i0, r1, r2, r3, r4):
-        """y_i = b_i / U_ii - sum_t U_(i, i+t) y_(i+t) / U_ii for i = i1 - 1 down to i0, with y_(i1 - 1 + t) =
-        r_t the values after the range (``_backward`` on a range)."""
+        """y_i = b_i / U_ii - sum_t U_(i, i+t) y_(i+t) / U_ii for i = i1 - 1 down to i0 (y = U^-1 b;
+        ``sweep_rows``: R[i, t] = U_(i, i+t) / U_ii), with y_(i1 - 1 + t) = r_t the values after the range;
+        as ``_sweep_down``."""
         y0, y1, y2, y3 = r4, r3, r2, r1
         for i in range(i1 - 1, i0 - 1, -1):
             yn = b[i] * dinv[i] - R[i, 4] * y0 - R[i, 3] * y1 - R[i, 2] * y2 - R[i, 1] * y3
@@ -269,31 +250,14 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             y0, y1, y2, y3 = y1, y2, y3, yn
 
     @njit(cache=True)
-    def _sweep_down_rev(Lr, dinvr, b, z, q):
-        """z_i = (V^-T b)_i for i = n - 1 down to q (A = V^T V, V lower triangular: the reversed band's
-        factor, ``twisted_rows``; its row n - 1 - i is the unknown i)."""
-        n = dinvr.size
-        z0 = z1 = z2 = z3 = 0.0
-        for j in range(n - q):
-            i = n - 1 - j
-            zn = b[i] * dinvr[j] - Lr[j, 0] * z0 - Lr[j, 1] * z1 - Lr[j, 2] * z2 - Lr[j, 3] * z3
-            z[i] = zn
-            z0, z1, z2, z3 = z1, z2, z3, zn
+    def _band_solve(L, R, dinv, b, y):
+        """y = A^-1 b, A = U^T U of bandwidth KD = 4: one forward and one backward sweep of the band."""
+        n = dinv.size
+        _sweep_down(L, dinv, b, y, 0, n, 0.0, 0.0, 0.0, 0.0)
+        _sweep_up(R, dinv, y, y, n, 0, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
-    def _sweep_up_rev(Rr, dinvr, z, u, q):
-        """u_i = (V^-1 z)_i for i = q .. n - 1, with u_(q-1) .. u_(q-4) known (at least four unknowns
-        before q)."""
-        n = dinvr.size
-        y0, y1, y2, y3 = u[q - 4], u[q - 3], u[q - 2], u[q - 1]
-        for i in range(q, n):
-            j = n - 1 - i
-            yn = z[i] * dinvr[j] - Rr[j, 4] * y0 - Rr[j, 3] * y1 - Rr[j, 2] * y2 - Rr[j, 1] * y3
-            u[i] = yn
-            y0, y1, y2, y3 = y1, y2, y3, yn
-
-    @njit(cache=True)
-    def _middle(Ab, R0, Rr0, p, q, Sb, SU, SL, SR, Sdinv):
+    def _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
         """The Schur complement S of the unknowns outside [p, q) (S = A_MM - U_TM^T U_TM - V_BM^T V_BM: T
         before p, B from q, which A does not couple) and its banded Cholesky factor in the sweeps' form
         (SL, SR, Sdinv on the rows p .. q - 1; zero outside the block). False if S is not positive definite."""
@@ -305,10 +269,10 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             for c1 in range(p, min(r + KD + 1, q)):
                 for c2 in range(c1, min(r + KD + 1, q)):
                     Sb[c1, c2 - c1] -= R0[r, c1 - r] * R0[r, c2 - r]
-        for r in range(q, min(n, q + KD)):  # the rows of V from q reach its last columns: V_(r, c) = Rr0[n-1-r, r-c]
+        for r in range(q, min(n, q + KD)):  # the rows of V from q reach its last columns: V_(r, c) = V0[r, r-c]
             for c1 in range(max(p, r - KD), q):
                 for c2 in range(c1, q):
-                    Sb[c1, c2 - c1] -= Rr0[n - 1 - r, r - c1] * Rr0[n - 1 - r, r - c2]
+                    Sb[c1, c2 - c1] -= V0[r, r - c1] * V0[r, r - c2]
         for j in range(p, q):  # S = SU^T SU, SU[j, t] = SU_(j, j+t)
             d = Sb[j, 0]
             for r in range(max(p, j - KD), j):
@@ -346,7 +310,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             G[g, p:q] = 0.0
             if cols[d] < nb:
                 G[g, cols[d]] = 1.0
-                _sweep_down(SL, Sdinv, G[g], G[g], cols[d], q)
+                _sweep_down(SL, Sdinv, G[g], G[g], cols[d], q, 0.0, 0.0, 0.0, 0.0)
                 _sweep_up(SR, Sdinv, G[g], G[g], q, p, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
@@ -457,7 +421,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, Lr, dinvr, Rr0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
+    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
                     extra, yt, wM, u0):
         """The rail's next step without contact forces (``TrackSection.trial``) on the middle block [p, q)
         of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
@@ -482,8 +446,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             extra[i] += MT[0, i] * x1[i] + MT[1, i] * x1[i + 1] + MT[2, i] * x1[i + 2] + MT[3, i] * x1[i + 3] \
                 + MT[4, i] * x1[i + 4] + MT[5, i] * x1[i + 5] + MT[6, i] * x1[i + 6] + MT[7, i] * x1[i + 7] \
                 + MT[8, i] * x1[i + 8]
-        _sweep_down(L, dinv, extra, yt, 0, p)
-        _sweep_down_rev(Lr, dinvr, extra, yt, q)
+        _sweep_down(L, dinv, extra, yt, 0, p, 0.0, 0.0, 0.0, 0.0)
+        _sweep_up(VR, Vdinv, extra, yt, n, q, 0.0, 0.0, 0.0, 0.0)
         for i in range(p, q):
             wM[i] = extra[i]
         for r in range(max(0, p - KD), p):
@@ -491,9 +455,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 wM[c] -= R0[r, c - r] * yt[r]
         for r in range(q, min(n, q + KD)):
             for c in range(max(p, r - KD), q):
-                wM[c] -= Rr0[n - 1 - r, r - c] * yt[r]
+                wM[c] -= V0[r, r - c] * yt[r]
         extra[:] = 0.0
-        _sweep_down(SL, Sdinv, wM, u0, p, q)
+        _sweep_down(SL, Sdinv, wM, u0, p, q, 0.0, 0.0, 0.0, 0.0)
         _sweep_up(SR, Sdinv, u0, u0, q, p, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
@@ -568,7 +532,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
+    def _commit(h, k, F, N, cp, p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
                 P_val, E_Q, E_s, sn, q0, Gv, qv):
         """Take step k with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
         (``_rail_trial``), then out of it through the sweeps the trial took in (the factor's backward sweep
@@ -581,12 +545,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 c = cp[i, dof]
                 if c < nb:
                     wM[c] += N[i, k, dof] * F[i]
-        _sweep_down(SL, Sdinv, wM, gc, p, q)
+        _sweep_down(SL, Sdinv, wM, gc, p, q, 0.0, 0.0, 0.0, 0.0)
         _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
         if p > 0:
             _sweep_up(R, dinv, yt, gc, p, 0, gc[p], gc[p + 1], gc[p + 2], gc[p + 3])
         if q < nb:
-            _sweep_up_rev(Rr, dinvr, yt, gc, q)
+            _sweep_down(VL, Vdinv, yt, gc, q, nb, gc[q - 1], gc[q - 2], gc[q - 3], gc[q - 4])
         # Newmark's update (a loop of its own vectorises: inside the sweep's recursion it measured 1.6 times
         # slower)
         for j in range(nb):
@@ -612,7 +576,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True, nogil=True)
-    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, Lr, Rr, dinvr, Rr0, SL, SR, Sdinv, SU, Sb, seg,
+    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
                pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
                f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
@@ -645,11 +609,11 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 back = p >= 0 and lo < p  # (a vehicle running back: towards the band's first unknown)
                 p = max(0, lo - (MIDDLE_AHEAD if back else MIDDLE_BEHIND))
                 q = min(nb, hi + 1 + (MIDDLE_BEHIND if back else MIDDLE_AHEAD))
-                if not _middle(Ab, R0, Rr0, p, q, Sb, SU, SL, SR, Sdinv):
+                if not _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
                     return -k
                 seg[0], seg[1] = p, q
                 ec[:] = -1  # (the unit responses are the block's: all made again)
-            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, Lr, dinvr, Rr0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
+            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
                         extra, yt, wM, u0)
             _contacts(c, SL, SR, Sdinv, p, q, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
             for i in range(n_q):
@@ -661,7 +625,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F, work, J):
                 return k
-            _commit(h, c, F, N, cp, p, q, R, dinv, Rr, dinvr, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
+            _commit(h, c, F, N, cp, p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
                     P_val, E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
