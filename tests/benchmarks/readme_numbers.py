@@ -74,12 +74,10 @@ def block_timings() -> str:
         t_sim = _sim_time(f"{d}/vt")  # [s] simulated: the last time of results.csv
         vt_np = _timed(vt_cmd + ["--set", "run.engine=numpy", "--no-plots", "--out", f"{d}/vt_np"])
         vt_c = _timed(vt_cmd + ["--no-plots", "--out", f"{d}/vt_c"])
-        sweep1 = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "1",
-                               "--no-plots", "--out", f"{d}/s1"])
-        sweep2 = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "2",
-                               "--no-plots", "--out", f"{d}/s2"])
-        sweep_p = _timed(exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--workers", "2",
-                                "--processes", "--no-plots", "--out", f"{d}/s3"])
+        study_cmd = exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--no-plots"]
+        sweep1 = _timed(study_cmd + ["--workers", "1", "--out", f"{d}/s1"])
+        sweep2 = _timed(study_cmd + ["--workers", "2", "--out", f"{d}/s2"])
+        sweep_p = _timed(study_cmd + ["--workers", "2", "--processes", "--out", f"{d}/s3"])
         same = len({Path(f"{d}/{o}/results.csv").read_text() for o in ("s1", "s2", "s3")}) == 1
     return (f"Measured by `python tests/benchmarks/readme_numbers.py timings` ({load} at the start):\n\n"
             "| command | wall time [s] | note |\n|---|---|---|\n"

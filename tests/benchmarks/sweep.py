@@ -15,14 +15,13 @@ from __future__ import annotations
 import argparse
 import csv
 import io
-import subprocess
 import sys
 import tempfile
-import time
 import warnings
 from pathlib import Path
 
 from infinite_beam.sweep import end_fit, fit_key, load_study, local_workers, study_cases
+from readme_numbers import _timed  # (this folder: a cold process's wall time)
 
 #: a study on worker threads from the command line's own functions (the CLI has --processes only)
 _THREADS = """
@@ -32,11 +31,6 @@ print(write_results(run_sweep(load_study(sys.argv[1]), workers=int(sys.argv[2]),
                     sys.argv[3], plot=False))
 """
 
-
-def _timed(argv) -> float:
-    t0 = time.perf_counter()
-    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t0
 
 
 def main():
