@@ -163,12 +163,16 @@ def test_output_every_keeps_every_mth_step_of_the_same_run(engine):
         simulate(sec, Wheel(), output_every=0, **kw)
 
 
-@pytest.mark.parametrize("p, q", [(0, 60), (100, 180), (180, None), (0, None)])
-def test_the_middle_block_solve_is_the_step_matrix_solve(p, q):
-    # the step's solve (compiled._rail_trial, _commit; docs/vehicle-track.md, "What a step sweeps"): the
-    # unknowns before the block through the factor, those after it through the reversed band's factor, the
-    # block through its Schur complement S; with no M, damping, ends or wheels it is x = A^-1 b for any
-    # block [p, q) (touching the band's first or last unknown too), against numpy's dense solve of A = U^T U
+@pytest.mark.parametrize("p, q, n_c", [(0, 60, 2), (100, 180, 1), (180, None, 2), (0, None, 3)])
+def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
+    # the step's solve (compiled._rail_trial, _block_forward, _contacts, _commit; docs/vehicle-track.md, "What a
+    # step sweeps"): the unknowns before the block through the factor, those after it through the reversed
+    # band's factor, the block through its Schur complement S, the wheels' load vectors f_i (random, on
+    # windows of 6 unknowns in the block; one, two or three wheels: the forward sweep takes them two at a
+    # time) forward through S's factor with the trial's right-hand side b. With no M, damping, ends or
+    # vehicle, against numpy's dense solve of A = U^T U for blocks touching the band's first or last unknown
+    # too: the compliance f_i^T A^-1 f_j, the trial's rail f_i . A^-1 b under each wheel, and the step
+    # A^-1 (b + sum_i f_i F_i)
     sec = TrackSection(uic60(b=0.0), length=6.0, element_size=0.05, h=H, supports=DiscreteSupports())
     d = sec.linear_description()
     nb, kd = d["rows"].size, d["bandwidth"]
@@ -178,29 +182,37 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q):
     U = np.zeros((nb, nb))
     for t in range(kd + 1):  # LAPACK's upper band storage: U[kd + i - j, j] = U_ij
         U[np.arange(nb - t), np.arange(t, nb)] = d["U"][kd - t, t:]
-    b = np.random.default_rng(1).normal(size=nb)
-    x = np.linalg.solve(U.T @ U, b)
+    A = U.T @ U
+    rng = np.random.default_rng(1)
+    b = rng.normal(size=nb)
+    W = 6
+    cp = np.array([[p + 3 + 17 * i + j for j in range(W)] for i in range(n_c)], dtype=np.int64)
+    N = rng.normal(size=(n_c, 1, W))
+    f = np.zeros((n_c, nb))
+    for i in range(n_c):
+        f[i, cp[i]] = N[i, 0]
+    F = rng.uniform(1e4, 1e5, n_c)
     KD = compiled.KD
     S = [np.zeros((nb, KD + 1)) for _ in range(4)]
     Sdinv = np.zeros(nb)
     assert compiled._middle(Ab, R0, V0, p, q, S[0], S[1], S[2], S[3], Sdinv)
     SL, SR = S[2], S[3]
     z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
-    yt, wM, u0, gc, u = z(nb), z(nb), z(nb + 1), z(nb), z(nb + 1)
-    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, SL, SR,
-                         Sdinv, p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1),
-                         z(nb + 2 * KD), b.copy(), yt, wM, u0)
-    assert _rel(u0[p:q], x[p:q]) <= 1e-13  # the trial's block, which the contact equations read
-    compiled._commit(H, 0, z(0), z(0, 1, 1), z(0, 1, dtype=np.int64), p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt,
-                     wM, gc, u, z(nb + 1), z(nb + 1), z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 1, dtype=np.int64),
-                     z(0, dtype=np.int64), z(0), z(0, 0, 2), z(0, 0), z(0), z(0), z(0, 0), z(3, 0))
-    assert _rel(u[:nb], x) <= 1e-13  # the whole step, out of the block through both factors
-    G = z(1, nb + 1)  # a unit response of the block: A^-1 e_c on [p, q)
-    c = (p + q) // 2
-    compiled._unit_responses(SL, SR, Sdinv, p, q, np.array([c]), G, 0, 0)
-    e = np.zeros(nb)
-    e[c] = 1.0
-    assert _rel(G[0, p:q], np.linalg.solve(U.T @ U, e)[p:q]) <= 1e-13
+    yt, gc, u, Z, start = z(nb), z(nb), z(nb + 1), z(n_c + 1, nb), z(n_c + 1, dtype=np.int64)
+    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, p, q,
+                         z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(nb + 2 * KD), b.copy(),
+                         yt, Z[0])
+    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start)
+    loc, r = rng.uniform(1e-10, 1e-9, (n_c, 1)), rng.normal(size=(n_c, 1)) * 1e-4
+    Cm, d0 = z(n_c, n_c), z(n_c)
+    compiled._contacts(0, Z, start, q, loc, r, Cm, d0)
+    Ainv_f = np.linalg.solve(A, f.T)
+    assert _rel(Cm, f @ Ainv_f + np.diag(loc[:, 0])) <= 1e-12
+    assert _rel(d0, -f @ np.linalg.solve(A, b) - r[:, 0]) <= 1e-12
+    compiled._commit(H, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, z(nb + 1), z(nb + 1),
+                     z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 1, dtype=np.int64), z(0, dtype=np.int64), z(0),
+                     z(0, 0, 2), z(0, 0), z(0), z(0), z(0, 0), z(3, 0))
+    assert _rel(u[:nb], np.linalg.solve(A, b + F @ f)) <= 1e-13  # the whole step, out of the block through both factors
 
 
 def test_a_bogie_whose_windows_reach_both_ends_of_the_band():

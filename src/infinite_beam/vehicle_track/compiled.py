@@ -191,9 +191,6 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     q[:, 0] = qv[0]
     snap_k = np.asarray(snap_k, dtype=np.int64)
     snaps = np.zeros((snap_k.size, section.x.size))
-    Gc = np.zeros((n_c, section.contact.window, nb + 1))  # the unit responses of the DOFs under the wheels
-    ec = np.full(n_c, -1, dtype=np.int64)
-    gb = np.zeros(n_c, dtype=np.int64)  # the ring's first slot per wheel
     Fp = np.zeros(n_c)  # the last step's contact forces (the Newton's start)
     if note is not None and not _steps.signatures:  # first use in this process
         note("loading the compiled loop (the first run on a machine compiles it: about 20 s)")
@@ -205,7 +202,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
                      S_U, S_b, seg, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
-                     np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, Gc, ec, gb, snap_k,
+                     np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, snap_k,
                      snaps, Fp, F, w, q)
         if bad < 0:  # (the Schur complement of a positive definite matrix is one: only rounding could do this)
             raise ParameterError(f"the step matrix's block under the wheels lost positive definiteness at step {-bad} "
@@ -299,19 +296,27 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return True
 
     @njit(cache=True)
-    def _unit_responses(SL, SR, Sdinv, p, q, cols, G, base, keep):
-        """G[(base + d) % W] = A^-1 e_cols[d] on the middle block's unknowns p .. q - 1 (the block of S^-1,
-        ``_middle``; the rest of the slot is not read) for the unknowns cols (W of them, in the block; zeros
-        for the held slot) but d < ``keep``, which G holds already (a ring: the window's d-th unknown at slot
-        (base + d) % W); each forward sweep starts at its unit load."""
-        nb, W = Sdinv.size, cols.size
-        for d in range(keep, W):
-            g = (base + d) % W
-            G[g, p:q] = 0.0
-            if cols[d] < nb:
-                G[g, cols[d]] = 1.0
-                _sweep_down(SL, Sdinv, G[g], G[g], cols[d], q, 0.0, 0.0, 0.0, 0.0)
-                _sweep_up(SR, Sdinv, G[g], G[g], q, p, 0.0, 0.0, 0.0, 0.0)
+    def _sweep_down2(L, dinv, Y, a, b, i0, i1):
+        """``_sweep_down`` of the rows a and b of Y at once, in place, from zero before i0 (a second recursion
+        beside the first runs in the first's latency: two cost what one does, measured; three 1.45 times)."""
+        a0 = a1 = a2 = a3 = 0.0
+        b0 = b1 = b2 = b3 = 0.0
+        for j in range(i0, i1):
+            l0, l1, l2, l3, dj = L[j, 0], L[j, 1], L[j, 2], L[j, 3], dinv[j]
+            an = Y[a, j] * dj - l0 * a0 - l1 * a1 - l2 * a2 - l3 * a3
+            bn = Y[b, j] * dj - l0 * b0 - l1 * b1 - l2 * b2 - l3 * b3
+            Y[a, j] = an
+            Y[b, j] = bn
+            a0, a1, a2, a3 = a1, a2, a3, an
+            b0, b1, b2, b3 = b1, b2, b3, bn
+
+    @njit(cache=True, fastmath={"reassoc", "contract"})
+    def _dot(x, y, i0, i1):
+        """sum of x_i y_i over i0 .. i1 - 1 (in any order: vectorised)."""
+        s = 0.0
+        for i in range(i0, i1):
+            s += x[i] * y[i]
+        return s
 
     @njit(cache=True)
     def _residual(d0, Cm, kH, F, out):
@@ -421,17 +426,15 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
-                    extra, yt, wM, u0):
-        """The rail's next step without contact forces (``TrackSection.trial``) on the middle block [p, q)
+    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, wM):
+        """The rail's next step without contact forces (``TrackSection.trial``) up to the middle block [p, q)
         of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
         right-hand side b, gathered in ``extra`` (the damping's and the ends' few terms, then the product
         with M by its diagonals, a loop that vectorises; taken inside the sweep's recursion it measured
         1.4 times slower; left zero), goes forward through the unknowns before the block (yt = U^-T b
-        there) and, in the reversed factor, through those after it (yt = V^-T b there); the block's
-        right-hand side wM = b_M - U_TM^T yt_T - V_BM^T yt_B; u0 = S^-1 wM on the block (``_middle``).
-        ``_commit`` takes the sweeps back out. x1 = 4/h^2 u + 4/h v + a padded by the band (``_commit``
-        leaves it for the next step)."""
+        there) and, in the reversed factor, through those after it (yt = V^-T b there); into wM the block's
+        right-hand side b_M - U_TM^T yt_T - V_BM^T yt_B (``_block_forward`` takes it on). x1 = 4/h^2 u +
+        4/h v + a padded by the band (``_commit`` leaves it for the next step)."""
         n = dinv.size
         for c in range(C_v.size):
             j = C_ij[c, 1]
@@ -457,8 +460,30 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             for c in range(max(p, r - KD), q):
                 wM[c] -= V0[r, r - c] * yt[r]
         extra[:] = 0.0
-        _sweep_down(SL, Sdinv, wM, u0, p, q, 0.0, 0.0, 0.0, 0.0)
-        _sweep_up(SR, Sdinv, u0, u0, q, p, 0.0, 0.0, 0.0, 0.0)
+
+    @njit(cache=True)
+    def _block_forward(k, SL, Sdinv, p, q, N, cp, Z, start):
+        """The forward sweep of the middle block (S = SU^T SU, ``_middle``) for the trial and every wheel at
+        once: Z[0] (the block's right-hand side wM, ``_rail_trial``) and Z[1 + i], wheel i's load vector
+        N[i, k] on its window cp[i] (``_windows``; a held DOF's slot skipped), become SU^-T of themselves on
+        [p, q), two rows to a sweep (``_sweep_down2``); start[l] is row l's first nonzero unknown (a wheel's
+        row is zero before its window)."""
+        nb, n_c, W = Sdinv.size, cp.shape[0], cp.shape[1]
+        start[0] = p
+        for i in range(n_c):
+            Z[1 + i, p:q] = 0.0
+            s = q
+            for dof in range(W):
+                c = cp[i, dof]
+                if c < nb:
+                    Z[1 + i, c] = N[i, k, dof]
+                    s = min(s, c)
+            start[1 + i] = s
+        n_l = n_c + 1
+        for l in range(0, n_l - 1, 2):
+            _sweep_down2(SL, Sdinv, Z, l, l + 1, min(start[l], start[l + 1]), q)
+        if n_l % 2:
+            _sweep_down(SL, Sdinv, Z[n_l - 1], Z[n_l - 1], start[n_l - 1], q, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
     def _windows(k, pos, first, cp, nb):
@@ -475,43 +500,17 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return lo, hi
 
     @njit(cache=True)
-    def _contacts(k, SL, SR, Sdinv, p, q, first, N, loc, r, u0, Gc, ec, gb, cp, B, fresh, Cm, d0):
-        """The rail's side of the contact equations of step k (``solver.rail_response``): each
-        wheel's window of unknowns cp (``_windows``) from first[i, k] (the unit responses Gc of its DOFs, computed
-        when the window moves on, in a ring from slot gb[i]: the ones it keeps stay where they are;
-        B[i, j] the block of the inverse between the windows i and j, gathered from them then and
-        when ``fresh``: the first step of a call), the compliance Cm and -(w0 + r) in d0."""
-        n_c, W = first.shape[0], N.shape[2]
-        moved = fresh
+    def _contacts(k, Z, start, q, loc, r, Cm, d0):
+        """The rail's side of the contact equations of step k (``solver.rail_response``) from the block's
+        forward sweep (``_block_forward``): with S = SU^T SU, wheel i's load vector f_i and z_i = SU^-T f_i,
+        the compliance Cm_ij = f_i^T S^-1 f_j = z_i . z_j (plus the local compliance) and the trial's rail
+        under wheel i f_i^T S^-1 wM = z_i . Z[0], so d0 = -(w0 + r); the windows' unit responses are never
+        formed."""
+        n_c = d0.size
         for i in range(n_c):
-            f0 = first[i, k]
-            if ec[i] != f0:
-                shift = f0 - ec[i]
-                keep = W - shift if ec[i] >= 0 and 0 < shift < W else 0
-                gb[i] = (gb[i] + shift) % W if keep > 0 else 0
-                _unit_responses(SL, SR, Sdinv, p, q, cp[i], Gc[i], gb[i], keep)
-                ec[i] = f0
-                moved = True
-        if moved:  # B[i, j, dof, m] = (A^-1)[cp[j, m], cp[i, dof]]: along the column of window i's DOF
-            for i in range(n_c):
-                for dof in range(W):
-                    g = (gb[i] + dof) % W
-                    for j in range(i, n_c):
-                        for m in range(W):
-                            B[i, j, dof, m] = Gc[i, g, cp[j, m]]
-        for i in range(n_c):
-            w0 = 0.0
-            for dof in range(W):
-                w0 += N[i, k, dof] * u0[cp[i, dof]]
-            d0[i] = -w0 - r[i, k]
-        for i in range(n_c):
-            for j in range(i, n_c):  # (Cm is symmetric: B_ji = B_ij^T)
-                s = 0.0
-                for dof in range(W):
-                    gj = 0.0
-                    for m in range(W):
-                        gj += B[i, j, dof, m] * N[j, k, m]
-                    s += N[i, k, dof] * gj
+            d0[i] = -_dot(Z[1 + i], Z[0], start[1 + i], q) - r[i, k]
+            for j in range(i, n_c):  # (Cm is symmetric)
+                s = _dot(Z[1 + i], Z[1 + j], max(start[1 + i], start[1 + j]), q)
                 Cm[j, i] = s
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
@@ -532,20 +531,21 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, k, F, N, cp, p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
+    def _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, P_ptr, P_col,
                 P_val, E_Q, E_s, sn, q0, Gv, qv):
-        """Take step k with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
-        (``_rail_trial``), then out of it through the sweeps the trial took in (the factor's backward sweep
-        before the block, the reversed factor's after it; ``TrackSection.commit``), and the next step's x1,
-        its ends, the vehicle (``VehicleIntegrator.commit``)."""
+        """Take the step with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
+        = SU^-1 (Z[0] + sum_i F_i Z[1 + i]) (``_block_forward``: one backward sweep of the block), then out
+        of it through the sweeps ``_rail_trial`` took in (the factor's backward sweep before the block, the
+        reversed factor's after it; ``TrackSection.commit``), and the next step's x1, its ends, the vehicle
+        (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
+        for j in range(p, q):
+            gc[j] = Z[0, j]
         for i in range(n_c):
-            for dof in range(cp.shape[1]):
-                c = cp[i, dof]
-                if c < nb:
-                    wM[c] += N[i, k, dof] * F[i]
-        _sweep_down(SL, Sdinv, wM, gc, p, q, 0.0, 0.0, 0.0, 0.0)
+            f = F[i]
+            for j in range(start[1 + i], q):
+                gc[j] += f * Z[1 + i, j]
         _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
         if p > 0:
             _sweep_up(R, dinv, yt, gc, p, 0, gc[p], gc[p + 1], gc[p + 2], gc[p + 3])
@@ -578,7 +578,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
     @njit(cache=True, nogil=True)
     def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
                pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
-               f_sys, hold, ramp_f, kH, qv, Gc, ec, gb, snap_k, snaps, Fp, F_out, w_out, q_out):
+               f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
         forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
@@ -586,11 +586,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         made again when a window leaves it). Returns 0, the step whose contact forces did not converge,
         or minus the step whose middle block was not positive definite."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
-        x1, extra, u0 = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb + 1)  # x1 padded by the band
-        yt, wM = np.zeros(nb), np.zeros(nb)
+        x1, extra, yt, gc = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1 padded by the band
+        Z, start = np.zeros((n_c + 1, nb)), np.empty(n_c + 1, dtype=np.int64)  # the block's forward sweep
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
-        B = np.empty((n_c, n_c, N.shape[2], N.shape[2]))
-        gc = np.zeros(nb)
         p, q = seg[0], seg[1]
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
@@ -612,10 +610,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 if not _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
                     return -k
                 seg[0], seg[1] = p, q
-                ec[:] = -1  # (the unit responses are the block's: all made again)
-            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, SL, SR, Sdinv, p, q, E_pos, E_H, E_s, u, v, x1,
-                        extra, yt, wM, u0)
-            _contacts(c, SL, SR, Sdinv, p, q, first, N, loc, r, u0, Gc, ec, gb, cp, B, k == k0, Cm, d0)
+            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z[0])
+            _block_forward(c, SL, Sdinv, p, q, N, cp, Z, start)
+            _contacts(c, Z, start, q, loc, r, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
             _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0)
@@ -625,8 +622,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F, work, J):
                 return k
-            _commit(h, c, F, N, cp, p, q, R, dinv, VL, Vdinv, SL, SR, Sdinv, yt, wM, gc, u, v, a, x1, E_pos, P_ptr, P_col,
-                    P_val, E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val,
+                    E_Q, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
             if k % every == 0:
