@@ -210,8 +210,8 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     assert _rel(Cm, f @ Ainv_f + np.diag(loc[:, 0])) <= 1e-12
     assert _rel(d0, -f @ np.linalg.solve(A, b) - r[:, 0]) <= 1e-12
     compiled._commit(H, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, z(nb + 1), z(nb + 1),
-                     z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 1, dtype=np.int64), z(0, dtype=np.int64), z(0),
-                     z(0, 0, 2), z(0, 0), z(0), z(0), z(0, 0), z(3, 0))
+                     z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 7, 0), z(0, 0, dtype=np.int64), z(1, dtype=np.int64),
+                     z(0, 2, dtype=np.int64), z(0), z(0, 0), z(2, 4), z(0), z(0, 0), z(3, 0))
     assert _rel(u[:nb], np.linalg.solve(A, b + F @ f)) <= 1e-13  # the whole step, out of the block through both factors
 
 

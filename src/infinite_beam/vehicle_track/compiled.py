@@ -44,6 +44,10 @@ MIDDLE_BEHIND, MIDDLE_AHEAD = 8, 40
 #: the sleeper, w, phi) or 3 (no sleepers); narrower bands are padded with zeros, which changes no sum
 KD = 4
 
+#: the diagonals each side of the ends' state matrices' band (``_state_rows``: the modes' 2 x 2 blocks pair
+#: the states j and j + 2)
+PW = 2
+
 
 def available() -> bool:
     """True when Numba can be imported."""
@@ -128,19 +132,42 @@ def twisted_rows(U, kd):
         np.ascontiguousarray(factor_rows(Ur, KD)[1][::-1])
 
 
-def _sparse_rows(P, n_s: int) -> tuple:
-    """The ends' state matrices P (each n_s x n_s, mostly zero: the modes' 2 x 2 blocks and a few dense
-    rows; the periodic end's M = 120 makes n_s about 250) by their nonzero entries, row by row in column
-    order (scipy.sparse's CSR of each, one after the other): ptr (n_ends, n_s + 1) into col and val. A
-    row's sum over them is its dense sum without the zero terms, so the same value."""
-    import scipy.sparse
-
-    mats = [scipy.sparse.csr_matrix(Pe) for Pe in P]
-    offsets = np.cumsum([0] + [m.nnz for m in mats])
-    ptr = np.array([m.indptr + o for m, o in zip(mats, offsets)], dtype=np.int64).reshape(len(mats), n_s + 1)
-    col = np.concatenate([m.indices for m in mats] or [np.zeros(0)]).astype(np.int64)
-    val = np.concatenate([m.data for m in mats] or [np.zeros(0)]).astype(float)
-    return ptr, col, val
+def _state_rows(P, Q, n_s: int) -> tuple:
+    """The ends' state update s <- P s + Q q_end (``EndBoundary.linear_super_element``; each P n_s x n_s and
+    mostly zero: for the end fits made so far the modes' 2 x 2 blocks on the diagonals -2, 0 and 2, and two
+    dense columns, the last step's end displacement and rotation; the periodic end's M = 120 makes n_s about
+    250) as rows of coefficients over the states, for loops that vectorise (``_commit``): D (n_ends,
+    2 PW + 3 + n_dc, n_s), D[e, t, j] = P_(j, j+t-PW) for the band's diagonals t = 0 .. 2 PW, then Q's two
+    columns, then the n_dc columns of P with more than n_s / 8 entries outside the band (their indices dc
+    (n_ends, n_dc); padded with zeros); the entries left by themselves: ptr (n_ends + 1) into rc (rows,
+    columns) and val. Each entry of P is taken once, so the sums are the dense ones but for the order."""
+    n_e = len(P)
+    nd = 2 * PW + 1
+    band, cols, rest = [], [], []
+    for Pe in P:
+        i, j = np.nonzero(Pe)
+        inb = np.abs(j - i) <= PW
+        out_cols = np.bincount(j[~inb], minlength=n_s)
+        dense = np.nonzero(out_cols > n_s / 8)[0]
+        band.append((i[inb], j[inb]))
+        cols.append(dense)
+        left = ~inb & ~np.isin(j, dense)
+        rest.append((i[left], j[left], Pe[i[left], j[left]]))
+    n_dc = max((c.size for c in cols), default=0)
+    D = np.zeros((n_e, nd + 2 + n_dc, n_s))
+    dc = np.zeros((n_e, n_dc), dtype=np.int64)
+    for e in range(n_e):
+        i, j = band[e]
+        D[e, j - i + PW, i] = P[e][i, j]
+        D[e, nd:nd + 2] = Q[e].T
+        for c, col in enumerate(cols[e]):
+            dc[e, c] = col
+            keep = np.abs(np.arange(n_s) - col) > PW  # (the band's entries are the band's)
+            D[e, nd + 2 + c, keep] = P[e][keep, col]
+    ptr = np.cumsum([0] + [r[0].size for r in rest]).astype(np.int64)
+    rc = np.concatenate([np.column_stack(r[:2]) for r in rest] or [np.zeros((0, 2))]).astype(np.int64).reshape(-1, 2)
+    val = np.concatenate([r[2] for r in rest] or [np.zeros(0)]).astype(float)
+    return D, dc, ptr, rc, val
 
 
 def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None):
@@ -173,12 +200,12 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
     E_pos = np.array([[pos[o], pos[o + 1]] for o, *_ in ends], dtype=np.int64).reshape(len(ends), 2)
     E_H = np.zeros((len(ends), 2, n_s))
-    E_Q = np.zeros((len(ends), n_s, 2))
-    E_P = []
+    E_P, E_Q = [], []
     for j, (_, H, P, Q) in enumerate(ends):
-        E_H[j], E_Q[j] = H, Q
+        E_H[j] = H
         E_P.append(np.pad(P, ((0, n_s - P.shape[0]), (0, n_s - P.shape[1]))))
-    P_ptr, P_col, P_val = _sparse_rows(E_P, n_s)
+        E_Q.append(np.pad(Q, ((0, n_s - Q.shape[0]), (0, 0))))
+    E_D, E_dc, P_ptr, P_rc, P_val = _state_rows(E_P, E_Q, n_s)
     st = section.step_state()
     u, v, a = (np.append(st[k][rows], 0.0) for k in ("u", "v", "a"))  # + the held slot
     E_s = np.array(st["ends"], dtype=float).reshape(len(ends), n_s)
@@ -199,7 +226,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
         bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, S_L, S_R, S_dinv,
-                     S_U, S_b, seg, pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a,
+                     S_U, S_b, seg, pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
                      np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, snap_k,
@@ -312,21 +339,27 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
 
     @njit(cache=True, fastmath={"reassoc", "contract"})
     def _dot(x, y, i0, i1):
-        """sum of x_i y_i over i0 .. i1 - 1 (in any order: vectorised)."""
+        """sum of x_i y_i over i0 .. i1 - 1 (in any order: vectorised; on slices, whose loops start at 0: an
+        index from a variable start might be negative, and Numba's wrap-around for it kept the loop scalar,
+        five times slower, measured)."""
+        xs, ys = x[i0:i1], y[i0:i1]
         s = 0.0
-        for i in range(i0, i1):
-            s += x[i] * y[i]
+        for i in range(xs.size):
+            s += xs[i] * ys[i]
         return s
 
     @njit(cache=True)
-    def _residual(d0, Cm, kH, F, out):
-        """out = F - k_H max(d0 - Cm F, 0)^1.5; returns its Euclidean norm."""
+    def _residual(d0, Cm, kH, F, out, rt):
+        """out = F - k_H max(d0 - Cm F, 0)^1.5 (the power as s sqrt(s): a fifth of pow's time) and rt =
+        sqrt(max(d0 - Cm F, 0)), which the Jacobian takes; returns out's Euclidean norm."""
         n_c, norm = d0.size, 0.0
         for i in range(n_c):
             s = d0[i]
             for j in range(n_c):
                 s -= Cm[i, j] * F[j]
-            out[i] = F[i] - kH[i] * max(s, 0.0) ** 1.5
+            s = max(s, 0.0)
+            rt[i] = np.sqrt(s)
+            out[i] = F[i] - kH[i] * (s * rt[i])
             norm += out[i] * out[i]
         return np.sqrt(norm)
 
@@ -358,11 +391,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         """The contact forces F = k_H max(d0 - Cm F, 0)^1.5 into F (``solver.hertz_forces``: one
         contact by a bracketed Newton iteration to 1e-14 of d0 / Cm, several by Newton's method
         with a backtracking line search to a residual of 1e-12 of the largest force); False if
-        they did not converge; work (4, n_c) and J (n_c, n_c) its scratch, made once per chunk (made per
+        they did not converge; work (6, n_c) and J (n_c, n_c) its scratch, made once per chunk (made per
         call, they took 0.04-0.06 us of its 0.6 us at two contacts, measured)."""
         n_c = d0.size
         if n_c == 1:
-            if not np.isfinite(d0[0]) or not np.isfinite(kH[0] * max(d0[0], 0.0) ** 1.5):
+            m = max(d0[0], 0.0)
+            if not np.isfinite(d0[0]) or not np.isfinite(kH[0] * (m * np.sqrt(m))):
                 return False
             if d0[0] <= 0.0:
                 F[0] = 0.0
@@ -374,7 +408,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             tol = 1e-14 * max(F0, 1.0)
             for _ in range(200):
                 dlt = max(d0[0] - f * c, 0.0)
-                g = f - k * dlt ** 1.5
+                rt = np.sqrt(dlt)
+                g = f - k * (dlt * rt)
                 if g == 0.0:
                     F[0] = f
                     return True
@@ -382,7 +417,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     lo = f
                 else:
                     hi = f
-                fn = f - g / (1.0 + 1.5 * k * np.sqrt(dlt) * c)
+                fn = f - g / (1.0 + 1.5 * k * rt * c)
                 if not (lo < fn < hi):
                     fn = 0.5 * (lo + hi)
                 if abs(fn - f) <= tol or hi - lo <= tol:
@@ -392,22 +427,20 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             return False
         scale = 1.0
         for i in range(n_c):
-            scale = max(scale, kH[i] * max(d0[i], 0.0) ** 1.5)
+            m = max(d0[i], 0.0)
+            scale = max(scale, kH[i] * (m * np.sqrt(m)))
             F[i] = max(F_prev[i], 0.0)
             if not np.isfinite(d0[i]):
                 return False
         if not np.isfinite(scale):  # (a compression no contact force can hold: as solver.hertz_forces)
             return False
-        g, gt, dF, Ft = work[0], work[1], work[2], work[3]
-        norm = _residual(d0, Cm, kH, F, g)
+        g, gt, dF, Ft, rt, rtt = work[0], work[1], work[2], work[3], work[4], work[5]
+        norm = _residual(d0, Cm, kH, F, g, rt)
         for _ in range(100):
             if np.max(np.abs(g)) <= 1e-12 * scale:
                 return True
             for i in range(n_c):
-                s = d0[i]
-                for j in range(n_c):
-                    s -= Cm[i, j] * F[j]
-                phi1 = 1.5 * kH[i] * np.sqrt(max(s, 0.0))
+                phi1 = 1.5 * kH[i] * rt[i]
                 for j in range(n_c):
                     J[i, j] = phi1 * Cm[i, j] + (1.0 if i == j else 0.0)
                 gt[i] = -g[i]
@@ -416,12 +449,13 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             while True:
                 for i in range(n_c):
                     Ft[i] = F[i] + t * dF[i]
-                norm_t = _residual(d0, Cm, kH, Ft, gt)
+                norm_t = _residual(d0, Cm, kH, Ft, gt, rtt)
                 if norm_t <= (1.0 - 1e-4 * t) * norm or t < 1e-10:
                     break
                 t *= 0.5
             F[:] = Ft
             g[:] = gt
+            rt[:] = rtt
             norm = norm_t
         return False
 
@@ -451,8 +485,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 + MT[8, i] * x1[i + 8]
         _sweep_down(L, dinv, extra, yt, 0, p, 0.0, 0.0, 0.0, 0.0)
         _sweep_up(VR, Vdinv, extra, yt, n, q, 0.0, 0.0, 0.0, 0.0)
-        for i in range(p, q):
-            wM[i] = extra[i]
+        wM[p:q] = extra[p:q]
         for r in range(max(0, p - KD), p):
             for c in range(p, min(r + KD + 1, q)):
                 wM[c] -= R0[r, c - r] * yt[r]
@@ -531,8 +564,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             q0[i] = s
 
     @njit(cache=True)
-    def _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, P_ptr, P_col,
-                P_val, E_Q, E_s, sn, q0, Gv, qv):
+    def _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, E_D, E_dc, P_ptr,
+                P_rc, P_val, E_s, sn, q0, Gv, qv):
         """Take the step with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
         = SU^-1 (Z[0] + sum_i F_i Z[1 + i]) (``_block_forward``: one backward sweep of the block), then out
         of it through the sweeps ``_rail_trial`` took in (the factor's backward sweep before the block, the
@@ -540,12 +573,11 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
-        for j in range(p, q):
-            gc[j] = Z[0, j]
-        for i in range(n_c):
-            f = F[i]
-            for j in range(start[1 + i], q):
-                gc[j] += f * Z[1 + i, j]
+        gc[p:q] = Z[0, p:q]
+        for i in range(n_c):  # (on slices: ``_dot``)
+            f, g, z = F[i], gc[start[1 + i]:q], Z[1 + i, start[1 + i]:q]
+            for j in range(g.size):
+                g[j] += f * z[j]
         _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
         if p > 0:
             _sweep_up(R, dinv, yt, gc, p, 0, gc[p], gc[p + 1], gc[p + 2], gc[p + 3])
@@ -559,13 +591,24 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             vn = c2 * (un - uj) - vj
             a[j], v[j], u[j] = an, vn, un
             x1[j + KD] = c4 * un + c4h * vn + an
-        for e in range(E_pos.shape[0]):
+        sp, sn1 = sn[0], sn[1]  # the state padded by the band (PW = 2 diagonals each side), the new state
+        nd = 2 * PW + 1
+        for e in range(E_pos.shape[0]):  # s <- P s + Q q_end (``_state_rows``)
             for j in range(n_s):
-                s = E_Q[e, j, 0] * u[E_pos[e, 0]] + E_Q[e, j, 1] * u[E_pos[e, 1]]
-                for p in range(P_ptr[e, j], P_ptr[e, j + 1]):  # P's nonzero entries of row j
-                    s += P_val[p] * E_s[e, P_col[p]]
-                sn[j] = s
-            E_s[e, :] = sn
+                sp[PW + j] = E_s[e, j]
+            ua, ub = u[E_pos[e, 0]], u[E_pos[e, 1]]
+            D = E_D[e]
+            for j in range(n_s):
+                sn1[j] = D[0, j] * sp[j] + D[1, j] * sp[j + 1] + D[2, j] * sp[j + 2] + D[3, j] * sp[j + 3] \
+                    + D[4, j] * sp[j + 4] + D[nd, j] * ua + D[nd + 1, j] * ub
+            for c in range(E_dc.shape[1]):
+                sc = E_s[e, E_dc[e, c]]
+                for j in range(n_s):
+                    sn1[j] += D[nd + 2 + c, j] * sc
+            for t in range(P_ptr[e], P_ptr[e + 1]):
+                sn1[P_rc[t, 0]] += P_val[t] * E_s[e, P_rc[t, 1]]
+            for j in range(n_s):
+                E_s[e, j] = sn1[j]
         for i in range(qv.shape[1]):
             s = q0[i]
             for j in range(n_c):
@@ -577,7 +620,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
 
     @njit(cache=True, nogil=True)
     def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
-               pos, E_pos, E_H, P_ptr, P_col, P_val, E_Q, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
+               pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
                f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
         chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
@@ -593,8 +636,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
         Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
-        work, J = np.empty((4, n_c)), np.empty((n_c, n_c))  # (the Hertz Newton's scratch)
-        f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.empty(E_s.shape[1])
+        work, J = np.empty((6, n_c)), np.empty((n_c, n_c))  # (the Hertz Newton's scratch)
+        f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.zeros((2, E_s.shape[1] + 2 * PW))
         m = 0
         while m < snap_k.size and snap_k[m] < k0:
             m += 1
@@ -622,8 +665,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     Cm[i, j] += Gv[cdofs[i], j]
             if not _hertz(d0, Cm, kH, Fp, F, work, J):
                 return k
-            _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, P_ptr, P_col, P_val,
-                    E_Q, E_s, sn, q0, Gv, qv)
+            _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, E_D, E_dc, P_ptr,
+                    P_rc, P_val, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
                 Fp[i] = F[i]
             if k % every == 0:
