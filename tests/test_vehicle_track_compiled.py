@@ -186,7 +186,8 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     rng = np.random.default_rng(1)
     b = rng.normal(size=nb)
     W = 6
-    cp = np.array([[p + 3 + 17 * i + j for j in range(W)] for i in range(n_c)], dtype=np.int64)
+    # (the wheels' windows in reverse order along the band: the sweep pairs the rows by their start)
+    cp = np.array([[p + 3 + 17 * (n_c - 1 - i) + j for j in range(W)] for i in range(n_c)], dtype=np.int64)
     N = rng.normal(size=(n_c, 1, W))
     f = np.zeros((n_c, nb))
     for i in range(n_c):
@@ -202,7 +203,7 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, p, q,
                          z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(nb + 2 * KD), b.copy(),
                          yt, Z[0])
-    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start)
+    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 1, dtype=np.int64))
     loc, r = rng.uniform(1e-10, 1e-9, (n_c, 1)), rng.normal(size=(n_c, 1)) * 1e-4
     Cm, d0 = z(n_c, n_c), z(n_c)
     compiled._contacts(0, Z, start, q, loc, r, Cm, d0)

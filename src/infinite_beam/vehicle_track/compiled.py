@@ -218,7 +218,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     q[:, 0] = qv[0]
     snap_k = np.asarray(snap_k, dtype=np.int64)
     snaps = np.zeros((snap_k.size, section.x.size))
-    Fp = np.zeros(n_c)  # the last step's contact forces (the Newton's start)
+    Fp = np.zeros((2, n_c))  # the last two steps' contact forces (the Newton's start: ``solver.newton_start``)
     if note is not None and not _steps.signatures:  # first use in this process
         note("loading the compiled loop (the first run on a machine compiles it: about 20 s)")
     for k0 in range(1, n + 1, CHUNK):
@@ -387,11 +387,11 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             x[i] = s / J[i, i]
 
     @njit(cache=True)
-    def _hertz(d0, Cm, kH, F_prev, F, work, J):
+    def _hertz(d0, Cm, kH, F_start, F, work, J):
         """The contact forces F = k_H max(d0 - Cm F, 0)^1.5 into F (``solver.hertz_forces``: one
         contact by a bracketed Newton iteration to 1e-14 of d0 / Cm, several by Newton's method
         with a backtracking line search to a residual of 1e-12 of the largest force); False if
-        they did not converge; work (6, n_c) and J (n_c, n_c) its scratch, made once per chunk (made per
+        they did not converge; F_start the Newton's start (``solver.newton_start``); work (6, n_c) and J (n_c, n_c) its scratch, made once per chunk (made per
         call, they took 0.04-0.06 us of its 0.6 us at two contacts, measured)."""
         n_c = d0.size
         if n_c == 1:
@@ -404,7 +404,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             c, k = Cm[0, 0], kH[0]
             F0 = d0[0] / c
             lo, hi = 0.0, F0
-            f = min(max(F_prev[0], 0.0), F0)
+            f = min(max(F_start[0], 0.0), F0)
             tol = 1e-14 * max(F0, 1.0)
             for _ in range(200):
                 dlt = max(d0[0] - f * c, 0.0)
@@ -429,7 +429,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for i in range(n_c):
             m = max(d0[i], 0.0)
             scale = max(scale, kH[i] * (m * np.sqrt(m)))
-            F[i] = max(F_prev[i], 0.0)
+            F[i] = max(F_start[i], 0.0)
             if not np.isfinite(d0[i]):
                 return False
         if not np.isfinite(scale):  # (a compression no contact force can hold: as solver.hertz_forces)
@@ -495,12 +495,12 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         extra[:] = 0.0
 
     @njit(cache=True)
-    def _block_forward(k, SL, Sdinv, p, q, N, cp, Z, start):
+    def _block_forward(k, SL, Sdinv, p, q, N, cp, Z, start, order):
         """The forward sweep of the middle block (S = SU^T SU, ``_middle``) for the trial and every wheel at
         once: Z[0] (the block's right-hand side wM, ``_rail_trial``) and Z[1 + i], wheel i's load vector
         N[i, k] on its window cp[i] (``_windows``; a held DOF's slot skipped), become SU^-T of themselves on
-        [p, q), two rows to a sweep (``_sweep_down2``); start[l] is row l's first nonzero unknown (a wheel's
-        row is zero before its window)."""
+        [p, q), two rows to a sweep (``_sweep_down2``), paired in the order of their first nonzero unknown
+        start[l] (a wheel's row is zero before its window; order: scratch), each pair from its first's."""
         nb, n_c, W = Sdinv.size, cp.shape[0], cp.shape[1]
         start[0] = p
         for i in range(n_c):
@@ -513,10 +513,17 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     s = min(s, c)
             start[1 + i] = s
         n_l = n_c + 1
+        for l in range(n_l):  # the rows by their start (insertion: a few rows; row 0 starts at p, first)
+            m = l
+            while m > 0 and start[order[m - 1]] > start[l]:
+                order[m] = order[m - 1]
+                m -= 1
+            order[m] = l
         for l in range(0, n_l - 1, 2):
-            _sweep_down2(SL, Sdinv, Z, l, l + 1, min(start[l], start[l + 1]), q)
+            _sweep_down2(SL, Sdinv, Z, order[l], order[l + 1], start[order[l]], q)
         if n_l % 2:
-            _sweep_down(SL, Sdinv, Z[n_l - 1], Z[n_l - 1], start[n_l - 1], q, 0.0, 0.0, 0.0, 0.0)
+            last = order[n_l - 1]
+            _sweep_down(SL, Sdinv, Z[last], Z[last], start[last], q, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
     def _windows(k, pos, first, cp, nb):
@@ -623,19 +630,19 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
                f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
-        chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last contact
-        forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
+        chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last two steps'
+        contact forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
         snapshot steps snap_k; seg the middle block [p, q) and SL, SR, Sdinv its factor (``_middle``,
         made again when a window leaves it). Returns 0, the step whose contact forces did not converge,
         or minus the step whose middle block was not positive definite."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
         x1, extra, yt, gc = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1 padded by the band
-        Z, start = np.zeros((n_c + 1, nb)), np.empty(n_c + 1, dtype=np.int64)  # the block's forward sweep
+        Z, start, order = np.zeros((n_c + 1, nb)), np.empty(n_c + 1, dtype=np.int64), np.empty(n_c + 1, dtype=np.int64)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
         p, q = seg[0], seg[1]
         for j in range(nb):
             x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
-        Cm, d0, F = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c)
+        Cm, d0, F, Fs = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c), np.empty(n_c)
         work, J = np.empty((6, n_c)), np.empty((n_c, n_c))  # (the Hertz Newton's scratch)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.zeros((2, E_s.shape[1] + 2 * PW))
         m = 0
@@ -654,7 +661,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     return -k
                 seg[0], seg[1] = p, q
             _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z[0])
-            _block_forward(c, SL, Sdinv, p, q, N, cp, Z, start)
+            _block_forward(c, SL, Sdinv, p, q, N, cp, Z, start, order)
             _contacts(c, Z, start, q, loc, r, Cm, d0)
             for i in range(n_q):
                 f_ext[i] = f_sys[i] + (1.0 - ramp_f[c]) * hold[i]
@@ -663,12 +670,15 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 d0[i] += q0[cdofs[i]]
                 for j in range(n_c):
                     Cm[i, j] += Gv[cdofs[i], j]
-            if not _hertz(d0, Cm, kH, Fp, F, work, J):
+            for i in range(n_c):  # (``solver.newton_start``)
+                Fs[i] = 2.0 * Fp[0, i] - Fp[1, i]
+            if not _hertz(d0, Cm, kH, Fs, F, work, J):
                 return k
             _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, E_D, E_dc, P_ptr,
                     P_rc, P_val, E_s, sn, q0, Gv, qv)
             for i in range(n_c):
-                Fp[i] = F[i]
+                Fp[1, i] = Fp[0, i]
+                Fp[0, i] = F[i]
             if k % every == 0:
                 o = k // every
                 for i in range(n_c):
