@@ -199,11 +199,11 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     assert compiled._middle(Ab, R0, V0, p, q, S[0], S[1], S[2], S[3], Sdinv)
     SL, SR = S[2], S[3]
     z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
-    yt, gc, u, Z, start = z(nb), z(nb), z(nb + 1), z(n_c + 1, nb), z(n_c + 1, dtype=np.int64)
+    yt, gc, u, Z, start = z(nb), z(nb), z(nb + 1), z(n_c + 2, nb), z(n_c + 2, dtype=np.int64)  # (Z: a spare row)
     compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, p, q,
                          z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(nb + 2 * KD), b.copy(),
-                         yt, Z[0])
-    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 1, dtype=np.int64))
+                         yt, Z)
+    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 2, dtype=np.int64))
     loc, r = rng.uniform(1e-10, 1e-9, (n_c, 1)), rng.normal(size=(n_c, 1)) * 1e-4
     Cm, d0 = z(n_c, n_c), z(n_c)
     compiled._contacts(0, Z, start, q, loc, r, Cm, d0)

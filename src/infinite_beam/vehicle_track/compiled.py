@@ -274,6 +274,27 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             y0, y1, y2, y3 = y1, y2, y3, yn
 
     @njit(cache=True)
+    def _sweep_pair(Ld, dd, Ru, du, b, y, d0, d1, u1, u0, rd1, rd2, rd3, rd4, ru1, ru2, ru3, ru4):
+        """``_sweep_down`` over d0 .. d1 - 1 (Ld, dd; y_(d0 - t) = rd_t) and ``_sweep_up`` from u1 - 1 down to
+        u0 (Ru, du; y_(u1 - 1 + t) = ru_t) at once, for ranges that do not meet (the unknowns before the middle
+        block and after it): the two recursions interleaved run in the latency of the longer one
+        (``_sweep_down2``)."""
+        a0, a1, a2, a3 = rd4, rd3, rd2, rd1
+        c0, c1, c2, c3 = ru4, ru3, ru2, ru1
+        m = min(d1 - d0, u1 - u0)
+        for k in range(m):
+            j = d0 + k
+            an = b[j] * dd[j] - Ld[j, 0] * a0 - Ld[j, 1] * a1 - Ld[j, 2] * a2 - Ld[j, 3] * a3
+            i = u1 - 1 - k
+            cn = b[i] * du[i] - Ru[i, 4] * c0 - Ru[i, 3] * c1 - Ru[i, 2] * c2 - Ru[i, 1] * c3
+            y[j] = an
+            y[i] = cn
+            a0, a1, a2, a3 = a1, a2, a3, an
+            c0, c1, c2, c3 = c1, c2, c3, cn
+        _sweep_down(Ld, dd, b, y, d0 + m, d1, a3, a2, a1, a0)
+        _sweep_up(Ru, du, b, y, u1 - m, u0, c3, c2, c1, c0)
+
+    @njit(cache=True)
     def _band_solve(L, R, dinv, b, y):
         """y = A^-1 b, A = U^T U of bandwidth KD = 4: one forward and one backward sweep of the band."""
         n = dinv.size
@@ -338,35 +359,40 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             b0, b1, b2, b3 = b1, b2, b3, bn
 
     @njit(cache=True, fastmath={"reassoc", "contract"})
-    def _dot(x, y, i0, i1):
-        """sum of x_i y_i over i0 .. i1 - 1 (in any order: vectorised; on slices, whose loops start at 0: an
-        index from a variable start might be negative, and Numba's wrap-around for it kept the loop scalar,
-        five times slower, measured)."""
-        xs, ys = x[i0:i1], y[i0:i1]
+    def _dot(Z, a, b, i0, i1):
+        """sum of Z_ai Z_bi over i = i0 .. i1 - 1 (in any order: vectorised). The index is unsigned: one from a
+        variable start might be negative, and Numba's wrap-around for it kept the loop scalar (five times
+        slower, measured); a slice would do too, but each view of an array takes two atomic reference counts
+        (in the step loop's profile they were a fifth of its time), so the loop takes none."""
         s = 0.0
-        for i in range(xs.size):
-            s += xs[i] * ys[i]
+        o = np.uint64(i0)
+        for k in range(np.uint64(i1 - i0)):
+            s += Z[a, o + k] * Z[b, o + k]
         return s
 
     @njit(cache=True)
-    def _residual(d0, Cm, kH, F, out, rt):
-        """out = F - k_H max(d0 - Cm F, 0)^1.5 (the power as s sqrt(s): a fifth of pow's time) and rt =
-        sqrt(max(d0 - Cm F, 0)), which the Jacobian takes; returns out's Euclidean norm."""
+    def _residual(d0, Cm, kH, F, work, o, ro, xr):
+        """work[o] = x - k_H max(d0 - Cm x, 0)^1.5 (the power as s sqrt(s): a fifth of pow's time) and work[ro]
+        = sqrt(max(d0 - Cm x, 0)), which the Jacobian takes, for x = F (xr < 0) or work[xr]; returns
+        work[o]'s Euclidean norm."""
         n_c, norm = d0.size, 0.0
         for i in range(n_c):
             s = d0[i]
             for j in range(n_c):
-                s -= Cm[i, j] * F[j]
+                s -= Cm[i, j] * (F[j] if xr < 0 else work[xr, j])
             s = max(s, 0.0)
-            rt[i] = np.sqrt(s)
-            out[i] = F[i] - kH[i] * (s * rt[i])
-            norm += out[i] * out[i]
+            r = np.sqrt(s)
+            work[ro, i] = r
+            g = (F[i] if xr < 0 else work[xr, i]) - kH[i] * (s * r)
+            work[o, i] = g
+            norm += g * g
         return np.sqrt(norm)
 
     @njit(cache=True)
-    def _solve_small(J, b, x):
-        """x = J^-1 b by Gaussian elimination with partial pivoting (J, b overwritten)."""
-        n = b.size
+    def _solve_small(J, W, b, x):
+        """W[x] = J^-1 W[b] by Gaussian elimination with partial pivoting (J, W[b] overwritten; rows of W
+        indexed: ``_dot``)."""
+        n = J.shape[0]
         for c in range(n):
             p = c
             for i in range(c + 1, n):
@@ -374,17 +400,17 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     p = i
             for j in range(n):
                 J[c, j], J[p, j] = J[p, j], J[c, j]
-            b[c], b[p] = b[p], b[c]
+            W[b, c], W[b, p] = W[b, p], W[b, c]
             for i in range(c + 1, n):
                 f = J[i, c] / J[c, c]
                 for j in range(c, n):
                     J[i, j] -= f * J[c, j]
-                b[i] -= f * b[c]
+                W[b, i] -= f * W[b, c]
         for i in range(n - 1, -1, -1):
-            s = b[i]
+            s = W[b, i]
             for j in range(i + 1, n):
-                s -= J[i, j] * x[j]
-            x[i] = s / J[i, i]
+                s -= J[i, j] * W[x, j]
+            W[x, i] = s / J[i, i]
 
     @njit(cache=True)
     def _hertz(d0, Cm, kH, F_start, F, work, J):
@@ -434,40 +460,46 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 return False
         if not np.isfinite(scale):  # (a compression no contact force can hold: as solver.hertz_forces)
             return False
-        g, gt, dF, Ft, rt, rtt = work[0], work[1], work[2], work[3], work[4], work[5]
-        norm = _residual(d0, Cm, kH, F, g, rt)
+        # work's rows: 0 the residual g, 1 the trial point's (and the Newton step's right-hand side), 2 the
+        # Newton step, 3 the trial point, 4 and 5 the square roots at the point and at the trial point (rows of
+        # work indexed, not taken as views: ``_dot``)
+        norm = _residual(d0, Cm, kH, F, work, 0, 4, -1)
         for _ in range(100):
-            if np.max(np.abs(g)) <= 1e-12 * scale:
+            gmax = 0.0
+            for i in range(n_c):
+                gmax = max(gmax, abs(work[0, i]))
+            if gmax <= 1e-12 * scale:
                 return True
             for i in range(n_c):
-                phi1 = 1.5 * kH[i] * rt[i]
+                phi1 = 1.5 * kH[i] * work[4, i]
                 for j in range(n_c):
                     J[i, j] = phi1 * Cm[i, j] + (1.0 if i == j else 0.0)
-                gt[i] = -g[i]
-            _solve_small(J, gt, dF)
+                work[1, i] = -work[0, i]
+            _solve_small(J, work, 1, 2)
             t = 1.0
             while True:
                 for i in range(n_c):
-                    Ft[i] = F[i] + t * dF[i]
-                norm_t = _residual(d0, Cm, kH, Ft, gt, rtt)
+                    work[3, i] = F[i] + t * work[2, i]
+                norm_t = _residual(d0, Cm, kH, F, work, 1, 5, 3)
                 if norm_t <= (1.0 - 1e-4 * t) * norm or t < 1e-10:
                     break
                 t *= 0.5
-            F[:] = Ft
-            g[:] = gt
-            rt[:] = rtt
+            for i in range(n_c):
+                F[i] = work[3, i]
+                work[0, i] = work[1, i]
+                work[4, i] = work[5, i]
             norm = norm_t
         return False
 
     @njit(cache=True)
-    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, wM):
+    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z):
         """The rail's next step without contact forces (``TrackSection.trial``) up to the middle block [p, q)
         of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
         right-hand side b, gathered in ``extra`` (the damping's and the ends' few terms, then the product
         with M by its diagonals, a loop that vectorises; taken inside the sweep's recursion it measured
         1.4 times slower; left zero), goes forward through the unknowns before the block (yt = U^-T b
-        there) and, in the reversed factor, through those after it (yt = V^-T b there); into wM the block's
-        right-hand side b_M - U_TM^T yt_T - V_BM^T yt_B (``_block_forward`` takes it on). x1 = 4/h^2 u +
+        there) and, in the reversed factor, through those after it (yt = V^-T b there); into Z[0] the block's
+        right-hand side wM = b_M - U_TM^T yt_T - V_BM^T yt_B (``_block_forward`` takes it on). x1 = 4/h^2 u +
         4/h v + a padded by the band (``_commit`` leaves it for the next step)."""
         n = dinv.size
         for c in range(C_v.size):
@@ -483,16 +515,18 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             extra[i] += MT[0, i] * x1[i] + MT[1, i] * x1[i + 1] + MT[2, i] * x1[i + 2] + MT[3, i] * x1[i + 3] \
                 + MT[4, i] * x1[i + 4] + MT[5, i] * x1[i + 5] + MT[6, i] * x1[i + 6] + MT[7, i] * x1[i + 7] \
                 + MT[8, i] * x1[i + 8]
-        _sweep_down(L, dinv, extra, yt, 0, p, 0.0, 0.0, 0.0, 0.0)
-        _sweep_up(VR, Vdinv, extra, yt, n, q, 0.0, 0.0, 0.0, 0.0)
-        wM[p:q] = extra[p:q]
+        _sweep_pair(L, dinv, VR, Vdinv, extra, yt, 0, p, n, q, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        o = np.uint64(p)  # (unsigned: ``_dot``)
+        for j in range(np.uint64(q - p)):
+            Z[0, o + j] = extra[o + j]
         for r in range(max(0, p - KD), p):
             for c in range(p, min(r + KD + 1, q)):
-                wM[c] -= R0[r, c - r] * yt[r]
+                Z[0, c] -= R0[r, c - r] * yt[r]
         for r in range(q, min(n, q + KD)):
             for c in range(max(p, r - KD), q):
-                wM[c] -= V0[r, r - c] * yt[r]
-        extra[:] = 0.0
+                Z[0, c] -= V0[r, r - c] * yt[r]
+        for i in range(n):
+            extra[i] = 0.0
 
     @njit(cache=True)
     def _block_forward(k, SL, Sdinv, p, q, N, cp, Z, start, order):
@@ -504,7 +538,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         nb, n_c, W = Sdinv.size, cp.shape[0], cp.shape[1]
         start[0] = p
         for i in range(n_c):
-            Z[1 + i, p:q] = 0.0
+            for j in range(np.uint64(q - p)):
+                Z[1 + i, np.uint64(p) + j] = 0.0
             s = q
             for dof in range(W):
                 c = cp[i, dof]
@@ -519,11 +554,11 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 order[m] = order[m - 1]
                 m -= 1
             order[m] = l
-        for l in range(0, n_l - 1, 2):
+        if n_l % 2:  # (Z's spare last row, zero, beside the odd one: a recursion beside another is free)
+            order[n_l] = n_l
+            start[n_l] = q
+        for l in range(0, n_l, 2):
             _sweep_down2(SL, Sdinv, Z, order[l], order[l + 1], start[order[l]], q)
-        if n_l % 2:
-            last = order[n_l - 1]
-            _sweep_down(SL, Sdinv, Z[last], Z[last], start[last], q, 0.0, 0.0, 0.0, 0.0)
 
     @njit(cache=True)
     def _windows(k, pos, first, cp, nb):
@@ -548,9 +583,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         formed."""
         n_c = d0.size
         for i in range(n_c):
-            d0[i] = -_dot(Z[1 + i], Z[0], start[1 + i], q) - r[i, k]
+            d0[i] = -_dot(Z, 1 + i, 0, start[1 + i], q) - r[i, k]
             for j in range(i, n_c):  # (Cm is symmetric)
-                s = _dot(Z[1 + i], Z[1 + j], max(start[1 + i], start[1 + j]), q)
+                s = _dot(Z, 1 + i, 1 + j, max(start[1 + i], start[1 + j]), q)
                 Cm[j, i] = s
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
@@ -580,16 +615,16 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         (``VehicleIntegrator.commit``)."""
         nb, n_c, n_s = u.size - 1, F.size, E_s.shape[1]
         c4, c2, c4h = 4.0 / (h * h), 2.0 / h, 4.0 / h
-        gc[p:q] = Z[0, p:q]
-        for i in range(n_c):  # (on slices: ``_dot``)
-            f, g, z = F[i], gc[start[1 + i]:q], Z[1 + i, start[1 + i]:q]
-            for j in range(g.size):
-                g[j] += f * z[j]
+        o = np.uint64(p)  # (unsigned: ``_dot``)
+        for j in range(np.uint64(q - p)):
+            gc[o + j] = Z[0, o + j]
+        for i in range(n_c):
+            f, o = F[i], np.uint64(start[1 + i])
+            for j in range(np.uint64(q - start[1 + i])):
+                gc[o + j] += f * Z[1 + i, o + j]
         _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
-        if p > 0:
-            _sweep_up(R, dinv, yt, gc, p, 0, gc[p], gc[p + 1], gc[p + 2], gc[p + 3])
-        if q < nb:
-            _sweep_down(VL, Vdinv, yt, gc, q, nb, gc[q - 1], gc[q - 2], gc[q - 3], gc[q - 4])
+        _sweep_pair(VL, Vdinv, R, dinv, yt, gc, q, nb, p, 0, gc[q - 1], gc[q - 2], gc[q - 3], gc[q - 4], gc[p], gc[p + 1],
+                    gc[p + 2], gc[p + 3])  # (the block holds at least 2 KD unknowns: the reads are in it)
         # Newmark's update (a loop of its own vectorises: inside the sweep's recursion it measured 1.6 times
         # slower)
         for j in range(nb):
@@ -598,24 +633,23 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             vn = c2 * (un - uj) - vj
             a[j], v[j], u[j] = an, vn, un
             x1[j + KD] = c4 * un + c4h * vn + an
-        sp, sn1 = sn[0], sn[1]  # the state padded by the band (PW = 2 diagonals each side), the new state
-        nd = 2 * PW + 1
-        for e in range(E_pos.shape[0]):  # s <- P s + Q q_end (``_state_rows``)
+        nd = 2 * PW + 1  # sn[0]: the state padded by the band (PW = 2 diagonals each side); sn[1]: the new state
+        for e in range(E_pos.shape[0]):  # s <- P s + Q q_end (``_state_rows``; rows indexed, not viewed: ``_dot``)
             for j in range(n_s):
-                sp[PW + j] = E_s[e, j]
+                sn[0, PW + j] = E_s[e, j]
             ua, ub = u[E_pos[e, 0]], u[E_pos[e, 1]]
-            D = E_D[e]
             for j in range(n_s):
-                sn1[j] = D[0, j] * sp[j] + D[1, j] * sp[j + 1] + D[2, j] * sp[j + 2] + D[3, j] * sp[j + 3] \
-                    + D[4, j] * sp[j + 4] + D[nd, j] * ua + D[nd + 1, j] * ub
+                sn[1, j] = E_D[e, 0, j] * sn[0, j] + E_D[e, 1, j] * sn[0, j + 1] + E_D[e, 2, j] * sn[0, j + 2] \
+                    + E_D[e, 3, j] * sn[0, j + 3] + E_D[e, 4, j] * sn[0, j + 4] + E_D[e, nd, j] * ua \
+                    + E_D[e, nd + 1, j] * ub
             for c in range(E_dc.shape[1]):
                 sc = E_s[e, E_dc[e, c]]
                 for j in range(n_s):
-                    sn1[j] += D[nd + 2 + c, j] * sc
+                    sn[1, j] += E_D[e, nd + 2 + c, j] * sc
             for t in range(P_ptr[e], P_ptr[e + 1]):
-                sn1[P_rc[t, 0]] += P_val[t] * E_s[e, P_rc[t, 1]]
+                sn[1, P_rc[t, 0]] += P_val[t] * E_s[e, P_rc[t, 1]]
             for j in range(n_s):
-                E_s[e, j] = sn1[j]
+                E_s[e, j] = sn[1, j]
         for i in range(qv.shape[1]):
             s = q0[i]
             for j in range(n_c):
@@ -637,7 +671,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         or minus the step whose middle block was not positive definite."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
         x1, extra, yt, gc = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1 padded by the band
-        Z, start, order = np.zeros((n_c + 1, nb)), np.empty(n_c + 1, dtype=np.int64), np.empty(n_c + 1, dtype=np.int64)
+        Z = np.zeros((n_c + 2, nb))  # the block's forward sweep (``_block_forward``; the last row a spare, zero)
+        start, order = np.empty(n_c + 2, dtype=np.int64), np.empty(n_c + 2, dtype=np.int64)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
         p, q = seg[0], seg[1]
         for j in range(nb):
@@ -660,7 +695,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 if not _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
                     return -k
                 seg[0], seg[1] = p, q
-            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z[0])
+            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z)
             _block_forward(c, SL, Sdinv, p, q, N, cp, Z, start, order)
             _contacts(c, Z, start, q, loc, r, Cm, d0)
             for i in range(n_q):
