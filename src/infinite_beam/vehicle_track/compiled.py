@@ -249,7 +249,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
 
 
 if njit is not None:  # the compiled functions (module level, so that Numba can cache them)
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _sweep_down(L, dinv, b, y, i0, i1, r1, r2, r3, r4):
         """y_i = b_i / U_ii - sum_t U_(i-t, i) y_(i-t) / U_ii for i = i0 .. i1 - 1 (y = U^-T b; ``sweep_rows``:
         L[j, t] = U_(j-4+t, j) / U_jj, zero outside the matrix; dinv = 1 / diag U), with y_(i0 - t) = r_t
@@ -262,7 +262,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             y[j] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _sweep_up(R, dinv, b, y, i1, i0, r1, r2, r3, r4):
         """y_i = b_i / U_ii - sum_t U_(i, i+t) y_(i+t) / U_ii for i = i1 - 1 down to i0 (y = U^-1 b;
         ``sweep_rows``: R[i, t] = U_(i, i+t) / U_ii), with y_(i1 - 1 + t) = r_t the values after the range;
@@ -273,7 +273,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             y[i] = yn
             y0, y1, y2, y3 = y1, y2, y3, yn
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _sweep_pair(Ld, dd, Ru, du, b, y, d0, d1, u1, u0, rd1, rd2, rd3, rd4, ru1, ru2, ru3, ru4):
         """``_sweep_down`` over d0 .. d1 - 1 (Ld, dd; y_(d0 - t) = rd_t) and ``_sweep_up`` from u1 - 1 down to
         u0 (Ru, du; y_(u1 - 1 + t) = ru_t) at once, for ranges that do not meet (the unknowns before the middle
@@ -343,7 +343,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 SL[j, t] = SU[r, KD - t] * Sdinv[j] if r >= p else 0.0
         return True
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _sweep_down2(L, dinv, Y, a, b, i0, i1):
         """``_sweep_down`` of the rows a and b of Y at once, in place, from zero before i0 (a second recursion
         beside the first runs in the first's latency: two cost what one does, measured; three 1.45 times)."""
@@ -358,19 +358,20 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             a0, a1, a2, a3 = a1, a2, a3, an
             b0, b1, b2, b3 = b1, b2, b3, bn
 
-    @njit(cache=True, fastmath={"reassoc", "contract"})
+    @njit(cache=True, inline="always")
     def _dot(Z, a, b, i0, i1):
-        """sum of Z_ai Z_bi over i = i0 .. i1 - 1 (in any order: vectorised). The index is unsigned: one from a
-        variable start might be negative, and Numba's wrap-around for it kept the loop scalar (five times
-        slower, measured); a slice would do too, but each view of an array takes two atomic reference counts
-        (in the step loop's profile they were a fifth of its time), so the loop takes none."""
+        """sum of Z_ai Z_bi over i = i0 .. i1 - 1 (inlined into ``_contacts``, whose fastmath lets it vectorise:
+        in any order). The index is unsigned: one from a variable start might be negative, and Numba's
+        wrap-around for it kept the loop scalar (five times slower, measured); a slice would do too, but each
+        view of an array takes two atomic reference counts (in the step loop's profile they were a fifth of
+        its time), so the loop takes none."""
         s = 0.0
         o = np.uint64(i0)
         for k in range(np.uint64(i1 - i0)):
             s += Z[a, o + k] * Z[b, o + k]
         return s
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _residual(d0, Cm, kH, F, work, o, ro, xr):
         """work[o] = x - k_H max(d0 - Cm x, 0)^1.5 (the power as s sqrt(s): a fifth of pow's time) and work[ro]
         = sqrt(max(d0 - Cm x, 0)), which the Jacobian takes, for x = F (xr < 0) or work[xr]; returns
@@ -388,7 +389,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             norm += g * g
         return np.sqrt(norm)
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _solve_small(J, W, b, x):
         """W[x] = J^-1 W[b] by Gaussian elimination with partial pivoting (J, W[b] overwritten; rows of W
         indexed: ``_dot``)."""
@@ -412,7 +413,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 s -= J[i, j] * W[x, j]
             W[x, i] = s / J[i, i]
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _hertz(d0, Cm, kH, F_start, F, work, J):
         """The contact forces F = k_H max(d0 - Cm F, 0)^1.5 into F (``solver.hertz_forces``: one
         contact by a bracketed Newton iteration to 1e-14 of d0 / Cm, several by Newton's method
@@ -491,7 +492,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             norm = norm_t
         return False
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z):
         """The rail's next step without contact forces (``TrackSection.trial``) up to the middle block [p, q)
         of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
@@ -528,7 +529,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for i in range(n):
             extra[i] = 0.0
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _block_forward(k, SL, Sdinv, p, q, N, cp, Z, start, order):
         """The forward sweep of the middle block (S = SU^T SU, ``_middle``) for the trial and every wheel at
         once: Z[0] (the block's right-hand side wM, ``_rail_trial``) and Z[1 + i], wheel i's load vector
@@ -560,7 +561,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         for l in range(0, n_l, 2):
             _sweep_down2(SL, Sdinv, Z, order[l], order[l + 1], start[order[l]], q)
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _windows(k, pos, first, cp, nb):
         """The wheels' windows of step k on the band's nb unknowns into cp (a held DOF: the slot nb);
         returns their first and last unknown (nb and -1 if every one is held)."""
@@ -574,7 +575,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                     hi = max(hi, p)
         return lo, hi
 
-    @njit(cache=True)
+    @njit(cache=True, fastmath={"reassoc", "contract"})  # (not inlined: its dot products take its fastmath)
     def _contacts(k, Z, start, q, loc, r, Cm, d0):
         """The rail's side of the contact equations of step k (``solver.rail_response``) from the block's
         forward sweep (``_block_forward``): with S = SU^T SU, wheel i's load vector f_i and z_i = SU^-T f_i,
@@ -589,7 +590,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 Cm[j, i] = s
                 Cm[i, j] = s + (loc[i, k] if i == j else 0.0)
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _vehicle_predict(h, f_ext, A_inv, Mv, Cv, qv, rv, q0):
         """q0: the vehicle's step without contact forces (``VehicleIntegrator.predict``)."""
         n_q = q0.size
@@ -605,7 +606,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 s += A_inv[i, j] * rv[j]
             q0[i] = s
 
-    @njit(cache=True)
+    @njit(cache=True, inline="always")
     def _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a, x1, E_pos, E_D, E_dc, P_ptr,
                 P_rc, P_val, E_s, sn, q0, Gv, qv):
         """Take the step with the contact forces F: the rail on the middle block u_M = S^-1 (wM + sum_i f_i F_i)
