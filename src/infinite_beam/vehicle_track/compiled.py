@@ -282,10 +282,10 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         a0, a1, a2, a3 = rd4, rd3, rd2, rd1
         c0, c1, c2, c3 = ru4, ru3, ru2, ru1
         m = min(d1 - d0, u1 - u0)
-        for k in range(m):
-            j = d0 + k
+        od, ou = np.uint64(d0), np.uint64(u1 - 1)  # (unsigned indices: ``_dot``; the two recursions side by side
+        for k in range(np.uint64(m)):  # fill the core's issue width, and the wrap-around took a fifth of it)
+            j, i = od + k, ou - k
             an = b[j] * dd[j] - Ld[j, 0] * a0 - Ld[j, 1] * a1 - Ld[j, 2] * a2 - Ld[j, 3] * a3
-            i = u1 - 1 - k
             cn = b[i] * du[i] - Ru[i, 4] * c0 - Ru[i, 3] * c1 - Ru[i, 2] * c2 - Ru[i, 1] * c3
             y[j] = an
             y[i] = cn
@@ -349,7 +349,9 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         beside the first runs in the first's latency: two cost what one does, measured; three 1.45 times)."""
         a0 = a1 = a2 = a3 = 0.0
         b0 = b1 = b2 = b3 = 0.0
-        for j in range(i0, i1):
+        o = np.uint64(i0)  # (unsigned indices: ``_sweep_pair``)
+        for k in range(np.uint64(max(i1 - i0, 0))):
+            j = o + k
             l0, l1, l2, l3, dj = L[j, 0], L[j, 1], L[j, 2], L[j, 3], dinv[j]
             an = Y[a, j] * dj - l0 * a0 - l1 * a1 - l2 * a2 - l3 * a3
             bn = Y[b, j] * dj - l0 * b0 - l1 * b1 - l2 * b2 - l3 * b3
