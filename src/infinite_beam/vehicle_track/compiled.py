@@ -190,7 +190,9 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     S_L, S_R, S_dinv, S_U, S_b = (np.zeros((nb, KD + 1)), np.zeros((nb, KD + 1)), np.zeros(nb), np.zeros((nb, KD + 1)),
                                   np.zeros((nb, KD + 1)))  # the middle block's factor (``_middle``)
     seg = np.array([-1, -1], dtype=np.int64)  # the middle block [p, q) of the band's unknowns (-1: none yet)
-    MT = np.ascontiguousarray(band_rows(section.M, rows, pos).T)  # M by its diagonals
+    MB = band_rows(section.M, rows, pos)  # M by its diagonals: the upper ones (M is symmetric), KD zeros in front
+    MT = np.zeros((KD + 1, nb + KD))
+    MT[:, KD:] = MB[:, KD:].T
     Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
@@ -514,10 +516,11 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 for j in range(E_s.shape[1]):
                     s += E_H[e, c, j] * E_s[e, j]
                 extra[E_pos[e, c]] -= s
-        for i in range(n):  # M x1 by its band diagonals (MT[t, i] = M_(i, i+t-KD): vectorised over i)
-            extra[i] += MT[0, i] * x1[i] + MT[1, i] * x1[i + 1] + MT[2, i] * x1[i + 2] + MT[3, i] * x1[i + 3] \
-                + MT[4, i] * x1[i + 4] + MT[5, i] * x1[i + 5] + MT[6, i] * x1[i + 6] + MT[7, i] * x1[i + 7] \
-                + MT[8, i] * x1[i + 8]
+        for i in range(n):  # M x1 by its upper band diagonals (MT[t, KD + i] = M_(i, i+t) = M_(i+t, i); x1 and MT
+            c = i + KD  # padded by KD in front: vectorised over i; half of M's diagonals read, the other half
+            extra[i] += MT[0, c] * x1[c] + MT[1, c] * x1[c + 1] + MT[2, c] * x1[c + 2] + MT[3, c] * x1[c + 3] \
+                + MT[4, c] * x1[c + 4] + MT[1, c - 1] * x1[c - 1] + MT[2, c - 2] * x1[c - 2] \
+                + MT[3, c - 3] * x1[c - 3] + MT[4, c - 4] * x1[c - 4]  # (again from the cache, 1-4 rows later)
         _sweep_pair(L, dinv, VR, Vdinv, extra, yt, 0, p, n, q, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         o = np.uint64(p)  # (unsigned: ``_dot``)
         for j in range(np.uint64(q - p)):
