@@ -3,6 +3,8 @@
 The bound 1e-10 (relative to the largest value) is issue 21's; measured 1.3e-11 on the
 example (F), 2.4e-11 (vehicle DOFs). The NumPy path itself is checked against closed forms
 in test_vehicle_track.py."""
+import inspect
+
 import numpy as np
 import pytest
 
@@ -200,9 +202,9 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     SL, SR = S[2], S[3]
     z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
     yt, gc, u, Z, start = z(nb), z(nb), z(nb + 1), z(n_c + 2, nb), z(n_c + 2, dtype=np.int64)  # (Z: a spare row)
-    compiled._rail_trial(H, z(2 * KD + 1, nb), z(0, 2, dtype=np.int64), z(0), L, dinv, R0, VR, Vdinv, V0, p, q,
-                         z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(nb + 2 * KD), b.copy(),
-                         yt, Z)
+    compiled._rail_trial(H, z(2, KD + 1, nb + KD), z(0, 2, dtype=np.int64), z(0), False, L, dinv, R0, VR, Vdinv, V0,
+                         p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(2, nb + 2 * KD),
+                         b.copy(), yt, Z)
     compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 2, dtype=np.int64))
     loc, r = rng.uniform(1e-10, 1e-9, (n_c, 1)), rng.normal(size=(n_c, 1)) * 1e-4
     Cm, d0 = z(n_c, n_c), z(n_c)
@@ -211,7 +213,7 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     assert _rel(Cm, f @ Ainv_f + np.diag(loc[:, 0])) <= 1e-12
     assert _rel(d0, -f @ np.linalg.solve(A, b) - r[:, 0]) <= 1e-12
     compiled._commit(H, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, z(nb + 1), z(nb + 1),
-                     z(nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 7, 0), z(0, 0, dtype=np.int64), z(1, dtype=np.int64),
+                     z(2, nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 7, 0), z(0, 0, dtype=np.int64), z(1, dtype=np.int64),
                      z(0, 2, dtype=np.int64), z(0), z(0, 0), z(2, 4), z(0), z(0, 0), z(3, 0))
     assert _rel(u[:nb], np.linalg.solve(A, b + F @ f)) <= 1e-13  # the whole step, out of the block through both factors
 
@@ -222,10 +224,11 @@ def test_a_bogie_whose_windows_reach_both_ends_of_the_band():
     beam = uic60(b=4e7, c=1e5)
     seen = []
     steps = compiled._steps
+    at = list(inspect.signature(steps.py_func).parameters).index("seg")
 
     def recording(*args):  # (the middle block each chunk of steps ends with)
         out = steps(*args)
-        seen.append(tuple(args[21]))
+        seen.append(tuple(args[at]))
         return out
 
     recording.signatures = steps.signatures

@@ -4,22 +4,25 @@ The same step as ``solver`` (the NumPy path, which stays the reference): per ste
 the rail's trial under the ends' history forces (the product with M by its band diagonals,
 the damping's few entries; then the solve on a middle block of the band's unknowns that holds the
 wheels' windows: the unknowns before it go forward through the factor ``TrackSection`` made, those
-after it through the factor of the band reversed, and the block through its Schur complement, made
-again when a window leaves it, ``_middle``), the contact compliance from the unit responses of the
-DOFs under the wheels' load kernels (one solve of the block per DOF when a wheel's window moves on,
-kept in a ring), the vehicle's prediction, the Hertz contact forces (one monotone scalar equation per
-wheel, Newton's method with a backtracking line search for several, as ``solver.hertz_forces``),
-then the step taken: the block solved again with the contact forces and the sweeps taken back out of
-it through both factors, the ends' state s <- P s + Q q_end (``EndBoundary.linear_super_element``),
-Newmark's velocities and accelerations.
+after it through the factor of the band reversed, side by side, ``_sweep_pair``, and the block through
+its Schur complement S = S_U^T S_U, made again when a window leaves it, ``_middle``), the block's
+forward sweep of the trial's right-hand side together with the wheels' load vectors (``_block_forward``),
+whose dot products are the contact compliance and the trial's rail under the wheels (``_contacts``),
+the vehicle's prediction, the Hertz contact forces (one monotone scalar equation per wheel, Newton's
+method with a backtracking line search for several, as ``solver.hertz_forces``), then the step taken:
+the block's backward sweep with the contact forces and the sweeps taken back out of it through both
+factors, the ends' state s <- P s + Q q_end (``EndBoundary.linear_super_element``), Newmark's
+velocities and accelerations (docs/vehicle-track.md, "What a step sweeps").
 Every per-step quantity that does not depend on the solution (each wheel's load vector and
 local compliance, the irregularity, the ramp) is computed a chunk of steps ahead by
 ``LoadKernel.at_many`` of the section's ``contact``.
 
-The whole loop runs in one compiled function (``cache=True``: compiled once per
-machine, then loaded from Numba's cache; ``nogil``: a study's worker threads step cases side by
-side, ``sweep.local_workers``); the results equal the NumPy path to
-rounding (tests/test_vehicle_track_compiled.py). Numba is an optional dependency
+The whole loop runs in one compiled function, the step's functions inlined into it (``inline="always"``:
+a call took two atomic reference counts per array passed; no array views in the step for the same
+reason, and loops from a variable start on unsigned counters, which Numba does not wrap around;
+``cache=True``: compiled once per machine, then loaded from Numba's cache; ``nogil``: a study's worker
+threads step cases side by side, ``sweep.local_workers``); the results equal the NumPy path to rounding
+(tests/test_vehicle_track_compiled.py). Numba is an optional dependency
 (``pip install infinite-beam[fast]``); without it ``simulate`` takes the NumPy path.
 """
 from __future__ import annotations
@@ -190,11 +193,19 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     S_L, S_R, S_dinv, S_U, S_b = (np.zeros((nb, KD + 1)), np.zeros((nb, KD + 1)), np.zeros(nb), np.zeros((nb, KD + 1)),
                                   np.zeros((nb, KD + 1)))  # the middle block's factor (``_middle``)
     seg = np.array([-1, -1], dtype=np.int64)  # the middle block [p, q) of the band's unknowns (-1: none yet)
-    MB = band_rows(section.M, rows, pos)  # M by its diagonals: the upper ones (M is symmetric), KD zeros in front
-    MT = np.zeros((KD + 1, nb + KD))
-    MT[:, KD:] = MB[:, KD:].T
+    # M and C by their diagonals: the upper ones (both are symmetric), KD zeros in front; the damping as a list of
+    # its entries when it has few (pads, ballast: fewer than the band's unknowns), else by its diagonals too (a
+    # viscous bed: every node's; as a list it took 4 of the 8 us of a step on a 622-unknown section)
+    MT = np.zeros((2, KD + 1, nb + KD))
+    for j, X in enumerate((section.M, section.C)):
+        MT[j, :, KD:] = band_rows(X, rows, pos)[:, KD:].T
     Cb = band_rows(section.C, rows, pos)
-    ci, ct = np.nonzero(Cb)  # the damping has few entries (pads, ballast, bed): kept as a list
+    ci, ct = np.nonzero(Cb)
+    c_band = ci.size > nb
+    if c_band:
+        ci, ct = ci[:0], ct[:0]
+    else:
+        MT[1] = 0.0
     C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
     C_v = Cb[ci, ct]
     n_c = drive.offsets.size
@@ -227,7 +238,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
         k1 = min(k0 + CHUNK, n + 1)
         xc, r, ramp_f = drive.chunk(np.arange(k0, k1))
         e, N, loc = section.contact.at_many(xc)  # first DOFs, load vectors (n_c, chunk, window)
-        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, S_L, S_R, S_dinv,
+        bad = _steps(k0, k1, every, section.h, MT, C_ij, C_v, c_band, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, S_L, S_R, S_dinv,
                      S_U, S_b, seg, pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a,
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
@@ -497,15 +508,16 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         return False
 
     @njit(cache=True, inline="always")
-    def _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z):
+    def _rail_trial(h, MT, C_ij, C_v, c_band, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt,
+                    Z):
         """The rail's next step without contact forces (``TrackSection.trial``) up to the middle block [p, q)
         of the unknowns, which holds the wheels' windows (docs/vehicle-track.md, "What a step sweeps"): its
-        right-hand side b, gathered in ``extra`` (the damping's and the ends' few terms, then the product
-        with M by its diagonals, a loop that vectorises; taken inside the sweep's recursion it measured
-        1.4 times slower; left zero), goes forward through the unknowns before the block (yt = U^-T b
+        right-hand side b, gathered in ``extra`` (the ends' few terms and the damping's listed ones, then the
+        products with M, and with C when ``c_band``, by their diagonals, a loop that vectorises; taken inside
+        the sweep's recursion it measured 1.4 times slower; left zero), goes forward through the unknowns before the block (yt = U^-T b
         there) and, in the reversed factor, through those after it (yt = V^-T b there); into Z[0] the block's
-        right-hand side wM = b_M - U_TM^T yt_T - V_BM^T yt_B (``_block_forward`` takes it on). x1 = 4/h^2 u +
-        4/h v + a padded by the band (``_commit`` leaves it for the next step)."""
+        right-hand side wM = b_M - U_TM^T yt_T - V_BM^T yt_B (``_block_forward`` takes it on). x1[0] = 4/h^2 u +
+        4/h v + a and x1[1] = 2/h u + v padded by the band (``_commit`` leaves them for the next step)."""
         n = dinv.size
         for c in range(C_v.size):
             j = C_ij[c, 1]
@@ -516,11 +528,15 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 for j in range(E_s.shape[1]):
                     s += E_H[e, c, j] * E_s[e, j]
                 extra[E_pos[e, c]] -= s
-        for i in range(n):  # M x1 by its upper band diagonals (MT[t, KD + i] = M_(i, i+t) = M_(i+t, i); x1 and MT
-            c = i + KD  # padded by KD in front: vectorised over i; half of M's diagonals read, the other half
-            extra[i] += MT[0, c] * x1[c] + MT[1, c] * x1[c + 1] + MT[2, c] * x1[c + 2] + MT[3, c] * x1[c + 3] \
-                + MT[4, c] * x1[c + 4] + MT[1, c - 1] * x1[c - 1] + MT[2, c - 2] * x1[c - 2] \
-                + MT[3, c - 3] * x1[c - 3] + MT[4, c - 4] * x1[c - 4]  # (again from the cache, 1-4 rows later)
+        # M x1[0] (and C x1[1]) by the upper band diagonals (MT[0, t, KD + i] = M_(i, i+t) = M_(i+t, i); x1 and MT
+        # padded by KD in front: vectorised over i; half of the diagonals read, the other half again from the cache,
+        # 1-4 rows later)
+        for m in range(2 if c_band else 1):
+            for i in range(n):
+                c = i + KD
+                extra[i] += MT[m, 0, c] * x1[m, c] + MT[m, 1, c] * x1[m, c + 1] + MT[m, 2, c] * x1[m, c + 2] \
+                    + MT[m, 3, c] * x1[m, c + 3] + MT[m, 4, c] * x1[m, c + 4] + MT[m, 1, c - 1] * x1[m, c - 1] \
+                    + MT[m, 2, c - 2] * x1[m, c - 2] + MT[m, 3, c - 3] * x1[m, c - 3] + MT[m, 4, c - 4] * x1[m, c - 4]
         _sweep_pair(L, dinv, VR, Vdinv, extra, yt, 0, p, n, q, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         o = np.uint64(p)  # (unsigned: ``_dot``)
         for j in range(np.uint64(q - p)):
@@ -638,7 +654,8 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             an = c4 * (un - uj) - c4h * vj - aj
             vn = c2 * (un - uj) - vj
             a[j], v[j], u[j] = an, vn, un
-            x1[j + KD] = c4 * un + c4h * vn + an
+            x1[0, j + KD] = c4 * un + c4h * vn + an
+            x1[1, j + KD] = c2 * un + vn
         nd = 2 * PW + 1  # sn[0]: the state padded by the band (PW = 2 diagonals each side); sn[1]: the new state
         for e in range(E_pos.shape[0]):  # s <- P s + Q q_end (``_state_rows``; rows indexed, not viewed: ``_dot``)
             for j in range(n_s):
@@ -666,7 +683,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             qv[0, i] = s
 
     @njit(cache=True, nogil=True)
-    def _steps(k0, k1, every, h, MT, C_ij, C_v, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
+    def _steps(k0, k1, every, h, MT, C_ij, C_v, c_band, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
                pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
                f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out):
         """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
@@ -676,13 +693,14 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         made again when a window leaves it). Returns 0, the step whose contact forces did not converge,
         or minus the step whose middle block was not positive definite."""
         nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
-        x1, extra, yt, gc = np.zeros(nb + 2 * KD), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1 padded by the band
+        x1, extra, yt, gc = np.zeros((2, nb + 2 * KD)), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1: padded
         Z = np.zeros((n_c + 2, nb))  # the block's forward sweep (``_block_forward``; the last row a spare, zero)
         start, order = np.empty(n_c + 2, dtype=np.int64), np.empty(n_c + 2, dtype=np.int64)
         cp = np.empty((n_c, N.shape[2]), dtype=np.int64)
         p, q = seg[0], seg[1]
         for j in range(nb):
-            x1[j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
+            x1[0, j + KD] = 4.0 / h**2 * u[j] + 4.0 / h * v[j] + a[j]
+            x1[1, j + KD] = 2.0 / h * u[j] + v[j]
         Cm, d0, F, Fs = np.empty((n_c, n_c)), np.empty(n_c), np.empty(n_c), np.empty(n_c)
         work, J = np.empty((6, n_c)), np.empty((n_c, n_c))  # (the Hertz Newton's scratch)
         f_ext, rv, q0, sn = np.empty(n_q), np.empty(n_q), np.empty(n_q), np.zeros((2, E_s.shape[1] + 2 * PW))
@@ -701,7 +719,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
                 if not _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
                     return -k
                 seg[0], seg[1] = p, q
-            _rail_trial(h, MT, C_ij, C_v, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z)
+            _rail_trial(h, MT, C_ij, C_v, c_band, L, dinv, R0, VR, Vdinv, V0, p, q, E_pos, E_H, E_s, u, v, x1, extra, yt, Z)
             _block_forward(c, SL, Sdinv, p, q, N, cp, Z, start, order)
             _contacts(c, Z, start, q, loc, r, Cm, d0)
             for i in range(n_q):
