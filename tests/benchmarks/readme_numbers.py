@@ -88,7 +88,7 @@ def block_timings() -> str:
             f"{vt_np / vt_c:.1f}× the compiled command |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases on a worker "
             "thread of the command's process (the compiled loop releases the GIL) |\n"
-            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep1 / sweep2:.2f}× the one-worker time (six short cases: "
+            f"| `sweep ... --workers 2` | {sweep2:.1f} | {sweep2 / sweep1:.2f}× the one-worker time (six short cases: "
             "most of the time is the imports) |\n"
             f"| `sweep ... --workers 2 --processes` | {sweep_p:.1f} | {sweep_p / sweep2:.2f}× the two threads' time "
             f"(two processes to start); the three tables {'identical' if same else 'DIFFERENT'} |")
