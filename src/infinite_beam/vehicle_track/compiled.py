@@ -173,6 +173,26 @@ def _state_rows(P, Q, n_s: int) -> tuple:
     return D, dc, ptr, rc, val
 
 
+def _mass_and_damping(section, rows, pos) -> tuple:
+    """M and C for ``_rail_trial``: MT (2, KD + 1, n_band + KD), their upper band diagonals (both are symmetric),
+    KD zeros in front, MT[j, t, KD + i] = X_(i, i+t); the damping as a list of its entries (C_ij rows and
+    columns, C_v values) when it has few (pads, ballast: fewer than the band's unknowns), and then MT[1] = 0,
+    else by its diagonals too (c_band; a viscous bed, every node's: as a list it took 4 of the 8 us of a
+    step on a 622-unknown section)."""
+    nb = rows.size
+    MT = np.zeros((2, KD + 1, nb + KD))
+    for j, X in enumerate((section.M, section.C)):
+        MT[j, :, KD:] = band_rows(X, rows, pos)[:, KD:].T
+    Cb = band_rows(section.C, rows, pos)
+    ci, ct = np.nonzero(Cb)
+    c_band = ci.size > nb
+    if c_band:
+        ci, ct = ci[:0], ct[:0]
+    else:
+        MT[1] = 0.0
+    return MT, np.column_stack([ci, ci + ct - KD]).astype(np.int64), Cb[ci, ct], c_band
+
+
 def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None):
     """Run the n steps of ``solver.simulate`` compiled; returns (F, w, q, snapshots) as the
     NumPy path fills them (every ``every``-th step; ``vehicle`` a ``VehicleIntegrator`` after
@@ -193,21 +213,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
     S_L, S_R, S_dinv, S_U, S_b = (np.zeros((nb, KD + 1)), np.zeros((nb, KD + 1)), np.zeros(nb), np.zeros((nb, KD + 1)),
                                   np.zeros((nb, KD + 1)))  # the middle block's factor (``_middle``)
     seg = np.array([-1, -1], dtype=np.int64)  # the middle block [p, q) of the band's unknowns (-1: none yet)
-    # M and C by their diagonals: the upper ones (both are symmetric), KD zeros in front; the damping as a list of
-    # its entries when it has few (pads, ballast: fewer than the band's unknowns), else by its diagonals too (a
-    # viscous bed: every node's; as a list it took 4 of the 8 us of a step on a 622-unknown section)
-    MT = np.zeros((2, KD + 1, nb + KD))
-    for j, X in enumerate((section.M, section.C)):
-        MT[j, :, KD:] = band_rows(X, rows, pos)[:, KD:].T
-    Cb = band_rows(section.C, rows, pos)
-    ci, ct = np.nonzero(Cb)
-    c_band = ci.size > nb
-    if c_band:
-        ci, ct = ci[:0], ct[:0]
-    else:
-        MT[1] = 0.0
-    C_ij = np.column_stack([ci, ci + ct - KD]).astype(np.int64)
-    C_v = Cb[ci, ct]
+    MT, C_ij, C_v, c_band = _mass_and_damping(section, rows, pos)
     n_c = drive.offsets.size
     ends = d["ends"]
     n_s = max((H.shape[1] for _, H, _, _ in ends), default=0)
