@@ -83,9 +83,9 @@ def test_every_end_on_a_continuous_bed(ends):
 
 @pytest.mark.parametrize("speed, x0, t_end", [(-30.0, 5.0, 0.01), (0.0, 4.0, 0.01), (600.0, 1.5, 0.006)])
 def test_a_vehicle_running_back_standing_or_passing_windows_in_one_step(speed, x0, t_end):
-    # the wheels' windows keep their unit responses in a ring while they move on (compiled.py): running
-    # back, standing, and at 600 m/s (3 cm a step, more than half an element) they are rebuilt or kept
-    # as the NumPy path's single solves give them
+    # the wheels' windows move along the band and leave the middle block (compiled.py, made again ahead in
+    # the direction they left it by): running back, standing, and at 600 m/s (3 cm a step, more than half an
+    # element) the steps equal the NumPy path's
     beam = uic60(b=4e7, c=1e5)
     out = _both(lambda: TrackSection(beam, length=8.0, element_size=0.05, h=H, ends="clamped"),
                 Bogie(), speed=speed, x0=x0, t_end=t_end, ramp=0.005, snapshots=(t_end,))
