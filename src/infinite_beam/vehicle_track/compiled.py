@@ -388,7 +388,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
         its time), so the loop takes none."""
         s = 0.0
         o = np.uint64(i0)
-        for k in range(np.uint64(i1 - i0)):
+        for k in range(np.uint64(max(i1 - i0, 0))):
             s += Z[a, o + k] * Z[b, o + k]
         return s
 
@@ -648,7 +648,7 @@ if njit is not None:  # the compiled functions (module level, so that Numba can 
             gc[o + j] = Z[0, o + j]
         for i in range(n_c):
             f, o = F[i], np.uint64(start[1 + i])
-            for j in range(np.uint64(q - start[1 + i])):
+            for j in range(np.uint64(max(q - start[1 + i], 0))):
                 gc[o + j] += f * Z[1 + i, o + j]
         _sweep_up(SR, Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0)
         _sweep_pair(VL, Vdinv, R, dinv, yt, gc, q, nb, p, 0, gc[q - 1], gc[q - 2], gc[q - 3], gc[q - 4], gc[p], gc[p + 1],
