@@ -1,6 +1,8 @@
 """Helpers of the FMU tests: an fmpy slave that keeps the FMU's log."""
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+from infinite_beam.fmu.validation import unzipped
 
 
 _LOGS: dict = {}  # instance name -> its log of (status, message)
@@ -46,7 +48,7 @@ class Slave:
         else:
             self._cb = _callbacks()
             _LOGS[name] = self.log  # the logger dispatches by instance name (unique among live Slaves)
-            self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(str(path)),
+            self.s = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipped(path),
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
             self.s.instantiate(loggingOn=True, callbacks=self._cb)
         self.s.setupExperiment(startTime=start_time)
@@ -74,7 +76,7 @@ class FMI3AsFMI2:
         def keep(env, status, category, message):
             log.append((status, message.decode()))
 
-        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier,
+        self.fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipped(path), modelIdentifier=md.coSimulation.modelIdentifier,
                              instanceName=name)
         self.fmu.instantiate(loggingOn=True, logMessage=keep)
         self._start = 0.0

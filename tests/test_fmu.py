@@ -442,3 +442,18 @@ def test_two_kinds_one_after_the_other_in_one_python_process(fmus, tmp_path):
     """)
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "OK" in r.stdout, (r.returncode, r.stderr[-2000:])
+
+
+def test_an_extracted_fmu_is_removed_when_the_process_exits(tmp_path):
+    # fmu.validation.unzipped (the library's masters and these tests extract every FMU they open): fmpy's
+    # extract leaves the folder behind, and runs of the suite had left tens of thousands of them
+    import zipfile
+
+    fmu = tmp_path / "any.fmu"
+    with zipfile.ZipFile(fmu, "w") as z:
+        z.writestr("modelDescription.xml", "<fmiModelDescription/>")
+    code = ("import os, sys\nfrom infinite_beam.fmu.validation import unzipped\nd = unzipped(sys.argv[1])\n"
+            "assert os.path.isfile(os.path.join(d, 'modelDescription.xml'))\nprint(d)")
+    out = subprocess.run([sys.executable, "-c", code, str(fmu)], capture_output=True, text=True, check=True)
+    folder = Path(out.stdout.strip())
+    assert folder.name and not folder.exists()

@@ -13,13 +13,14 @@ import pytest
 
 pytest.importorskip("fmpy")
 
-from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 from fmpy.fmi3 import FMU3Slave  # noqa: E402
 
 from fmu_helpers import fmutool_check  # noqa: E402
 from infinite_beam.fmu.native import build_native_fmu  # noqa: E402
+from infinite_beam.fmu.validation import unzipped  # noqa: E402
 
 pytestmark = [pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler: the native FMU is compiled at build"),
               pytest.mark.xdist_group("fmi3")]
@@ -54,7 +55,7 @@ def built(tmp_path_factory):
 def _slave(path, name="x", t0=0.0):
     md = read_model_description(str(path))
     cls = FMU3Slave if md.fmiVersion == "3.0" else FMU2Slave
-    s = cls(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+    s = cls(guid=md.guid, unzipDirectory=unzipped(path), modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name)
     s.instantiate()
     if md.fmiVersion == "3.0":
@@ -214,7 +215,7 @@ def test_fmi3_semantics(built):
 def test_fmi3_wrong_token_is_refused(built):
     path = built["point admittance"][3]
     md = read_model_description(str(path))
-    s = FMU3Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=extract(str(path)),
+    s = FMU3Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=unzipped(path),
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
     with pytest.raises(Exception):
         s.instantiate()

@@ -25,10 +25,11 @@ import textwrap
 import time
 from pathlib import Path
 
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from infinite_beam.fmu.build import build_fmu
+from infinite_beam.fmu.validation import unzipped
 
 TRIVIAL = '''
 from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Real
@@ -56,7 +57,7 @@ def instantiate(path, name, params):
     md = read_model_description(str(path))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     t0 = time.perf_counter()
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path),
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=0.0)

@@ -22,13 +22,15 @@ def cosimulate_fmpy(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params
     """Jacobi co-simulation of the rail FMU and the wheel FMU in a plain fmpy
     master loop with communication step dt [s]. Returns (t, w_rail, F_c);
     stops early (returns what it has) if a doStep fails or values blow up."""
-    from fmpy import extract, read_model_description
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
+
+    from ..fmu.validation import unzipped
 
     slaves = []
     for path, params, name in ((beam_fmu, beam_params or {}, "rail"), (wheel_fmu, wheel_params or {}, "wheel")):
         md = read_model_description(str(path))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path),
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         s.instantiate()
         vr = _vrefs(md)

@@ -101,15 +101,29 @@ def _applies(fixed, start) -> bool:
     return fixed is None or all(fixed.get(k) == v for k, v in start.items())
 
 
+def unzipped(path) -> str:
+    """The FMU at ``path`` extracted by fmpy into a temporary folder that is removed when the process exits
+    (fmpy's ``extract`` leaves it behind: an extracted FMU is one or two MB, and the test suite's masters
+    left about 570 of them a run)."""
+    import atexit
+    import shutil
+
+    from fmpy import extract
+
+    folder = extract(str(path))
+    atexit.register(shutil.rmtree, folder, True)
+    return folder
+
+
 def open_slave(path, *, name: str = "inst", start_time: float = 0.0, start_values=None):
     """An initialised fmpy ``FMU2Slave`` of the FMU at ``path`` and its value
     references by name, for masters written by hand (tests, benchmarks)."""
-    from fmpy import extract, read_model_description
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
 
     md = read_model_description(str(path))
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path), modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName=name)
     s.instantiate()
     s.setupExperiment(startTime=start_time)
