@@ -689,6 +689,7 @@ def row_random(kind):
 
 
 def _c_host():
+    import atexit
     import shutil
 
     if shutil.which("cc") is None:
@@ -697,6 +698,7 @@ def _c_host():
         from infinite_beam.fmu.native import compile_c_host
 
         _HOST["dir"] = tempfile.mkdtemp()
+        atexit.register(shutil.rmtree, _HOST["dir"], True)  # (as fmu.validation.unzipped: nothing left behind)
         _HOST["exe"] = compile_c_host(Path(_HOST["dir"]) / "fmu_host")
     return _HOST["exe"]
 
