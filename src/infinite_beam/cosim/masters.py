@@ -14,32 +14,14 @@ from ..exceptions import InputError
 __all__ = ["cosimulate_fmpy", "cosimulate_libcosim"]
 
 
-def _vrefs(md):
-    return {v.name: v.valueReference for v in md.modelVariables}
-
-
 def cosimulate_fmpy(beam_fmu, wheel_fmu, *, dt: float, t_end: float, beam_params=None, wheel_params=None):
     """Jacobi co-simulation of the rail FMU and the wheel FMU in a plain fmpy
     master loop with communication step dt [s]. Returns (t, w_rail, F_c);
     stops early (returns what it has) if a doStep fails or values blow up."""
-    from fmpy import read_model_description
-    from fmpy.fmi2 import FMU2Slave
+    from ..fmu.validation import open_slave
 
-    from ..fmu.validation import unzipped
-
-    slaves = []
-    for path, params, name in ((beam_fmu, beam_params or {}, "rail"), (wheel_fmu, wheel_params or {}, "wheel")):
-        md = read_model_description(str(path))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        s.instantiate()
-        vr = _vrefs(md)
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        for k, v in params.items():
-            (s.setInteger if isinstance(v, int) else s.setReal)([vr[k]], [v])
-        s.exitInitializationMode()
-        slaves.append((s, vr))
+    pairs = ((beam_fmu, beam_params or {}, "rail"), (wheel_fmu, wheel_params or {}, "wheel"))
+    slaves = [open_slave(path, name=name, start_values=params) for path, params, name in pairs]  # (initialised)
     (rail, rv), (wheel, wv) = slaves
     N = int(round(t_end / dt))
     t = dt * np.arange(N + 1)
