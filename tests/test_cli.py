@@ -130,6 +130,16 @@ def test_console_exits_with_the_status_and_all_its_output(tmp_path, capsys):
     assert bad.returncode == 2 and "--omega-max" in bad.stderr and "Traceback" not in bad.stderr
 
 
+def test_console_runs_the_command_with_its_collector_thresholds():
+    # cli.console sets the command's thresholds (GC_THRESHOLDS) before main runs (Python's default: 700, 10, 10)
+    code = ("import gc\nfrom infinite_beam import cli\nprint(gc.get_threshold())\n"
+            "cli.main = lambda: print(gc.get_threshold()) or 0\ncli.console()")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
+    from infinite_beam.cli import GC_THRESHOLDS
+
+    assert out[0] == "(700, 10, 10)" and out[1] == str(GC_THRESHOLDS) and GC_THRESHOLDS[0] > 700
+
+
 def test_end_stiffness_csv(tmp_path):
     from infinite_beam import uic60
     from infinite_beam.end_stiffness import end_stiffness

@@ -1192,12 +1192,21 @@ def main(argv=None) -> int:
         return 130
 
 
+#: the command's collector thresholds (``console``): young objects collected after 200 000 allocations, not 700
+GC_THRESHOLDS = (200_000, 30, 30)
+
+
 def console() -> None:
     """The ``infinite-beam`` command (and ``python -m infinite_beam.cli``): ``main``, then the process
-    exits with its status. What the run made stays frozen for the collector (``gc.freeze``): the
-    interpreter's exit otherwise collects it all again, object by object, in reference cycles that
-    hold nothing left to write (every file the commands write is closed when they return); measured
-    0.4-0.7 s of a run's 2.5-3.9 s (the vehicle-track example and its study, docs/sweep.md)."""
+    exits with its status. The command's process collects reference cycles less often than Python's
+    default (``GC_THRESHOLDS``, as mypy's command does): the libraries' imports leave ~190 000 objects
+    that each full collection walked again, 0.3-0.4 s of the vehicle-track example and of its study
+    (four full collections, measured; docs/sweep.md), one young collection of 0.1 s now. What the run
+    made stays frozen for the collector at the exit (``gc.freeze``): the interpreter's exit otherwise
+    collects it all again, object by object, in reference cycles that hold nothing left to write
+    (every file the commands write is closed when they return); measured 0.4-0.7 s of a run's
+    2.5-3.9 s (the vehicle-track example and its study, docs/sweep.md)."""
+    gc.set_threshold(*GC_THRESHOLDS)
     status = main()
     sys.stdout.flush()
     gc.freeze()

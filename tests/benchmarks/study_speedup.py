@@ -1,0 +1,140 @@
+"""The vehicle-track study end to end against an earlier revision of the project, and the floor under
+it that no code of the project can take off, in interleaved rounds of one run:
+
+    git worktree add /tmp/base 2babf45     # the solver before the compiled loop (docs/sweep.md)
+    python tests/benchmarks/study_speedup.py --baseline /tmp/base [--rounds 3] [--config STUDY]
+
+Each round runs, each in a cold process (wall time of the process):
+
+- the study's command, ``infinite-beam sweep --config STUDY --workers 1 --no-plots``, on the
+  baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's;
+- the libraries' start: a process that only does what the study's process needs of its libraries and
+  nothing of the project's -- Python; numpy and scipy's linalg, sparse and special; Numba's import and
+  its first call of a function from Numba's cache (Numba loads its registries then); scipy.signal
+  (P2's low-pass filter); dask.distributed's local cluster of one worker thread running one task; the
+  exit with the collector frozen, as the command exits (``cli.console``).
+
+The floor of the study is the libraries' start plus the cases' steps at one banded back-substitution of
+each case's section a step (the physical floor of an implicit step, docs/vehicle-track.md, measured here
+with the compiled back-substitution). The table gives the ratios baseline / study (the speed-up) and
+baseline / floor (the most any code of the project could reach in that round); and how far the two
+tables differ (largest relative difference per column).
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+
+from infinite_beam.sweep import end_fit, fit_key, load_study, study_cases
+from vehicle_track_speed import _backsub_times  # (this folder)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+#: a function for Numba's cache (the floor's first call loads it as the command loads its loop)
+_CACHED = textwrap.dedent("""
+    from numba import njit
+
+    @njit(cache=True, nogil=True)
+    def one(x):
+        return x + 1.0
+    """)
+
+#: the libraries' start (module docstring); argv[1]: the folder of _CACHED's module
+_FLOOR = textwrap.dedent("""
+    import gc, sys
+    sys.path.insert(0, sys.argv[1])
+    import numpy, scipy.linalg, scipy.sparse, scipy.special
+    import numba, cached
+    cached.one(1.0)
+    import scipy.signal
+    from distributed import Client, LocalCluster
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0") as c:
+        with Client(c) as client:
+            client.submit(cached.one, 1.0).result()
+    gc.freeze()
+    """)
+
+
+def _wall(argv, env=None) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    return time.perf_counter() - t0
+
+
+def _steps_floor(study) -> float:
+    """Seconds of the study's steps at one compiled back-substitution of each case's section a step."""
+    total = 0.0
+    for case in study_cases(study):
+        built = study["_base"].with_(case).build(end_fit=end_fit(fit_key(study, case)))
+        n = int(round(built.t_end / built.section.h))
+        total += n * _backsub_times(built.section)[0]
+    return total
+
+
+def _table_difference(old: str, new: str) -> dict:
+    """{column: largest relative difference} of two results tables of the same cases."""
+    a, b = (list(csv.DictReader(io.StringIO(t))) for t in (old, new))
+    out = {}
+    for col in ("F_max", "P1", "P2", "P2_jenkins"):
+        if col in a[0] and col in b[0]:
+            x = np.array([float(r[col]) for r in a])
+            y = np.array([float(r[col]) for r in b])
+            out[col] = float(np.max(np.abs(x - y) / np.abs(x)))
+    return out
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0], allow_abbrev=False)
+    p.add_argument("--baseline", required=True, help="a source tree of the earlier revision (its src/ is run)")
+    p.add_argument("--rounds", type=int, default=3, help="interleaved rounds (default %(default)s)")
+    p.add_argument("--config", default=str(ROOT / "examples" / "vehicle_track_study.toml"))
+    a = p.parse_args(argv)
+    base_src = Path(a.baseline).resolve() / "src"
+    if not (base_src / "infinite_beam" / "__init__.py").is_file():
+        sys.exit(f"--baseline {a.baseline}: no src/infinite_beam in it (a checkout of the project, e.g. git worktree)")
+    env_base = {**os.environ, "PYTHONPATH": str(base_src)}
+    where = subprocess.run([sys.executable, "-c", "import infinite_beam; print(infinite_beam.__file__)"],
+                           env=env_base, capture_output=True, text=True, check=True).stdout.strip()
+    if not Path(where).is_relative_to(base_src):
+        sys.exit(f"the baseline's process imports {where}, not the baseline's sources")
+    study = load_study(a.config)
+    floor_steps = _steps_floor(study)  # (makes the end fits first: no run pays for them)
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        Path(d, "cached.py").write_text(_CACHED)
+        floor_cmd = [sys.executable, "-c", _FLOOR, d]
+        _wall(floor_cmd)  # (compiles into Numba's cache)
+        cmd = [sys.executable, "-m", "infinite_beam.cli", "sweep", "--config", a.config, "--workers", "1",
+               "--no-plots", "--force"]
+        for r in range(a.rounds):
+            old = _wall(cmd + ["--out", f"{d}/old"], env=env_base)
+            new = _wall(cmd + ["--out", f"{d}/new"])
+            libs = _wall(floor_cmd)
+            rows.append((r + 1, old, new, libs))
+            print(f"  round {r + 1}/{a.rounds}: baseline {old:.1f} s, now {new:.2f} s", file=sys.stderr)
+        diff = _table_difference(Path(d, "old", "results.csv").read_text(), Path(d, "new", "results.csv").read_text())
+    n = len(study_cases(study))
+    print(f"{n} cases of {a.config}, one worker, no plots; baseline: {a.baseline}")
+    print("| round | baseline [s] | now [s] | libraries' start [s] | floor [s] | speed-up | "
+          "baseline / floor |")
+    print("|---|---|---|---|---|---|---|")
+    for r, old, new, libs in rows:
+        floor = libs + floor_steps
+        print(f"| {r} | {old:.1f} | {new:.2f} | {libs:.2f} | {floor:.2f} | {old / new:.1f}x | {old / floor:.1f}x |")
+    print(f"floor = the libraries' start + the {n} cases' steps at one back-substitution each "
+          f"({floor_steps:.2f} s); the tables differ by at most "
+          + ", ".join(f"{k} {v:.1e}" for k, v in diff.items()) + " (relative)")
+
+
+if __name__ == "__main__":
+    main()
