@@ -148,6 +148,29 @@ def test_a_failing_case_is_named(tmp_path, monkeypatch):
         run_sweep(study, workers=1, progress=None)
 
 
+@pytest.mark.skipif(not compiled.available(), reason="the vehicle-track study runs on worker threads with Numba only")
+def test_the_local_workers_run_without_the_statistical_profiler(tmp_path, monkeypatch):
+    # sweep.run_sweep: the local cluster's workers do not sample the threads' stacks (no dashboard is shown);
+    # the setting is the cluster's only: the process's Dask configuration is unchanged after the study
+    import dask
+    from distributed import get_worker
+
+    from infinite_beam import sweep
+
+    path = tmp_path / "vt.toml"
+    path.write_text(VT_STUDY)
+    study = load_study(path)
+    before = dask.config.get("distributed.worker.profile.enabled")
+
+    def callbacks(study, case, fit=None):
+        return {"profile": "profile" in get_worker().periodic_callbacks}
+
+    monkeypatch.setattr(sweep, "run_case", callbacks)
+    rows = run_sweep(study, workers=1, progress=None)
+    assert rows == [{"profile": False}] * len(study_cases(study))
+    assert dask.config.get("distributed.worker.profile.enabled") == before is True  # (Dask's default)
+
+
 @pytest.mark.parametrize("name, n", [("moving_load_study.toml", 10), ("vehicle_track_study.toml", 6),
                                      ("vehicle_track_grid_study.toml", 24)])
 def test_the_example_studies_load_with_their_cases(name, n):

@@ -218,6 +218,7 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
     the same with any number and kind of workers (worker threads run with one BLAS thread, as Dask's
     worker processes do)."""
     try:
+        import dask
         from distributed import Client, LocalCluster, as_completed
     except ImportError:  # pragma: no cover - depends on the environment
         raise ParameterError("sweeps need dask.distributed: pip install 'infinite-beam[dask]'") from None
@@ -233,6 +234,10 @@ def run_sweep(study: dict, *, scheduler: str | None = None, workers: int | None 
             # the scheduler's HTTP server on a free port: with the default (8787, also with the dashboard off)
             # a second study on the same machine warned "Port 8787 is already in use"
             layout = dict(n_workers=n, threads_per_worker=1) if processes else dict(n_workers=1, threads_per_worker=n)
+            # no statistical profiler in the local workers: it samples the stacks of the threads every 10 ms
+            # for a dashboard page nobody is shown (the port above is a random one), and takes the GIL from
+            # the cases' Python to do it (docs/sweep.md)
+            stack.enter_context(dask.config.set({"distributed.worker.profile.enabled": False}))
             cluster = stack.enter_context(LocalCluster(**layout, processes=processes, dashboard_address=":0"))
             client = stack.enter_context(Client(cluster))
         else:

@@ -9,7 +9,7 @@ Each round runs, each in a cold process (wall time of the process):
 - the study's command, ``infinite-beam sweep --config STUDY --workers 1 --no-plots``, on the
   baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's;
 - the libraries' start: a process that only does what the study's process needs of its libraries and
-  nothing of the project's -- Python; numpy and scipy's linalg, sparse and special; Numba's import and
+  nothing of the project's (with the command's collector thresholds, ``cli.GC_THRESHOLDS``) -- Python; numpy and scipy's linalg, sparse and special; Numba's import and
   its first call of a function from Numba's cache (Numba loads its registries then); scipy.signal
   (P2's low-pass filter); dask.distributed's local cluster of one worker thread running one task; the
   exit with the collector frozen, as the command exits (``cli.console``).
@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from infinite_beam.cli import GC_THRESHOLDS
 from infinite_beam.sweep import end_fit, fit_key, load_study, study_cases
 from vehicle_track_speed import _backsub_times  # (this folder)
 
@@ -49,9 +50,11 @@ _CACHED = textwrap.dedent("""
         return x + 1.0
     """)
 
-#: the libraries' start (module docstring); argv[1]: the folder of _CACHED's module
+#: the libraries' start (module docstring); argv[1]: the folder of _CACHED's module, argv[2:5]: the collector's
+#: thresholds
 _FLOOR = textwrap.dedent("""
     import gc, sys
+    gc.set_threshold(*map(int, sys.argv[2:5]))  # (the command's, cli.GC_THRESHOLDS)
     sys.path.insert(0, sys.argv[1])
     import numpy, scipy.linalg, scipy.sparse, scipy.special
     import numba, cached
@@ -112,7 +115,7 @@ def main(argv=None):
     rows = []
     with tempfile.TemporaryDirectory() as d:
         Path(d, "cached.py").write_text(_CACHED)
-        floor_cmd = [sys.executable, "-c", _FLOOR, d]
+        floor_cmd = [sys.executable, "-c", _FLOOR, d, *map(str, GC_THRESHOLDS)]
         _wall(floor_cmd)  # (compiles into Numba's cache)
         cmd = [sys.executable, "-m", "infinite_beam.cli", "sweep", "--config", a.config, "--workers", "1",
                "--no-plots", "--force"]

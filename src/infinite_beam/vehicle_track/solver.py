@@ -24,11 +24,16 @@ from __future__ import annotations
 
 import csv
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from tqdm.auto import tqdm
+from tqdm.std import TqdmExperimentalWarning
+
+with warnings.catch_warnings():  # tqdm.auto's bar (console or notebook) without its asyncio, 0.06 s to import
+    warnings.simplefilter("ignore", category=TqdmExperimentalWarning)
+    from tqdm.autonotebook import tqdm
 
 from ..blas_threads import one_blas_thread
 from ..checks import check_choice, check_real
