@@ -7,7 +7,9 @@ it that no code of the project can take off, in interleaved rounds of one run:
 Each round runs, each in a cold process (wall time of the process):
 
 - the study's command, ``infinite-beam sweep --config STUDY --workers 1 --no-plots``, on the
-  baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's;
+  baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's, both compiled to bytecode first
+  (``compileall``, as an installed package is: a machine with PYTHONDONTWRITEBYTECODE set would
+  otherwise compile the project's modules in every process);
 - the libraries' start: a process that only does what the study's process needs of its libraries and
   nothing of the project's (with the command's collector thresholds, ``cli.GC_THRESHOLDS``) -- Python; numpy and scipy's linalg, sparse and special; Numba's import and
   its first call of a function from Numba's cache (Numba loads its registries then); scipy.signal
@@ -110,6 +112,8 @@ def main(argv=None):
                            env=env_base, capture_output=True, text=True, check=True).stdout.strip()
     if not Path(where).is_relative_to(base_src):
         sys.exit(f"the baseline's process imports {where}, not the baseline's sources")
+    for src in (base_src, ROOT / "src"):  # (bytecode as an installation has it: this machine may set
+        subprocess.run([sys.executable, "-m", "compileall", "-q", str(src)], check=True)  # PYTHONDONTWRITEBYTECODE)
     study = load_study(a.config)
     floor_steps = _steps_floor(study)  # (makes the end fits first: no run pays for them)
     rows = []
