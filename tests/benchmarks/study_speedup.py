@@ -19,8 +19,9 @@ Each round runs, each in a cold process (wall time of the process):
 The floor of the study is the libraries' start plus the cases' steps at one banded back-substitution of
 each case's section a step (the physical floor of an implicit step, docs/vehicle-track.md, measured here
 with the compiled back-substitution). The table gives the ratios baseline / study (the speed-up) and
-baseline / floor (the most any code of the project could reach in that round); and how far the two
-tables differ (largest relative difference per column).
+baseline / floor (the most any code of the project could reach in that round); then the ratio of the
+best times over the rounds (the estimate least moved by the shared machine's load, as timeit takes)
+and of the median times; and how far the two tables differ (largest relative difference per column).
 """
 from __future__ import annotations
 
@@ -138,6 +139,13 @@ def main(argv=None):
     for r, old, new, libs in rows:
         floor = libs + floor_steps
         print(f"| {r} | {old:.1f} | {new:.2f} | {libs:.2f} | {floor:.2f} | {old / new:.1f}x | {old / floor:.1f}x |")
+    old_t, new_t, floor_t = (np.array([row[i] for row in rows]) for i in (1, 2, 3))
+    floor_t = floor_t + floor_steps
+    print(f"over the rounds: the best times {old_t.min():.1f} s and {new_t.min():.2f} s, "
+          f"{old_t.min() / new_t.min():.1f}x (the floor's best {floor_t.min():.2f} s, {old_t.min() / floor_t.min():.1f}x); "
+          f"the median times {np.median(old_t):.1f} s and {np.median(new_t):.2f} s, "
+          f"{np.median(old_t) / np.median(new_t):.1f}x; the rounds' speed-ups "
+          f"{(old_t / new_t).min():.1f}-{(old_t / new_t).max():.1f}x")
     print(f"floor = the libraries' start + the {n} cases' steps at one back-substitution each "
           f"({floor_steps:.2f} s); the tables differ by at most "
           + ", ".join(f"{k} {v:.1e}" for k, v in diff.items()) + " (relative)")
