@@ -4,7 +4,8 @@ it that no code of the project can take off, in interleaved rounds of one run:
     git worktree add /tmp/base 2babf45     # the solver before the compiled loop (docs/sweep.md)
     python tests/benchmarks/study_speedup.py --baseline /tmp/base [--rounds 3] [--config STUDY]
 
-Each round runs, each in a cold process (wall time of the process):
+After one untimed run of each revision (the end fits either lacks and Numba's cache made, so that no
+round pays for them), each round runs, each in a cold process (wall time of the process):
 
 - the study's command, ``infinite-beam sweep --config STUDY --workers 1 --no-plots``, on the
   baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's, both compiled to bytecode first
@@ -102,9 +103,11 @@ def _table_difference(old: str, new: str) -> dict:
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0], allow_abbrev=False)
     p.add_argument("--baseline", required=True, help="a source tree of the earlier revision (its src/ is run)")
-    p.add_argument("--rounds", type=int, default=3, help="interleaved rounds (default %(default)s)")
+    p.add_argument("--rounds", type=int, default=3, help="interleaved rounds, at least 1 (default %(default)s)")
     p.add_argument("--config", default=str(ROOT / "examples" / "vehicle_track_study.toml"))
     a = p.parse_args(argv)
+    if a.rounds < 1:
+        p.error(f"--rounds [-] must be at least 1; received {a.rounds}")
     base_src = Path(a.baseline).resolve() / "src"
     if not (base_src / "infinite_beam" / "__init__.py").is_file():
         sys.exit(f"--baseline {a.baseline}: no src/infinite_beam in it (a checkout of the project, e.g. git worktree)")
@@ -124,6 +127,8 @@ def main(argv=None):
         _wall(floor_cmd)  # (compiles into Numba's cache)
         cmd = [sys.executable, "-m", "infinite_beam.cli", "sweep", "--config", a.config, "--workers", "1",
                "--no-plots", "--force"]
+        for env in (env_base, None):  # (untimed: fits either revision lacks and Numba's cache made first)
+            _wall(cmd + ["--out", f"{d}/warm"], env=env)
         for r in range(a.rounds):
             old = _wall(cmd + ["--out", f"{d}/old"], env=env_base)
             new = _wall(cmd + ["--out", f"{d}/new"])
