@@ -170,9 +170,9 @@ def test_state_calls_before_initialisation_do_not_crash_a_host(components, tmp_p
     # (tests/benchmarks/pythonfmu_exit.py measures the rates); each guarded binary is reported.
     script = textwrap.dedent(f"""
         from fmpy import read_model_description
+        from fmpy.fmi2 import FMU2Slave
 
         from infinite_beam.fmu.validation import unzipped
-        from fmpy.fmi2 import FMU2Slave
         for path in {[str(components['vehicle']), str(components['track'])]!r}:
             md = read_model_description(path)
             s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped(path), modelIdentifier=md.coSimulation.modelIdentifier,

@@ -181,15 +181,13 @@ def _mass_and_damping(section, rows, pos) -> tuple:
     step on a 622-unknown section)."""
     nb = rows.size
     MT = np.zeros((2, KD + 1, nb + KD))
-    for j, X in enumerate((section.M, section.C)):
-        MT[j, :, KD:] = band_rows(X, rows, pos)[:, KD:].T
+    MT[0, :, KD:] = band_rows(section.M, rows, pos)[:, KD:].T
     Cb = band_rows(section.C, rows, pos)
     ci, ct = np.nonzero(Cb)
     c_band = ci.size > nb
     if c_band:
+        MT[1, :, KD:] = Cb[:, KD:].T
         ci, ct = ci[:0], ct[:0]
-    else:
-        MT[1] = 0.0
     return MT, np.column_stack([ci, ci + ct - KD]).astype(np.int64), Cb[ci, ct], c_band
 
 
