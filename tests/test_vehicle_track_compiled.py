@@ -1,9 +1,11 @@
-"""The compiled vehicle-track step loop (vehicle_track/compiled.py) against the NumPy path
+"""The compiled vehicle-track step loop (vehicle_track/compiled.py), both its backends (the project's C,
+c_loop.py and native/steps.c, and Numba, numba_loop.py) against the NumPy path
 (vehicle_track/solver.py), which is the reference: the same step, so equal to rounding.
 The bound 1e-10 (relative to the largest value) is issue 21's; measured 1.3e-11 on the
 example (F), 2.4e-11 (vehicle DOFs). The NumPy path itself is checked against closed forms
 in test_vehicle_track.py."""
-import inspect
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,13 +14,17 @@ from infinite_beam import ParameterError, uic60
 from infinite_beam.rational.cache import cached_fit
 from infinite_beam.track.section import TrackSection
 from infinite_beam.track.supports import DiscreteSupports
-from infinite_beam.vehicle_track import compiled
+from infinite_beam.vehicle_track import c_loop, compiled
 from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.irregularities import wheel_flat
 from infinite_beam.vehicle_track.solver import simulate
 from infinite_beam.vehicle_track.vehicles import Bogie, Wheel
 
-pytestmark = pytest.mark.skipif(not compiled.available(), reason="Numba is not installed (the test extra has it)")
+#: the backends that run here (the test extra has Numba; the C loop needs a C compiler, which the tests of the
+#: native FMUs need too)
+LOOPS = [b for b in compiled.BACKENDS if compiled.backend(b)[0] is not None]
+pytestmark = pytest.mark.skipif(not LOOPS, reason="neither a C compiler nor Numba")
+numba_only = pytest.mark.skipif("numba" not in LOOPS, reason="Numba is not installed (the test extra has it)")
 
 H = 5e-5
 
@@ -30,7 +36,7 @@ def _rel(a, b):
 
 def _both(make_section, vehicle, **kw):
     out = {}
-    for engine in ("compiled", "numpy"):
+    for engine in (*LOOPS, "numpy"):
         sec = make_section()
         res = simulate(sec, vehicle, engine=engine, **kw)
         out[engine] = (res, {**sec.step_state(), "next": sec.trial(np.zeros(sec.n_dof))})
@@ -38,8 +44,13 @@ def _both(make_section, vehicle, **kw):
 
 
 def _assert_equal(out, bound=1e-10):
-    (a, sa), (b, sb) = out["compiled"], out["numpy"]
-    assert a.engine == "compiled" and b.engine == "numpy"
+    for loop in LOOPS:
+        _assert_loop_equal(out[loop], out["numpy"], loop, bound)
+
+
+def _assert_loop_equal(compiled_run, numpy_run, loop, bound):
+    (a, sa), (b, sb) = compiled_run, numpy_run
+    assert a.engine == loop and b.engine == "numpy"
     for name in ("F", "w", "q", "snapshots"):
         assert _rel(getattr(a, name), getattr(b, name)) <= bound, name
     for name in ("u", "v"):  # the section is left in the same state
@@ -58,17 +69,20 @@ def _assert_equal(out, bound=1e-10):
 def test_the_example_equals_the_numpy_path(example_config):
     # the bogie over the dipped joint on sleepers (examples/vehicle_track.toml): P1, P2 and the histories
     rows = {}
-    for engine in ("compiled", "numpy"):
+    for engine in (*LOOPS, "numpy"):
         cfg = example_config.with_({"run.engine": engine})
         built = cfg.build()
         res = simulate(built.section, built.vehicle, speed=built.speed, x0=built.x0, t_end=built.t_end,
                        ramp=built.ramp, irregularity=built.irregularity, snapshots=built.snapshots, engine=engine)
         rows[engine] = (res, cfg.metrics(built, res))
-    (a, ma), (b, mb) = rows["compiled"], rows["numpy"]
-    for name in ("F", "w", "q", "snapshots"):
-        assert _rel(getattr(a, name), getattr(b, name)) <= 1e-10, name
-    for key in ("P1", "P2", "F_max", "F_rms"):
-        assert ma[key] == pytest.approx(mb[key], rel=1e-10, abs=0), key
+    b, mb = rows["numpy"]
+    for loop in LOOPS:
+        a, ma = rows[loop]
+        assert a.engine == loop
+        for name in ("F", "w", "q", "snapshots"):
+            assert _rel(getattr(a, name), getattr(b, name)) <= 1e-10, (loop, name)
+        for key in ("P1", "P2", "F_max", "F_rms"):
+            assert ma[key] == pytest.approx(mb[key], rel=1e-10, abs=0), (loop, key)
 
 
 @pytest.mark.parametrize("ends", ["absorbing", "free", "clamped", "dashpot"])
@@ -126,10 +140,30 @@ def test_auto_takes_numpy_where_the_loop_cannot_run(monkeypatch):
         simulate(eb, Wheel(), engine="compiled", **kw)
     with pytest.raises(ParameterError, match="engine.*'numpy'.*received 'fortran'"):
         simulate(eb, Wheel(), engine="fortran", **kw)
-    monkeypatch.setattr(compiled, "njit", None)  # as without Numba
     sec = TrackSection(beam, length=4.0, element_size=0.05, h=H, ends="free")
-    assert "Numba is not installed" in compiled.unsupported(sec)
+    # as on a machine with neither a C compiler nor Numba (the C loop not built: its state reset)
+    monkeypatch.setattr(c_loop, "_state", {})
+    monkeypatch.setattr(c_loop, "_compiler", lambda: None)
+    monkeypatch.setattr(compiled.importlib.util, "find_spec", lambda name: None)
+    why = compiled.unsupported(sec)
+    assert "no C compiler (cc) on the PATH" in why and "Numba is not installed" in why
     assert simulate(sec, Wheel(), **kw).engine == "numpy"
+    with pytest.raises(ParameterError, match="engine 'c' cannot run this case: the C step loop cannot be built"):
+        simulate(sec, Wheel(), engine="c", **kw)
+
+
+def test_compiled_takes_c_where_it_builds_else_numba(monkeypatch):
+    # "compiled" and "auto" take the first backend that runs; a compiler that fails leaves its message
+    beam = uic60(b=4e7, c=1e5)
+    sec = TrackSection(beam, length=4.0, element_size=0.05, h=H, ends="free")
+    kw = dict(speed=20.0, x0=1.0, t_end=2e-3, ramp=1e-3)
+    assert simulate(sec, Wheel(), engine="compiled", **kw).engine == LOOPS[0]
+    monkeypatch.setattr(c_loop, "_state", {})
+    monkeypatch.setenv("CC", "false")  # (a compiler that fails: /bin/false)
+    monkeypatch.setattr(c_loop, "library_dir", lambda: Path(tempfile.mkdtemp()))
+    assert "false failed to build steps.c" in c_loop.unavailable()
+    if "numba" in LOOPS:
+        assert simulate(sec, Wheel(), engine="compiled", **kw).engine == "numba"
 
 
 def test_the_case_file_chooses_the_engine(example_config):
@@ -145,7 +179,7 @@ def example_config():
     return Case.load(Path(__file__).resolve().parents[1] / "examples" / "vehicle_track.toml")
 
 
-@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+@pytest.mark.parametrize("engine", [*LOOPS, "numpy"])
 def test_output_every_keeps_every_mth_step_of_the_same_run(engine):
     # decimated output is the full run's every m-th step, bit for bit (the same steps are taken); 4001
     # steps cross a chunk boundary of the per-step inputs (solver.CHUNK = 4000)
@@ -165,9 +199,12 @@ def test_output_every_keeps_every_mth_step_of_the_same_run(engine):
         simulate(sec, Wheel(), output_every=0, **kw)
 
 
+@numba_only
 @pytest.mark.parametrize("p, q, n_c", [(0, 60, 2), (100, 180, 1), (180, None, 2), (0, None, 3)])
 def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
-    # the step's solve (compiled._rail_trial, _block_forward, _contacts, _commit; docs/vehicle-track.md, "What a
+    from infinite_beam.vehicle_track import numba_loop as nl
+
+    # the step's solve (numba_loop._rail_trial; native/steps.c's functions of the same names, _block_forward, _contacts, _commit; docs/vehicle-track.md, "What a
     # step sweeps"): the unknowns before the block through the factor, those after it through the reversed
     # band's factor, the block through its Schur complement S, the wheels' load vectors f_i (random, on
     # windows of 6 unknowns in the block; one, two or three wheels: the forward sweep takes them two at a
@@ -198,47 +235,51 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     KD = compiled.KD
     S = [np.zeros((nb, KD + 1)) for _ in range(4)]
     Sdinv = np.zeros(nb)
-    assert compiled._middle(Ab, R0, V0, p, q, S[0], S[1], S[2], S[3], Sdinv)
+    assert nl._middle(Ab, R0, V0, p, q, S[0], S[1], S[2], S[3], Sdinv)
     SL, SR = S[2], S[3]
     z = lambda *shape, dtype=float: np.zeros(shape, dtype=dtype)  # noqa: E731
     yt, gc, u, Z, start = z(nb), z(nb), z(nb + 1), z(n_c + 2, nb), z(n_c + 2, dtype=np.int64)  # (Z: a spare row)
-    compiled._rail_trial(H, z(2, KD + 1, nb + KD), z(0, 2, dtype=np.int64), z(0), False, L, dinv, R0, VR, Vdinv, V0,
-                         p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(2, nb + 2 * KD),
-                         b.copy(), yt, Z)
-    compiled._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 2, dtype=np.int64))
+    nl._rail_trial(H, z(2, KD + 1, nb + KD), z(0, 2, dtype=np.int64), z(0), False, L, dinv, R0, VR, Vdinv, V0,
+                   p, q, z(0, 2, dtype=np.int64), z(0, 2, 0), z(0, 0), z(nb + 1), z(nb + 1), z(2, nb + 2 * KD),
+                   b.copy(), yt, Z)
+    nl._block_forward(0, SL, Sdinv, p, q, N, cp, Z, start, z(n_c + 2, dtype=np.int64))
     loc, r = rng.uniform(1e-10, 1e-9, (n_c, 1)), rng.normal(size=(n_c, 1)) * 1e-4
     Cm, d0 = z(n_c, n_c), z(n_c)
-    compiled._contacts(0, Z, start, q, loc, r, Cm, d0)
+    nl._contacts(0, Z, start, q, loc, r, Cm, d0)
     Ainv_f = np.linalg.solve(A, f.T)
     assert _rel(Cm, f @ Ainv_f + np.diag(loc[:, 0])) <= 1e-12
     assert _rel(d0, -f @ np.linalg.solve(A, b) - r[:, 0]) <= 1e-12
-    compiled._commit(H, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, z(nb + 1), z(nb + 1),
-                     z(2, nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 7, 0), z(0, 0, dtype=np.int64), z(1, dtype=np.int64),
-                     z(0, 2, dtype=np.int64), z(0), z(0, 0), z(2, 4), z(0), z(0, 0), z(3, 0))
+    nl._commit(H, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, z(nb + 1), z(nb + 1),
+               z(2, nb + 2 * KD), z(0, 2, dtype=np.int64), z(0, 7, 0), z(0, 0, dtype=np.int64), z(1, dtype=np.int64),
+               z(0, 2, dtype=np.int64), z(0), z(0, 0), z(2, 4), z(0), z(0, 0), z(3, 0))
     assert _rel(u[:nb], np.linalg.solve(A, b + F @ f)) <= 1e-13  # the whole step, out of the block through both factors
 
 
-def test_a_bogie_whose_windows_reach_both_ends_of_the_band():
+def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
     # the middle block at the band's first and its last unknown (no sweep before or after it), made again
     # as the wheels (2.5 m apart) run from 0.15 m to 5.65 m of a 6 m section at 120 m/s
     beam = uic60(b=4e7, c=1e5)
     seen = []
-    steps = compiled._steps
-    at = list(inspect.signature(steps.py_func).parameters).index("seg")
+    steps_function = compiled.steps_function
+    at = c_loop.ARGS.index("seg")
 
-    def recording(*args):  # (the middle block each chunk of steps ends with)
-        out = steps(*args)
-        seen.append(tuple(args[at]))
-        return out
+    def recording_function(name):
+        steps = steps_function(name)
 
-    recording.signatures = steps.signatures
-    compiled._steps = recording
+        def recording(*args):  # (the middle block each chunk of steps ends with)
+            out = steps(*args)
+            seen.append((name, tuple(args[at])))
+            return out
+
+        return recording
+
+    monkeypatch.setattr(compiled, "steps_function", recording_function)
     make = lambda: TrackSection(beam, length=6.0, element_size=0.05, h=H, ends="clamped")  # noqa: E731
     nb = make().linear_description()["rows"].size
-    try:
-        for t_end, (p, q) in ((0.001, (0, None)), (0.025, (None, nb))):
-            out = _both(make, Bogie(), speed=120.0, x0=1.4, t_end=t_end, ramp=0.002, snapshots=(t_end,))
-            assert (p is None or seen[-1][0] == p) and (q is None or seen[-1][1] == q), seen
-            _assert_equal(out)
-    finally:
-        compiled._steps = steps
+    for t_end, (p, q) in ((0.001, (0, None)), (0.025, (None, nb))):
+        seen.clear()
+        out = _both(make, Bogie(), speed=120.0, x0=1.4, t_end=t_end, ramp=0.002, snapshots=(t_end,))
+        for loop in LOOPS:
+            last = [seg for name, seg in seen if name == loop][-1]
+            assert (p is None or last[0] == p) and (q is None or last[1] == q), seen
+        _assert_equal(out)

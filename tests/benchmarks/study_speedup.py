@@ -4,22 +4,22 @@ it that no code of the project can take off, in interleaved rounds of one run:
     git worktree add /tmp/base 2babf45     # the solver before the compiled loop (docs/sweep.md)
     python tests/benchmarks/study_speedup.py --baseline /tmp/base [--rounds 3] [--config STUDY]
 
-After one untimed run of each revision (the end fits either lacks and Numba's cache made, so that no
-round pays for them), each round runs, each in a cold process (wall time of the process):
+After one untimed run of each revision (the end fits either lacks made, and the compiled loop built, so
+that no round pays for them), each round runs, each in a cold process (wall time of the process):
 
 - the study's command, ``infinite-beam sweep --config STUDY --workers 1 --no-plots``, on the
   baseline's sources (``PYTHONPATH=BASELINE/src``) and on this tree's, both compiled to bytecode first
   (``compileall``, as an installed package is: a machine with PYTHONDONTWRITEBYTECODE set would
   otherwise compile the project's modules in every process);
 - the libraries' start: a process that only does what the study's process needs of its libraries and
-  nothing of the project's (with the command's collector thresholds, ``cli.GC_THRESHOLDS``) -- Python; numpy and scipy's linalg, sparse and special; Numba's import and
-  its first call of a function from Numba's cache (Numba loads its registries then); scipy.signal
-  (P2's low-pass filter); dask.distributed's local cluster of one worker thread running one task; the
-  exit with the collector frozen, as the command exits (``cli.console``).
+  nothing of the project's (with the command's collector thresholds, ``cli.GC_THRESHOLDS``) -- Python; numpy
+  and scipy's linalg, sparse and special; ctypes (the C step loop's caller, ``vehicle_track.c_loop``);
+  scipy.signal (P2's low-pass filter); dask.distributed's local cluster of one worker thread running one
+  task; the exit with the collector frozen, as the command exits (``cli.console``).
 
 The floor of the study is the libraries' start plus the cases' steps at one banded back-substitution of
 each case's section a step (the physical floor of an implicit step, docs/vehicle-track.md, measured here
-with the compiled back-substitution). The table gives the ratios baseline / study (the speed-up) and
+with the faster of the compiled back-substitutions, ``vehicle_track_speed._backsub_times``). The table gives the ratios baseline / study (the speed-up) and
 baseline / floor (the most any code of the project could reach in that round); then the ratio of the
 best times over the rounds (the estimate least moved by the shared machine's load, as timeit takes)
 and of the median times; and how far the two tables differ (largest relative difference per column).
@@ -45,29 +45,17 @@ from vehicle_track_speed import _backsub_times  # (this folder)
 
 ROOT = Path(__file__).resolve().parents[2]
 
-#: a function for Numba's cache (the floor's first call loads it as the command loads its loop)
-_CACHED = textwrap.dedent("""
-    from numba import njit
-
-    @njit(cache=True, nogil=True)
-    def one(x):
-        return x + 1.0
-    """)
-
-#: the libraries' start (module docstring); argv[1]: the folder of _CACHED's module, argv[2:5]: the collector's
-#: thresholds
+#: the libraries' start (module docstring); argv[1:4]: the collector's thresholds
 _FLOOR = textwrap.dedent("""
     import gc, sys
-    gc.set_threshold(*map(int, sys.argv[2:5]))  # (the command's, cli.GC_THRESHOLDS)
-    sys.path.insert(0, sys.argv[1])
+    gc.set_threshold(*map(int, sys.argv[1:4]))  # (the command's, cli.GC_THRESHOLDS)
     import numpy, scipy.linalg, scipy.sparse, scipy.special
-    import numba, cached
-    cached.one(1.0)
+    import ctypes
     import scipy.signal
     from distributed import Client, LocalCluster
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0") as c:
         with Client(c) as client:
-            client.submit(cached.one, 1.0).result()
+            client.submit(abs, -1.0).result()
     gc.freeze()
     """)
 
@@ -84,7 +72,7 @@ def _steps_floor(study) -> float:
     for case in study_cases(study):
         built = study["_base"].with_(case).build(end_fit=end_fit(fit_key(study, case)))
         n = int(round(built.t_end / built.section.h))
-        total += n * _backsub_times(built.section)[0]
+        total += n * min(_backsub_times(built.section)[:2])
     return total
 
 
@@ -122,12 +110,11 @@ def main(argv=None):
     floor_steps = _steps_floor(study)  # (makes the end fits first: no run pays for them)
     rows = []
     with tempfile.TemporaryDirectory() as d:
-        Path(d, "cached.py").write_text(_CACHED)
-        floor_cmd = [sys.executable, "-c", _FLOOR, d, *map(str, GC_THRESHOLDS)]
-        _wall(floor_cmd)  # (compiles into Numba's cache)
+        floor_cmd = [sys.executable, "-c", _FLOOR, *map(str, GC_THRESHOLDS)]
+        _wall(floor_cmd)
         cmd = [sys.executable, "-m", "infinite_beam.cli", "sweep", "--config", a.config, "--workers", "1",
                "--no-plots", "--force"]
-        for env in (env_base, None):  # (untimed: fits either revision lacks and Numba's cache made first)
+        for env in (env_base, None):  # (untimed: fits either revision lacks, Numba's cache, the C loop)
             _wall(cmd + ["--out", f"{d}/warm"], env=env)
         for r in range(a.rounds):
             old = _wall(cmd + ["--out", f"{d}/old"], env=env_base)

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from infinite_beam.sweep import load_study, study_cases
-from infinite_beam.vehicle_track import compiled
+from infinite_beam.vehicle_track import c_loop, compiled
 from infinite_beam.vehicle_track.case import Case
 from infinite_beam.vehicle_track.solver import simulate
 
@@ -60,32 +60,38 @@ def _side_by_side(n=2) -> list:
 
 
 def _backsub_times(section, repeat=2000) -> tuple:
-    """(compiled, LAPACK through scipy) seconds of one back-substitution of the section's factor."""
-    from numba import njit
-
+    """(C, Numba, LAPACK through scipy) seconds of one back-substitution of the section's factor (the C
+    loop's ``c_loop.band_solve``, Numba's ``numba_loop._band_solve``; inf for a backend that cannot run here)."""
     d = section.linear_description()
     nb = d["rows"].size
     L, R, dinv = compiled.sweep_rows(d["U"], d["bandwidth"])
     b = np.random.default_rng(0).normal(size=nb)
     y = np.zeros(nb)
+    runs = {}
+    if compiled.backend("c")[0]:
+        runs["c"] = lambda m: c_loop.band_solve(L, R, dinv, b, y, m)
+    if compiled.backend("numba")[0]:
+        from numba import njit
 
-    @njit
-    def loop(L, R, dinv, b, y, m):
-        for _ in range(m):
-            compiled._band_solve(L, R, dinv, b, y)
+        from infinite_beam.vehicle_track import numba_loop
 
-    loop(L, R, dinv, b, y, 1)
+        @njit
+        def loop(L, R, dinv, b, y, m):
+            for _ in range(m):
+                numba_loop._band_solve(L, R, dinv, b, y)
+
+        loop(L, R, dinv, b, y, 1)
+        runs["numba"] = lambda m: loop(L, R, dinv, b, y, m)
     lu = section._lu
-    best_c = best_l = np.inf
+    runs["lapack"] = lambda m: [lu.solve(b) for _ in range(m)]
+    best = {k: np.inf for k in ("c", "numba", "lapack")}
     for _ in range(3):
-        t0 = time.perf_counter()
-        loop(L, R, dinv, b, y, repeat)
-        best_c = min(best_c, (time.perf_counter() - t0) / repeat)
-        t0 = time.perf_counter()
-        for _ in range(repeat // 4):
-            lu.solve(b)
-        best_l = min(best_l, (time.perf_counter() - t0) / (repeat // 4))
-    return best_c, best_l
+        for name, run in runs.items():
+            m = repeat // 4 if name == "lapack" else repeat
+            t0 = time.perf_counter()
+            run(m)
+            best[name] = min(best[name], (time.perf_counter() - t0) / m)
+    return best["c"], best["numba"], best["lapack"]
 
 
 def _run(case, engine, t_end=None, repeat=1):

@@ -21,7 +21,7 @@ Tables (every key optional; SI units):
 * ``[run]``: dt [s], ramp [s], settle [s] (after the ramp, before the
   irregularity), after [s] (run on after the last wheel passed it), t_end [s]
   (for roughness and smooth rails), snapshots (number of deflection snapshots),
-  engine ("auto", "compiled" or "numpy": the step loop of ``simulate``), output_every (keep every
+  engine ("auto", "compiled", "c", "numba" or "numpy": the step loop of ``simulate``), output_every (keep every
   m-th step in the results and the metrics; long runs).
 """
 from __future__ import annotations

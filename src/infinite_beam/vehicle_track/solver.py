@@ -53,7 +53,7 @@ class VehicleTrackResult:
     F contact forces [N] (n_c, n), w rail displacement under each contact [m] (n_c, n),
     r irregularity under each contact [m] (n_c, n), q vehicle DOFs (n_q, n) named by
     ``names``; rail deflection snapshots [m] (n_s, n_nodes) at ``snapshot_t`` along ``section_x``;
-    ``engine``: the step loop that ran ("numpy" or "compiled", ``simulate``)."""
+    ``engine``: the step loop that ran ("c", "numba" or "numpy", ``simulate``)."""
 
     t: np.ndarray
     x: np.ndarray
@@ -150,7 +150,7 @@ def _irregularities(irregularity, n_c):
     return irr
 
 
-ENGINES = ("auto", "compiled", "numpy")
+ENGINES = ("auto", "compiled", "c", "numba", "numpy")
 
 
 def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: float = 0.2,
@@ -166,9 +166,10 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     [m] for every contact, or one per contact (None: smooth). ``snapshots``:
     times [s] at which to keep the rail's deflection along the section.
     ``progress``: show a progress bar (tqdm) on stderr. ``engine``: "numpy" (this module's
-    step), "compiled" (the same step compiled with Numba, ``compiled``; equal to rounding,
-    docs/vehicle-track.md "Speed") or "auto" (compiled when Numba is installed and the
-    section's ends are time-invariant, else numpy); the result says which ran.
+    step), "c" or "numba" (the same step compiled, in the project's C or with Numba, ``compiled``;
+    equal to rounding, docs/vehicle-track.md "Speed"), "compiled" (C where a C compiler is, else
+    Numba) or "auto" (compiled where it can run: a backend and time-invariant ends; else numpy);
+    the result says which ran ("c", "numba" or "numpy").
     ``output_every``: keep every m-th step in the result (t = 0, m h, 2 m h, ...); the per-step
     inputs are made a chunk of steps at a time, so memory does not grow with the run beyond
     the kept output."""
@@ -195,11 +196,11 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
     kept = np.arange(0, n + 1, m)
     with tqdm(total=n, disable=not progress, unit="step", mininterval=0.5, desc="vehicle-track") as bar, \
             one_blas_thread():  # (a step's BLAS work is small: blas_threads)
-        if engine == "compiled":
+        if engine != "numpy":
             from .compiled import run_compiled
 
             F, w, q, snap_u = run_compiled(section, stepper.vehicle, drive=drive, hold=hold, snap_k=snap_k, n=n,
-                                           every=m, progress=bar.update, note=bar.set_postfix_str)
+                                           every=m, progress=bar.update, note=bar.set_postfix_str, loop=engine)
         else:
             F, w, q, snap_u = _run_numpy(stepper, drive, hold, snap_k, n, m, bar.update)
     t = h * kept
@@ -237,16 +238,17 @@ class _Drive:
 
 
 def _engine(engine, section) -> str:
-    """The engine that runs: "compiled" or "numpy" (``simulate``)."""
+    """The engine that runs: "c", "numba" or "numpy" (``simulate``)."""
     if engine == "numpy":
         return engine
-    from .compiled import unsupported
+    from . import compiled
 
-    why = unsupported(section)
+    name = "compiled" if engine == "auto" else engine
+    why = compiled.unsupported(section, name)
     if why is None:
-        return "compiled"
-    if engine == "compiled":
-        raise ParameterError(f"engine 'compiled' cannot run this case: {why}")
+        return compiled.backend(name)[0]
+    if engine != "auto":
+        raise ParameterError(f"engine {engine!r} cannot run this case: {why}")
     return "numpy"
 
 
