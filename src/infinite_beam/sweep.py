@@ -202,8 +202,9 @@ def local_workers(study: dict) -> tuple:
     if _kind(study) == "vehicle-track":
         from .vehicle_track import compiled
 
-        if not compiled.available():
-            return True, "Numba is not installed: the cases take the NumPy path"
+        loop, why = compiled.backend()
+        if loop is None:
+            return True, f"no compiled step loop here ({why}): the cases take the NumPy path"
         if all(study["_base"].with_(case)["run"]["engine"] != "numpy" for case in study_cases(study)):
             return False, "the compiled step loop releases the GIL"
         return True, "run.engine = numpy: the NumPy path holds the GIL"

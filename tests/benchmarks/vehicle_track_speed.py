@@ -1,11 +1,12 @@
 """Speed of the monolithic vehicle-track solver (docs/vehicle-track.md, "Speed"), one run:
 steps per second, the real-time factor (simulated / wall time) and the cost of a step in
 units of one banded back-substitution of the same section (the floor of an implicit FE step),
-measured in the same run: the compiled loop (vehicle_track/compiled.py) and the NumPy path
-on the example, the compiled loop for a bogie on sections of 10 m to 200 m (the cost per DOF) and
-for a case of the example study (examples/vehicle_track_study.toml: its last, 60 m/s on stiff pads),
-and the start-up of a second run in a fresh process (fit from the cache, the compiled loop
-from Numba's cache). The end fit is made (or read from the cache) before timing.
+measured in the same run (the faster of the C and the Numba back-substitution): the compiled loop
+(vehicle_track/compiled.py) in both its backends (the project's C, Numba) and the NumPy path on the
+example, the compiled loop (engine "compiled": C where a compiler is) for a bogie on sections of 10 m to
+200 m (the cost per DOF) and for a case of the example study (examples/vehicle_track_study.toml: its last,
+60 m/s on stiff pads), and the start-up of a second run in a fresh process (fit from the cache, the
+compiled loop built). The end fit is made (or read from the cache) before timing.
 
     python tests/benchmarks/vehicle_track_speed.py [--steps N]
 """
@@ -118,14 +119,20 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0], allow_abbrev=False)
     p.add_argument("--steps", type=int, default=4000, help="steps of the section-length runs (default %(default)s)")
     a = p.parse_args(argv)
-    if not compiled.available():
-        sys.exit("the compiled loop needs Numba: pip install -e '.[fast]'")
+    loop, why = compiled.backend()
+    if loop is None:
+        sys.exit(f"no compiled loop here: {why}")
     cfg = Case.load(CONFIG)
     case = cfg.build()
     fit = case.section.end_fit
     rows = []
     wall_c, setup_c, res_c = _run(case, "compiled", repeat=3)
-    rows.append(("example, compiled loop", case, wall_c, setup_c, res_c))
+    rows.append((f"example, compiled loop ({loop})", case, wall_c, setup_c, res_c))
+    others = {}
+    for other in compiled.BACKENDS:
+        if other != loop and compiled.backend(other)[0] is not None:
+            others[other] = _run(case, other, repeat=3)
+            rows.append((f"example, compiled loop ({other})", case, *others[other]))
     wall_n, setup_n, res_n = _run(case, "numpy")
     rows.append(("example, NumPy path (the reference)", case, wall_n, setup_n, res_n))
     h = cfg["run"]["dt"]
@@ -148,12 +155,15 @@ def main(argv=None):
     for name, c, w_s, setup, r in rows:
         n = r.t.size - 1
         step = (w_s - setup) / (n - 1)
-        sub_c, sub_l = _backsub_times(c.section)
+        sub_c, sub_n, sub_l = _backsub_times(c.section)
+        sub = min(sub_c, sub_n)
+        subs = ", ".join(f"{t * 1e6:.1f} µs {k}" for k, t in (("C", sub_c), ("Numba", sub_n)) if np.isfinite(t))
         print(f"| {name} | {c.section.n_dof} | {n} | {w_s:.2f} | {setup:.3f} | {n / w_s:.0f} | "
-              f"{(r.t[-1] - r.t[0]) / w_s:.2f} | {step * 1e6:.1f} | {step / sub_c:.1f} (one back-substitution "
-              f"{sub_c * 1e6:.1f} µs compiled, {sub_l * 1e6:.1f} µs LAPACK pbtrs through scipy; bandwidth "
-              f"{c.section._lu.bandwidth}) |")
-    diff = float(np.max(np.abs(res_c.F - res_n.F)) / np.max(np.abs(res_n.F)))
+              f"{(r.t[-1] - r.t[0]) / w_s:.2f} | {step * 1e6:.1f} | {step / sub:.1f} (one back-substitution "
+              f"{subs}, {sub_l * 1e6:.1f} µs LAPACK pbtrs through scipy; bandwidth {c.section._lu.bandwidth}) |")
+    rel = lambda res: float(np.max(np.abs(res.F - res_n.F)) / np.max(np.abs(res_n.F)))  # noqa: E731
+    diff = rel(res_c)
+    also = "".join(f", {k} {rel(v[2]):.2e}" for k, v in others.items())
     (n_a, s_a), (n_b, s_b) = per_dof[0], per_dof[-1]
     pair = _side_by_side()
     starts = []  # three fresh processes (the machine is shared: their best and their range)
@@ -162,11 +172,11 @@ def main(argv=None):
         starts.append(json.loads(out.stdout.strip().splitlines()[-1]))
     total = [sum(x.values()) for x in starts]
     st = starts[int(np.argmin(total))]
-    print(f"\ncompiled vs NumPy: contact forces agree to {diff:.2e} (max |difference| / max |F|); "
+    print(f"\ncompiled ({loop}) vs NumPy: contact forces agree to {diff:.2e} (max |difference| / max |F|{also}); "
           f"speed-up {wall_n / wall_c:.1f}x. Cost per DOF and step: {s_a / n_a * 1e9:.1f} ns ({n_a} DOFs), "
           f"{s_b / n_b * 1e9:.1f} ns ({n_b} DOFs). Second run in a fresh process (the best of three): imports "
           f"{st['import']:.2f} s, case built (end fit from the cache) {st['build']:.2f} s, first step (the compiled "
-          f"loop from Numba's cache) {st['first_step']:.2f} s: {min(total):.2f} s to the first step "
+          f"loop loaded) {st['first_step']:.2f} s: {min(total):.2f} s to the first step "
           f"({min(total):.2f}–{max(total):.2f} s in the three). Two runs of the example side by side (two "
           f"processes on the machine's {os.cpu_count()} cores): {pair[0]:.1f} and {pair[1]:.1f} µs/step.")
 

@@ -1,0 +1,94 @@
+"""The C step loop's build and call (vehicle_track/c_loop.py, native/steps.c): built once per source,
+compiler and flags, found again by later processes, rebuilt when the source changes; arrays it would
+have to copy refused by name; cases stepped side by side in threads equal to the same cases one after
+the other (the loop keeps no state between calls and releases the GIL). What it computes is compared
+with the NumPy path in test_vehicle_track_compiled.py."""
+import shutil
+import threading
+
+import numpy as np
+import pytest
+
+from infinite_beam import uic60
+from infinite_beam.track.section import TrackSection
+from infinite_beam.vehicle_track import c_loop, compiled
+from infinite_beam.vehicle_track.solver import simulate
+from infinite_beam.vehicle_track.vehicles import Bogie
+
+pytestmark = pytest.mark.skipif(c_loop._compiler() is None, reason="no C compiler")
+
+H = 5e-5
+
+
+@pytest.fixture
+def fresh_cache(tmp_path, monkeypatch):
+    """An empty library cache, and the process's loaded loop forgotten."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setattr(c_loop, "_state", {})
+    return tmp_path / "infinite-beam" / "loop"
+
+
+def test_the_loop_is_built_once_for_its_source(fresh_cache, monkeypatch, tmp_path):
+    builds = []
+    build = c_loop._build
+    monkeypatch.setattr(c_loop, "_build", lambda *a, **k: (builds.append(a[1]), build(*a, **k)))
+    notes = []
+    assert c_loop.unavailable(notes.append) is None
+    first = sorted(fresh_cache.iterdir())
+    assert len(builds) == 1 and first == builds and notes == ["building the C step loop (once per machine: about "
+                                                              "a second)"]
+    monkeypatch.setattr(c_loop, "_state", {})  # (as a later process: it finds the library)
+    assert c_loop.unavailable() is None and len(builds) == 1
+    changed = tmp_path / "steps.c"  # another source: another library, the earlier one removed
+    shutil.copy(c_loop.source(), changed)
+    changed.write_text(changed.read_text() + "\n/* changed */\n")
+    monkeypatch.setattr(c_loop, "source", lambda: changed)
+    monkeypatch.setattr(c_loop, "_state", {})
+    assert c_loop.unavailable() is None and len(builds) == 2
+    assert sorted(fresh_cache.iterdir()) == [builds[1]] != first
+
+
+def test_a_compiler_that_fails_leaves_its_message_and_no_library(fresh_cache, monkeypatch):
+    monkeypatch.setenv("CC", "false")  # (/bin/false: exits 1)
+    why = c_loop.unavailable()
+    assert why.startswith("the C step loop cannot be built here: ") and "false failed to build steps.c" in why
+    assert not any(fresh_cache.glob("steps-*"))  # (not even the half-written file)
+    with pytest.raises(RuntimeError, match="cannot be built here"):
+        c_loop.steps()
+
+
+def test_arrays_the_loop_would_have_to_copy_are_refused_by_name():
+    n = 12
+    L = np.zeros((n, 5))
+    with pytest.raises(ValueError, match=r"band_solve takes C-ordered float64 arrays"):
+        c_loop.band_solve(np.asfortranarray(np.zeros((n, 5))), L, np.ones(n), np.ones(n), np.zeros(n))
+    args = {name: np.zeros(1, dtype=np.int64 if kind == "I" else float) for name, kind in c_loop.FIELDS if kind in "ID"}
+    args.update(first=np.zeros((1, 1), dtype=np.int64), N=np.zeros((1, 1, 1)), qv=np.zeros((3, 1)),
+                E_s=np.zeros((0, 0)), E_dc=np.zeros((0, 0), dtype=np.int64), snaps=np.zeros((0, 1)),
+                F_out=np.zeros((1, 1)))
+    args["u"] = np.zeros(4)[::2]  # (a view with a stride: the loop's writes would not reach it)
+    scalars = dict(k0=1, k1=1, every=1, h=H, c_band=False)
+    with pytest.raises(ValueError, match=r"the C step loop's u must be a C-ordered float64 array; received float64, "
+                                         r"C-ordered False"):
+        c_loop.steps(*(scalars[a] if a in scalars else args[a] for a in c_loop.ARGS))
+
+
+def test_cases_stepped_side_by_side_in_threads_equal_them_one_by_one():
+    assert compiled.backend("c")[0] == "c"
+    beam = uic60(b=4e7, c=1e5)
+    kw = dict(x0=2.0, t_end=0.03, ramp=0.01, engine="c")
+    speeds = (20.0, 35.0, 50.0)
+    make = lambda: TrackSection(beam, length=8.0, element_size=0.05, h=H, ends="clamped")  # noqa: E731
+    alone = [simulate(make(), Bogie(), speed=v, **kw).F for v in speeds]
+    together = [None] * len(speeds)
+
+    def run(i):
+        together[i] = simulate(make(), Bogie(), speed=speeds[i], **kw).F
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(speeds))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(alone, together):
+        assert np.array_equal(a, b)
