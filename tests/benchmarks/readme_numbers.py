@@ -74,6 +74,7 @@ def block_timings() -> str:
         t_sim = _sim_time(f"{d}/vt")  # [s] simulated: the last time of results.csv
         vt_np = _timed(vt_cmd + ["--set", "run.engine=numpy", "--no-plots", "--out", f"{d}/vt_np"])
         vt_c = _timed(vt_cmd + ["--no-plots", "--out", f"{d}/vt_c"])
+        vt_nb = _timed(vt_cmd + ["--set", "run.engine=numba", "--no-plots", "--out", f"{d}/vt_nb"])
         study_cmd = exe + ["sweep", "--config", str(ROOT / "examples/vehicle_track_study.toml"), "--no-plots"]
         sweep1 = _timed(study_cmd + ["--workers", "1", "--out", f"{d}/s1"])
         sweep2 = _timed(study_cmd + ["--workers", "2", "--out", f"{d}/s2"])
@@ -83,7 +84,9 @@ def block_timings() -> str:
             "| command | wall time [s] | note |\n|---|---|---|\n"
             f"| `vehicle-track --config examples/vehicle_track.toml` | {vt:.1f} | {t_sim:.2f} s simulated; the whole "
             "command: start-up, the run, CSV and three figures (its end fit ships with the package: no fit) |\n"
-            f"| `vehicle-track ... --no-plots` | {vt_c:.1f} | the compiled step loop (Numba) |\n"
+            f"| `vehicle-track ... --no-plots` | {vt_c:.1f} | the compiled step loop (the project's C) |\n"
+            f"| `vehicle-track ... --no-plots --set run.engine=numba` | {vt_nb:.1f} | Numba's loop: Numba's import and "
+            "its first load from its cache in the process |\n"
             f"| `vehicle-track ... --no-plots --set run.engine=numpy` | {vt_np:.1f} | the NumPy path: "
             f"{vt_np / vt_c:.1f}× the compiled command |\n"
             f"| `sweep --config examples/vehicle_track_study.toml --workers 1` | {sweep1:.1f} | 6 cases on a worker "
