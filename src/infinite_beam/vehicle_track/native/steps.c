@@ -329,9 +329,21 @@ typedef struct {
     double *x1, *extra, *yt, *gc, *Z;
 } scratch;
 
+/* y += X x for the symmetric band matrix X by its upper diagonals T[t * stride + KD + i] = X_(i, i+t) (KD
+ * zeros in front), x padded by KD each side: a loop that vectorises (its arguments restrict: no overlap) */
+static void band_product(i64 n, const double *restrict T, i64 stride, const double *restrict x, double *restrict y)
+{
+    const double *T0 = T, *T1 = T + stride, *T2 = T + 2 * stride, *T3 = T + 3 * stride, *T4 = T + 4 * stride;
+    for (i64 i = 0; i < n; i++) {
+        i64 c = i + KD;
+        y[i] += T0[c] * x[c] + T1[c] * x[c + 1] + T2[c] * x[c + 2] + T3[c] * x[c + 3] + T4[c] * x[c + 4]
+                + T1[c - 1] * x[c - 1] + T2[c - 2] * x[c - 2] + T3[c - 3] * x[c - 3] + T4[c - 4] * x[c - 4];
+    }
+}
+
 static void rail_trial(const ib_loop *s, scratch *w, i64 p, i64 q)
 {
-    i64 n = s->nb, nx = n + 2 * KD, n_s = s->n_s;
+    i64 n = s->nb, n_s = s->n_s;
     double *extra = w->extra, *yt = w->yt, *Z0 = w->Z;
     double h = s->h;
     for (i64 c = 0; c < s->n_cv; c++) {
@@ -345,18 +357,8 @@ static void rail_trial(const ib_loop *s, scratch *w, i64 p, i64 q)
                 sum += s->E_H[(e * 2 + c) * n_s + j] * s->E_s[e * n_s + j];
             extra[s->E_pos[e * 2 + c]] -= sum;
         }
-    for (i64 m = 0; m < (s->c_band ? 2 : 1); m++) {
-        const double *restrict T0 = s->MT + (m * W5 + 0) * (n + KD), *restrict T1 = s->MT + (m * W5 + 1) * (n + KD),
-                     *restrict T2 = s->MT + (m * W5 + 2) * (n + KD), *restrict T3 = s->MT + (m * W5 + 3) * (n + KD),
-                     *restrict T4 = s->MT + (m * W5 + 4) * (n + KD);
-        const double *restrict x = w->x1 + m * nx;
-        double *restrict ex = extra;
-        for (i64 i = 0; i < n; i++) {
-            i64 c = i + KD;
-            ex[i] += T0[c] * x[c] + T1[c] * x[c + 1] + T2[c] * x[c + 2] + T3[c] * x[c + 3] + T4[c] * x[c + 4]
-                        + T1[c - 1] * x[c - 1] + T2[c - 2] * x[c - 2] + T3[c - 3] * x[c - 3] + T4[c - 4] * x[c - 4];
-        }
-    }
+    for (i64 m = 0; m < (s->c_band ? 2 : 1); m++)
+        band_product(n, s->MT + m * W5 * (n + KD), n + KD, w->x1 + m * (n + 2 * KD), extra);
     sweep_pair(s->L, s->dinv, s->VR, s->Vdinv, extra, yt, 0, p, n, q, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for (i64 j = p; j < q; j++)
         Z0[j] = extra[j];
@@ -456,11 +458,28 @@ static void vehicle_predict(const ib_loop *s, const double *f_ext, double *rv, d
     }
 }
 
+/* Newmark's update from the step's displacements un, and the next step's x1 rows (4/h^2 u + 4/h v + a, 2/h u + v) */
+static void newmark(i64 n, double h, const double *restrict un, double *restrict u, double *restrict v,
+                    double *restrict a, double *restrict x1a, double *restrict x1b)
+{
+    double c4 = 4.0 / (h * h), c2 = 2.0 / h, c4h = 4.0 / h;
+    for (i64 j = 0; j < n; j++) {
+        double uj = un[j], du = uj - u[j];
+        double an = c4 * du - c4h * v[j] - a[j];
+        double vn = c2 * du - v[j];
+        a[j] = an;
+        v[j] = vn;
+        u[j] = uj;
+        x1a[j] = c4 * uj + c4h * vn + an;
+        x1b[j] = c2 * uj + vn;
+    }
+}
+
 static void commit(const ib_loop *s, scratch *w, const double *F, const i64 *start, i64 p, i64 q, double *sn,
                    const double *q0)
 {
     i64 nb = s->nb, n_c = s->n_c, n_s = s->n_s, nx = nb + 2 * KD, n_q = s->n_q;
-    double h = s->h, c4 = 4.0 / (h * h), c2 = 2.0 / h, c4h = 4.0 / h;
+    double h = s->h;
     double *restrict gc = w->gc, *restrict Z = w->Z, *restrict u = s->u, *restrict v = s->v, *restrict a = s->a,
            *restrict x1 = w->x1;
     for (i64 j = p; j < q; j++)
@@ -474,16 +493,7 @@ static void commit(const ib_loop *s, scratch *w, const double *F, const i64 *sta
     sweep_up(s->SR, s->Sdinv, gc, gc, q, p, 0.0, 0.0, 0.0, 0.0);
     sweep_pair(s->VL, s->Vdinv, s->R, s->dinv, w->yt, gc, q, nb, p, 0, gc[q - 1], gc[q - 2], gc[q - 3], gc[q - 4],
                gc[p], gc[p + 1], gc[p + 2], gc[p + 3]);
-    for (i64 j = 0; j < nb; j++) {
-        double un = gc[j], uj = u[j], vj = v[j], aj = a[j];
-        double an = c4 * (un - uj) - c4h * vj - aj;
-        double vn = c2 * (un - uj) - vj;
-        a[j] = an;
-        v[j] = vn;
-        u[j] = un;
-        x1[j + KD] = c4 * un + c4h * vn + an;
-        x1[nx + j + KD] = c2 * un + vn;
-    }
+    newmark(nb, h, gc, u, v, a, x1 + KD, x1 + nx + KD);
     i64 nd = 2 * PW + 1, ns2 = n_s + 2 * PW, nrow = nd + 2 + s->n_dc;
     double *restrict s0 = sn, *restrict s1 = sn + ns2;
     for (i64 e = 0; e < s->n_e; e++) {
