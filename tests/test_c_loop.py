@@ -39,13 +39,15 @@ def test_the_loop_is_built_once_for_its_source(fresh_cache, monkeypatch, tmp_pat
                                                               "a second)"]
     monkeypatch.setattr(c_loop, "_state", {})  # (as a later process: it finds the library)
     assert c_loop.unavailable() is None and len(builds) == 1
+    other = fresh_cache / (first[0].stem + ".k3x9_q.so")  # (another process's build in progress: left alone)
+    other.write_bytes(b"")
     changed = tmp_path / "steps.c"  # another source: another library, the earlier one removed
     shutil.copy(c_loop.source(), changed)
     changed.write_text(changed.read_text() + "\n/* changed */\n")
     monkeypatch.setattr(c_loop, "source", lambda: changed)
     monkeypatch.setattr(c_loop, "_state", {})
     assert c_loop.unavailable() is None and len(builds) == 2
-    assert sorted(fresh_cache.iterdir()) == [builds[1]] != first
+    assert sorted(fresh_cache.iterdir()) == sorted([builds[1], other]) and builds[1] != first[0]
 
 
 def test_a_compiler_that_fails_leaves_its_message_and_no_library(fresh_cache, monkeypatch):

@@ -14,6 +14,7 @@ from __future__ import annotations
 import ctypes
 import hashlib
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -63,6 +64,9 @@ class _Loop(ctypes.Structure):
     _fields_ = [(name, _CT[kind]) for name, kind in FIELDS]
 
 
+#: a built library's name (``_library_path``; a build in progress has a longer one)
+_BUILT = re.compile(r"steps-[0-9a-f]{16}\.(so|dll)")
+
 _lock = threading.Lock()
 _state: dict = {}  # "lib": the loaded ib_steps, or "why": the reason it cannot be
 
@@ -110,9 +114,9 @@ def _build(cc: str, target: Path, note=None) -> None:
         if out.returncode != 0:
             raise OSError(f"{cc} failed to build {source().name}: {(out.stderr or out.stdout).strip()[-600:]}")
         os.replace(tmp, target)
-        for old in target.parent.glob("steps-*" + target.suffix):  # (earlier sources' builds; a library a
-            if old != target:                                         # process has loaded stays mapped)
-                try:
+        for old in target.parent.glob("steps-*" + target.suffix):  # earlier sources' builds (a library a
+            if old != target and _BUILT.fullmatch(old.name):           # process has loaded stays mapped; another
+                try:                                                   # process's half-written file is left)
                     old.unlink()
                 except OSError:
                     pass
