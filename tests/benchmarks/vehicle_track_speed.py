@@ -98,7 +98,8 @@ def _backsub_times(section, repeat=2000) -> tuple:
 def _run(case, engine, t_end=None, repeat=1):
     """(wall time of the run [s], set-up time of a run [s], result): the set-up (the precomputed
     positions, the section's arrays) is the wall time of a one-step run; the run's wall time the
-    best of ``repeat`` runs (as the back-substitution's: the machine is shared)."""
+    best of ``repeat`` runs (as the back-substitution's: the machine is shared; the example's compiled rows take
+    five, a run of theirs is 0.1 s)."""
     t_end = case.t_end if t_end is None else t_end
     kw = dict(speed=case.speed, x0=case.x0, ramp=case.ramp, irregularity=case.irregularity)
     simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)  # loads the loop
@@ -126,12 +127,12 @@ def main(argv=None):
     case = cfg.build()
     fit = case.section.end_fit
     rows = []
-    wall_c, setup_c, res_c = _run(case, "compiled", repeat=3)
+    wall_c, setup_c, res_c = _run(case, "compiled", repeat=5)
     rows.append((f"example, compiled loop ({loop})", case, wall_c, setup_c, res_c))
     others = {}
     for other in compiled.BACKENDS:
         if other != loop and compiled.backend(other)[0] is not None:
-            others[other] = _run(case, other, repeat=3)
+            others[other] = _run(case, other, repeat=5)
             rows.append((f"example, compiled loop ({other})", case, *others[other]))
     wall_n, setup_n, res_n = _run(case, "numpy")
     rows.append(("example, NumPy path (the reference)", case, wall_n, setup_n, res_n))
