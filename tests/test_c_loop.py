@@ -50,6 +50,14 @@ def test_the_loop_is_built_once_for_its_source(fresh_cache, monkeypatch, tmp_pat
     assert sorted(fresh_cache.iterdir()) == sorted([builds[1], other]) and builds[1] != first[0]
 
 
+def test_cc_may_carry_flags_and_a_first_run_with_progress_says_it_builds(fresh_cache, monkeypatch, capsys):
+    monkeypatch.setenv("CC", "cc -DIB_UNUSED=1")  # (split as a shell would; part of the library's name)
+    sec = TrackSection(uic60(b=4e7, c=1e5), length=4.0, element_size=0.05, h=H, ends="clamped")
+    res = simulate(sec, Bogie(), speed=20.0, x0=1.5, t_end=2e-3, ramp=1e-3, engine="c", progress=True)
+    assert res.engine == "c" and len(list(fresh_cache.glob("steps-*.so"))) == 1
+    assert "building the C step loop (once per machine: about a second)" in capsys.readouterr().err
+
+
 def test_a_compiler_that_fails_leaves_its_message_and_no_library(fresh_cache, monkeypatch):
     monkeypatch.setenv("CC", "false")  # (/bin/false: exits 1)
     why = c_loop.unavailable()

@@ -15,6 +15,7 @@ import ctypes
 import hashlib
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -81,18 +82,20 @@ def library_dir() -> Path:
     return Path(base) / "infinite-beam" / "loop"
 
 
-def _compiler() -> str | None:
-    cc = os.environ.get("CC") or "cc"
-    return shutil.which(cc)
+def _compiler() -> list | None:
+    """The compiler's command (``$CC`` split as a shell would, its program found on the PATH), or None."""
+    cc = shlex.split(os.environ.get("CC") or "cc") or ["cc"]
+    found = shutil.which(cc[0])
+    return None if found is None else [found, *cc[1:]]
 
 
 def _flags() -> tuple:
     return FLAGS + (() if sys.platform == "win32" else ("-fPIC",))
 
 
-def _library_path(cc: str) -> Path:
+def _library_path(cc: list) -> Path:
     key = hashlib.sha256()
-    for part in (source().read_bytes(), cc.encode(), " ".join(_flags()).encode(), sys.platform.encode(),
+    for part in (source().read_bytes(), " ".join(cc).encode(), " ".join(_flags()).encode(), sys.platform.encode(),
                  os.uname().machine.encode() if hasattr(os, "uname") else b""):
         key.update(part)
         key.update(b"\0")
@@ -100,7 +103,7 @@ def _library_path(cc: str) -> Path:
     return library_dir() / f"steps-{key.hexdigest()[:16]}{suffix}"
 
 
-def _build(cc: str, target: Path, note=None) -> None:
+def _build(cc: list, target: Path, note=None) -> None:
     """Compile steps.c into ``target`` (written beside it, then renamed: processes that build at once
     each leave a whole library)."""
     if note is not None:
@@ -109,10 +112,10 @@ def _build(cc: str, target: Path, note=None) -> None:
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=target.stem + ".", suffix=target.suffix)
     os.close(fd)
     try:
-        out = subprocess.run([cc, *_flags(), "-o", tmp, str(source()), "-lm"], capture_output=True, text=True,
+        out = subprocess.run([*cc, *_flags(), "-o", tmp, str(source()), "-lm"], capture_output=True, text=True,
                              timeout=300)
         if out.returncode != 0:
-            raise OSError(f"{cc} failed to build {source().name}: {(out.stderr or out.stdout).strip()[-600:]}")
+            raise OSError(f"{' '.join(cc)} failed to build {source().name}: {(out.stderr or out.stdout).strip()[-600:]}")
         os.replace(tmp, target)
         for old in target.parent.glob("steps-*" + target.suffix):  # earlier sources' builds (a library a
             if old != target and _BUILT.fullmatch(old.name):           # process has loaded stays mapped; another

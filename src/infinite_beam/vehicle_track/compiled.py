@@ -80,9 +80,10 @@ def available() -> bool:
     return backend()[0] is not None
 
 
-def unsupported(section, name: str = "compiled") -> str | None:
-    """Why the compiled loop (backend ``name``: ``backend``) cannot step ``section`` (None: it can)."""
-    why = backend(name)[1]
+def unsupported(section, name: str = "compiled", note=None) -> str | None:
+    """Why the compiled loop (backend ``name``: ``backend``) cannot step ``section`` (None: it can);
+    ``note(text)``: told when the C loop is built."""
+    why = backend(name, note)[1]
     if why is not None:
         return why
     try:

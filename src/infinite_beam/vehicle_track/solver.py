@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import csv
 import math
+import sys
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -189,7 +190,8 @@ def simulate(section, vehicle, *, speed: float, x0: float, t_end: float, ramp: f
                              f"[0, {section.length:g}] m; shorten t_end [s] or lengthen the section")
     snap_k = sorted({min(max(int(round(check_real("snapshot time", ts, "s", low=0.0) / h)), 0), n)
                      for ts in snapshots})
-    engine = _engine(check_choice("engine", engine, ENGINES), section)
+    engine = _engine(check_choice("engine", engine, ENGINES), section,
+                     note=(lambda text: print(text, file=sys.stderr)) if progress else None)
     stepper = _Stepper(section, sysv, h)
     hold = stepper.vehicle.start_static()
     section.reset()
@@ -237,14 +239,15 @@ class _Drive:
         return xc, r, ramp_f
 
 
-def _engine(engine, section) -> str:
-    """The engine that runs: "c", "numba" or "numpy" (``simulate``)."""
+def _engine(engine, section, note=None) -> str:
+    """The engine that runs: "c", "numba" or "numpy" (``simulate``); ``note(text)``: told when the C loop is
+    built (the first run on a machine)."""
     if engine == "numpy":
         return engine
     from . import compiled
 
     name = "compiled" if engine == "auto" else engine
-    why = compiled.unsupported(section, name)
+    why = compiled.unsupported(section, name, note)
     if why is None:
         return compiled.backend(name)[0]
     if engine != "auto":
