@@ -58,6 +58,14 @@ def test_cc_may_carry_flags_and_a_first_run_with_progress_says_it_builds(fresh_c
     assert "building the C step loop (once per machine: about a second)" in capsys.readouterr().err
 
 
+def test_without_cc_the_first_compiler_on_the_path_builds(monkeypatch):
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setattr(c_loop.shutil, "which", lambda name: f"/opt/bin/{name}" if name in ("gcc", "clang") else None)
+    assert c_loop._compiler() == ["/opt/bin/gcc"]  # (cc, gcc, clang: the first found)
+    monkeypatch.setattr(c_loop.shutil, "which", lambda name: None)
+    assert c_loop._compiler() is None
+
+
 def test_a_compiler_that_fails_leaves_its_message_and_no_library(fresh_cache, monkeypatch):
     monkeypatch.setenv("CC", "false")  # (/bin/false: exits 1)
     why = c_loop.unavailable()

@@ -146,7 +146,7 @@ def test_auto_takes_numpy_where_the_loop_cannot_run(monkeypatch):
     monkeypatch.setattr(c_loop, "_compiler", lambda: None)
     monkeypatch.setattr(compiled.importlib.util, "find_spec", lambda name: None)
     why = compiled.unsupported(sec)
-    assert "no C compiler (cc) on the PATH" in why and "Numba is not installed" in why
+    assert "no C compiler on the PATH (cc, gcc, clang; $CC names another)" in why and "Numba is not installed" in why
     assert simulate(sec, Wheel(), **kw).engine == "numpy"
     with pytest.raises(ParameterError, match="engine 'c' cannot run this case: the C step loop cannot be built"):
         simulate(sec, Wheel(), engine="c", **kw)

@@ -1,7 +1,7 @@
 """The vehicle-track step loop in the project's C (``native/steps.c``): the backend "c" of ``compiled``,
 the step of ``numba_loop`` function for function (docs/vehicle-track.md, "Speed").
 
-The source is compiled once per machine with its C compiler (``$CC``, else ``cc``) into a shared
+The source is compiled once per machine with its C compiler (``$CC``, else cc, gcc or clang) into a shared
 library in the user's cache (``library_dir``), named by a hash of the source, the compiler and the
 flags, and loaded with ctypes, which releases the GIL during the call (a study's worker threads step
 cases side by side, as Numba's ``nogil`` loop does). A process that runs it imports neither Numba nor
@@ -82,11 +82,19 @@ def library_dir() -> Path:
     return Path(base) / "infinite-beam" / "loop"
 
 
+#: the compilers looked for on the PATH, in order, when ``$CC`` is not set
+COMPILERS = ("cc", "gcc", "clang")
+
+
 def _compiler() -> list | None:
-    """The compiler's command (``$CC`` split as a shell would, its program found on the PATH), or None."""
-    cc = shlex.split(os.environ.get("CC") or "cc") or ["cc"]
-    found = shutil.which(cc[0])
-    return None if found is None else [found, *cc[1:]]
+    """The compiler's command: ``$CC`` split as a shell would (its program found on the PATH), else the first
+    of ``COMPILERS`` on the PATH; None if there is none."""
+    env = shlex.split(os.environ.get("CC") or "")
+    for cc in ([env] if env else [[c] for c in COMPILERS]):
+        found = shutil.which(cc[0])
+        if found is not None:
+            return [found, *cc[1:]]
+    return None
 
 
 def _flags() -> tuple:
@@ -134,7 +142,8 @@ def _load(note=None):
             cc = _compiler()
             try:
                 if cc is None:
-                    raise OSError(f"no C compiler ({os.environ.get('CC') or 'cc'}) on the PATH")
+                    raise OSError(f"no C compiler on the PATH ({os.environ.get('CC') or ', '.join(COMPILERS)}; "
+                                  "$CC names another)")
                 path = _library_path(cc)
                 if not path.exists():
                     _build(cc, path, note)
