@@ -4,6 +4,7 @@ have to copy refused by name; cases stepped side by side in threads equal to the
 the other (the loop keeps no state between calls and releases the GIL). What it computes is compared
 with the NumPy path in test_vehicle_track_compiled.py."""
 import shutil
+import subprocess
 import threading
 
 import numpy as np
@@ -11,6 +12,7 @@ import pytest
 
 from infinite_beam import uic60
 from infinite_beam.track.section import TrackSection
+from infinite_beam.track.supports import DiscreteSupports
 from infinite_beam.vehicle_track import c_loop, compiled
 from infinite_beam.vehicle_track.solver import simulate
 from infinite_beam.vehicle_track.vehicles import Bogie
@@ -110,3 +112,58 @@ def test_cases_stepped_side_by_side_in_threads_equal_them_one_by_one():
         t.join()
     for a, b in zip(alone, together):
         assert np.array_equal(a, b)
+
+
+#: a Windows process without Python: loads the loop's DLL, checks both exports, and runs one banded solve of
+#: the arrays in L.bin, R.bin, dinv.bin, b.bin (n = the file size of dinv.bin / 8) into y.bin
+_WIN64_HOST = r"""
+#include <windows.h>
+#include <stdio.h>
+#include <stdint.h>
+#include <stdlib.h>
+typedef void (*bs_t)(const double *, const double *, const double *, const double *, double *, int64_t, int64_t);
+static double *slurp(const char *name, long *bytes) {
+    FILE *f = fopen(name, "rb"); fseek(f, 0, SEEK_END); *bytes = ftell(f); fseek(f, 0, SEEK_SET);
+    double *x = malloc(*bytes); fread(x, 1, *bytes, f); fclose(f); return x;
+}
+int main(int argc, char **argv) {
+    HMODULE h = LoadLibraryA(argv[1]);
+    if (!h) { printf("load failed\n"); return 1; }
+    bs_t bs = (bs_t)GetProcAddress(h, "ib_band_solve");
+    if (!bs || !GetProcAddress(h, "ib_steps")) { printf("symbols missing\n"); return 1; }
+    long nbytes, ignored;
+    double *dinv = slurp("dinv.bin", &nbytes), *L = slurp("L.bin", &ignored), *R = slurp("R.bin", &ignored),
+           *b = slurp("b.bin", &ignored);
+    int64_t n = nbytes / 8;
+    double *y = calloc(n, 8);
+    bs(L, R, dinv, b, y, n, 1);
+    FILE *f = fopen("y.bin", "wb"); fwrite(y, 8, n, f); fclose(f);
+    printf("solved %lld\n", (long long)n);
+    return 0;
+}
+"""
+
+
+@pytest.mark.skipif(shutil.which("x86_64-w64-mingw32-gcc") is None or shutil.which("wine") is None,
+                    reason="no MinGW-w64 cross compiler or no Wine (.ci/run installs both)")
+def test_the_loop_built_for_windows_loads_and_solves_as_on_linux(tmp_path):
+    # steps.c as a win64 DLL (MinGW-w64, the flags of a Windows build): a Windows process finds both exports,
+    # and its banded solve of the example's section factor equals this platform's library bit for bit
+    cc = "x86_64-w64-mingw32-gcc"
+    dll = tmp_path / "steps.dll"
+    subprocess.run([cc, *c_loop.FLAGS, "-Wall", "-Wextra", "-Werror", "-o", str(dll), str(c_loop.source()), "-lm"],
+                   check=True)
+    (tmp_path / "host.c").write_text(_WIN64_HOST)
+    subprocess.run([cc, "-O2", "-o", str(tmp_path / "host.exe"), str(tmp_path / "host.c")], check=True)
+    sec = TrackSection(uic60(b=0.0), length=6.0, element_size=0.05, h=H, supports=DiscreteSupports())
+    d = sec.linear_description()
+    L, R, dinv = compiled.sweep_rows(d["U"], d["bandwidth"])
+    b = np.random.default_rng(3).normal(size=dinv.size)
+    for name, x in (("L", L), ("R", R), ("dinv", dinv), ("b", b)):
+        np.ascontiguousarray(x).tofile(tmp_path / f"{name}.bin")
+    out = subprocess.run(["wine", str(tmp_path / "host.exe"), "steps.dll"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=300)
+    assert f"solved {dinv.size}" in out.stdout, out.stdout + out.stderr[-500:]
+    y_linux = np.zeros_like(b)
+    c_loop.band_solve(L, R, dinv, b, y_linux)
+    assert np.array_equal(np.fromfile(tmp_path / "y.bin"), y_linux)
