@@ -124,6 +124,9 @@ def test_vehicle_track_cli(tmp_path):
         assert (out / name).stat().st_size > 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["config"]["vehicle"]["speed"] == 40.0 and summary["F_max"] > summary["P0"] > summary["F_min"]
+    from infinite_beam.vehicle_track import compiled  # (run.engine "auto": the step loop that ran is said)
+
+    assert summary["config"]["run"]["engine"] == "auto" and summary["engine"] == (compiled.backend()[0] or "numpy")
     header = (out / "results.csv").read_text().splitlines()[0]
     assert header == "t,x,F1,w1,r1,z_w"
     cfg.write_text('[vehicle]\nkind = "bogie"\nspeeed = 3.0\n')

@@ -358,7 +358,8 @@ def _metrics(case: Case, built: BuiltCase, res) -> dict:
 
 
 def _write(case: Case, built: BuiltCase, res, out_dir, *, plot: bool = True) -> dict:
-    """results.csv, snapshots.csv, summary.json and (``plot``) the figures in out_dir; returns the summary."""
+    """results.csv, snapshots.csv, summary.json and (``plot``) the figures in out_dir; returns the summary (the
+    metrics, the case's settings, and ``engine``: the step loop that ran, "c", "numba" or "numpy")."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     res.write_csv(out / "results.csv")
@@ -367,7 +368,7 @@ def _write(case: Case, built: BuiltCase, res, out_dir, *, plot: bool = True) -> 
                header="x," + ",".join(f"w(t={t:.4g} s)" for t in res.snapshot_t), comments="")
     summary = _metrics(case, built, res)
     summary.update(config=case.to_dict(), t_irregularity=built.t_irregularity, x_irregularity=built.x_irregularity,
-                   section_length=built.section.length, n_dof=built.section.n_dof)
+                   section_length=built.section.length, n_dof=built.section.n_dof, engine=res.engine)
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
     if plot:
         from .plots import plot_case
