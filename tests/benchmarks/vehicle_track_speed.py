@@ -47,7 +47,7 @@ import sys
 sys.path.insert(0, sys.argv[1])
 from vehicle_track_speed import CONFIG, _run
 from infinite_beam.vehicle_track.case import Case
-wall, setup, res = _run(Case.load(CONFIG).build(), "compiled", repeat=3)
+wall, setup, res = _run(Case.load(CONFIG).build(), "compiled", repeat=5)
 print((wall - setup) / (res.t.size - 2) * 1e6)
 """
 
@@ -98,8 +98,8 @@ def _backsub_times(section, repeat=2000) -> tuple:
 def _run(case, engine, t_end=None, repeat=1):
     """(wall time of the run [s], set-up time of a run [s], result): the set-up (the precomputed
     positions, the section's arrays) is the wall time of a one-step run; the run's wall time the
-    best of ``repeat`` runs (as the back-substitution's: the machine is shared; the example's compiled rows take
-    five, a run of theirs is 0.1 s)."""
+    best of ``repeat`` runs (as the back-substitution's: the machine is shared; the compiled rows take five,
+    a run of theirs is 0.02-0.2 s)."""
     t_end = case.t_end if t_end is None else t_end
     kw = dict(speed=case.speed, x0=case.x0, ramp=case.ramp, irregularity=case.irregularity)
     simulate(case.section, case.vehicle, t_end=case.section.h, engine=engine, **kw)  # loads the loop
@@ -141,13 +141,13 @@ def main(argv=None):
     for margin in (1.0, 20.0, 95.0):  # sections of about 10, 50 and 200 m
         long_cfg = cfg.with_({"irregularity.kind": "none", "section.margin": margin, "run.t_end": 0.2})
         long_case = long_cfg.build(end_fit=fit)
-        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end), repeat=3)
+        wall, setup, res = _run(long_case, "compiled", t_end=min(a.steps * h, long_case.t_end), repeat=5)
         rows.append((f"bogie on a {long_case.section.length:.0f} m section, compiled", long_case, wall, setup, res))
         per_dof.append((long_case.section.n_dof, (wall - setup) / (res.t.size - 2)))
     study = load_study(STUDY)
     last = study_cases(study)[-1]
     sweep_case = study["_base"].with_(last).build()
-    wall, setup, res = _run(sweep_case, "compiled", repeat=3)
+    wall, setup, res = _run(sweep_case, "compiled", repeat=5)
     what = ", ".join(f"{k} = {v:g}" for k, v in last.items())
     rows.append((f"a case of the study ({what}), compiled", sweep_case, wall, setup, res))
     print("| run | DOFs | steps | wall [s] | set-up [s] | steps/s | real-time factor | µs/step (set-up excluded) | "
