@@ -87,7 +87,7 @@ def test_arrays_the_loop_would_have_to_copy_are_refused_by_name():
                 E_s=np.zeros((0, 0)), E_dc=np.zeros((0, 0), dtype=np.int64), snaps=np.zeros((0, 1)),
                 F_out=np.zeros((1, 1)))
     args["u"] = np.zeros(4)[::2]  # (a view with a stride: the loop's writes would not reach it)
-    scalars = dict(k0=1, k1=1, every=1, h=H, c_band=False)
+    scalars = dict(k0=1, k1=1, every=1, h=H, c_band=False, behind=8, ahead=40)
     with pytest.raises(ValueError, match=r"the C step loop's u must be a C-ordered float64 array; received float64, "
                                          r"C-ordered False"):
         c_loop.steps(*(scalars[a] if a in scalars else args[a] for a in c_loop.ARGS))
@@ -151,7 +151,7 @@ def test_the_loop_built_for_windows_loads_and_solves_as_on_linux(tmp_path):
     # and its banded solve of the example's section factor equals this platform's library bit for bit
     cc = "x86_64-w64-mingw32-gcc"
     dll = tmp_path / "steps.dll"
-    subprocess.run([cc, *c_loop.FLAGS, "-Wall", "-Wextra", "-Werror", "-o", str(dll), str(c_loop.source()), "-lm"],
+    subprocess.run([cc, *c_loop.FLAGS, *c_loop.defines(), "-Wall", "-Wextra", "-Werror", "-o", str(dll), str(c_loop.source()), "-lm"],
                    check=True)
     (tmp_path / "host.c").write_text(_WIN64_HOST)
     subprocess.run([cc, "-O2", "-o", str(tmp_path / "host.exe"), str(tmp_path / "host.c")], check=True)

@@ -255,10 +255,8 @@ def test_the_middle_block_solve_is_the_step_matrix_solve(p, q, n_c):
     assert _rel(u[:nb], np.linalg.solve(A, b + F @ f)) <= 1e-13  # the whole step, out of the block through both factors
 
 
-def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
-    # the middle block at the band's first and its last unknown (no sweep before or after it), made again
-    # as the wheels (2.5 m apart) run from 0.15 m to 5.65 m of a 6 m section at 120 m/s
-    beam = uic60(b=4e7, c=1e5)
+def _record_blocks(monkeypatch) -> list:
+    """(backend, (p, q)): the middle block each chunk of steps ends with, appended as the loops run."""
     seen = []
     steps_function = compiled.steps_function
     at = c_loop.ARGS.index("seg")
@@ -266,7 +264,7 @@ def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
     def recording_function(name):
         steps = steps_function(name)
 
-        def recording(*args):  # (the middle block each chunk of steps ends with)
+        def recording(*args):
             out = steps(*args)
             seen.append((name, tuple(args[at])))
             return out
@@ -274,6 +272,14 @@ def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
         return recording
 
     monkeypatch.setattr(compiled, "steps_function", recording_function)
+    return seen
+
+
+def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
+    # the middle block at the band's first and its last unknown (no sweep before or after it), made again
+    # as the wheels (2.5 m apart) run from 0.15 m to 5.65 m of a 6 m section at 120 m/s
+    beam = uic60(b=4e7, c=1e5)
+    seen = _record_blocks(monkeypatch)
     make = lambda: TrackSection(beam, length=6.0, element_size=0.05, h=H, ends="clamped")  # noqa: E731
     nb = make().linear_description()["rows"].size
     for t_end, (p, q) in ((0.001, (0, None)), (0.025, (None, nb))):
@@ -283,3 +289,18 @@ def test_a_bogie_whose_windows_reach_both_ends_of_the_band(monkeypatch):
             last = [seg for name, seg in seen if name == loop][-1]
             assert (p is None or last[0] == p) and (q is None or last[1] == q), seen
         _assert_equal(out)
+
+
+@pytest.mark.parametrize("loop", LOOPS)
+def test_the_middle_blocks_reach_is_the_one_compiled_sets(loop, monkeypatch):
+    # compiled.MIDDLE_BEHIND / MIDDLE_AHEAD go to either backend with each chunk (neither keeps a copy that a
+    # cache could hold stale): a block made 24 unknowns shorter ahead when MIDDLE_AHEAD is 16, not 40
+    seen = _record_blocks(monkeypatch)
+    spans = {}
+    for ahead in (40, 16):
+        monkeypatch.setattr(compiled, "MIDDLE_AHEAD", ahead)
+        sec = TrackSection(uic60(b=4e7, c=1e5), length=8.0, element_size=0.05, h=H, ends="clamped")
+        simulate(sec, Wheel(), speed=0.0, x0=4.0, t_end=H, ramp=H, engine=loop)
+        p, q = seen[-1][1]
+        spans[ahead] = q - p
+    assert spans[40] - spans[16] == 24

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["unavailable", "steps", "band_solve", "library_dir", "FIELDS", "ARGS"]
+__all__ = ["unavailable", "steps", "band_solve", "library_dir", "defines", "FIELDS", "ARGS"]
 
 #: the flags of the build (part of the library's name): -O3 (its vectorised products with M and Newmark's
 #: update: the example's loop 9.3-12.4 us a step against -O2's 18.5-19.8, interleaved; Numba's 9.0-11.5), for
@@ -37,7 +37,7 @@ FLAGS = ("-std=c99", "-O3", "-fno-math-errno", "-shared")
 #: array, "D" a float64 array
 FIELDS = ([(n, "i") for n in ("k0", "k1", "every")] + [("h", "d")]
           + [(n, "i") for n in ("nb", "n_c", "n_q", "n_e", "n_s", "n_dc", "n_cv", "win", "chunk", "n_snap", "n_x",
-                                "n_out", "c_band")]
+                                "n_out", "c_band", "behind", "ahead")]
           + [("MT", "D"), ("C_ij", "I"), ("C_v", "D")]
           + [(n, "D") for n in ("L", "R", "dinv", "R0", "Ab", "VL", "VR", "Vdinv", "V0", "SL", "SR", "Sdinv", "SU",
                                 "Sb")]
@@ -51,7 +51,7 @@ FIELDS = ([(n, "i") for n in ("k0", "k1", "every")] + [("h", "d")]
 ARGS = ("k0", "k1", "every", "h", "MT", "C_ij", "C_v", "c_band", "L", "R", "dinv", "R0", "Ab", "VL", "VR", "Vdinv",
         "V0", "SL", "SR", "Sdinv", "SU", "Sb", "seg", "pos", "E_pos", "E_H", "E_D", "E_dc", "P_ptr", "P_rc", "P_val",
         "E_s", "u", "v", "a", "first", "N", "loc", "r", "A_inv", "Mv", "Cv", "Gv", "cdofs", "f_sys", "hold",
-        "ramp_f", "kH", "qv", "snap_k", "snaps", "Fp", "F_out", "w_out", "q_out")
+        "ramp_f", "kH", "qv", "snap_k", "snaps", "Fp", "F_out", "w_out", "q_out", "behind", "ahead")
 
 #: what ``ib_steps`` returns when it could not allocate its scratch
 NO_MEMORY = -(2 ** 63)
@@ -69,7 +69,7 @@ class _Loop(ctypes.Structure):
 _BUILT = re.compile(r"steps-[0-9a-f]{16}\.(so|dll)")
 
 _lock = threading.Lock()
-_state: dict = {}  # "lib": the loaded ib_steps, or "why": the reason it cannot be
+_state: dict = {}  # "lib": the loaded library, or "why": the reason it cannot be (``_load``, once a process)
 
 
 def source() -> Path:
@@ -97,8 +97,15 @@ def _compiler() -> list | None:
     return None
 
 
+def defines() -> tuple:
+    """The constants steps.c takes from ``compiled`` (one source for both backends), as -D flags."""
+    from . import compiled
+
+    return tuple(f"-D{name}={getattr(compiled, name)}" for name in ("KD", "PW"))
+
+
 def _flags() -> tuple:
-    return FLAGS + (() if sys.platform == "win32" else ("-fPIC",))
+    return FLAGS + defines() + (() if sys.platform == "win32" else ("-fPIC",))
 
 
 def _library_path(cc: list) -> Path:
@@ -123,7 +130,8 @@ def _build(cc: list, target: Path, note=None) -> None:
         out = subprocess.run([*cc, *_flags(), "-o", tmp, str(source()), "-lm"], capture_output=True, text=True,
                              timeout=300)
         if out.returncode != 0:
-            raise OSError(f"{' '.join(cc)} failed to build {source().name}: {(out.stderr or out.stdout).strip()[-600:]}")
+            message = (out.stderr or out.stdout).strip()[-600:]
+            raise OSError(f"{' '.join(cc)} failed to build {source().name}: {message}")
         os.replace(tmp, target)
         for old in target.parent.glob("steps-*" + target.suffix):  # earlier sources' builds (a library a
             if old != target and _BUILT.fullmatch(old.name):           # process has loaded stays mapped; another
@@ -158,6 +166,14 @@ def _load(note=None):
         return _state.get("lib")
 
 
+def _library():
+    """The loaded library; RuntimeError with the reason where it cannot be built."""
+    lib = _load()
+    if lib is None:
+        raise RuntimeError(_state["why"])
+    return lib
+
+
 def unavailable(note=None) -> str | None:
     """Why the C loop cannot run in this process (None: it can; built first if it is not yet).
     ``note(text)``: told when it is built."""
@@ -169,9 +185,7 @@ def steps(*args) -> int:
     """``numba_loop._steps`` in C: the same arguments (``ARGS``), the same return value. The arrays must be
     C-ordered of the dtype the loop reads (float64, and int64 for indices): a copy would lose what the
     loop writes, so anything else is refused."""
-    lib = _load()
-    if lib is None:
-        raise RuntimeError(_state["why"])
+    lib = _library()
     a = dict(zip(ARGS, args, strict=True))
     sizes = dict(nb=a["dinv"].size, n_c=a["first"].shape[0], chunk=a["first"].shape[1], win=a["N"].shape[2],
                  n_q=a["qv"].shape[1], n_e=a["E_s"].shape[0], n_s=a["E_s"].shape[1], n_dc=a["E_dc"].shape[1],
@@ -195,9 +209,7 @@ def steps(*args) -> int:
 def band_solve(L, R, dinv, b, y, repeat: int = 1) -> None:
     """y = A^-1 b, ``repeat`` times, for A = U^T U in ``compiled.sweep_rows``'s form (L, R, dinv): one banded
     back-substitution, the yardstick of a step's cost (tests/benchmarks/vehicle_track_speed.py)."""
-    lib = _load()
-    if lib is None:
-        raise RuntimeError(_state["why"])
+    lib = _library()
     arrays = (L, R, dinv, b, y)
     if any(x.dtype != np.float64 or not x.flags.c_contiguous for x in arrays) or L.shape != (dinv.size, 5) \
             or R.shape != L.shape or b.shape != dinv.shape or y.shape != dinv.shape:

@@ -40,7 +40,8 @@ __all__ = ["BACKENDS", "available", "backend", "unsupported", "run_compiled", "b
 BACKENDS = ("c", "numba")
 
 #: the middle block's unknowns behind the wheels' windows and ahead of them (in the direction they left the
-#: last block by) when it is made (``_steps``): made again when a window leaves it, about every
+#: last block by) when it is made (``_steps``: passed to either backend with each chunk, so that neither keeps
+#: a copy): made again when a window leaves it, about every
 #: MIDDLE_AHEAD / 0.08 steps at 40 m/s and 5e-5 s
 MIDDLE_BEHIND, MIDDLE_AHEAD = 8, 40
 
@@ -228,9 +229,9 @@ def steps_function(name: str):
 
 
 def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=None, note=None, loop="c"):
-    """Run the n steps of ``solver.simulate`` compiled by backend ``loop`` ("c" or "numba", ``backend``); returns (F, w, q, snapshots) as the
-    NumPy path fills them (every ``every``-th step; ``vehicle`` a ``VehicleIntegrator`` after
-    ``start_static``; ``drive`` the per-step inputs, made a chunk at a time) and leaves the section
+    """Run the n steps of ``solver.simulate`` compiled by backend ``loop`` ("c" or "numba", ``backend``);
+    returns (F, w, q, snapshots) as the NumPy path fills them (every ``every``-th step; ``vehicle`` a
+    ``VehicleIntegrator`` after ``start_static``; ``drive`` the per-step inputs, made a chunk at a time) and leaves the section
     and the vehicle in the state of the last step. The loop runs on the band's unknowns (the
     section's DOFs in the factor's order; a held DOF maps to a slot that stays 0). ``progress(k)``:
     k more steps done; ``note(text)``: a status line (the progress bar's), told when the loop is
@@ -285,7 +286,7 @@ def run_compiled(section, vehicle, *, drive, hold, snap_k, n, every=1, progress=
                      e, N, loc, r, vehicle.A_inv, sysv.M, sysv.C, vehicle.G,
                      np.asarray(sysv.contact_dofs, dtype=np.int64), np.asarray(sysv.f, dtype=float),
                      np.asarray(hold, dtype=float), ramp_f, np.asarray(sysv.k_H, dtype=float), qv, snap_k,
-                     snaps, Fp, F, w, q)
+                     snaps, Fp, F, w, q, MIDDLE_BEHIND, MIDDLE_AHEAD)
         if bad < 0:  # (the Schur complement of a positive definite matrix is one: only rounding could do this)
             raise ParameterError(f"the step matrix's block under the wheels lost positive definiteness at step {-bad} "
                                  f"(t = {-bad * section.h:g} s)")

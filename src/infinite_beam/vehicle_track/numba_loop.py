@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .compiled import KD, MIDDLE_AHEAD, MIDDLE_BEHIND, PW
+from .compiled import KD, PW
 
 @njit(cache=True, inline="always")
 def _sweep_down(L, dinv, b, y, i0, i1, r1, r2, r3, r4):
@@ -439,12 +439,13 @@ def _commit(h, F, Z, start, p, q, R, dinv, VL, Vdinv, SR, Sdinv, yt, gc, u, v, a
 @njit(cache=True, nogil=True)
 def _steps(k0, k1, every, h, MT, C_ij, C_v, c_band, L, R, dinv, R0, Ab, VL, VR, Vdinv, V0, SL, SR, Sdinv, SU, Sb, seg,
            pos, E_pos, E_H, E_D, E_dc, P_ptr, P_rc, P_val, E_s, u, v, a, first, N, loc, r, A_inv, Mv, Cv, Gv, cdofs,
-           f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out):
+           f_sys, hold, ramp_f, kH, qv, snap_k, snaps, Fp, F_out, w_out, q_out, behind, ahead):
     """Steps k0 .. k1 - 1 (module docstring): the per-step inputs (first, N, loc, r, ramp_f) of the
     chunk, index k - k0; u, v, a on the band's unknowns plus the held slot; Fp the last two steps'
     contact forces (updated); every ``every``-th step stored at k // every, the rail at the (sorted)
     snapshot steps snap_k; seg the middle block [p, q) and SL, SR, Sdinv its factor (``_middle``,
-    made again when a window leaves it). Returns 0, the step whose contact forces did not converge,
+    made again when a window leaves it, with ``behind`` unknowns behind the windows and ``ahead`` ahead:
+    ``compiled.MIDDLE_BEHIND``, ``MIDDLE_AHEAD``). Returns 0, the step whose contact forces did not converge,
     or minus the step whose middle block was not positive definite."""
     nb, n_c, n_q = dinv.size, first.shape[0], qv.shape[1]
     x1, extra, yt, gc = np.zeros((2, nb + 2 * KD)), np.zeros(nb), np.zeros(nb), np.zeros(nb)  # x1: padded
@@ -468,8 +469,8 @@ def _steps(k0, k1, every, h, MT, C_ij, C_v, c_band, L, R, dinv, R0, Ab, VL, VR, 
             lo, hi = 0, min(nb, 2 * KD) - 1
         if p < 0 or lo < p or hi >= q:  # a window leaves the block: a new one, ahead in the direction of travel
             back = p >= 0 and lo < p  # (a vehicle running back: towards the band's first unknown)
-            p = max(0, lo - (MIDDLE_AHEAD if back else MIDDLE_BEHIND))
-            q = min(nb, hi + 1 + (MIDDLE_BEHIND if back else MIDDLE_AHEAD))
+            p = max(0, lo - (ahead if back else behind))
+            q = min(nb, hi + 1 + (behind if back else ahead))
             if not _middle(Ab, R0, V0, p, q, Sb, SU, SL, SR, Sdinv):
                 return -k
             seg[0], seg[1] = p, q

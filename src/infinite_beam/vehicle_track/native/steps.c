@@ -1,12 +1,14 @@
 /* The vehicle-track step loop in C (docs/vehicle-track.md, "Speed"): the step of
- * vehicle_track/compiled.py, function for function, built by vehicle_track/c_loop.py with the
+ * vehicle_track/numba_loop.py, function for function, built by vehicle_track/c_loop.py with the
  * machine's C compiler and called through ctypes. Every name below is the Numba function's of the
- * same name in compiled.py, whose docstrings say what each computes; the NumPy path
- * (vehicle_track/solver.py) stays the reference (tests/test_vehicle_track_compiled.py).
+ * same name in numba_loop.py, whose docstrings say what each computes; the arrays are made by
+ * vehicle_track/compiled.py; the NumPy path (vehicle_track/solver.py) stays the reference
+ * (tests/test_vehicle_track_compiled.py).
  *
- * Arrays are C-ordered float64 / int64, their shapes in the comments of ib_loop; the band has
- * KD = 4 diagonals each side, the ends' state matrices PW = 2. No allocation escapes a call, no
- * global state: threads may step cases side by side. */
+ * Arrays are C-ordered float64 / int64, their shapes in the comments of ib_loop. The constants KD (the
+ * band's diagonals each side) and PW (the ends' state matrices') are compiled.py's, passed by c_loop.py
+ * at the build (-D); the middle block's reach (behind, ahead) comes with the arguments. No allocation
+ * escapes a call, no global state: threads may step cases side by side. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -17,11 +19,13 @@
 #define IB_EXPORT __attribute__((visibility("default")))
 #endif
 
-#define KD 4
+#if !defined(KD) || !defined(PW)
+#error "built by vehicle_track/c_loop.py, which defines KD and PW (compiled.py's)"
+#endif
+#if KD != 4 || PW != 2
+#error "the sweeps, the products with M and the ends' state update are written out for KD = 4 and PW = 2"
+#endif
 #define W5 (KD + 1)
-#define PW 2
-#define MIDDLE_BEHIND 8
-#define MIDDLE_AHEAD 40
 
 typedef int64_t i64;
 
@@ -30,6 +34,7 @@ typedef struct {
     i64 k0, k1, every;
     double h;
     i64 nb, n_c, n_q, n_e, n_s, n_dc, n_cv, win, chunk, n_snap, n_x, n_out, c_band;
+    i64 behind, ahead;                      /* the middle block's unknowns behind the windows and ahead */
     const double *MT;                       /* (2, 5, nb + 4) */
     const i64 *C_ij;                        /* (n_cv, 2) */
     const double *C_v;                      /* (n_cv) */
@@ -164,7 +169,7 @@ static void sweep_down2(const double *L, const double *dinv, double *Ya, double 
     }
 }
 
-/* sum of x_i y_i over i0 .. i1 - 1 in four partial sums (compiled._contacts sums in any order too: its
+/* sum of x_i y_i over i0 .. i1 - 1 in four partial sums (numba_loop._contacts sums in any order too: its
  * fastmath; one running sum waits an addition's latency per term) */
 static double dot(const double *x, const double *y, i64 i0, i64 i1)
 {
@@ -527,7 +532,7 @@ static void commit(const ib_loop *s, scratch *w, const double *F, const i64 *sta
     }
 }
 
-/* Steps k0 .. k1 - 1 (compiled._steps): 0, the step whose contact forces did not converge, minus the step
+/* Steps k0 .. k1 - 1 (numba_loop._steps): 0, the step whose contact forces did not converge, minus the step
  * whose middle block was not positive definite, or IB_NO_MEMORY. */
 #define IB_NO_MEMORY INT64_MIN
 IB_EXPORT i64 ib_steps(const ib_loop *s)
@@ -578,8 +583,8 @@ IB_EXPORT i64 ib_steps(const ib_loop *s)
         }
         if (p < 0 || lo < p || hi >= q) {
             int back = p >= 0 && lo < p;
-            p = imax(0, lo - (back ? MIDDLE_AHEAD : MIDDLE_BEHIND));
-            q = imin(nb, hi + 1 + (back ? MIDDLE_BEHIND : MIDDLE_AHEAD));
+            p = imax(0, lo - (back ? s->ahead : s->behind));
+            q = imin(nb, hi + 1 + (back ? s->behind : s->ahead));
             if (!middle(s, p, q)) {
                 ret = -k;
                 break;
